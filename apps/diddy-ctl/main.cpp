@@ -1,0 +1,191 @@
+// diddy-ctl: the command line for a running robot.
+//
+//   diddy-ctl list                 every host and every component, with its state
+//   diddy-ctl status [NAME]        every field of every component, or of one
+//   diddy-ctl install PATH [--name NAME]
+//   diddy-ctl start|stop|reload|uninstall NAME
+//
+// Exit codes: 0 done, 1 refused by the host (its message is printed), 2 bad usage,
+// 3 no host answered within the timeout.
+
+#include "bus.hpp"
+#include "host_client.hpp"
+#include "output.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <iostream>
+
+using namespace diddy;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kRefused = 1;
+constexpr int kNoHost = 3;
+
+struct Options {
+    std::string host;
+    double timeout_s = 3.0;
+    bool json = false;
+    std::string lcm_url;
+    std::string component;
+    std::string path;
+    std::string name;
+};
+
+std::chrono::milliseconds timeout_of(const Options& options) {
+    return std::chrono::milliseconds(static_cast<int64_t>(options.timeout_s * 1000));
+}
+
+int no_host(const Options& options, const host::Bus& bus) {
+    std::cerr << "diddy-ctl: no diddy host " << (options.host.empty() ? "" : "named '" + options.host + "' ")
+              << "answered on " << bus.url() << " within " << options.timeout_s
+              << " s; is diddy-host running with the same --lcm-url?\n";
+    return kNoHost;
+}
+
+int show_hosts(ctl::HostClient& client, const host::Bus& bus, const Options& options, bool detailed) {
+    auto hosts = client.discover(options.host, timeout_of(options), std::chrono::milliseconds(300));
+    if (hosts.empty()) {
+        return no_host(options, bus);
+    }
+    if (!options.component.empty()) {
+        bool found = false;
+        for (auto& [name, host] : hosts)
+            for (auto& component : host.components) found = found || component.name == options.component;
+        if (!found) {
+            std::cerr << "diddy-ctl: no component named '" << options.component << "' on any host\n";
+            return kRefused;
+        }
+    }
+    if (options.json) {
+        nlohmann::json all = nlohmann::json::array();
+        for (const auto& [name, host] : hosts) {
+            nlohmann::json entry = ctl::to_json(host);
+            if (!options.component.empty()) {
+                auto& components = entry["components"];
+                components.erase(std::remove_if(components.begin(), components.end(),
+                                                [&](const nlohmann::json& c) { return c["name"] != options.component; }),
+                                 components.end());
+            }
+            all.push_back(entry);
+        }
+        std::cout << all.dump(2) << "\n";
+    } else if (detailed) {
+        ctl::print_status(std::cout, hosts, options.component);
+    } else {
+        ctl::print_list(std::cout, hosts);
+    }
+    return 0;
+}
+
+// The host a request goes to: --host, or the one host that has the component (or the only host).
+std::optional<std::string> target_host(ctl::HostClient& client, const host::Bus& bus, const Options& options,
+                                       int& exit_code) {
+    if (!options.host.empty()) {
+        return options.host;
+    }
+    auto hosts = client.discover("", timeout_of(options), std::chrono::milliseconds(300));
+    if (hosts.empty()) {
+        exit_code = no_host(options, bus);
+        return std::nullopt;
+    }
+    std::vector<std::string> candidates;
+    for (const auto& [name, host] : hosts) {
+        if (options.component.empty()) {
+            candidates.push_back(name);  // install: any host will do, if there is only one
+            continue;
+        }
+        for (const auto& component : host.components) {
+            if (component.name == options.component) candidates.push_back(name);
+        }
+    }
+    std::string listed;
+    for (const auto& [name, host] : hosts) listed += (listed.empty() ? "" : ", ") + name;
+    if (candidates.size() == 1) {
+        return candidates.front();
+    }
+    exit_code = kRefused;
+    if (candidates.empty()) {
+        std::cerr << "diddy-ctl: no host has a component named '" << options.component << "' (hosts: " << listed
+                  << "); `diddy-ctl list` shows what runs where\n";
+    } else {
+        std::string several;
+        for (const auto& name : candidates) several += (several.empty() ? "" : ", ") + name;
+        std::cerr << "diddy-ctl: " << (options.component.empty() ? "several hosts answer" : "'" + options.component + "' runs on several hosts")
+                  << " (" << several << "); say which with --host NAME\n";
+    }
+    return std::nullopt;
+}
+
+int send_verb(ctl::HostClient& client, const host::Bus& bus, const Options& options, const std::string& verb) {
+    int exit_code = 0;
+    auto host = target_host(client, bus, options, exit_code);
+    if (!host) {
+        return exit_code;
+    }
+    auto reply = client.request(*host, verb, verb == "install" ? options.name : options.component, options.path,
+                                timeout_of(options));
+    if (!reply) {
+        std::cerr << "diddy-ctl: host '" << *host << "' did not answer " << verb << " within " << options.timeout_s
+                  << " s; raise --timeout, or check `diddy-ctl list`\n";
+        return kNoHost;
+    }
+    if (options.json) {
+        std::cout << ctl::to_json(*reply).dump(2) << "\n";
+    } else {
+        (reply->ok ? std::cout : std::cerr) << (reply->ok ? "" : "diddy-ctl: refused: ") << reply->message << "\n";
+    }
+    return reply->ok ? 0 : kRefused;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"diddy-ctl: lists and changes the components of running diddy hosts"};
+    app.require_subcommand(1);
+    Options options;
+    app.add_option("--host", options.host, "address one host by name (default: whichever host has the component)");
+    app.add_option("--timeout", options.timeout_s, "seconds to wait for an answer")->capture_default_str();
+    app.add_flag("--json", options.json, "print JSON, for scripts");
+    app.add_option("--lcm-url", options.lcm_url, "LCM URL (default: $LCM_DEFAULT_URL, else LCM's default)");
+
+    auto* list = app.add_subcommand("list", "every host and every component, with its state");
+    auto* status = app.add_subcommand("status", "every field of every component, or of one");
+    status->add_option("name", options.component, "a component");
+    auto* install = app.add_subcommand("install", "install a component library and start it");
+    install->add_option("path", options.path, "the component's .so")->required();
+    install->add_option("--name", options.name, "instance name (default: the component's own name)");
+    std::map<std::string, CLI::App*> verbs;
+    for (const char* verb : {"start", "stop", "reload", "uninstall"}) {
+        auto* command = app.add_subcommand(verb, std::string(verb) + " a component");
+        command->add_option("name", options.component, "the component's instance name")->required();
+        verbs[verb] = command;
+    }
+    CLI11_PARSE(app, argc, argv);
+
+    std::unique_ptr<host::Bus> bus;
+    try {
+        bus = std::make_unique<host::Bus>(options.lcm_url);
+    } catch (const host::BusError& error) {
+        std::cerr << "diddy-ctl: " << error.what() << "\n";
+        return kNoHost;
+    }
+    ctl::HostClient client(*bus);
+    bus->start();
+
+    if (list->parsed()) return show_hosts(client, *bus, options, false);
+    if (status->parsed()) return show_hosts(client, *bus, options, true);
+    if (install->parsed()) {
+        // A path that exists here is made absolute; otherwise it is the host's to resolve.
+        std::error_code error;
+        if (fs::exists(options.path, error)) options.path = fs::absolute(options.path).string();
+        return send_verb(client, *bus, options, "install");
+    }
+    for (const auto& [verb, command] : verbs) {
+        if (command->parsed()) return send_verb(client, *bus, options, verb);
+    }
+    return 2;
+}

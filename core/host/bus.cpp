@@ -1,0 +1,102 @@
+#include "bus.hpp"
+
+#include <cstdlib>
+#include <regex>
+
+namespace diddy::host {
+
+namespace {
+
+constexpr const char* kLcmDefaultUrl = "udpm://239.255.76.67:7667?ttl=0";
+
+// LCM subscribes by regular expression; we want exactly this channel name.
+std::string exact_channel_pattern(const std::string& channel) {
+    static const std::regex special(R"([.^$|()\[\]{}*+?\\])");
+    return std::regex_replace(channel, special, R"(\$&)");
+}
+
+}  // namespace
+
+std::string default_lcm_url() {
+    const char* from_environment = std::getenv("LCM_DEFAULT_URL");
+    return from_environment != nullptr && from_environment[0] != '\0' ? from_environment : kLcmDefaultUrl;
+}
+
+Bus::Bus(const std::string& url) : url_(url.empty() ? default_lcm_url() : url) {
+    lcm_ = lcm_create(url_.c_str());
+    if (lcm_ == nullptr) {
+        if (url_.rfind("udpm://", 0) == 0) {
+            throw BusError("cannot open LCM at " + url_ +
+                           ": no multicast route (or a bad address). On a machine with no network: "
+                           "ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo");
+        }
+        throw BusError("cannot open LCM at " + url_ +
+                       ": bad LCM URL; use udpm://GROUP:PORT?ttl=0 (multicast) or memq:// (in-process)");
+    }
+}
+
+Bus::~Bus() {
+    stop();
+    lcm_destroy(lcm_);
+}
+
+int Bus::publish(const std::string& channel, const void* data, std::size_t size) {
+    return lcm_publish(lcm_, channel.c_str(), data, static_cast<unsigned>(size));
+}
+
+Bus::SubscriptionId Bus::subscribe(const std::string& channel, Handler handler) {
+    SubscriptionId id = 0;
+    {
+        std::lock_guard lock(dispatch_mutex_);
+        id = next_id_++;
+        subscriptions_.emplace(id, Subscription{channel, std::move(handler)});
+    }
+    // One LCM subscription per channel, kept for the host's life: dispatch() finds the handlers.
+    // Not under dispatch_mutex_: LCM holds its own lock while it calls dispatch().
+    std::lock_guard lock(lcm_channels_mutex_);
+    if (lcm_channels_.insert(channel).second) {
+        lcm_subscribe(lcm_, exact_channel_pattern(channel).c_str(), &Bus::on_lcm_message, this);
+    }
+    return id;
+}
+
+void Bus::unsubscribe(SubscriptionId id) {
+    std::lock_guard lock(dispatch_mutex_);
+    subscriptions_.erase(id);
+}
+
+void Bus::on_lcm_message(const lcm_recv_buf_t* buffer, const char* channel, void* self) {
+    static_cast<Bus*>(self)->dispatch(channel, buffer->data, buffer->data_size);
+}
+
+void Bus::dispatch(const std::string& channel, const void* data, std::size_t size) {
+    received_.fetch_add(1, std::memory_order_relaxed);
+    std::lock_guard lock(dispatch_mutex_);
+    for (auto& [id, subscription] : subscriptions_) {
+        if (subscription.channel == channel) {
+            subscription.handler(channel, data, size);
+        }
+    }
+}
+
+void Bus::start() {
+    if (receiving_.exchange(true)) {
+        return;
+    }
+    receive_thread_ = std::thread([this] { receive_loop(); });
+}
+
+void Bus::stop() {
+    if (!receiving_.exchange(false)) {
+        return;
+    }
+    receive_thread_.join();
+}
+
+void Bus::receive_loop() {
+    while (receiving_.load()) {
+        lcm_handle_timeout(lcm_, 100);  // wakes every 100 ms to notice stop()
+    }
+}
+
+}  // namespace diddy::host

@@ -1,0 +1,88 @@
+#pragma once
+// The host's one LCM connection: a receive thread, and a dispatch table from channel to
+// the handlers that want it. Handlers run on the receive thread and must be quick: the
+// host's handlers only queue the bytes onto a component's executor.
+
+#include <lcm/lcm.h>
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+namespace diddy::host {
+
+class BusError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+class Bus {
+public:
+    using Handler = std::function<void(const std::string& channel, const void* data, std::size_t size)>;
+    using SubscriptionId = uint64_t;
+
+    // Connects to url ("" = LCM_DEFAULT_URL, else LCM's default). Throws BusError with
+    // the fix when LCM cannot be created (bad URL, no multicast route).
+    explicit Bus(const std::string& url);
+    ~Bus();
+    Bus(const Bus&) = delete;
+    Bus& operator=(const Bus&) = delete;
+
+    const std::string& url() const { return url_; }
+
+    // Returns 0 on success, like lcm_publish.
+    int publish(const std::string& channel, const void* data, std::size_t size);
+
+    template <class Message>
+    int publish(const std::string& channel, const Message& message) {
+        std::string buffer(static_cast<std::size_t>(message.getEncodedSize()), '\0');
+        message.encode(buffer.data(), 0, static_cast<int>(buffer.size()));
+        return publish(channel, buffer.data(), buffer.size());
+    }
+
+    // Safe from any thread. After unsubscribe() returns, the handler is not running and
+    // will not be called again.
+    SubscriptionId subscribe(const std::string& channel, Handler handler);
+    void unsubscribe(SubscriptionId id);
+
+    // Starts the receive thread; stop() (and the destructor) ends it.
+    void start();
+    void stop();
+
+    uint64_t messages_received() const { return received_.load(); }
+
+private:
+    static void on_lcm_message(const lcm_recv_buf_t* buffer, const char* channel, void* self);
+    void dispatch(const std::string& channel, const void* data, std::size_t size);
+    void receive_loop();
+
+    std::string url_;
+    lcm_t* lcm_ = nullptr;
+
+    struct Subscription {
+        std::string channel;
+        Handler handler;
+    };
+    std::mutex dispatch_mutex_;  // held while handlers run, so unsubscribe() waits for them
+    std::map<SubscriptionId, Subscription> subscriptions_;
+    SubscriptionId next_id_ = 1;
+    std::mutex lcm_channels_mutex_;
+    std::set<std::string> lcm_channels_;  // channels LCM already delivers to us
+
+    std::atomic<bool> receiving_{false};
+    std::atomic<uint64_t> received_{0};
+    std::thread receive_thread_;
+};
+
+// The URL a host uses when none is given: $LCM_DEFAULT_URL, else LCM's own default.
+std::string default_lcm_url();
+
+}  // namespace diddy::host

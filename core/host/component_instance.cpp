@@ -1,0 +1,199 @@
+#include "component_instance.hpp"
+
+#include <exception>
+#include <future>
+#include <stdexcept>
+
+namespace diddy::host {
+
+namespace {
+
+// Runs a component's code, turning whatever it throws into a failed Result.
+template <class Hook>
+Result guarded(const char* hook_name, Hook&& hook) {
+    try {
+        return hook();
+    } catch (const std::exception& error) {
+        return Result::failure(std::string(hook_name) + " threw: " + error.what());
+    } catch (...) {
+        return Result::failure(std::string(hook_name) + " threw an exception that is not a std::exception");
+    }
+}
+
+// Logs the first occurrence and then every 1000th, so a flood cannot flood the log.
+bool worth_logging(uint64_t count) { return count == 1 || count % 1000 == 0; }
+
+}  // namespace
+
+ComponentInstance::ComponentInstance(std::string name, std::filesystem::path path, Bus& bus, const Clock& clock, std::shared_ptr<spdlog::logger> logger,
+                                     InstanceSettings settings, FailureReporter on_failure)
+    : name_(std::move(name)),
+      path_(std::move(path)),
+      bus_(bus),
+      clock_(clock),
+      logger_(std::move(logger)),
+      settings_(settings),
+      on_failure_(std::move(on_failure)) {}
+
+ComponentInstance::~ComponentInstance() {
+    if (!wedged_) {
+        deactivate(settings_.hook_timeout);
+    }
+    if (!wedged_) {
+        unload();
+    } else {
+        // Code of this library may still be running: leak it rather than unmap it under that code.
+        (void)library_.release();
+        (void)executor_.release();
+    }
+}
+
+Result ComponentInstance::construct(std::unique_ptr<ComponentLibrary> library, Config config) {
+    library_ = std::move(library);
+    config_ = std::move(config);
+    const auto& descriptor = library_->descriptor();
+    version_ = descriptor.version != nullptr ? descriptor.version : "";
+    Result created = guarded("the constructor", [&] {
+        object_ = static_cast<Component*>(descriptor.create(static_cast<Context*>(this)));
+        return object_ != nullptr ? Result::success() : Result::failure("create returned no component");
+    });
+    if (!created.ok) {
+        library_->close();
+        library_.reset();
+    }
+    return created;
+}
+
+Result ComponentInstance::start() {
+    if (object_ == nullptr) {
+        return Result::failure("not loaded");
+    }
+    executor_ = std::make_unique<Executor>(settings_.queue_limit);
+    executor_->set_error_handler([this](const std::string& what) {
+        // The host stops a component whose handler threw; it decides on its own thread.
+        on_failure_(name_, "a handler threw: " + what);
+    });
+    executor_->start();
+    // on_start runs on the component's own thread, so no handler runs beside it.
+    auto done = std::make_shared<std::promise<Result>>();
+    auto outcome = done->get_future();
+    executor_->post([this, done] { done->set_value(guarded("on_start", [&] { return object_->on_start(); })); });
+    if (outcome.wait_for(settings_.hook_timeout) != std::future_status::ready) {
+        deactivate(std::chrono::milliseconds(0));
+        return Result::failure("on_start did not return within " + std::to_string(settings_.hook_timeout.count()) +
+                               " ms");
+    }
+    Result result = outcome.get();
+    if (!result.ok) {
+        deactivate(settings_.hook_timeout);
+    }
+    return result;
+}
+
+Result ComponentInstance::stop() {
+    deactivate(settings_.hook_timeout);
+    if (wedged_) {
+        return Result::failure("a handler was still running " + std::to_string(settings_.hook_timeout.count()) +
+                               " ms after stop; its library stays loaded (code that runs cannot be unloaded)");
+    }
+    return guarded("on_stop", [&] { return object_->on_stop(); });
+}
+
+void ComponentInstance::deactivate(std::chrono::milliseconds wait_for_handler) {
+    // Stop the thread first: then no handler can subscribe anew while we unsubscribe.
+    if (executor_ && !executor_->stop(wait_for_handler)) {
+        wedged_ = true;
+    }
+    std::vector<Bus::SubscriptionId> subscriptions;
+    {
+        std::lock_guard lock(subscriptions_mutex_);
+        subscriptions.swap(subscriptions_);
+    }
+    for (auto id : subscriptions) {
+        bus_.unsubscribe(id);  // returns once no delivery to it is under way
+    }
+}
+
+std::optional<std::string> ComponentInstance::save_state(std::string& error) {
+    std::optional<std::string> saved;
+    Result result = guarded("save_state", [&] {
+        saved = object_->save_state();
+        return Result::success();
+    });
+    if (!result.ok) {
+        error = result.message;
+        return std::nullopt;
+    }
+    return saved;
+}
+
+Result ComponentInstance::restore_state(const std::string& saved) {
+    return guarded("restore_state", [&] { return object_->restore_state(saved); });
+}
+
+ComponentLibrary::Unload ComponentInstance::unload() {
+    if (wedged_) {
+        return {false, "its code is still running, so its library stays loaded"};
+    }
+    if (object_ != nullptr) {
+        Result destroyed = guarded("the destructor", [&] {
+            library_->descriptor().destroy(object_);
+            return Result::success();
+        });
+        object_ = nullptr;
+        if (!destroyed.ok) {
+            logger_->error("{}", destroyed.message);
+        }
+    }
+    executor_.reset();
+    if (!library_) {
+        return {true, {}};
+    }
+    auto result = library_->close();
+    library_.reset();
+    return result;
+}
+
+void ComponentInstance::require_running(const char* what) const {
+    if (!executor_ || !executor_->running()) {
+        throw std::logic_error(std::string(what) + " may be called only from on_start() or a handler: the host drops "
+                               "subscriptions and timers at stop and on_start() makes them anew");
+    }
+}
+
+void ComponentInstance::publish_raw(const std::string& channel, const void* data, std::size_t size) {
+    if (bus_.publish(channel, data, size) != 0) {
+        const auto failures = ++publish_failures_;
+        if (worth_logging(failures)) {
+            logger_->warn("publishing on {} failed ({} failures so far)", channel, failures);
+        }
+    }
+}
+
+void ComponentInstance::subscribe_raw(const std::string& channel, RawHandler handler) {
+    require_running("subscribe()");
+    auto shared_handler = std::make_shared<RawHandler>(std::move(handler));
+    Executor* executor = executor_.get();
+    std::lock_guard lock(subscriptions_mutex_);
+    subscriptions_.push_back(bus_.subscribe(
+        channel, [executor, shared_handler](const std::string& from, const void* data, std::size_t size) {
+            // Copy off the receive thread; the handler runs later on the component's thread.
+            auto bytes = std::make_shared<std::string>(static_cast<const char*>(data), size);
+            executor->post([shared_handler, bytes, from] { (*shared_handler)(RawMessage{from, bytes->data(), bytes->size()}); });
+        }));
+}
+
+void ComponentInstance::every(std::chrono::microseconds period, std::function<void()> tick) {
+    require_running("every()");
+    executor_->every(period, std::move(tick));
+}
+
+void ComponentInstance::report_malformed(const std::string& channel, std::size_t size, const std::string& type_name) {
+    const auto count = ++malformed_;
+    if (worth_logging(count)) {
+        logger_->warn("dropped a malformed message on {} ({} bytes do not decode as {}); {} so far", channel, size,
+                      type_name, count);
+    }
+}
+
+}  // namespace diddy::host

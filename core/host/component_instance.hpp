@@ -1,0 +1,93 @@
+#pragma once
+// One component instance: its library, its object, its context and its thread.
+// This is mechanism only: ComponentHost decides when each step runs and which state
+// follows. Every step catches what the component throws and returns it as a Result.
+
+#include "bus.hpp"
+#include "component_library.hpp"
+#include "executor.hpp"
+
+#include "diddy/component.hpp"
+#include "diddy/config.hpp"
+
+#include <spdlog/logger.h>
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace diddy::host {
+
+struct InstanceSettings {
+    std::chrono::milliseconds hook_timeout{5000};  // on_start, and waiting for a running handler at stop
+    std::size_t queue_limit = 10000;               // messages waiting for one component
+};
+
+class ComponentInstance final : private Context {
+public:
+    using FailureReporter = std::function<void(const std::string& name, const std::string& why)>;
+
+    ComponentInstance(std::string name, std::filesystem::path path, Bus& bus, const Clock& clock,
+                      std::shared_ptr<spdlog::logger> logger, InstanceSettings settings, FailureReporter on_failure);
+    ~ComponentInstance() override;
+
+    const std::string& name() const override { return name_; }
+    const std::filesystem::path& path() const { return path_; }
+    const std::string& version() const { return version_; }
+    bool loaded() const { return object_ != nullptr; }
+    // A handler or hook that never returned: the code is still running, so it can never be unloaded.
+    bool wedged() const { return wedged_; }
+
+    // Takes an opened library and constructs the component from it with this config.
+    Result construct(std::unique_ptr<ComponentLibrary> library, Config config);
+    // Starts the component's thread and runs on_start() there.
+    Result start();
+    // Drops subscriptions and timers, waits for the running handler, then runs on_stop().
+    Result stop();
+    std::optional<std::string> save_state(std::string& error);
+    Result restore_state(const std::string& saved);
+    // Destroys the component and closes its library; says whether the code left memory.
+    ComponentLibrary::Unload unload();
+
+    uint64_t malformed_messages() const { return malformed_.load(); }
+    uint64_t dropped_messages() const { return executor_ ? executor_->dropped() : 0; }
+
+private:
+    // diddy::Context, as the component sees it.
+    const Config& config() const override { return config_; }
+    spdlog::logger& log() override { return *logger_; }
+    const Clock& clock() const override { return clock_; }
+    void publish_raw(const std::string& channel, const void* data, std::size_t size) override;
+    void subscribe_raw(const std::string& channel, RawHandler handler) override;
+    void every(std::chrono::microseconds period, std::function<void()> tick) override;
+    void report_malformed(const std::string& channel, std::size_t size, const std::string& type_name) override;
+
+    void require_running(const char* what) const;
+    void deactivate(std::chrono::milliseconds wait_for_handler);
+
+    const std::string name_;
+    const std::filesystem::path path_;
+    Config config_;
+    Bus& bus_;
+    const Clock& clock_;
+    std::shared_ptr<spdlog::logger> logger_;
+    const InstanceSettings settings_;
+    FailureReporter on_failure_;
+
+    std::unique_ptr<ComponentLibrary> library_;
+    Component* object_ = nullptr;
+    std::string version_;
+    std::unique_ptr<Executor> executor_;
+    std::mutex subscriptions_mutex_;
+    std::vector<Bus::SubscriptionId> subscriptions_;
+    bool wedged_ = false;
+    std::atomic<uint64_t> malformed_{0};
+    std::atomic<uint64_t> publish_failures_{0};
+};
+
+}  // namespace diddy::host

@@ -1,0 +1,136 @@
+#include "executor.hpp"
+
+#include <algorithm>
+#include <exception>
+
+namespace diddy::host {
+
+Executor::Executor(std::size_t queue_limit) : queue_limit_(queue_limit) {}
+
+Executor::~Executor() { stop(); }
+
+void Executor::set_error_handler(ErrorHandler handler) {
+    std::lock_guard lock(mutex_);
+    on_error_ = std::move(handler);
+}
+
+void Executor::start() {
+    std::lock_guard lock(mutex_);
+    if (running_ || !finished_) {
+        return;
+    }
+    running_ = true;
+    finished_ = false;
+    thread_ = std::thread([this] { run(); });
+    thread_id_ = thread_.get_id();
+}
+
+void Executor::post(Task task) {
+    {
+        std::lock_guard lock(mutex_);
+        if (!running_) {
+            return;
+        }
+        if (tasks_.size() >= queue_limit_) {
+            tasks_.pop_front();
+            ++dropped_;
+        }
+        tasks_.push_back(std::move(task));
+    }
+    wake_.notify_one();
+}
+
+void Executor::every(std::chrono::microseconds period, Task tick) {
+    {
+        std::lock_guard lock(mutex_);
+        if (!running_) {
+            return;
+        }
+        period = std::max(period, std::chrono::microseconds(1));
+        timers_.push_back({std::chrono::steady_clock::now() + period, period, std::move(tick)});
+    }
+    wake_.notify_one();
+}
+
+bool Executor::stop(std::chrono::milliseconds timeout) {
+    std::unique_lock lock(mutex_);
+    if (finished_) {
+        return true;
+    }
+    running_ = false;
+    wake_.notify_all();
+    if (on_executor_thread()) {
+        // Stopping from inside a task: the thread leaves run() after this task.
+        thread_.detach();
+        return true;
+    }
+    if (!finished_changed_.wait_for(lock, timeout, [this] { return finished_; })) {
+        thread_.detach();
+        return false;
+    }
+    lock.unlock();
+    thread_.join();
+    return true;
+}
+
+bool Executor::running() const {
+    std::lock_guard lock(mutex_);
+    return running_;
+}
+
+uint64_t Executor::dropped() const {
+    std::lock_guard lock(mutex_);
+    return dropped_;
+}
+
+void Executor::run() {
+    std::unique_lock lock(mutex_);
+    while (running_) {
+        Task task;
+        if (!tasks_.empty()) {
+            task = std::move(tasks_.front());
+            tasks_.pop_front();
+        } else {
+            auto due = std::min_element(timers_.begin(), timers_.end(),
+                                        [](const Timer& a, const Timer& b) { return a.next < b.next; });
+            if (due == timers_.end()) {
+                wake_.wait(lock);
+                continue;
+            }
+            const auto now = std::chrono::steady_clock::now();
+            if (due->next > now) {
+                wake_.wait_until(lock, due->next);
+                continue;
+            }
+            // Keep the phase; after a long stall skip the missed ticks instead of bursting.
+            due->next += due->period;
+            if (due->next < now) {
+                due->next = now + due->period;
+            }
+            task = due->tick;
+        }
+        lock.unlock();
+        try {
+            task();
+        } catch (const std::exception& error) {
+            if (on_error_) on_error_(error.what());
+        } catch (...) {
+            if (on_error_) on_error_("an exception that is not a std::exception");
+        }
+        task = nullptr;  // destroy the task's captures before taking the lock
+        lock.lock();
+    }
+    // Drop what is left here, on this thread, so that nothing of it outlives stop().
+    std::deque<Task> pending;
+    std::vector<Timer> timers;
+    pending.swap(tasks_);
+    timers.swap(timers_);
+    lock.unlock();
+    pending.clear();
+    timers.clear();
+    lock.lock();
+    finished_ = true;
+    finished_changed_.notify_all();
+}
+
+}  // namespace diddy::host

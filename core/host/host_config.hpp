@@ -1,0 +1,37 @@
+#pragma once
+// The host's TOML config file: a [host] table for the host itself, and one table per
+// component instance, named after the instance:
+//
+//     [host]
+//     name = "bars"                       # unique on the bus
+//     lcm_url = "udpm://239.255.76.67:7667?ttl=0"
+//     load = ["build/components/magnetometer.so", "mag_b=build/components/magnetometer.so"]
+//
+//     [mag_b]                             # what mag_b reads through context.config()
+//     offset_ut = [1.5, -0.3, 0.0]
+
+#include "diddy/config.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace diddy::host {
+
+struct HostConfig {
+    std::optional<std::string> name;
+    std::optional<std::string> lcm_url;
+    std::vector<std::string> load;
+    std::chrono::milliseconds hook_timeout{5000};
+    std::optional<std::string> log_level;
+};
+
+// Reads and checks the [host] table. Throws ConfigError naming the file, key and fix.
+HostConfig read_host_config(const std::filesystem::path& file);
+
+// The table of one instance, read anew from the file (empty when there is no file or no table).
+Config read_component_config(const std::optional<std::filesystem::path>& file, const std::string& instance_name);
+
+}  // namespace diddy::host

@@ -1,0 +1,62 @@
+#pragma once
+// The host on the bus: answers DIDDY_HOST_REQUEST on DIDDY_HOST_REPLY, publishes
+// DIDDY_HOST_STATUS at 1 Hz and on every change, and runs every life-cycle step on its
+// one control thread, so requests, failures and shutdown never race each other.
+
+#include "bus.hpp"
+#include "component_host.hpp"
+#include "executor.hpp"
+#include "wall_clock.hpp"
+
+#include <diddy/host_request_t.hpp>
+
+#include <condition_variable>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <string>
+
+namespace diddy::host {
+
+namespace channel {
+inline const std::string host_status = "DIDDY_HOST_STATUS";
+inline const std::string host_request = "DIDDY_HOST_REQUEST";
+inline const std::string host_reply = "DIDDY_HOST_REPLY";
+}  // namespace channel
+
+struct HostServiceSettings {
+    std::string name;                           // unique on the bus
+    std::chrono::milliseconds heartbeat{1000};
+    ComponentHostSettings components;           // host_name is set from name
+};
+
+class HostService {
+public:
+    HostService(Bus& bus, HostServiceSettings settings);
+    ~HostService();
+
+    // Runs `work` on the control thread and waits for it.
+    void run_on_control_thread(std::function<void()> work);
+    Reply install(const std::string& name, const std::filesystem::path& path);
+    // Stops every component, last started first; the service then ignores requests.
+    void shut_down();
+
+    const std::string& name() const { return settings_.name; }
+    uint64_t malformed_requests() const { return malformed_requests_; }
+
+private:
+    void handle_request(const diddy::host_request_t& request);
+    Reply perform(const diddy::host_request_t& request);
+    void publish_status();
+
+    Bus& bus_;
+    HostServiceSettings settings_;
+    WallClock clock_;
+    Executor control_;
+    std::unique_ptr<ComponentHost> components_;
+    Bus::SubscriptionId request_subscription_ = 0;
+    std::atomic<uint64_t> malformed_requests_{0};
+    bool shut_down_ = false;  // control thread only
+};
+
+}  // namespace diddy::host

@@ -1,0 +1,74 @@
+#pragma once
+// What the host hands each component: the bus, its config, a logger, a clock, timers.
+//
+// Threading: every handler and timer of one component runs on that component's own
+// thread, one at a time, so a component needs no locks for its own state, and a slow
+// component never delays another. publish() may be called from any thread.
+//
+// Lifetime: subscribe() and every() are called from on_start() (or from a handler).
+// The host drops them all when the component stops and before its library is unloaded;
+// the next on_start() makes them anew.
+
+#include "diddy/clock.hpp"
+#include "diddy/config.hpp"
+
+#include <spdlog/logger.h>
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace diddy {
+
+// The bytes of one message, valid for the duration of the handler call.
+struct RawMessage {
+    const std::string& channel;
+    const void* data;
+    std::size_t size;
+};
+
+class Context {
+public:
+    using RawHandler = std::function<void(const RawMessage&)>;
+
+    virtual ~Context() = default;
+
+    // The instance name: unique within the host, and the name of its config section.
+    virtual const std::string& name() const = 0;
+    virtual const Config& config() const = 0;
+    virtual spdlog::logger& log() = 0;
+    virtual const Clock& clock() const = 0;
+
+    virtual void publish_raw(const std::string& channel, const void* data, std::size_t size) = 0;
+    virtual void subscribe_raw(const std::string& channel, RawHandler handler) = 0;
+    // Runs tick every period on the component's thread, first after one period.
+    virtual void every(std::chrono::microseconds period, std::function<void()> tick) = 0;
+    // Counts and logs a message that could not be decoded; the handler is not called.
+    virtual void report_malformed(const std::string& channel, std::size_t size, const std::string& type_name) = 0;
+
+    // Encodes an LCM-generated message and publishes it on channel.
+    template <class Message>
+    void publish(const std::string& channel, const Message& message) {
+        const int size = message.getEncodedSize();
+        std::string buffer(static_cast<std::size_t>(size), '\0');
+        message.encode(buffer.data(), 0, size);
+        publish_raw(channel, buffer.data(), buffer.size());
+    }
+
+    // Calls handler with every well-formed Message received on channel.
+    template <class Message>
+    void subscribe(const std::string& channel, std::function<void(const Message&)> handler) {
+        subscribe_raw(channel, [this, handler = std::move(handler)](const RawMessage& raw) {
+            Message message;
+            if (message.decode(raw.data, 0, static_cast<int>(raw.size)) < 0) {
+                report_malformed(raw.channel, raw.size, Message::getTypeName());
+                return;
+            }
+            handler(message);
+        });
+    }
+};
+
+}  // namespace diddy

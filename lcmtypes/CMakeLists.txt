@@ -1,0 +1,41 @@
+# Every type is written once, in lcmtypes/*.lcm (package diddy, one struct per file named
+# after it), and generated at build time for C++ (components and tools), Java (the jar
+# lcm-spy decodes with) and Python (scripts and tests).
+file(GLOB lcm_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.lcm)
+set(out ${CMAKE_BINARY_DIR}/lcmtypes)
+
+set(cpp_headers "")
+set(java_sources "")
+set(python_modules "")
+foreach(file ${lcm_files})
+  get_filename_component(type ${file} NAME_WE)
+  list(APPEND cpp_headers ${out}/cpp/diddy/${type}.hpp)
+  list(APPEND java_sources ${out}/java/diddy/${type}.java)
+  list(APPEND python_modules ${out}/python/diddy/${type}.py)
+endforeach()
+
+add_custom_command(OUTPUT ${cpp_headers}
+  COMMAND ${LCM_GEN} -x --cpp-hpath ${out}/cpp ${lcm_files}
+  DEPENDS ${lcm_files} COMMENT "lcm-gen: C++ types")
+add_custom_command(OUTPUT ${python_modules}
+  COMMAND ${LCM_GEN} -p --ppath ${out}/python ${lcm_files}
+  DEPENDS ${lcm_files} COMMENT "lcm-gen: Python types")
+add_custom_command(OUTPUT ${out}/diddy_lcmtypes.jar
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${out}/java ${out}/classes
+  COMMAND ${LCM_GEN} -j --jpath ${out}/java ${lcm_files}
+  COMMAND ${Java_JAVAC_EXECUTABLE} -nowarn -source 8 -target 8 -cp ${LCM_JAR} -d ${out}/classes ${java_sources}
+  COMMAND ${Java_JAR_EXECUTABLE} cf ${out}/diddy_lcmtypes.jar -C ${out}/classes .
+  DEPENDS ${lcm_files} COMMENT "lcm-gen + javac: diddy_lcmtypes.jar for lcm-spy")
+
+add_custom_target(diddy_lcmtypes_generated ALL
+  DEPENDS ${cpp_headers} ${python_modules} ${out}/diddy_lcmtypes.jar)
+
+add_library(diddy_lcmtypes_cpp INTERFACE)
+add_dependencies(diddy_lcmtypes_cpp diddy_lcmtypes_generated)
+target_include_directories(diddy_lcmtypes_cpp INTERFACE ${out}/cpp ${LCM_INCLUDE_DIR})
+add_library(diddy::lcmtypes ALIAS diddy_lcmtypes_cpp)
+
+list(LENGTH lcm_files DIDDY_LCM_TYPE_COUNT)
+set(DIDDY_LCM_TYPE_COUNT ${DIDDY_LCM_TYPE_COUNT} PARENT_SCOPE)
+set(DIDDY_LCMTYPES_JAR ${out}/diddy_lcmtypes.jar PARENT_SCOPE)
+set(DIDDY_LCMTYPES_PYTHON ${out}/python PARENT_SCOPE)
