@@ -1,0 +1,57 @@
+// A test component with behaviour you can see on the bus: for every command_t on
+// TEST_PING it answers an engine_power_t on TEST_PONG with left = ECHO_BEHAVIOUR (a
+// compile-time number, so two builds behave differently) and right = how many pings it
+// has answered in its life, reloads included (it hands that count across a reload).
+// Config: `throw_on_x` (number): a ping with that x makes the handler throw.
+//         `greeting` (string): read in the constructor, so a wrong type fails construction.
+
+#include <diddy/command_t.hpp>
+#include <diddy/engine_power_t.hpp>
+#include <diddy/register_component.hpp>
+
+#include <stdexcept>
+#include <string>
+
+#ifndef ECHO_BEHAVIOUR
+#define ECHO_BEHAVIOUR 1
+#define ECHO_VERSION "1.1"
+#endif
+
+namespace {
+
+class Echo final : public diddy::Component {
+public:
+    explicit Echo(diddy::Context& context)
+        : Component(context),
+          greeting_(config().get<std::string>("greeting", "hello")),
+          throw_on_x_(config().get<double>("throw_on_x", -1.0)) {}
+
+    diddy::Result on_start() override {
+        context().subscribe<diddy::command_t>("TEST_PING", [this](const diddy::command_t& ping) {
+            if (ping.x == throw_on_x_) {
+                throw std::runtime_error("ping with x = " + std::to_string(ping.x) + " is not welcome");
+            }
+            diddy::engine_power_t pong;
+            pong.utime = ping.utime;
+            pong.left = ECHO_BEHAVIOUR;
+            pong.right = static_cast<int16_t>(++answered_);
+            context().publish("TEST_PONG", pong);
+        });
+        return diddy::Result::success();
+    }
+
+    std::optional<std::string> save_state() override { return std::to_string(answered_); }
+    diddy::Result restore_state(const std::string& saved) override {
+        answered_ = std::stoi(saved);
+        return diddy::Result::success();
+    }
+
+private:
+    std::string greeting_;
+    double throw_on_x_;
+    int answered_ = 0;
+};
+
+}  // namespace
+
+DIDDY_REGISTER_COMPONENT(Echo, "echo", ECHO_VERSION)

@@ -1,0 +1,17 @@
+include(Catch)
+add_executable(unit_tests
+  main.cpp
+  bus_probe.cpp
+  test_lifecycle.cpp
+  test_load_spec.cpp
+  test_config.cpp
+  test_executor.cpp
+  test_component_library.cpp
+  test_component_host.cpp
+  test_host_service.cpp)
+target_link_libraries(unit_tests PRIVATE diddy::host_core Catch2::Catch2)
+target_compile_definitions(unit_tests PRIVATE
+  TEST_COMPONENT_DIR="${TEST_COMPONENT_DIR}"
+  LIBM_PATH="/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libm.so.6")
+add_dependencies(unit_tests ${test_components})
+catch_discover_tests(unit_tests TEST_PREFIX "unit: ")

@@ -1,0 +1,250 @@
+#include "bus_probe.hpp"
+#include "component_host.hpp"
+#include "wall_clock.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <condition_variable>
+#include <mutex>
+
+using namespace diddy::host;
+using diddy::test::EchoProbe;
+using diddy::test::ScratchDirectory;
+using diddy::test::test_component;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A ComponentHost on an in-process bus, with the test thread as its control thread.
+struct HostFixture {
+    ScratchDirectory scratch;
+    Bus bus{"memq://"};
+    WallClock clock;
+    std::mutex mutex;
+    std::condition_variable reported;
+    std::vector<std::pair<std::string, std::string>> failures;
+    std::map<std::string, std::string> config_text;  // instance name -> TOML of its section
+    std::unique_ptr<ComponentHost> host;
+
+    HostFixture() {
+        ComponentHostSettings settings;
+        settings.host_name = "test-host";
+        settings.private_directory = scratch.path() / "private";
+        settings.instance.hook_timeout = std::chrono::milliseconds(2000);
+        settings.config_for = [this](const std::string& name) {
+            return diddy::Config(name, toml::parse(config_text[name]));
+        };
+        host = std::make_unique<ComponentHost>(bus, clock, settings, [this](const std::string& name, const std::string& why) {
+            std::lock_guard lock(mutex);
+            failures.emplace_back(name, why);
+            reported.notify_all();
+        });
+        bus.start();
+    }
+    ~HostFixture() {
+        host.reset();
+        bus.stop();
+    }
+
+    std::optional<ComponentStatus> status(const std::string& name) const {
+        for (const auto& entry : host->status())
+            if (entry.name == name) return entry;
+        return std::nullopt;
+    }
+    State state(const std::string& name) const { return status(name).value().state; }
+
+    bool wait_for_failure(std::chrono::milliseconds timeout) {
+        std::unique_lock lock(mutex);
+        return reported.wait_for(lock, timeout, [&] { return !failures.empty(); });
+    }
+};
+
+}  // namespace
+
+TEST_CASE_METHOD(HostFixture, "an installed component is ACTIVE and answers on the bus") {
+    Reply reply = host->install("", test_component("echo_v1"));
+    INFO(reply.message);
+    REQUIRE(reply.ok);
+    CHECK(state("echo") == State::Active);
+    CHECK(status("echo")->version == "1.1");
+    EchoProbe probe(bus);
+    auto pong = probe.ping();
+    REQUIRE(pong);
+    CHECK(pong->left == 1);
+    CHECK(pong->right == 1);
+}
+
+TEST_CASE_METHOD(HostFixture, "illegal requests are refused and change nothing") {
+    REQUIRE(host->install("", test_component("echo_v1")).ok);
+    const auto before = status("echo").value();
+
+    Reply start_again = host->start("echo");
+    CHECK_FALSE(start_again.ok);
+    CHECK_THAT(start_again.message, Catch::Contains("echo is ACTIVE already"));
+    CHECK(state("echo") == State::Active);
+    CHECK(status("echo")->since_utime == before.since_utime);
+
+    REQUIRE(host->stop("echo").ok);
+    CHECK(state("echo") == State::Resolved);
+    Reply stop_again = host->stop("echo");
+    CHECK_FALSE(stop_again.ok);
+    CHECK_THAT(stop_again.message, Catch::Contains("RESOLVED and not running"));
+    CHECK(state("echo") == State::Resolved);
+
+    Reply unknown = host->start("nobody");
+    CHECK_FALSE(unknown.ok);
+    CHECK_THAT(unknown.message, Catch::Contains("no component named 'nobody'") && Catch::Contains("it has: echo"));
+}
+
+TEST_CASE_METHOD(HostFixture, "a stopped component hears nothing: started again it answers again") {
+    REQUIRE(host->install("", test_component("echo_v1")).ok);
+    EchoProbe probe(bus);
+    REQUIRE(probe.ping());
+    REQUIRE(host->stop("echo").ok);
+    CHECK_FALSE(probe.ping(0.0, std::chrono::milliseconds(300)));
+    REQUIRE(host->start("echo").ok);
+    auto pong = probe.ping();
+    REQUIRE(pong);
+    CHECK(pong->right == 2);  // the same object: its count went on
+}
+
+TEST_CASE_METHOD(HostFixture, "two components may not share a name: one library runs as two instances") {
+    REQUIRE(host->install("", test_component("echo_v1")).ok);
+    Reply duplicate = host->install("", test_component("echo_v2"));
+    CHECK_FALSE(duplicate.ok);
+    CHECK_THAT(duplicate.message, Catch::Contains("a component named 'echo' is already installed") &&
+                                      Catch::Contains("give this instance its own name"));
+    CHECK(host->status().size() == 1);
+
+    REQUIRE(host->install("echo_b", test_component("echo_v1")).ok);
+    CHECK(state("echo") == State::Active);
+    CHECK(state("echo_b") == State::Active);
+    REQUIRE(host->stop("echo").ok);
+    EchoProbe probe(bus);
+    auto pong = probe.ping();  // only echo_b answers
+    REQUIRE(pong);
+    CHECK(pong->right == 1);
+}
+
+TEST_CASE_METHOD(HostFixture, "each instance reads its own config section") {
+    config_text["strict"] = "greeting = 42";  // echo reads greeting as a string in its constructor
+    REQUIRE(host->install("", test_component("echo_v1")).ok);
+    Reply reply = host->install("strict", test_component("echo_v1"));
+    CHECK_FALSE(reply.ok);
+    CHECK_THAT(reply.message, Catch::Contains("[strict] greeting: expected a string, found integer"));
+    CHECK(state("strict") == State::Failed);
+    CHECK_THAT(status("strict")->error, Catch::Contains("greeting"));
+    CHECK(state("echo") == State::Active);
+
+    // Fixed config, then start: the host loads it anew and reads the config again.
+    config_text["strict"] = "greeting = 'hi'";
+    REQUIRE(host->start("strict").ok);
+    CHECK(state("strict") == State::Active);
+}
+
+TEST_CASE_METHOD(HostFixture, "a component whose start throws is FAILED with the message: the others keep running") {
+    REQUIRE(host->install("", test_component("echo_v1")).ok);
+    Reply reply = host->install("", test_component("throws_in_start"));
+    CHECK_FALSE(reply.ok);
+    CHECK_THAT(reply.message, Catch::Contains("the motors are on fire"));
+    CHECK(state("throws_in_start") == State::Failed);
+    CHECK_THAT(status("throws_in_start")->error, Catch::Contains("on_start threw: the motors are on fire"));
+    CHECK(state("echo") == State::Active);
+    EchoProbe probe(bus);
+    CHECK(probe.ping());
+}
+
+TEST_CASE_METHOD(HostFixture, "a handler that throws makes its component FAILED and no one else") {
+    config_text["fragile"] = "throw_on_x = 13.0";
+    REQUIRE(host->install("fragile", test_component("echo_v1")).ok);
+    REQUIRE(host->install("", test_component("echo_v2")).ok);
+    EchoProbe probe(bus);
+    probe.ping(13.0, std::chrono::milliseconds(300));
+    REQUIRE(wait_for_failure(std::chrono::milliseconds(2000)));
+    CHECK(failures.front().first == "fragile");
+    CHECK_THAT(failures.front().second, Catch::Contains("ping with x = 13"));
+    host->fail(failures.front().first, failures.front().second);  // what the control thread does
+    CHECK(state("fragile") == State::Failed);
+    CHECK(state("echo") == State::Active);
+    auto pong = probe.ping();
+    REQUIRE(pong);
+    CHECK(pong->left == 2);  // only echo (v2) answers now
+}
+
+TEST_CASE_METHOD(HostFixture, "bad libraries are refused and nothing is installed") {
+    REQUIRE(host->install("", test_component("echo_v1")).ok);
+    for (const fs::path& bad : {fs::path("/no/such.so"), fs::path(LIBM_PATH), test_component("wrong_abi"),
+                                test_component("not_a_component")}) {
+        Reply reply = host->install("", bad);
+        INFO(bad);
+        CHECK_FALSE(reply.ok);
+        CHECK_THAT(reply.message, Catch::Contains("cannot load " + bad.string()));
+    }
+    CHECK(host->status().size() == 1);
+    CHECK(state("echo") == State::Active);
+}
+
+TEST_CASE_METHOD(HostFixture, "reload swaps in the rebuilt library with its state and unmaps the old code") {
+    // The file the "build" writes: v1 first, then v2 copied over it in place.
+    const fs::path built = scratch.path() / "echo.so";
+    fs::copy_file(test_component("echo_v1"), built);
+    REQUIRE(host->install("", built).ok);
+    EchoProbe probe(bus);
+    auto before = probe.ping();
+    REQUIRE(before);
+    CHECK(before->left == 1);
+
+    fs::copy_file(test_component("echo_v2"), built, fs::copy_options::overwrite_existing);
+    Reply reply = host->reload("echo");
+    INFO(reply.message);
+    REQUIRE(reply.ok);
+    CHECK_THAT(reply.message, Catch::Contains("old library unmapped") && Catch::Contains("state handed over"));
+    CHECK(state("echo") == State::Active);
+    CHECK(status("echo")->version == "1.2");
+
+    auto after = probe.ping();
+    REQUIRE(after);
+    CHECK(after->left == 2);   // new behaviour, without restarting the host
+    CHECK(after->right == 2);  // the count survived the reload
+}
+
+TEST_CASE_METHOD(HostFixture, "a reload that cannot unmap the old code says so in the reply and the status") {
+    REQUIRE(host->install("", test_component("echo_pinned")).ok);
+    Reply reply = host->reload("echo");
+    REQUIRE(reply.ok);
+    CHECK_THAT(reply.message, Catch::Contains("WARNING") && Catch::Contains("still mapped"));
+    CHECK_THAT(status("echo")->error, Catch::Contains("still mapped"));
+}
+
+TEST_CASE_METHOD(HostFixture, "a RESOLVED component stays RESOLVED through a reload") {
+    REQUIRE(host->install("", test_component("echo_v1"), false).ok);
+    CHECK(state("echo") == State::Resolved);
+    REQUIRE(host->reload("echo").ok);
+    CHECK(state("echo") == State::Resolved);
+}
+
+TEST_CASE_METHOD(HostFixture, "uninstall stops the component then unloads and forgets it") {
+    REQUIRE(host->install("", test_component("echo_v1")).ok);
+    Reply reply = host->uninstall("echo");
+    REQUIRE(reply.ok);
+    CHECK_THAT(reply.message, Catch::Contains("library unmapped"));
+    CHECK(host->status().empty());
+    CHECK(fs::is_empty(scratch.path() / "private"));
+    EchoProbe probe(bus);
+    CHECK_FALSE(probe.ping(0.0, std::chrono::milliseconds(300)));
+    CHECK(host->install("", test_component("echo_v1")).ok);  // and can come back
+}
+
+TEST_CASE_METHOD(HostFixture, "stop_all stops the last started component first") {
+    REQUIRE(host->install("first", test_component("echo_v1")).ok);
+    REQUIRE(host->install("second", test_component("echo_v1")).ok);
+    std::vector<std::string> stopped;
+    host->on_change([&] {
+        for (const auto& entry : host->status())
+            if (entry.state == State::Stopping) stopped.push_back(entry.name);
+    });
+    host->stop_all();
+    CHECK(stopped == std::vector<std::string>{"second", "first"});
+    CHECK(state("first") == State::Resolved);
+    CHECK(state("second") == State::Resolved);
+}

@@ -1,0 +1,111 @@
+#include "executor.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <future>
+#include <thread>
+#include <vector>
+
+using diddy::host::Executor;
+using namespace std::chrono_literals;
+
+TEST_CASE("an executor runs its tasks in order and one at a time and on its own thread") {
+    Executor executor;
+    executor.start();
+    std::vector<int> order;
+    std::promise<std::thread::id> ran_on;
+    for (int i = 0; i < 100; ++i) {
+        executor.post([&order, i] { order.push_back(i); });
+    }
+    executor.post([&] { ran_on.set_value(std::this_thread::get_id()); });
+    CHECK(ran_on.get_future().get() != std::this_thread::get_id());
+    REQUIRE(executor.stop());
+    REQUIRE(order.size() == 100);
+    for (int i = 0; i < 100; ++i) CHECK(order[i] == i);
+}
+
+TEST_CASE("stop() waits for the running task and drops the pending ones") {
+    Executor executor;
+    executor.start();
+    std::atomic<bool> first_finished{false};
+    std::atomic<int> later_ran{0};
+    std::promise<void> first_started;
+    executor.post([&] {
+        first_started.set_value();
+        std::this_thread::sleep_for(100ms);
+        first_finished = true;
+    });
+    for (int i = 0; i < 10; ++i) executor.post([&] { ++later_ran; });
+    first_started.get_future().wait();
+    REQUIRE(executor.stop());
+    CHECK(first_finished);
+    CHECK(later_ran == 0);
+    executor.post([&] { ++later_ran; });  // ignored once stopped
+    CHECK(later_ran == 0);
+}
+
+TEST_CASE("stop() gives up on a task that does not finish in time and and says so") {
+    auto executor = std::make_unique<Executor>();
+    executor->start();
+    auto release = std::make_shared<std::promise<void>>();
+    auto released = release->get_future().share();
+    std::promise<void> started;
+    executor->post([released, &started] {
+        started.set_value();
+        released.wait();
+    });
+    started.get_future().wait();
+    CHECK_FALSE(executor->stop(50ms));
+    release->set_value();
+    std::this_thread::sleep_for(50ms);  // let the detached thread leave before the executor goes
+    executor.reset();
+}
+
+TEST_CASE("a timer ticks periodically and stops with the executor") {
+    Executor executor;
+    executor.start();
+    std::atomic<int> ticks{0};
+    executor.every(10ms, [&] { ++ticks; });
+    std::this_thread::sleep_for(200ms);
+    REQUIRE(executor.stop());
+    const int seen = ticks;
+    CHECK(seen >= 5);
+    CHECK(seen <= 21);
+    std::this_thread::sleep_for(50ms);
+    CHECK(ticks == seen);
+}
+
+TEST_CASE("a task that throws is reported and the executor keeps going") {
+    Executor executor;
+    std::promise<std::string> reported;
+    executor.set_error_handler([&](const std::string& what) { reported.set_value(what); });
+    executor.start();
+    std::promise<void> after;
+    executor.post([] { throw std::runtime_error("boom"); });
+    executor.post([&] { after.set_value(); });
+    CHECK(reported.get_future().get() == "boom");
+    CHECK(after.get_future().wait_for(1s) == std::future_status::ready);
+}
+
+TEST_CASE("a full queue drops its oldest task and counts it") {
+    Executor executor(3);
+    executor.start();
+    std::promise<void> release;
+    auto released = release.get_future().share();
+    std::promise<void> blocking;
+    executor.post([&] {
+        blocking.set_value();
+        released.wait();
+    });
+    blocking.get_future().wait();
+    std::atomic<int> ran{0};
+    for (int i = 0; i < 5; ++i) executor.post([&] { ++ran; });
+    CHECK(executor.dropped() == 2);
+    std::promise<void> done;
+    executor.post([&] { done.set_value(); });  // the queue is still full: one more is dropped
+    CHECK(executor.dropped() == 3);
+    release.set_value();
+    done.get_future().wait();
+    CHECK(ran == 2);  // of the five, the last two
+}

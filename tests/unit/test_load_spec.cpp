@@ -1,0 +1,27 @@
+#include "component_host.hpp"
+#include "load_spec.hpp"
+
+#include <catch2/catch.hpp>
+
+using diddy::host::parse_load_spec;
+
+TEST_CASE("a load spec is PATH or NAME=PATH") {
+    auto plain = parse_load_spec("build/components/magnetometer.so");
+    CHECK(plain.name.empty());
+    CHECK(plain.path == "build/components/magnetometer.so");
+
+    auto named = parse_load_spec("mag_b=build/components/magnetometer.so");
+    CHECK(named.name == "mag_b");
+    CHECK(named.path == "build/components/magnetometer.so");
+
+    auto equals_in_path = parse_load_spec("/opt/a=b/magnetometer.so");
+    CHECK(equals_in_path.name.empty());
+    CHECK(equals_in_path.path == "/opt/a=b/magnetometer.so");
+}
+
+TEST_CASE("instance names are plain words and not the host's own section") {
+    CHECK_FALSE(diddy::host::invalid_instance_name("mag_b-2.left"));
+    CHECK(diddy::host::invalid_instance_name(""));
+    CHECK(diddy::host::invalid_instance_name("two words"));
+    CHECK(diddy::host::invalid_instance_name("host"));
+}
