@@ -11,20 +11,24 @@ namespace diddy::ctl {
 using Clock = std::chrono::steady_clock;
 
 HostClient::HostClient(host::Bus& bus) : bus_(bus) {
-    bus_.subscribe(host::channel::host_reply, [this](const std::string&, const void* data, std::size_t size) {
+    subscriptions_.push_back(bus_.subscribe(host::channel::host_reply, [this](const std::string&, const void* data, std::size_t size) {
         diddy::host_reply_t reply;
         if (reply.decode(data, 0, static_cast<int>(size)) < 0) return;
         std::lock_guard lock(mutex_);
         replies_[reply.request_id][reply.host] = reply;
         changed_.notify_all();
-    });
-    bus_.subscribe(host::channel::host_status, [this](const std::string&, const void* data, std::size_t size) {
+    }));
+    subscriptions_.push_back(bus_.subscribe(host::channel::host_status, [this](const std::string&, const void* data, std::size_t size) {
         diddy::host_status_t status;
         if (status.decode(data, 0, static_cast<int>(size)) < 0) return;
         std::lock_guard lock(mutex_);
         statuses_[status.host] = status;
         changed_.notify_all();
-    });
+    }));
+}
+
+HostClient::~HostClient() {
+    for (auto id : subscriptions_) bus_.unsubscribe(id);  // the bus may outlive this client
 }
 
 int64_t HostClient::send(const std::string& host, const std::string& verb, const std::string& component,

@@ -13,12 +13,14 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace diddy::ctl {
 
 class HostClient {
 public:
     explicit HostClient(host::Bus& bus);
+    ~HostClient();
 
     // Asks every host (or just `host`) to report; returns the status of each that answered
     // within `timeout`, waiting `gather` after the first answer for the others.
@@ -35,6 +37,7 @@ private:
                  const std::string& path);
 
     host::Bus& bus_;
+    std::vector<host::Bus::SubscriptionId> subscriptions_;
     std::mutex mutex_;
     std::condition_variable changed_;
     std::map<int64_t, std::map<std::string, diddy::host_reply_t>> replies_;  // by request id, then host

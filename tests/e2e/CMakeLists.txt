@@ -1,1 +1,28 @@
+# End-to-end tests: real diddy-host and diddy-ctl processes over real LCM, each test in a
+# network namespace of its own (and on a port of its own), with ttl=0.
+set(e2e_environment
+  DIDDY_BIN=${CMAKE_BINARY_DIR}/bin
+  DIDDY_COMPONENTS=${CMAKE_BINARY_DIR}/components
+  DIDDY_TEST_COMPONENTS=${TEST_COMPONENT_DIR}
+  DIDDY_LCM_TYPE_COUNT=${DIDDY_LCM_TYPE_COUNT})
+set(port 17701)
+function(diddy_e2e_test name)
+  cmake_parse_arguments(ARG "NO_MULTICAST_ROUTE" "" "" ${ARGN})
+  set(wrapper ${CMAKE_CURRENT_SOURCE_DIR}/in_private_network.sh)
+  if(ARG_NO_MULTICAST_ROUTE)
+    set(wrapper ${wrapper} --no-multicast-route)
+  endif()
+  add_test(NAME "e2e: ${name}" COMMAND ${wrapper} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh)
+  set_tests_properties("e2e: ${name}" PROPERTIES
+    ENVIRONMENT "${e2e_environment};LCM_DEFAULT_URL=udpm://239.255.76.67:${port}?ttl=0"
+    TIMEOUT 120)
+  math(EXPR next "${port} + 1")
+  set(port ${next} PARENT_SCOPE)
+endfunction()
 
+diddy_e2e_test(host_and_ctl)
+diddy_e2e_test(two_hosts)
+diddy_e2e_test(no_host)
+diddy_e2e_test(no_multicast_route NO_MULTICAST_ROUTE)
+diddy_e2e_test(lcm_spy)
+diddy_e2e_test(components_unloadable)

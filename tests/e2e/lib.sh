@@ -1,0 +1,71 @@
+# Helpers for the end-to-end tests: start hosts, run diddy-ctl, check what they print.
+# The test's CMake entry sets DIDDY_BIN, DIDDY_COMPONENTS, DIDDY_TEST_COMPONENTS and
+# LCM_DEFAULT_URL (a port of its own).
+set -euo pipefail
+
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/diddy-e2e.XXXXXX")
+HOST_PIDS=()
+
+cleanup() {
+  for pid in "${HOST_PIDS[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
+  rm -rf "$WORK"
+}
+trap cleanup EXIT
+
+fail() {
+  echo "FAIL: $*" >&2
+  for log in "$WORK"/*.log; do [ -e "$log" ] && { echo "--- $log" >&2; cat "$log" >&2; }; done
+  exit 1
+}
+
+ctl() { "$DIDDY_BIN/diddy-ctl" "$@"; }
+
+# start_host NAME ARGS...: starts diddy-host in the background, logging to $WORK/NAME.log,
+# and waits until diddy-ctl sees it.
+start_host() {
+  local name=$1
+  shift
+  "$DIDDY_BIN/diddy-host" --name "$name" "$@" >"$WORK/$name.log" 2>&1 &
+  HOST_PIDS+=($!)
+  eval "PID_$(echo "$name" | tr -c 'a-zA-Z0-9\n' _)=$!"
+  for _ in $(seq 50); do
+    if ctl --host "$name" --timeout 0.2 list >/dev/null 2>&1; then return 0; fi
+  done
+  fail "host $name did not answer within 10 s"
+}
+
+# expect_output "DESCRIPTION" PATTERN COMMAND...: runs COMMAND, which must succeed and print PATTERN (grep -E).
+expect_output() {
+  local what=$1 pattern=$2
+  shift 2
+  local output
+  output=$("$@" 2>&1) || fail "$what: '$*' exited $? with: $output"
+  grep -Eq -- "$pattern" <<<"$output" || fail "$what: expected /$pattern/ in: $output"
+  echo "ok - $what"
+}
+
+# expect_refusal "DESCRIPTION" EXIT_CODE PATTERN COMMAND...: COMMAND must exit EXIT_CODE and print PATTERN.
+expect_refusal() {
+  local what=$1 code=$2 pattern=$3
+  shift 3
+  local output status=0
+  output=$("$@" 2>&1) || status=$?
+  [ "$status" -eq "$code" ] || fail "$what: '$*' exited $status, expected $code, with: $output"
+  grep -Eq -- "$pattern" <<<"$output" || fail "$what: expected /$pattern/ in: $output"
+  echo "ok - $what"
+}
+
+# state_of HOST COMPONENT: the component's state as diddy-ctl --json reports it.
+state_of() {
+  ctl --host "$1" --json list | python3 -c '
+import json, sys
+hosts = json.load(sys.stdin)
+print(next((c["state"] for h in hosts for c in h["components"] if c["name"] == sys.argv[1]), "ABSENT"))' "$2"
+}
+
+expect_state() {
+  local actual
+  actual=$(state_of "$1" "$2")
+  [ "$actual" = "$3" ] || fail "$2 on $1 is $actual, expected $3"
+  echo "ok - $2 on $1 is $3"
+}
