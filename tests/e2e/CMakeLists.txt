@@ -4,7 +4,8 @@ set(e2e_environment
   DIDDY_BIN=${CMAKE_BINARY_DIR}/bin
   DIDDY_COMPONENTS=${CMAKE_BINARY_DIR}/components
   DIDDY_TEST_COMPONENTS=${TEST_COMPONENT_DIR}
-  DIDDY_LCM_TYPE_COUNT=${DIDDY_LCM_TYPE_COUNT})
+  DIDDY_LCM_TYPE_COUNT=${DIDDY_LCM_TYPE_COUNT}
+  DIDDY_LCMTYPES_PYTHON=${DIDDY_LCMTYPES_PYTHON})
 set(port 17701)
 function(diddy_e2e_test name)
   cmake_parse_arguments(ARG "NO_MULTICAST_ROUTE" "" "" ${ARGN})
@@ -26,3 +27,4 @@ diddy_e2e_test(no_host)
 diddy_e2e_test(no_multicast_route NO_MULTICAST_ROUTE)
 diddy_e2e_test(lcm_spy)
 diddy_e2e_test(components_unloadable)
+diddy_e2e_test(python_types)

@@ -4,7 +4,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <diddy/command_t.hpp>
+
 #include <condition_variable>
+#include <thread>
 #include <mutex>
 
 using namespace diddy::host;
@@ -247,4 +250,62 @@ TEST_CASE_METHOD(HostFixture, "stop_all stops the last started component first")
     CHECK(stopped == std::vector<std::string>{"second", "first"});
     CHECK(state("first") == State::Resolved);
     CHECK(state("second") == State::Resolved);
+}
+
+namespace {
+
+void send_slow_request(Bus& bus) {
+    diddy::command_t request{};
+    bus.publish("TEST_SLOW", request);
+}
+
+}  // namespace
+
+TEST_CASE_METHOD(HostFixture, "a slow component delays no other component") {
+    config_text["slow"] = "sleep_ms = 2000";
+    REQUIRE(host->install("", test_component("slow")).ok);
+    REQUIRE(host->install("", test_component("echo_v1")).ok);
+    send_slow_request(bus);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));  // slow is inside its handler now
+    EchoProbe probe(bus);
+    const auto began = std::chrono::steady_clock::now();
+    for (int i = 0; i < 3; ++i) REQUIRE(probe.ping(0.0, std::chrono::milliseconds(1500)));
+    // Sharing a thread with slow would have cost echo the rest of its 2 s sleep.
+    CHECK(std::chrono::steady_clock::now() - began < std::chrono::milliseconds(1500));
+}
+
+TEST_CASE_METHOD(HostFixture, "stop returns only after the running handler has finished") {
+    const auto marker = scratch.path() / "handler-finished";
+    config_text["slow"] = "sleep_ms = 300\nmarker_path = '" + marker.string() + "'";
+    REQUIRE(host->install("", test_component("slow")).ok);
+    send_slow_request(bus);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    REQUIRE_FALSE(fs::exists(marker));
+    REQUIRE(host->stop("slow").ok);
+    CHECK(fs::exists(marker));
+    CHECK(state("slow") == State::Resolved);
+}
+
+TEST_CASE_METHOD(HostFixture, "a handler that never returns in time leaves its component FAILED and the host working") {
+    host.reset();  // a host whose components may take 200 ms at most
+    ComponentHostSettings settings;
+    settings.private_directory = scratch.path() / "private";
+    settings.instance.hook_timeout = std::chrono::milliseconds(200);
+    settings.config_for = [](const std::string& name) { return diddy::Config(name, toml::parse("sleep_ms = 1500")); };
+    host = std::make_unique<ComponentHost>(bus, clock, settings, [](const std::string&, const std::string&) {});
+
+    REQUIRE(host->install("", test_component("slow")).ok);
+    REQUIRE(host->install("", test_component("echo_v1")).ok);
+    send_slow_request(bus);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    Reply stopped = host->stop("slow");
+    CHECK_FALSE(stopped.ok);
+    CHECK_THAT(stopped.message, Catch::Contains("still running") && Catch::Contains("stays loaded"));
+    CHECK(state("slow") == State::Failed);
+    Reply reload = host->reload("slow");
+    CHECK_FALSE(reload.ok);
+    CHECK_THAT(reload.message, Catch::Contains("wedged"));
+    EchoProbe probe(bus);
+    CHECK(probe.ping());
+    std::this_thread::sleep_for(std::chrono::milliseconds(1600));  // let the sleeping handler end before the test does
 }

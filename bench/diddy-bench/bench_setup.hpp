@@ -1,0 +1,59 @@
+#pragma once
+// What every scenario needs: the options of the run, where the binaries are, and a folder
+// of its own for its config, its hosts' logs and its components' reports.
+
+#include <toml++/toml.h>
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+namespace diddy::bench {
+
+// A scenario could not run (a host did not start, a request was refused, a file is missing).
+class BenchError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct BenchOptions {
+    int64_t messages = 10000;     // measured per hop
+    int64_t warmup = 100;         // sent before them, not measured (first-message costs)
+    double rate_hz = 1000;        // of every sender
+    int reloads = 100;
+    std::chrono::milliseconds pause_between_reloads{10};
+    double idle_seconds = 10;     // the footprint's CPU window
+    int first_port = 7690;        // each scenario takes its own port from here on
+};
+
+struct BenchPaths {
+    std::filesystem::path build;       // the build directory: bin/, components/, bench/components/
+    std::filesystem::path work;        // build/bench/runs: one folder per scenario
+    std::filesystem::path diddy_host() const { return build / "bin" / "diddy-host"; }
+    std::filesystem::path bench_component(const std::string& name) const {
+        return build / "bench" / "components" / (name + ".so");
+    }
+    std::filesystem::path component(const std::string& name) const { return build / "components" / (name + ".so"); }
+};
+
+// udpm on 239.255.76.67 with ttl=0, so no packet leaves the machine.
+std::string lcm_url_for_port(int port);
+
+// A scenario's folder, emptied at the start so that no report of an earlier run is read.
+class Workspace {
+public:
+    Workspace(const BenchPaths& paths, const std::string& scenario);
+    std::filesystem::path file(const std::string& name) const { return directory_ / name; }
+    // Writes config.toml (a [host] table and one table per instance) and returns its path.
+    std::filesystem::path write_config(const toml::table& config) const;
+
+private:
+    std::filesystem::path directory_;
+};
+
+// Waits until `file` exists; throws BenchError after `timeout`.
+void wait_for_file(const std::filesystem::path& file, std::chrono::milliseconds timeout, const std::string& what);
+
+}  // namespace diddy::bench

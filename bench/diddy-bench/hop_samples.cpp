@@ -1,0 +1,74 @@
+#include "hop_samples.hpp"
+
+#include "bench_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace diddy::bench {
+
+double percentile(std::vector<double> values, double p) {
+    if (values.empty()) {
+        return 0;
+    }
+    const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(values.size())));
+    const std::size_t index = std::clamp<std::size_t>(rank, 1, values.size()) - 1;
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(index), values.end());
+    return values[index];
+}
+
+HopSummary summarize(const HopMeasurement& measurement, int64_t warmup) {
+    HopSummary summary;
+    summary.sent = measurement.sent;
+    std::vector<bool> seen(static_cast<std::size_t>(std::max<int64_t>(measurement.sent, 0)), false);
+    std::vector<double> latencies;
+    for (const auto& sample : measurement.received) {
+        if (sample.seq < 0 || sample.seq >= measurement.sent || seen[static_cast<std::size_t>(sample.seq)]) {
+            continue;  // not from this run, or a duplicate
+        }
+        seen[static_cast<std::size_t>(sample.seq)] = true;
+        ++summary.received;
+        if (sample.seq >= warmup) {
+            latencies.push_back(static_cast<double>(sample.latency_us));
+        }
+    }
+    summary.lost = summary.sent - summary.received;
+    summary.measured = static_cast<int64_t>(latencies.size());
+    summary.p50_us = percentile(latencies, 50);
+    summary.p99_us = percentile(latencies, 99);
+    summary.max_us = latencies.empty() ? 0 : *std::max_element(latencies.begin(), latencies.end());
+    return summary;
+}
+
+int64_t read_sent_count(const std::filesystem::path& file) {
+    std::ifstream in(file);
+    std::string word;
+    int64_t sent = -1;
+    if (!(in >> word >> sent) || word != "sent" || sent < 0) {
+        throw BenchError(file.string() + " does not read \"sent N\"; the sender did not finish");
+    }
+    return sent;
+}
+
+std::vector<HopSample> read_receiver_samples(const std::filesystem::path& file) {
+    std::ifstream in(file);
+    if (!in) {
+        throw BenchError("no receiver report at " + file.string() + "; see the host log beside it");
+    }
+    std::vector<HopSample> samples;
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream fields(line);
+        HopSample sample{};
+        if (fields >> sample.seq >> sample.latency_us) {
+            samples.push_back(sample);
+        }
+    }
+    return samples;
+}
+
+}  // namespace diddy::bench

@@ -1,0 +1,41 @@
+#pragma once
+// What one hop scenario measured, and the figures made from it. Every scenario, the raw
+// LCM baseline included, goes through summarize(), so all are computed the same way.
+
+#include <cstdint>
+#include <filesystem>
+#include <utility>
+#include <vector>
+
+namespace diddy::bench {
+
+struct HopSample {
+    int64_t seq;
+    int64_t latency_us;
+};
+
+struct HopMeasurement {
+    int64_t sent = 0;                // seq 0 .. sent-1
+    std::vector<HopSample> received; // in arrival order
+};
+
+struct HopSummary {
+    int64_t sent = 0;
+    int64_t received = 0;            // distinct seqs, warm-up included
+    int64_t lost = 0;                // sent - received
+    int64_t measured = 0;            // samples past the warm-up that the percentiles are of
+    double p50_us = 0, p99_us = 0, max_us = 0;
+};
+
+// Latency percentiles over the samples with seq >= warmup; losses over all of them.
+HopSummary summarize(const HopMeasurement& measurement, int64_t warmup);
+
+// Nearest-rank percentile (0 < p <= 100) of unsorted values; 0 for none.
+double percentile(std::vector<double> values, double p);
+
+// bench_sender's "sent N" file.
+int64_t read_sent_count(const std::filesystem::path& file);
+// bench_receiver's "seq latency_us" lines.
+std::vector<HopSample> read_receiver_samples(const std::filesystem::path& file);
+
+}  // namespace diddy::bench

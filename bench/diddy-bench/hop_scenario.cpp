@@ -1,0 +1,53 @@
+#include "hop_scenario.hpp"
+
+#include "host_control.hpp"
+#include "host_process.hpp"
+
+#include <memory>
+#include <thread>
+
+namespace diddy::bench {
+
+HopMeasurement measure_diddy_hop(const BenchPaths& paths, const BenchOptions& options, HopLayout layout, int port) {
+    const bool two_hosts = layout == HopLayout::TwoHosts;
+    const Workspace workspace(paths, two_hosts ? "hop_two_hosts" : "hop_one_host");
+    const std::string url = lcm_url_for_port(port);
+    const int64_t total = options.warmup + options.messages;
+
+    const auto config = workspace.write_config(toml::table{
+        {"receiver", toml::table{{"channel", "BENCH_HOP"}, {"output", workspace.file("receiver.txt").string()}}},
+        {"sender", toml::table{{"channel", "BENCH_HOP"},
+                               {"rate_hz", options.rate_hz},
+                               {"count", total},
+                               {"output", workspace.file("sender.txt").string()}}},
+    });
+    auto launch = [&](const std::string& name, std::vector<std::string> loads) {
+        return std::make_unique<HostProcess>(HostLaunch{paths.diddy_host(), name, url, config, std::move(loads),
+                                                        workspace.file(name + ".log")});
+    };
+    const std::string receiver_load = "receiver=" + paths.bench_component("bench_receiver").string();
+    // The receiver is ACTIVE before the sender is installed, so that it hears seq 0 on.
+    auto sending_host = launch("bench_a", two_hosts ? std::vector<std::string>{} : std::vector{receiver_load});
+    auto receiving_host = two_hosts ? launch("bench_b", {receiver_load}) : nullptr;
+    const std::string receiving_name = two_hosts ? "bench_b" : "bench_a";
+    {
+        HostControl control(url);
+        control.wait_until_active(receiving_name, {"receiver"});
+        if (two_hosts) control.wait_until_active("bench_a", {});
+        control.request("bench_a", "install", "sender", paths.bench_component("bench_sender").string());
+    }  // control's socket leaves the group: only the hosts hear the messages
+
+    const auto expected = std::chrono::milliseconds(static_cast<int64_t>(1000.0 * static_cast<double>(total) / options.rate_hz));
+    wait_for_file(workspace.file("sender.txt"), expected + std::chrono::seconds(30), "the sender");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the last ones in flight
+    // Stopping the hosts stops the receiver, which writes its samples in on_stop.
+    if (receiving_host) receiving_host->terminate();
+    sending_host->terminate();
+
+    HopMeasurement measurement;
+    measurement.sent = read_sent_count(workspace.file("sender.txt"));
+    measurement.received = read_receiver_samples(workspace.file("receiver.txt"));
+    return measurement;
+}
+
+}  // namespace diddy::bench

@@ -1,0 +1,14 @@
+#pragma once
+// A bus hop through diddy: bench_sender to bench_receiver, either two components in one
+// host or one component in each of two hosts (two processes on this machine).
+
+#include "bench_setup.hpp"
+#include "hop_samples.hpp"
+
+namespace diddy::bench {
+
+enum class HopLayout { OneHost, TwoHosts };
+
+HopMeasurement measure_diddy_hop(const BenchPaths& paths, const BenchOptions& options, HopLayout layout, int port);
+
+}  // namespace diddy::bench

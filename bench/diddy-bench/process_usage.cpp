@@ -1,0 +1,54 @@
+#include "process_usage.hpp"
+
+#include "bench_setup.hpp"
+
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace diddy::bench {
+
+namespace {
+
+std::ifstream open_proc_file(pid_t pid, const char* name) {
+    const std::string path = "/proc/" + std::to_string(pid) + "/" + name;
+    std::ifstream file(path);
+    if (!file) {
+        throw BenchError("cannot read " + path + ": the process has exited");
+    }
+    return file;
+}
+
+}  // namespace
+
+MemoryUsage memory_usage(pid_t pid) {
+    std::ifstream status = open_proc_file(pid, "status");
+    MemoryUsage usage;
+    std::string key;
+    while (status >> key) {
+        if (key == "VmRSS:") status >> usage.rss_kib;
+        else if (key == "VmHWM:") status >> usage.peak_kib;
+        else if (key == "Threads:") status >> usage.threads;
+        status.ignore(1 << 20, '\n');
+    }
+    return usage;
+}
+
+double cpu_seconds(pid_t pid) {
+    std::ifstream stat_file = open_proc_file(pid, "stat");
+    std::string line;
+    std::getline(stat_file, line);
+    // The command name, field 2, is in parentheses and may hold spaces: count from its end.
+    std::istringstream fields(line.substr(line.rfind(')') + 2));
+    std::string field;
+    int64_t utime = 0, stime = 0;
+    for (int number = 3; fields >> field && number <= 15; ++number) {
+        if (number == 14) utime = std::stoll(field);
+        if (number == 15) stime = std::stoll(field);
+    }
+    return static_cast<double>(utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+}  // namespace diddy::bench

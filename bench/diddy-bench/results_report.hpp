@@ -1,0 +1,28 @@
+#pragma once
+// The figures of one run, and the Markdown table they are printed as (to paste in the README).
+
+#include "bench_setup.hpp"
+#include "footprint_scenario.hpp"
+#include "hop_samples.hpp"
+#include "reload_scenario.hpp"
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace diddy::bench {
+
+struct BenchResults {
+    BenchOptions options;
+    std::string started_at;                  // local time
+    std::string load_before, load_after;     // /proc/loadavg: was the machine quiet?
+    std::optional<HopSummary> raw_lcm, one_host, two_hosts;
+    std::optional<ReloadMeasurement> reload;
+    std::vector<HostFootprint> footprint;
+    std::map<std::string, std::string> failed;  // scenario -> why it could not run
+};
+
+std::string render_markdown(const BenchResults& results);
+
+}  // namespace diddy::bench
