@@ -1,1 +1,21 @@
-# benchmarks: see bench/README
+# Benchmarks: not tests, never in ctest. `bench/run.sh` builds and runs them (see bench/README.md).
+add_subdirectory(components)
+
+# diddy-bench drives real diddy-hosts; it talks to them with diddy-ctl's HostClient.
+add_executable(diddy-bench
+  diddy-bench/main.cpp
+  diddy-bench/bench_setup.cpp
+  diddy-bench/footprint_scenario.cpp
+  diddy-bench/hop_samples.cpp
+  diddy-bench/hop_scenario.cpp
+  diddy-bench/host_control.cpp
+  diddy-bench/host_process.cpp
+  diddy-bench/process_usage.cpp
+  diddy-bench/raw_lcm_hop.cpp
+  diddy-bench/reload_scenario.cpp
+  diddy-bench/results_report.cpp
+  ${PROJECT_SOURCE_DIR}/apps/diddy-ctl/host_client.cpp)
+target_include_directories(diddy-bench PRIVATE common ${PROJECT_SOURCE_DIR}/apps/diddy-ctl)
+target_link_libraries(diddy-bench PRIVATE diddy::host_core CLI11::CLI11)
+# Building diddy-bench builds everything it runs.
+add_dependencies(diddy-bench diddy-host command_log bench_sender bench_receiver)

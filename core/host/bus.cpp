@@ -1,6 +1,8 @@
 #include "bus.hpp"
 
+#include <cstdio>
 #include <cstdlib>
+#include <unistd.h>
 #include <regex>
 
 namespace diddy::host {
@@ -22,8 +24,37 @@ std::string default_lcm_url() {
     return from_environment != nullptr && from_environment[0] != '\0' ? from_environment : kLcmDefaultUrl;
 }
 
+namespace {
+
+// lcm_create explains a failure in a paragraph on stderr that names tools Debian 12 lacks
+// (ifconfig, route). Hold that back, so the caller can say it in one line with the fix.
+lcm_t* create_lcm_quietly(const std::string& url, std::string& held_back) {
+    std::fflush(stderr);
+    FILE* capture = std::tmpfile();
+    const int saved_stderr = capture != nullptr ? dup(STDERR_FILENO) : -1;
+    if (saved_stderr >= 0) dup2(fileno(capture), STDERR_FILENO);
+    lcm_t* lcm = lcm_create(url.c_str());
+    if (saved_stderr >= 0) {
+        std::fflush(stderr);
+        dup2(saved_stderr, STDERR_FILENO);
+        close(saved_stderr);
+        std::rewind(capture);
+        char buffer[4096];
+        std::size_t length;
+        while ((length = std::fread(buffer, 1, sizeof buffer, capture)) > 0) held_back.append(buffer, length);
+    }
+    if (capture != nullptr) std::fclose(capture);
+    return lcm;
+}
+
+}  // namespace
+
 Bus::Bus(const std::string& url) : url_(url.empty() ? default_lcm_url() : url) {
-    lcm_ = lcm_create(url_.c_str());
+    std::string lcm_said;
+    lcm_ = create_lcm_quietly(url_, lcm_said);
+    if (lcm_ != nullptr && !lcm_said.empty()) {
+        std::fputs(lcm_said.c_str(), stderr);  // not an error: pass it on as LCM said it
+    }
     if (lcm_ == nullptr) {
         if (url_.rfind("udpm://", 0) == 0) {
             throw BusError("cannot open LCM at " + url_ +

@@ -1,5 +1,7 @@
 #include "host_config.hpp"
 
+#include <set>
+
 namespace diddy::host {
 
 namespace {
@@ -29,6 +31,13 @@ HostConfig read_host_config(const std::filesystem::path& file) {
     const toml::table* host_table = host_node->as_table();
     if (host_table == nullptr) {
         throw ConfigError("config " + file.string() + ": host must be a table ([host])");
+    }
+    static const std::set<std::string> known = {"name", "lcm_url", "load", "hook_timeout_ms", "log_level"};
+    for (const auto& [key, value] : *host_table) {
+        if (known.count(std::string(key.str())) == 0) {
+            throw ConfigError("config " + file.string() + ": unknown key '" + std::string(key.str()) +
+                              "' in [host]; known keys: name, lcm_url, load, hook_timeout_ms, log_level");
+        }
     }
     const Config host("host", *host_table);
     if (host.contains("name")) config.name = host.get<std::string>("name", "");

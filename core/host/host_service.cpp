@@ -45,12 +45,23 @@ HostService::HostService(Bus& bus, HostServiceSettings settings) : bus_(bus), se
             }
             control_.post([this, request] { handle_request(request); });
         });
+    status_subscription_ =
+        bus_.subscribe(channel::host_status, [this](const std::string&, const void* data, std::size_t size) {
+            diddy::host_status_t other;
+            if (other.decode(data, 0, static_cast<int>(size)) < 0 || other.host != settings_.name ||
+                other.pid == getpid() || name_clash_reported_.exchange(true)) {
+                return;
+            }
+            spdlog::error("another host named {} (pid {}) is on {}: requests to {} reach both; give each host its "
+                          "own --name", settings_.name, other.pid, bus_.url(), settings_.name);
+        });
     run_on_control_thread([this] { publish_status(); });
 }
 
 HostService::~HostService() {
     shut_down();
     bus_.unsubscribe(request_subscription_);
+    bus_.unsubscribe(status_subscription_);
     control_.stop();
 }
 

@@ -55,6 +55,8 @@ private:
     Executor control_;
     std::unique_ptr<ComponentHost> components_;
     Bus::SubscriptionId request_subscription_ = 0;
+    Bus::SubscriptionId status_subscription_ = 0;
+    std::atomic<bool> name_clash_reported_{false};
     std::atomic<uint64_t> malformed_requests_{0};
     bool shut_down_ = false;  // control thread only
 };

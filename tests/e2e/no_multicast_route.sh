@@ -9,7 +9,8 @@ output=$(timeout 10 "$DIDDY_BIN/diddy-host" --name lonely 2>&1) || status=$?
 [ "$status" -ne 0 ] || fail "the host exited 0 without a multicast route"
 grep -q "diddy-host: cannot open LCM at udpm://.*no multicast route.*ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo" \
   <<<"$output" || fail "no one-line fix in: $output"
-echo "ok - no multicast route: exit $status with the fix"
+[ "$(wc -l <<<"$output")" -eq 1 ] || fail "more than one line without a multicast route: $output"
+echo "ok - no multicast route: exit $status with the fix, in one line"
 
 status=0
 output=$(timeout 10 "$DIDDY_BIN/diddy-host" --lcm-url "bogus://nowhere" 2>&1) || status=$?

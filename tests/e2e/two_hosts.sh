@@ -20,3 +20,8 @@ expect_refusal "install with two hosts needs --host" 1 "several hosts answer" \
 expect_output "install on the named host" 'installed and started command_log' \
   ctl --host right install "$DIDDY_COMPONENTS/command_log.so"
 expect_state right command_log ACTIVE
+
+start_host left --load "$DIDDY_TEST_COMPONENTS/echo_v1.so" || true  # a second host named left
+sleep 1.5  # a heartbeat
+grep -q "another host named left" "$WORK/left.log" || fail "two hosts named left went unnoticed"
+echo "ok - a second host of the same name is reported"

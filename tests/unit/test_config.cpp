@@ -42,4 +42,6 @@ TEST_CASE("a broken config file is an error naming the file and the line") {
     std::ofstream(file) << "[host]\nname = \n";
     CHECK_THROWS_WITH(diddy::host::read_host_config(file), Catch::Contains("broken.toml (line 2"));
     CHECK_THROWS_WITH(diddy::host::read_host_config(scratch.path() / "absent.toml"), Catch::Contains("does not exist"));
+    std::ofstream(file) << "[host]\nnmae = 'bars'\n";
+    CHECK_THROWS_WITH(diddy::host::read_host_config(file), Catch::Contains("unknown key 'nmae' in [host]"));
 }

@@ -1,0 +1,159 @@
+// diddy-bench: measures diddy's bus hop latency (one host, two hosts, against a raw LCM
+// hop), its reload time and the losses around a reload, and the footprint of an idle host.
+// It reports figures and never fails on a missed goal: it is not a test.
+//
+//   bench/run.sh [--quick] [diddy-bench options]     builds, then runs this in a private network
+//   build-bench/bin/diddy-bench --help
+
+#include "footprint_scenario.hpp"
+#include "hop_scenario.hpp"
+#include "raw_lcm_hop.hpp"
+#include "reload_scenario.hpp"
+#include "results_report.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <ctime>
+#include <fstream>
+#include <functional>
+#include <iostream>
+
+using namespace diddy::bench;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::vector<std::string> kScenarios = {"raw", "one_host", "two_hosts", "reload", "footprint"};
+
+// The benchmark's multicast must never reach a real network: run.sh gives it a network
+// namespace whose only interface is lo. Anything else there means it runs outside one.
+std::vector<std::string> interfaces_other_than_lo() {
+    std::ifstream devices("/proc/net/dev");
+    std::vector<std::string> others;
+    std::string line;
+    while (std::getline(devices, line)) {
+        const auto colon = line.find(':');
+        if (colon == std::string::npos) continue;
+        const auto begin = line.find_first_not_of(' ');
+        const std::string name = line.substr(begin, colon - begin);
+        if (name != "lo") others.push_back(name);
+    }
+    return others;
+}
+
+std::string first_line_of(const std::string& path) {
+    std::ifstream file(path);
+    std::string line;
+    std::getline(file, line);
+    return line;
+}
+
+std::string local_time_now() {
+    const std::time_t now = std::time(nullptr);
+    char text[64];
+    std::strftime(text, sizeof text, "%Y-%m-%d %H:%M %Z", std::localtime(&now));
+    return text;
+}
+
+// diddy-bench lives in BUILD/bin/.
+fs::path build_directory_of_this_program() { return fs::canonical("/proc/self/exe").parent_path().parent_path(); }
+
+// Runs one scenario, recording why it could not run instead of giving up on the others.
+void run_scenario(BenchResults& results, const std::string& name, const std::function<void()>& scenario) {
+    std::cerr << "diddy-bench: " << name << " ..." << std::endl;
+    try {
+        scenario();
+    } catch (const std::exception& error) {
+        results.failed[name] = error.what();
+        std::cerr << "diddy-bench: " << name << " could not run: " << error.what() << std::endl;
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"diddy-bench: bus hop latency, reload time and idle footprint of diddy, with a raw LCM hop as "
+                 "the baseline. Run it through bench/run.sh, which keeps its traffic in a private network."};
+    BenchOptions options;
+    std::vector<std::string> scenarios = kScenarios;
+    fs::path build = build_directory_of_this_program();
+    std::optional<fs::path> results_file;
+    bool allow_shared_network = false;
+    int64_t pause_ms = options.pause_between_reloads.count();
+    app.add_option("--messages", options.messages, "messages measured per hop")->capture_default_str();
+    app.add_option("--warmup", options.warmup, "messages sent before them and not measured")->capture_default_str();
+    app.add_option("--rate", options.rate_hz, "messages per second of every sender")
+        ->check(CLI::Range(1.0, 20000.0))->capture_default_str();
+    app.add_option("--reloads", options.reloads, "reloads to time")->capture_default_str();
+    app.add_option("--reload-pause-ms", pause_ms, "pause between two reloads")->capture_default_str();
+    app.add_option("--idle-seconds", options.idle_seconds, "the idle window of the footprint")->capture_default_str();
+    app.add_option("--port", options.first_port, "UDP port of the first scenario; each takes the next")
+        ->capture_default_str();
+    app.add_option("--scenarios", scenarios, "which to run")->check(CLI::IsMember(kScenarios))->delimiter(',')
+        ->capture_default_str();
+    app.add_option("--build-dir", build, "where bin/diddy-host and the components are")->capture_default_str();
+    app.add_option("--results", results_file, "Markdown file for the results (default: BUILD/bench/results.md)");
+    app.add_flag("--allow-shared-network", allow_shared_network,
+                 "run even where interfaces other than lo exist (traffic stays local with ttl=0, but a private "
+                 "namespace is safer)");
+    CLI11_PARSE(app, argc, argv);
+    options.pause_between_reloads = std::chrono::milliseconds(pause_ms);
+
+    if (const auto others = interfaces_other_than_lo(); !others.empty() && !allow_shared_network) {
+        std::cerr << "diddy-bench: this network namespace has interfaces other than lo (" << others.front()
+                  << ", ...); run it through bench/run.sh, which gives it a private one, or pass "
+                     "--allow-shared-network\n";
+        return 2;
+    }
+
+    const BenchPaths paths{build, build / "bench" / "runs"};
+    const fs::path output = results_file.value_or(build / "bench" / "results.md");
+    auto wanted = [&](const std::string& name) {
+        return std::find(scenarios.begin(), scenarios.end(), name) != scenarios.end();
+    };
+
+    BenchResults results;
+    results.options = options;
+    results.started_at = local_time_now();
+    results.load_before = first_line_of("/proc/loadavg");
+    const int64_t total = options.warmup + options.messages;
+    int port = options.first_port;  // one per scenario, so that none hears another's leftovers
+    if (wanted("raw")) {
+        run_scenario(results, "raw LCM hop", [&] {
+            results.raw_lcm = summarize(measure_raw_lcm_hop(lcm_url_for_port(port), total, options.rate_hz),
+                                        options.warmup);
+        });
+    }
+    ++port;
+    if (wanted("one_host")) {
+        run_scenario(results, "hop between two components in one host", [&] {
+            results.one_host = summarize(measure_diddy_hop(paths, options, HopLayout::OneHost, port), options.warmup);
+        });
+    }
+    ++port;
+    if (wanted("two_hosts")) {
+        run_scenario(results, "hop between two hosts", [&] {
+            results.two_hosts = summarize(measure_diddy_hop(paths, options, HopLayout::TwoHosts, port), options.warmup);
+        });
+    }
+    ++port;
+    if (wanted("reload")) {
+        run_scenario(results, "reload", [&] { results.reload = measure_reloads(paths, options, port); });
+    }
+    ++port;
+    if (wanted("footprint")) {
+        run_scenario(results, "footprint", [&] { results.footprint = measure_footprint(paths, options, port); });
+    }
+    results.load_after = first_line_of("/proc/loadavg");
+
+    const std::string report = render_markdown(results);
+    std::cout << report;
+    fs::create_directories(output.parent_path());
+    std::ofstream(output) << report;
+    std::cerr << "diddy-bench: results in " << output.string() << "; hosts' logs and raw samples in "
+              << paths.work.string() << std::endl;
+    return results.failed.empty() ? 0 : 1;
+}

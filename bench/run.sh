@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Builds diddy-bench and everything it runs, then runs it in a private network namespace
+# (only lo, with a multicast route), so the benchmark's multicast never reaches a network.
+#
+#   bench/run.sh              the full run: 10,000 messages per hop, 100 reloads, 10 s idle
+#   bench/run.sh --quick      a quick look: 1,000 messages, 10 reloads, 3 s idle
+#   bench/run.sh [--quick] [diddy-bench options]     e.g. --scenarios raw,one_host --rate 2000
+#
+# Results: build-bench/bench/results.md (Markdown, to paste in the README). Builds in
+# $DIDDY_BENCH_BUILD (default build-bench/), under the shared build lock.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${DIDDY_BENCH_BUILD:-$root/build-bench}
+
+arguments=()
+if [ "${1:-}" = "--quick" ]; then
+  shift
+  arguments=(--messages 1000 --reloads 10 --idle-seconds 3)
+fi
+
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  cmake -S "$root" -B "$build" -G Ninja -DBUILD_TESTING=OFF
+fi
+flock /tmp/diddy-build.lock cmake --build "$build" -j2 --target diddy-bench
+
+exec "$root/tests/e2e/in_private_network.sh" "$build/bin/diddy-bench" "${arguments[@]}" "$@"
