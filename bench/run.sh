@@ -7,7 +7,9 @@
 #   bench/run.sh [--quick] [diddy-bench options]     e.g. --scenarios raw,one_host --rate 2000
 #
 # Results: build-bench/bench/results.md (Markdown, to paste in the README). Builds in
-# $DIDDY_BENCH_BUILD (default build-bench/), under the shared build lock.
+# $DIDDY_BENCH_BUILD (default build-bench/), under the shared build lock, and keeps holding
+# that lock while it measures: on a 2-core machine a compile running beside the benchmark
+# shows up in every p99. DIDDY_BENCH_SHARE_CPU=1 measures without taking the lock.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${DIDDY_BENCH_BUILD:-$root/build-bench}
@@ -21,6 +23,12 @@ fi
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" -G Ninja -DBUILD_TESTING=OFF
 fi
-flock /tmp/diddy-build.lock cmake --build "$build" -j2 --target diddy-bench
+lock=/tmp/diddy-build.lock
+flock "$lock" cmake --build "$build" -j2 --target diddy-bench
 
-exec "$root/tests/e2e/in_private_network.sh" "$build/bin/diddy-bench" "${arguments[@]}" "$@"
+run=("$root/tests/e2e/in_private_network.sh" "$build/bin/diddy-bench" "${arguments[@]}" "$@")
+if [ "${DIDDY_BENCH_SHARE_CPU:-0}" = 1 ]; then
+  exec "${run[@]}"
+fi
+echo "run.sh: waiting for $lock, then holding it while measuring (no build runs beside the benchmark)" >&2
+exec flock "$lock" "${run[@]}"

@@ -14,7 +14,8 @@ add_library(diddy_host_core STATIC
   host/host_config.cpp
   host/host_service.cpp
   host/lifecycle.cpp
-  host/load_spec.cpp)
+  host/load_spec.cpp
+  host/sim_clock.cpp)
 target_include_directories(diddy_host_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/host)
 target_link_libraries(diddy_host_core PUBLIC diddy::sdk lcm::lcm Threads::Threads ${CMAKE_DL_LIBS})
 add_library(diddy::host_core ALIAS diddy_host_core)

@@ -54,6 +54,8 @@ int main(int argc, char** argv) {
     app.add_option("--name", name, "this host's name, unique on the bus (default: hostname-pid)");
     app.add_option("--lcm-url", lcm_url, "LCM URL (default: $LCM_DEFAULT_URL, else LCM's default)");
     app.add_option("--log-level", log_level, "trace, debug, info, warn, error (default: info)");
+    bool sim_time = false;
+    app.add_flag("--sim-time", sim_time, "components take their time from the simulator (DIDDY_CLOCK)");
     CLI11_PARSE(app, argc, argv);
 
     HostConfig host_config;
@@ -85,6 +87,7 @@ int main(int argc, char** argv) {
     settings.components.private_directory =
         fs::temp_directory_path() / ("diddy-host." + std::to_string(getpid()));
     settings.components.instance.hook_timeout = host_config.hook_timeout;
+    settings.sim_time = sim_time || host_config.sim_time;
     std::optional<fs::path> config_file;
     if (config_path) config_file = fs::absolute(*config_path);
     settings.components.config_for = [config_file](const std::string& instance) {

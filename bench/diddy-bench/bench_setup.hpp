@@ -19,13 +19,17 @@ public:
 };
 
 struct BenchOptions {
-    int64_t messages = 10000;     // measured per hop
-    int64_t warmup = 100;         // sent before them, not measured (first-message costs)
+    int64_t messages = 10000;     // measured per hop, over all rounds
+    int rounds = 5;               // the hops take turns this many times, so that a busy spell
+                                  // of the machine falls on all of them, not on one
+    int64_t warmup = 100;         // sent before each round's, not measured (first-message costs)
     double rate_hz = 1000;        // of every sender
     int reloads = 100;
     std::chrono::milliseconds pause_between_reloads{10};
     double idle_seconds = 10;     // the footprint's CPU window
     int first_port = 7690;        // each scenario takes its own port from here on
+
+    int64_t messages_per_round() const { return (messages + rounds - 1) / rounds; }
 };
 
 struct BenchPaths {

@@ -26,17 +26,20 @@ std::vector<HostFootprint> measure_footprint(const BenchPaths& paths, const Benc
     std::this_thread::sleep_for(std::chrono::seconds(2));  // start-up work done
 
     const auto began = std::chrono::steady_clock::now();
-    const double idle_cpu_before = cpu_seconds(idle.pid());
-    const double empty_cpu_before = cpu_seconds(empty.pid());
+    const CpuTime idle_before = cpu_time(idle.pid()), empty_before = cpu_time(empty.pid());
     std::this_thread::sleep_for(std::chrono::duration<double>(options.idle_seconds));
-    const double idle_cpu = cpu_seconds(idle.pid()) - idle_cpu_before;
-    const double empty_cpu = cpu_seconds(empty.pid()) - empty_cpu_before;
+    const CpuTime idle_after = cpu_time(idle.pid()), empty_after = cpu_time(empty.pid());
     const double window = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
 
+    auto footprint = [&](std::string description, int components, pid_t pid, CpuTime before, CpuTime after) {
+        return HostFootprint{std::move(description), components, memory_usage(pid),
+                             100.0 * (after.stat_seconds - before.stat_seconds) / window,
+                             100.0 * (after.clock_seconds - before.clock_seconds) / window};
+    };
     return {
-        {"diddy-host, 8 idle components (command_log.so as idle1..idle8)", kIdleComponents,
-         memory_usage(idle.pid()), 100.0 * idle_cpu / window},
-        {"diddy-host, no component (for comparison)", 0, memory_usage(empty.pid()), 100.0 * empty_cpu / window},
+        footprint("diddy-host, 8 idle components (command_log.so as idle1..idle8)", kIdleComponents, idle.pid(),
+                  idle_before, idle_after),
+        footprint("diddy-host, no component (for comparison)", 0, empty.pid(), empty_before, empty_after),
     };
 }
 

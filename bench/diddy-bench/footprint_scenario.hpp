@@ -15,7 +15,8 @@ struct HostFootprint {
     std::string description;
     int components = 0;
     MemoryUsage memory;         // at the end of the window
-    double cpu_percent = 0;     // of one core, over the window
+    double cpu_percent_stat = 0;   // of one core over the window, from utime + stime
+    double cpu_percent_clock = 0;  // the same from the process CPU clock, finer than 10 ms ticks
 };
 
 constexpr int kIdleComponents = 8;

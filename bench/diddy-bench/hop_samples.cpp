@@ -20,19 +20,21 @@ double percentile(std::vector<double> values, double p) {
     return values[index];
 }
 
-HopSummary summarize(const HopMeasurement& measurement, int64_t warmup) {
+HopSummary summarize(const std::vector<HopMeasurement>& rounds, int64_t warmup) {
     HopSummary summary;
-    summary.sent = measurement.sent;
-    std::vector<bool> seen(static_cast<std::size_t>(std::max<int64_t>(measurement.sent, 0)), false);
     std::vector<double> latencies;
-    for (const auto& sample : measurement.received) {
-        if (sample.seq < 0 || sample.seq >= measurement.sent || seen[static_cast<std::size_t>(sample.seq)]) {
-            continue;  // not from this run, or a duplicate
-        }
-        seen[static_cast<std::size_t>(sample.seq)] = true;
-        ++summary.received;
-        if (sample.seq >= warmup) {
-            latencies.push_back(static_cast<double>(sample.latency_us));
+    for (const auto& round : rounds) {
+        summary.sent += round.sent;
+        std::vector<bool> seen(static_cast<std::size_t>(std::max<int64_t>(round.sent, 0)), false);
+        for (const auto& sample : round.received) {
+            if (sample.seq < 0 || sample.seq >= round.sent || seen[static_cast<std::size_t>(sample.seq)]) {
+                continue;  // not from this round, or a duplicate
+            }
+            seen[static_cast<std::size_t>(sample.seq)] = true;
+            ++summary.received;
+            if (sample.seq >= warmup) {
+                latencies.push_back(static_cast<double>(sample.latency_us));
+            }
         }
     }
     summary.lost = summary.sent - summary.received;

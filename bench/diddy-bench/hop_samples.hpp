@@ -27,8 +27,9 @@ struct HopSummary {
     double p50_us = 0, p99_us = 0, max_us = 0;
 };
 
-// Latency percentiles over the samples with seq >= warmup; losses over all of them.
-HopSummary summarize(const HopMeasurement& measurement, int64_t warmup);
+// Latency percentiles over the samples with seq >= warmup, pooled over the rounds; losses
+// over all of them.
+HopSummary summarize(const std::vector<HopMeasurement>& rounds, int64_t warmup);
 
 // Nearest-rank percentile (0 < p <= 100) of unsorted values; 0 for none.
 double percentile(std::vector<double> values, double p);

@@ -8,11 +8,13 @@
 
 namespace diddy::bench {
 
-HopMeasurement measure_diddy_hop(const BenchPaths& paths, const BenchOptions& options, HopLayout layout, int port) {
+HopMeasurement measure_diddy_hop(const BenchPaths& paths, const BenchOptions& options, HopLayout layout, int port,
+                                int round) {
     const bool two_hosts = layout == HopLayout::TwoHosts;
-    const Workspace workspace(paths, two_hosts ? "hop_two_hosts" : "hop_one_host");
+    const Workspace workspace(paths, std::string(two_hosts ? "hop_two_hosts" : "hop_one_host") + "/round" +
+                                         std::to_string(round));
     const std::string url = lcm_url_for_port(port);
-    const int64_t total = options.warmup + options.messages;
+    const int64_t total = options.warmup + options.messages_per_round();
 
     const auto config = workspace.write_config(toml::table{
         {"receiver", toml::table{{"channel", "BENCH_HOP"}, {"output", workspace.file("receiver.txt").string()}}},

@@ -9,6 +9,8 @@ namespace diddy::bench {
 
 enum class HopLayout { OneHost, TwoHosts };
 
-HopMeasurement measure_diddy_hop(const BenchPaths& paths, const BenchOptions& options, HopLayout layout, int port);
+// One round: options.warmup + options.messages_per_round() messages.
+HopMeasurement measure_diddy_hop(const BenchPaths& paths, const BenchOptions& options, HopLayout layout, int port,
+                                int round);
 
 }  // namespace diddy::bench

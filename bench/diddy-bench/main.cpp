@@ -62,8 +62,9 @@ std::string local_time_now() {
 fs::path build_directory_of_this_program() { return fs::canonical("/proc/self/exe").parent_path().parent_path(); }
 
 // Runs one scenario, recording why it could not run instead of giving up on the others.
-void run_scenario(BenchResults& results, const std::string& name, const std::function<void()>& scenario) {
-    std::cerr << "diddy-bench: " << name << " ..." << std::endl;
+void run_scenario(BenchResults& results, const std::string& name, const std::string& detail,
+                  const std::function<void()>& scenario) {
+    std::cerr << "diddy-bench: " << name << detail << " ..." << std::endl;
     try {
         scenario();
     } catch (const std::exception& error) {
@@ -83,7 +84,10 @@ int main(int argc, char** argv) {
     std::optional<fs::path> results_file;
     bool allow_shared_network = false;
     int64_t pause_ms = options.pause_between_reloads.count();
-    app.add_option("--messages", options.messages, "messages measured per hop")->capture_default_str();
+    app.add_option("--messages", options.messages, "messages measured per hop")->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--rounds", options.rounds, "turns the hops take, each with messages/rounds")
+        ->check(CLI::PositiveNumber)->capture_default_str();
     app.add_option("--warmup", options.warmup, "messages sent before them and not measured")->capture_default_str();
     app.add_option("--rate", options.rate_hz, "messages per second of every sender")
         ->check(CLI::Range(1.0, 20000.0))->capture_default_str();
@@ -119,33 +123,43 @@ int main(int argc, char** argv) {
     results.options = options;
     results.started_at = local_time_now();
     results.load_before = first_line_of("/proc/loadavg");
-    const int64_t total = options.warmup + options.messages;
-    int port = options.first_port;  // one per scenario, so that none hears another's leftovers
-    if (wanted("raw")) {
-        run_scenario(results, "raw LCM hop", [&] {
-            results.raw_lcm = summarize(measure_raw_lcm_hop(lcm_url_for_port(port), total, options.rate_hz),
-                                        options.warmup);
-        });
+    fs::remove_all(paths.work);  // no report of an earlier run can be read by mistake
+
+    // The hops take turns, round after round, so that a busy spell of this shared machine
+    // weighs on all three alike and the ratios stay fair.
+    const int raw_port = options.first_port, one_host_port = raw_port + 1, two_hosts_port = raw_port + 2;
+    std::vector<HopMeasurement> raw_rounds, one_host_rounds, two_hosts_rounds;
+    for (int round = 1; round <= options.rounds; ++round) {
+        const std::string of_round = " (round " + std::to_string(round) + " of " + std::to_string(options.rounds) + ")";
+        if (wanted("raw") && !results.failed.count("raw LCM hop")) {
+            run_scenario(results, "raw LCM hop", of_round, [&] {
+                raw_rounds.push_back(measure_raw_lcm_hop(lcm_url_for_port(raw_port),
+                                                         options.warmup + options.messages_per_round(),
+                                                         options.rate_hz));
+            });
+        }
+        if (wanted("one_host") && !results.failed.count("one-host hop")) {
+            run_scenario(results, "one-host hop", of_round, [&] {
+                one_host_rounds.push_back(measure_diddy_hop(paths, options, HopLayout::OneHost, one_host_port, round));
+            });
+        }
+        if (wanted("two_hosts") && !results.failed.count("two-host hop")) {
+            run_scenario(results, "two-host hop", of_round, [&] {
+                two_hosts_rounds.push_back(measure_diddy_hop(paths, options, HopLayout::TwoHosts, two_hosts_port, round));
+            });
+        }
     }
-    ++port;
-    if (wanted("one_host")) {
-        run_scenario(results, "hop between two components in one host", [&] {
-            results.one_host = summarize(measure_diddy_hop(paths, options, HopLayout::OneHost, port), options.warmup);
-        });
-    }
-    ++port;
-    if (wanted("two_hosts")) {
-        run_scenario(results, "hop between two hosts", [&] {
-            results.two_hosts = summarize(measure_diddy_hop(paths, options, HopLayout::TwoHosts, port), options.warmup);
-        });
-    }
-    ++port;
+    if (!raw_rounds.empty()) results.raw_lcm = summarize(raw_rounds, options.warmup);
+    if (!one_host_rounds.empty()) results.one_host = summarize(one_host_rounds, options.warmup);
+    if (!two_hosts_rounds.empty()) results.two_hosts = summarize(two_hosts_rounds, options.warmup);
+
+    int port = two_hosts_port + 1;  // one per scenario, so that none hears another's leftovers
     if (wanted("reload")) {
-        run_scenario(results, "reload", [&] { results.reload = measure_reloads(paths, options, port); });
+        run_scenario(results, "reload", "", [&] { results.reload = measure_reloads(paths, options, port); });
     }
     ++port;
     if (wanted("footprint")) {
-        run_scenario(results, "footprint", [&] { results.footprint = measure_footprint(paths, options, port); });
+        run_scenario(results, "footprint", "", [&] { results.footprint = measure_footprint(paths, options, port); });
     }
     results.load_after = first_line_of("/proc/loadavg");
 

@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <ctime>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -36,7 +37,9 @@ MemoryUsage memory_usage(pid_t pid) {
     return usage;
 }
 
-double cpu_seconds(pid_t pid) {
+namespace {
+
+double stat_cpu_seconds(pid_t pid) {
     std::ifstream stat_file = open_proc_file(pid, "stat");
     std::string line;
     std::getline(stat_file, line);
@@ -50,5 +53,18 @@ double cpu_seconds(pid_t pid) {
     }
     return static_cast<double>(utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
 }
+
+double clock_cpu_seconds(pid_t pid) {
+    clockid_t clock{};
+    timespec now{};
+    if (clock_getcpuclockid(pid, &clock) != 0 || clock_gettime(clock, &now) != 0) {
+        throw BenchError("cannot read the CPU clock of process " + std::to_string(pid) + ": it has exited");
+    }
+    return static_cast<double>(now.tv_sec) + static_cast<double>(now.tv_nsec) * 1e-9;
+}
+
+}  // namespace
+
+CpuTime cpu_time(pid_t pid) { return {stat_cpu_seconds(pid), clock_cpu_seconds(pid)}; }
 
 }  // namespace diddy::bench

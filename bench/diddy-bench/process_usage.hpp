@@ -16,7 +16,12 @@ struct MemoryUsage {
 // Throws BenchError when the process is gone.
 MemoryUsage memory_usage(pid_t pid);
 
-// utime + stime of every thread of the process, in seconds (resolution: one clock tick, 10 ms).
-double cpu_seconds(pid_t pid);
+struct CpuTime {
+    double stat_seconds = 0;   // utime + stime from /proc/PID/stat, in clock ticks (10 ms)
+    double clock_seconds = 0;  // the process's CPU clock (clock_getcpuclockid), to the ns
+};
+
+// CPU used so far by every thread of the process. Throws BenchError when it is gone.
+CpuTime cpu_time(pid_t pid);
 
 }  // namespace diddy::bench

@@ -32,9 +32,9 @@ void hop_section(std::ostream& out, const BenchResults& results) {
     if (!results.raw_lcm && !results.one_host && !results.two_hosts) return;
     out << "### Bus hop, one way (µs)\n\n"
         << "Publish call to handler entry, `measurement_t` stamped with CLOCK_MONOTONIC, "
-        << results.options.messages << " messages measured per hop after " << results.options.warmup
-        << " unmeasured, at " << fixed(results.options.rate_hz, 0) << " Hz. Ratios are against the raw LCM hop "
-        << "of this run.\n\n"
+        << results.options.messages << " messages measured per hop at " << fixed(results.options.rate_hz, 0)
+        << " Hz, in " << results.options.rounds << " rounds in which the three hops take turns (each round "
+        << results.options.warmup << " unmeasured first). Ratios are against the raw LCM hop of this run.\n\n"
         << "| hop | measured | lost | p50 | p99 | max | p50 vs raw | p99 vs raw |\n"
         << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
     hop_row(out, "raw LCM: two `lcm_t`, no host (baseline)", results.raw_lcm, results.raw_lcm);
@@ -46,7 +46,7 @@ void hop_section(std::ostream& out, const BenchResults& results) {
 void reload_section(std::ostream& out, const BenchResults& results) {
     if (!results.reload) return;
     const ReloadMeasurement& reload = *results.reload;
-    const HopSummary witness = summarize(reload.witness, 0);
+    const HopSummary witness = summarize({reload.witness}, 0);
     out << "### Reload (stop, unload, load, start) under traffic\n\n"
         << reload.round_trip_ms.size() << " reloads of a receiver, " << results.options.pause_between_reloads.count()
         << " ms apart, while a sender in the same host publishes at " << fixed(results.options.rate_hz, 0)
@@ -71,16 +71,19 @@ void footprint_section(std::ostream& out, const BenchResults& results) {
     if (results.footprint.empty()) return;
     out << "### Footprint of an idle host\n\n"
         << "VmRSS from /proc/PID/status at the end of a " << fixed(results.options.idle_seconds, 0)
-        << " s idle window; CPU is utime+stime from /proc/PID/stat over that window (10 ms ticks).\n\n"
-        << "| host | RSS (MiB) | peak RSS (MiB) | threads | CPU (% of a core) | goal: < 30 MB, < 1 % |\n"
-        << "|---|---:|---:|---:|---:|---|\n";
+        << " s idle window; CPU over that window, as utime+stime from /proc/PID/stat (10 ms ticks) and from "
+        << "the process's CPU clock (ns).\n\n"
+        << "| host | RSS (MiB) | peak RSS (MiB) | threads | CPU, stat (% of a core) | CPU, clock (%) | "
+        << "goal: < 30 MB, < 1 % |\n"
+        << "|---|---:|---:|---:|---:|---:|---|\n";
     for (const auto& host : results.footprint) {
         const double rss_mib = static_cast<double>(host.memory.rss_kib) / 1024.0;
         const bool has_goal = host.components == kIdleComponents;
         out << "| " << host.description << " | " << fixed(rss_mib) << " | "
             << fixed(static_cast<double>(host.memory.peak_kib) / 1024.0) << " | " << host.memory.threads << " | "
-            << fixed(host.cpu_percent, 2) << " | "
-            << (has_goal ? goal(host.memory.rss_kib * 1024 < 30'000'000 && host.cpu_percent < 1.0) : "") << " |\n";
+            << fixed(host.cpu_percent_stat, 2) << " | " << fixed(host.cpu_percent_clock, 3) << " | "
+            << (has_goal ? goal(host.memory.rss_kib * 1024 < 30'000'000 && host.cpu_percent_stat < 1.0) : "")
+            << " |\n";
     }
     out << "\n";
 }

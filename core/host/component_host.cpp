@@ -38,8 +38,15 @@ std::optional<std::string> invalid_instance_name(const std::string& name) {
 }
 
 ComponentHost::ComponentHost(Bus& bus, const Clock& clock, ComponentHostSettings settings,
-                             FailureReporter report_failure)
-    : bus_(bus), clock_(clock), settings_(std::move(settings)), report_failure_(std::move(report_failure)) {
+                             FailureReporter report_failure, ProblemReporter report_problem)
+    : bus_(bus),
+      clock_(clock),
+      settings_(std::move(settings)),
+      report_failure_(std::move(report_failure)),
+      report_problem_(std::move(report_problem)) {
+    if (!report_problem_) {
+        report_problem_ = [](const std::string&, const std::string&) {};
+    }
     if (!settings_.config_for) {
         settings_.config_for = [](const std::string& name) { return Config(name, {}); };
     }
@@ -82,7 +89,7 @@ void ComponentHost::enter(Record& record, State state, std::string error) {
 std::unique_ptr<ComponentInstance> ComponentHost::make_instance(const std::string& name, const fs::path& path) {
     auto logger = spdlog::default_logger()->clone(name);
     return std::make_unique<ComponentInstance>(name, path, bus_, clock_, std::move(logger), settings_.instance,
-                                               report_failure_);
+                                               report_failure_, report_problem_);
 }
 
 Reply ComponentHost::resolve(Record& record) {
@@ -316,6 +323,22 @@ void ComponentHost::fail(const std::string& name, const std::string& why) {
     // on_stop still runs: a motor driver must get the chance to turn its motors off.
     Result stopped = record->instance->stop();
     enter(*record, State::Failed, stopped.ok ? why : why + "; then " + stopped.message);
+}
+
+void ComponentHost::note_problem(const std::string& name, const std::string& problem) {
+    Record* record = find(name);
+    if (record == nullptr || record->state != State::Active || record->error == problem) {
+        return;
+    }
+    if (problem.empty()) {
+        spdlog::info("{}: problem over ({})", name, record->error);
+    } else {
+        spdlog::warn("{}: {}", name, problem);
+    }
+    record->error = problem;
+    if (on_change_) {
+        on_change_();
+    }
 }
 
 void ComponentHost::stop_all() {

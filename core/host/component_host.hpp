@@ -47,8 +47,10 @@ public:
     // Called when the component reports a failure from its own thread; the receiver must
     // hand it back to the control thread (see HostService) and call fail() there.
     using FailureReporter = ComponentInstance::FailureReporter;
+    using ProblemReporter = ComponentInstance::ProblemReporter;
 
-    ComponentHost(Bus& bus, const Clock& clock, ComponentHostSettings settings, FailureReporter report_failure);
+    ComponentHost(Bus& bus, const Clock& clock, ComponentHostSettings settings, FailureReporter report_failure,
+                  ProblemReporter report_problem = nullptr);
     ~ComponentHost();
 
     // name "" = the component's own name. start: go on to ACTIVE after RESOLVED.
@@ -59,6 +61,8 @@ public:
     Reply uninstall(const std::string& name);
     // A handler of `name` threw: stop it and mark it FAILED with the reason.
     void fail(const std::string& name, const std::string& why);
+    // An ACTIVE component reports a problem it is handling (or "" when it is over).
+    void note_problem(const std::string& name, const std::string& problem);
     // Stops every active component, the last started first.
     void stop_all();
 
@@ -87,6 +91,7 @@ private:
     const Clock& clock_;
     ComponentHostSettings settings_;
     FailureReporter report_failure_;
+    ProblemReporter report_problem_;
     std::map<std::string, Record> records_;
     uint64_t starts_ = 0;
     std::function<void()> on_change_;

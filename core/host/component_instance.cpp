@@ -26,14 +26,16 @@ bool worth_logging(uint64_t count) { return count == 1 || count % 1000 == 0; }
 }  // namespace
 
 ComponentInstance::ComponentInstance(std::string name, std::filesystem::path path, Bus& bus, const Clock& clock, std::shared_ptr<spdlog::logger> logger,
-                                     InstanceSettings settings, FailureReporter on_failure)
+                                     InstanceSettings settings, FailureReporter on_failure,
+                                     ProblemReporter on_problem)
     : name_(std::move(name)),
       path_(std::move(path)),
       bus_(bus),
       clock_(clock),
       logger_(std::move(logger)),
       settings_(settings),
-      on_failure_(std::move(on_failure)) {}
+      on_failure_(std::move(on_failure)),
+      on_problem_(std::move(on_problem)) {}
 
 ComponentInstance::~ComponentInstance() {
     if (!wedged_) {

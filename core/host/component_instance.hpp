@@ -30,10 +30,13 @@ struct InstanceSettings {
 
 class ComponentInstance final : private Context {
 public:
+    // Both are called from the component's own thread; the receiver hands them to the host's control thread.
     using FailureReporter = std::function<void(const std::string& name, const std::string& why)>;
+    using ProblemReporter = std::function<void(const std::string& name, const std::string& problem)>;
 
     ComponentInstance(std::string name, std::filesystem::path path, Bus& bus, const Clock& clock,
-                      std::shared_ptr<spdlog::logger> logger, InstanceSettings settings, FailureReporter on_failure);
+                      std::shared_ptr<spdlog::logger> logger, InstanceSettings settings, FailureReporter on_failure,
+                      ProblemReporter on_problem);
     ~ComponentInstance() override;
 
     const std::string& name() const override { return name_; }
@@ -66,6 +69,7 @@ private:
     void subscribe_raw(const std::string& channel, RawHandler handler) override;
     void every(std::chrono::microseconds period, std::function<void()> tick) override;
     void report_malformed(const std::string& channel, std::size_t size, const std::string& type_name) override;
+    void report_problem(const std::string& problem) override { on_problem_(name_, problem); }
 
     void require_running(const char* what) const;
     void deactivate(std::chrono::milliseconds wait_for_handler);
@@ -78,6 +82,7 @@ private:
     std::shared_ptr<spdlog::logger> logger_;
     const InstanceSettings settings_;
     FailureReporter on_failure_;
+    ProblemReporter on_problem_;
 
     std::unique_ptr<ComponentLibrary> library_;
     Component* object_ = nullptr;

@@ -32,11 +32,12 @@ HostConfig read_host_config(const std::filesystem::path& file) {
     if (host_table == nullptr) {
         throw ConfigError("config " + file.string() + ": host must be a table ([host])");
     }
-    static const std::set<std::string> known = {"name", "lcm_url", "load", "hook_timeout_ms", "log_level"};
+    static const std::set<std::string> known = {"name", "lcm_url", "load", "hook_timeout_ms", "log_level",
+                                                "sim_time"};
     for (const auto& [key, value] : *host_table) {
         if (known.count(std::string(key.str())) == 0) {
             throw ConfigError("config " + file.string() + ": unknown key '" + std::string(key.str()) +
-                              "' in [host]; known keys: name, lcm_url, load, hook_timeout_ms, log_level");
+                              "' in [host]; known keys: name, lcm_url, load, hook_timeout_ms, log_level, sim_time");
         }
     }
     const Config host("host", *host_table);
@@ -44,6 +45,7 @@ HostConfig read_host_config(const std::filesystem::path& file) {
     if (host.contains("lcm_url")) config.lcm_url = host.get<std::string>("lcm_url", "");
     if (host.contains("log_level")) config.log_level = host.get<std::string>("log_level", "info");
     config.hook_timeout = std::chrono::milliseconds(host.get<int64_t>("hook_timeout_ms", 5000));
+    config.sim_time = host.get<bool>("sim_time", false);
     if (const toml::node* load = host_table->get("load")) {
         const toml::array* paths = load->as_array();
         if (paths == nullptr) {

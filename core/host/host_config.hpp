@@ -6,6 +6,7 @@
 //     name = "bars"                       # unique on the bus
 //     lcm_url = "udpm://239.255.76.67:7667?ttl=0"
 //     load = ["build/components/magnetometer.so", "mag_b=build/components/magnetometer.so"]
+//     sim_time = true                     # components take their time from DIDDY_CLOCK
 //
 //     [mag_b]                             # what mag_b reads through context.config()
 //     offset_ut = [1.5, -0.3, 0.0]
@@ -26,6 +27,7 @@ struct HostConfig {
     std::vector<std::string> load;
     std::chrono::milliseconds hook_timeout{5000};
     std::optional<std::string> log_level;
+    bool sim_time = false;
 };
 
 // Reads and checks the [host] table. Throws ConfigError naming the file, key and fix.

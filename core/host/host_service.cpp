@@ -18,10 +18,19 @@ const char* const kVerbs = "list, install, start, stop, reload, uninstall";
 
 HostService::HostService(Bus& bus, HostServiceSettings settings) : bus_(bus), settings_(std::move(settings)) {
     settings_.components.host_name = settings_.name;
+    if (settings_.sim_time) {
+        clock_ = std::make_unique<SimClock>(bus_);
+    } else {
+        clock_ = std::make_unique<WallClock>();
+    }
+    // Reported from a component's own thread: the control thread decides.
     components_ = std::make_unique<ComponentHost>(
-        bus_, clock_, settings_.components, [this](const std::string& component, const std::string& why) {
-            // Reported from the component's own thread: the control thread decides.
+        bus_, *clock_, settings_.components,
+        [this](const std::string& component, const std::string& why) {
             control_.post([this, component, why] { components_->fail(component, why); });
+        },
+        [this](const std::string& component, const std::string& problem) {
+            control_.post([this, component, problem] { components_->note_problem(component, problem); });
         });
     components_->on_change([this] { publish_status(); });
 
@@ -100,7 +109,7 @@ void HostService::handle_request(const diddy::host_request_t& request) {
         spdlog::warn("refused {} {}: {}", request.verb, request.component, reply.message);
     }
     diddy::host_reply_t message;
-    message.utime = clock_.now_utime();
+    message.utime = clock_->now_utime();
     message.request_id = request.request_id;
     message.host = settings_.name;
     message.ok = reply.ok;
@@ -134,7 +143,7 @@ Reply HostService::perform(const diddy::host_request_t& request) {
 
 void HostService::publish_status() {
     diddy::host_status_t status;
-    status.utime = clock_.now_utime();
+    status.utime = clock_->now_utime();
     status.host = settings_.name;
     status.pid = static_cast<int32_t>(getpid());
     for (const auto& component : components_->status()) {

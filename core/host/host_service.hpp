@@ -6,6 +6,7 @@
 #include "bus.hpp"
 #include "component_host.hpp"
 #include "executor.hpp"
+#include "sim_clock.hpp"
 #include "wall_clock.hpp"
 
 #include <diddy/host_request_t.hpp>
@@ -27,6 +28,7 @@ inline const std::string host_reply = "DIDDY_HOST_REPLY";
 struct HostServiceSettings {
     std::string name;                           // unique on the bus
     std::chrono::milliseconds heartbeat{1000};
+    bool sim_time = false;                      // components read DIDDY_CLOCK's time, not the wall clock
     ComponentHostSettings components;           // host_name is set from name
 };
 
@@ -51,7 +53,7 @@ private:
 
     Bus& bus_;
     HostServiceSettings settings_;
-    WallClock clock_;
+    std::unique_ptr<Clock> clock_;
     Executor control_;
     std::unique_ptr<ComponentHost> components_;
     Bus::SubscriptionId request_subscription_ = 0;

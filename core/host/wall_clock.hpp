@@ -13,6 +13,7 @@ public:
         using namespace std::chrono;
         return duration_cast<microseconds>(system_clock::now().time_since_epoch()).count();
     }
+    bool simulated() const override { return false; }
 };
 
 }  // namespace diddy::host

@@ -29,7 +29,7 @@ expect_output "install a library under a new name" 'installed and started log_c'
   ctl install "$DIDDY_COMPONENTS/command_log.so" --name log_c
 expect_refusal "installing a second component of one name is refused" 1 "already installed" \
   ctl install "$DIDDY_TEST_COMPONENTS/echo_v2.so"
-expect_refusal "a component built for another ABI is refused" 1 "built for diddy component ABI 99" \
+expect_refusal "a component built for another ABI is refused" 1 "built for diddy component ABI [0-9]+, this host speaks ABI [0-9]+" \
   ctl install "$DIDDY_TEST_COMPONENTS/wrong_abi.so"
 expect_refusal "a library that is no component is refused" 1 "not a diddy component" \
   ctl install "$DIDDY_TEST_COMPONENTS/not_a_component.so"

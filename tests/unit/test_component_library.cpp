@@ -63,7 +63,8 @@ TEST_CASE("bad libraries are refused with a message naming the file and the fix"
     }
     SECTION("a component built for another ABI version") {
         CHECK_THAT(refusal(test_component("wrong_abi")),
-                   Catch::Contains("built for diddy component ABI 99, this host speaks ABI 1"));
+                   Catch::Contains("built for diddy component ABI " + std::to_string(DIDDY_COMPONENT_ABI_VERSION + 98) +
+                                   ", this host speaks ABI " + std::to_string(DIDDY_COMPONENT_ABI_VERSION)));
     }
     // Whatever was refused, nothing is left in the private directory.
     CHECK((!std::filesystem::exists(private_directory) || std::filesystem::is_empty(private_directory)));

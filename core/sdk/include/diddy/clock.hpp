@@ -11,6 +11,8 @@ public:
     virtual ~Clock() = default;
     // Microseconds: since the Unix epoch on the wall clock, the simulator's time with sim time on.
     virtual int64_t now_utime() const = 0;
+    // True with sim time on: then the simulator owns time and publishes it on DIDDY_CLOCK.
+    virtual bool simulated() const = 0;
 };
 
 }  // namespace diddy

@@ -45,6 +45,9 @@ public:
     virtual void subscribe_raw(const std::string& channel, RawHandler handler) = 0;
     // Runs tick every period on the component's thread, first after one period.
     virtual void every(std::chrono::microseconds period, std::function<void()> tick) = 0;
+    // Shows a problem in the component's status (diddy-ctl list) while it keeps running,
+    // e.g. "no measurement for 612 ms: robot stopped"; "" clears it. Any thread.
+    virtual void report_problem(const std::string& problem) = 0;
     // Counts and logs a message that could not be decoded; the handler is not called.
     virtual void report_malformed(const std::string& channel, std::size_t size, const std::string& type_name) = 0;
 
