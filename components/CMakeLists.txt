@@ -1,2 +1,6 @@
 # One folder per component; each builds build/components/NAME.so with diddy_add_component().
-add_subdirectory(command_log)
+foreach(component command_log magnetometer accelerometer pathfinder robot simulator)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
+    add_subdirectory(${component})
+  endif()
+endforeach()

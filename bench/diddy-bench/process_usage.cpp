@@ -22,23 +22,6 @@ std::ifstream open_proc_file(pid_t pid, const char* name) {
     return file;
 }
 
-}  // namespace
-
-MemoryUsage memory_usage(pid_t pid) {
-    std::ifstream status = open_proc_file(pid, "status");
-    MemoryUsage usage;
-    std::string key;
-    while (status >> key) {
-        if (key == "VmRSS:") status >> usage.rss_kib;
-        else if (key == "VmHWM:") status >> usage.peak_kib;
-        else if (key == "Threads:") status >> usage.threads;
-        status.ignore(1 << 20, '\n');
-    }
-    return usage;
-}
-
-namespace {
-
 double stat_cpu_seconds(pid_t pid) {
     std::ifstream stat_file = open_proc_file(pid, "stat");
     std::string line;
@@ -64,6 +47,19 @@ double clock_cpu_seconds(pid_t pid) {
 }
 
 }  // namespace
+
+MemoryUsage memory_usage(pid_t pid) {
+    std::ifstream status = open_proc_file(pid, "status");
+    MemoryUsage usage;
+    std::string key;
+    while (status >> key) {
+        if (key == "VmRSS:") status >> usage.rss_kib;
+        else if (key == "VmHWM:") status >> usage.peak_kib;
+        else if (key == "Threads:") status >> usage.threads;
+        status.ignore(1 << 20, '\n');
+    }
+    return usage;
+}
 
 CpuTime cpu_time(pid_t pid) { return {stat_cpu_seconds(pid), clock_cpu_seconds(pid)}; }
 

@@ -9,6 +9,7 @@
 #include "sim_clock.hpp"
 #include "wall_clock.hpp"
 
+#include <diddy/channels.hpp>
 #include <diddy/host_request_t.hpp>
 
 #include <condition_variable>
@@ -19,11 +20,7 @@
 
 namespace diddy::host {
 
-namespace channel {
-inline const std::string host_status = "DIDDY_HOST_STATUS";
-inline const std::string host_request = "DIDDY_HOST_REQUEST";
-inline const std::string host_reply = "DIDDY_HOST_REPLY";
-}  // namespace channel
+namespace channel = diddy::channel;
 
 struct HostServiceSettings {
     std::string name;                           // unique on the bus

@@ -15,3 +15,10 @@ target_compile_definitions(unit_tests PRIVATE
   LIBM_PATH="/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libm.so.6")
 add_dependencies(unit_tests ${test_components})
 catch_discover_tests(unit_tests TEST_PREFIX "unit: ")
+
+# The logic of the simulation-loop components, each tested on its own.
+foreach(part pathfinder simulator)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()

@@ -1,0 +1,22 @@
+#pragma once
+// The channel names of the bus contract (shared/design/bus-contract.md). Tools and tests
+// rely on them: add channels, never rename one.
+
+namespace diddy::channel {
+
+inline constexpr const char* raw_magnetometer = "DIDDY_RAW_MAG";      // raw_magnetometer_t
+inline constexpr const char* raw_accelerometer = "DIDDY_RAW_ACCEL";   // raw_accelerometer_t
+inline constexpr const char* measurement = "DIDDY_MEASUREMENT";       // measurement_t
+inline constexpr const char* db_commit = "DIDDY_DB_COMMIT";           // db_commit_t
+inline constexpr const char* command = "DIDDY_COMMAND";               // command_t
+inline constexpr const char* physical_state = "DIDDY_PHYSICAL_STATE"; // physical_state_t
+inline constexpr const char* engine_power = "DIDDY_ENGINE_POWER";     // engine_power_t
+inline constexpr const char* ground_truth = "DIDDY_GROUND_TRUTH";     // ground_truth_t
+inline constexpr const char* clock = "DIDDY_CLOCK";                   // sim_clock_t
+inline constexpr const char* battery = "DIDDY_BATTERY";               // battery_t
+inline constexpr const char* adaptation = "DIDDY_ADAPTATION";         // adaptation_event_t
+inline constexpr const char* host_status = "DIDDY_HOST_STATUS";       // host_status_t
+inline constexpr const char* host_request = "DIDDY_HOST_REQUEST";     // host_request_t
+inline constexpr const char* host_reply = "DIDDY_HOST_REPLY";         // host_reply_t
+
+}  // namespace diddy::channel
