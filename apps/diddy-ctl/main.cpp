@@ -4,6 +4,8 @@
 //   diddy-ctl status [NAME]        every field of every component, or of one
 //   diddy-ctl install PATH [--name NAME]
 //   diddy-ctl start|stop|reload|uninstall NAME
+//   diddy-ctl goto X Y [--append] [--wait [--within SECONDS]]
+//   diddy-ctl cancel
 //
 // Exit codes: 0 done, 1 refused by the host (its message is printed), 2 bad usage,
 // 3 no host answered within the timeout.
@@ -11,6 +13,7 @@
 #include "bus.hpp"
 #include "host_client.hpp"
 #include "output.hpp"
+#include "route_commands.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -164,6 +167,15 @@ int main(int argc, char** argv) {
         command->add_option("name", options.component, "the component's instance name")->required();
         verbs[verb] = command;
     }
+    ctl::GotoRequest route;
+    double within_s = 600.0;
+    auto* go = app.add_subcommand("goto", "send the robot to X Y (metres), replacing its route");
+    go->add_option("x", route.x, "east, m")->required();
+    go->add_option("y", route.y, "north, m")->required();
+    go->add_flag("--append", route.append, "queue X Y after the route instead");
+    go->add_flag("--wait", route.wait, "return when the robot has arrived; print the time and the final positions");
+    go->add_option("--within", within_s, "seconds --wait waits before it gives up")->capture_default_str();
+    auto* cancel = app.add_subcommand("cancel", "clear the route: the robot brakes and stops");
     CLI11_PARSE(app, argc, argv);
 
     std::unique_ptr<host::Bus> bus;
@@ -176,6 +188,12 @@ int main(int argc, char** argv) {
     ctl::HostClient client(*bus);
     bus->start();
 
+    if (go->parsed()) {
+        route.within = std::chrono::milliseconds(static_cast<int64_t>(within_s * 1000));
+        route.json = options.json;
+        return ctl::run_goto(*bus, route);
+    }
+    if (cancel->parsed()) return ctl::run_cancel(*bus);
     if (list->parsed()) return show_hosts(client, *bus, options, false);
     if (status->parsed()) return show_hosts(client, *bus, options, true);
     if (install->parsed()) {

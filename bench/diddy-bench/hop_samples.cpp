@@ -66,7 +66,7 @@ std::vector<HopSample> read_receiver_samples(const std::filesystem::path& file) 
         if (line.empty() || line[0] == '#') continue;
         std::istringstream fields(line);
         HopSample sample{};
-        if (fields >> sample.seq >> sample.latency_us) {
+        if (fields >> sample.seq >> sample.sent_us >> sample.latency_us) {
             samples.push_back(sample);
         }
     }

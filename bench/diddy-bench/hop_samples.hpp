@@ -11,6 +11,7 @@ namespace diddy::bench {
 
 struct HopSample {
     int64_t seq;
+    int64_t sent_us;     // the sender's stamp, CLOCK_MONOTONIC: comparable with this process's clock
     int64_t latency_us;
 };
 
@@ -36,7 +37,7 @@ double percentile(std::vector<double> values, double p);
 
 // bench_sender's "sent N" file.
 int64_t read_sent_count(const std::filesystem::path& file);
-// bench_receiver's "seq latency_us" lines.
+// bench_receiver's "seq sent_us latency_us" lines.
 std::vector<HopSample> read_receiver_samples(const std::filesystem::path& file);
 
 }  // namespace diddy::bench

@@ -36,7 +36,7 @@ void on_message(const lcm_recv_buf_t* buffer, const char* /*channel*/, void* sam
         return;
     }
     const int64_t latency = one_way_latency_microseconds(message);
-    static_cast<std::vector<HopSample>*>(samples)->push_back({message.seq, latency});
+    static_cast<std::vector<HopSample>*>(samples)->push_back({message.seq, message.utime, latency});
 }
 
 }  // namespace

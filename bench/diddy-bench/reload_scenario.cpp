@@ -3,6 +3,8 @@
 #include "host_control.hpp"
 #include "host_process.hpp"
 
+#include "bench_message.hpp"
+
 #include <chrono>
 #include <regex>
 #include <thread>
@@ -14,6 +16,17 @@ double reported_reload_ms(const std::string& reply_message) {
     static const std::regex figure(R"( in ([0-9.]+(e[+-]?[0-9]+)?) ms)");
     std::smatch match;
     return std::regex_search(reply_message, match, figure) ? std::stod(match[1].str()) : -1.0;
+}
+
+HopMeasurement witness_during_reloads(const ReloadMeasurement& measurement, bool during) {
+    HopMeasurement part;
+    part.sent = measurement.witness.sent;
+    for (const auto& sample : measurement.witness.received) {
+        const bool in_window =
+            sample.sent_us >= measurement.reloads_began_us && sample.sent_us <= measurement.reloads_ended_us;
+        if (in_window == during) part.received.push_back(sample);
+    }
+    return part;
 }
 
 ReloadMeasurement measure_reloads(const BenchPaths& paths, const BenchOptions& options, int port) {
@@ -36,6 +49,7 @@ ReloadMeasurement measure_reloads(const BenchPaths& paths, const BenchOptions& o
     control.request(host.name(), "install", "sender", paths.bench_component("bench_sender").string());
     std::this_thread::sleep_for(std::chrono::milliseconds(500));  // traffic flowing before the first reload
 
+    measurement.reloads_began_us = monotonic_microseconds();
     for (int reload = 0; reload < options.reloads; ++reload) {
         const auto sent = std::chrono::steady_clock::now();
         const auto reply = control.request(host.name(), "reload", "reloaded");
@@ -47,6 +61,7 @@ ReloadMeasurement measure_reloads(const BenchPaths& paths, const BenchOptions& o
         }
         std::this_thread::sleep_for(options.pause_between_reloads);
     }
+    measurement.reloads_ended_us = monotonic_microseconds();
 
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     control.request(host.name(), "stop", "sender");  // its on_stop writes how many it sent

@@ -17,7 +17,11 @@ struct ReloadMeasurement {
     std::vector<double> host_ms;         // the host's own "in X ms"
     int not_unmapped = 0;                // replies that warn the old library stayed mapped
     HopMeasurement witness;              // sender -> witness, over the whole run
+    int64_t reloads_began_us = 0, reloads_ended_us = 0;  // CLOCK_MONOTONIC, as the samples' sent_us
 };
+
+// The witness's messages sent while reloads went on, or outside that time.
+HopMeasurement witness_during_reloads(const ReloadMeasurement& measurement, bool during);
 
 ReloadMeasurement measure_reloads(const BenchPaths& paths, const BenchOptions& options, int port);
 

@@ -47,21 +47,25 @@ void reload_section(std::ostream& out, const BenchResults& results) {
     if (!results.reload) return;
     const ReloadMeasurement& reload = *results.reload;
     const HopSummary witness = summarize({reload.witness}, 0);
+    const HopSummary during = summarize({witness_during_reloads(reload, true)}, 0);
+    const HopSummary outside = summarize({witness_during_reloads(reload, false)}, 0);
     out << "### Reload (stop, unload, load, start) under traffic\n\n"
         << reload.round_trip_ms.size() << " reloads of a receiver, " << results.options.pause_between_reloads.count()
         << " ms apart, while a sender in the same host publishes at " << fixed(results.options.rate_hz, 0)
-        << " Hz to a second receiver (the witness) on the same channel.\n\n"
+        << " Hz to a second receiver, the witness, on the same channel.\n\n"
         << "| reload (ms) | median | p99 | max |\n|---|---:|---:|---:|\n"
         << "| `reload` request round trip on DIDDY_HOST_REQUEST | " << fixed(percentile(reload.round_trip_ms, 50), 2)
         << " | " << fixed(percentile(reload.round_trip_ms, 99), 2) << " | "
         << fixed(percentile(reload.round_trip_ms, 100), 2) << " |\n"
         << "| the host's own figure (\"in X ms\" in its reply) | " << fixed(percentile(reload.host_ms, 50), 2) << " | "
         << fixed(percentile(reload.host_ms, 99), 2) << " | " << fixed(percentile(reload.host_ms, 100), 2) << " |\n\n"
-        << "| witness over the run | sent | received | lost (goal: 0) | latency p50 µs | p99 µs | max µs |\n"
-        << "|---|---:|---:|---:|---:|---:|---:|\n"
-        << "| sender → witness | " << witness.sent << " | " << witness.received << " | " << witness.lost << " ("
-        << goal(witness.lost == 0) << ") | " << fixed(witness.p50_us) << " | " << fixed(witness.p99_us) << " | "
-        << fixed(witness.max_us) << " |\n\n";
+        << "Witness: sent " << witness.sent << ", received " << witness.received << ", **lost " << witness.lost
+        << "** (goal: none, " << goal(witness.lost == 0) << ").\n\n"
+        << "| witness latency (µs) | messages | p50 | p99 | max |\n|---|---:|---:|---:|---:|\n"
+        << "| sent while the reloads ran | " << during.received << " | " << fixed(during.p50_us) << " | "
+        << fixed(during.p99_us) << " | " << fixed(during.max_us) << " |\n"
+        << "| sent before or after them | " << outside.received << " | " << fixed(outside.p50_us) << " | "
+        << fixed(outside.p99_us) << " | " << fixed(outside.max_us) << " |\n\n";
     if (reload.not_unmapped > 0) {
         out << "**" << reload.not_unmapped << " reloads left the old library mapped** (see the host log).\n\n";
     }

@@ -23,6 +23,14 @@ TEST_CASE("Config returns the value and the fallback when absent and and names t
     }
 }
 
+TEST_CASE("Config reads lists of numbers and names the key when a list does not fit") {
+    Config config("mag", toml::parse("offset_ut = [1.5, -2, 0.25]\nshort = [1.0]\nwords = ['a', 'b', 'c']"));
+    CHECK(config.get_array<3>("offset_ut", {}) == std::array<double, 3>{1.5, -2.0, 0.25});
+    CHECK(config.get_array<3>("missing", {7.0, 8.0, 9.0}) == std::array<double, 3>{7.0, 8.0, 9.0});
+    CHECK_THROWS_WITH(config.get_array<3>("short", {}), Catch::Contains("[mag] short: expected a list of 3 numbers"));
+    CHECK_THROWS_WITH(config.get_array<3>("words", {}), Catch::Contains("[mag] words: expected a list of 3 numbers"));
+}
+
 TEST_CASE("the host config file gives the [host] table and one table per instance") {
     diddy::test::ScratchDirectory scratch;
     const auto file = scratch.path() / "robot.toml";

@@ -1,10 +1,11 @@
-// bench_receiver: receives bench_sender's messages and records, for each, its seq and its
-// one-way latency. At stop it writes them all to its output file; diddy-bench computes
+// bench_receiver: receives bench_sender's messages and records, for each, its seq, when it
+// was sent and its one-way latency. At stop it writes them all to its output file; diddy-bench computes
 // the percentiles and the losses from there, the same way for every scenario.
 //
 // Config (the section of its instance name):
 //   channel = "BENCH_HOP"   where to listen
-//   output  = ""            the file for "seq latency_us" lines; "" = record nothing
+//   output  = ""            the file for "seq sent_us latency_us" lines (sent_us: the
+//                           sender's CLOCK_MONOTONIC stamp); "" = record nothing
 //                           (an instance that is only there to be reloaded)
 
 #include "bench_message.hpp"
@@ -14,7 +15,6 @@
 
 #include <cstdint>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace {
@@ -34,7 +34,7 @@ public:
         context().subscribe<diddy::measurement_t>(channel_, [this](const diddy::measurement_t& message) {
             const int64_t latency = diddy::bench::one_way_latency_microseconds(message);
             if (!output_.empty()) {
-                samples_.emplace_back(message.seq, latency);
+                samples_.push_back({message.seq, message.utime, latency});
             }
         });
         return diddy::Result::success("receiving on " + channel_);
@@ -45,9 +45,10 @@ public:
         if (output_.empty()) {
             return diddy::Result::success();
         }
-        std::string text = "# " + context().name() + " on " + channel_ + ": seq one_way_latency_us\n";
-        for (const auto& [seq, latency] : samples_) {
-            text += std::to_string(seq) + ' ' + std::to_string(latency) + '\n';
+        std::string text = "# " + context().name() + " on " + channel_ + ": seq sent_us one_way_latency_us\n";
+        for (const auto& sample : samples_) {
+            text += std::to_string(sample.seq) + ' ' + std::to_string(sample.sent_us) + ' ' +
+                    std::to_string(sample.latency_us) + '\n';
         }
         if (!diddy::bench::write_report_file(output_, text)) {
             return diddy::Result::failure("cannot write " + output_);
@@ -56,9 +57,12 @@ public:
     }
 
 private:
+    struct Sample {
+        int64_t seq, sent_us, latency_us;
+    };
     const std::string channel_;
     const std::string output_;
-    std::vector<std::pair<int64_t, int64_t>> samples_;
+    std::vector<Sample> samples_;
 };
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <toml++/toml.h>
 
+#include <array>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -43,6 +44,28 @@ public:
         found << node->type();
         throw ConfigError("config [" + section_ + "] " + key + ": expected " + type_name<T>() + ", found " +
                           found.str() + "; fix the value in the host's config file");
+    }
+
+    // A list of N numbers, e.g. `offset_ut = [1.5, -0.3, 0.0]`, or fallback when the key is absent.
+    template <std::size_t N>
+    std::array<double, N> get_array(const std::string& key, std::array<double, N> fallback) const {
+        const toml::node* node = table_.get(key);
+        if (node == nullptr) {
+            return fallback;
+        }
+        const toml::array* list = node->as_array();
+        std::array<double, N> values{};
+        bool fits = list != nullptr && list->size() == N;
+        for (std::size_t i = 0; fits && i < N; ++i) {
+            auto value = list->get(i)->value<double>();  // integers convert too
+            fits = value.has_value();
+            if (fits) values[i] = *value;
+        }
+        if (!fits) {
+            throw ConfigError("config [" + section_ + "] " + key + ": expected a list of " + std::to_string(N) +
+                              " numbers, e.g. " + key + " = [0.0, 0.0, 0.0]; fix the value in the host's config file");
+        }
+        return values;
     }
 
     const toml::table& table() const { return table_; }

@@ -1,0 +1,68 @@
+// magnetometer: turns raw field readings (DIDDY_RAW_MAG) into the thesis's bearing
+// measurement on DIDDY_MEASUREMENT. It knows nothing of where the readings come from:
+// the simulator in simulation, the XLoBorg driver (MAG3110) on the robot.
+//
+// Config ([magnetometer], or the section of its instance name):
+//   input_channel = "DIDDY_RAW_MAG"
+//   sensor = "<instance name>"       the name measurements carry (the whiteboard's sensor.name)
+//   offset_ut = [0.0, 0.0, 0.0]      hard-iron calibration, subtracted from the field (body frame)
+//   declination_deg = 0.0            added to the magnetic bearing
+//
+// Bearing: compass convention (0 north, 90 east, clockwise) from the horizontal field in the
+// body frame (x forward, y left): atan2(y, x). No tilt compensation: the robot drives on the flat.
+
+#include "common/measurement_sequence.hpp"
+
+#include <diddy/channels.hpp>
+#include <diddy/raw_magnetometer_t.hpp>
+#include <diddy/register_component.hpp>
+
+#include <cmath>
+
+namespace {
+
+class Magnetometer final : public diddy::Component {
+public:
+    explicit Magnetometer(diddy::Context& context)
+        : Component(context),
+          input_channel_(config().get<std::string>("input_channel", diddy::channel::raw_magnetometer)),
+          offset_ut_(config().get_array<3>("offset_ut", {0.0, 0.0, 0.0})),
+          declination_deg_(config().get<double>("declination_deg", 0.0)),
+          measurements_(config().get<std::string>("sensor", context.name())) {}
+
+    diddy::Result on_start() override {
+        context().subscribe<diddy::raw_magnetometer_t>(input_channel_, [this](const diddy::raw_magnetometer_t& raw) {
+            const double x = raw.field_ut[0] - offset_ut_[0];
+            const double y = raw.field_ut[1] - offset_ut_[1];
+            if (!std::isfinite(x) || !std::isfinite(y) || (x == 0.0 && y == 0.0)) {
+                if (++rejected_ == 1 || rejected_ % 1000 == 0) {
+                    log().warn("rejected a field reading from {} with no usable horizontal field ({}, {}) uT; {} so far",
+                               raw.sensor, x, y, rejected_);
+                }
+                return;
+            }
+            double bearing = std::atan2(y, x) * 180.0 / M_PI + declination_deg_;
+            bearing = std::fmod(bearing, 360.0);
+            if (bearing < 0.0) bearing += 360.0;
+            context().publish(diddy::channel::measurement, measurements_.next(raw.utime, {{"bearing", bearing}}));
+        });
+        return diddy::Result::success();
+    }
+
+    std::optional<std::string> save_state() override { return std::to_string(measurements_.last_seq()); }
+    diddy::Result restore_state(const std::string& saved) override {
+        measurements_.resume_after(std::stoll(saved));
+        return diddy::Result::success();
+    }
+
+private:
+    const std::string input_channel_;
+    const std::array<double, 3> offset_ut_;
+    const double declination_deg_;
+    diddy::components::MeasurementSequence measurements_;
+    uint64_t rejected_ = 0;
+};
+
+}  // namespace
+
+DIDDY_REGISTER_COMPONENT(Magnetometer, "magnetometer", "1.0.0")

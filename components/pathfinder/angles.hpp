@@ -1,0 +1,16 @@
+#pragma once
+// Compass bearings (bus contract): degrees, 0 = north (+y), 90 = east (+x), clockwise positive.
+
+namespace diddy::pathfinder {
+
+// The same direction in [0, 360).
+double wrap_bearing_deg(double bearing_deg);
+
+// The same turn in (-180, 180]: negative turns left (counter-clockwise), positive turns right.
+double wrap_turn_deg(double turn_deg);
+
+// The compass bearing of the straight line from (from_x, from_y) to (to_x, to_y), in [0, 360).
+// atan2 of (east, north) gets every quadrant right, which the thesis's arcTan/pi did not.
+double bearing_towards_deg(double from_x, double from_y, double to_x, double to_y);
+
+}  // namespace diddy::pathfinder

@@ -1,0 +1,50 @@
+#pragma once
+// Dead reckoning (the thesis's PhysicalStateHandler, equations 7.2-7.5): integrates the
+// measured forward acceleration along the measured bearing.
+//
+// Fixed from the thesis: the acceleration keeps its sign (the body x load itself, not
+// sqrt(x^2 + y^2)), the step is the trapezoid of the old and new velocity, time comes from
+// the samples' utime (never the wall clock), and the robot never reverses (v >= 0).
+
+#include "sensor_group.hpp"
+
+#include <cstdint>
+#include <optional>
+
+namespace diddy::pathfinder {
+
+struct Estimate {
+    double x = 0.0;                   // m, world frame, east
+    double y = 0.0;                   // m, world frame, north
+    double bearing_deg = 0.0;         // compass, [0, 360)
+    double velocity_mps = 0.0;        // along body x, >= 0
+    double acceleration_mps2 = 0.0;   // along body x, signed (negative while braking)
+};
+
+struct EstimatorSettings {
+    double start_x = 1.0;
+    double start_y = 1.0;
+    double start_bearing_deg = 90.0;  // until the first bearing arrives
+};
+
+class Estimator {
+public:
+    explicit Estimator(const EstimatorSettings& settings);
+
+    // Applies one group: its bearing first, then its acceleration, then moves over the time
+    // since the previous group (none for the first). A value the group lacks keeps its last value.
+    void apply(const SensorGroup& group);
+
+    const Estimate& estimate() const { return estimate_; }
+    // The utime of the last group applied; none before the first.
+    std::optional<int64_t> last_utime() const { return last_utime_; }
+
+    // Continues from a saved estimate (a reload).
+    void restore(const Estimate& estimate, std::optional<int64_t> last_utime);
+
+private:
+    Estimate estimate_;
+    std::optional<int64_t> last_utime_;
+};
+
+}  // namespace diddy::pathfinder

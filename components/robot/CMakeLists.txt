@@ -1,0 +1,1 @@
+diddy_add_component(robot SOURCES robot.cpp)

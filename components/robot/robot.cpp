@@ -1,0 +1,67 @@
+// robot: the movement state the pathfinder decides, as engine power (thesis Figure 8.51):
+//   FORWARD (100, 100), BREAKING (0, 0), ROTATE_LEFT (-100, 100), ROTATE_RIGHT (100, -100),
+//   STOPPED (0, 0). Every engine_power_t carries the utime of the physical state it came from
+// (a causal timestamp), which is what lets the simulator run in lockstep.
+//
+// Config ([robot]):
+//   power_percent = 100      scales every power (the motor drivers limit the voltage themselves)
+
+#include <diddy/channels.hpp>
+#include <diddy/engine_power_t.hpp>
+#include <diddy/physical_state_t.hpp>
+#include <diddy/register_component.hpp>
+
+#include <cmath>
+#include <utility>
+
+namespace {
+
+using diddy::physical_state_t;
+
+class Robot final : public diddy::Component {
+public:
+    explicit Robot(diddy::Context& context)
+        : Component(context), power_percent_(config().get<double>("power_percent", 100.0)) {
+        if (!(power_percent_ >= 0.0 && power_percent_ <= 100.0)) {
+            throw diddy::ConfigError("config [" + context.name() + "] power_percent = " + std::to_string(power_percent_) +
+                                     ": must be between 0 and 100");
+        }
+    }
+
+    diddy::Result on_start() override {
+        context().subscribe<physical_state_t>(diddy::channel::physical_state, [this](const physical_state_t& state) {
+            const auto [left, right] = power_for(state.movement_state);
+            diddy::engine_power_t power;
+            power.utime = state.utime;
+            power.left = scaled(left);
+            power.right = scaled(right);
+            context().publish(diddy::channel::engine_power, power);
+        });
+        return diddy::Result::success();
+    }
+
+private:
+    std::pair<int, int> power_for(int8_t movement_state) {
+        switch (movement_state) {
+            case physical_state_t::FORWARD: return {100, 100};
+            case physical_state_t::ROTATE_LEFT: return {-100, 100};
+            case physical_state_t::ROTATE_RIGHT: return {100, -100};
+            case physical_state_t::BREAKING:
+            case physical_state_t::STOPPED: return {0, 0};
+            default:
+                if (++unknown_states_ == 1 || unknown_states_ % 1000 == 0) {
+                    log().warn("unknown movement state {}: engines off; {} so far", movement_state, unknown_states_);
+                }
+                return {0, 0};
+        }
+    }
+
+    int16_t scaled(int percent) const { return static_cast<int16_t>(std::lround(percent * power_percent_ / 100.0)); }
+
+    const double power_percent_;
+    uint64_t unknown_states_ = 0;
+};
+
+}  // namespace
+
+DIDDY_REGISTER_COMPONENT(Robot, "robot", "1.0.0")

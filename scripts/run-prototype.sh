@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The thesis's prototype run, headless: builds, starts a lockstep host with the simulation
+# loop, sends the robot from (1.0, 1.0) facing east to (2.5, 3.5), waits for it to arrive,
+# and prints how far the true robot stopped from the destination. Exit 0 when it arrived.
+#   scripts/run-prototype.sh [--json] [DEST_X DEST_Y]
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${DIDDY_BUILD_DIR:-$root/build}
+json=()
+if [ "${1:-}" = "--json" ]; then json=(--json); shift; fi
+dest_x=${1:-2.5}
+dest_y=${2:-3.5}
+
+"$root/scripts/build.sh" >/dev/null
+# A port of its own, ttl=0: nothing leaves the machine and a running robot is not disturbed.
+export LCM_DEFAULT_URL="udpm://239.255.76.67:7671?ttl=0"
+if ! ip route get 239.255.76.67 >/dev/null 2>&1; then
+  echo "run-prototype: no multicast route; as root run: ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo" >&2
+  exit 1
+fi
+
+log=$(mktemp "${TMPDIR:-/tmp}/diddy-prototype.XXXXXX.log")
+cd "$root"
+"$build/bin/diddy-host" --config "$root/config/prototype-run.toml" --name "prototype-$$" >"$log" 2>&1 &
+host=$!
+trap 'kill -TERM $host 2>/dev/null; wait $host 2>/dev/null || true' EXIT
+for _ in $(seq 50); do
+  "$build/bin/diddy-ctl" --host "prototype-$$" --timeout 0.2 list >/dev/null 2>&1 && break
+done
+status=0
+"$build/bin/diddy-ctl" "${json[@]}" goto "$dest_x" "$dest_y" --wait --within 120 || status=$?
+if [ "$status" -ne 0 ]; then
+  echo "run-prototype: the run failed; the host's log is $log" >&2
+  exit "$status"
+fi
+rm -f "$log"
