@@ -7,3 +7,6 @@ target_link_libraries(diddy-ctl PRIVATE diddy::host_core CLI11::CLI11 nlohmann_j
 # diddy-spy: lcm-spy with the diddy types, started the way that works on Debian 12's Java 17.
 configure_file(diddy-spy/diddy-spy.in ${CMAKE_BINARY_DIR}/bin/diddy-spy @ONLY
   FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+
+add_executable(diddy-trace diddy-trace/main.cpp)
+target_link_libraries(diddy-trace PRIVATE diddy::host_core CLI11::CLI11)

@@ -20,10 +20,9 @@ if [ "${1:-}" = "--quick" ]; then
   arguments=(--messages 1000 --reloads 10 --idle-seconds 3)
 fi
 
-if [ ! -f "$build/CMakeCache.txt" ]; then
-  cmake -S "$root" -B "$build" -G Ninja -DBUILD_TESTING=OFF
-fi
 lock=/tmp/diddy-build.lock
+# Without the tests: the benchmark needs none, and a test being written cannot break its build.
+flock "$lock" cmake -S "$root" -B "$build" -G Ninja -DBUILD_TESTING=OFF >/dev/null
 flock "$lock" cmake --build "$build" -j2 --target diddy-bench
 
 run=("$root/tests/e2e/in_private_network.sh" "$build/bin/diddy-bench" "${arguments[@]}" "$@")

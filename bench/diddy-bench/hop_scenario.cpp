@@ -39,8 +39,8 @@ HopMeasurement measure_diddy_hop(const BenchPaths& paths, const BenchOptions& op
         control.request("bench_a", "install", "sender", paths.bench_component("bench_sender").string());
     }  // control's socket leaves the group: only the hosts hear the messages
 
-    const auto expected = std::chrono::milliseconds(static_cast<int64_t>(1000.0 * static_cast<double>(total) / options.rate_hz));
-    wait_for_file(workspace.file("sender.txt"), expected + std::chrono::seconds(30), "the sender");
+    const auto sending_time = std::chrono::milliseconds(static_cast<int64_t>(1000.0 * total / options.rate_hz));
+    wait_for_file(workspace.file("sender.txt"), sending_time + std::chrono::seconds(30), "the sender");
     std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the last ones in flight
     // Stopping the hosts stops the receiver, which writes its samples in on_stop.
     if (receiving_host) receiving_host->terminate();

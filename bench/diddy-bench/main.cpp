@@ -84,6 +84,8 @@ int main(int argc, char** argv) {
     std::optional<fs::path> results_file;
     bool allow_shared_network = false;
     int64_t pause_ms = options.pause_between_reloads.count();
+    // The last of a repeated option wins: `run.sh --quick --reloads 50` means 50.
+    app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     app.add_option("--messages", options.messages, "messages measured per hop")->check(CLI::PositiveNumber)
         ->capture_default_str();
     app.add_option("--rounds", options.rounds, "turns the hops take, each with messages/rounds")
@@ -96,8 +98,8 @@ int main(int argc, char** argv) {
     app.add_option("--idle-seconds", options.idle_seconds, "the idle window of the footprint")->capture_default_str();
     app.add_option("--port", options.first_port, "UDP port of the first scenario; each takes the next")
         ->capture_default_str();
-    app.add_option("--scenarios", scenarios, "which to run")->check(CLI::IsMember(kScenarios))->delimiter(',')
-        ->capture_default_str();
+    app.add_option("--scenarios", scenarios, "which to run, e.g. raw,one_host")->check(CLI::IsMember(kScenarios))
+        ->delimiter(',')->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)->capture_default_str();
     app.add_option("--build-dir", build, "where bin/diddy-host and the components are")->capture_default_str();
     app.add_option("--results", results_file, "Markdown file for the results (default: BUILD/bench/results.md)");
     app.add_flag("--allow-shared-network", allow_shared_network,
@@ -145,7 +147,8 @@ int main(int argc, char** argv) {
         }
         if (wanted("two_hosts") && !results.failed.count("two-host hop")) {
             run_scenario(results, "two-host hop", of_round, [&] {
-                two_hosts_rounds.push_back(measure_diddy_hop(paths, options, HopLayout::TwoHosts, two_hosts_port, round));
+                two_hosts_rounds.push_back(
+                    measure_diddy_hop(paths, options, HopLayout::TwoHosts, two_hosts_port, round));
             });
         }
     }

@@ -2,6 +2,7 @@
 // TEST_PING it answers an engine_power_t on TEST_PONG with left = ECHO_BEHAVIOUR (a
 // compile-time number, so two builds behave differently) and right = how many pings it
 // has answered in its life, reloads included (it hands that count across a reload).
+// A CANCEL ping reports a problem through report_problem(); an APPEND ping clears it.
 // Config: `throw_on_x` (number): a ping with that x makes the handler throw.
 //         `greeting` (string): read in the constructor, so a wrong type fails construction.
 
@@ -28,6 +29,9 @@ public:
 
     diddy::Result on_start() override {
         context().subscribe<diddy::command_t>("TEST_PING", [this](const diddy::command_t& ping) {
+            // A CANCEL ping reports a problem, an APPEND ping clears it: the status shows it meanwhile.
+            if (ping.action == diddy::command_t::CANCEL) context().report_problem("asked to worry");
+            if (ping.action == diddy::command_t::APPEND) context().report_problem("");
             if (ping.x == throw_on_x_) {
                 throw std::runtime_error("ping with x = " + std::to_string(ping.x) + " is not welcome");
             }

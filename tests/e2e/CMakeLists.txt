@@ -28,3 +28,9 @@ diddy_e2e_test(no_multicast_route NO_MULTICAST_ROUTE)
 diddy_e2e_test(lcm_spy)
 diddy_e2e_test(components_unloadable)
 diddy_e2e_test(python_types)
+
+# The simulation loop over the bus.
+diddy_e2e_test(sim_prototype_run)
+diddy_e2e_test(sim_route)
+diddy_e2e_test(sim_bad_input)
+diddy_e2e_test(sim_noise)

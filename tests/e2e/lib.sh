@@ -69,3 +69,48 @@ expect_state() {
   [ "$actual" = "$3" ] || fail "$2 on $1 is $actual, expected $3"
   echo "ok - $2 on $1 is $3"
 }
+
+# sim_config FILE RATE [SIMULATOR_KEYS] [MORE_TOML]: a host config with the whole simulation
+# loop, sim time on, the simulator at RATE (0 = lockstep), starting at the thesis's (1, 1)
+# facing east. SIMULATOR_KEYS are more lines for the [simulator] table.
+sim_config() {
+  local file=$1 rate=$2 simulator_keys=${3:-} extra=${4:-}
+  cat >"$file" <<TOML
+[host]
+sim_time = true
+load = ["$DIDDY_COMPONENTS/simulator.so", "$DIDDY_COMPONENTS/magnetometer.so",
+        "$DIDDY_COMPONENTS/accelerometer.so", "$DIDDY_COMPONENTS/pathfinder.so",
+        "$DIDDY_COMPONENTS/robot.so"]
+[simulator]
+rate = $rate
+start_x = 1.0
+start_y = 1.0
+start_bearing_deg = 90.0
+$simulator_keys
+[pathfinder]
+start_x = 1.0
+start_y = 1.0
+$extra
+TOML
+}
+
+# trace_start FILE / trace_stop: record the run with diddy-trace.
+trace_start() {
+  "$DIDDY_BIN/diddy-trace" --output "$1" &
+  TRACE_PID=$!
+  HOST_PIDS+=($TRACE_PID)
+  sleep 0.3  # subscribed before the run begins
+}
+trace_stop() {
+  kill -TERM "$TRACE_PID"
+  wait "$TRACE_PID" || true
+}
+
+# json_field JSON KEY...: a value from diddy-ctl's --json output.
+json_field() {
+  python3 -c 'import json, sys
+value = json.loads(sys.argv[1])
+for key in sys.argv[2:]:
+    value = value[int(key)] if isinstance(value, list) else value[key]
+print(value)' "$@"
+}

@@ -29,10 +29,10 @@ EchoProbe::EchoProbe(host::Bus& bus) : bus_(bus) {
 
 EchoProbe::~EchoProbe() { bus_.unsubscribe(subscription_); }
 
-std::optional<diddy::engine_power_t> EchoProbe::ping(double x, std::chrono::milliseconds timeout) {
+std::optional<diddy::engine_power_t> EchoProbe::ping(double x, std::chrono::milliseconds timeout, int8_t action) {
     diddy::command_t ping{};
     ping.utime = next_ping_++;
-    ping.action = diddy::command_t::GOTO;
+    ping.action = action;
     ping.x = x;
     bus_.publish("TEST_PING", ping);
     std::unique_lock lock(mutex_);

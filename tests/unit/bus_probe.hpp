@@ -37,7 +37,8 @@ public:
     ~EchoProbe();
     // Sends a ping with this x and returns the pong, or nullopt after timeout.
     std::optional<diddy::engine_power_t> ping(double x = 0.0,
-                                              std::chrono::milliseconds timeout = std::chrono::milliseconds(2000));
+                                              std::chrono::milliseconds timeout = std::chrono::milliseconds(2000),
+                                              int8_t action = 1 /* command_t::GOTO */);
     // Sends raw bytes on a channel.
     void send_raw(const std::string& channel, const std::string& bytes);
 

@@ -1,6 +1,7 @@
 #include "bus_probe.hpp"
 #include "host_service.hpp"
 
+#include <diddy/command_t.hpp>
 #include <diddy/host_reply_t.hpp>
 #include <diddy/host_request_t.hpp>
 #include <diddy/host_status_t.hpp>
@@ -142,4 +143,22 @@ TEST_CASE_METHOD(ServiceFixture, "the status is published on every change and as
     CHECK(last.components[0].name == "echo");
     CHECK(last.components[0].state == int{diddy::component_status_t::ACTIVE});
     CHECK_THAT(last.components[0].path, Catch::EndsWith("echo_v1.so"));
+}
+
+TEST_CASE_METHOD(ServiceFixture, "a problem a component reports shows in its status until it clears it") {
+    REQUIRE(request("install", "", test_component("echo_v1").string())->ok);
+    EchoProbe probe(bus);
+    // Whether a status with this error arrives within a second.
+    auto status_shows = [&](const std::string& error) {
+        std::unique_lock lock(mutex);
+        return changed.wait_for(lock, std::chrono::seconds(1),
+                                [&] { return statuses.back().components.at(0).error == error; });
+    };
+    REQUIRE(probe.ping(0.0, std::chrono::milliseconds(2000), diddy::command_t::CANCEL));
+    CHECK(status_shows("asked to worry"));
+    std::unique_lock lock(mutex);
+    CHECK(statuses.back().components.at(0).state == int{diddy::component_status_t::ACTIVE});
+    lock.unlock();
+    REQUIRE(probe.ping(0.0, std::chrono::milliseconds(2000), diddy::command_t::APPEND));
+    CHECK(status_shows(""));
 }

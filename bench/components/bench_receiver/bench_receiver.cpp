@@ -1,6 +1,7 @@
 // bench_receiver: receives bench_sender's messages and records, for each, its seq, when it
-// was sent and its one-way latency. At stop it writes them all to its output file; diddy-bench computes
-// the percentiles and the losses from there, the same way for every scenario.
+// was sent and its one-way latency. At stop it writes them all to its output file;
+// diddy-bench computes the percentiles and the losses from there, the same way for every
+// scenario.
 //
 // Config (the section of its instance name):
 //   channel = "BENCH_HOP"   where to listen

@@ -1,0 +1,84 @@
+#include "pathfinder.hpp"
+
+namespace diddy::pathfinder {
+
+Pathfinder::Pathfinder(const PathfinderSettings& settings)
+    : settings_(settings),
+      estimator_(settings.estimator),
+      grouper_(settings.group_by_utime),
+      navigator_(settings.navigation),
+      route_(settings.arena, settings.max_route_waypoints),
+      stale_watch_(settings.stale_after_us) {}
+
+MeasurementOutcome Pathfinder::on_measurement(const Reading& reading, int64_t now_utime) {
+    MeasurementOutcome outcome;
+    const MeasurementCheck check = check_measurement(reading, settings_.limits);
+    if (!check.sample) {
+        ++rejected_measurements_;
+        outcome.rejection = check.rejection;
+        return outcome;
+    }
+    GroupingOutcome grouped = grouper_.add(*check.sample);
+    if (!grouped.rejection.empty()) {
+        ++rejected_measurements_;
+        outcome.rejection = grouped.rejection;
+        return outcome;
+    }
+    outcome.sensors_back = stale_watch_.observe(reading.utime, now_utime) == StaleWatch::Change::became_fresh;
+    for (const SensorGroup& group : grouped.ready) {
+        outcome.processed.push_back(process(group));
+    }
+    return outcome;
+}
+
+ProcessedGroup Pathfinder::process(const SensorGroup& group) {
+    estimator_.apply(group);
+    ProcessedGroup result;
+    result.decision = navigator_.decide(estimator_.estimate(), route_);
+    result.state.utime = group.utime;
+    result.state.estimate = estimator_.estimate();
+    result.state.movement_state = result.decision.movement_state;
+    result.state.destination = route_.destination();
+    return result;
+}
+
+CommandOutcome Pathfinder::on_command(const RouteCommand& command) { return route_.apply(command); }
+
+PhysicalState Pathfinder::stopped_state(int64_t utime) const {
+    PhysicalState state;
+    state.utime = utime;
+    state.estimate = estimator_.estimate();
+    state.movement_state = MovementState::stopped;
+    state.destination = route_.destination();
+    return state;
+}
+
+SavedState Pathfinder::save() const {
+    SavedState saved;
+    saved.estimate = estimator_.estimate();
+    saved.last_group_utime = grouper_.last_ready_utime();
+    saved.pending_group = grouper_.pending();
+    saved.route.assign(route_.waypoints().begin(), route_.waypoints().end());
+    saved.newest_measurement_utime = stale_watch_.newest_utime();
+    saved.rejected_measurements = rejected_measurements_;
+    return saved;
+}
+
+std::vector<std::string> Pathfinder::restore(const SavedState& saved) {
+    estimator_.restore(saved.estimate, saved.last_group_utime);
+    grouper_.restore(saved.last_group_utime, saved.pending_group);
+    stale_watch_.restore(saved.newest_measurement_utime);
+    rejected_measurements_ = saved.rejected_measurements;
+
+    std::vector<std::string> warnings;
+    route_ = Route(settings_.arena, settings_.max_route_waypoints);
+    for (const Waypoint& waypoint : saved.route) {
+        const CommandOutcome outcome = route_.apply({route_action::append, waypoint.x, waypoint.y});
+        if (!outcome.accepted) {
+            warnings.push_back("saved waypoint dropped: " + outcome.message);
+        }
+    }
+    return warnings;
+}
+
+}  // namespace diddy::pathfinder

@@ -1,0 +1,75 @@
+#pragma once
+// The route (the thesis's CommandHandler, with a queue instead of one destination): the
+// waypoints still to reach, in order, each checked against the arena before it is accepted.
+
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string>
+
+namespace diddy::pathfinder {
+
+// The actions of command_t (pathfinder_component.cpp checks they match).
+namespace route_action {
+inline constexpr int go_to = 1;   // replaces the route with one waypoint
+inline constexpr int append = 2;  // queues a waypoint
+inline constexpr int cancel = 3;  // clears the route: the robot brakes and stops
+}  // namespace route_action
+
+struct Waypoint {
+    double x = 0.0;  // m, east
+    double y = 0.0;  // m, north
+
+    bool operator==(const Waypoint&) const = default;
+};
+
+// Where the robot may be sent; bounds included.
+struct Arena {
+    double min_x = 0.0;
+    double min_y = 0.0;
+    double max_x = 10.0;
+    double max_y = 10.0;
+
+    // False for NaN and infinity too.
+    bool contains(double x, double y) const;
+    // "x [0, 10] y [0, 10]"
+    std::string describe() const;
+};
+
+struct RouteCommand {
+    int action = 0;  // one of route_action
+    double x = 0.0;
+    double y = 0.0;
+};
+
+struct CommandOutcome {
+    bool accepted = false;
+    std::string message;  // what was done, or exactly why not
+};
+
+class Route {
+public:
+    Route(const Arena& arena, std::size_t max_waypoints);
+
+    // GOTO, APPEND or CANCEL. A refused command leaves the route as it was.
+    CommandOutcome apply(const RouteCommand& command);
+
+    // The waypoint the robot is heading for; none when the route is empty.
+    std::optional<Waypoint> destination() const;
+    // Drops the destination once it is reached; the next waypoint becomes the destination.
+    void pop_destination();
+
+    const std::deque<Waypoint>& waypoints() const { return waypoints_; }
+    const Arena& arena() const { return arena_; }
+
+private:
+    std::optional<std::string> refusal(const char* action, double x, double y) const;
+    std::string size_text() const;
+
+    Arena arena_;
+    std::size_t max_waypoints_;
+    std::deque<Waypoint> waypoints_;
+};
+
+}  // namespace diddy::pathfinder

@@ -1,0 +1,107 @@
+#include "saved_state.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace diddy::pathfinder {
+
+namespace {
+
+constexpr const char* format_name = "diddy.pathfinder.state";
+constexpr int format_version = 1;
+
+using nlohmann::json;
+
+template <class T>
+json optional_json(const std::optional<T>& value) {
+    return value ? json(*value) : json(nullptr);
+}
+
+template <class T>
+std::optional<T> optional_from(const json& object, const char* key) {
+    const json& value = object.at(key);
+    if (value.is_null()) return std::nullopt;
+    return value.get<T>();
+}
+
+double finite(const json& object, const char* key) {
+    const double value = object.at(key).get<double>();
+    if (!std::isfinite(value)) {
+        throw std::runtime_error(std::string("'") + key + "' is not finite");
+    }
+    return value;
+}
+
+}  // namespace
+
+std::string to_json(const SavedState& state) {
+    json route = json::array();
+    for (const Waypoint& waypoint : state.route) {
+        route.push_back({waypoint.x, waypoint.y});
+    }
+    json pending = nullptr;
+    if (state.pending_group) {
+        pending = {{"utime", state.pending_group->utime},
+                   {"bearing_deg", optional_json(state.pending_group->bearing_deg)},
+                   {"acceleration_x_mps2", optional_json(state.pending_group->acceleration_x_mps2)}};
+    }
+    // nlohmann writes doubles with enough digits to read back the same bits.
+    const json document = {
+        {"format", format_name},
+        {"version", format_version},
+        {"estimate",
+         {{"x", state.estimate.x},
+          {"y", state.estimate.y},
+          {"bearing_deg", state.estimate.bearing_deg},
+          {"velocity_mps", state.estimate.velocity_mps},
+          {"acceleration_mps2", state.estimate.acceleration_mps2}}},
+        {"last_group_utime", optional_json(state.last_group_utime)},
+        {"pending_group", pending},
+        {"route", route},
+        {"newest_measurement_utime", optional_json(state.newest_measurement_utime)},
+        {"rejected_measurements", state.rejected_measurements},
+    };
+    return document.dump();
+}
+
+SavedState saved_state_from_json(const std::string& text) {
+    try {
+        const json document = json::parse(text);
+        if (document.value("format", std::string()) != format_name) {
+            throw std::runtime_error(std::string("not a pathfinder state (no \"format\": \"") + format_name + "\")");
+        }
+        const int version = document.at("version").get<int>();
+        if (version != format_version) {
+            throw std::runtime_error("state format version " + std::to_string(version) + ", this code reads " +
+                                     std::to_string(format_version));
+        }
+        SavedState state;
+        const json& estimate = document.at("estimate");
+        state.estimate.x = finite(estimate, "x");
+        state.estimate.y = finite(estimate, "y");
+        state.estimate.bearing_deg = finite(estimate, "bearing_deg");
+        state.estimate.velocity_mps = finite(estimate, "velocity_mps");
+        state.estimate.acceleration_mps2 = finite(estimate, "acceleration_mps2");
+        state.last_group_utime = optional_from<int64_t>(document, "last_group_utime");
+        const json& pending = document.at("pending_group");
+        if (!pending.is_null()) {
+            SensorGroup group;
+            group.utime = pending.at("utime").get<int64_t>();
+            group.bearing_deg = optional_from<double>(pending, "bearing_deg");
+            group.acceleration_x_mps2 = optional_from<double>(pending, "acceleration_x_mps2");
+            state.pending_group = group;
+        }
+        for (const json& waypoint : document.at("route")) {
+            state.route.push_back({waypoint.at(0).get<double>(), waypoint.at(1).get<double>()});
+        }
+        state.newest_measurement_utime = optional_from<int64_t>(document, "newest_measurement_utime");
+        state.rejected_measurements = document.at("rejected_measurements").get<int64_t>();
+        return state;
+    } catch (const json::exception& error) {
+        throw std::runtime_error(std::string("malformed pathfinder state: ") + error.what());
+    }
+}
+
+}  // namespace diddy::pathfinder

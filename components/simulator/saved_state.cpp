@@ -1,0 +1,48 @@
+#include "saved_state.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <stdexcept>
+
+namespace diddy::simulator {
+
+std::string to_json(const SavedState& state) {
+    const Pose& pose = state.robot.pose;
+    const nlohmann::json json = {
+        {"x", pose.x_m},
+        {"y", pose.y_m},
+        {"bearing_deg", pose.bearing_deg},
+        {"velocity", pose.velocity_mps},
+        {"angular_velocity_dps", pose.angular_velocity_dps},
+        {"acceleration_mps2", pose.acceleration_mps2},
+        {"left", state.robot.power.left_percent},
+        {"right", state.robot.power.right_percent},
+        {"step_index", state.robot.step_index},
+        {"sim_utime", state.sim_utime},
+        {"random_state", state.robot.random_state},
+    };
+    return json.dump();  // doubles round-trip exactly
+}
+
+SavedState saved_state_from_json(const std::string& text) {
+    try {
+        const nlohmann::json json = nlohmann::json::parse(text);
+        SavedState state;
+        Pose& pose = state.robot.pose;
+        pose.x_m = json.at("x").get<double>();
+        pose.y_m = json.at("y").get<double>();
+        pose.bearing_deg = json.at("bearing_deg").get<double>();
+        pose.velocity_mps = json.at("velocity").get<double>();
+        pose.angular_velocity_dps = json.at("angular_velocity_dps").get<double>();
+        pose.acceleration_mps2 = json.at("acceleration_mps2").get<double>();
+        state.robot.power = {json.at("left").get<int>(), json.at("right").get<int>()};
+        state.robot.step_index = json.at("step_index").get<int64_t>();
+        state.sim_utime = json.at("sim_utime").get<int64_t>();
+        state.robot.random_state = json.at("random_state").get<std::string>();
+        return state;
+    } catch (const nlohmann::json::exception& error) {
+        throw std::invalid_argument(std::string("saved simulator state is not usable: ") + error.what());
+    }
+}
+
+}  // namespace diddy::simulator

@@ -1,0 +1,41 @@
+#pragma once
+// Everything the simulator is configured with, as plain values with the defaults of the
+// thesis (settings_from_config.hpp reads them from the component's config table).
+
+#include "kinematics.hpp"
+#include "pose.hpp"
+#include "sensor_noise.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+
+namespace diddy::simulator {
+
+struct SimulatorSettings {
+    Pose start{1.0, 1.0, 90.0};               // start_x, start_y, start_bearing_deg
+    DynamicsParameters dynamics;
+    int64_t step_ms = 10;                     // one integration step
+    double sensor_rate_hz = 100.0;
+    Eigen::Vector3d earth_field_ut{0.0, 13.5, -50.0};  // [east, north, up]
+    NoiseParameters magnetometer;             // mag_noise_ut, mag_bias_ut, mag_dropout
+    NoiseParameters accelerometer;            // accel_noise_mps2, accel_bias_mps2, accel_dropout
+    uint64_t seed = 1;
+    double battery_volts = 12.0;
+    double temperature_c = 20.0;
+    int64_t start_utime = 1000000;            // sim time of the first step
+    double rate = 1.0;                        // sim seconds per wall second; 0 = lockstep
+    int64_t lockstep_timeout_ms = 100;
+    int64_t lockstep_poll_ms = 2;
+    std::string latency_report_path;          // "" = none
+
+    int64_t step_us() const { return step_ms * 1000; }
+    double step_s() const { return static_cast<double>(step_ms) / 1000.0; }
+    // A sample every round(1000 / rate / step_ms) steps, at least every step.
+    int64_t steps_per_sample() const;
+    // The battery once a second of sim time.
+    int64_t steps_per_battery() const;
+};
+
+}  // namespace diddy::simulator

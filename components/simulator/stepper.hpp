@@ -1,0 +1,85 @@
+#pragma once
+// When the true robot steps, and with which power: the simulator's time policy, free of the bus.
+//
+//   wall_clock  sim time off: a step per timer tick, stamped with the wall clock the caller passes.
+//   sim_time    sim time on, rate > 0: a step per timer tick, stamped with sim time.
+//   lockstep    sim time on, rate 0: after a step whose samples were published, wait for the
+//               engine power stamped with their utime, then step at once; a wait that lasts
+//               the timeout steps with the previous power. Steps with no sample do not wait.
+//
+// Outside lockstep the newest engine power is adopted whenever it arrives. Every step is
+// handed to the publish callback; integration always uses the fixed step, never a clock.
+
+#include "latency_recorder.hpp"
+#include "lockstep_gate.hpp"
+#include "saved_state.hpp"
+#include "simulated_robot.hpp"
+#include "simulator_settings.hpp"
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+
+namespace diddy::simulator {
+
+enum class TimeMode { wall_clock, sim_time, lockstep };
+
+TimeMode time_mode(bool clock_simulated, double rate);
+const char* to_string(TimeMode mode);
+
+struct PowerOutcome {
+    bool clamped = false;  // a side was outside -100..100
+    bool adopted = false;  // the robot drives with it now (lockstep: it was the awaited one)
+};
+
+class Stepper {
+public:
+    using SteadyTime = std::chrono::steady_clock::time_point;
+    using SteadyNow = std::function<SteadyTime()>;
+    using Publish = std::function<void(const StepOutput&)>;
+
+    // In lockstep, at most this many steps without samples run in one call; poll() goes on.
+    static constexpr int max_steps_per_call = 1000;
+
+    Stepper(const SimulatorSettings& settings, TimeMode mode, Publish publish,
+            SteadyNow steady_now = [] { return std::chrono::steady_clock::now(); });
+
+    // The first step, from on_start: the current state, or one step on after restore().
+    void start(int64_t wall_utime = 0);
+    // wall_clock and sim_time: the step timer fired.
+    void tick(int64_t wall_utime = 0);
+    // lockstep: the poll timer fired; ends a timed-out wait, or goes on with a long run of steps.
+    void poll();
+    PowerOutcome on_engine_power(int64_t utime, int left_percent, int right_percent);
+
+    TimeMode mode() const { return mode_; }
+    bool waiting() const { return gate_.waiting(); }
+    int64_t sim_utime() const { return sim_utime_; }
+    const SimulatedRobot& robot() const { return robot_; }
+    uint64_t clamped_powers() const { return clamped_powers_; }
+    uint64_t lockstep_timeouts() const { return gate_.timeouts(); }
+    uint64_t ignored_powers() const { return gate_.ignored_powers(); }
+    LatencySummary latency() const { return latency_.summary(); }
+
+    SavedState state() const { return {robot_.state(), sim_utime_}; }
+    // Before start(): carry on from a reloaded simulator's state.
+    void restore(const SavedState& state);
+
+private:
+    void advance();
+    void publish_current(int64_t wall_utime);
+    void run_until_wait();
+
+    SimulatorSettings settings_;
+    TimeMode mode_;
+    Publish publish_;
+    SteadyNow steady_now_;
+    SimulatedRobot robot_;
+    LockstepGate gate_;
+    LatencyRecorder latency_;
+    int64_t sim_utime_;
+    uint64_t clamped_powers_ = 0;
+    bool resumed_ = false;
+};
+
+}  // namespace diddy::simulator

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Bad input over the bus: a destination outside the arena is refused and the robot keeps
+# its route; stale sensors stop the robot and the pathfinder says why in its status.
+source "$(dirname "$0")/lib.sh"
+
+sim_config "$WORK/fast.toml" 10.0
+start_host bad --config "$WORK/fast.toml"
+expect_refusal "a NaN destination is refused by diddy-ctl" 2 "give finite coordinates" ctl goto nan 1.0
+ctl goto 3.0 3.0 >/dev/null
+expect_refusal "a destination outside the arena is not taken" 1 "no pathfinder took" ctl goto 50 50 --wait --within 5
+grep -q "50" "$WORK/bad.log" || fail "the pathfinder logged no reason for refusing (50, 50)"
+trace_start "$WORK/kept.csv"
+sleep 0.5
+trace_stop
+awk -F, '$1 == "DIDDY_PHYSICAL_STATE" { last = $0 } END { split(last, f, ","); exit !(f[8] == 1) }' "$WORK/kept.csv" ||
+  fail "the robot lost its route to (3, 3)"
+echo "ok - the robot keeps its route to (3, 3)"
+
+ctl stop magnetometer >/dev/null
+ctl stop accelerometer >/dev/null
+for _ in $(seq 30); do
+  ctl list | grep -q "pathfinder: no measurement for" && break
+  sleep 0.2
+done
+expect_output "a stale sensor shows in the pathfinder's status" "pathfinder: no measurement for [0-9]+ ms" ctl list
+expect_state bad pathfinder ACTIVE
+trace_start "$WORK/stale.csv"
+sleep 0.5
+trace_stop
+awk -F, '$1 == "DIDDY_ENGINE_POWER" { last = $3 "," $4 } END { exit !(last == "0,0") }' "$WORK/stale.csv" ||
+  fail "the engines were not stopped with stale sensors"
+echo "ok - stale sensors stop the engines"
+ctl start magnetometer >/dev/null
+ctl start accelerometer >/dev/null
+for _ in $(seq 30); do
+  ctl list | grep -q "pathfinder: no measurement" || break
+  sleep 0.2
+done
+! ctl list | grep -q "pathfinder: no measurement" || fail "the problem stayed after the sensors came back"
+echo "ok - the problem clears when the sensors come back"

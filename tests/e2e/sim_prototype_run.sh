@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# The thesis's prototype run in lockstep: from (1, 1) facing east to (2.5, 3.5). The robot
+# turns left first, arrives within the 0.10 m margin (true position), and a second run from
+# the same config gives the same trajectory, bit for bit.
+source "$(dirname "$0")/lib.sh"
+
+sim_config "$WORK/lockstep.toml" 0.0
+
+run_once() {  # run_once NAME: one whole run, traced into $WORK/NAME.csv, result in $WORK/NAME.json
+  start_host "$1" --config "$WORK/lockstep.toml"
+  trace_start "$WORK/$1.csv"
+  ctl --json goto 2.5 3.5 --wait --within 60 >"$WORK/$1.json" || fail "$1: the robot did not arrive: $(cat "$WORK/$1.json")"
+  trace_stop
+  kill -TERM "$(eval echo "\$PID_$1")"
+  wait "$(eval echo "\$PID_$1")" || fail "$1: the host did not exit 0"
+}
+
+run_once first
+result=$(cat "$WORK/first.json")
+for axis in 0 1; do
+  true_value=$(json_field "$result" truth $([ $axis -eq 0 ] && echo x || echo y))
+  target=$([ $axis -eq 0 ] && echo 2.5 || echo 3.5)
+  python3 -c "import sys; sys.exit(0 if abs($true_value - $target) <= 0.10 else 1)" ||
+    fail "the true robot stopped at $true_value on axis $axis, more than 0.10 m from $target"
+done
+echo "ok - the true robot stopped within 0.10 m of (2.5, 3.5): $(json_field "$result" truth_distance_m) m away"
+
+first_move=$(awk -F, '$1 == "DIDDY_PHYSICAL_STATE" && $7 != 0 { print $7; exit }' "$WORK/first.csv")
+[ "$first_move" = 3 ] || fail "the first movement state was $first_move, expected ROTATE_LEFT (3)"
+bearing_later=$(awk -F, '$1 == "DIDDY_GROUND_TRUTH" { n++; if (n == 100) { print $5; exit } }' "$WORK/first.csv")
+python3 -c "import sys; sys.exit(0 if $bearing_later < 90.0 else 1)" || fail "the true bearing went from 90 to $bearing_later: not left"
+echo "ok - the robot turns left first (true bearing 90 -> $bearing_later after 1 s)"
+
+grep -q "^DIDDY_ENGINE_POWER" "$WORK/first.csv" || fail "no engine power in the trace"
+run_once second
+truth() { grep '^DIDDY_GROUND_TRUTH' "$1" | sort -t, -k2,2n -u; }
+[ "$(truth "$WORK/first.csv" | wc -l)" -gt 1000 ] || fail "the trace is too short to compare"
+diff <(truth "$WORK/first.csv") <(truth "$WORK/second.csv") >/dev/null ||
+  fail "two lockstep runs gave different trajectories"
+echo "ok - two lockstep runs give the same true trajectory, bit for bit ($(truth "$WORK/first.csv" | wc -l) poses)"
