@@ -1,8 +1,13 @@
 add_executable(diddy-host diddy-host/main.cpp)
 target_link_libraries(diddy-host PRIVATE diddy::host_core CLI11::CLI11)
 
-add_executable(diddy-ctl diddy-ctl/main.cpp diddy-ctl/host_client.cpp diddy-ctl/output.cpp diddy-ctl/route_commands.cpp)
-target_link_libraries(diddy-ctl PRIVATE diddy::host_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The client side of the host protocol: diddy-ctl and the benchmarks use it.
+add_library(diddy_host_client STATIC diddy-ctl/host_client.cpp)
+target_include_directories(diddy_host_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/diddy-ctl)
+target_link_libraries(diddy_host_client PUBLIC diddy::host_core)
+
+add_executable(diddy-ctl diddy-ctl/main.cpp diddy-ctl/output.cpp diddy-ctl/route_commands.cpp)
+target_link_libraries(diddy-ctl PRIVATE diddy_host_client CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # diddy-spy: lcm-spy with the diddy types, started the way that works on Debian 12's Java 17.
 configure_file(diddy-spy/diddy-spy.in ${CMAKE_BINARY_DIR}/bin/diddy-spy @ONLY

@@ -13,9 +13,8 @@ add_executable(diddy-bench
   diddy-bench/process_usage.cpp
   diddy-bench/raw_lcm_hop.cpp
   diddy-bench/reload_scenario.cpp
-  diddy-bench/results_report.cpp
-  ${PROJECT_SOURCE_DIR}/apps/diddy-ctl/host_client.cpp)
-target_include_directories(diddy-bench PRIVATE common ${PROJECT_SOURCE_DIR}/apps/diddy-ctl)
-target_link_libraries(diddy-bench PRIVATE diddy::host_core CLI11::CLI11)
+  diddy-bench/results_report.cpp)
+target_include_directories(diddy-bench PRIVATE common)
+target_link_libraries(diddy-bench PRIVATE diddy_host_client CLI11::CLI11)
 # Building diddy-bench builds everything it runs.
 add_dependencies(diddy-bench diddy-host command_log bench_sender bench_receiver)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iomanip>
 #include <sstream>
 
 namespace diddy::host {
@@ -14,8 +15,7 @@ namespace {
 std::string milliseconds_since(std::chrono::steady_clock::time_point start) {
     const auto elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start);
     std::ostringstream text;
-    text.precision(3);
-    text << elapsed.count() << " ms";
+    text << std::fixed << std::setprecision(2) << elapsed.count() << " ms";
     return text.str();
 }
 

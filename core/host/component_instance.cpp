@@ -75,6 +75,12 @@ Result ComponentInstance::start() {
         // The host stops a component whose handler threw; it decides on its own thread.
         on_failure_(name_, "a handler threw: " + what);
     });
+    executor_->set_drop_handler([this](uint64_t dropped) {
+        if (worth_logging(dropped)) {
+            logger_->warn("its queue is full ({} messages waiting): dropped the oldest message, {} so far; the "
+                          "component is slower than its input", settings_.queue_limit, dropped);
+        }
+    });
     executor_->start();
     // on_start runs on the component's own thread, so no handler runs beside it.
     auto done = std::make_shared<std::promise<Result>>();

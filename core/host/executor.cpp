@@ -14,6 +14,11 @@ void Executor::set_error_handler(ErrorHandler handler) {
     on_error_ = std::move(handler);
 }
 
+void Executor::set_drop_handler(DropHandler handler) {
+    std::lock_guard lock(mutex_);
+    on_drop_ = std::move(handler);
+}
+
 void Executor::start() {
     std::lock_guard lock(mutex_);
     if (running_ || !finished_) {
@@ -26,6 +31,8 @@ void Executor::start() {
 }
 
 void Executor::post(Task task) {
+    uint64_t dropped_now = 0;
+    DropHandler on_drop;
     {
         std::lock_guard lock(mutex_);
         if (!running_) {
@@ -33,11 +40,15 @@ void Executor::post(Task task) {
         }
         if (tasks_.size() >= queue_limit_) {
             tasks_.pop_front();
-            ++dropped_;
+            dropped_now = ++dropped_;
+            on_drop = on_drop_;
         }
         tasks_.push_back(std::move(task));
     }
     wake_.notify_one();
+    if (dropped_now != 0 && on_drop) {
+        on_drop(dropped_now);
+    }
 }
 
 void Executor::every(std::chrono::microseconds period, Task tick) {
@@ -87,27 +98,26 @@ void Executor::run() {
     std::unique_lock lock(mutex_);
     while (running_) {
         Task task;
-        if (!tasks_.empty()) {
-            task = std::move(tasks_.front());
-            tasks_.pop_front();
-        } else {
-            auto due = std::min_element(timers_.begin(), timers_.end(),
-                                        [](const Timer& a, const Timer& b) { return a.next < b.next; });
-            if (due == timers_.end()) {
-                wake_.wait(lock);
-                continue;
-            }
-            const auto now = std::chrono::steady_clock::now();
-            if (due->next > now) {
-                wake_.wait_until(lock, due->next);
-                continue;
-            }
+        const auto now = std::chrono::steady_clock::now();
+        auto due = std::min_element(timers_.begin(), timers_.end(),
+                                    [](const Timer& a, const Timer& b) { return a.next < b.next; });
+        if (due != timers_.end() && due->next <= now) {
+            // A due timer goes before queued messages, so a busy queue never starves it.
             // Keep the phase; after a long stall skip the missed ticks instead of bursting.
             due->next += due->period;
             if (due->next < now) {
                 due->next = now + due->period;
             }
             task = due->tick;
+        } else if (!tasks_.empty()) {
+            task = std::move(tasks_.front());
+            tasks_.pop_front();
+        } else if (due != timers_.end()) {
+            wake_.wait_until(lock, due->next);
+            continue;
+        } else {
+            wake_.wait(lock);
+            continue;
         }
         lock.unlock();
         try {

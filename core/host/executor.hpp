@@ -21,6 +21,8 @@ public:
     using Task = std::function<void()>;
     // Called on the executor's thread when a task throws; the executor keeps running.
     using ErrorHandler = std::function<void(const std::string& what)>;
+    // Called on the posting thread when a full queue drops its oldest task, with the count so far.
+    using DropHandler = std::function<void(uint64_t dropped)>;
 
     // queue_limit bounds the tasks waiting; past it the oldest is dropped and counted.
     explicit Executor(std::size_t queue_limit = 10000);
@@ -29,6 +31,7 @@ public:
     Executor& operator=(const Executor&) = delete;
 
     void set_error_handler(ErrorHandler handler);
+    void set_drop_handler(DropHandler handler);
 
     void start();
     // Queues a task. Ignored when the executor is not running.
@@ -59,6 +62,7 @@ private:
     std::deque<Task> tasks_;
     std::vector<Timer> timers_;
     ErrorHandler on_error_;
+    DropHandler on_drop_;
     bool running_ = false;
     bool finished_ = true;  // the thread has left run()
     std::condition_variable finished_changed_;

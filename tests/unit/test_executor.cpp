@@ -109,3 +109,40 @@ TEST_CASE("a full queue drops its oldest task and counts it") {
     done.get_future().wait();
     CHECK(ran == 2);  // of the five, the last two
 }
+
+TEST_CASE("a due timer runs even while tasks keep arriving") {
+    Executor executor;
+    executor.start();
+    std::atomic<int> ticks{0};
+    std::atomic<bool> flooding{true};
+    executor.every(5ms, [&] { ++ticks; });
+    std::function<void()> busy = [&] {
+        std::this_thread::sleep_for(1ms);
+        if (flooding) executor.post(busy);  // the queue never empties
+    };
+    executor.post(busy);
+    executor.post(busy);
+    std::this_thread::sleep_for(200ms);
+    flooding = false;
+    REQUIRE(executor.stop());
+    CHECK(ticks >= 5);
+}
+
+TEST_CASE("a dropped task is reported to the drop handler") {
+    Executor executor(1);
+    std::atomic<uint64_t> reported{0};
+    executor.set_drop_handler([&](uint64_t dropped) { reported = dropped; });
+    executor.start();
+    std::promise<void> release;
+    auto released = release.get_future().share();
+    std::promise<void> blocking;
+    executor.post([&] {
+        blocking.set_value();
+        released.wait();
+    });
+    blocking.get_future().wait();
+    executor.post([] {});
+    executor.post([] {});
+    CHECK(reported == 1);
+    release.set_value();
+}
