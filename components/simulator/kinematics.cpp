@@ -43,7 +43,8 @@ double approach_speed(double speed_mps, double target_mps, const DynamicsParamet
     if (speed_mps == target_mps) {
         return speed_mps;
     }
-    const bool speeding_up = (speed_mps >= 0.0 && target_mps > speed_mps) || (speed_mps <= 0.0 && target_mps < speed_mps);
+    const bool speeding_up =
+        (speed_mps >= 0.0 && target_mps > speed_mps) || (speed_mps <= 0.0 && target_mps < speed_mps);
     const double change = (speeding_up ? dynamics.acceleration_mps2 : dynamics.braking_mps2) * dt_s;
     if (target_mps > speed_mps) {
         const double next = std::min(speed_mps + change, target_mps);

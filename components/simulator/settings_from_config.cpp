@@ -39,7 +39,8 @@ public:
         noise.stddev = number(prefix + "_noise_" + unit, 0.0);
         noise.bias = vector(prefix + "_bias_" + unit, Eigen::Vector3d::Zero());
         noise.dropout = number(prefix + "_dropout", 0.0);
-        require(noise.stddev >= 0.0, prefix + "_noise_" + unit, noise.stddev, "must be 0 or more (a standard deviation)");
+        require(noise.stddev >= 0.0, prefix + "_noise_" + unit, noise.stddev,
+                "must be 0 or more (a standard deviation)");
         require(noise.dropout >= 0.0 && noise.dropout < 1.0, prefix + "_dropout", noise.dropout,
                 "must be a probability from 0 up to, not including, 1");
         return noise;
@@ -53,7 +54,8 @@ const char* const known_keys[] = {
     "start_x", "start_y", "start_bearing_deg", "acceleration_mps2", "braking_mps2", "top_speed_mps",
     "rotation_dps", "track_width_m", "step_ms", "sensor_rate_hz", "earth_field_ut", "mag_noise_ut",
     "mag_bias_ut", "mag_dropout", "accel_noise_mps2", "accel_bias_mps2", "accel_dropout", "seed",
-    "battery_volts", "start_utime", "rate", "lockstep_timeout_ms", "lockstep_poll_ms", "latency_report_path",
+    "battery_volts", "temperature_c", "start_utime", "rate", "lockstep_timeout_ms", "lockstep_poll_ms",
+    "latency_report_path",
 };
 
 }  // namespace
@@ -86,7 +88,8 @@ SimulatorSettings settings_from_config(const diddy::Config& config) {
     dynamics.top_speed_mps = read.number("top_speed_mps", dynamics.top_speed_mps);
     dynamics.rotation_dps = read.number("rotation_dps", dynamics.rotation_dps);
     dynamics.track_width_m = read.number("track_width_m", dynamics.track_width_m);
-    read.require(dynamics.acceleration_mps2 > 0.0, "acceleration_mps2", dynamics.acceleration_mps2, "must be more than 0");
+    read.require(dynamics.acceleration_mps2 > 0.0, "acceleration_mps2", dynamics.acceleration_mps2,
+                 "must be more than 0");
     read.require(dynamics.braking_mps2 > 0.0, "braking_mps2", dynamics.braking_mps2,
                  "must be more than 0 (a magnitude: the thesis's -0.04 is braking_mps2 = 0.04)");
     read.require(dynamics.top_speed_mps >= 0.0, "top_speed_mps", dynamics.top_speed_mps, "must be 0 or more");
@@ -105,13 +108,16 @@ SimulatorSettings settings_from_config(const diddy::Config& config) {
     settings.accelerometer = read.noise("accel", "mps2");
     settings.seed = static_cast<uint64_t>(read.integer("seed", static_cast<int64_t>(settings.seed)));
     settings.battery_volts = read.number("battery_volts", settings.battery_volts);
+    settings.temperature_c = read.number("temperature_c", settings.temperature_c);
 
     settings.start_utime = read.integer("start_utime", settings.start_utime);
     read.require(settings.start_utime >= 0, "start_utime", settings.start_utime, "must be 0 or more");
     settings.rate = read.number("rate", settings.rate);
-    read.require(settings.rate >= 0.0, "rate", settings.rate, "must be 0 (lockstep) or more (sim seconds per wall second)");
+    read.require(settings.rate >= 0.0, "rate", settings.rate,
+                 "must be 0 (lockstep) or more (sim seconds per wall second)");
     settings.lockstep_timeout_ms = read.integer("lockstep_timeout_ms", settings.lockstep_timeout_ms);
-    read.require(settings.lockstep_timeout_ms > 0, "lockstep_timeout_ms", settings.lockstep_timeout_ms, "must be 1 or more");
+    read.require(settings.lockstep_timeout_ms > 0, "lockstep_timeout_ms", settings.lockstep_timeout_ms,
+                 "must be 1 or more");
     settings.lockstep_poll_ms = read.integer("lockstep_poll_ms", settings.lockstep_poll_ms);
     read.require(settings.lockstep_poll_ms > 0, "lockstep_poll_ms", settings.lockstep_poll_ms, "must be 1 or more");
     settings.latency_report_path = read.text("latency_report_path", settings.latency_report_path);

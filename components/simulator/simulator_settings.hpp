@@ -23,7 +23,7 @@ struct SimulatorSettings {
     NoiseParameters accelerometer;            // accel_noise_mps2, accel_bias_mps2, accel_dropout
     uint64_t seed = 1;
     double battery_volts = 12.0;
-    double temperature_c = 20.0;
+    double temperature_c = 20.0;             // the magnetometer chip's, in DIDDY_RAW_MAG
     int64_t start_utime = 1000000;            // sim time of the first step
     double rate = 1.0;                        // sim seconds per wall second; 0 = lockstep
     int64_t lockstep_timeout_ms = 100;

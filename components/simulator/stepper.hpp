@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <optional>
 
 namespace diddy::simulator {
 
@@ -54,6 +55,7 @@ public:
 
     TimeMode mode() const { return mode_; }
     bool waiting() const { return gate_.waiting(); }
+    std::optional<int64_t> awaited_utime() const { return gate_.awaited_utime(); }
     int64_t sim_utime() const { return sim_utime_; }
     const SimulatedRobot& robot() const { return robot_; }
     uint64_t clamped_powers() const { return clamped_powers_; }

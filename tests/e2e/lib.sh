@@ -78,9 +78,10 @@ sim_config() {
   cat >"$file" <<TOML
 [host]
 sim_time = true
-load = ["$DIDDY_COMPONENTS/simulator.so", "$DIDDY_COMPONENTS/magnetometer.so",
-        "$DIDDY_COMPONENTS/accelerometer.so", "$DIDDY_COMPONENTS/pathfinder.so",
-        "$DIDDY_COMPONENTS/robot.so"]
+# The simulator last: its first step goes out when the others already listen.
+load = ["$DIDDY_COMPONENTS/magnetometer.so", "$DIDDY_COMPONENTS/accelerometer.so",
+        "$DIDDY_COMPONENTS/pathfinder.so", "$DIDDY_COMPONENTS/robot.so",
+        "$DIDDY_COMPONENTS/simulator.so"]
 [simulator]
 rate = $rate
 start_x = 1.0

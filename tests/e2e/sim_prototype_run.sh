@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The thesis's prototype run in lockstep: from (1, 1) facing east to (2.5, 3.5). The robot
 # turns left first, arrives within the 0.10 m margin (true position), and a second run from
-# the same config gives the same trajectory, bit for bit.
+# the same config gives the same trajectory, bit for bit. (In lockstep sim time runs as fast
+# as the loop goes until the goto arrives, so the runs are compared from the robot's first
+# move on, in time since that move.)
 source "$(dirname "$0")/lib.sh"
 
 sim_config "$WORK/lockstep.toml" 0.0
@@ -33,7 +35,11 @@ echo "ok - the robot turns left first (true bearing 90 -> $bearing_later after 1
 
 grep -q "^DIDDY_ENGINE_POWER" "$WORK/first.csv" || fail "no engine power in the trace"
 run_once second
-truth() { grep '^DIDDY_GROUND_TRUTH' "$1" | sort -t, -k2,2n -u; }
+# The true poses from the first move on: utime since the move, x, y, bearing, velocity.
+truth() {
+  grep '^DIDDY_GROUND_TRUTH' "$1" | sort -t, -k2,2n -u |
+    awk -F, '!start && ($5 != 90 || $6 != 0) { start = $2 } start { print $2 - start "," $3 "," $4 "," $5 "," $6 }'
+}
 [ "$(truth "$WORK/first.csv" | wc -l)" -gt 1000 ] || fail "the trace is too short to compare"
 diff <(truth "$WORK/first.csv") <(truth "$WORK/second.csv") >/dev/null ||
   fail "two lockstep runs gave different trajectories"

@@ -1,0 +1,208 @@
+// simulator: the true robot, which the estimator never sees (thesis 7.1-7.3.3 and 8.1.7).
+// It drives with the engine power on DIDDY_ENGINE_POWER and publishes what the sensors on it
+// measure (DIDDY_RAW_MAG, DIDDY_RAW_ACCEL), its true pose (DIDDY_GROUND_TRUTH), the battery
+// (DIDDY_BATTERY, once a second of sim time) and, with sim time on, the time (DIDDY_CLOCK).
+// The logic lives in simulator_logic (stepper.hpp says when it steps); this file is the bus.
+//
+// Config ([simulator]), every key optional:
+//   start_x = 1.0, start_y = 1.0, start_bearing_deg = 90.0     the start pose (m, compass degrees)
+//   acceleration_mps2 = 0.01, braking_mps2 = 0.04, top_speed_mps = 0.08, rotation_dps = 23.0
+//   track_width_m = 0.2          differential drive, for powers other than the thesis's four
+//   step_ms = 10                 the fixed integration step
+//   sensor_rate_hz = 100.0       a sample every round(1000 / rate / step_ms) steps
+//   earth_field_ut = [0.0, 13.5, -50.0]                         [east, north, up]
+//   mag_noise_ut = 0.0, mag_bias_ut = [0, 0, 0], mag_dropout = 0.0
+//   accel_noise_mps2 = 0.0, accel_bias_mps2 = [0, 0, 0], accel_dropout = 0.0
+//   seed = 1                     the one generator behind every noise and dropout
+//   battery_volts = 12.0, temperature_c = 20.0                 DIDDY_BATTERY, DIDDY_RAW_MAG's temperature
+//   start_utime = 1000000        sim time of the first step (sim time on)
+//   rate = 1.0                   sim seconds per wall second; 0 = lockstep (sim time on)
+//   lockstep_timeout_ms = 100, lockstep_poll_ms = 2
+//   latency_report_path = ""     where on_stop writes the latency report as JSON
+
+#include "settings_from_config.hpp"
+#include "stepper.hpp"
+
+#include <diddy/battery_t.hpp>
+#include <diddy/channels.hpp>
+#include <diddy/engine_power_t.hpp>
+#include <diddy/ground_truth_t.hpp>
+#include <diddy/raw_accelerometer_t.hpp>
+#include <diddy/raw_magnetometer_t.hpp>
+#include <diddy/register_component.hpp>
+#include <diddy/sim_clock_t.hpp>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+namespace {
+
+using diddy::simulator::StepOutput;
+using diddy::simulator::Stepper;
+using diddy::simulator::TimeMode;
+
+bool first_or_every(uint64_t count, uint64_t every) { return count == 1 || count % every == 0; }
+
+class Simulator final : public diddy::Component {
+public:
+    explicit Simulator(diddy::Context& context)
+        : Component(context),
+          settings_(diddy::simulator::settings_from_config(config())),
+          stepper_(settings_, diddy::simulator::time_mode(context.clock().simulated(), settings_.rate),
+                   [this](const StepOutput& step) { publish(step); }) {
+        for (const std::string& key : diddy::simulator::unknown_keys(config())) {
+            log().warn("config [{}] {}: not a simulator key, ignored (a typo?)", config().section(), key);
+        }
+    }
+
+    diddy::Result on_start() override {
+        context().subscribe<diddy::engine_power_t>(
+            diddy::channel::engine_power, [this](const diddy::engine_power_t& power) { on_engine_power(power); });
+        const std::chrono::microseconds step(settings_.step_us());
+        switch (stepper_.mode()) {
+            case TimeMode::wall_clock:
+                context().every(step, [this] { stepper_.tick(context().clock().now_utime()); });
+                break;
+            case TimeMode::sim_time:
+                context().every(std::chrono::microseconds(std::max<int64_t>(
+                                    1, std::llround(static_cast<double>(settings_.step_us()) / settings_.rate))),
+                                [this] { stepper_.tick(); });
+                break;
+            case TimeMode::lockstep:
+                context().every(std::chrono::milliseconds(settings_.lockstep_poll_ms), [this] { poll(); });
+                break;
+        }
+        if (started_before_) {
+            stepper_.restore(stepper_.state());  // started again after a stop: go on from the last step
+        }
+        started_before_ = true;
+        stepper_.start(context().clock().now_utime());
+        const auto& pose = stepper_.robot().pose();
+        return diddy::Result::success(
+            fmt::format("{}, step {} ms, a sample every {} steps, at ({:.2f}, {:.2f}) facing {:.1f}",
+                        diddy::simulator::to_string(stepper_.mode()), settings_.step_ms,
+                        settings_.steps_per_sample(), pose.x_m, pose.y_m, pose.bearing_deg));
+    }
+
+    diddy::Result on_stop() override {
+        const auto latency = stepper_.latency();
+        log().info("sensor-to-actuator latency: {} samples answered, p50 {} us, p99 {} us, max {} us", latency.count,
+                   latency.p50_us, latency.p99_us, latency.max_us);
+        log().info("lockstep timeouts {}, clamped engine powers {}, ignored engine powers {}",
+                   stepper_.lockstep_timeouts(), stepper_.clamped_powers(), stepper_.ignored_powers());
+        if (!settings_.latency_report_path.empty()) {
+            write_latency_report(latency);
+        }
+        return diddy::Result::success();
+    }
+
+    std::optional<std::string> save_state() override { return diddy::simulator::to_json(stepper_.state()); }
+
+    diddy::Result restore_state(const std::string& saved) override {
+        try {
+            stepper_.restore(diddy::simulator::saved_state_from_json(saved));
+            started_before_ = false;
+        } catch (const std::invalid_argument& error) {
+            return diddy::Result::failure(error.what());
+        }
+        return diddy::Result::success();
+    }
+
+private:
+    void publish(const StepOutput& step) {
+        if (stepper_.mode() != TimeMode::wall_clock) {
+            diddy::sim_clock_t clock;
+            clock.utime = step.utime;
+            clock.rate = settings_.rate;
+            context().publish(diddy::channel::clock, clock);
+        }
+        if (step.magnetic_field_ut) {
+            diddy::raw_magnetometer_t raw;
+            raw.utime = step.utime;
+            raw.sensor = "sim_mag";
+            std::copy(step.magnetic_field_ut->begin(), step.magnetic_field_ut->end(), raw.field_ut);
+            raw.temperature_c = settings_.temperature_c;
+            context().publish(diddy::channel::raw_magnetometer, raw);
+        }
+        if (step.acceleration_mps2) {
+            diddy::raw_accelerometer_t raw;
+            raw.utime = step.utime;
+            raw.sensor = "sim_accel";
+            std::copy(step.acceleration_mps2->begin(), step.acceleration_mps2->end(), raw.accel_mps2);
+            context().publish(diddy::channel::raw_accelerometer, raw);
+        }
+        diddy::ground_truth_t truth;
+        truth.utime = step.utime;
+        truth.x = step.pose.x_m;
+        truth.y = step.pose.y_m;
+        truth.bearing_deg = step.pose.bearing_deg;
+        truth.velocity = step.pose.velocity_mps;
+        truth.angular_velocity_dps = step.pose.angular_velocity_dps;
+        context().publish(diddy::channel::ground_truth, truth);
+        if (step.battery_due) {
+            diddy::battery_t battery;
+            battery.utime = step.utime;
+            battery.source = "sim";
+            battery.volts = settings_.battery_volts;
+            context().publish(diddy::channel::battery, battery);
+        }
+    }
+
+    void on_engine_power(const diddy::engine_power_t& power) {
+        const auto outcome = stepper_.on_engine_power(power.utime, power.left, power.right);
+        if (outcome.clamped && first_or_every(stepper_.clamped_powers(), 1000)) {
+            log().warn("engine power ({}, {}) at utime {} is outside -100..100: clamped; {} clamped so far", power.left,
+                       power.right, power.utime, stepper_.clamped_powers());
+        }
+        if (outcome.adopted && problem_shown_) {
+            context().report_problem("");
+            problem_shown_ = false;
+        }
+    }
+
+    void poll() {
+        const auto awaited = stepper_.awaited_utime();
+        const uint64_t timeouts_before = stepper_.lockstep_timeouts();
+        stepper_.poll();
+        const uint64_t timeouts = stepper_.lockstep_timeouts();
+        if (timeouts == timeouts_before || !first_or_every(timeouts, 100)) {
+            return;
+        }
+        const std::string problem =
+            fmt::format("lockstep: no DIDDY_ENGINE_POWER with utime {} within {} ms; stepped with the previous power "
+                        "({} timeouts so far): is the robot component running?",
+                        awaited.value_or(0), settings_.lockstep_timeout_ms, timeouts);
+        log().warn("{}", problem);
+        context().report_problem(problem);
+        problem_shown_ = true;
+    }
+
+    void write_latency_report(const diddy::simulator::LatencySummary& latency) {
+        std::ofstream file(settings_.latency_report_path, std::ios::trunc);
+        file << diddy::simulator::latency_report_json(latency, stepper_.lockstep_timeouts(), stepper_.clamped_powers());
+        file.close();
+        if (!file) {
+            log().error("cannot write the latency report to {}: {}; check latency_report_path in [{}]",
+                        settings_.latency_report_path, std::strerror(errno), config().section());
+        } else {
+            log().info("latency report written to {}", settings_.latency_report_path);
+        }
+    }
+
+    const diddy::simulator::SimulatorSettings settings_;
+    Stepper stepper_;
+    bool started_before_ = false;
+    bool problem_shown_ = false;
+};
+
+}  // namespace
+
+DIDDY_REGISTER_COMPONENT(Simulator, "simulator", "1.0.0")

@@ -1,0 +1,16 @@
+# The simulator's logic, tested without a bus: kinematics, sensor models, noise, the stepper.
+include(Catch)
+add_executable(simulator_tests
+  main.cpp
+  test_kinematics.cpp
+  test_magnetometer_model.cpp
+  test_accelerometer_model.cpp
+  test_sensor_noise.cpp
+  test_stepper.cpp
+  test_latency_recorder.cpp
+  test_saved_state.cpp
+  test_settings.cpp
+  # The config reader is compiled into the component; the tests build it too.
+  ${PROJECT_SOURCE_DIR}/components/simulator/settings_from_config.cpp)
+target_link_libraries(simulator_tests PRIVATE simulator_logic diddy::sdk nlohmann_json::nlohmann_json Catch2::Catch2)
+catch_discover_tests(simulator_tests TEST_PREFIX "simulator: ")
