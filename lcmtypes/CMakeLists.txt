@@ -33,6 +33,10 @@ add_custom_target(diddy_lcmtypes_generated ALL
 add_library(diddy_lcmtypes_cpp INTERFACE)
 add_dependencies(diddy_lcmtypes_cpp diddy_lcmtypes_generated)
 target_include_directories(diddy_lcmtypes_cpp INTERFACE ${out}/cpp ${LCM_INCLUDE_DIR})
+# LCM 1.3.1's lcm_coretypes.h decodes a double by writing it through an int64_t pointer.
+# Under strict aliasing g++ -O2 may then read the double's old value: decoded fields come
+# out as 0 (seen in diddy-trace). Everything that includes the generated types opts out.
+target_compile_options(diddy_lcmtypes_cpp INTERFACE -fno-strict-aliasing)
 add_library(diddy::lcmtypes ALIAS diddy_lcmtypes_cpp)
 
 list(LENGTH lcm_files DIDDY_LCM_TYPE_COUNT)

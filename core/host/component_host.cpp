@@ -74,7 +74,7 @@ std::string ComponentHost::unknown_component(const std::string& name) const {
 void ComponentHost::enter(Record& record, State state, std::string error) {
     record.state = state;
     record.error = std::move(error);
-    record.since_utime = clock_.now_utime();
+    record.since_utime = wall_clock_.now_utime();
     const auto& name = record.instance->name();
     if (state == State::Failed) {
         spdlog::error("{} is FAILED: {}", name, record.error);

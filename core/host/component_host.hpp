@@ -6,6 +6,7 @@
 #include "bus.hpp"
 #include "component_instance.hpp"
 #include "lifecycle.hpp"
+#include "wall_clock.hpp"
 
 #include "diddy/clock.hpp"
 #include "diddy/config.hpp"
@@ -30,7 +31,7 @@ struct ComponentStatus {
     std::string version;
     State state;
     std::string error;
-    int64_t since_utime;
+    int64_t since_utime;  // wall clock, also with sim time on
 };
 
 struct ComponentHostSettings {
@@ -88,7 +89,8 @@ private:
     std::unique_ptr<ComponentInstance> make_instance(const std::string& name, const std::filesystem::path& path);
 
     Bus& bus_;
-    const Clock& clock_;
+    const Clock& clock_;       // the components' clock (sim time with sim time on)
+    WallClock wall_clock_;     // when a state was entered: a fact about the host, not the simulation
     ComponentHostSettings settings_;
     FailureReporter report_failure_;
     ProblemReporter report_problem_;
