@@ -44,16 +44,16 @@
 
 namespace {
 
-namespace pf = diddy::pathfinder;
+namespace logic = diddy::pathfinder;  // the bus-free part, pathfinder_logic
 
-static_assert(static_cast<int>(pf::MovementState::stopped) == diddy::physical_state_t::STOPPED);
-static_assert(static_cast<int>(pf::MovementState::forward) == diddy::physical_state_t::FORWARD);
-static_assert(static_cast<int>(pf::MovementState::breaking) == diddy::physical_state_t::BREAKING);
-static_assert(static_cast<int>(pf::MovementState::rotate_left) == diddy::physical_state_t::ROTATE_LEFT);
-static_assert(static_cast<int>(pf::MovementState::rotate_right) == diddy::physical_state_t::ROTATE_RIGHT);
-static_assert(pf::route_action::go_to == diddy::command_t::GOTO);
-static_assert(pf::route_action::append == diddy::command_t::APPEND);
-static_assert(pf::route_action::cancel == diddy::command_t::CANCEL);
+static_assert(static_cast<int>(logic::MovementState::stopped) == diddy::physical_state_t::STOPPED);
+static_assert(static_cast<int>(logic::MovementState::forward) == diddy::physical_state_t::FORWARD);
+static_assert(static_cast<int>(logic::MovementState::breaking) == diddy::physical_state_t::BREAKING);
+static_assert(static_cast<int>(logic::MovementState::rotate_left) == diddy::physical_state_t::ROTATE_LEFT);
+static_assert(static_cast<int>(logic::MovementState::rotate_right) == diddy::physical_state_t::ROTATE_RIGHT);
+static_assert(logic::route_action::go_to == diddy::command_t::GOTO);
+static_assert(logic::route_action::append == diddy::command_t::APPEND);
+static_assert(logic::route_action::cancel == diddy::command_t::CANCEL);
 
 class Settings {
 public:
@@ -61,12 +61,12 @@ public:
 
     double number(const std::string& key, double fallback) const {
         const double value = config_.get<double>(key, fallback);
-        require(std::isfinite(value), key, pf::number_text(value), "a finite number");
+        require(std::isfinite(value), key, logic::number_text(value), "a finite number");
         return value;
     }
     double positive(const std::string& key, double fallback) const {
         const double value = number(key, fallback);
-        require(value > 0.0, key, pf::number_text(value), "a number above 0");
+        require(value > 0.0, key, logic::number_text(value), "a number above 0");
         return value;
     }
     int64_t positive_integer(const std::string& key, int64_t fallback) const {
@@ -85,25 +85,25 @@ private:
     const diddy::Config& config_;
 };
 
-pf::PathfinderSettings read_settings(const diddy::Config& config) {
+logic::PathfinderSettings read_settings(const diddy::Config& config) {
     const Settings read(config);
-    pf::PathfinderSettings settings;
+    logic::PathfinderSettings settings;
     settings.estimator.start_x = read.number("start_x", 1.0);
     settings.estimator.start_y = read.number("start_y", 1.0);
     settings.estimator.start_bearing_deg = read.number("start_bearing_deg", 90.0);
     settings.navigation.destination_margin_m = read.positive("destination_margin_m", 0.10);
     settings.navigation.bearing_margin_deg = read.positive("bearing_margin_deg", 5.0);
     read.require(settings.navigation.bearing_margin_deg < 180.0, "bearing_margin_deg",
-                 pf::number_text(settings.navigation.bearing_margin_deg), "a number below 180");
+                 logic::number_text(settings.navigation.bearing_margin_deg), "a number below 180");
     settings.navigation.moving_threshold_mps = read.positive("moving_threshold_mps", 0.001);
     settings.arena.min_x = read.number("arena_min_x", 0.0);
     settings.arena.min_y = read.number("arena_min_y", 0.0);
     settings.arena.max_x = read.number("arena_max_x", 10.0);
     settings.arena.max_y = read.number("arena_max_y", 10.0);
-    read.require(settings.arena.min_x < settings.arena.max_x, "arena_max_x", pf::number_text(settings.arena.max_x),
-                 "a number above arena_min_x (" + pf::number_text(settings.arena.min_x) + ")");
-    read.require(settings.arena.min_y < settings.arena.max_y, "arena_max_y", pf::number_text(settings.arena.max_y),
-                 "a number above arena_min_y (" + pf::number_text(settings.arena.min_y) + ")");
+    read.require(settings.arena.min_x < settings.arena.max_x, "arena_max_x", logic::number_text(settings.arena.max_x),
+                 "a number above arena_min_x (" + logic::number_text(settings.arena.min_x) + ")");
+    read.require(settings.arena.min_y < settings.arena.max_y, "arena_max_y", logic::number_text(settings.arena.max_y),
+                 "a number above arena_min_y (" + logic::number_text(settings.arena.min_y) + ")");
     settings.max_route_waypoints = static_cast<std::size_t>(read.positive_integer("max_route_waypoints", 1000));
     settings.limits.max_acceleration_mps2 = read.positive("max_acceleration_mps2", 100.0);
     settings.group_by_utime = config.get<bool>("group_by_utime", true);
@@ -111,8 +111,8 @@ pf::PathfinderSettings read_settings(const diddy::Config& config) {
     return settings;
 }
 
-pf::Reading reading_of(const diddy::measurement_t& message) {
-    pf::Reading reading;
+logic::Reading reading_of(const diddy::measurement_t& message) {
+    logic::Reading reading;
     reading.utime = message.utime;
     reading.sensor = message.sensor;
     reading.seq = message.seq;
@@ -123,7 +123,7 @@ pf::Reading reading_of(const diddy::measurement_t& message) {
     return reading;
 }
 
-diddy::physical_state_t message_of(const pf::PhysicalState& state) {
+diddy::physical_state_t message_of(const logic::PhysicalState& state) {
     diddy::physical_state_t message{};
     message.utime = state.utime;
     message.x = state.estimate.x;
@@ -157,27 +157,27 @@ public:
         context().subscribe<diddy::command_t>(command_channel_,
                                               [this](const diddy::command_t& message) { on_command(message); });
         context().every(std::chrono::milliseconds(stale_check_period_ms_), [this] { check_sensors(); });
-        const pf::Estimate& estimate = pathfinder_.estimate();
+        const logic::Estimate& estimate = pathfinder_.estimate();
         return diddy::Result::success(
-            "at (" + pf::number_text(estimate.x) + ", " + pf::number_text(estimate.y) + ") bearing " +
-            pf::number_text(estimate.bearing_deg) + ", route of " + std::to_string(pathfinder_.route().waypoints().size()) +
+            "at (" + logic::number_text(estimate.x) + ", " + logic::number_text(estimate.y) + ") bearing " +
+            logic::number_text(estimate.bearing_deg) + ", route of " + std::to_string(pathfinder_.route().waypoints().size()) +
             "; reading " + measurement_channel_ + " and " + command_channel_ + ", publishing " + physical_state_channel_);
     }
 
-    std::optional<std::string> save_state() override { return pf::to_json(pathfinder_.save()); }
+    std::optional<std::string> save_state() override { return logic::to_json(pathfinder_.save()); }
 
     diddy::Result restore_state(const std::string& saved) override {
-        pf::SavedState state;
+        logic::SavedState state;
         try {
-            state = pf::saved_state_from_json(saved);
+            state = logic::saved_state_from_json(saved);
         } catch (const std::exception& error) {
             return diddy::Result::failure(std::string("cannot restore the pathfinder's saved state: ") + error.what());
         }
         for (const std::string& warning : pathfinder_.restore(state)) {
             log().warn("{}", warning);
         }
-        log().info("restored: at ({}, {}) bearing {}, route of {}", pf::number_text(state.estimate.x),
-                   pf::number_text(state.estimate.y), pf::number_text(state.estimate.bearing_deg),
+        log().info("restored: at ({}, {}) bearing {}, route of {}", logic::number_text(state.estimate.x),
+                   logic::number_text(state.estimate.y), logic::number_text(state.estimate.bearing_deg),
                    pathfinder_.route().waypoints().size());
         return diddy::Result::success();
     }
@@ -185,7 +185,7 @@ public:
 private:
     void on_measurement(const diddy::measurement_t& message) {
         const int64_t now = context().clock().now_utime();
-        const pf::MeasurementOutcome outcome = pathfinder_.on_measurement(reading_of(message), now);
+        const logic::MeasurementOutcome outcome = pathfinder_.on_measurement(reading_of(message), now);
         if (!outcome.rejection.empty()) {
             const int64_t rejected = pathfinder_.rejected_measurements();
             if (rejected == 1 || rejected % 1000 == 0) {
@@ -198,20 +198,20 @@ private:
             log().info("measurements are back: navigating again");
             context().report_problem("");
         }
-        for (const pf::ProcessedGroup& processed : outcome.processed) {
-            for (const pf::Waypoint& waypoint : processed.decision.reached) {
-                log().info("reached waypoint ({}, {}) at ({}, {})", pf::number_text(waypoint.x),
-                           pf::number_text(waypoint.y), pf::number_text(processed.state.estimate.x),
-                           pf::number_text(processed.state.estimate.y));
+        for (const logic::ProcessedGroup& processed : outcome.processed) {
+            for (const logic::Waypoint& waypoint : processed.decision.reached) {
+                log().info("reached waypoint ({}, {}) at ({}, {})", logic::number_text(waypoint.x),
+                           logic::number_text(waypoint.y), logic::number_text(processed.state.estimate.x),
+                           logic::number_text(processed.state.estimate.y));
             }
             if (!processed.decision.reached.empty() && !processed.state.destination) {
                 log().info("route finished: stopping");
             }
             if (processed.state.movement_state != last_movement_state_) {
-                log().debug("{} -> {} at ({}, {}) bearing {}", pf::movement_state_name(last_movement_state_),
-                            pf::movement_state_name(processed.state.movement_state),
-                            pf::number_text(processed.state.estimate.x), pf::number_text(processed.state.estimate.y),
-                            pf::number_text(processed.state.estimate.bearing_deg));
+                log().debug("{} -> {} at ({}, {}) bearing {}", logic::movement_state_name(last_movement_state_),
+                            logic::movement_state_name(processed.state.movement_state),
+                            logic::number_text(processed.state.estimate.x), logic::number_text(processed.state.estimate.y),
+                            logic::number_text(processed.state.estimate.bearing_deg));
                 last_movement_state_ = processed.state.movement_state;
             }
             // While stale the robot is held stopped; a late group must not restart it.
@@ -222,7 +222,7 @@ private:
     }
 
     void on_command(const diddy::command_t& message) {
-        const pf::CommandOutcome outcome = pathfinder_.on_command({message.action, message.x, message.y});
+        const logic::CommandOutcome outcome = pathfinder_.on_command({message.action, message.x, message.y});
         if (outcome.accepted) {
             log().info("{}", outcome.message);
         } else {
@@ -232,14 +232,14 @@ private:
 
     void check_sensors() {
         const int64_t now = context().clock().now_utime();
-        const pf::StaleWatch::Change change = pathfinder_.check_sensors(now);
-        if (change == pf::StaleWatch::Change::became_stale) {
+        const logic::StaleWatch::Change change = pathfinder_.check_sensors(now);
+        if (change == logic::StaleWatch::Change::became_stale) {
             const std::string problem = "no measurement for " + std::to_string(pathfinder_.silence_us(now) / 1000) +
                                         " ms (stale_after_ms = " + std::to_string(settings_.stale_after_us / 1000) +
                                         "): robot stopped";
             log().warn("{}", problem);
             context().report_problem(problem);
-        } else if (change == pf::StaleWatch::Change::became_fresh) {
+        } else if (change == logic::StaleWatch::Change::became_fresh) {
             log().info("measurements are fresh again: navigating again");
             context().report_problem("");
         }
@@ -249,13 +249,13 @@ private:
         }
     }
 
-    const pf::PathfinderSettings settings_;
+    const logic::PathfinderSettings settings_;
     const int64_t stale_check_period_ms_;
     const std::string measurement_channel_;
     const std::string command_channel_;
     const std::string physical_state_channel_;
-    pf::Pathfinder pathfinder_;
-    pf::MovementState last_movement_state_ = pf::MovementState::stopped;
+    logic::Pathfinder pathfinder_;
+    logic::MovementState last_movement_state_ = logic::MovementState::stopped;
 };
 
 }  // namespace

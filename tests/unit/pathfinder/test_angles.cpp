@@ -3,7 +3,6 @@
 #include <catch2/catch.hpp>
 
 using namespace diddy::pathfinder;
-using Catch::Approx;
 
 TEST_CASE("optimal bearing: a destination due north east south or west", "[angles]") {
     CHECK(bearing_towards_deg(1, 1, 1, 2) == Approx(0.0));
@@ -29,7 +28,7 @@ TEST_CASE("optimal bearing of the prototype run is about 30.96 degrees", "[angle
     CHECK(bearing_towards_deg(1.0, 1.0, 2.5, 3.5) == Approx(30.96375653));
 }
 
-TEST_CASE("bearings wrap into [0 360)", "[angles]") {
+TEST_CASE("bearings wrap into 0 up to 360", "[angles]") {
     CHECK(wrap_bearing_deg(0.0) == 0.0);
     CHECK(wrap_bearing_deg(359.5) == 359.5);
     CHECK(wrap_bearing_deg(360.0) == 0.0);
@@ -42,7 +41,7 @@ TEST_CASE("bearings wrap into [0 360)", "[angles]") {
     CHECK(tiny < 360.0);
 }
 
-TEST_CASE("turns wrap into (-180 180]", "[angles]") {
+TEST_CASE("turns wrap into -180 exclusive up to 180 inclusive", "[angles]") {
     CHECK(wrap_turn_deg(10.0) == Approx(10.0));
     CHECK(wrap_turn_deg(-10.0) == Approx(-10.0));
     CHECK(wrap_turn_deg(200.0) == Approx(-160.0));

@@ -5,7 +5,6 @@
 #include <cmath>
 
 using namespace diddy::pathfinder;
-using Catch::Approx;
 
 namespace {
 
@@ -124,7 +123,7 @@ TEST_CASE("estimator: a group without a value keeps the last one", "[estimator]"
     CHECK(estimator.estimate().y == Approx(d * std::sqrt(0.5)));
 }
 
-TEST_CASE("estimator: bearings are wrapped into [0 360)", "[estimator]") {
+TEST_CASE("estimator: bearings are wrapped into 0 up to 360", "[estimator]") {
     Estimator estimator(EstimatorSettings{});
     estimator.apply(group(0, 370.0, std::nullopt));
     CHECK(estimator.estimate().bearing_deg == Approx(10.0));

@@ -1,0 +1,118 @@
+#include "pathfinder.hpp"
+#include "readings.hpp"
+#include "saved_state.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <stdexcept>
+
+using namespace diddy::pathfinder;
+using Catch::Matchers::Contains;
+
+namespace {
+
+// Feeds 10 Hz readings: bearing 30, accelerating.
+void drive(Pathfinder& pathfinder, int64_t from_utime, int steps, std::vector<PhysicalState>* states = nullptr) {
+    for (int i = 0; i < steps; ++i) {
+        const int64_t utime = from_utime + i * 100'000;
+        pathfinder.on_measurement(test::magnetometer(utime, 30.0 + 0.01 * i), utime);
+        const MeasurementOutcome outcome = pathfinder.on_measurement(test::accelerometer(utime, 0.01), utime);
+        if (states) {
+            for (const ProcessedGroup& processed : outcome.processed) states->push_back(processed.state);
+        }
+    }
+}
+
+}  // namespace
+
+TEST_CASE("saved state: JSON round trip keeps every bit", "[saved state]") {
+    SavedState state;
+    state.estimate = {1.2345678901234567, 3.3333333333333335, 30.963756532073521, 0.07999999999999999, -0.04};
+    state.last_group_utime = 1'234'567'890'123'456;
+    state.pending_group = SensorGroup{1'234'567'890'223'456, 31.1, std::nullopt};
+    state.route = {{2.5, 3.5}, {0.1, 9.9}};
+    state.newest_measurement_utime = 1'234'567'890'223'456;
+    state.rejected_measurements = 17;
+
+    const SavedState back = saved_state_from_json(to_json(state));
+    CHECK(test::same_bits(back.estimate.x, state.estimate.x));
+    CHECK(test::same_bits(back.estimate.y, state.estimate.y));
+    CHECK(test::same_bits(back.estimate.bearing_deg, state.estimate.bearing_deg));
+    CHECK(test::same_bits(back.estimate.velocity_mps, state.estimate.velocity_mps));
+    CHECK(test::same_bits(back.estimate.acceleration_mps2, state.estimate.acceleration_mps2));
+    CHECK(back.last_group_utime == state.last_group_utime);
+    REQUIRE(back.pending_group.has_value());
+    CHECK(back.pending_group->utime == state.pending_group->utime);
+    CHECK(back.pending_group->bearing_deg == 31.1);
+    CHECK_FALSE(back.pending_group->acceleration_x_mps2.has_value());
+    CHECK(back.route == state.route);
+    CHECK(back.newest_measurement_utime == state.newest_measurement_utime);
+    CHECK(back.rejected_measurements == 17);
+}
+
+TEST_CASE("saved state: a fresh pathfinder round-trips too", "[saved state]") {
+    Pathfinder pathfinder(PathfinderSettings{});
+    const SavedState back = saved_state_from_json(to_json(pathfinder.save()));
+    CHECK(back.estimate.x == 1.0);
+    CHECK_FALSE(back.last_group_utime.has_value());
+    CHECK_FALSE(back.pending_group.has_value());
+    CHECK(back.route.empty());
+}
+
+TEST_CASE("saved state: malformed text is refused with a reason", "[saved state]") {
+    CHECK_THROWS_WITH(saved_state_from_json("not json"), Contains("malformed pathfinder state"));
+    CHECK_THROWS_WITH(saved_state_from_json("{}"), Contains("not a pathfinder state"));
+    CHECK_THROWS_WITH(saved_state_from_json(R"({"format": "diddy.pathfinder.state", "version": 99})"),
+                      Contains("version 99"));
+    CHECK_THROWS_AS(saved_state_from_json(R"({"format": "diddy.pathfinder.state", "version": 1})"),
+                    std::runtime_error);
+}
+
+TEST_CASE("saved state: a reloaded pathfinder continues bit for bit", "[saved state]") {
+    PathfinderSettings settings;
+    Pathfinder original(settings);
+    REQUIRE(original.on_command({route_action::go_to, 8.0, 9.0}).accepted);
+    REQUIRE(original.on_command({route_action::append, 2.0, 9.0}).accepted);
+    drive(original, 1'000'000, 50);
+    // Reload between the two halves of a group.
+    original.on_measurement(test::magnetometer(6'000'000, 31.0), 6'000'000);
+
+    Pathfinder reloaded(settings);
+    const std::vector<std::string> warnings = reloaded.restore(saved_state_from_json(to_json(original.save())));
+    CHECK(warnings.empty());
+    CHECK(reloaded.route().waypoints().size() == 2);
+
+    std::vector<PhysicalState> a;
+    std::vector<PhysicalState> b;
+    original.on_measurement(test::accelerometer(6'000'000, 0.01), 6'000'000);
+    reloaded.on_measurement(test::accelerometer(6'000'000, 0.01), 6'000'000);
+    drive(original, 6'100'000, 50, &a);
+    drive(reloaded, 6'100'000, 50, &b);
+    REQUIRE(a.size() == 50);
+    REQUIRE(b.size() == a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        CAPTURE(i);
+        CHECK(test::same_bits(a[i].estimate.x, b[i].estimate.x));
+        CHECK(test::same_bits(a[i].estimate.y, b[i].estimate.y));
+        CHECK(test::same_bits(a[i].estimate.velocity_mps, b[i].estimate.velocity_mps));
+        CHECK(a[i].movement_state == b[i].movement_state);
+    }
+    CHECK(a.back().estimate.x != 1.0);
+    // A measurement older than what the old code processed is still refused after the reload.
+    CHECK_FALSE(reloaded.on_measurement(test::magnetometer(2'000'000, 0.0), 12'000'000).rejection.empty());
+}
+
+TEST_CASE("saved state: waypoints outside a new arena are dropped with a warning", "[saved state]") {
+    Pathfinder original(PathfinderSettings{});
+    REQUIRE(original.on_command({route_action::go_to, 8.0, 9.0}).accepted);
+    REQUIRE(original.on_command({route_action::append, 2.0, 2.0}).accepted);
+
+    PathfinderSettings smaller;
+    smaller.arena = {0.0, 0.0, 5.0, 5.0};
+    Pathfinder reloaded(smaller);
+    const std::vector<std::string> warnings = reloaded.restore(original.save());
+    REQUIRE(warnings.size() == 1);
+    CHECK_THAT(warnings[0], Contains("(8, 9)"));
+    REQUIRE(reloaded.route().destination().has_value());
+    CHECK(*reloaded.route().destination() == Waypoint{2.0, 2.0});
+}
