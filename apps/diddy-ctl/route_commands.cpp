@@ -20,9 +20,10 @@ namespace {
 
 using SteadyClock = std::chrono::steady_clock;
 
-// How close (per axis, m) a stopped robot must be to count as arrived when diddy-ctl
-// never saw the pathfinder take the destination (it was there already).
-constexpr double kArrivedWithoutRouteM = 0.15;
+// How close (per axis, m) a robot whose route is over must be to the request to count as
+// there: the pathfinder's margin (0.10 m) plus the braking distance after it (0.08 m).
+// Also what counts when diddy-ctl never saw the destination taken (the robot was there).
+constexpr double kArrivedWithoutRouteM = 0.25;
 // A goto the pathfinder has not shown within this time is sent once more (UDP may lose it).
 constexpr auto kResendAfter = std::chrono::milliseconds(500);
 constexpr auto kGiveUpTakingAfter = std::chrono::seconds(3);
@@ -80,7 +81,9 @@ int run_goto(host::Bus& bus, const GotoRequest& request) {
             if (state.decode(data, 0, static_cast<int>(size)) < 0) return;
             std::lock_guard lock(watch.mutex);
             if (!watch.first_state) watch.first_state = state;
-            watch.taken = watch.taken || state.has_destination;
+            // A GOTO shows as its destination; an APPEND only as some route (it queues behind).
+            const bool shows_request = request.append || (state.dest_x == request.x && state.dest_y == request.y);
+            watch.taken = watch.taken || (state.has_destination && shows_request);
             watch.state = state;
             watch.changed.notify_all();
         }));
@@ -106,15 +109,17 @@ int run_goto(host::Bus& bus, const GotoRequest& request) {
     };
     std::unique_lock lock(watch.mutex);
     bool resent = request.append;  // an APPEND is not idempotent: never sent twice
-    auto arrived = [&] {
+    auto there = [&] {
+        return std::abs(watch.state->x - request.x) <= kArrivedWithoutRouteM &&
+               std::abs(watch.state->y - request.y) <= kArrivedWithoutRouteM;
+    };
+    auto route_over = [&] {
         if (!watch.state || watch.state->has_destination) return false;
         const auto& state = *watch.state;
         const bool stopped = state.movement_state == diddy::physical_state_t::STOPPED && std::abs(state.velocity) < 1e-3;
-        const bool there = std::abs(state.x - request.x) <= kArrivedWithoutRouteM &&
-                           std::abs(state.y - request.y) <= kArrivedWithoutRouteM;
-        return stopped && (watch.taken || there);
+        return stopped && (watch.taken || there());
     };
-    while (!arrived()) {
+    while (!route_over()) {
         const auto now = SteadyClock::now();
         if (now - sent_at > request.within) {
             unsubscribe();
@@ -122,7 +127,7 @@ int run_goto(host::Bus& bus, const GotoRequest& request) {
                       << std::chrono::duration<double>(request.within).count() << " s\n";
             return 3;
         }
-        if (!watch.taken && !arrived()) {
+        if (!watch.taken) {
             if (!resent && now - sent_at > kResendAfter) {
                 publish_command(bus, action, request.x, request.y);
                 resent = true;
@@ -137,6 +142,14 @@ int run_goto(host::Bus& bus, const GotoRequest& request) {
             }
         }
         watch.changed.wait_for(lock, std::chrono::milliseconds(50));
+    }
+    if (!there()) {
+        const std::string where = position_text(watch.state->x, watch.state->y, watch.state->bearing_deg);
+        lock.unlock();
+        unsubscribe();
+        std::cerr << "diddy-ctl: the route ended at " << where << ", not at " << what
+                  << ": was the waypoint refused? the pathfinder's log says why\n";
+        return 1;
     }
     const auto wall_s = std::chrono::duration<double>(SteadyClock::now() - sent_at).count();
     const auto state = *watch.state;

@@ -15,7 +15,7 @@ bool Navigator::moving(const Estimate& estimate) const {
     return estimate.velocity_mps > settings_.moving_threshold_mps;
 }
 
-NavigationDecision Navigator::decide(const Estimate& estimate, Route& route) const {
+NavigationDecision Navigator::decide(const Estimate& estimate, Route& route, MovementState previous) const {
     NavigationDecision decision;
     if (!route.destination()) {
         decision.movement_state = moving(estimate) ? MovementState::breaking : MovementState::stopped;
@@ -39,7 +39,9 @@ NavigationDecision Navigator::decide(const Estimate& estimate, Route& route) con
     const double error = wrap_turn_deg(optimal - estimate.bearing_deg);
     decision.optimal_bearing_deg = optimal;
     decision.bearing_error_deg = error;
-    if (std::abs(error) <= settings_.bearing_margin_deg) {
+    const bool rotating = previous == MovementState::rotate_left || previous == MovementState::rotate_right;
+    const double on_course_within = rotating ? settings_.aim_margin_deg : settings_.bearing_margin_deg;
+    if (std::abs(error) <= on_course_within) {
         decision.movement_state = MovementState::forward;
     } else if (moving(estimate)) {
         decision.movement_state = MovementState::breaking;

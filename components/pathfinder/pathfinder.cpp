@@ -34,7 +34,8 @@ MeasurementOutcome Pathfinder::on_measurement(const Reading& reading, int64_t no
 ProcessedGroup Pathfinder::process(const SensorGroup& group) {
     estimator_.apply(group);
     ProcessedGroup result;
-    result.decision = navigator_.decide(estimator_.estimate(), route_);
+    result.decision = navigator_.decide(estimator_.estimate(), route_, last_movement_state_);
+    last_movement_state_ = result.decision.movement_state;
     result.state.utime = group.utime;
     result.state.estimate = estimator_.estimate();
     result.state.movement_state = result.decision.movement_state;

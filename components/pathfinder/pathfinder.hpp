@@ -84,6 +84,7 @@ private:
     Route route_;
     StaleWatch stale_watch_;
     int64_t rejected_measurements_ = 0;
+    MovementState last_movement_state_ = MovementState::stopped;  // what the navigator decided last
 };
 
 }  // namespace diddy::pathfinder

@@ -16,6 +16,8 @@
 //   start_bearing_deg = 90.0         compass, until the first bearing arrives
 //   destination_margin_m = 0.10      how close, in x and in y, counts as arrived
 //   bearing_margin_deg = 5.0         how far off the optimal bearing still counts as on course
+//   aim_margin_deg = 1.0             once rotating, how close to the optimal bearing to turn
+//                                    (= bearing_margin_deg for the thesis's stop-go behaviour)
 //   moving_threshold_mps = 0.001     slower than this counts as standing still
 //   arena_min_x = 0.0, arena_min_y = 0.0, arena_max_x = 10.0, arena_max_y = 10.0
 //                                    m, destinations outside are refused
@@ -95,6 +97,9 @@ logic::PathfinderSettings read_settings(const diddy::Config& config) {
     settings.navigation.bearing_margin_deg = read.positive("bearing_margin_deg", 5.0);
     read.require(settings.navigation.bearing_margin_deg < 180.0, "bearing_margin_deg",
                  logic::number_text(settings.navigation.bearing_margin_deg), "a number below 180");
+    settings.navigation.aim_margin_deg = read.positive("aim_margin_deg", 1.0);
+    read.require(settings.navigation.aim_margin_deg <= settings.navigation.bearing_margin_deg, "aim_margin_deg",
+                 logic::number_text(settings.navigation.aim_margin_deg), "a number no larger than bearing_margin_deg");
     settings.navigation.moving_threshold_mps = read.positive("moving_threshold_mps", 0.001);
     settings.arena.min_x = read.number("arena_min_x", 0.0);
     settings.arena.min_y = read.number("arena_min_y", 0.0);

@@ -28,6 +28,7 @@ struct StepOutput {
     bool battery_due = false;
 
     bool has_samples() const { return magnetic_field_ut.has_value() || acceleration_mps2.has_value(); }
+    bool has_all_samples() const { return magnetic_field_ut.has_value() && acceleration_mps2.has_value(); }
 };
 
 // What a reload hands across.

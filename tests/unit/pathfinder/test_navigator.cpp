@@ -147,3 +147,25 @@ TEST_CASE("navigator: margins come from the settings", "[navigator]") {
     CHECK(loose.decide(at(5.0, 1.0, 15.0), route).movement_state == MovementState::forward);
     CHECK(loose.at(at(5.4, 8.6, 0.0), Waypoint{5.0, 9.0}));
 }
+
+TEST_CASE("navigator: once rotating it turns on to within the aim margin", "[navigator]") {
+    // Destination due north; the robot faces 3 degrees east of it.
+    Route route = route_to({{5.0, 9.0}});
+    const Estimate three_off = at(5.0, 1.0, 3.0);
+    // Driving, 3 degrees is within the 5 degree bearing margin: on course.
+    CHECK(navigator.decide(three_off, route, MovementState::forward).movement_state == MovementState::forward);
+    CHECK(navigator.decide(three_off, route, MovementState::stopped).movement_state == MovementState::forward);
+    // Rotating, it turns on until within the 1 degree aim margin.
+    CHECK(navigator.decide(three_off, route, MovementState::rotate_left).movement_state == MovementState::rotate_left);
+    CHECK(navigator.decide(at(5.0, 1.0, 0.8), route, MovementState::rotate_left).movement_state ==
+          MovementState::forward);
+}
+
+TEST_CASE("navigator: an aim margin equal to the bearing margin is the thesis's behaviour", "[navigator]") {
+    NavigationSettings thesis;
+    thesis.aim_margin_deg = thesis.bearing_margin_deg;
+    const Navigator navigator_as_in_thesis(thesis);
+    Route route = route_to({{5.0, 9.0}});
+    CHECK(navigator_as_in_thesis.decide(at(5.0, 1.0, 4.9), route, MovementState::rotate_left).movement_state ==
+          MovementState::forward);
+}

@@ -98,7 +98,7 @@ TEST_CASE("lockstep does not wait at steps where no sample is due") {
     CHECK(harness.stepper.awaited_utime() == 1020000);
 }
 
-TEST_CASE("lockstep does not wait at steps whose samples all dropped out") {
+TEST_CASE("lockstep waits only at steps that published both sensors' samples") {
     SimulatorSettings settings;
     settings.magnetometer.dropout = 0.6;
     settings.accelerometer.dropout = 0.6;
@@ -113,9 +113,9 @@ TEST_CASE("lockstep does not wait at steps whose samples all dropped out") {
         longest_run = std::max(longest_run, run);
         for (std::size_t i = before; i + 1 < harness.published.size(); ++i) {
             REQUIRE(harness.published[i].sample_due);
-            REQUIRE_FALSE(harness.published[i].has_samples());  // dropped: went on without waiting
+            REQUIRE_FALSE(harness.published[i].has_all_samples());  // one or both dropped: went on
         }
-        REQUIRE(harness.last().has_samples());
+        REQUIRE(harness.last().has_all_samples());
         REQUIRE(harness.stepper.awaited_utime() == harness.last().utime);
     }
     CHECK(longest_run > 1);
