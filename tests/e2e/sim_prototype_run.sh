@@ -27,20 +27,25 @@ for axis in 0 1; do
 done
 echo "ok - the true robot stopped within 0.10 m of (2.5, 3.5): $(json_field "$result" truth_distance_m) m away"
 
-first_move=$(awk -F, '$1 == "DIDDY_PHYSICAL_STATE" && $7 != 0 { print $7; exit }' "$WORK/first.csv")
-[ "$first_move" = 3 ] || fail "the first movement state was $first_move, expected ROTATE_LEFT (3)"
-bearing_later=$(awk -F, '$1 == "DIDDY_GROUND_TRUTH" { n++; if (n == 100) { print $5; exit } }' "$WORK/first.csv")
-python3 -c "import sys; sys.exit(0 if $bearing_later < 90.0 else 1)" || fail "the true bearing went from 90 to $bearing_later: not left"
-echo "ok - the robot turns left first (true bearing 90 -> $bearing_later after 1 s)"
-
-grep -q "^DIDDY_ENGINE_POWER" "$WORK/first.csv" || fail "no engine power in the trace"
-run_once second
 # The true poses from the first move on: utime since the move, x, y, bearing, velocity.
 truth() {
   grep '^DIDDY_GROUND_TRUTH' "$1" | sort -t, -k2,2n -u |
     awk -F, '!start && ($5 != 90 || $6 != 0) { start = $2 } start { print $2 - start "," $3 "," $4 "," $5 "," $6 }'
 }
-[ "$(truth "$WORK/first.csv" | wc -l)" -gt 1000 ] || fail "the trace is too short to compare"
-diff <(truth "$WORK/first.csv") <(truth "$WORK/second.csv") >/dev/null ||
-  fail "two lockstep runs gave different trajectories"
-echo "ok - two lockstep runs give the same true trajectory, bit for bit ($(truth "$WORK/first.csv" | wc -l) poses)"
+first_move=$(awk -F, '$1 == "DIDDY_PHYSICAL_STATE" && $7 != 0 { print $7; exit }' "$WORK/first.csv")
+[ "$first_move" = 3 ] || fail "the first movement state was $first_move, expected ROTATE_LEFT (3)"
+bearing_later=$(truth "$WORK/first.csv" | awk -F, 'NR == 100 { print $4 }')
+python3 -c "import sys; sys.exit(0 if $bearing_later < 90.0 else 1)" || fail "the true bearing went from 90 to $bearing_later: not left"
+echo "ok - the robot turns left first (ROTATE_LEFT, and the true bearing 90 -> $bearing_later after 1 s)"
+grep -q "^DIDDY_ENGINE_POWER" "$WORK/first.csv" || fail "no engine power in the trace"
+run_once second
+# The traces end when diddy-trace is stopped, a little after the arrival: compare the
+# poses both have, which reach past the arrival (the shorter ends after the robot stopped).
+truth "$WORK/first.csv" >"$WORK/first.truth"
+truth "$WORK/second.csv" >"$WORK/second.truth"
+common=$(( $(wc -l <"$WORK/first.truth") < $(wc -l <"$WORK/second.truth") ? $(wc -l <"$WORK/first.truth") : $(wc -l <"$WORK/second.truth") ))
+arrival_row=$(awk -F, '$5 != 0 { last = NR } END { print last + 1 }' "$WORK/first.truth")  # stopped for good
+[ -n "$arrival_row" ] && [ "$common" -ge "$arrival_row" ] || fail "the traces end before the robot stopped"
+diff <(head -n "$common" "$WORK/first.truth") <(head -n "$common" "$WORK/second.truth") >"$WORK/difference.txt" ||
+  fail "two lockstep runs gave different trajectories: $(head -6 "$WORK/difference.txt")"
+echo "ok - two lockstep runs give the same true trajectory, bit for bit ($common poses)"
