@@ -12,6 +12,7 @@ run_once() {  # run_once NAME: one whole run, traced into $WORK/NAME.csv, result
   start_host "$1" --config "$WORK/lockstep.toml"
   trace_start "$WORK/$1.csv"
   ctl --json goto 2.5 3.5 --wait --within 60 >"$WORK/$1.json" || fail "$1: the robot did not arrive: $(cat "$WORK/$1.json")"
+  sleep 0.5  # the trace goes on past the stop
   trace_stop
   kill -TERM "$(eval echo "\$PID_$1")"
   wait "$(eval echo "\$PID_$1")" || fail "$1: the host did not exit 0"
