@@ -1,6 +1,8 @@
 # One folder per component; each builds build/components/NAME.so with diddy_add_component().
-foreach(component command_log magnetometer accelerometer pathfinder robot simulator)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
-    add_subdirectory(${component})
-  endif()
-endforeach()
+# common/ holds what several components share (header-only).
+add_subdirectory(command_log)
+add_subdirectory(magnetometer)
+add_subdirectory(accelerometer)
+add_subdirectory(pathfinder)
+add_subdirectory(robot)
+add_subdirectory(simulator)

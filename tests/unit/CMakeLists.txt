@@ -17,8 +17,5 @@ add_dependencies(unit_tests ${test_components})
 catch_discover_tests(unit_tests TEST_PREFIX "unit: ")
 
 # The logic of the simulation-loop components, each tested on its own.
-foreach(part pathfinder simulator)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
-endforeach()
+add_subdirectory(pathfinder)
+add_subdirectory(simulator)
