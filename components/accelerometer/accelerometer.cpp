@@ -9,7 +9,7 @@
 //   offset_mps2 = [0.0, 0.0, 0.0]     calibration, subtracted from the reading
 //   breaking_below_mps2 = -0.005      "breaking" is 1 when x is below this
 
-#include "common/measurement_sequence.hpp"
+#include "common/sensor_component.hpp"
 
 #include <diddy/channels.hpp>
 #include <diddy/raw_accelerometer_t.hpp>
@@ -19,14 +19,13 @@
 
 namespace {
 
-class Accelerometer final : public diddy::Component {
+class Accelerometer final : public diddy::components::SensorComponent {
 public:
     explicit Accelerometer(diddy::Context& context)
-        : Component(context),
+        : SensorComponent(context),
           input_channel_(config().get<std::string>("input_channel", diddy::channel::raw_accelerometer)),
           offset_mps2_(config().get_array<3>("offset_mps2", {0.0, 0.0, 0.0})),
-          breaking_below_mps2_(config().get<double>("breaking_below_mps2", -0.005)),
-          measurements_(config().get<std::string>("sensor", context.name())) {}
+          breaking_below_mps2_(config().get<double>("breaking_below_mps2", -0.005)) {}
 
     diddy::Result on_start() override {
         context().subscribe<diddy::raw_accelerometer_t>(input_channel_, [this](const diddy::raw_accelerometer_t& raw) {
@@ -34,21 +33,12 @@ public:
             const double y = raw.accel_mps2[1] - offset_mps2_[1];
             const double z = raw.accel_mps2[2] - offset_mps2_[2];
             if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
-                if (++rejected_ == 1 || rejected_ % 1000 == 0) {
-                    log().warn("rejected a non-finite reading from {}; {} so far", raw.sensor, rejected_);
-                }
+                reject(raw.sensor + " gave a non-finite acceleration");
                 return;
             }
             const double breaking = x < breaking_below_mps2_ ? 1.0 : 0.0;
-            context().publish(diddy::channel::measurement,
-                              measurements_.next(raw.utime, {{"x", x}, {"y", y}, {"z", z}, {"breaking", breaking}}));
+            publish_measurement(raw.utime, {{"x", x}, {"y", y}, {"z", z}, {"breaking", breaking}});
         });
-        return diddy::Result::success();
-    }
-
-    std::optional<std::string> save_state() override { return std::to_string(measurements_.last_seq()); }
-    diddy::Result restore_state(const std::string& saved) override {
-        measurements_.resume_after(std::stoll(saved));
         return diddy::Result::success();
     }
 
@@ -56,8 +46,6 @@ private:
     const std::string input_channel_;
     const std::array<double, 3> offset_mps2_;
     const double breaking_below_mps2_;
-    diddy::components::MeasurementSequence measurements_;
-    uint64_t rejected_ = 0;
 };
 
 }  // namespace

@@ -11,47 +11,39 @@
 // Bearing: compass convention (0 north, 90 east, clockwise) from the horizontal field in the
 // body frame (x forward, y left): atan2(y, x). No tilt compensation: the robot drives on the flat.
 
-#include "common/measurement_sequence.hpp"
+#include "common/sensor_component.hpp"
 
 #include <diddy/channels.hpp>
 #include <diddy/raw_magnetometer_t.hpp>
 #include <diddy/register_component.hpp>
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 namespace {
 
-class Magnetometer final : public diddy::Component {
+class Magnetometer final : public diddy::components::SensorComponent {
 public:
     explicit Magnetometer(diddy::Context& context)
-        : Component(context),
+        : SensorComponent(context),
           input_channel_(config().get<std::string>("input_channel", diddy::channel::raw_magnetometer)),
           offset_ut_(config().get_array<3>("offset_ut", {0.0, 0.0, 0.0})),
-          declination_deg_(config().get<double>("declination_deg", 0.0)),
-          measurements_(config().get<std::string>("sensor", context.name())) {}
+          declination_deg_(config().get<double>("declination_deg", 0.0)) {}
 
     diddy::Result on_start() override {
         context().subscribe<diddy::raw_magnetometer_t>(input_channel_, [this](const diddy::raw_magnetometer_t& raw) {
             const double x = raw.field_ut[0] - offset_ut_[0];
             const double y = raw.field_ut[1] - offset_ut_[1];
             if (!std::isfinite(x) || !std::isfinite(y) || (x == 0.0 && y == 0.0)) {
-                if (++rejected_ == 1 || rejected_ % 1000 == 0) {
-                    log().warn("rejected a field reading from {} with no usable horizontal field ({}, {}) uT; {} so far",
-                               raw.sensor, x, y, rejected_);
-                }
+                reject(fmt::format("{} gave no usable horizontal field ({}, {}) uT", raw.sensor, x, y));
                 return;
             }
             double bearing = std::atan2(y, x) * 180.0 / M_PI + declination_deg_;
             bearing = std::fmod(bearing, 360.0);
             if (bearing < 0.0) bearing += 360.0;
-            context().publish(diddy::channel::measurement, measurements_.next(raw.utime, {{"bearing", bearing}}));
+            publish_measurement(raw.utime, {{"bearing", bearing}});
         });
-        return diddy::Result::success();
-    }
-
-    std::optional<std::string> save_state() override { return std::to_string(measurements_.last_seq()); }
-    diddy::Result restore_state(const std::string& saved) override {
-        measurements_.resume_after(std::stoll(saved));
         return diddy::Result::success();
     }
 
@@ -59,8 +51,6 @@ private:
     const std::string input_channel_;
     const std::array<double, 3> offset_ut_;
     const double declination_deg_;
-    diddy::components::MeasurementSequence measurements_;
-    uint64_t rejected_ = 0;
 };
 
 }  // namespace

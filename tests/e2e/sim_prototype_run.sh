@@ -40,13 +40,24 @@ python3 -c "import sys; sys.exit(0 if $bearing_later < 90.0 else 1)" || fail "th
 echo "ok - the robot turns left first (ROTATE_LEFT, and the true bearing 90 -> $bearing_later after 1 s)"
 grep -q "^DIDDY_ENGINE_POWER" "$WORK/first.csv" || fail "no engine power in the trace"
 run_once second
-# The traces end when diddy-trace is stopped, a little after the arrival: compare the
-# poses both have, which reach past the arrival (the shorter ends after the robot stopped).
+# Compare the poses both traces hold, by time since the first move: every one must be equal
+# to the last bit. (A trace can miss a pose: diddy-trace hears the bus over UDP like anyone,
+# and a busy machine can overflow its socket. So most, not all, poses must be in both; the
+# traces go on past the stop.)
 truth "$WORK/first.csv" >"$WORK/first.truth"
 truth "$WORK/second.csv" >"$WORK/second.truth"
-common=$(( $(wc -l <"$WORK/first.truth") < $(wc -l <"$WORK/second.truth") ? $(wc -l <"$WORK/first.truth") : $(wc -l <"$WORK/second.truth") ))
-arrival_row=$(awk -F, '$5 != 0 { last = NR } END { print last + 1 }' "$WORK/first.truth")  # stopped for good
-[ -n "$arrival_row" ] && [ "$common" -ge "$arrival_row" ] || fail "the traces end before the robot stopped"
-diff <(head -n "$common" "$WORK/first.truth") <(head -n "$common" "$WORK/second.truth") >"$WORK/difference.txt" ||
-  fail "two lockstep runs gave different trajectories: $(head -6 "$WORK/difference.txt")"
-echo "ok - two lockstep runs give the same true trajectory, bit for bit ($common poses)"
+common=$(python3 - "$WORK/first.truth" "$WORK/second.truth" <<'PY') || fail "two lockstep runs gave different trajectories"
+import sys
+def poses(path):
+    return {int(line.split(",", 1)[0]): line.strip() for line in open(path)}
+first, second = poses(sys.argv[1]), poses(sys.argv[2])
+stopped_at = max(t for t, line in first.items() if float(line.split(",")[4]) != 0.0) + 10000
+run = lambda trace: {t for t in trace if t <= stopped_at}  # from the first move to the stop
+assert max(first) > stopped_at and max(second) > stopped_at, "a trace ends before the robot stopped"
+both = run(first) & run(second)
+different = sorted(t for t in both if first[t] != second[t])
+assert not different, f"{len(different)} poses differ, the first at {different[0]} us: {first[different[0]]} vs {second[different[0]]}"
+assert len(both) >= 0.95 * max(len(run(first)), len(run(second))), f"only {len(both)} poses in both traces"
+print(len(both))
+PY
+echo "ok - two lockstep runs give the same true trajectory, bit for bit ($common poses in both traces)"

@@ -8,12 +8,14 @@ add_executable(unit_tests
   test_executor.cpp
   test_component_library.cpp
   test_component_host.cpp
-  test_host_service.cpp)
+  test_host_service.cpp
+  test_sensor_components.cpp)
 target_link_libraries(unit_tests PRIVATE diddy::host_core Catch2::Catch2)
 target_compile_definitions(unit_tests PRIVATE
   TEST_COMPONENT_DIR="${TEST_COMPONENT_DIR}"
+  COMPONENT_DIR="${CMAKE_BINARY_DIR}/components"
   LIBM_PATH="/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libm.so.6")
-add_dependencies(unit_tests ${test_components})
+add_dependencies(unit_tests ${test_components} magnetometer accelerometer robot)
 catch_discover_tests(unit_tests TEST_PREFIX "unit: ")
 
 # The logic of the simulation-loop components, each tested on its own.

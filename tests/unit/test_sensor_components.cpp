@@ -1,0 +1,150 @@
+// The magnetometer, accelerometer and robot components, loaded for real into a host on an
+// in-process bus: what they make of the messages they get.
+
+#include "bus_probe.hpp"
+#include "component_host.hpp"
+#include "wall_clock.hpp"
+
+#include <diddy/channels.hpp>
+#include <diddy/engine_power_t.hpp>
+#include <diddy/measurement_t.hpp>
+#include <diddy/physical_state_t.hpp>
+#include <diddy/raw_accelerometer_t.hpp>
+#include <diddy/raw_magnetometer_t.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+
+using namespace diddy::host;
+namespace channel = diddy::channel;
+
+namespace {
+
+std::filesystem::path component(const std::string& name) {
+    return std::filesystem::path(COMPONENT_DIR) / (name + ".so");
+}
+
+// A host with components from build/components, and the messages they publish on one channel.
+template <class Message>
+struct LoopFixture {
+    diddy::test::ScratchDirectory scratch;
+    Bus bus{"memq://"};
+    WallClock clock;
+    std::string config_text;
+    std::unique_ptr<ComponentHost> host;
+    std::mutex mutex;
+    std::condition_variable arrived;
+    std::deque<Message> received;
+
+    explicit LoopFixture(const char* output_channel) {
+        ComponentHostSettings settings;
+        settings.private_directory = scratch.path();
+        settings.config_for = [this](const std::string& name) { return diddy::Config(name, toml::parse(config_text)); };
+        host = std::make_unique<ComponentHost>(bus, clock, settings, [](const std::string&, const std::string&) {});
+        bus.subscribe(output_channel, [this](const std::string&, const void* data, std::size_t size) {
+            Message message;
+            if (message.decode(data, 0, static_cast<int>(size)) < 0) return;
+            std::lock_guard lock(mutex);
+            received.push_back(message);
+            arrived.notify_all();
+        });
+        bus.start();
+    }
+    ~LoopFixture() {
+        host.reset();
+        bus.stop();
+    }
+
+    template <class Input>
+    Message answer_to(const char* channel_name, const Input& input) {
+        bus.publish(channel_name, input);
+        std::unique_lock lock(mutex);
+        REQUIRE(arrived.wait_for(lock, std::chrono::seconds(2), [&] { return !received.empty(); }));
+        Message message = received.front();
+        received.pop_front();
+        return message;
+    }
+};
+
+double load(const diddy::measurement_t& measurement, const std::string& description) {
+    for (const auto& entry : measurement.loads)
+        if (entry.description == description) return entry.value;
+    FAIL("no load " << description);
+    return 0.0;
+}
+
+diddy::raw_magnetometer_t field(int64_t utime, double x, double y) {
+    diddy::raw_magnetometer_t raw{};
+    raw.utime = utime;
+    raw.sensor = "test";
+    raw.field_ut[0] = x;
+    raw.field_ut[1] = y;
+    raw.field_ut[2] = -50.0;
+    return raw;
+}
+
+}  // namespace
+
+TEST_CASE("the magnetometer gives the compass bearing with its offsets and numbers its measurements") {
+    LoopFixture<diddy::measurement_t> loop(channel::measurement);
+    loop.config_text = "offset_ut = [1.0, -2.0, 0.0]";
+    REQUIRE(loop.host->install("", component("magnetometer")).ok);
+    // Body frame x forward, y left: the field pointing left means north is to the left: facing east.
+    auto east = loop.answer_to(channel::raw_magnetometer, field(100, 1.0, 13.5 - 2.0));
+    CHECK(east.utime == 100);
+    CHECK(east.sensor == "magnetometer");
+    CHECK(east.seq == 1);
+    REQUIRE(east.n_loads == 1);
+    CHECK(load(east, "bearing") == Approx(90.0));
+    auto north = loop.answer_to(channel::raw_magnetometer, field(200, 13.5 + 1.0, -2.0));
+    CHECK(load(north, "bearing") == Approx(0.0).margin(1e-9));
+    CHECK(north.seq == 2);
+    auto west = loop.answer_to(channel::raw_magnetometer, field(300, 1.0, -13.5 - 2.0));
+    CHECK(load(west, "bearing") == Approx(270.0));
+
+    REQUIRE(loop.host->reload("magnetometer").ok);
+    auto after_reload = loop.answer_to(channel::raw_magnetometer, field(400, 14.5, -2.0));
+    CHECK(after_reload.seq == 4);  // the numbering goes on across a reload
+}
+
+TEST_CASE("the accelerometer gives x y z and breaking with its offsets") {
+    LoopFixture<diddy::measurement_t> loop(channel::measurement);
+    loop.config_text = "offset_mps2 = [0.001, 0.0, 0.1]\nsensor = 'front_accel'";
+    REQUIRE(loop.host->install("", component("accelerometer")).ok);
+    diddy::raw_accelerometer_t braking{};
+    braking.utime = 7;
+    braking.accel_mps2[0] = -0.039;
+    braking.accel_mps2[2] = 9.9;
+    auto measurement = loop.answer_to(channel::raw_accelerometer, braking);
+    CHECK(measurement.sensor == "front_accel");
+    CHECK(load(measurement, "x") == Approx(-0.040));
+    CHECK(load(measurement, "y") == 0.0);
+    CHECK(load(measurement, "z") == Approx(9.8));
+    CHECK(load(measurement, "breaking") == 1.0);
+    diddy::raw_accelerometer_t forward = braking;
+    forward.accel_mps2[0] = 0.011;
+    CHECK(load(loop.answer_to(channel::raw_accelerometer, forward), "breaking") == 0.0);
+}
+
+TEST_CASE("the robot turns movement states into the thesis's engine powers with the state's utime") {
+    LoopFixture<diddy::engine_power_t> loop(channel::engine_power);
+    REQUIRE(loop.host->install("", component("robot")).ok);
+    const std::vector<std::tuple<int8_t, int, int>> table = {
+        {diddy::physical_state_t::FORWARD, 100, 100},     {diddy::physical_state_t::BREAKING, 0, 0},
+        {diddy::physical_state_t::ROTATE_LEFT, -100, 100}, {diddy::physical_state_t::ROTATE_RIGHT, 100, -100},
+        {diddy::physical_state_t::STOPPED, 0, 0},         {int8_t{42}, 0, 0}};
+    int64_t utime = 1000;
+    for (const auto& [movement, left, right] : table) {
+        diddy::physical_state_t state{};
+        state.utime = ++utime;
+        state.movement_state = movement;
+        auto power = loop.answer_to(channel::physical_state, state);
+        INFO("movement state " << int{movement});
+        CHECK(power.utime == utime);
+        CHECK(power.left == left);
+        CHECK(power.right == right);
+    }
+}
