@@ -15,7 +15,9 @@ HostClient::HostClient(host::Bus& bus) : bus_(bus) {
         diddy::host_reply_t reply;
         if (reply.decode(data, 0, static_cast<int>(size)) < 0) return;
         std::lock_guard lock(mutex_);
-        replies_[reply.request_id][reply.host] = reply;
+        auto awaited = replies_.find(reply.request_id);
+        if (awaited == replies_.end()) return;  // another client's request
+        awaited->second[reply.host] = reply;
         changed_.notify_all();
     }));
     subscriptions_.push_back(bus_.subscribe(host::channel::host_status, [this](const std::string&, const void* data, std::size_t size) {
@@ -33,16 +35,19 @@ HostClient::~HostClient() {
 
 int64_t HostClient::send(const std::string& host, const std::string& verb, const std::string& component,
                          const std::string& path) {
-    static std::mt19937_64 random{std::random_device{}()};
     diddy::host_request_t request;
     request.utime = std::chrono::duration_cast<std::chrono::microseconds>(
                         std::chrono::system_clock::now().time_since_epoch())
                         .count();
-    request.request_id = static_cast<int64_t>(random() >> 1);
+    request.request_id = static_cast<int64_t>(random_() >> 1);
     request.host = host;
     request.verb = verb;
     request.component = component;
     request.path = path;
+    {
+        std::lock_guard lock(mutex_);
+        replies_[request.request_id];  // from now on its replies are kept
+    }
     bus_.publish(host::channel::host_request, request);
     return request.request_id;
 }

@@ -12,6 +12,7 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -40,7 +41,8 @@ private:
     std::vector<host::Bus::SubscriptionId> subscriptions_;
     std::mutex mutex_;
     std::condition_variable changed_;
-    std::map<int64_t, std::map<std::string, diddy::host_reply_t>> replies_;  // by request id, then host
+    std::map<int64_t, std::map<std::string, diddy::host_reply_t>> replies_;  // of our requests: by id, then host
+    std::mt19937_64 random_{std::random_device{}()};                          // request ids (send() is called from one thread)
     std::map<std::string, diddy::host_status_t> statuses_;                   // newest of each host
 };
 
