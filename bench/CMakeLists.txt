@@ -13,8 +13,13 @@ add_executable(diddy-bench
   diddy-bench/process_usage.cpp
   diddy-bench/raw_lcm_hop.cpp
   diddy-bench/reload_scenario.cpp
-  diddy-bench/results_report.cpp)
+  diddy-bench/results_report.cpp
+  diddy-bench/route_watch.cpp
+  diddy-bench/sim_latency_scenario.cpp
+  diddy-bench/sim_lockstep_scenario.cpp
+  diddy-bench/sim_loop.cpp)
 target_include_directories(diddy-bench PRIVATE common)
-target_link_libraries(diddy-bench PRIVATE diddy_host_client CLI11::CLI11)
-# Building diddy-bench builds everything it runs.
-add_dependencies(diddy-bench diddy-host command_log bench_sender bench_receiver)
+target_link_libraries(diddy-bench PRIVATE diddy_host_client CLI11::CLI11 nlohmann_json::nlohmann_json)
+# Building diddy-bench builds everything it runs, the simulation loop's components included.
+add_dependencies(diddy-bench diddy-host command_log bench_sender bench_receiver
+  magnetometer accelerometer pathfinder robot simulator)

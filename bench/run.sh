@@ -2,8 +2,9 @@
 # Builds diddy-bench and everything it runs, then runs it in a private network namespace
 # (only lo, with a multicast route), so the benchmark's multicast never reaches a network.
 #
-#   bench/run.sh              the full run: 10,000 messages per hop, 100 reloads, 10 s idle
-#   bench/run.sh --quick      a quick look: 1,000 messages, 10 reloads, 3 s idle
+#   bench/run.sh              the full run: 10,000 messages per hop, 100 reloads, 10 s idle,
+#                             5 lockstep prototype runs, a 20 s real-time loop
+#   bench/run.sh --quick      a quick look: 1,000 messages, 10 reloads, 3 s idle, 2 runs, 5 s
 #   bench/run.sh [--quick] [diddy-bench options]     e.g. --scenarios raw,one_host --rate 2000
 #
 # Results: build-bench/bench/results.md (Markdown, to paste in the README). Builds in
@@ -17,7 +18,7 @@ build=${DIDDY_BENCH_BUILD:-$root/build-bench}
 arguments=()
 if [ "${1:-}" = "--quick" ]; then
   shift
-  arguments=(--messages 1000 --reloads 10 --idle-seconds 3)
+  arguments=(--messages 1000 --reloads 10 --idle-seconds 3 --lockstep-runs 2 --latency-seconds 5)
 fi
 
 lock=/tmp/diddy-build.lock

@@ -27,6 +27,8 @@ struct BenchOptions {
     int reloads = 100;
     std::chrono::milliseconds pause_between_reloads{10};
     double idle_seconds = 10;     // the footprint's CPU window
+    int lockstep_runs = 5;        // prototype runs in lockstep, each in a fresh host
+    double latency_seconds = 20;  // the real-time loop's window
     int first_port = 7690;        // each scenario takes its own port from here on
 
     int64_t messages_per_round() const { return (messages + rounds - 1) / rounds; }

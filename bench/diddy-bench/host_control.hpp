@@ -31,6 +31,9 @@ public:
                                 const std::string& path = "",
                                 std::chrono::milliseconds timeout = std::chrono::milliseconds(10000));
 
+    // Its bus, for scenarios that also publish or watch the robot's channels.
+    host::Bus& bus() { return bus_; }
+
 private:
     host::Bus bus_;
     ctl::HostClient client_;

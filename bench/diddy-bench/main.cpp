@@ -1,5 +1,7 @@
 // diddy-bench: measures diddy's bus hop latency (one host, two hosts, against a raw LCM
-// hop), its reload time and the losses around a reload, and the footprint of an idle host.
+// hop), its reload time and the losses around a reload, the footprint of an idle host, and
+// the simulation loop: the prototype run's speed-up in lockstep, its sensor-to-actuator
+// latency in real time.
 // It reports figures and never fails on a missed goal: it is not a test.
 //
 //   bench/run.sh [--quick] [diddy-bench options]     builds, then runs this in a private network
@@ -10,6 +12,8 @@
 #include "raw_lcm_hop.hpp"
 #include "reload_scenario.hpp"
 #include "results_report.hpp"
+#include "sim_latency_scenario.hpp"
+#include "sim_lockstep_scenario.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -20,13 +24,15 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <sstream>
 
 using namespace diddy::bench;
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::vector<std::string> kScenarios = {"raw", "one_host", "two_hosts", "reload", "footprint"};
+const std::vector<std::string> kScenarios = {"raw",    "one_host",     "two_hosts",  "reload",
+                                               "footprint", "sim_lockstep", "sim_latency"};
 
 // The benchmark's multicast must never reach a real network: run.sh gives it a network
 // namespace whose only interface is lo. Anything else there means it runs outside one.
@@ -77,7 +83,8 @@ void run_scenario(BenchResults& results, const std::string& name, const std::str
 
 int main(int argc, char** argv) {
     CLI::App app{"diddy-bench: bus hop latency, reload time and idle footprint of diddy, with a raw LCM hop as "
-                 "the baseline. Run it through bench/run.sh, which keeps its traffic in a private network."};
+                 "the baseline, and the simulation loop's lockstep speed-up and real-time latency. Run it through "
+                 "bench/run.sh, which keeps its traffic in a private network."};
     BenchOptions options;
     std::vector<std::string> scenarios = kScenarios;
     fs::path build = build_directory_of_this_program();
@@ -96,6 +103,10 @@ int main(int argc, char** argv) {
     app.add_option("--reloads", options.reloads, "reloads to time")->capture_default_str();
     app.add_option("--reload-pause-ms", pause_ms, "pause between two reloads")->capture_default_str();
     app.add_option("--idle-seconds", options.idle_seconds, "the idle window of the footprint")->capture_default_str();
+    app.add_option("--lockstep-runs", options.lockstep_runs, "prototype runs in lockstep, each in a fresh host")
+        ->check(CLI::PositiveNumber)->capture_default_str();
+    app.add_option("--latency-seconds", options.latency_seconds, "the real-time loop's window")
+        ->check(CLI::PositiveNumber)->capture_default_str();
     app.add_option("--port", options.first_port, "UDP port of the first scenario; each takes the next")
         ->capture_default_str();
     app.add_option("--scenarios", scenarios, "which to run, e.g. raw,one_host")->check(CLI::IsMember(kScenarios))
@@ -163,6 +174,18 @@ int main(int argc, char** argv) {
     ++port;
     if (wanted("footprint")) {
         run_scenario(results, "footprint", "", [&] { results.footprint = measure_footprint(paths, options, port); });
+    }
+    ++port;
+    if (wanted("sim_lockstep")) {
+        run_scenario(results, "sim_lockstep", " (" + std::to_string(options.lockstep_runs) + " runs)",
+                     [&] { results.lockstep = measure_lockstep_runs(paths, options, port); });
+    }
+    ++port;
+    if (wanted("sim_latency")) {
+        std::ostringstream window;
+        window << " (" << options.latency_seconds << " s)";
+        run_scenario(results, "sim_latency", window.str(),
+                     [&] { results.loop_latency = measure_loop_latency(paths, options, port); });
     }
     results.load_after = first_line_of("/proc/loadavg");
 

@@ -1,5 +1,6 @@
 #include "results_report.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -92,6 +93,65 @@ void footprint_section(std::ostream& out, const BenchResults& results) {
     out << "\n";
 }
 
+void lockstep_section(std::ostream& out, const BenchResults& results) {
+    if (results.lockstep.empty()) return;
+    out << "### The prototype run in lockstep\n\n"
+        << "A fresh diddy-host per run with the loop (magnetometer, accelerometer, pathfinder, robot, simulator; "
+        << "sim time on, [simulator] rate = 0, " << kStepMs << " ms steps), the robot sent from (1, 1) facing 90 to "
+        << "(2.5, 3.5) by a GOTO on DIDDY_COMMAND. Wall: GOTO sent to the physical state that shows the route over "
+        << "(no destination, STOPPED, velocity ~0), as `diddy-ctl goto --wait` sees it, diddy-bench's socket on the "
+        << "bus throughout; sim: that state's utime minus the first one's after the GOTO. Distances at arrival, from "
+        << "(2.5, 3.5); the loop's latency is the simulator's, in lockstep.\n\n"
+        << "| run | wall (s) | sim (s) | speed-up | sim steps per wall s | true distance (m) | estimate distance (m) | "
+        << "lockstep timeouts | loop p50 / p99 (µs) |\n"
+        << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    std::vector<double> speed_ups;
+    for (std::size_t run = 0; run < results.lockstep.size(); ++run) {
+        const LockstepRun& r = results.lockstep[run];
+        speed_ups.push_back(r.speed_up());
+        out << "| " << run + 1 << " | " << fixed(r.wall_s, 3) << " | " << fixed(r.sim_s, 2) << " | "
+            << fixed(r.speed_up()) << "× | " << fixed(r.steps_per_wall_second(), 0) << " | "
+            << (r.truth_distance_m < 0 ? "unknown" : fixed(r.truth_distance_m, 3)) << " | "
+            << fixed(r.estimate_distance_m, 3) << " | " << r.loop.lockstep_timeouts << " | " << fixed(r.loop.p50_us, 0)
+            << " / " << fixed(r.loop.p99_us, 0) << " |\n";
+    }
+    const double median = percentile(speed_ups, 50);
+    const auto [slowest, fastest] = std::minmax_element(speed_ups.begin(), speed_ups.end());
+    out << "\nSpeed-up over " << speed_ups.size() << " runs: median **" << fixed(median) << "×** (min "
+        << fixed(*slowest) << "×, max " << fixed(*fastest)
+        << "×); goal: at least 50×, " << goal(median >= 50.0) << ".\n\n";
+}
+
+void loop_latency_section(std::ostream& out, const BenchResults& results) {
+    if (!results.loop_latency) return;
+    const LoopLatencyMeasurement& latency = *results.loop_latency;
+    const LoopLatencyReport& loop = latency.loop;
+    out << "### Sensor-to-actuator latency at 100 Hz, in real time (µs)\n\n"
+        << "The same loop with sim time on and [simulator] rate = 1.0 (a " << kStepMs
+        << " ms step of wall time, both sensors sampled every step), the robot driving to (2.5, 3.5): from the "
+        << "simulator publishing a step's raw samples to the first engine power carrying their utime, through "
+        << kLoopHops << " bus hops (raw sample → magnetometer / accelerometer → pathfinder → robot → simulator). "
+        << "The simulator measures from its start to its stop; diddy-bench is off the bus for the "
+        << fixed(latency.window_s, 1) << " s after the GOTO was taken.\n\n"
+        << "| path | samples | p50 | p99 | max |\n|---|---:|---:|---:|---:|\n"
+        << "| the loop (the simulator's report) | " << loop.count << " | " << fixed(loop.p50_us) << " | "
+        << fixed(loop.p99_us) << " | " << fixed(loop.max_us) << " |\n";
+    if (results.raw_lcm) {
+        const HopSummary& raw = *results.raw_lcm;
+        out << "| raw LCM hop, this run's baseline (" << fixed(results.options.rate_hz, 0) << " Hz) | "
+            << raw.measured << " | " << fixed(raw.p50_us) << " | " << fixed(raw.p99_us) << " | " << fixed(raw.max_us)
+            << " |\n"
+            << "| " << kLoopHops << " × the raw hop (a sum, for scale) | | " << fixed(kLoopHops * raw.p50_us) << " | "
+            << fixed(kLoopHops * raw.p99_us) << " | |\n";
+    }
+    out << "\nLoop p50 vs " << kLoopHops << " × raw hop p50: "
+        << (results.raw_lcm ? ratio(loop.p50_us, kLoopHops * results.raw_lcm->p50_us) : "n/a (run `raw` too)")
+        << ". Goal: p99 under 1 ms, " << goal(loop.count > 0 && loop.p99_us < 1000.0)
+        << ". Lockstep timeouts " << loop.lockstep_timeouts << ", clamped powers " << loop.clamped_powers
+        << "; robot still driving at the end of the window: " << (latency.driving_at_end ? "yes" : "**no**")
+        << ".\n\n";
+}
+
 }  // namespace
 
 std::string render_markdown(const BenchResults& results) {
@@ -102,6 +162,8 @@ std::string render_markdown(const BenchResults& results) {
     hop_section(out, results);
     reload_section(out, results);
     footprint_section(out, results);
+    lockstep_section(out, results);
+    loop_latency_section(out, results);
     for (const auto& [scenario, why] : results.failed) {
         out << "**" << scenario << " could not run:** " << why << "\n\n";
     }

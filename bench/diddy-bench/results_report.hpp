@@ -5,6 +5,8 @@
 #include "footprint_scenario.hpp"
 #include "hop_samples.hpp"
 #include "reload_scenario.hpp"
+#include "sim_latency_scenario.hpp"
+#include "sim_lockstep_scenario.hpp"
 
 #include <map>
 #include <optional>
@@ -20,6 +22,8 @@ struct BenchResults {
     std::optional<HopSummary> raw_lcm, one_host, two_hosts;
     std::optional<ReloadMeasurement> reload;
     std::vector<HostFootprint> footprint;
+    std::vector<LockstepRun> lockstep;
+    std::optional<LoopLatencyMeasurement> loop_latency;
     std::map<std::string, std::string> failed;  // scenario -> why it could not run
 };
 

@@ -36,6 +36,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -186,9 +187,14 @@ private:
     }
 
     void write_latency_report(const diddy::simulator::LatencySummary& latency) {
-        std::ofstream file(settings_.latency_report_path, std::ios::trunc);
+        // Written beside and renamed into place, so a reader never sees half a report.
+        const std::string partial = settings_.latency_report_path + ".partial";
+        std::ofstream file(partial, std::ios::trunc);
         file << diddy::simulator::latency_report_json(latency, stepper_.lockstep_timeouts(), stepper_.clamped_powers());
         file.close();
+        if (file && std::rename(partial.c_str(), settings_.latency_report_path.c_str()) != 0) {
+            file.setstate(std::ios::failbit);
+        }
         if (!file) {
             log().error("cannot write the latency report to {}: {}; check latency_report_path in [{}]",
                         settings_.latency_report_path, std::strerror(errno), config().section());

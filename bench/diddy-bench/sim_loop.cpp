@@ -1,0 +1,48 @@
+#include "sim_loop.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+namespace diddy::bench {
+
+toml::table sim_loop_config(double rate, const std::filesystem::path& latency_report) {
+    return toml::table{
+        {"host", toml::table{{"sim_time", true}}},
+        {"simulator", toml::table{{"rate", rate},
+                                  {"step_ms", kStepMs},
+                                  {"start_x", kStartX},
+                                  {"start_y", kStartY},
+                                  {"start_bearing_deg", kStartBearingDeg},
+                                  {"latency_report_path", latency_report.string()}}},
+        {"pathfinder", toml::table{{"start_x", kStartX}, {"start_y", kStartY}, {"start_bearing_deg", kStartBearingDeg}}},
+    };
+}
+
+HostLaunch sim_loop_launch(const BenchPaths& paths, const std::string& name, const std::string& lcm_url,
+                           const std::filesystem::path& config, const std::filesystem::path& log) {
+    std::vector<std::string> loads;
+    for (const auto& component : kLoopComponents) {
+        loads.push_back(component + "=" + paths.component(component).string());
+    }
+    return HostLaunch{paths.diddy_host(), name, lcm_url, config, loads, log};
+}
+
+LoopLatencyReport read_loop_latency_report(const std::filesystem::path& file) {
+    std::ifstream in(file);
+    if (!in) {
+        throw BenchError("no latency report at " + file.string() + "; the simulator writes it at on_stop (see the "
+                         "host log beside it)");
+    }
+    try {
+        const nlohmann::json report = nlohmann::json::parse(in);
+        return LoopLatencyReport{report.at("count").get<int64_t>(),         report.at("p50_us").get<double>(),
+                                 report.at("p99_us").get<double>(),         report.at("max_us").get<double>(),
+                                 report.at("lockstep_timeouts").get<int64_t>(),
+                                 report.at("clamped_powers").get<int64_t>()};
+    } catch (const nlohmann::json::exception& error) {
+        throw BenchError("the latency report " + file.string() + " is not the simulator's: " + error.what());
+    }
+}
+
+}  // namespace diddy::bench

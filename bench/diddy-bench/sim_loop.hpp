@@ -1,0 +1,47 @@
+#pragma once
+// The simulation loop of the thesis's prototype run, as the sim scenarios start it: one
+// diddy-host with sim time on and magnetometer, accelerometer, pathfinder, robot and
+// simulator (last: its first step goes out when the others already listen), the robot at
+// (1, 1) facing 90 (east), sent to (2.5, 3.5). Like config/prototype-run.toml, with the
+// components of the benchmark's build and the simulator's latency report in the run folder.
+//
+//   raw sample -> magnetometer / accelerometer -> pathfinder -> robot -> simulator: 4 hops
+
+#include "bench_setup.hpp"
+#include "host_process.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace diddy::bench {
+
+inline constexpr double kStartX = 1.0, kStartY = 1.0, kStartBearingDeg = 90.0;
+inline constexpr double kDestinationX = 2.5, kDestinationY = 3.5;
+inline constexpr int kLoopHops = 4;
+inline constexpr int64_t kStepMs = 10;
+inline const std::vector<std::string> kLoopComponents = {"magnetometer", "accelerometer", "pathfinder", "robot",
+                                                         "simulator"};
+
+// The config of the loop: [host] sim_time, [simulator] at `rate` (0 = lockstep) writing its
+// latency report to `latency_report`, [pathfinder] at the same start.
+toml::table sim_loop_config(double rate, const std::filesystem::path& latency_report);
+
+// The host, its components loaded in kLoopComponents' order from BUILD/components/.
+HostLaunch sim_loop_launch(const BenchPaths& paths, const std::string& name, const std::string& lcm_url,
+                           const std::filesystem::path& config, const std::filesystem::path& log);
+
+// What the simulator writes at on_stop: sensor-to-actuator latency, from publishing a
+// step's raw samples to the first engine power carrying their utime.
+struct LoopLatencyReport {
+    int64_t count = 0;
+    double p50_us = 0, p99_us = 0, max_us = 0;
+    int64_t lockstep_timeouts = 0;
+    int64_t clamped_powers = 0;
+};
+
+// Throws BenchError when the file is missing or is not the simulator's report.
+LoopLatencyReport read_loop_latency_report(const std::filesystem::path& file);
+
+}  // namespace diddy::bench
