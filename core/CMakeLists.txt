@@ -19,3 +19,14 @@ add_library(diddy_host_core STATIC
 target_include_directories(diddy_host_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/host)
 target_link_libraries(diddy_host_core PUBLIC diddy::sdk lcm::lcm Threads::Threads ${CMAKE_DL_LIBS})
 add_library(diddy::host_core ALIAS diddy_host_core)
+
+# The whiteboard's schema and its reader: diddy-dbwriter writes it, the pathfinder reads it.
+# Position-independent: the pathfinder component links it into its .so.
+find_package(SQLite3 REQUIRED)
+add_library(diddy_whiteboard STATIC whiteboard/schema.cpp whiteboard/whiteboard_reader.cpp)
+target_include_directories(diddy_whiteboard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/whiteboard)
+target_link_libraries(diddy_whiteboard PUBLIC SQLite::SQLite3)
+set_target_properties(diddy_whiteboard PROPERTIES POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_compile_options(diddy_whiteboard PRIVATE -fno-gnu-unique)
+add_library(diddy::whiteboard ALIAS diddy_whiteboard)

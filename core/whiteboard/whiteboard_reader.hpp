@@ -1,0 +1,50 @@
+#pragma once
+// Reads the whiteboard the way the pathfinder needs it: the measurements committed since
+// the last read, in id order, over a read-only connection (the writer is never blocked).
+
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+struct sqlite3;
+struct sqlite3_stmt;
+
+namespace diddy::whiteboard {
+
+class WhiteboardError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct StoredMeasurement {
+    int64_t id;
+    int64_t utime;
+    std::string sensor;
+    int64_t seq;
+    std::vector<std::pair<std::string, double>> loads;  // description, value, in dataLoad id order
+};
+
+class WhiteboardReader {
+public:
+    // Opens `file` read-only. Throws WhiteboardError naming the file and the fix when it
+    // cannot (no such file yet: is diddy-dbwriter running with the same --database?).
+    explicit WhiteboardReader(const std::filesystem::path& file);
+    ~WhiteboardReader();
+    WhiteboardReader(const WhiteboardReader&) = delete;
+    WhiteboardReader& operator=(const WhiteboardReader&) = delete;
+
+    // Measurements with after_id < id <= up_to_id, oldest first.
+    std::vector<StoredMeasurement> read_between(int64_t after_id, int64_t up_to_id);
+
+    const std::filesystem::path& file() const { return file_; }
+
+private:
+    std::filesystem::path file_;
+    sqlite3* database_ = nullptr;
+    sqlite3_stmt* newer_ = nullptr;
+};
+
+}  // namespace diddy::whiteboard
