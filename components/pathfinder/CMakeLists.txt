@@ -21,4 +21,4 @@ set_target_properties(pathfinder_logic PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 
-diddy_add_component(pathfinder SOURCES pathfinder_component.cpp LIBRARIES pathfinder_logic)
+diddy_add_component(pathfinder SOURCES pathfinder_component.cpp LIBRARIES pathfinder_logic diddy::whiteboard)

@@ -29,18 +29,29 @@
 //   stale_check_period_ms = 50       how often to check
 //   measurement_channel = "DIDDY_MEASUREMENT", command_channel = "DIDDY_COMMAND",
 //   physical_state_channel = "DIDDY_PHYSICAL_STATE"
+//   source = "direct"                where measurements come from: "direct" (DIDDY_MEASUREMENT, the
+//                                    thesis's alternative in 9.2.3) or "whiteboard" (the thesis's
+//                                    design: after every DIDDY_DB_COMMIT, the rows newer than those
+//                                    seen, read from the database diddy-dbwriter writes)
+//   database = "diddy-whiteboard.db" the whiteboard, opened read-only (source = "whiteboard")
+//   commit_channel = "DIDDY_DB_COMMIT"
 
 #include "pathfinder.hpp"
 #include "text.hpp"
 
+#include "whiteboard_reader.hpp"
+
 #include <diddy/channels.hpp>
 #include <diddy/command_t.hpp>
+#include <diddy/db_commit_t.hpp>
 #include <diddy/measurement_t.hpp>
 #include <diddy/physical_state_t.hpp>
 #include <diddy/register_component.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -116,6 +127,18 @@ logic::PathfinderSettings read_settings(const diddy::Config& config) {
     return settings;
 }
 
+logic::Reading reading_of(const diddy::whiteboard::StoredMeasurement& stored) {
+    logic::Reading reading;
+    reading.utime = stored.utime;
+    reading.sensor = stored.sensor;
+    reading.seq = stored.seq;
+    reading.loads.reserve(stored.loads.size());
+    for (const auto& [description, value] : stored.loads) {
+        reading.loads.push_back({description, value});
+    }
+    return reading;
+}
+
 logic::Reading reading_of(const diddy::measurement_t& message) {
     logic::Reading reading;
     reading.utime = message.utime;
@@ -154,11 +177,24 @@ public:
           command_channel_(config().get<std::string>("command_channel", diddy::channel::command)),
           physical_state_channel_(
               config().get<std::string>("physical_state_channel", diddy::channel::physical_state)),
-          pathfinder_(settings_) {}
+          source_(config().get<std::string>("source", "direct")),
+          database_(config().get<std::string>("database", "diddy-whiteboard.db")),
+          commit_channel_(config().get<std::string>("commit_channel", diddy::channel::db_commit)),
+          pathfinder_(settings_) {
+        if (source_ != "direct" && source_ != "whiteboard") {
+            throw diddy::ConfigError("config [" + config().section() + "] source = '" + source_ +
+                                     "': expected \"direct\" or \"whiteboard\"");
+        }
+    }
 
     diddy::Result on_start() override {
-        context().subscribe<diddy::measurement_t>(
-            measurement_channel_, [this](const diddy::measurement_t& message) { on_measurement(message); });
+        if (source_ == "whiteboard") {
+            context().subscribe<diddy::db_commit_t>(commit_channel_,
+                                                    [this](const diddy::db_commit_t& commit) { on_commit(commit); });
+        } else {
+            context().subscribe<diddy::measurement_t>(
+                measurement_channel_, [this](const diddy::measurement_t& message) { on_reading(reading_of(message)); });
+        }
         context().subscribe<diddy::command_t>(command_channel_,
                                               [this](const diddy::command_t& message) { on_command(message); });
         context().every(std::chrono::milliseconds(stale_check_period_ms_), [this] { check_sensors(); });
@@ -166,7 +202,9 @@ public:
         return diddy::Result::success(
             "at (" + logic::number_text(estimate.x) + ", " + logic::number_text(estimate.y) + ") bearing " +
             logic::number_text(estimate.bearing_deg) + ", route of " + std::to_string(pathfinder_.route().waypoints().size()) +
-            "; reading " + measurement_channel_ + " and " + command_channel_ + ", publishing " + physical_state_channel_);
+            "; reading " + (source_ == "whiteboard" ? "the whiteboard " + database_ + " after each " + commit_channel_
+                                                    : measurement_channel_) +
+            " and " + command_channel_ + ", publishing " + physical_state_channel_);
     }
 
     std::optional<std::string> save_state() override { return logic::to_json(pathfinder_.save()); }
@@ -188,14 +226,40 @@ public:
     }
 
 private:
-    void on_measurement(const diddy::measurement_t& message) {
+    // The thesis's READ_READY: read what this commit made readable, oldest first.
+    void on_commit(const diddy::db_commit_t& commit) {
+        try {
+            if (!whiteboard_) {
+                whiteboard_ = std::make_unique<diddy::whiteboard::WhiteboardReader>(database_);
+                // A fresh pathfinder starts at this commit: older rows are earlier runs.
+                last_read_id_ = std::max<int64_t>(last_read_id_, commit.last_measurement_id - commit.n_measurements);
+                log().info("reading the whiteboard {} from measurement {} on", database_, last_read_id_ + 1);
+            }
+            if (commit.last_measurement_id <= last_read_id_) {
+                return;
+            }
+            for (const auto& stored : whiteboard_->read_between(last_read_id_, commit.last_measurement_id)) {
+                on_reading(reading_of(stored));
+            }
+            last_read_id_ = commit.last_measurement_id;
+            whiteboard_problem_shown_ = false;
+        } catch (const diddy::whiteboard::WhiteboardError& error) {
+            whiteboard_.reset();  // open it anew at the next commit
+            if (!whiteboard_problem_shown_) {
+                log().error("{}", error.what());
+                whiteboard_problem_shown_ = true;
+            }
+        }
+    }
+
+    void on_reading(const logic::Reading& reading) {
         const int64_t now = context().clock().now_utime();
-        const logic::MeasurementOutcome outcome = pathfinder_.on_measurement(reading_of(message), now);
+        const logic::MeasurementOutcome outcome = pathfinder_.on_measurement(reading, now);
         if (!outcome.rejection.empty()) {
             const int64_t rejected = pathfinder_.rejected_measurements();
             if (rejected == 1 || rejected % 1000 == 0) {
-                log().warn("rejected measurement from '{}' seq {} utime {}: {} ({} rejected so far)", message.sensor,
-                           message.seq, message.utime, outcome.rejection, rejected);
+                log().warn("rejected measurement from '{}' seq {} utime {}: {} ({} rejected so far)", reading.sensor,
+                           reading.seq, reading.utime, outcome.rejection, rejected);
             }
             return;
         }
@@ -239,9 +303,10 @@ private:
         const int64_t now = context().clock().now_utime();
         const logic::StaleWatch::Change change = pathfinder_.check_sensors(now);
         if (change == logic::StaleWatch::Change::became_stale) {
-            const std::string problem = "no measurement for " + std::to_string(pathfinder_.silence_us(now) / 1000) +
-                                        " ms (stale_after_ms = " + std::to_string(settings_.stale_after_us / 1000) +
-                                        "): robot stopped";
+            const std::string problem =
+                "no measurement for " + std::to_string(pathfinder_.silence_us(now) / 1000) +
+                " ms (stale_after_ms = " + std::to_string(settings_.stale_after_us / 1000) + "): robot stopped" +
+                (source_ == "whiteboard" ? "; no new rows after " + commit_channel_ + ": is diddy-dbwriter running?" : "");
             log().warn("{}", problem);
             context().report_problem(problem);
         } else if (change == logic::StaleWatch::Change::became_fresh) {
@@ -259,8 +324,14 @@ private:
     const std::string measurement_channel_;
     const std::string command_channel_;
     const std::string physical_state_channel_;
+    const std::string source_;
+    const std::string database_;
+    const std::string commit_channel_;
     logic::Pathfinder pathfinder_;
     logic::MovementState last_movement_state_ = logic::MovementState::stopped;
+    std::unique_ptr<diddy::whiteboard::WhiteboardReader> whiteboard_;  // opened at the first commit
+    int64_t last_read_id_ = 0;
+    bool whiteboard_problem_shown_ = false;
 };
 
 }  // namespace

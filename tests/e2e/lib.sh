@@ -70,11 +70,11 @@ expect_state() {
   echo "ok - $2 on $1 is $3"
 }
 
-# sim_config FILE RATE [SIMULATOR_KEYS] [MORE_TOML]: a host config with the whole simulation
-# loop, sim time on, the simulator at RATE (0 = lockstep), starting at the thesis's (1, 1)
-# facing east. SIMULATOR_KEYS are more lines for the [simulator] table.
+# sim_config FILE RATE [SIMULATOR_KEYS] [PATHFINDER_KEYS]: a host config with the whole
+# simulation loop, sim time on, the simulator at RATE (0 = lockstep), starting at the
+# thesis's (1, 1) facing east. The KEYS are more lines for the [simulator] and [pathfinder] tables.
 sim_config() {
-  local file=$1 rate=$2 simulator_keys=${3:-} extra=${4:-}
+  local file=$1 rate=$2 simulator_keys=${3:-} pathfinder_keys=${4:-}
   cat >"$file" <<TOML
 [host]
 sim_time = true
@@ -91,7 +91,7 @@ $simulator_keys
 [pathfinder]
 start_x = 1.0
 start_y = 1.0
-$extra
+$pathfinder_keys
 TOML
 }
 
