@@ -15,3 +15,15 @@ configure_file(diddy-spy/diddy-spy.in ${CMAKE_BINARY_DIR}/bin/diddy-spy @ONLY
 
 add_executable(diddy-trace diddy-trace/main.cpp)
 target_link_libraries(diddy-trace PRIVATE diddy::host_core CLI11::CLI11)
+
+# diddy-dbwriter: the one process that writes the SQLite whiteboard. Its logic is a library
+# of its own, so that tests/unit/dbwriter can link it.
+add_library(diddy_dbwriter_logic STATIC
+  diddy-dbwriter/loss_tracker.cpp
+  diddy-dbwriter/writer_lock.cpp
+  diddy-dbwriter/whiteboard_writer.cpp
+  diddy-dbwriter/commit_loop.cpp)
+target_include_directories(diddy_dbwriter_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/diddy-dbwriter)
+target_link_libraries(diddy_dbwriter_logic PUBLIC diddy::whiteboard diddy::lcmtypes spdlog::spdlog Threads::Threads)
+add_executable(diddy-dbwriter diddy-dbwriter/main.cpp)
+target_link_libraries(diddy-dbwriter PRIVATE diddy_dbwriter_logic diddy::host_core CLI11::CLI11)

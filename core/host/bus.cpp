@@ -49,7 +49,8 @@ lcm_t* create_lcm_quietly(const std::string& url, std::string& held_back) {
 
 }  // namespace
 
-Bus::Bus(const std::string& url) : url_(url.empty() ? default_lcm_url() : url) {
+Bus::Bus(const std::string& url, int queue_capacity)
+    : url_(url.empty() ? default_lcm_url() : url), queue_capacity_(queue_capacity) {
     std::string lcm_said;
     lcm_ = create_lcm_quietly(url_, lcm_said);
     if (lcm_ != nullptr && !lcm_said.empty()) {
@@ -86,7 +87,9 @@ Bus::SubscriptionId Bus::subscribe(const std::string& channel, Handler handler) 
     // Not under dispatch_mutex_: LCM holds its own lock while it calls dispatch().
     std::lock_guard lock(lcm_channels_mutex_);
     if (lcm_channels_.insert(channel).second) {
-        lcm_subscribe(lcm_, exact_channel_pattern(channel).c_str(), &Bus::on_lcm_message, this);
+        lcm_subscription_t* subscription =
+            lcm_subscribe(lcm_, exact_channel_pattern(channel).c_str(), &Bus::on_lcm_message, this);
+        lcm_subscription_set_queue_capacity(subscription, queue_capacity_);
     }
     return id;
 }

@@ -29,9 +29,13 @@ public:
     using Handler = std::function<void(const std::string& channel, const void* data, std::size_t size)>;
     using SubscriptionId = uint64_t;
 
+    // LCM queues at most this many received messages per channel until they are dispatched
+    // (LCM's own default is 30: a few milliseconds of a busy receive thread at kilohertz rates).
+    static constexpr int kDefaultQueueCapacity = 10000;
+
     // Connects to url ("" = LCM_DEFAULT_URL, else LCM's default). Throws BusError with
     // the fix when LCM cannot be created (bad URL, no multicast route).
-    explicit Bus(const std::string& url);
+    explicit Bus(const std::string& url, int queue_capacity = kDefaultQueueCapacity);
     ~Bus();
     Bus(const Bus&) = delete;
     Bus& operator=(const Bus&) = delete;
@@ -65,6 +69,7 @@ private:
     void receive_loop();
 
     std::string url_;
+    int queue_capacity_;
     lcm_t* lcm_ = nullptr;
 
     struct Subscription {

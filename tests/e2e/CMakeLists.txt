@@ -34,3 +34,12 @@ diddy_e2e_test(sim_prototype_run)
 diddy_e2e_test(sim_route)
 diddy_e2e_test(sim_bad_input)
 diddy_e2e_test(sim_noise)
+
+# diddy-dbwriter: the whiteboard's one writer, fed by measurement-feeder (tests/unit/dbwriter).
+diddy_e2e_test(dbwriter_ingest)
+diddy_e2e_test(dbwriter_refusals)
+diddy_e2e_test(dbwriter_faults)
+
+# The whiteboard: the simulation loop through diddy-dbwriter, and a replay from a log.
+diddy_e2e_test(whiteboard_prototype_run)
+diddy_e2e_test(whiteboard_replay)

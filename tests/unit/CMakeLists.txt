@@ -21,3 +21,4 @@ catch_discover_tests(unit_tests TEST_PREFIX "unit: ")
 # The logic of the simulation-loop components, each tested on its own.
 add_subdirectory(pathfinder)
 add_subdirectory(simulator)
+add_subdirectory(dbwriter)

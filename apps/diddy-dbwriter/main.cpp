@@ -1,0 +1,179 @@
+// diddy-dbwriter: the one process that writes the SQLite whiteboard. It takes every
+// measurement_t on DIDDY_MEASUREMENT into the database with group commit, and after every
+// commit announces on DIDDY_DB_COMMIT what is now readable.
+//
+//   diddy-dbwriter [--database FILE] [--synchronous normal|full] [--batch N] [--pulse-ms MS]
+//                  [--keep-rows N] [--keep-seconds S] [--lcm-url URL] [--log-level L]
+//
+// SIGINT/SIGTERM: commits what is queued, announces it, exits 0. A second writer on the
+// same file, or a file it cannot write, is refused with one line and a non-zero exit.
+
+#include "bus.hpp"
+#include "commit_loop.hpp"
+#include "ingest_queue.hpp"
+#include "whiteboard_writer.hpp"
+#include "writer_lock.hpp"
+
+#include <diddy/channels.hpp>
+#include <diddy/measurement_t.hpp>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <thread>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using namespace diddy;
+using namespace diddy::dbwriter;
+
+namespace {
+
+// SIGINT and SIGTERM end the writer; SIGUSR1 is how the writer thread says it failed.
+sigset_t block_signals() {
+    sigset_t signals;
+    sigemptyset(&signals);
+    sigaddset(&signals, SIGINT);
+    sigaddset(&signals, SIGTERM);
+    sigaddset(&signals, SIGUSR1);
+    pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+    return signals;
+}
+
+// The writer is where every measurement ends: with the kernel's default receive buffer
+// (~200 KB, a few hundred small datagrams) a 50 ms scheduling hiccup at 5 kHz loses
+// packets. Asks for 4 MB unless the URL says otherwise (the kernel caps it at rmem_max).
+std::string with_receive_buffer(std::string url) {
+    if (url.empty()) url = host::default_lcm_url();
+    if (url.rfind("udpm://", 0) != 0 || url.find("recv_buf_size") != std::string::npos) return url;
+    return url + (url.find('?') == std::string::npos ? "?" : "&") + "recv_buf_size=4194304";
+}
+
+// First ten, then every thousandth.
+bool worth_logging(uint64_t count) { return count <= 10 || count % 1000 == 0; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"diddy-dbwriter: writes every measurement on DIDDY_MEASUREMENT into the SQLite whiteboard "
+                 "and announces each commit on DIDDY_DB_COMMIT"};
+    std::string database = "diddy-whiteboard.db", lcm_url, synchronous = "normal", log_level = "info";
+    CommitLoopSettings settings;
+    app.add_option("--database", database, "the whiteboard file, created when missing")->capture_default_str();
+    app.add_option("--lcm-url", lcm_url, "LCM URL (default: $LCM_DEFAULT_URL, else LCM's default)");
+    app.add_option("--synchronous", synchronous,
+                   "SQLite synchronous: normal (a power cut may lose the last commits, never corrupts) "
+                   "or full (every commit on disk before it is announced)")
+        ->check(CLI::IsMember({"normal", "full"}))
+        ->capture_default_str();
+    app.add_option("--batch", settings.batch, "most measurements in one transaction")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--pulse-ms", settings.pulse_ms,
+                   "commit every MS milliseconds (the thesis's pulse was 200) instead of as soon as the queue "
+                   "is drained; 0 = as soon as drained")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    app.add_option("--keep-rows", settings.keep_rows, "keep only the newest N measurements (0 = all)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--keep-seconds", settings.keep_seconds,
+                   "keep only measurements at most S seconds older than the newest (0 = all)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
+        ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
+        ->capture_default_str();
+    CLI11_PARSE(app, argc, argv);
+
+    spdlog::set_default_logger(spdlog::stderr_color_mt("dbwriter"));
+    spdlog::set_pattern("%H:%M:%S.%e %^%-5l%$ [dbwriter] %v");
+    spdlog::set_level(spdlog::level::from_str(log_level));
+    const sigset_t signals = block_signals();
+
+    const fs::path file = fs::absolute(database).lexically_normal();
+    std::cout << "diddy-dbwriter: whiteboard " << file.string() << std::endl;
+
+    std::unique_ptr<WriterLock> lock;
+    std::unique_ptr<WhiteboardWriter> writer;
+    std::unique_ptr<host::Bus> bus;
+    try {
+        lock = std::make_unique<WriterLock>(file);
+        writer = std::make_unique<WhiteboardWriter>(file, synchronous == "full" ? Synchronous::full : Synchronous::normal);
+        // Deep queues: a writer that falls behind for a moment must not lose measurements.
+        bus = std::make_unique<host::Bus>(with_receive_buffer(lcm_url), 100000);
+    } catch (const std::exception& error) {
+        std::cerr << "diddy-dbwriter: " << error.what() << std::endl;
+        return 1;
+    }
+
+    IngestQueue queue;
+    std::atomic<uint64_t> malformed{0};
+    const auto on_measurement = [&](const void* data, std::size_t size) {
+        measurement_t measurement{};
+        if (measurement.decode(data, 0, static_cast<int>(size)) < 0) {
+            const uint64_t count = ++malformed;
+            if (worth_logging(count)) {
+                spdlog::warn("dropped a malformed measurement_t on {} ({} bytes; {} so far)", channel::measurement, size,
+                             count);
+            }
+            return;
+        }
+        if (!queue.push(std::move(measurement))) {
+            const uint64_t count = queue.dropped();
+            if (worth_logging(count)) {
+                spdlog::warn("the writer is behind: dropped a measurement, queue full ({} dropped so far)", count);
+            }
+        }
+    };
+
+    std::unique_ptr<CommitLoop> loop;
+    try {
+        loop = std::make_unique<CommitLoop>(*writer, queue, settings, [&](const db_commit_t& commit) {
+            if (bus->publish(channel::db_commit, commit) != 0) spdlog::warn("could not publish {}", channel::db_commit);
+        });
+    } catch (const std::exception& error) {
+        std::cerr << "diddy-dbwriter: " << error.what() << std::endl;
+        return 1;
+    }
+    std::string failure;
+    std::thread writer_thread([&] {
+        try {
+            loop->run();
+        } catch (const std::exception& error) {
+            failure = error.what();
+            kill(getpid(), SIGUSR1);
+        }
+    });
+    const auto subscription = bus->subscribe(
+        channel::measurement, [&](const std::string&, const void* data, std::size_t size) { on_measurement(data, size); });
+    bus->start();
+    spdlog::info("writing {} (pid {}, synchronous {}, batch {}, {}); measurements from {} on {}", file.string(), getpid(),
+                 synchronous, settings.batch,
+                 settings.pulse_ms > 0 ? "commit every " + std::to_string(settings.pulse_ms) + " ms"
+                                       : std::string("commit when drained"),
+                 channel::measurement, bus->url());
+
+    int signal = 0;
+    sigwait(&signals, &signal);
+    if (signal != SIGUSR1) spdlog::info("{}: committing what is queued", strsignal(signal));
+    bus->unsubscribe(subscription);  // no measurement is being queued now, nor will be
+    queue.close();
+    writer_thread.join();
+    bus->stop();
+    if (!failure.empty()) {
+        spdlog::error("{}", failure);
+        return 1;
+    }
+    const CommitLoopTotals& totals = loop->totals();
+    spdlog::info("committed {} measurements in {} transactions; lost {} (seq gaps), {} malformed, {} dropped, "
+                 "{} deleted by retention; last id {}",
+                 totals.measurements, totals.transactions, loop->lost_total(), malformed.load(), queue.dropped(),
+                 totals.deleted, writer->last_measurement_id());
+    return 0;
+}

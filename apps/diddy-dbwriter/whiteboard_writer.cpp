@@ -1,0 +1,246 @@
+#include "whiteboard_writer.hpp"
+
+#include "schema.hpp"
+
+#include <sqlite3.h>
+
+#include <cstring>
+
+namespace diddy::dbwriter {
+
+namespace {
+
+// SQLite's message, with the result code's name when that says more.
+std::string describe(const std::string& message, int status) {
+    const std::string name = sqlite3_errstr(status);
+    return message == name ? message : message + " (" + name + ")";
+}
+
+// What to do about a failure, by SQLite's primary result code.
+std::string remedy(int status) {
+    switch (status & 0xff) {
+    case SQLITE_NOTADB:
+        return "it is not a SQLite database: give another --database, or move the file away";
+    case SQLITE_CORRUPT:
+        return "the database is corrupt: move it away (or restore a copy) and start again";
+    case SQLITE_READONLY:
+    case SQLITE_CANTOPEN:
+    case SQLITE_PERM:
+        return "make the file and its directory writable, or give another --database";
+    case SQLITE_FULL:
+        return "the disk is full: free space and restart; what was committed before is intact";
+    case SQLITE_IOERR:
+        return "the disk failed: check it; what was committed before is intact";
+    case SQLITE_BUSY:
+    case SQLITE_LOCKED:
+        return "another process holds a write lock on it: only diddy-dbwriter may write the whiteboard";
+    default:
+        return "see the SQLite message";
+    }
+}
+
+}  // namespace
+
+[[noreturn]] void WhiteboardWriter::fail(const std::string& doing, int status) {
+    const std::string message = database_ ? sqlite3_errmsg(database_) : sqlite3_errstr(status);
+    throw WriterError("cannot " + doing + " whiteboard " + file_.string() + ": " + describe(message, status) + ": " +
+                      remedy(status));
+}
+
+void WhiteboardWriter::execute(const char* sql, const char* doing) {
+    const int status = sqlite3_exec(database_, sql, nullptr, nullptr, nullptr);
+    if (status != SQLITE_OK) fail(doing, sqlite3_extended_errcode(database_));
+}
+
+sqlite3_stmt* WhiteboardWriter::prepare(const char* sql) {
+    sqlite3_stmt* statement = nullptr;
+    const int status = sqlite3_prepare_v3(database_, sql, -1, SQLITE_PREPARE_PERSISTENT, &statement, nullptr);
+    if (status != SQLITE_OK) fail(std::string("prepare '") + sql + "' on", status);
+    return statement;
+}
+
+WhiteboardWriter::WhiteboardWriter(const std::filesystem::path& file, Synchronous synchronous) : file_(file) {
+    try {
+        const int status = sqlite3_open_v2(file_.c_str(), &database_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
+        if (status != SQLITE_OK) fail("open", status);
+        sqlite3_extended_result_codes(database_, 1);
+        sqlite3_busy_timeout(database_, 5000);
+
+        // The first read of the file: a file that is no database fails here.
+        sqlite3_stmt* journal = prepare("PRAGMA journal_mode=WAL");
+        const int stepped = sqlite3_step(journal);
+        const std::string mode = stepped == SQLITE_ROW ? reinterpret_cast<const char*>(sqlite3_column_text(journal, 0)) : "";
+        sqlite3_finalize(journal);
+        if (stepped != SQLITE_ROW) fail("open", sqlite3_extended_errcode(database_));
+        if (sqlite3_db_readonly(database_, "main") == 1) fail("write", SQLITE_READONLY);
+        if (mode != "wal") {
+            throw WriterError("cannot switch whiteboard " + file_.string() + " to WAL (journal_mode is " + mode +
+                              "): make the file and its directory writable, or give another --database");
+        }
+        execute(synchronous == Synchronous::full ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=NORMAL",
+                "configure");
+        execute("PRAGMA foreign_keys=ON", "configure");
+
+        sqlite3_stmt* check = prepare("PRAGMA quick_check");
+        const int checked = sqlite3_step(check);
+        const std::string verdict = checked == SQLITE_ROW ? reinterpret_cast<const char*>(sqlite3_column_text(check, 0)) : "";
+        sqlite3_finalize(check);
+        if (checked != SQLITE_ROW) fail("check", sqlite3_extended_errcode(database_));
+        if (verdict != "ok") {
+            throw WriterError("whiteboard " + file_.string() + " is corrupt (quick_check: " + verdict +
+                              "): move it away (or restore a copy) and start again");
+        }
+
+        execute(whiteboard::kSchema, "create the tables of");
+        insert_sensor_ = prepare("INSERT OR IGNORE INTO sensor(name) VALUES(?1)");
+        select_sensor_ = prepare("SELECT id FROM sensor WHERE name = ?1");
+        insert_measurement_ = prepare("INSERT INTO measurement(sensor_id, timestamp, utime, seq) VALUES(?1, ?2, ?3, ?4)");
+        insert_load_ = prepare("INSERT INTO dataLoad(measurement_id, value, description) VALUES(?1, ?2, ?3)");
+        save_loss_ = prepare(
+            "INSERT INTO sensor_loss(sensor_id, last_seq, received, lost) VALUES(?1, ?2, ?3, ?4) "
+            "ON CONFLICT(sensor_id) DO UPDATE SET last_seq = excluded.last_seq, received = excluded.received, "
+            "lost = excluded.lost");
+    } catch (...) {
+        for (auto* statement : {insert_sensor_, select_sensor_, insert_measurement_, insert_load_, save_loss_}) {
+            sqlite3_finalize(statement);
+        }
+        sqlite3_close(database_);
+        throw;
+    }
+}
+
+WhiteboardWriter::~WhiteboardWriter() {
+    if (in_transaction_) rollback();
+    for (auto* statement : {insert_sensor_, select_sensor_, insert_measurement_, insert_load_, save_loss_}) {
+        sqlite3_finalize(statement);
+    }
+    sqlite3_close(database_);
+}
+
+void WhiteboardWriter::begin() {
+    execute("BEGIN IMMEDIATE", "begin a transaction on");
+    in_transaction_ = true;
+}
+
+void WhiteboardWriter::commit() {
+    const int status = sqlite3_exec(database_, "COMMIT", nullptr, nullptr, nullptr);
+    if (status != SQLITE_OK) {
+        const int code = sqlite3_extended_errcode(database_);
+        const std::string message = sqlite3_errmsg(database_);
+        rollback();
+        throw WriterError("cannot commit to whiteboard " + file_.string() + ": " + describe(message, code) + ": " +
+                          remedy(code));
+    }
+    in_transaction_ = false;
+}
+
+void WhiteboardWriter::rollback() {
+    if (!sqlite3_get_autocommit(database_)) sqlite3_exec(database_, "ROLLBACK", nullptr, nullptr, nullptr);
+    in_transaction_ = false;
+    sensor_ids_.clear();  // sensors registered in the lost transaction are gone
+}
+
+int64_t WhiteboardWriter::sensor_id(const std::string& name) {
+    if (auto known = sensor_ids_.find(name); known != sensor_ids_.end()) return known->second;
+    sqlite3_bind_text(insert_sensor_, 1, name.c_str(), static_cast<int>(name.size()), SQLITE_TRANSIENT);
+    int status = sqlite3_step(insert_sensor_);
+    sqlite3_reset(insert_sensor_);
+    if (status != SQLITE_DONE) fail("register sensor '" + name + "' in", sqlite3_extended_errcode(database_));
+    sqlite3_bind_text(select_sensor_, 1, name.c_str(), static_cast<int>(name.size()), SQLITE_TRANSIENT);
+    status = sqlite3_step(select_sensor_);
+    const int64_t id = status == SQLITE_ROW ? sqlite3_column_int64(select_sensor_, 0) : 0;
+    sqlite3_reset(select_sensor_);
+    if (status != SQLITE_ROW) fail("find sensor '" + name + "' in", sqlite3_extended_errcode(database_));
+    sensor_ids_.emplace(name, id);
+    return id;
+}
+
+int64_t WhiteboardWriter::insert(const measurement_t& measurement) {
+    const int64_t sensor = sensor_id(measurement.sensor);
+    const std::string timestamp = whiteboard::timestamp_text(measurement.utime);
+    sqlite3_bind_int64(insert_measurement_, 1, sensor);
+    sqlite3_bind_text(insert_measurement_, 2, timestamp.c_str(), static_cast<int>(timestamp.size()), SQLITE_TRANSIENT);
+    sqlite3_bind_int64(insert_measurement_, 3, measurement.utime);
+    sqlite3_bind_int64(insert_measurement_, 4, measurement.seq);
+    int status = sqlite3_step(insert_measurement_);
+    sqlite3_reset(insert_measurement_);
+    if (status != SQLITE_DONE) fail("insert a measurement into", sqlite3_extended_errcode(database_));
+    const int64_t id = sqlite3_last_insert_rowid(database_);
+    for (const auto& load : measurement.loads) {
+        sqlite3_bind_int64(insert_load_, 1, id);
+        sqlite3_bind_double(insert_load_, 2, load.value);
+        sqlite3_bind_text(insert_load_, 3, load.description.c_str(), static_cast<int>(load.description.size()),
+                          SQLITE_TRANSIENT);
+        status = sqlite3_step(insert_load_);
+        sqlite3_reset(insert_load_);
+        if (status != SQLITE_DONE) fail("insert a dataLoad into", sqlite3_extended_errcode(database_));
+    }
+    return id;
+}
+
+void WhiteboardWriter::save_loss(const std::string& sensor, const SensorLoss& loss) {
+    sqlite3_bind_int64(save_loss_, 1, sensor_id(sensor));
+    sqlite3_bind_int64(save_loss_, 2, loss.last_seq);
+    sqlite3_bind_int64(save_loss_, 3, loss.received);
+    sqlite3_bind_int64(save_loss_, 4, loss.lost);
+    const int status = sqlite3_step(save_loss_);
+    sqlite3_reset(save_loss_);
+    if (status != SQLITE_DONE) fail("update sensor_loss in", sqlite3_extended_errcode(database_));
+}
+
+std::map<std::string, SensorLoss> WhiteboardWriter::stored_losses() {
+    std::map<std::string, SensorLoss> losses;
+    sqlite3_stmt* select = prepare(
+        "SELECT s.name, l.last_seq, l.received, l.lost FROM sensor_loss l JOIN sensor s ON s.id = l.sensor_id");
+    int status;
+    while ((status = sqlite3_step(select)) == SQLITE_ROW) {
+        losses[reinterpret_cast<const char*>(sqlite3_column_text(select, 0))] = {
+            sqlite3_column_int64(select, 1), sqlite3_column_int64(select, 2), sqlite3_column_int64(select, 3)};
+    }
+    sqlite3_finalize(select);
+    if (status != SQLITE_DONE) fail("read sensor_loss from", sqlite3_extended_errcode(database_));
+    return losses;
+}
+
+int64_t WhiteboardWriter::last_measurement_id() {
+    sqlite3_stmt* select = prepare("SELECT COALESCE(MAX(id), 0) FROM measurement");
+    const int status = sqlite3_step(select);
+    const int64_t id = status == SQLITE_ROW ? sqlite3_column_int64(select, 0) : 0;
+    sqlite3_finalize(select);
+    if (status != SQLITE_ROW) fail("read", sqlite3_extended_errcode(database_));
+    return id;
+}
+
+int WhiteboardWriter::delete_oldest(int64_t keep_rows, int64_t keep_after_utime, int limit) {
+    if (keep_rows <= 0 && keep_after_utime <= 0) return 0;
+    // Only the oldest `limit` rows are looked at, so one call costs little however big the
+    // table is; the newest row always stays, so ids keep growing (readers count on it).
+    static constexpr const char* kDoomed =
+        "SELECT id FROM (SELECT id, utime FROM measurement ORDER BY id LIMIT ?1) "
+        "WHERE id < (SELECT MAX(id) FROM measurement) "
+        "AND (?2 <= 0 OR id <= (SELECT MAX(id) FROM measurement) - ?2) "
+        "AND (?3 <= 0 OR utime < ?3)";
+    const std::string delete_loads = std::string("DELETE FROM dataLoad WHERE measurement_id IN (") + kDoomed + ")";
+    const std::string delete_measurements = std::string("DELETE FROM measurement WHERE id IN (") + kDoomed + ")";
+    begin();
+    int deleted = 0;
+    try {
+        for (const std::string* sql : {&delete_loads, &delete_measurements}) {
+            sqlite3_stmt* statement = prepare(sql->c_str());
+            sqlite3_bind_int(statement, 1, limit);
+            sqlite3_bind_int64(statement, 2, keep_rows);
+            sqlite3_bind_int64(statement, 3, keep_after_utime);
+            const int status = sqlite3_step(statement);
+            sqlite3_finalize(statement);
+            if (status != SQLITE_DONE) fail("delete old measurements from", sqlite3_extended_errcode(database_));
+            deleted = sqlite3_changes(database_);
+        }
+        commit();
+    } catch (...) {
+        if (in_transaction_) rollback();
+        throw;
+    }
+    return deleted;
+}
+
+}  // namespace diddy::dbwriter

@@ -1,0 +1,76 @@
+#pragma once
+// Writes the whiteboard (core/whiteboard/schema.hpp): opens or creates the file, WAL,
+// foreign keys on, and prepared statements for everything the commit loop writes. Every
+// write happens inside begin() ... commit(): a reader, or a restart after a crash, sees
+// whole transactions or nothing.
+
+#include "loss_tracker.hpp"
+
+#include <diddy/measurement_t.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+struct sqlite3;
+struct sqlite3_stmt;
+
+namespace diddy::dbwriter {
+
+class WriterError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+enum class Synchronous { normal, full };
+
+class WhiteboardWriter {
+public:
+    // Throws WriterError with the file and the fix: read-only, not a SQLite database, corrupt.
+    WhiteboardWriter(const std::filesystem::path& file, Synchronous synchronous);
+    ~WhiteboardWriter();
+    WhiteboardWriter(const WhiteboardWriter&) = delete;
+    WhiteboardWriter& operator=(const WhiteboardWriter&) = delete;
+
+    void begin();
+    // Inserts the measurement and its loads; registers its sensor on first sight. Returns the id.
+    int64_t insert(const measurement_t& measurement);
+    void save_loss(const std::string& sensor, const SensorLoss& loss);
+    // Throws WriterError (after rolling back) when the commit fails, e.g. SQLITE_FULL; what
+    // was committed before stays.
+    void commit();
+    void rollback();
+    bool in_transaction() const { return in_transaction_; }
+
+    // What earlier writers stored in sensor_loss, by sensor name.
+    std::map<std::string, SensorLoss> stored_losses();
+    int64_t last_measurement_id();  // highest measurement.id committed, 0 if none
+
+    // Retention: deletes up to `limit` of the oldest measurements (and their loads) that are
+    // beyond the newest `keep_rows` (0 = no limit) or older than `keep_after_utime` (0 = no
+    // limit), in a transaction of its own. Returns how many it deleted.
+    int delete_oldest(int64_t keep_rows, int64_t keep_after_utime, int limit);
+
+    const std::filesystem::path& file() const { return file_; }
+    sqlite3* handle() { return database_; }  // for tests
+
+private:
+    int64_t sensor_id(const std::string& name);
+    void execute(const char* sql, const char* doing);
+    sqlite3_stmt* prepare(const char* sql);
+    [[noreturn]] void fail(const std::string& doing, int status);
+
+    std::filesystem::path file_;
+    sqlite3* database_ = nullptr;
+    sqlite3_stmt* insert_sensor_ = nullptr;
+    sqlite3_stmt* select_sensor_ = nullptr;
+    sqlite3_stmt* insert_measurement_ = nullptr;
+    sqlite3_stmt* insert_load_ = nullptr;
+    sqlite3_stmt* save_loss_ = nullptr;
+    std::map<std::string, int64_t> sensor_ids_;
+    bool in_transaction_ = false;
+};
+
+}  // namespace diddy::dbwriter

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Replay: a run recorded with Debian's lcm-logger, played back with lcm-logplayer into
+# diddy-dbwriter and a pathfinder in whiteboard mode, with no simulator, reproduces the
+# recorded estimates. (The recording is made in direct mode: the two modes give the same
+# estimates from the same measurements.)
+source "$(dirname "$0")/lib.sh"
+
+# 1. Record a lockstep run.
+sim_config "$WORK/record.toml" 0.0
+lcm-logger -f "$WORK/run.lcmlog" >"$WORK/logger.log" 2>&1 &
+logger=$!
+HOST_PIDS+=($logger)
+start_host recorded --config "$WORK/record.toml"
+trace_start "$WORK/recorded.csv"
+ctl goto 2.5 3.5 --wait --within 60 >/dev/null || fail "the recorded run did not arrive"
+sleep 0.3
+trace_stop
+kill -TERM "$PID_recorded"; wait "$PID_recorded" || true
+kill -INT "$logger"; wait "$logger" || true
+[ -s "$WORK/run.lcmlog" ] || fail "lcm-logger recorded nothing"
+
+# 2. Replay the sensors' measurements, the command and the clock into a writer and a pathfinder.
+database="$WORK/replay.db"
+"$DIDDY_BIN/diddy-dbwriter" --database "$database" >"$WORK/dbwriter.log" 2>&1 &
+writer=$!
+HOST_PIDS+=($writer)
+cat >"$WORK/replay.toml" <<TOML
+[host]
+sim_time = true
+load = ["$DIDDY_COMPONENTS/pathfinder.so"]
+[pathfinder]
+start_x = 1.0
+start_y = 1.0
+source = "whiteboard"
+database = "$database"
+# The replayed clock runs at the recording's lockstep pace, some 30x real time: 500 ms of it
+# pass before a commit's rows are read. Staleness is not what this test is about.
+stale_after_ms = 60000
+TOML
+for _ in $(seq 50); do [ -e "$database" ] && break; sleep 0.1; done
+start_host replay --config "$WORK/replay.toml"
+trace_start "$WORK/replayed.csv"
+lcm-logplayer -e '^(DIDDY_MEASUREMENT|DIDDY_COMMAND|DIDDY_CLOCK)$' "$WORK/run.lcmlog" >"$WORK/player.log" 2>&1 ||
+  fail "lcm-logplayer failed: $(cat "$WORK/player.log")"
+sleep 1
+trace_stop
+
+python3 - "$WORK/recorded.csv" "$WORK/replayed.csv" <<'PY' || fail "the replay did not reproduce the recorded estimates"
+import csv, sys
+def estimates(path):
+    return {int(r["utime"]): r for r in csv.DictReader(open(path)) if r["channel"] == "DIDDY_PHYSICAL_STATE"}
+recorded, replayed = estimates(sys.argv[1]), estimates(sys.argv[2])
+moving = {t for t, e in recorded.items() if e["movement_state"] != "0"}
+both = recorded.keys() & replayed.keys()
+assert moving and len(moving & both) >= 0.95 * len(moving), f"{len(moving & both)} of {len(moving)} moving estimates replayed"
+# Bit for bit as long as every measurement made it into the log and through the replay; a
+# sample lost on the way (UDP, under load) makes the pathfinder integrate over a longer
+# step from there on, which moves the estimate by ~1e-16 m. So: equal decisions, and
+# positions within a micrometre.
+far = [t for t in both if recorded[t]["movement_state"] != replayed[t]["movement_state"]
+       or any(abs(float(recorded[t][k]) - float(replayed[t][k])) > 1e-6 for k in ("x", "y", "bearing_deg", "velocity"))]
+assert not far, f"{len(far)} estimates differ, the first at {min(far)}: {recorded[min(far)]} vs {replayed[min(far)]}"
+identical = sum(1 for t in both if recorded[t] == replayed[t])
+print(f"ok - the replay reproduces the {len(both)} recorded estimates it has ({identical} bit for bit, the rest within 1e-6)")
+PY

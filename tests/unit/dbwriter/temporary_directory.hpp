@@ -1,0 +1,18 @@
+#pragma once
+// A directory of its own per test, removed afterwards.
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+struct TemporaryDirectory {
+    std::filesystem::path path;
+    TemporaryDirectory() {
+        std::string pattern = (std::filesystem::temp_directory_path() / "dbwriter-test.XXXXXX").string();
+        path = mkdtemp(pattern.data());
+    }
+    ~TemporaryDirectory() {
+        std::error_code ignored;
+        std::filesystem::remove_all(path, ignored);
+    }
+};

@@ -1,0 +1,136 @@
+#include "commit_loop.hpp"
+#include "temporary_directory.hpp"
+#include "test_helpers.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <thread>
+#include <vector>
+
+using namespace diddy::dbwriter;
+
+namespace {
+
+constexpr int64_t kStart = 1700000000LL * 1000000;
+
+struct Fixture {
+    TemporaryDirectory directory;
+    std::filesystem::path file = directory.path / "whiteboard.db";
+    WhiteboardWriter writer{file, Synchronous::normal};
+    IngestQueue queue;
+    std::vector<diddy::db_commit_t> announced;
+
+    void run(CommitLoopSettings settings = {}) {
+        CommitLoop loop(writer, queue, settings, [&](const diddy::db_commit_t& commit) { announced.push_back(commit); });
+        loop.run();
+    }
+    int64_t count(const std::string& sql) { return query_int(writer.handle(), sql); }
+};
+
+}  // namespace
+
+TEST_CASE("the commit loop writes everything queued and announces the last id") {
+    Fixture fixture;
+    for (int64_t seq = 1; seq <= 25; ++seq) fixture.queue.push(make_measurement("mag", seq, kStart + seq));
+    fixture.queue.close();
+    fixture.run();
+    CHECK(fixture.count("SELECT COUNT(DISTINCT seq) FROM measurement") == 25);
+    REQUIRE(fixture.announced.size() == 1);  // all were queued: one transaction
+    CHECK(fixture.announced.back().n_measurements == 25);
+    CHECK(fixture.announced.back().last_measurement_id == fixture.count("SELECT MAX(id) FROM measurement"));
+    CHECK(fixture.announced.back().utime == kStart + 25);
+    CHECK(fixture.announced.back().lost_total == 0);
+}
+
+TEST_CASE("group commit puts at most batch measurements in one transaction") {
+    Fixture fixture;
+    for (int64_t seq = 1; seq <= 25; ++seq) fixture.queue.push(make_measurement("mag", seq, kStart + seq));
+    fixture.queue.close();
+    CommitLoopSettings settings;
+    settings.batch = 10;
+    fixture.run(settings);
+    REQUIRE(fixture.announced.size() == 3);
+    CHECK(fixture.announced[0].n_measurements == 10);
+    CHECK(fixture.announced[1].n_measurements == 10);
+    CHECK(fixture.announced[2].n_measurements == 5);
+    CHECK(fixture.announced[2].last_measurement_id == 25);
+}
+
+TEST_CASE("gaps are counted in sensor_loss and lost_total and a restart is not") {
+    Fixture fixture;
+    for (int64_t seq : {1, 2, 3, 7, 8, 10}) fixture.queue.push(make_measurement("mag", seq, kStart + seq));  // 4 lost
+    for (int64_t seq : {1, 2}) fixture.queue.push(make_measurement("mag", seq, kStart + 100 + seq));      // restart
+    for (int64_t seq : {50, 51}) fixture.queue.push(make_measurement("accel", seq, kStart + seq));        // no loss
+    fixture.queue.close();
+    fixture.run();
+    REQUIRE_FALSE(fixture.announced.empty());
+    CHECK(fixture.announced.back().lost_total == 4);  // 4, 5, 6 and 9
+    CHECK(fixture.count("SELECT lost FROM sensor_loss WHERE sensor_id = (SELECT id FROM sensor WHERE name = 'mag')") == 4);
+}
+
+TEST_CASE("sensor_loss rows follow each sensor's numbering") {
+    Fixture fixture;
+    for (int64_t seq : {1, 2, 3, 7, 8, 10, 1, 2}) fixture.queue.push(make_measurement("mag", seq, kStart + seq));
+    for (int64_t seq : {50, 51}) fixture.queue.push(make_measurement("accel", seq, kStart + seq));
+    fixture.queue.close();
+    fixture.run();
+    const std::string mag = "(SELECT id FROM sensor WHERE name = 'mag')";
+    const std::string accel = "(SELECT id FROM sensor WHERE name = 'accel')";
+    CHECK(fixture.count("SELECT last_seq FROM sensor_loss WHERE sensor_id = " + mag) == 2);
+    CHECK(fixture.count("SELECT received FROM sensor_loss WHERE sensor_id = " + mag) == 8);
+    CHECK(fixture.count("SELECT lost FROM sensor_loss WHERE sensor_id = " + accel) == 0);
+    CHECK(fixture.count("SELECT last_seq FROM sensor_loss WHERE sensor_id = " + accel) == 51);
+}
+
+TEST_CASE("a restarted writer continues sensor_loss and the ids") {
+    Fixture fixture;
+    for (int64_t seq = 1; seq <= 5; ++seq) fixture.queue.push(make_measurement("mag", seq, kStart + seq));
+    fixture.queue.close();
+    fixture.run();
+    IngestQueue again;
+    for (int64_t seq = 9; seq <= 10; ++seq) again.push(make_measurement("mag", seq, kStart + seq));  // 6..8 lost meanwhile
+    again.close();
+    std::vector<diddy::db_commit_t> announced;
+    CommitLoop loop(fixture.writer, again, {}, [&](const diddy::db_commit_t& commit) { announced.push_back(commit); });
+    loop.run();
+    REQUIRE(announced.size() == 1);
+    CHECK(announced.back().last_measurement_id == 7);
+    CHECK(announced.back().lost_total == 3);
+    CHECK(query_text(fixture.writer.handle(), "SELECT received || ' ' || lost FROM sensor_loss") == "7 3");
+}
+
+TEST_CASE("with a pulse the loop commits what arrived in each pulse") {
+    Fixture fixture;
+    CommitLoopSettings settings;
+    settings.pulse_ms = 50;
+    std::thread feeder([&] {
+        for (int64_t seq = 1; seq <= 20; ++seq) {
+            fixture.queue.push(make_measurement("mag", seq, kStart + seq));
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        }
+        fixture.queue.close();
+    });
+    fixture.run(settings);
+    feeder.join();
+    int64_t total = 0;
+    for (const auto& commit : fixture.announced) total += commit.n_measurements;
+    CHECK(total == 20);
+    // 200 ms of arrivals in 50 ms pulses: a handful of commits, not one per measurement.
+    CHECK(fixture.announced.size() >= 2);
+    CHECK(fixture.announced.size() <= 8);
+    CHECK(fixture.announced.back().last_measurement_id == 20);
+}
+
+TEST_CASE("retention keeps the newest rows while ingest goes on") {
+    Fixture fixture;
+    CommitLoopSettings settings;
+    settings.batch = 100;
+    settings.keep_rows = 150;
+    settings.retention_batch = 100;
+    for (int64_t seq = 1; seq <= 1000; ++seq) fixture.queue.push(make_measurement("mag", seq, kStart + seq));
+    fixture.queue.close();
+    fixture.run(settings);
+    CHECK(fixture.count("SELECT COUNT(DISTINCT seq) FROM measurement") == 150);  // 10 commits, each followed by a step
+    CHECK(fixture.count("SELECT MAX(seq) FROM measurement") == 1000);
+    CHECK(fixture.count("SELECT COUNT(*) FROM dataLoad") == 300);
+}
