@@ -17,9 +17,19 @@ add_executable(diddy-bench
   diddy-bench/route_watch.cpp
   diddy-bench/sim_latency_scenario.cpp
   diddy-bench/sim_lockstep_scenario.cpp
-  diddy-bench/sim_loop.cpp)
+  diddy-bench/sim_loop.cpp
+  diddy-bench/dbwriter_process.cpp
+  diddy-bench/sim_whiteboard_scenario.cpp
+  diddy-bench/sqlite_raw_scenario.cpp
+  diddy-bench/wb_commit_latency_scenario.cpp
+  diddy-bench/wb_ingest_lcm_scenario.cpp
+  diddy-bench/wb_ingest_scenario.cpp
+  diddy-bench/whiteboard_bench.cpp)
 target_include_directories(diddy-bench PRIVATE common)
-target_link_libraries(diddy-bench PRIVATE diddy_host_client CLI11::CLI11 nlohmann_json::nlohmann_json)
+# diddy_dbwriter_logic: the in-process ingest drives the dbwriter's WhiteboardWriter, CommitLoop
+# and IngestQueue directly (it brings SQLite and the whiteboard's schema along).
+target_link_libraries(diddy-bench PRIVATE diddy_host_client diddy_dbwriter_logic CLI11::CLI11
+  nlohmann_json::nlohmann_json)
 # Building diddy-bench builds everything it runs, the simulation loop's components included.
-add_dependencies(diddy-bench diddy-host command_log bench_sender bench_receiver
+add_dependencies(diddy-bench diddy-host diddy-dbwriter command_log bench_sender bench_receiver
   magnetometer accelerometer pathfinder robot simulator)

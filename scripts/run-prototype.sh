@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The thesis's prototype run, headless: builds, starts a lockstep host with the simulation
-# loop, sends the robot from (1.0, 1.0) facing east to (2.5, 3.5), waits for it to arrive,
-# and prints how far the true robot stopped from the destination. Exit 0 when it arrived.
+# The thesis's prototype run, headless: builds, starts diddy-dbwriter on a fresh whiteboard
+# and a lockstep host with the simulation loop, sends the robot from (1.0, 1.0) facing east
+# to (2.5, 3.5), waits for it to arrive, and prints how far the true robot stopped from the
+# destination. Exit 0 when it arrived.
 #   scripts/run-prototype.sh [--json] [DEST_X DEST_Y]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -19,18 +20,24 @@ if ! ip route get 239.255.76.67 >/dev/null 2>&1; then
   exit 1
 fi
 
-log=$(mktemp "${TMPDIR:-/tmp}/diddy-prototype.XXXXXX.log")
+work=$(mktemp -d "${TMPDIR:-/tmp}/diddy-prototype.XXXXXX")
+# A fresh whiteboard per run, and the config pointing the pathfinder at it.
+sed "s|^\[pathfinder\]$|[pathfinder]\ndatabase = \"$work/whiteboard.db\"|" "$root/config/prototype-run.toml" >"$work/prototype-run.toml"
 cd "$root"
-"$build/bin/diddy-host" --config "$root/config/prototype-run.toml" --name "prototype-$$" >"$log" 2>&1 &
+"$build/bin/diddy-dbwriter" --database "$work/whiteboard.db" >"$work/dbwriter.log" 2>&1 &
+dbwriter=$!
+"$build/bin/diddy-host" --config "$work/prototype-run.toml" --name "prototype-$$" >"$work/host.log" 2>&1 &
 host=$!
-trap 'kill -TERM $host 2>/dev/null; wait $host 2>/dev/null || true' EXIT
+trap 'kill -TERM $host $dbwriter 2>/dev/null; wait $host $dbwriter 2>/dev/null || true' EXIT
 for _ in $(seq 50); do
   "$build/bin/diddy-ctl" --host "prototype-$$" --timeout 0.2 list >/dev/null 2>&1 && break
 done
 status=0
 "$build/bin/diddy-ctl" "${json[@]}" goto "$dest_x" "$dest_y" --wait --within 120 || status=$?
 if [ "$status" -ne 0 ]; then
-  echo "run-prototype: the run failed; the host's log is $log" >&2
+  echo "run-prototype: the run failed; the logs are in $work" >&2
   exit "$status"
 fi
-rm -f "$log"
+kill -TERM $host $dbwriter 2>/dev/null; wait $host $dbwriter 2>/dev/null || true
+trap - EXIT
+rm -rf "$work"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The README's run command: installs what is missing, builds, and starts a host with every
-# component built so far, configured by config/simulation.toml. Ctrl-C stops it cleanly.
+# The README's run command: installs what is missing, builds, and starts the simulated robot:
+# diddy-dbwriter on the whiteboard (./diddy-whiteboard.db) and a host with every component,
+# configured by config/simulation.toml. Ctrl-C stops both cleanly.
 # Extra arguments go to diddy-host (e.g. --log-level debug).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -22,7 +23,24 @@ if ! ip route get 239.255.76.67 >/dev/null 2>&1; then
 fi
 
 cd "$root"
+# The whiteboard: diddy-dbwriter is its one writer; the pathfinder reads it (config/simulation.toml).
+"$build/bin/diddy-dbwriter" --database "$root/diddy-whiteboard.db" &
+dbwriter=$!
+trap 'kill -TERM $dbwriter 2>/dev/null; wait $dbwriter 2>/dev/null || true' EXIT
+sleep 0.5
+kill -0 "$dbwriter" 2>/dev/null || { echo "run-simulation: diddy-dbwriter did not start (its message is above)" >&2; exit 1; }
+
 shopt -s nullglob
 load=()
 for component in "$build"/components/*.so; do load+=(--load "$component"); done
-exec "$build/bin/diddy-host" --config "$root/config/simulation.toml" "${load[@]}" "$@"
+"$build/bin/diddy-host" --config "$root/config/simulation.toml" "${load[@]}" "$@" &
+host=$!
+# Ctrl-C reaches the whole process group; a SIGINT or SIGTERM to this script alone is passed on.
+trap 'kill -TERM $host 2>/dev/null' INT TERM
+status=0
+wait "$host" || status=$?
+if kill -0 "$host" 2>/dev/null; then  # the wait was cut short by a signal: let the host finish
+  status=0
+  wait "$host" || status=$?
+fi
+exit "$status"

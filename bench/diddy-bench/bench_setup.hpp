@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace diddy::bench {
 
@@ -30,6 +31,12 @@ struct BenchOptions {
     int lockstep_runs = 5;        // prototype runs in lockstep, each in a fresh host
     double latency_seconds = 20;  // the real-time loop's window
     int first_port = 7690;        // each scenario takes its own port from here on
+    // The whiteboard scenarios:
+    int64_t wb_measurements = 300000;  // written by raw SQLite and by the in-process feed
+    std::vector<double> wb_rates = {5000, 10000, 20000, 40000, 80000, 120000, 160000};  // LCM ingest steps, per second
+    double wb_step_seconds = 3;        // each step's publishing
+    std::vector<double> wb_commit_rates = {100, 1000};  // commit latency, per second
+    double wb_commit_seconds = 5;      // each rate's window
 
     int64_t messages_per_round() const { return (messages + rounds - 1) / rounds; }
 };

@@ -14,6 +14,41 @@ extern char** environ;
 
 namespace diddy::bench {
 
+pid_t spawn_logged(const std::vector<std::string>& arguments, const std::filesystem::path& log) {
+    std::vector<std::string> copy = arguments;
+    std::vector<char*> argv;
+    for (auto& argument : copy) argv.push_back(argument.data());
+    argv.push_back(nullptr);
+
+    posix_spawn_file_actions_t files;
+    posix_spawn_file_actions_init(&files);
+    posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&files, STDOUT_FILENO, STDERR_FILENO);
+    pid_t pid = -1;
+    const int error = posix_spawn(&pid, argv[0], &files, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&files);
+    if (error != 0) {
+        throw BenchError("cannot start " + arguments.front() + ": " + std::strerror(error) +
+                         "; build it first (bench/run.sh does)");
+    }
+    return pid;
+}
+
+int end_process(pid_t pid, std::chrono::milliseconds timeout) {
+    kill(pid, SIGTERM);
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    int status = 0;
+    while (waitpid(pid, &status, WNOHANG) == 0) {
+        if (std::chrono::steady_clock::now() > deadline) {
+            kill(pid, SIGKILL);
+            waitpid(pid, nullptr, 0);
+            return -1;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return status;
+}
+
 HostProcess::HostProcess(const HostLaunch& launch) : name_(launch.name) {
     std::vector<std::string> arguments = {launch.executable.string(), "--name", launch.name, "--lcm-url",
                                           launch.lcm_url};
@@ -23,20 +58,7 @@ HostProcess::HostProcess(const HostLaunch& launch) : name_(launch.name) {
     for (const auto& load : launch.loads) {
         arguments.insert(arguments.end(), {"--load", load});
     }
-    std::vector<char*> argv;
-    for (auto& argument : arguments) argv.push_back(argument.data());
-    argv.push_back(nullptr);
-
-    posix_spawn_file_actions_t files;
-    posix_spawn_file_actions_init(&files);
-    posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, launch.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&files, STDOUT_FILENO, STDERR_FILENO);
-    const int error = posix_spawn(&pid_, argv[0], &files, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&files);
-    if (error != 0) {
-        throw BenchError("cannot start " + launch.executable.string() + ": " + std::strerror(error) +
-                         "; build it first (bench/run.sh does)");
-    }
+    pid_ = spawn_logged(arguments, launch.log);
 }
 
 HostProcess::~HostProcess() { terminate(); }
@@ -45,18 +67,7 @@ bool HostProcess::terminate(std::chrono::milliseconds timeout) {
     if (pid_ <= 0) {
         return true;
     }
-    kill(pid_, SIGTERM);
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    bool clean = true;
-    while (waitpid(pid_, nullptr, WNOHANG) == 0) {
-        if (std::chrono::steady_clock::now() > deadline) {
-            kill(pid_, SIGKILL);
-            waitpid(pid_, nullptr, 0);
-            clean = false;
-            break;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
+    const bool clean = end_process(pid_, timeout) != -1;
     pid_ = -1;
     return clean;
 }

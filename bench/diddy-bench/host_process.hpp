@@ -11,6 +11,14 @@
 
 namespace diddy::bench {
 
+// Starts `arguments` (the first is the executable) with stdout and stderr in `log`.
+// Throws BenchError when it cannot start.
+pid_t spawn_logged(const std::vector<std::string>& arguments, const std::filesystem::path& log);
+
+// SIGTERM, then waits for the process to exit; SIGKILL after `timeout`. Returns its wait
+// status, or -1 when it had to be killed.
+int end_process(pid_t pid, std::chrono::milliseconds timeout);
+
 struct HostLaunch {
     std::filesystem::path executable;  // build/bin/diddy-host
     std::string name;

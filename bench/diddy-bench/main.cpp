@@ -1,7 +1,9 @@
 // diddy-bench: measures diddy's bus hop latency (one host, two hosts, against a raw LCM
 // hop), its reload time and the losses around a reload, the footprint of an idle host, and
 // the simulation loop: the prototype run's speed-up in lockstep, its sensor-to-actuator
-// latency in real time.
+// latency in real time; and the whiteboard: diddy-dbwriter's ingest rate (over LCM, and its
+// logic in-process) beside raw SQLite's, its commit latency, and what whiteboard mode adds
+// to the loop's latency.
 // It reports figures and never fails on a missed goal: it is not a test.
 //
 //   bench/run.sh [--quick] [diddy-bench options]     builds, then runs this in a private network
@@ -14,6 +16,11 @@
 #include "results_report.hpp"
 #include "sim_latency_scenario.hpp"
 #include "sim_lockstep_scenario.hpp"
+#include "sim_whiteboard_scenario.hpp"
+#include "sqlite_raw_scenario.hpp"
+#include "wb_commit_latency_scenario.hpp"
+#include "wb_ingest_lcm_scenario.hpp"
+#include "wb_ingest_scenario.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -31,8 +38,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::vector<std::string> kScenarios = {"raw",    "one_host",     "two_hosts",  "reload",
-                                               "footprint", "sim_lockstep", "sim_latency"};
+const std::vector<std::string> kScenarios = {"raw",         "one_host",      "two_hosts",      "reload",
+                                               "footprint",   "sim_lockstep",  "sim_latency",    "sqlite_raw",
+                                               "wb_ingest",   "wb_ingest_lcm", "wb_commit_latency", "sim_whiteboard"};
 
 // The benchmark's multicast must never reach a real network: run.sh gives it a network
 // namespace whose only interface is lo. Anything else there means it runs outside one.
@@ -106,6 +114,19 @@ int main(int argc, char** argv) {
     app.add_option("--lockstep-runs", options.lockstep_runs, "prototype runs in lockstep, each in a fresh host")
         ->check(CLI::PositiveNumber)->capture_default_str();
     app.add_option("--latency-seconds", options.latency_seconds, "the real-time loop's window")
+        ->check(CLI::PositiveNumber)->capture_default_str();
+    app.add_option("--wb-measurements", options.wb_measurements,
+                   "measurements written by raw SQLite and by the dbwriter's logic in-process")
+        ->check(CLI::PositiveNumber)->capture_default_str();
+    app.add_option("--wb-rates", options.wb_rates, "the LCM ingest steps, measurements per second")
+        ->check(CLI::Range(1.0, 1e6))->delimiter(',')->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+        ->capture_default_str();
+    app.add_option("--wb-step-seconds", options.wb_step_seconds, "each LCM ingest step's publishing")
+        ->check(CLI::PositiveNumber)->capture_default_str();
+    app.add_option("--wb-commit-rates", options.wb_commit_rates, "the commit latency's rates, per second")
+        ->check(CLI::Range(1.0, 20000.0))->delimiter(',')->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+        ->capture_default_str();
+    app.add_option("--wb-commit-seconds", options.wb_commit_seconds, "each commit latency rate's window")
         ->check(CLI::PositiveNumber)->capture_default_str();
     app.add_option("--port", options.first_port, "UDP port of the first scenario; each takes the next")
         ->capture_default_str();
@@ -187,6 +208,33 @@ int main(int argc, char** argv) {
         run_scenario(results, "sim_latency", window.str(),
                      [&] { results.loop_latency = measure_loop_latency(paths, options, port); });
     }
+    ++port;
+    // The whiteboard. Raw SQLite first: the in-process and LCM figures are set beside it.
+    if (wanted("sqlite_raw")) {
+        run_scenario(results, "sqlite_raw", " (" + std::to_string(options.wb_measurements) + " measurements)",
+                     [&] { results.raw_sqlite = measure_raw_sqlite(paths, options); });
+    }
+    if (wanted("wb_ingest")) {
+        run_scenario(results, "wb_ingest", " (" + std::to_string(options.wb_measurements) + " measurements)",
+                     [&] { results.in_process_ingest = measure_in_process_ingest(paths, options); });
+    }
+    if (wanted("wb_ingest_lcm")) {
+        run_scenario(results, "wb_ingest_lcm", " (" + std::to_string(options.wb_rates.size()) + " rates)",
+                     [&] { results.lcm_ingest = measure_lcm_ingest(paths, options, port); });
+    }
+    ++port;
+    if (wanted("wb_commit_latency")) {
+        run_scenario(results, "wb_commit_latency", " (" + std::to_string(options.wb_commit_rates.size()) + " rates)",
+                     [&] { results.commit_latency = measure_commit_latency(paths, options, port); });
+    }
+    ++port;
+    if (wanted("sim_whiteboard")) {
+        std::ostringstream window;
+        window << " (direct, then whiteboard, " << options.latency_seconds << " s each)";
+        run_scenario(results, "sim_whiteboard", window.str(),
+                     [&] { results.whiteboard_loop = measure_whiteboard_loop_latency(paths, options, port); });
+    }
+    // sim_whiteboard takes port and port + 1 (direct, whiteboard): any scenario after it, port + 2.
     results.load_after = first_line_of("/proc/loadavg");
 
     const std::string report = render_markdown(results);

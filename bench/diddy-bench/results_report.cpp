@@ -1,6 +1,7 @@
 #include "results_report.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -152,6 +153,161 @@ void loop_latency_section(std::ostream& out, const BenchResults& results) {
         << ".\n\n";
 }
 
+std::string count_text(int64_t value) {
+    std::string digits = std::to_string(value), text;
+    for (std::size_t i = 0; i < digits.size(); ++i) {
+        if (i > 0 && (digits.size() - i) % 3 == 0 && digits[i - 1] != '-') text += ',';
+        text += digits[i];
+    }
+    return text;
+}
+
+// The highest LCM step sustained (nothing lost, the writer kept pace), if any.
+const LcmIngestStep* highest_sustained(const std::vector<LcmIngestStep>& steps) {
+    const LcmIngestStep* best = nullptr;
+    for (const auto& step : steps) {
+        if (step.sustained() && (!best || step.rate_hz > best->rate_hz)) best = &step;
+    }
+    return best;
+}
+
+void ingest_section(std::ostream& out, const BenchResults& results) {
+    if (!results.raw_sqlite && !results.in_process_ingest && results.lcm_ingest.empty()) return;
+    const double raw = results.raw_sqlite ? results.raw_sqlite->per_second() : 0;
+    auto vs_raw = [&](double rate) { return results.raw_sqlite ? ratio(rate, raw) : std::string("n/a"); };
+    out << "### Whiteboard ingest (measurements per second)\n\n"
+        << "Each measurement is a `measurement` row and " << kLoadsPerMeasurement
+        << " `dataLoad` rows (the whiteboard's schema), WAL, synchronous NORMAL, a fresh file each time. Raw SQLite is "
+        << "the limit: prepared inserts only, " << count_text(kRawTransaction) << " measurements per transaction, rows "
+        << "made before the clock starts. In-process: diddy-dbwriter's logic (diddy_dbwriter_logic) fed by a thread "
+        << "that decodes measurement_t bytes and pushes them into the IngestQueue as fast as it can, the CommitLoop "
+        << "writing them with its default settings; timed to the last commit. Over LCM: a real diddy-dbwriter, "
+        << "diddy-bench publishing on DIDDY_MEASUREMENT at the rate of each step; lost = published minus distinct "
+        << "seqs in the file.\n\n"
+        << "| feed | measurements | s | measurements/s | vs raw SQLite | lost |\n|---|---:|---:|---:|---:|---:|\n";
+    if (results.raw_sqlite) {
+        const IngestRate& r = *results.raw_sqlite;
+        out << "| raw SQLite, in diddy-bench (the limit) | " << count_text(r.measurements) << " | " << fixed(r.seconds, 2)
+            << " | " << count_text(std::llround(r.per_second())) << " | 1.00× | " << r.lost << " |\n";
+    }
+    if (results.in_process_ingest) {
+        const InProcessIngest& in = *results.in_process_ingest;
+        out << "| diddy-dbwriter's logic in-process (batch " << in.batch << ", " << count_text(in.transactions)
+            << " transactions; feed done in " << fixed(in.feed_seconds, 2) << " s) | "
+            << count_text(in.rate.measurements) << " | " << fixed(in.rate.seconds, 2) << " | "
+            << count_text(std::llround(in.rate.per_second())) << " | " << vs_raw(in.rate.per_second()) << " | "
+            << in.rate.lost << " |\n";
+    }
+    const LcmIngestStep* best = highest_sustained(results.lcm_ingest);
+    if (!results.lcm_ingest.empty()) {
+        out << "| diddy-dbwriter over LCM, the highest step sustained (zero loss, kept pace) | "
+            << (best ? count_text(best->stored) : "none") << " | " << (best ? fixed(best->publish_seconds, 2) : "")
+            << " | " << (best ? count_text(std::llround(best->achieved_hz())) : "none sustained") << " | "
+            << (best ? vs_raw(best->achieved_hz()) : "") << " | " << (best ? "0" : "") << " |\n";
+    }
+    out << "\n";
+    if (!results.lcm_ingest.empty()) {
+        out << "Over LCM, step by step (" << fixed(results.options.wb_step_seconds, 1)
+            << " s of publishing each, a fresh dbwriter and file each). Kernel drops: RcvbufErrors of "
+            << "/proc/net/snmp during the step (the namespace is the benchmark's own); writer gaps: seqs the "
+            << "dbwriter never saw, of which its queue dropped (queue full: the writer behind); backlog: published "
+            << "minus rows readable at the last publish, and drain: the time until all were; written: stored over "
+            << "publishing plus draining; CPU: the dbwriter's, both threads, to the end of the drain wait. Sustained: "
+            << "zero loss and drained within " << fixed(kPaceSlackSeconds * 1000, 0) << " ms (the writer kept pace; "
+            << "its queues did not grow).\n\n"
+            << "| asked (/s) | published | achieved (/s) | stored | lost | kernel drops | writer gaps / queue drops | "
+            << "backlog at last publish | drain (ms) | written (/s) | dbwriter CPU (% of a core) | transactions | "
+            << "sustained |\n"
+            << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+        for (const auto& step : results.lcm_ingest) {
+            out << "| " << count_text(std::llround(step.rate_hz)) << " | " << count_text(step.published)
+                << (step.publish_failures ? " (" + count_text(step.publish_failures) + " failed)" : "") << " | "
+                << count_text(std::llround(step.achieved_hz())) << " | " << count_text(step.stored) << " | "
+                << (step.lost() == 0 ? "0" : "**" + count_text(step.lost()) + "**") << " | " << step.kernel_drops
+                << " | " << step.writer.seq_gaps << " / " << step.writer.dropped << " | "
+                << count_text(step.backlog_at_end) << " | " << fixed(step.drain_seconds * 1000, 0) << " | "
+                << count_text(std::llround(step.written_hz())) << " | " << fixed(step.writer_cpu_percent, 0) << " | "
+                << count_text(step.writer.transactions) << " | " << (step.sustained() ? "yes" : "**no**") << " |\n";
+        }
+        out << "\n";
+    }
+    std::vector<std::string> verdicts;
+    if (results.in_process_ingest && results.raw_sqlite) {
+        const double rate = results.in_process_ingest->rate.per_second();
+        verdicts.push_back("in-process " + ratio(rate, raw) + " of raw, " + goal(rate >= raw / 2));
+    }
+    if (!results.lcm_ingest.empty() && results.raw_sqlite) {
+        const double rate = best ? best->achieved_hz() : 0;
+        verdicts.push_back("over LCM " + ratio(rate, raw) + " of raw at the highest sustained step, " +
+                           goal(rate >= raw / 2));
+        const LcmIngestStep* lossless = nullptr;
+        for (const auto& step : results.lcm_ingest) {
+            if (step.lost() == 0 && step.publish_failures == 0 && (!lossless || step.rate_hz > lossless->rate_hz)) {
+                lossless = &step;
+            }
+        }
+        verdicts.push_back("the highest step with zero loss " +
+                           (lossless ? count_text(std::llround(lossless->rate_hz)) + "/s" : std::string("none")));
+        bool writer_behind = false;
+        for (const auto& step : results.lcm_ingest) writer_behind = writer_behind || step.writer.dropped > 0;
+        verdicts.push_back(std::string("the dbwriter's queue ") +
+                           (writer_behind ? "**dropped measurements** at some step" : "never dropped one"));
+    }
+    if (!verdicts.empty()) {
+        out << "Goal: at least half of raw SQLite's rate with zero loss: ";
+        for (std::size_t i = 0; i < verdicts.size(); ++i) out << (i ? "; " : "") << verdicts[i];
+        out << ".\n\n";
+    }
+}
+
+void commit_latency_section(std::ostream& out, const BenchResults& results) {
+    if (results.commit_latency.empty()) return;
+    out << "### Commit latency (µs)\n\n"
+        << "From publishing a measurement (stamped with CLOCK_MONOTONIC) to diddy-bench receiving the "
+        << "DIDDY_DB_COMMIT whose last_measurement_id covers its row: one hop to diddy-dbwriter, its transaction, one "
+        << "hop back. " << fixed(results.options.wb_commit_seconds, 0) << " s per rate, a fresh dbwriter and file "
+        << "each, the first " << kCommitWarmup << " not measured.\n\n"
+        << "| rate (Hz) | published | stored | commits | measured | p50 | p99 | max |\n"
+        << "|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const auto& c : results.commit_latency) {
+        out << "| " << fixed(c.rate_hz, 0) << " | " << c.published << " | " << c.stored << " | " << c.commits << " | "
+            << c.measured << (c.uncovered ? " (" + std::to_string(c.uncovered) + " rows no commit covered)" : "")
+            << " | " << fixed(c.p50_us) << " | " << fixed(c.p99_us) << " | " << fixed(c.max_us) << " |\n";
+    }
+    out << "\n";
+}
+
+void whiteboard_loop_section(std::ostream& out, const BenchResults& results) {
+    if (!results.whiteboard_loop) return;
+    const LoopLatencyReport& direct = results.whiteboard_loop->direct.loop;
+    const LoopLatencyReport& board = results.whiteboard_loop->whiteboard.loop;
+    const auto& writer = results.whiteboard_loop->whiteboard.writer;
+    out << "### Whiteboard mode vs direct mode: sensor-to-actuator latency at 100 Hz, in real time (µs)\n\n"
+        << "The sim_latency loop run twice back to back, " << fixed(results.options.latency_seconds, 0)
+        << " s each: [pathfinder] source = \"direct\" (DIDDY_MEASUREMENT), then source = \"whiteboard\" with a "
+        << "diddy-dbwriter (its defaults: commit as soon as the queue is drained) on a fresh database in the run "
+        << "folder; the pathfinder reads the new rows after each DIDDY_DB_COMMIT. From the simulator's report, "
+        << "as in sim_latency.\n\n"
+        << "| pathfinder source | samples | p50 | p99 | max | lockstep timeouts | robot driving at the end |\n"
+        << "|---|---:|---:|---:|---:|---:|---|\n";
+    auto row = [&](const std::string& name, const LoopLatencyMeasurement& m) {
+        out << "| " << name << " | " << m.loop.count << " | " << fixed(m.loop.p50_us) << " | " << fixed(m.loop.p99_us)
+            << " | " << fixed(m.loop.max_us) << " | " << m.loop.lockstep_timeouts << " | "
+            << (m.driving_at_end ? "yes" : "**no**") << " |\n";
+    };
+    row("direct", results.whiteboard_loop->direct);
+    row("whiteboard, through diddy-dbwriter", results.whiteboard_loop->whiteboard);
+    out << "| whiteboard minus direct | | " << fixed(board.p50_us - direct.p50_us) << " | "
+        << fixed(board.p99_us - direct.p99_us) << " | " << fixed(board.max_us - direct.max_us) << " | | |\n\n"
+        << "Goal: whiteboard p99 under 2 ms end to end (the thesis's pulse alone was 200 ms), "
+        << goal(board.count > 0 && board.p99_us < 2000.0) << ".";
+    if (writer) {
+        out << " The dbwriter committed " << count_text(writer->committed) << " measurements in "
+            << count_text(writer->transactions) << " transactions, lost " << writer->seq_gaps << ".";
+    }
+    out << "\n\n";
+}
+
 }  // namespace
 
 std::string render_markdown(const BenchResults& results) {
@@ -164,6 +320,9 @@ std::string render_markdown(const BenchResults& results) {
     footprint_section(out, results);
     lockstep_section(out, results);
     loop_latency_section(out, results);
+    ingest_section(out, results);
+    commit_latency_section(out, results);
+    whiteboard_loop_section(out, results);
     for (const auto& [scenario, why] : results.failed) {
         out << "**" << scenario << " could not run:** " << why << "\n\n";
     }

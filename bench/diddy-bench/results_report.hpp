@@ -7,6 +7,12 @@
 #include "reload_scenario.hpp"
 #include "sim_latency_scenario.hpp"
 #include "sim_lockstep_scenario.hpp"
+#include "sim_whiteboard_scenario.hpp"
+#include "sqlite_raw_scenario.hpp"
+#include "wb_commit_latency_scenario.hpp"
+#include "wb_ingest_lcm_scenario.hpp"
+#include "wb_ingest_scenario.hpp"
+#include "whiteboard_bench.hpp"
 
 #include <map>
 #include <optional>
@@ -24,6 +30,11 @@ struct BenchResults {
     std::vector<HostFootprint> footprint;
     std::vector<LockstepRun> lockstep;
     std::optional<LoopLatencyMeasurement> loop_latency;
+    std::optional<IngestRate> raw_sqlite;
+    std::optional<InProcessIngest> in_process_ingest;
+    std::vector<LcmIngestStep> lcm_ingest;
+    std::vector<CommitLatency> commit_latency;
+    std::optional<WhiteboardLoopLatency> whiteboard_loop;
     std::map<std::string, std::string> failed;  // scenario -> why it could not run
 };
 

@@ -4,15 +4,23 @@
 #include "host_process.hpp"
 #include "route_watch.hpp"
 
+#include <memory>
 #include <thread>
 
 namespace diddy::bench {
 
-LoopLatencyMeasurement measure_loop_latency(const BenchPaths& paths, const BenchOptions& options, int port) {
-    const Workspace workspace(paths, "sim_latency");
+LoopLatencyMeasurement measure_loop_latency(const BenchPaths& paths, const BenchOptions& options, int port,
+                                            const std::string& folder, bool whiteboard) {
+    const Workspace workspace(paths, folder);
     const std::string url = lcm_url_for_port(port);
     const auto report = workspace.file("latency.json");
-    const auto config = workspace.write_config(sim_loop_config(1.0, report));
+    LoopSource source;
+    std::unique_ptr<DbwriterProcess> writer;
+    if (whiteboard) {
+        source = LoopSource{"whiteboard", workspace.file("whiteboard.db")};
+        writer = std::make_unique<DbwriterProcess>(paths, source.database, url, workspace.file("dbwriter.log"));
+    }
+    const auto config = workspace.write_config(sim_loop_config(1.0, report, source));
     HostProcess host(sim_loop_launch(paths, "bench_latency", url, config, workspace.file("bench_latency.log")));
 
     LoopLatencyMeasurement measurement;
@@ -37,6 +45,7 @@ LoopLatencyMeasurement measure_loop_latency(const BenchPaths& paths, const Bench
     }
     measurement.window_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
     host.terminate();  // the simulator writes its report in on_stop
+    if (writer) measurement.writer = writer->stop();
     measurement.loop = read_loop_latency_report(report);
     return measurement;
 }

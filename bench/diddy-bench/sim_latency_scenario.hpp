@@ -6,7 +6,11 @@
 // stops the host with SIGTERM and reads the simulator's latency report.
 
 #include "bench_setup.hpp"
+#include "dbwriter_process.hpp"
 #include "sim_loop.hpp"
+
+#include <optional>
+#include <string>
 
 namespace diddy::bench {
 
@@ -14,8 +18,13 @@ struct LoopLatencyMeasurement {
     LoopLatencyReport loop;        // from the simulator's start to its stop, the start-up included
     double window_s = 0;           // GOTO taken to SIGTERM, with the benchmark off the bus
     bool driving_at_end = false;   // the pathfinder still showed the route when the window ended
+    std::optional<DbwriterTotals> writer;  // whiteboard mode: the dbwriter's count at exit
 };
 
-LoopLatencyMeasurement measure_loop_latency(const BenchPaths& paths, const BenchOptions& options, int port);
+// `folder` under the runs; with `whiteboard` the pathfinder reads source = "whiteboard" from
+// BUILD/bench/runs/FOLDER/whiteboard.db, written by a diddy-dbwriter started before the host
+// and stopped after it; else source = "direct".
+LoopLatencyMeasurement measure_loop_latency(const BenchPaths& paths, const BenchOptions& options, int port,
+                                            const std::string& folder = "sim_latency", bool whiteboard = false);
 
 }  // namespace diddy::bench

@@ -6,8 +6,8 @@
 
 namespace diddy::bench {
 
-toml::table sim_loop_config(double rate, const std::filesystem::path& latency_report) {
-    return toml::table{
+toml::table sim_loop_config(double rate, const std::filesystem::path& latency_report, const LoopSource& source) {
+    toml::table config{
         {"host", toml::table{{"sim_time", true}}},
         {"simulator", toml::table{{"rate", rate},
                                   {"step_ms", kStepMs},
@@ -15,8 +15,13 @@ toml::table sim_loop_config(double rate, const std::filesystem::path& latency_re
                                   {"start_y", kStartY},
                                   {"start_bearing_deg", kStartBearingDeg},
                                   {"latency_report_path", latency_report.string()}}},
-        {"pathfinder", toml::table{{"start_x", kStartX}, {"start_y", kStartY}, {"start_bearing_deg", kStartBearingDeg}}},
+        {"pathfinder", toml::table{{"start_x", kStartX},
+                                   {"start_y", kStartY},
+                                   {"start_bearing_deg", kStartBearingDeg},
+                                   {"source", source.source}}},
     };
+    if (!source.database.empty()) config["pathfinder"].as_table()->insert("database", source.database.string());
+    return config;
 }
 
 HostLaunch sim_loop_launch(const BenchPaths& paths, const std::string& name, const std::string& lcm_url,

@@ -24,9 +24,17 @@ inline constexpr int64_t kStepMs = 10;
 inline const std::vector<std::string> kLoopComponents = {"magnetometer", "accelerometer", "pathfinder", "robot",
                                                          "simulator"};
 
+// Where the pathfinder takes its measurements from: "direct" (DIDDY_MEASUREMENT) or
+// "whiteboard" (after each DIDDY_DB_COMMIT, from the file a diddy-dbwriter writes). Always
+// written into the config: the pathfinder's own default has changed before.
+struct LoopSource {
+    std::string source = "direct";
+    std::filesystem::path database;  // whiteboard only
+};
+
 // The config of the loop: [host] sim_time, [simulator] at `rate` (0 = lockstep) writing its
-// latency report to `latency_report`, [pathfinder] at the same start.
-toml::table sim_loop_config(double rate, const std::filesystem::path& latency_report);
+// latency report to `latency_report`, [pathfinder] at the same start, reading `source`.
+toml::table sim_loop_config(double rate, const std::filesystem::path& latency_report, const LoopSource& source = {});
 
 // The host, its components loaded in kLoopComponents' order from BUILD/components/.
 HostLaunch sim_loop_launch(const BenchPaths& paths, const std::string& name, const std::string& lcm_url,

@@ -29,10 +29,10 @@
 //   stale_check_period_ms = 50       how often to check
 //   measurement_channel = "DIDDY_MEASUREMENT", command_channel = "DIDDY_COMMAND",
 //   physical_state_channel = "DIDDY_PHYSICAL_STATE"
-//   source = "direct"                where measurements come from: "direct" (DIDDY_MEASUREMENT, the
-//                                    thesis's alternative in 9.2.3) or "whiteboard" (the thesis's
-//                                    design: after every DIDDY_DB_COMMIT, the rows newer than those
-//                                    seen, read from the database diddy-dbwriter writes)
+//   source = "whiteboard"            where measurements come from: "whiteboard" (the thesis's design:
+//                                    after every DIDDY_DB_COMMIT, the rows newer than those seen,
+//                                    read from the database diddy-dbwriter writes) or "direct"
+//                                    (DIDDY_MEASUREMENT itself, the alternative of thesis 9.2.3)
 //   database = "diddy-whiteboard.db" the whiteboard, opened read-only (source = "whiteboard")
 //   commit_channel = "DIDDY_DB_COMMIT"
 
@@ -177,7 +177,7 @@ public:
           command_channel_(config().get<std::string>("command_channel", diddy::channel::command)),
           physical_state_channel_(
               config().get<std::string>("physical_state_channel", diddy::channel::physical_state)),
-          source_(config().get<std::string>("source", "direct")),
+          source_(config().get<std::string>("source", "whiteboard")),
           database_(config().get<std::string>("database", "diddy-whiteboard.db")),
           commit_channel_(config().get<std::string>("commit_channel", diddy::channel::db_commit)),
           pathfinder_(settings_) {

@@ -75,6 +75,9 @@ expect_state() {
 # thesis's (1, 1) facing east. The KEYS are more lines for the [simulator] and [pathfinder] tables.
 sim_config() {
   local file=$1 rate=$2 simulator_keys=${3:-} pathfinder_keys=${4:-}
+  # Direct mode unless the test says otherwise: most tests are about the loop, not the whiteboard.
+  grep -q '^source' <<<"$pathfinder_keys" || pathfinder_keys="source = \"direct\"
+$pathfinder_keys"
   cat >"$file" <<TOML
 [host]
 sim_time = true

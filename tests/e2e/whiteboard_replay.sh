@@ -5,8 +5,9 @@
 # estimates from the same measurements.)
 source "$(dirname "$0")/lib.sh"
 
-# 1. Record a lockstep run.
-sim_config "$WORK/record.toml" 0.0
+# 1. Record a run at 10x real time: slow enough that lcm-logger keeps every message even on
+# a busy machine (lockstep would be some 26,000 messages a second).
+sim_config "$WORK/record.toml" 10.0
 lcm-logger -f "$WORK/run.lcmlog" >"$WORK/logger.log" 2>&1 &
 logger=$!
 HOST_PIDS+=($logger)
@@ -33,8 +34,8 @@ start_x = 1.0
 start_y = 1.0
 source = "whiteboard"
 database = "$database"
-# The replayed clock runs at the recording's lockstep pace, some 30x real time: 500 ms of it
-# pass before a commit's rows are read. Staleness is not what this test is about.
+# The replayed clock runs at the recording's pace, 10x real time: 500 ms of it pass in 50 ms
+# of wall time. Staleness is not what this test is about.
 stale_after_ms = 60000
 TOML
 for _ in $(seq 50); do [ -e "$database" ] && break; sleep 0.1; done
@@ -57,9 +58,15 @@ assert moving and len(moving & both) >= 0.95 * len(moving), f"{len(moving & both
 # sample lost on the way (UDP, under load) makes the pathfinder integrate over a longer
 # step from there on, which moves the estimate by ~1e-16 m. So: equal decisions, and
 # positions within a micrometre.
-far = [t for t in both if recorded[t]["movement_state"] != replayed[t]["movement_state"]
-       or any(abs(float(recorded[t][k]) - float(replayed[t][k])) > 1e-6 for k in ("x", "y", "bearing_deg", "velocity"))]
+far = [t for t in both if any(abs(float(recorded[t][k]) - float(replayed[t][k])) > 1e-6 for k in ("x", "y", "bearing_deg", "velocity"))]
 assert not far, f"{len(far)} estimates differ, the first at {min(far)}: {recorded[min(far)]} vs {replayed[min(far)]}"
+# The replayed GOTO comes straight off the bus while the measurements take the whiteboard's
+# way, so around the command the two runs may disagree on whether there is a destination
+# for a step or two; with one, they must decide the same.
+without_route = [t for t in both if recorded[t]["has_destination"] != replayed[t]["has_destination"]]
+assert len(without_route) <= 5, f"{len(without_route)} estimates disagree on the destination"
+decided = [t for t in both if t not in without_route and recorded[t]["movement_state"] != replayed[t]["movement_state"]]
+assert not decided, f"{len(decided)} decisions differ, the first at {min(decided)}"
 identical = sum(1 for t in both if recorded[t] == replayed[t])
 print(f"ok - the replay reproduces the {len(both)} recorded estimates it has ({identical} bit for bit, the rest within 1e-6)")
 PY
