@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build python3 # the toolchain: g++ 12, CMake 3.25; python3 for test scripts
   liblcm-dev liblcm-bin liblcm-java         # LCM: library, lcm-gen, lcm-logger, lcm.jar with lcm-spy
   libjchart2d-java default-jdk-headless     # what lcm-spy needs beside lcm.jar, and javac for the type jar
-  libeigen3-dev libsqlite3-dev              # kinematics, the whiteboard
+  libeigen3-dev libsqlite3-dev sqlite3      # kinematics, the whiteboard (and its command line)
   libcli11-dev libtomlplusplus-dev libspdlog-dev nlohmann-json3-dev   # command lines, config, logs, JSON
   catch2                                    # unit tests
   iproute2 util-linux xvfb                  # tests: private network namespaces, a display for lcm-spy
