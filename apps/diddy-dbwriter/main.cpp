@@ -11,6 +11,7 @@
 #include "bus.hpp"
 #include "commit_loop.hpp"
 #include "ingest_queue.hpp"
+#include "termination_signals.hpp"
 #include "whiteboard_writer.hpp"
 #include "writer_lock.hpp"
 
@@ -35,17 +36,6 @@ using namespace diddy;
 using namespace diddy::dbwriter;
 
 namespace {
-
-// SIGINT and SIGTERM end the writer; SIGUSR1 is how the writer thread says it failed.
-sigset_t block_signals() {
-    sigset_t signals;
-    sigemptyset(&signals);
-    sigaddset(&signals, SIGINT);
-    sigaddset(&signals, SIGTERM);
-    sigaddset(&signals, SIGUSR1);
-    pthread_sigmask(SIG_BLOCK, &signals, nullptr);
-    return signals;
-}
 
 // The writer is where every measurement ends: with the kernel's default receive buffer
 // (~200 KB, a few hundred small datagrams) a 50 ms scheduling hiccup at 5 kHz loses
@@ -94,7 +84,8 @@ int main(int argc, char** argv) {
     spdlog::set_default_logger(spdlog::stderr_color_mt("dbwriter"));
     spdlog::set_pattern("%H:%M:%S.%e %^%-5l%$ [dbwriter] %v");
     spdlog::set_level(spdlog::level::from_str(log_level));
-    const sigset_t signals = block_signals();
+    // SIGINT and SIGTERM end the writer; SIGUSR1 is how the writer thread says it failed.
+    const sigset_t signals = host::block_termination_signals(SIGUSR1);
 
     const fs::path file = fs::absolute(database).lexically_normal();
     std::cout << "diddy-dbwriter: whiteboard " << file.string() << std::endl;
@@ -159,8 +150,7 @@ int main(int argc, char** argv) {
                                        : std::string("commit when drained"),
                  channel::measurement, bus->url());
 
-    int signal = 0;
-    sigwait(&signals, &signal);
+    const int signal = host::wait_for_termination(signals);
     if (signal != SIGUSR1) spdlog::info("{}: committing what is queued", strsignal(signal));
     bus->unsubscribe(subscription);  // no measurement is being queued now, nor will be
     queue.close();

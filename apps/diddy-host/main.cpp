@@ -7,6 +7,7 @@
 #include "host_config.hpp"
 #include "host_service.hpp"
 #include "load_spec.hpp"
+#include "termination_signals.hpp"
 
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -27,16 +28,6 @@ std::string default_host_name() {
     char hostname[256] = {};
     gethostname(hostname, sizeof hostname - 1);
     return std::string(hostname) + "-" + std::to_string(getpid());
-}
-
-// Blocks SIGINT and SIGTERM in every thread to come; main() waits for them with sigwait.
-sigset_t block_termination_signals() {
-    sigset_t signals;
-    sigemptyset(&signals);
-    sigaddset(&signals, SIGINT);
-    sigaddset(&signals, SIGTERM);
-    pthread_sigmask(SIG_BLOCK, &signals, nullptr);
-    return signals;
 }
 
 }  // namespace
@@ -111,8 +102,7 @@ int main(int argc, char** argv) {
             }
         }
 
-        int signal = 0;
-        sigwait(&termination_signals, &signal);
+        const int signal = wait_for_termination(termination_signals);
         spdlog::info("{}: stopping components, last started first", strsignal(signal));
         host.shut_down();
     }

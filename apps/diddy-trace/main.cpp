@@ -9,6 +9,7 @@
 // Numbers are printed with 17 significant digits, so equal runs give equal files.
 
 #include "bus.hpp"
+#include "termination_signals.hpp"
 
 #include <diddy/channels.hpp>
 #include <diddy/engine_power_t.hpp>
@@ -38,11 +39,7 @@ int main(int argc, char** argv) {
         std::cerr << "diddy-trace: cannot write " << output_path << "\n";
         return 1;
     }
-    sigset_t signals;
-    sigemptyset(&signals);
-    sigaddset(&signals, SIGINT);
-    sigaddset(&signals, SIGTERM);
-    pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+    const sigset_t signals = host::block_termination_signals();
 
     std::unique_ptr<host::Bus> bus;
     try {
@@ -81,8 +78,7 @@ int main(int argc, char** argv) {
         timespec timeout{static_cast<time_t>(duration_s), static_cast<long>((duration_s - static_cast<time_t>(duration_s)) * 1e9)};
         sigtimedwait(&signals, nullptr, &timeout);
     } else {
-        int signal = 0;
-        sigwait(&signals, &signal);
+        host::wait_for_termination(signals);
     }
     bus->stop();
     std::fflush(out);

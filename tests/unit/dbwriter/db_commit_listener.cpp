@@ -6,6 +6,7 @@
 // Line: "last_measurement_id n_measurements lost_total utime"
 
 #include "bus.hpp"
+#include "termination_signals.hpp"
 
 #include <diddy/channels.hpp>
 #include <diddy/db_commit_t.hpp>
@@ -30,11 +31,7 @@ int main(int argc, char** argv) {
         std::cerr << "db-commit-listener: cannot write " << output_path << "\n";
         return 1;
     }
-    sigset_t signals;
-    sigemptyset(&signals);
-    sigaddset(&signals, SIGINT);
-    sigaddset(&signals, SIGTERM);
-    pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+    const sigset_t signals = diddy::host::block_termination_signals();
 
     std::unique_ptr<host::Bus> bus;
     try {
@@ -52,8 +49,7 @@ int main(int argc, char** argv) {
         std::fflush(out);
     });
     bus->start();
-    int signal = 0;
-    sigwait(&signals, &signal);
+    diddy::host::wait_for_termination(signals);
     bus->stop();
     if (out != stdout) std::fclose(out);
     return 0;
