@@ -64,6 +64,10 @@ void CommitLoop::retention_step() {
     retention_idle_ = deleted == 0;
 }
 
+namespace {
+constexpr int kCheckpointPages = 1000;
+}  // namespace
+
 void CommitLoop::run() {
     std::vector<measurement_t> batch;
     auto next_pulse = Clock::now() + std::chrono::milliseconds(settings_.pulse_ms);
@@ -100,6 +104,10 @@ void CommitLoop::run() {
             }
             commit_transaction(static_cast<int32_t>(n));
             retention_step();
+            // SQLite's own threshold, taken when nothing waits; under sustained load, later.
+            if (writer_.wal_pages() >= (queue_.empty() ? kCheckpointPages : 10 * kCheckpointPages)) {
+                writer_.checkpoint();
+            }
         }
     } catch (...) {
         if (writer_.in_transaction()) writer_.rollback();

@@ -63,6 +63,11 @@ public:
         ready_.notify_all();
     }
 
+    bool empty() {
+        std::lock_guard lock(mutex_);
+        return queue_.empty();
+    }
+
     bool closed_and_empty() {
         std::lock_guard lock(mutex_);
         return closed_ && queue_.empty();

@@ -80,6 +80,10 @@ WhiteboardWriter::WhiteboardWriter(const std::filesystem::path& file, Synchronou
         execute(synchronous == Synchronous::full ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=NORMAL",
                 "configure");
         execute("PRAGMA foreign_keys=ON", "configure");
+        // Our hook replaces SQLite's automatic checkpoint, which would run (an fdatasync)
+        // inside a COMMIT, before that commit is announced: CommitLoop checkpoints instead,
+        // after announcing, when the queue is empty.
+        sqlite3_wal_hook(database_, &WhiteboardWriter::on_wal_commit, this);
 
         sqlite3_stmt* check = prepare("PRAGMA quick_check");
         const int checked = sqlite3_step(check);
@@ -241,6 +245,21 @@ int WhiteboardWriter::delete_oldest(int64_t keep_rows, int64_t keep_after_utime,
         throw;
     }
     return deleted;
+}
+
+int WhiteboardWriter::on_wal_commit(void* self, sqlite3*, const char*, int pages_in_wal) {
+    static_cast<WhiteboardWriter*>(self)->wal_pages_ = pages_in_wal;
+    return SQLITE_OK;
+}
+
+void WhiteboardWriter::checkpoint() {
+    // PASSIVE: copies what no reader still needs and never waits for one.
+    int pages_in_wal = 0, pages_copied = 0;
+    if (sqlite3_wal_checkpoint_v2(database_, nullptr, SQLITE_CHECKPOINT_PASSIVE, &pages_in_wal, &pages_copied) ==
+            SQLITE_OK &&
+        pages_copied == pages_in_wal) {
+        wal_pages_ = 0;
+    }
 }
 
 }  // namespace diddy::dbwriter

@@ -53,6 +53,11 @@ public:
     // limit), in a transaction of its own. Returns how many it deleted.
     int delete_oldest(int64_t keep_rows, int64_t keep_after_utime, int limit);
 
+    // Pages written to the WAL since it was last checkpointed whole.
+    int wal_pages() const { return wal_pages_; }
+    // Copies the WAL into the database as far as readers allow (a passive checkpoint).
+    void checkpoint();
+
     const std::filesystem::path& file() const { return file_; }
     sqlite3* handle() { return database_; }  // for tests
 
@@ -61,6 +66,7 @@ private:
     void execute(const char* sql, const char* doing);
     sqlite3_stmt* prepare(const char* sql);
     [[noreturn]] void fail(const std::string& doing, int status);
+    static int on_wal_commit(void* self, sqlite3* database, const char* name, int pages_in_wal);
 
     std::filesystem::path file_;
     sqlite3* database_ = nullptr;
@@ -71,6 +77,7 @@ private:
     sqlite3_stmt* save_loss_ = nullptr;
     std::map<std::string, int64_t> sensor_ids_;
     bool in_transaction_ = false;
+    int wal_pages_ = 0;
 };
 
 }  // namespace diddy::dbwriter

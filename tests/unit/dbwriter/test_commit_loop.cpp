@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <atomic>
 #include <thread>
 #include <vector>
 
@@ -133,4 +135,35 @@ TEST_CASE("retention keeps the newest rows while ingest goes on") {
     CHECK(fixture.count("SELECT COUNT(DISTINCT seq) FROM measurement") == 150);  // 10 commits, each followed by a step
     CHECK(fixture.count("SELECT MAX(seq) FROM measurement") == 1000);
     CHECK(fixture.count("SELECT COUNT(*) FROM dataLoad") == 300);
+}
+
+TEST_CASE("the loop checkpoints the WAL itself when the queue is empty and no commit does it inline") {
+    Fixture fixture;
+    std::vector<int> wal_pages_at_announce;
+    std::atomic<int64_t> committed{0};
+    CommitLoop loop(fixture.writer, fixture.queue, CommitLoopSettings{}, [&](const diddy::db_commit_t& commit) {
+        wal_pages_at_announce.push_back(fixture.writer.wal_pages());
+        committed = commit.last_measurement_id;
+    });
+    std::thread writer_thread([&] { loop.run(); });
+    // A sensor's pace: 50 at a time, each lot committed (and the checkpoint, if due, under
+    // way) before the next arrives.
+    for (int64_t lot = 0; lot < 800; ++lot) {
+        for (int64_t i = 1; i <= 50; ++i) fixture.queue.push(make_measurement("mag", lot * 50 + i, kStart + lot * 50 + i));
+        while (committed < (lot + 1) * 50) std::this_thread::yield();
+    }
+    fixture.queue.close();
+    writer_thread.join();
+    REQUIRE(wal_pages_at_announce.size() >= 800);  // a lot may be split over two commits
+    // Without SQLite's automatic checkpoint the WAL grows until the loop's own checkpoint:
+    // it reaches 1000 pages (none inside a commit), then starts again from 0.
+    const int most = *std::max_element(wal_pages_at_announce.begin(), wal_pages_at_announce.end());
+    CHECK(most >= 1000);
+    CHECK(most < 10000);  // the bound under load: never far past it
+    bool restarted = false;
+    for (std::size_t i = 1; i < wal_pages_at_announce.size(); ++i) {
+        restarted = restarted || wal_pages_at_announce[i] < wal_pages_at_announce[i - 1];
+    }
+    CHECK(restarted);
+    CHECK(query_int(fixture.writer.handle(), "SELECT COUNT(*) FROM measurement") == 40000);
 }
