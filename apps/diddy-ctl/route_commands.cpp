@@ -48,6 +48,10 @@ struct RouteWatch {
     std::condition_variable changed;
     std::optional<diddy::physical_state_t> first_state;  // the first after the command
     std::optional<diddy::physical_state_t> state;
+    // STOPPED without a route in this many states in a row. The step that reaches the last
+    // waypoint already says STOPPED (power 0, 0) while the robot still rolls; from the next
+    // one on the pathfinder says BREAKING until its estimate is below its own threshold.
+    int stopped_in_a_row = 0;
     std::optional<diddy::ground_truth_t> truth;
     bool taken = false;  // the pathfinder showed a route after the command
 };
@@ -84,6 +88,8 @@ int run_goto(host::Bus& bus, const GotoRequest& request) {
             // A GOTO shows as its destination; an APPEND only as some route (it queues behind).
             const bool shows_request = request.append || (state.dest_x == request.x && state.dest_y == request.y);
             watch.taken = watch.taken || (state.has_destination && shows_request);
+            const bool stopped = !state.has_destination && state.movement_state == diddy::physical_state_t::STOPPED;
+            watch.stopped_in_a_row = stopped ? watch.stopped_in_a_row + 1 : 0;
             watch.state = state;
             watch.changed.notify_all();
         }));
@@ -114,10 +120,7 @@ int run_goto(host::Bus& bus, const GotoRequest& request) {
                std::abs(watch.state->y - request.y) <= kArrivedWithoutRouteM;
     };
     auto route_over = [&] {
-        if (!watch.state || watch.state->has_destination) return false;
-        const auto& state = *watch.state;
-        const bool stopped = state.movement_state == diddy::physical_state_t::STOPPED && std::abs(state.velocity) < 1e-3;
-        return stopped && (watch.taken || there());
+        return watch.stopped_in_a_row >= 2 && (watch.taken || there());
     };
     while (!route_over()) {
         const auto now = SteadyClock::now();

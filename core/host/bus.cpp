@@ -104,7 +104,6 @@ void Bus::on_lcm_message(const lcm_recv_buf_t* buffer, const char* channel, void
 }
 
 void Bus::dispatch(const std::string& channel, const void* data, std::size_t size) {
-    received_.fetch_add(1, std::memory_order_relaxed);
     std::lock_guard lock(dispatch_mutex_);
     for (auto& [id, subscription] : subscriptions_) {
         if (subscription.channel == channel) {

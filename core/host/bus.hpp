@@ -61,8 +61,6 @@ public:
     void start();
     void stop();
 
-    uint64_t messages_received() const { return received_.load(); }
-
 private:
     static void on_lcm_message(const lcm_recv_buf_t* buffer, const char* channel, void* self);
     void dispatch(const std::string& channel, const void* data, std::size_t size);
@@ -83,7 +81,6 @@ private:
     std::set<std::string> lcm_channels_;  // channels LCM already delivers to us
 
     std::atomic<bool> receiving_{false};
-    std::atomic<uint64_t> received_{0};
     std::thread receive_thread_;
 };
 

@@ -57,9 +57,6 @@ public:
     // Destroys the component and closes its library; says whether the code left memory.
     ComponentLibrary::Unload unload();
 
-    uint64_t malformed_messages() const { return malformed_.load(); }
-    uint64_t dropped_messages() const { return executor_ ? executor_->dropped() : 0; }
-
 private:
     // diddy::Context, as the component sees it.
     const Config& config() const override { return config_; }

@@ -8,7 +8,7 @@ set(e2e_environment
   DIDDY_LCMTYPES_PYTHON=${DIDDY_LCMTYPES_PYTHON})
 set(port 17701)
 function(diddy_e2e_test name)
-  cmake_parse_arguments(ARG "NO_MULTICAST_ROUTE" "" "" ${ARGN})
+  cmake_parse_arguments(ARG "NO_MULTICAST_ROUTE;SIMULATION_LOOP" "" "" ${ARGN})
   set(wrapper ${CMAKE_CURRENT_SOURCE_DIR}/in_private_network.sh)
   if(ARG_NO_MULTICAST_ROUTE)
     set(wrapper ${wrapper} --no-multicast-route)
@@ -17,6 +17,11 @@ function(diddy_e2e_test name)
   set_tests_properties("e2e: ${name}" PROPERTIES
     ENVIRONMENT "${e2e_environment};LCM_DEFAULT_URL=udpm://239.255.76.67:${port}?ttl=0"
     TIMEOUT 120)
+  if(ARG_SIMULATION_LOOP)
+    # A lockstep loop takes a whole core or more; two at once on a 2-core machine starve each
+    # other's 100 ms lockstep timeouts. One at a time (ctest -j still runs the others beside).
+    set_tests_properties("e2e: ${name}" PROPERTIES RESOURCE_LOCK simulation_loop)
+  endif()
   math(EXPR next "${port} + 1")
   set(port ${next} PARENT_SCOPE)
 endfunction()
@@ -30,10 +35,10 @@ diddy_e2e_test(components_unloadable)
 diddy_e2e_test(python_types)
 
 # The simulation loop over the bus.
-diddy_e2e_test(sim_prototype_run)
-diddy_e2e_test(sim_route)
-diddy_e2e_test(sim_bad_input)
-diddy_e2e_test(sim_noise)
+diddy_e2e_test(sim_prototype_run SIMULATION_LOOP)
+diddy_e2e_test(sim_route SIMULATION_LOOP)
+diddy_e2e_test(sim_bad_input SIMULATION_LOOP)
+diddy_e2e_test(sim_noise SIMULATION_LOOP)
 
 # diddy-dbwriter: the whiteboard's one writer, fed by measurement-feeder (tests/unit/dbwriter).
 diddy_e2e_test(dbwriter_ingest)
@@ -41,5 +46,5 @@ diddy_e2e_test(dbwriter_refusals)
 diddy_e2e_test(dbwriter_faults)
 
 # The whiteboard: the simulation loop through diddy-dbwriter, and a replay from a log.
-diddy_e2e_test(whiteboard_prototype_run)
-diddy_e2e_test(whiteboard_replay)
+diddy_e2e_test(whiteboard_prototype_run SIMULATION_LOOP)
+diddy_e2e_test(whiteboard_replay SIMULATION_LOOP)

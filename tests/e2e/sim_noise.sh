@@ -8,7 +8,7 @@ accel_noise_mps2 = 0.0005
 mag_dropout = 0.02
 accel_dropout = 0.02
 mag_bias_ut = [0.5, -0.5, 0.0]
-seed = 7"
+seed = 7" "moving_threshold_mps = 0.005  # the noisy accelerometer leaves ~1 mm/s in the estimate at rest"
 start_host noisy --config "$WORK/noisy.toml"
 ctl --json goto 2.5 3.5 --wait --within 60 >"$WORK/noisy.json" || fail "the noisy run did not arrive: $(cat "$WORK/noisy.json")"
 distance=$(json_field "$(cat "$WORK/noisy.json")" truth_distance_m)
