@@ -1,9 +1,38 @@
-# diddy_add_component(NAME SOURCES file... [LIBRARIES lib...] [HARDWARE] [OUTPUT_DIRECTORY dir])
+# How diddy builds code that a host loads with dlopen and must be able to unload again.
 #
-# Builds a component library NAME.so into build/components/ (build/components/hw/ for a
-# HARDWARE driver). -fno-gnu-unique is what lets the host really unload it: without it,
-# LCM's generated types make g++ emit STB_GNU_UNIQUE symbols that pin the library in
-# memory for good, and a reload would keep running the old code.
+#   diddy_make_unloadable(TARGET)
+#     -fno-gnu-unique, position-independent code, hidden symbols: without -fno-gnu-unique,
+#     LCM's generated types make g++ emit STB_GNU_UNIQUE symbols that pin a library in memory
+#     for good, and a reload would keep running the old code.
+#
+#   diddy_add_logic_library(NAME SOURCES file... [LIBRARIES lib...] [INCLUDE_DIRECTORY dir])
+#     A static library of a component's logic, free of the bus so that unit tests link it
+#     directly, and built to be linked into the component's .so (diddy_make_unloadable).
+#     Its users include its headers from INCLUDE_DIRECTORY (default: its own folder).
+#
+#   diddy_add_component(NAME SOURCES file... [LIBRARIES lib...] [HARDWARE] [OUTPUT_DIRECTORY dir])
+#     A component library NAME.so in build/components/ (build/components/hw/ for a HARDWARE
+#     driver), linked with -z defs so that a missing symbol fails the build, not the host's dlopen.
+
+function(diddy_make_unloadable target)
+  target_compile_options(${target} PRIVATE -fno-gnu-unique)
+  set_target_properties(${target} PROPERTIES
+    POSITION_INDEPENDENT_CODE ON
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON)
+endfunction()
+
+function(diddy_add_logic_library name)
+  cmake_parse_arguments(ARG "" "INCLUDE_DIRECTORY" "SOURCES;LIBRARIES" ${ARGN})
+  if(NOT ARG_INCLUDE_DIRECTORY)
+    set(ARG_INCLUDE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  endif()
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${ARG_INCLUDE_DIRECTORY})
+  target_link_libraries(${name} PUBLIC ${ARG_LIBRARIES})
+  diddy_make_unloadable(${name})
+endfunction()
+
 function(diddy_add_component name)
   cmake_parse_arguments(ARG "HARDWARE;ALLOW_GNU_UNIQUE" "OUTPUT_DIRECTORY" "SOURCES;LIBRARIES" ${ARGN})
   if(NOT ARG_OUTPUT_DIRECTORY)
@@ -14,14 +43,11 @@ function(diddy_add_component name)
   endif()
   add_library(${name} MODULE ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE diddy::sdk ${ARG_LIBRARIES})
-  if(NOT ARG_ALLOW_GNU_UNIQUE)  # only the test that shows what goes wrong without it
-    target_compile_options(${name} PRIVATE -fno-gnu-unique)
+  if(ARG_ALLOW_GNU_UNIQUE)  # only the test that shows what goes wrong without -fno-gnu-unique
+    set_target_properties(${name} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  else()
+    diddy_make_unloadable(${name})
   endif()
-  # -z defs: a missing symbol fails the build, not the host's dlopen.
   target_link_options(${name} PRIVATE -Wl,-z,defs)
-  set_target_properties(${name} PROPERTIES
-    PREFIX ""
-    LIBRARY_OUTPUT_DIRECTORY ${ARG_OUTPUT_DIRECTORY}
-    CXX_VISIBILITY_PRESET hidden
-    VISIBILITY_INLINES_HIDDEN ON)
+  set_target_properties(${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${ARG_OUTPUT_DIRECTORY})
 endfunction()

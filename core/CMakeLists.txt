@@ -1,32 +1,52 @@
 # The SDK: the headers a component includes, nothing to link but what they use.
 add_library(diddy_sdk INTERFACE)
-target_include_directories(diddy_sdk INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/sdk/include)
+target_include_directories(diddy_sdk INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sdk/include>
+  $<INSTALL_INTERFACE:include>)
 target_link_libraries(diddy_sdk INTERFACE diddy::lcmtypes spdlog::spdlog tomlplusplus::tomlplusplus)
 add_library(diddy::sdk ALIAS diddy_sdk)
 
-# The host's machinery, shared by diddy-host, diddy-ctl and the tests.
+# What every diddy program uses: the LCM bus (typed, checked), the default URL, the wall
+# clock, the signal wait, and the follower that refuses implausible times.
+add_library(diddy_runtime STATIC
+  runtime/bus.cpp
+  runtime/lcm_url.cpp
+  runtime/time_follower.cpp)
+target_include_directories(diddy_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/runtime)
+target_link_libraries(diddy_runtime PUBLIC diddy::sdk lcm::lcm Threads::Threads)
+add_library(diddy::runtime ALIAS diddy_runtime)
+
+# The host's machinery: loader, life-cycle, executors, host protocol. Only diddy-host and
+# its tests use it.
 add_library(diddy_host_core STATIC
-  host/bus.cpp
+  host/component_directories.cpp
   host/component_host.cpp
   host/component_instance.cpp
   host/component_library.cpp
   host/executor.cpp
   host/host_config.cpp
   host/host_service.cpp
+  host/instance_name.cpp
   host/lifecycle.cpp
   host/load_spec.cpp
   host/sim_clock.cpp)
 target_include_directories(diddy_host_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/host)
-target_link_libraries(diddy_host_core PUBLIC diddy::sdk lcm::lcm Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(diddy_host_core PUBLIC diddy::runtime ${CMAKE_DL_LIBS})
 add_library(diddy::host_core ALIAS diddy_host_core)
 
-# The whiteboard's schema and its reader: diddy-dbwriter writes it, the pathfinder reads it.
-# Position-independent: the pathfinder component links it into its .so.
+# The other side of the host protocol: finds hosts, sends them requests, collects their
+# replies and statuses (and diddy-dbwriter's). diddy-ctl and the benchmarks use it; the
+# control panel and the adaptation component will too.
+add_library(diddy_host_client STATIC host_client/host_client.cpp)
+target_include_directories(diddy_host_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/host_client)
+target_link_libraries(diddy_host_client PUBLIC diddy::runtime)
+add_library(diddy::host_client ALIAS diddy_host_client)
+
+# The whiteboard's schema and its reader: diddy-dbwriter writes it, the pathfinder reads it
+# (linked into pathfinder.so, hence built to be unloadable).
 find_package(SQLite3 REQUIRED)
-add_library(diddy_whiteboard STATIC whiteboard/schema.cpp whiteboard/whiteboard_reader.cpp)
-target_include_directories(diddy_whiteboard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/whiteboard)
-target_link_libraries(diddy_whiteboard PUBLIC SQLite::SQLite3)
-set_target_properties(diddy_whiteboard PROPERTIES POSITION_INDEPENDENT_CODE ON
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_compile_options(diddy_whiteboard PRIVATE -fno-gnu-unique)
+diddy_add_logic_library(diddy_whiteboard
+  SOURCES whiteboard/schema.cpp whiteboard/whiteboard_reader.cpp
+  LIBRARIES SQLite::SQLite3
+  INCLUDE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/whiteboard)
 add_library(diddy::whiteboard ALIAS diddy_whiteboard)

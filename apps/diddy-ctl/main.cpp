@@ -4,11 +4,11 @@
 //   diddy-ctl status [NAME]        every field of every component, or of one
 //   diddy-ctl install PATH [--name NAME]
 //   diddy-ctl start|stop|reload|uninstall NAME
-//   diddy-ctl goto X Y [--append] [--wait [--within SECONDS]]
-//   diddy-ctl cancel
+//   diddy-ctl goto X Y [--append] [--wait [--within SECONDS]] [--no-wait]
+//   diddy-ctl cancel [--no-wait]
 //
-// Exit codes: 0 done, 1 refused by the host (its message is printed), 2 bad usage,
-// 3 no host answered within the timeout.
+// Exit codes: 0 done, 1 refused by a host or a pathfinder (its message is printed),
+// 2 bad usage, 3 nobody answered within the timeout (or the robot did not arrive in time).
 
 #include "bus.hpp"
 #include "host_client.hpp"
@@ -42,55 +42,44 @@ std::chrono::milliseconds timeout_of(const Options& options) {
     return std::chrono::milliseconds(static_cast<int64_t>(options.timeout_s * 1000));
 }
 
-int no_host(const Options& options, const host::Bus& bus) {
+int no_host(const Options& options, const runtime::Bus& bus) {
     std::cerr << "diddy-ctl: no diddy host " << (options.host.empty() ? "" : "named '" + options.host + "' ")
               << "answered on " << bus.url() << " within " << options.timeout_s
               << " s; is diddy-host running with the same --lcm-url?\n";
     return kNoHost;
 }
 
-int show_hosts(ctl::HostClient& client, const host::Bus& bus, const Options& options, bool detailed) {
-    auto hosts = client.discover(options.host, timeout_of(options), std::chrono::milliseconds(300));
-    if (hosts.empty()) {
+int show_hosts(host_client::HostClient& client, const runtime::Bus& bus, const Options& options, bool detailed) {
+    const auto found = client.discover(options.host, timeout_of(options), std::chrono::milliseconds(300));
+    if (found.empty()) {
         return no_host(options, bus);
     }
     if (!options.component.empty()) {
-        bool found = false;
-        for (auto& [name, host] : hosts)
-            for (auto& component : host.components) found = found || component.name == options.component;
-        if (!found) {
+        bool known = false;
+        for (const auto& [name, host] : found.hosts)
+            for (const auto& component : host.components) known = known || component.name == options.component;
+        if (!known) {
             std::cerr << "diddy-ctl: no component named '" << options.component << "' on any host\n";
             return kRefused;
         }
     }
     if (options.json) {
-        nlohmann::json all = nlohmann::json::array();
-        for (const auto& [name, host] : hosts) {
-            nlohmann::json entry = ctl::to_json(host);
-            if (!options.component.empty()) {
-                auto& components = entry["components"];
-                components.erase(std::remove_if(components.begin(), components.end(),
-                                                [&](const nlohmann::json& c) { return c["name"] != options.component; }),
-                                 components.end());
-            }
-            all.push_back(entry);
-        }
-        std::cout << all.dump(2) << "\n";
+        std::cout << ctl::to_json(found, options.component).dump(2) << "\n";
     } else if (detailed) {
-        ctl::print_status(std::cout, hosts, options.component);
+        ctl::print_status(std::cout, found, options.component);
     } else {
-        ctl::print_list(std::cout, hosts);
+        ctl::print_list(std::cout, found);
     }
     return 0;
 }
 
 // The host a request goes to: --host, or the one host that has the component (or the only host).
-std::optional<std::string> target_host(ctl::HostClient& client, const host::Bus& bus, const Options& options,
-                                       int& exit_code) {
+std::optional<std::string> target_host(host_client::HostClient& client, const runtime::Bus& bus,
+                                       const Options& options, int& exit_code) {
     if (!options.host.empty()) {
         return options.host;
     }
-    auto hosts = client.discover("", timeout_of(options), std::chrono::milliseconds(300));
+    const auto hosts = client.discover("", timeout_of(options), std::chrono::milliseconds(300)).hosts;
     if (hosts.empty()) {
         exit_code = no_host(options, bus);
         return std::nullopt;
@@ -123,7 +112,8 @@ std::optional<std::string> target_host(ctl::HostClient& client, const host::Bus&
     return std::nullopt;
 }
 
-int send_verb(ctl::HostClient& client, const host::Bus& bus, const Options& options, const std::string& verb) {
+int send_verb(host_client::HostClient& client, const runtime::Bus& bus, const Options& options,
+              const std::string& verb) {
     int exit_code = 0;
     auto host = target_host(client, bus, options, exit_code);
     if (!host) {
@@ -167,33 +157,43 @@ int main(int argc, char** argv) {
         command->add_option("name", options.component, "the component's instance name")->required();
         verbs[verb] = command;
     }
-    ctl::GotoRequest route;
+    ctl::RouteRequest route;
     double within_s = 600.0;
-    auto* go = app.add_subcommand("goto", "send the robot to X Y (metres), replacing its route");
+    bool no_wait = false;
+    auto* go = app.add_subcommand("goto", "send the robot to X Y (metres), replacing its route; prints the "
+                                          "pathfinders' answers");
     go->add_option("x", route.x, "east, m")->required();
     go->add_option("y", route.y, "north, m")->required();
     go->add_flag("--append", route.append, "queue X Y after the route instead");
-    go->add_flag("--wait", route.wait, "return when the robot has arrived; print the time and the final positions");
+    go->add_flag("--wait", route.arrival, "return when the robot has arrived; print the time and the final positions");
     go->add_option("--within", within_s, "seconds --wait waits before it gives up")->capture_default_str();
+    go->add_flag("--no-wait", no_wait, "send it and return at once, without waiting for an answer");
     auto* cancel = app.add_subcommand("cancel", "clear the route: the robot brakes and stops");
+    cancel->add_flag("--no-wait", no_wait, "send it and return at once, without waiting for an answer");
     CLI11_PARSE(app, argc, argv);
+    if (no_wait && route.arrival) {
+        std::cerr << "diddy-ctl: goto --wait waits for the arrival, --no-wait for nothing: give one of them\n";
+        return 2;
+    }
 
-    std::unique_ptr<host::Bus> bus;
+    std::unique_ptr<runtime::Bus> bus;
     try {
-        bus = std::make_unique<host::Bus>(options.lcm_url);
-    } catch (const host::BusError& error) {
+        bus = std::make_unique<runtime::Bus>(options.lcm_url);
+    } catch (const runtime::BusError& error) {
         std::cerr << "diddy-ctl: " << error.what() << "\n";
         return kNoHost;
     }
-    ctl::HostClient client(*bus);
+    host_client::HostClient client(*bus);
     bus->start();
 
-    if (go->parsed()) {
+    if (go->parsed() || cancel->parsed()) {
+        route.cancel = cancel->parsed();
+        route.answer = !no_wait;
+        route.answer_timeout = timeout_of(options);
         route.within = std::chrono::milliseconds(static_cast<int64_t>(within_s * 1000));
         route.json = options.json;
-        return ctl::run_goto(*bus, route);
+        return ctl::run_route_command(*bus, route);
     }
-    if (cancel->parsed()) return ctl::run_cancel(*bus);
     if (list->parsed()) return show_hosts(client, *bus, options, false);
     if (status->parsed()) return show_hosts(client, *bus, options, true);
     if (install->parsed()) {

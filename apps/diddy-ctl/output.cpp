@@ -1,8 +1,10 @@
 #include "output.hpp"
 
-#include "lifecycle.hpp"
+#include "component_state_names.hpp"
+#include "wall_clock.hpp"
 
-#include <chrono>
+#include <algorithm>
+#include <cstdio>
 #include <ctime>
 #include <iomanip>
 #include <sstream>
@@ -11,14 +13,11 @@ namespace diddy::ctl {
 
 namespace {
 
-int64_t now_utime() {
-    using namespace std::chrono;
-    return duration_cast<microseconds>(system_clock::now().time_since_epoch()).count();
-}
+using runtime::component_state_name;
 
-// "3 s", "4 min", "2 h": how long a component has been in its state.
+// "3 s", "4 min", "2 h": how long ago a wall-clock utime was.
 std::string age(int64_t since_utime) {
-    const int64_t seconds = std::max<int64_t>(0, (now_utime() - since_utime) / 1000000);
+    const int64_t seconds = std::max<int64_t>(0, (runtime::wall_utime() - since_utime) / 1000000);
     if (seconds < 120) return std::to_string(seconds) + " s";
     if (seconds < 7200) return std::to_string(seconds / 60) + " min";
     return std::to_string(seconds / 3600) + " h";
@@ -33,30 +32,122 @@ std::string local_time(int64_t utime) {
     return text.str();
 }
 
-}  // namespace
-
-const char* state_name(int8_t state) { return host::to_string(static_cast<host::State>(state)); }
-
-nlohmann::json to_json(const diddy::host_status_t& host) {
-    nlohmann::json components = nlohmann::json::array();
-    for (const auto& component : host.components) {
-        components.push_back({{"name", component.name},
-                              {"path", component.path},
-                              {"version", component.version},
-                              {"state", state_name(component.state)},
-                              {"error", component.error},
-                              {"since_utime", component.since_utime}});
-    }
-    return {{"host", host.host}, {"pid", host.pid}, {"utime", host.utime}, {"components", components}};
+std::string refusal_text(const channel_refusals_t& refused) {
+    std::string text = "refused on " + refused.channel + ": ";
+    if (refused.malformed > 0) text += std::to_string(refused.malformed) + " malformed";
+    if (refused.malformed > 0 && refused.implausible > 0) text += ", ";
+    if (refused.implausible > 0) text += std::to_string(refused.implausible) + " implausible";
+    return text + "; last: " + refused.last;
 }
 
-nlohmann::json to_json(const diddy::host_reply_t& reply) {
+nlohmann::json refusals_json(const std::vector<channel_refusals_t>& refusals) {
+    nlohmann::json all = nlohmann::json::array();
+    for (const auto& refused : refusals) {
+        all.push_back({{"channel", refused.channel},
+                       {"malformed", refused.malformed},
+                       {"implausible", refused.implausible},
+                       {"last", refused.last}});
+    }
+    return all;
+}
+
+nlohmann::json component_json(const component_status_t& component) {
+    return {{"name", component.name},
+            {"path", component.path},
+            {"version", component.version},
+            {"state", component_state_name(component.state)},
+            {"error", component.error},
+            {"problem", component.problem},
+            {"warning", component.warning},
+            {"since_wall_utime", component.since_utime},
+            {"refused", refusals_json(component.refused)}};
+}
+
+nlohmann::json dbwriter_json(const dbwriter_status_t& writer) {
+    return {{"kind", "dbwriter"},
+            {"name", writer.name},
+            {"pid", writer.pid},
+            {"database", writer.database},
+            {"whiteboard_id", writer.whiteboard_id},
+            {"measurements", writer.measurements},
+            {"rate_per_s", writer.rate},
+            {"lost_total", writer.lost_total},
+            {"dropped", writer.dropped},
+            {"last_measurement_id", writer.last_measurement_id},
+            {"last_commit_wall_utime", writer.last_commit_utime},
+            {"deleted", writer.deleted},
+            {"keep_rows", writer.keep_rows},
+            {"keep_seconds", writer.keep_seconds},
+            {"refused", refusals_json(writer.refused)},
+            {"components", nlohmann::json::array()}};
+}
+
+std::string last_commit_text(const dbwriter_status_t& writer) {
+    if (writer.last_commit_utime <= 0) return "none yet";
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f s ago", (runtime::wall_utime() - writer.last_commit_utime) / 1e6);
+    return text;
+}
+
+std::string rate_text(double rate) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f/s", rate);
+    return text;
+}
+
+void print_writers(std::ostream& out, const host_client::BusDirectory& directory) {
+    if (directory.dbwriters.empty()) return;
+    std::size_t name_width = 6, database_width = 8;
+    for (const auto& [name, writer] : directory.dbwriters) {
+        name_width = std::max(name_width, name.size());
+        database_width = std::max(database_width, writer.database.size());
+    }
+    auto row = [&](const std::string& name, const std::string& database, const std::string& rows,
+                   const std::string& rate, const std::string& lost, const std::string& last) {
+        out << std::left << std::setw(static_cast<int>(name_width) + 2) << name
+            << std::setw(static_cast<int>(database_width) + 2) << database << std::setw(12) << rows << std::setw(11)
+            << rate << std::setw(8) << lost << last << "\n";
+    };
+    out << "\n";
+    row("WRITER", "DATABASE", "WRITTEN", "RATE", "LOST", "LAST COMMIT");
+    for (const auto& [name, writer] : directory.dbwriters) {
+        row(name, writer.database, std::to_string(writer.measurements), rate_text(writer.rate),
+            std::to_string(writer.lost_total), last_commit_text(writer));
+        for (const auto& refused : writer.refused) out << "    " << name << ": " << refusal_text(refused) << "\n";
+    }
+}
+
+}  // namespace
+
+nlohmann::json to_json(const host_client::BusDirectory& directory, const std::string& only) {
+    nlohmann::json all = nlohmann::json::array();
+    for (const auto& [name, host] : directory.hosts) {
+        nlohmann::json components = nlohmann::json::array();
+        for (const auto& component : host.components) {
+            if (only.empty() || component.name == only) components.push_back(component_json(component));
+        }
+        all.push_back({{"kind", "host"},
+                       {"host", host.host},
+                       {"pid", host.pid},
+                       {"clock", host.sim_time ? "sim" : "wall"},
+                       {"utime", host.utime},
+                       {"problem", host.problem},
+                       {"refused", refusals_json(host.refused)},
+                       {"components", components}});
+    }
+    if (only.empty()) {
+        for (const auto& [name, writer] : directory.dbwriters) all.push_back(dbwriter_json(writer));
+    }
+    return all;
+}
+
+nlohmann::json to_json(const host_reply_t& reply) {
     return {{"host", reply.host}, {"ok", reply.ok}, {"message", reply.message}, {"request_id", reply.request_id}};
 }
 
-void print_list(std::ostream& out, const std::map<std::string, diddy::host_status_t>& hosts) {
+void print_list(std::ostream& out, const host_client::BusDirectory& directory) {
     std::size_t host_width = 4, name_width = 9, version_width = 7;
-    for (const auto& [name, host] : hosts) {
+    for (const auto& [name, host] : directory.hosts) {
         host_width = std::max(host_width, name.size());
         for (const auto& component : host.components) {
             name_width = std::max(name_width, component.name.size());
@@ -69,38 +160,68 @@ void print_list(std::ostream& out, const std::map<std::string, diddy::host_statu
             << name << std::setw(13) << state << std::setw(static_cast<int>(version_width) + 2) << version
             << std::setw(8) << since << path << "\n";
     };
-    row("HOST", "COMPONENT", "STATE", "VERSION", "SINCE", "PATH");
-    for (const auto& [name, host] : hosts) {
+    if (!directory.hosts.empty()) row("HOST", "COMPONENT", "STATE", "VERSION", "SINCE", "PATH");
+    for (const auto& [name, host] : directory.hosts) {
         if (host.components.empty()) {
             row(name, "-", "-", "-", "-", "(no components)");
         }
         for (const auto& component : host.components) {
-            row(name, component.name, state_name(component.state), component.version, age(component.since_utime),
-                component.path);
-            if (!component.error.empty()) {
-                out << "    " << component.name << ": " << component.error << "\n";
+            row(name, component.name, component_state_name(component.state), component.version,
+                age(component.since_utime), component.path);
+            for (const std::string* text : {&component.error, &component.problem}) {
+                if (!text->empty()) out << "    " << component.name << ": " << *text << "\n";
+            }
+            if (!component.warning.empty()) out << "    " << component.name << ": warning: " << component.warning << "\n";
+            for (const auto& refused : component.refused) {
+                out << "    " << component.name << ": " << refusal_text(refused) << "\n";
             }
         }
+        if (!host.problem.empty()) out << "    host " << name << ": " << host.problem << "\n";
+        for (const auto& refused : host.refused) out << "    host " << name << ": " << refusal_text(refused) << "\n";
     }
+    print_writers(out, directory);
 }
 
-void print_status(std::ostream& out, const std::map<std::string, diddy::host_status_t>& hosts,
-                  const std::string& only) {
-    for (const auto& [name, host] : hosts) {
+void print_status(std::ostream& out, const host_client::BusDirectory& directory, const std::string& only) {
+    for (const auto& [name, host] : directory.hosts) {
         if (only.empty()) {
-            out << "host " << name << " (pid " << host.pid << "), " << host.n_components << " components\n";
+            out << "host " << name << " (pid " << host.pid << "), " << host.n_components << " components, clock "
+                << (host.sim_time ? "simulated (utime " + std::to_string(host.utime) + ")" : std::string("wall"))
+                << "\n";
+            if (!host.problem.empty()) out << "  problem: " << host.problem << "\n";
+            for (const auto& refused : host.refused) out << "  " << refusal_text(refused) << "\n";
         }
         for (const auto& component : host.components) {
             if (!only.empty() && component.name != only) continue;
             out << (only.empty() ? "  " : "") << component.name << "\n";
             const std::string indent = only.empty() ? "    " : "  ";
+            auto or_none = [](const std::string& text) { return text.empty() ? std::string("none") : text; };
             out << indent << "host:    " << name << "\n"
-                << indent << "state:   " << state_name(component.state) << " since " << local_time(component.since_utime)
-                << " (" << age(component.since_utime) << ")\n"
+                << indent << "state:   " << component_state_name(component.state) << " since "
+                << local_time(component.since_utime) << " (" << age(component.since_utime) << ", wall clock)\n"
                 << indent << "version: " << component.version << "\n"
                 << indent << "path:    " << component.path << "\n"
-                << indent << "error:   " << (component.error.empty() ? "none" : component.error) << "\n";
+                << indent << "error:   " << or_none(component.error) << "\n"
+                << indent << "problem: " << or_none(component.problem) << "\n"
+                << indent << "warning: " << or_none(component.warning) << "\n";
+            for (const auto& refused : component.refused) out << indent << refusal_text(refused) << "\n";
         }
+    }
+    if (!only.empty()) return;
+    for (const auto& [name, writer] : directory.dbwriters) {
+        out << "dbwriter " << name << " (pid " << writer.pid << ")\n"
+            << "  database:     " << writer.database << " (whiteboard " << writer.whiteboard_id << ")\n"
+            << "  written:      " << writer.measurements << " measurements, " << rate_text(writer.rate) << "\n"
+            << "  lost:         " << writer.lost_total << " (seq gaps), dropped " << writer.dropped << "\n"
+            << "  last commit:  " << last_commit_text(writer) << ", id " << writer.last_measurement_id << "\n"
+            << "  retention:    "
+            << (writer.keep_rows > 0 || writer.keep_seconds > 0
+                    ? "keep " + (writer.keep_rows > 0 ? std::to_string(writer.keep_rows) + " rows " : std::string()) +
+                          (writer.keep_seconds > 0 ? std::to_string(writer.keep_seconds) + " s" : std::string()) +
+                          ", deleted " + std::to_string(writer.deleted)
+                    : std::string("keeps everything"))
+            << "\n";
+        for (const auto& refused : writer.refused) out << "  " << refusal_text(refused) << "\n";
     }
 }
 

@@ -1,26 +1,27 @@
 #pragma once
-// How diddy-ctl shows hosts and components: aligned text for people, JSON for scripts.
+// How diddy-ctl shows hosts, their components and the whiteboard writers: aligned text for
+// people, JSON for scripts. Times are labelled: a component's `since` is the wall clock, a
+// host's `utime` is its own clock (simulated with sim time on).
+
+#include "host_client.hpp"
 
 #include <diddy/host_reply_t.hpp>
-#include <diddy/host_status_t.hpp>
 
 #include <nlohmann/json.hpp>
 
-#include <map>
 #include <ostream>
 #include <string>
 
 namespace diddy::ctl {
 
-const char* state_name(int8_t state);
+// An array: one object per host ("kind": "host", with its "components"), then one per
+// diddy-dbwriter ("kind": "dbwriter", "components": []). Only `component` when it is not "".
+nlohmann::json to_json(const host_client::BusDirectory& directory, const std::string& component);
+nlohmann::json to_json(const host_reply_t& reply);
 
-nlohmann::json to_json(const diddy::host_status_t& host);
-nlohmann::json to_json(const diddy::host_reply_t& reply);
-
-// One line per component, grouped by host.
-void print_list(std::ostream& out, const std::map<std::string, diddy::host_status_t>& hosts);
-// Every field of each component, or of just `component` when it is not "".
-void print_status(std::ostream& out, const std::map<std::string, diddy::host_status_t>& hosts,
-                  const std::string& component);
+// One line per component, grouped by host, with what is wrong under it; then the writers.
+void print_list(std::ostream& out, const host_client::BusDirectory& directory);
+// Every field of each component (or of just `component` when it is not ""), and of each writer.
+void print_status(std::ostream& out, const host_client::BusDirectory& directory, const std::string& component);
 
 }  // namespace diddy::ctl

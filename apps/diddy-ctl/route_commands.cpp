@@ -1,192 +1,139 @@
 #include "route_commands.hpp"
 
-#include <diddy/channels.hpp>
+#include "route_session.hpp"
+
 #include <diddy/command_t.hpp>
-#include <diddy/ground_truth_t.hpp>
-#include <diddy/physical_state_t.hpp>
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
 #include <iostream>
-#include <mutex>
-#include <optional>
+#include <string>
 
 namespace diddy::ctl {
 
 namespace {
 
-using SteadyClock = std::chrono::steady_clock;
-
+constexpr int kRefused = 1;
+constexpr int kNoAnswer = 3;
+// After the first answer, how long the others' (several pathfinders) may take.
+constexpr auto kGatherAnswers = std::chrono::milliseconds(100);
 // How close (per axis, m) a robot whose route is over must be to the request to count as
-// there: the pathfinder's margin (0.10 m) plus the braking distance after it (0.08 m).
-// Also what counts when diddy-ctl never saw the destination taken (the robot was there).
-constexpr double kArrivedWithoutRouteM = 0.25;
-// A goto the pathfinder has not shown within this time is sent once more (UDP may lose it).
-constexpr auto kResendAfter = std::chrono::milliseconds(500);
-constexpr auto kGiveUpTakingAfter = std::chrono::seconds(3);
+// there: the pathfinder's margin (0.10 m by default) plus the braking distance after it.
+constexpr double kArrivedWithinM = 0.25;
 
-int64_t wall_utime() {
-    using namespace std::chrono;
-    return duration_cast<microseconds>(system_clock::now().time_since_epoch()).count();
-}
-
-void publish_command(host::Bus& bus, int8_t action, double x, double y) {
-    diddy::command_t command;
-    command.utime = wall_utime();
-    command.action = action;
-    command.x = x;
-    command.y = y;
-    bus.publish(diddy::channel::command, command);
-}
-
-// Everything --wait watches, filled in on the bus thread.
-struct RouteWatch {
-    std::mutex mutex;
-    std::condition_variable changed;
-    std::optional<diddy::physical_state_t> first_state;  // the first after the command
-    std::optional<diddy::physical_state_t> state;
-    // STOPPED without a route in this many states in a row. The step that reaches the last
-    // waypoint already says STOPPED (power 0, 0) while the robot still rolls; from the next
-    // one on the pathfinder says BREAKING until its estimate is below its own threshold.
-    int stopped_in_a_row = 0;
-    std::optional<diddy::ground_truth_t> truth;
-    bool taken = false;  // the pathfinder showed a route after the command
-};
-
-std::string position_text(double x, double y, double bearing) {
-    char text[96];
-    std::snprintf(text, sizeof text, "(%.3f, %.3f) bearing %.1f", x, y, bearing);
+std::string point_text(double x, double y) {
+    char text[64];
+    std::snprintf(text, sizeof text, "(%.6f, %.6f)", x, y);
     return text;
 }
 
-}  // namespace
-
-int run_cancel(host::Bus& bus) {
-    publish_command(bus, diddy::command_t::CANCEL, 0.0, 0.0);
-    std::cout << "sent cancel: the robot brakes and stops\n";
-    return 0;
+// "(2.491, 3.469) bearing 26.7, off by dx -0.009, dy -0.031 (0.033 m)": the pathfinder's
+// destination_margin_m holds per axis, so the offsets say what counted.
+std::string where_text(double x, double y, double bearing, const RouteRequest& request) {
+    char text[160];
+    std::snprintf(text, sizeof text, "(%.3f, %.3f) bearing %.1f, off by dx %+.3f, dy %+.3f (%.3f m)", x, y, bearing,
+                  x - request.x, y - request.y, std::hypot(x - request.x, y - request.y));
+    return text;
 }
 
-int run_goto(host::Bus& bus, const GotoRequest& request) {
-    if (!std::isfinite(request.x) || !std::isfinite(request.y)) {
-        std::cerr << "diddy-ctl: goto " << request.x << " " << request.y << ": give finite coordinates in metres\n";
-        return 2;
-    }
-    const int8_t action = request.append ? diddy::command_t::APPEND : diddy::command_t::GOTO;
-    RouteWatch watch;
-    std::vector<host::Bus::SubscriptionId> subscriptions;
-    if (request.wait) {
-        subscriptions.push_back(bus.subscribe(diddy::channel::physical_state, [&](const std::string&, const void* data,
-                                                                                   std::size_t size) {
-            diddy::physical_state_t state;
-            if (state.decode(data, 0, static_cast<int>(size)) < 0) return;
-            std::lock_guard lock(watch.mutex);
-            if (!watch.first_state) watch.first_state = state;
-            // A GOTO shows as its destination; an APPEND only as some route (it queues behind).
-            const bool shows_request = request.append || (state.dest_x == request.x && state.dest_y == request.y);
-            watch.taken = watch.taken || (state.has_destination && shows_request);
-            const bool stopped = !state.has_destination && state.movement_state == diddy::physical_state_t::STOPPED;
-            watch.stopped_in_a_row = stopped ? watch.stopped_in_a_row + 1 : 0;
-            watch.state = state;
-            watch.changed.notify_all();
-        }));
-        subscriptions.push_back(bus.subscribe(diddy::channel::ground_truth, [&](const std::string&, const void* data,
-                                                                                 std::size_t size) {
-            diddy::ground_truth_t truth;
-            if (truth.decode(data, 0, static_cast<int>(size)) < 0) return;
-            std::lock_guard lock(watch.mutex);
-            watch.truth = truth;
-        }));
-    }
-    const auto sent_at = SteadyClock::now();
-    publish_command(bus, action, request.x, request.y);
-    const std::string what = std::string(request.append ? "waypoint" : "destination") + " (" +
-                             std::to_string(request.x) + ", " + std::to_string(request.y) + ")";
-    if (!request.wait) {
-        std::cout << "sent " << what << "\n";
-        return 0;
-    }
+nlohmann::json offsets_json(double x, double y, double bearing, const RouteRequest& request) {
+    return {{"x", x}, {"y", y}, {"bearing_deg", bearing}, {"dx", x - request.x}, {"dy", y - request.y},
+            {"distance_m", std::hypot(x - request.x, y - request.y)}};
+}
 
-    auto unsubscribe = [&] {
-        for (auto id : subscriptions) bus.unsubscribe(id);
-    };
-    std::unique_lock lock(watch.mutex);
-    bool resent = request.append;  // an APPEND is not idempotent: never sent twice
-    auto there = [&] {
-        return std::abs(watch.state->x - request.x) <= kArrivedWithoutRouteM &&
-               std::abs(watch.state->y - request.y) <= kArrivedWithoutRouteM;
-    };
-    auto route_over = [&] {
-        return watch.stopped_in_a_row >= 2 && (watch.taken || there());
-    };
-    while (!route_over()) {
-        const auto now = SteadyClock::now();
-        if (now - sent_at > request.within) {
-            unsubscribe();
-            std::cerr << "diddy-ctl: the robot did not arrive at " << what << " within "
-                      << std::chrono::duration<double>(request.within).count() << " s\n";
-            return 3;
-        }
-        if (!watch.taken) {
-            if (!resent && now - sent_at > kResendAfter) {
-                publish_command(bus, action, request.x, request.y);
-                resent = true;
-            }
-            if (now - sent_at > kGiveUpTakingAfter) {
-                unsubscribe();
-                std::cerr << "diddy-ctl: no pathfinder took " << what
-                          << (watch.state ? " (outside its arena? its log says why)"
-                                          : " (nothing on DIDDY_PHYSICAL_STATE: is a pathfinder running?)")
-                          << "\n";
-                return 1;
-            }
-        }
-        watch.changed.wait_for(lock, std::chrono::milliseconds(50));
+int report_arrival(const RouteSession::Arrival& arrival, const RouteRequest& request, double wall_s,
+                   const std::string& what, const nlohmann::json& answers) {
+    const auto& state = arrival.state;
+    if (std::abs(state.x - request.x) > kArrivedWithinM || std::abs(state.y - request.y) > kArrivedWithinM) {
+        std::cerr << "diddy-ctl: the route ended at " << where_text(state.x, state.y, state.bearing_deg, request)
+                  << ", not at " << what << ": was a waypoint refused? the pathfinder's log says why\n";
+        return kRefused;
     }
-    if (!there()) {
-        const std::string where = position_text(watch.state->x, watch.state->y, watch.state->bearing_deg);
-        lock.unlock();
-        unsubscribe();
-        std::cerr << "diddy-ctl: the route ended at " << where << ", not at " << what
-                  << ": was the waypoint refused? the pathfinder's log says why\n";
-        return 1;
-    }
-    const auto wall_s = std::chrono::duration<double>(SteadyClock::now() - sent_at).count();
-    const auto state = *watch.state;
-    const double robot_s = watch.first_state ? (state.utime - watch.first_state->utime) / 1e6 : 0.0;
-    const auto truth = watch.truth;
-    lock.unlock();
-    unsubscribe();
-
-    const double estimate_error = std::hypot(state.x - request.x, state.y - request.y);
+    const double robot_s = arrival.first ? (state.utime - arrival.first->utime) / 1e6 : 0.0;
     if (request.json) {
         nlohmann::json out = {{"arrived", true},
                               {"destination", {request.x, request.y}},
                               {"robot_time_s", robot_s},
                               {"wall_time_s", wall_s},
-                              {"estimate", {{"x", state.x}, {"y", state.y}, {"bearing_deg", state.bearing_deg}}},
-                              {"estimate_distance_m", estimate_error}};
-        if (truth) {
-            out["truth"] = {{"x", truth->x}, {"y", truth->y}, {"bearing_deg", truth->bearing_deg}};
-            out["truth_distance_m"] = std::hypot(truth->x - request.x, truth->y - request.y);
+                              {"margin", "per axis: the pathfinder's destination_margin_m in x and in y"},
+                              {"estimate", offsets_json(state.x, state.y, state.bearing_deg, request)},
+                              {"estimate_distance_m", std::hypot(state.x - request.x, state.y - request.y)},
+                              {"answers", answers}};
+        if (arrival.truth) {
+            const auto& truth = *arrival.truth;
+            out["truth"] = offsets_json(truth.x, truth.y, truth.bearing_deg, request);
+            out["truth_distance_m"] = std::hypot(truth.x - request.x, truth.y - request.y);
         }
         std::cout << out.dump(2) << "\n";
         return 0;
     }
     std::printf("arrived at %s in %.2f s of robot time (%.2f s wall)\n", what.c_str(), robot_s, wall_s);
-    std::printf("  estimate: %s, %.3f m from the destination\n",
-                position_text(state.x, state.y, state.bearing_deg).c_str(), estimate_error);
-    if (truth) {
-        std::printf("  true:     %s, %.3f m from the destination\n",
-                    position_text(truth->x, truth->y, truth->bearing_deg).c_str(),
-                    std::hypot(truth->x - request.x, truth->y - request.y));
+    std::printf("  estimate: %s\n", where_text(state.x, state.y, state.bearing_deg, request).c_str());
+    if (arrival.truth) {
+        const auto& truth = *arrival.truth;
+        std::printf("  true:     %s\n", where_text(truth.x, truth.y, truth.bearing_deg, request).c_str());
     } else {
         std::printf("  true:     unknown (nothing on DIDDY_GROUND_TRUTH: no simulator)\n");
     }
+    std::printf("  (arrived: the estimate within the pathfinder's destination_margin_m in x and in y)\n");
     return 0;
+}
+
+}  // namespace
+
+int run_route_command(runtime::Bus& bus, const RouteRequest& request) {
+    if (!request.cancel && (!std::isfinite(request.x) || !std::isfinite(request.y))) {
+        std::cerr << "diddy-ctl: goto " << request.x << " " << request.y << ": give finite coordinates in metres\n";
+        return 2;
+    }
+    const int8_t action = request.cancel ? command_t::CANCEL : request.append ? command_t::APPEND : command_t::GOTO;
+    const std::string what = request.cancel ? "cancel"
+                                            : std::string(request.append ? "waypoint " : "destination ") +
+                                                  point_text(request.x, request.y);
+    RouteSession session(bus, action, request.x, request.y);
+    const auto sent_at = std::chrono::steady_clock::now();
+    session.send();
+    if (!request.answer) {
+        std::cout << "sent " << what << " (not waiting for an answer)\n";
+        return 0;
+    }
+    const auto answers = session.answers(request.answer_timeout, kGatherAnswers);
+    if (answers.empty()) {
+        std::cerr << "diddy-ctl: no pathfinder answered " << what << " on DIDDY_COMMAND_REPLY within "
+                  << std::chrono::duration<double>(request.answer_timeout).count() << " s on " << bus.url()
+                  << "; is one running (diddy-ctl list)? --no-wait sends without waiting\n";
+        return kNoAnswer;
+    }
+    bool refused = false;
+    nlohmann::json answered = nlohmann::json::array();
+    for (const auto& answer : answers) {
+        refused = refused || !answer.accepted;
+        answered.push_back({{"pathfinder", answer.pathfinder}, {"accepted", answer.accepted},
+                            {"message", answer.message}, {"waypoints", answer.waypoints}});
+        if (!request.json) {
+            (answer.accepted ? std::cout : std::cerr)
+                << (answer.accepted ? "" : "diddy-ctl: refused: ") << answer.pathfinder << ": " << answer.message << "\n";
+        }
+    }
+    if (request.json && (refused || !request.arrival)) {
+        std::cout << nlohmann::json({{"answers", answered}}).dump(2) << "\n";
+    }
+    if (refused) {
+        return kRefused;
+    }
+    if (!request.arrival) {
+        return 0;
+    }
+    const auto arrival = session.wait_until_route_over(request.within);
+    if (!arrival) {
+        std::cerr << "diddy-ctl: the robot did not arrive at " << what << " within "
+                  << std::chrono::duration<double>(request.within).count() << " s\n";
+        return kNoAnswer;
+    }
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent_at).count();
+    return report_arrival(*arrival, request, wall_s, what, answered);
 }
 
 }  // namespace diddy::ctl

@@ -1,5 +1,8 @@
 #include "commit_loop.hpp"
 
+#include <diddy/channels.hpp>
+#include <diddy/log_throttle.hpp>
+
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -11,28 +14,62 @@ namespace diddy::dbwriter {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-// First ten, then every thousandth: a misbehaving sensor never floods the log.
-bool worth_logging(uint64_t count) { return count <= 10 || count % 1000 == 0; }
+using SteadyClock = std::chrono::steady_clock;
+constexpr int kCheckpointPages = 1000;
 
 }  // namespace
 
-CommitLoop::CommitLoop(WhiteboardWriter& writer, IngestQueue& queue, CommitLoopSettings settings, Announce announce)
-    : writer_(writer), queue_(queue), settings_(settings), announce_(std::move(announce)) {
+CommitLoop::CommitLoop(WhiteboardWriter& writer, IngestQueue& queue, CommitLoopSettings settings, Announce announce,
+                       Refusals& refusals, WallClock wall_clock)
+    : writer_(writer),
+      queue_(queue),
+      settings_(settings),
+      announce_(std::move(announce)),
+      refusals_(refusals),
+      wall_clock_(std::move(wall_clock)) {
     settings_.batch = std::max<std::size_t>(settings_.batch, 1);
     for (const auto& [sensor, loss] : writer_.stored_losses()) tracker_.resume(sensor, loss);
     last_id_ = writer_.last_measurement_id();
+    totals_.last_measurement_id = last_id_;
+}
+
+CommitLoopTotals CommitLoop::totals() const {
+    std::lock_guard lock(totals_mutex_);
+    return totals_;
 }
 
 void CommitLoop::write(const measurement_t& measurement) {
-    const SeqObservation seen = tracker_.observe(measurement.sensor, measurement.seq);
-    if (seen.restarted && worth_logging(++totals_.restarts)) {
-        spdlog::info("sensor {} started again: seq went from {} back to {} (not counted as loss; restart #{})",
-                     measurement.sensor, seen.previous_seq, measurement.seq, totals_.restarts);
+    const SeqObservation seen = tracker_.observe(measurement.sensor, measurement.session, measurement.seq);
+    if (seen.new_session) {
+        uint64_t sessions;
+        {
+            std::lock_guard lock(totals_mutex_);
+            sessions = ++totals_.sessions;
+        }
+        if (worth_logging(sessions)) {
+            spdlog::info("sensor {}: session {} from seq {} (a sensor that started, or another run on this bus; "
+                         "its numbers are counted apart; {} sessions so far)",
+                         measurement.sensor, measurement.session, measurement.seq, sessions);
+        }
+    }
+    if (seen.restarted) {
+        uint64_t restarts;
+        {
+            std::lock_guard lock(totals_mutex_);
+            restarts = ++totals_.restarts;
+        }
+        if (worth_logging(restarts)) {
+            spdlog::info("sensor {} started again: seq went from {} back to {} (not counted as loss; restart #{})",
+                         measurement.sensor, seen.previous_seq, measurement.seq, restarts);
+        }
     }
     if (seen.lost > 0) {
         spdlog::debug("sensor {}: {} measurements lost before seq {}", measurement.sensor, seen.lost, measurement.seq);
+    }
+    sim_time_seen_ = measurement.sim_time;
+    if (measurement.sim_time &&
+        sim_time_.offer(measurement.utime) == runtime::TimeFollower::Verdict::implausible) {
+        refusals_.implausible(channel::measurement, "as the whiteboard's time: " + sim_time_.refusal());
     }
     last_id_ = writer_.insert(measurement);
     newest_utime_ = std::max(newest_utime_, measurement.utime);
@@ -43,43 +80,54 @@ void CommitLoop::commit_transaction(int32_t n_measurements) {
     for (const auto& sensor : touched_sensors_) writer_.save_loss(sensor, *tracker_.find(sensor));
     writer_.commit();
     touched_sensors_.clear();
-    totals_.measurements += static_cast<uint64_t>(n_measurements);
-    totals_.transactions += 1;
+    {
+        std::lock_guard lock(totals_mutex_);
+        totals_.measurements += static_cast<uint64_t>(n_measurements);
+        totals_.transactions += 1;
+        totals_.lost = tracker_.lost_total();
+        totals_.last_measurement_id = last_id_;
+        totals_.last_commit_wall_utime = wall_clock_();
+    }
     db_commit_t commit{};
     commit.utime = newest_utime_;
     commit.last_measurement_id = last_id_;
     commit.n_measurements = n_measurements;
     commit.lost_total = tracker_.lost_total();
+    commit.whiteboard_id = writer_.whiteboard_id();
+    commit.database = writer_.file().string();
     announce_(commit);
     retention_idle_ = false;
 }
 
+int64_t CommitLoop::keep_after_utime() const {
+    if (settings_.keep_seconds <= 0) return 0;
+    const int64_t now = sim_time_seen_ ? sim_time_.now().value_or(0) : wall_clock_();
+    return now > 0 ? now - settings_.keep_seconds * 1000000 : 0;
+}
+
 void CommitLoop::retention_step() {
-    if (settings_.keep_rows <= 0 && settings_.keep_seconds <= 0) return;
-    const int64_t keep_after_utime =
-        settings_.keep_seconds > 0 && newest_utime_ > 0 ? newest_utime_ - settings_.keep_seconds * 1000000 : 0;
-    if (settings_.keep_rows <= 0 && keep_after_utime <= 0) return;
-    const int deleted = writer_.delete_oldest(settings_.keep_rows, keep_after_utime, settings_.retention_batch);
-    totals_.deleted += static_cast<uint64_t>(deleted);
+    const int64_t keep_after = keep_after_utime();
+    if (settings_.keep_rows <= 0 && keep_after <= 0) return;
+    const int deleted = writer_.delete_oldest(settings_.keep_rows, keep_after, settings_.retention_batch);
+    {
+        std::lock_guard lock(totals_mutex_);
+        totals_.deleted += static_cast<uint64_t>(deleted);
+    }
     retention_idle_ = deleted == 0;
 }
 
-namespace {
-constexpr int kCheckpointPages = 1000;
-}  // namespace
-
 void CommitLoop::run() {
     std::vector<measurement_t> batch;
-    auto next_pulse = Clock::now() + std::chrono::milliseconds(settings_.pulse_ms);
+    auto next_pulse = SteadyClock::now() + std::chrono::milliseconds(settings_.pulse_ms);
     try {
         while (true) {
             batch.clear();
             if (settings_.pulse_ms > 0) {
                 queue_.wait_closed_until(next_pulse);
-                next_pulse = std::max(next_pulse + std::chrono::milliseconds(settings_.pulse_ms), Clock::now());
+                next_pulse = std::max(next_pulse + std::chrono::milliseconds(settings_.pulse_ms), SteadyClock::now());
                 queue_.pop_now(batch, std::numeric_limits<std::size_t>::max());
             } else {
-                queue_.pop_until(batch, settings_.batch, Clock::now() + std::chrono::milliseconds(200));
+                queue_.pop_until(batch, settings_.batch, SteadyClock::now() + std::chrono::milliseconds(200));
             }
             if (batch.empty()) {
                 if (queue_.closed_and_empty()) break;

@@ -1,21 +1,28 @@
 #pragma once
 // The writer thread: drains the ingest queue into the whiteboard with group commit, keeps
 // sensor_loss up to date in the same transactions, and announces every commit (the
-// thesis's READ_READY pulse, here db_commit_t).
+// thesis's READ_READY pulse, here db_commit_t, which names the whiteboard it is about).
 //
 // Group commit: everything queued goes into one transaction, committed when the queue is
 // drained or `batch` measurements are in it. With pulse_ms > 0 it commits every pulse_ms
 // instead, whatever is queued then (the thesis's 200 ms pulse).
+//
+// Retention by age counts from "now": the wall clock for wall-clock measurements; for
+// simulated time the newest plausible measurement time (runtime::TimeFollower), so that one
+// measurement stamped 2^63-1 cannot make every real row look old enough to delete.
 
 #include "ingest_queue.hpp"
 #include "loss_tracker.hpp"
+#include "time_follower.hpp"
 #include "whiteboard_writer.hpp"
 
 #include <diddy/db_commit_t.hpp>
+#include <diddy/refusals.hpp>
 
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <mutex>
 #include <set>
 #include <string>
 
@@ -26,44 +33,58 @@ struct CommitLoopSettings {
     int pulse_ms = 0;
     // Retention (0 = keep everything): the oldest rows go, a few at a time between commits.
     int64_t keep_rows = 0;
-    int64_t keep_seconds = 0;      // older than the newest committed measurement's utime minus this
+    int64_t keep_seconds = 0;      // older than now (see above) minus this
     int retention_batch = 500;     // measurements deleted per retention transaction
 };
 
 struct CommitLoopTotals {
     uint64_t measurements = 0;
     uint64_t transactions = 0;
-    uint64_t restarts = 0;         // seqs that went back
+    uint64_t restarts = 0;         // seqs that went back within a session
+    uint64_t sessions = 0;         // sessions seen for the first time
     uint64_t deleted = 0;          // by retention
+    int64_t lost = 0;              // seq gaps
+    int64_t last_measurement_id = 0;
+    int64_t last_commit_wall_utime = 0;  // 0 before the first commit
 };
 
 class CommitLoop {
 public:
     using Announce = std::function<void(const db_commit_t&)>;
+    using WallClock = std::function<int64_t()>;  // microseconds since the epoch
 
-    CommitLoop(WhiteboardWriter& writer, IngestQueue& queue, CommitLoopSettings settings, Announce announce);
+    // refusals: where an implausible measurement time is counted (shown in the writer's status).
+    CommitLoop(WhiteboardWriter& writer, IngestQueue& queue, CommitLoopSettings settings, Announce announce,
+               Refusals& refusals, WallClock wall_clock);
 
     // Until the queue is closed and everything in it committed. Throws WriterError when a
     // write or commit fails (the transaction is rolled back; earlier commits stay).
     void run();
 
-    const CommitLoopTotals& totals() const { return totals_; }
-    int64_t lost_total() const { return tracker_.lost_total(); }
+    // A copy, safe from any thread.
+    CommitLoopTotals totals() const;
+    int64_t lost_total() const { return totals().lost; }
 
 private:
     void write(const measurement_t& measurement);
     void commit_transaction(int32_t n_measurements);
     void retention_step();
+    int64_t keep_after_utime() const;  // retention by age: rows older than this go (0 = none)
 
     WhiteboardWriter& writer_;
     IngestQueue& queue_;
     CommitLoopSettings settings_;
     Announce announce_;
+    Refusals& refusals_;
+    WallClock wall_clock_;
     LossTracker tracker_;
+    runtime::TimeFollower sim_time_;         // the newest plausible simulated measurement time
+    bool sim_time_seen_ = false;             // the newest measurement was stamped with sim time
     std::set<std::string> touched_sensors_;  // in the open transaction
     int64_t last_id_ = 0;
-    int64_t newest_utime_ = 0;
+    int64_t newest_utime_ = 0;               // announced in db_commit_t.utime
     bool retention_idle_ = false;            // the last retention step found nothing to delete
+    mutable std::mutex totals_mutex_;
     CommitLoopTotals totals_;
 };
 

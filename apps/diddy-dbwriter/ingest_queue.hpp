@@ -63,17 +63,17 @@ public:
         ready_.notify_all();
     }
 
-    bool empty() {
+    bool empty() const {
         std::lock_guard lock(mutex_);
         return queue_.empty();
     }
 
-    bool closed_and_empty() {
+    bool closed_and_empty() const {
         std::lock_guard lock(mutex_);
         return closed_ && queue_.empty();
     }
 
-    uint64_t dropped() {
+    uint64_t dropped() const {
         std::lock_guard lock(mutex_);
         return dropped_;
     }
@@ -86,7 +86,7 @@ private:
         }
     }
 
-    std::mutex mutex_;
+    mutable std::mutex mutex_;
     std::condition_variable ready_;
     std::deque<measurement_t> queue_;
     std::size_t capacity_;

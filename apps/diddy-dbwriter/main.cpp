@@ -1,30 +1,37 @@
 // diddy-dbwriter: the one process that writes the SQLite whiteboard. It takes every
 // measurement_t on DIDDY_MEASUREMENT into the database with group commit, and after every
-// commit announces on DIDDY_DB_COMMIT what is now readable.
+// commit announces on DIDDY_DB_COMMIT what is now readable, and in which whiteboard.
 //
 //   diddy-dbwriter [--database FILE] [--synchronous normal|full] [--batch N] [--pulse-ms MS]
 //                  [--keep-rows N] [--keep-seconds S] [--lcm-url URL] [--log-level L]
 //
-// SIGINT/SIGTERM: commits what is queued, announces it, exits 0. A second writer on the
-// same file, or a file it cannot write, is refused with one line and a non-zero exit.
+// Its status (file, rows written, rate, loss, last commit) goes out on DIDDY_DBWRITER_STATUS
+// at 1 Hz, so `diddy-ctl list` shows it. SIGINT/SIGTERM: commits what is queued, announces
+// it, exits 0 and removes its lock file. A second writer on the same file, or a file it
+// cannot write, is refused with one line and a non-zero exit.
 
 #include "bus.hpp"
 #include "commit_loop.hpp"
 #include "ingest_queue.hpp"
+#include "lcm_url.hpp"
 #include "termination_signals.hpp"
+#include "wall_clock.hpp"
 #include "whiteboard_writer.hpp"
 #include "writer_lock.hpp"
+#include "writer_status.hpp"
 
 #include <diddy/channels.hpp>
+#include <diddy/host_request_t.hpp>
+#include <diddy/log_throttle.hpp>
 #include <diddy/measurement_t.hpp>
 
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-#include <atomic>
 #include <csignal>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -41,13 +48,17 @@ namespace {
 // (~200 KB, a few hundred small datagrams) a 50 ms scheduling hiccup at 5 kHz loses
 // packets. Asks for 4 MB unless the URL says otherwise (the kernel caps it at rmem_max).
 std::string with_receive_buffer(std::string url) {
-    if (url.empty()) url = host::default_lcm_url();
+    if (url.empty()) url = runtime::default_lcm_url();
     if (url.rfind("udpm://", 0) != 0 || url.find("recv_buf_size") != std::string::npos) return url;
     return url + (url.find('?') == std::string::npos ? "?" : "&") + "recv_buf_size=4194304";
 }
 
-// First ten, then every thousandth.
-bool worth_logging(uint64_t count) { return count <= 10 || count % 1000 == 0; }
+// Waits for a termination signal (or SIGUSR1, the writer thread's failure) for up to a second.
+int wait_a_second(const sigset_t& signals) {
+    const timespec second{1, 0};
+    const int signal = sigtimedwait(&signals, nullptr, &second);
+    return signal > 0 ? signal : 0;
+}
 
 }  // namespace
 
@@ -74,7 +85,8 @@ int main(int argc, char** argv) {
     app.add_option("--keep-rows", settings.keep_rows, "keep only the newest N measurements (0 = all)")
         ->check(CLI::NonNegativeNumber);
     app.add_option("--keep-seconds", settings.keep_seconds,
-                   "keep only measurements at most S seconds older than the newest (0 = all)")
+                   "keep only the measurements of the last S seconds: of the wall clock, or of simulated time "
+                   "for measurements stamped with it (0 = all)")
         ->check(CLI::NonNegativeNumber);
     app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
         ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
@@ -85,49 +97,36 @@ int main(int argc, char** argv) {
     spdlog::set_pattern("%H:%M:%S.%e %^%-5l%$ [dbwriter] %v");
     spdlog::set_level(spdlog::level::from_str(log_level));
     // SIGINT and SIGTERM end the writer; SIGUSR1 is how the writer thread says it failed.
-    const sigset_t signals = host::block_termination_signals(SIGUSR1);
+    const sigset_t signals = runtime::block_termination_signals(SIGUSR1);
 
     const fs::path file = fs::absolute(database).lexically_normal();
     std::cout << "diddy-dbwriter: whiteboard " << file.string() << std::endl;
 
     std::unique_ptr<WriterLock> lock;
     std::unique_ptr<WhiteboardWriter> writer;
-    std::unique_ptr<host::Bus> bus;
+    std::unique_ptr<runtime::Bus> bus;
     try {
         lock = std::make_unique<WriterLock>(file);
         writer = std::make_unique<WhiteboardWriter>(file, synchronous == "full" ? Synchronous::full : Synchronous::normal);
         // Deep queues: a writer that falls behind for a moment must not lose measurements.
-        bus = std::make_unique<host::Bus>(with_receive_buffer(lcm_url), 100000);
+        bus = std::make_unique<runtime::Bus>(with_receive_buffer(lcm_url), 100000);
     } catch (const std::exception& error) {
         std::cerr << "diddy-dbwriter: " << error.what() << std::endl;
         return 1;
     }
 
     IngestQueue queue;
-    std::atomic<uint64_t> malformed{0};
-    const auto on_measurement = [&](const void* data, std::size_t size) {
-        measurement_t measurement{};
-        if (measurement.decode(data, 0, static_cast<int>(size)) < 0) {
-            const uint64_t count = ++malformed;
-            if (worth_logging(count)) {
-                spdlog::warn("dropped a malformed measurement_t on {} ({} bytes; {} so far)", channel::measurement, size,
-                             count);
-            }
-            return;
-        }
-        if (!queue.push(std::move(measurement))) {
-            const uint64_t count = queue.dropped();
-            if (worth_logging(count)) {
-                spdlog::warn("the writer is behind: dropped a measurement, queue full ({} dropped so far)", count);
-            }
-        }
-    };
-
     std::unique_ptr<CommitLoop> loop;
+    std::unique_ptr<WriterStatus> status;
     try {
-        loop = std::make_unique<CommitLoop>(*writer, queue, settings, [&](const db_commit_t& commit) {
-            if (bus->publish(channel::db_commit, commit) != 0) spdlog::warn("could not publish {}", channel::db_commit);
-        });
+        loop = std::make_unique<CommitLoop>(
+            *writer, queue, settings,
+            [&](const db_commit_t& commit) {
+                if (bus->publish(channel::db_commit, commit) != 0) spdlog::warn("could not publish {}", channel::db_commit);
+                status->after_commit();
+            },
+            bus->refusals(), [] { return runtime::wall_utime(); });
+        status = std::make_unique<WriterStatus>(*bus, *loop, queue, *writer, settings);
     } catch (const std::exception& error) {
         std::cerr << "diddy-dbwriter: " << error.what() << std::endl;
         return 1;
@@ -141,29 +140,47 @@ int main(int argc, char** argv) {
             kill(getpid(), SIGUSR1);
         }
     });
-    const auto subscription = bus->subscribe(
-        channel::measurement, [&](const std::string&, const void* data, std::size_t size) { on_measurement(data, size); });
+    const auto measurements =
+        bus->subscribe<measurement_t>(channel::measurement, [&](const measurement_t& measurement) {
+            if (!queue.push(measurement)) {
+                const uint64_t count = queue.dropped();
+                if (worth_logging(count)) {
+                    spdlog::warn("the writer is behind: dropped a measurement, queue full ({} dropped so far)", count);
+                }
+            }
+        });
+    // `diddy-ctl list` asks every host; the writer answers with its status.
+    const auto requests = bus->subscribe<host_request_t>(channel::host_request, [&](const host_request_t& request) {
+        if (request.verb == "list" && request.host.empty()) status->publish();
+    });
     bus->start();
-    spdlog::info("writing {} (pid {}, synchronous {}, batch {}, {}); measurements from {} on {}", file.string(), getpid(),
-                 synchronous, settings.batch,
+    spdlog::info("writing {} (whiteboard {}, pid {}, synchronous {}, batch {}, {}); measurements from {} on {}",
+                 file.string(), writer->whiteboard_id(), getpid(), synchronous, settings.batch,
                  settings.pulse_ms > 0 ? "commit every " + std::to_string(settings.pulse_ms) + " ms"
                                        : std::string("commit when drained"),
                  channel::measurement, bus->url());
+    status->publish();
 
-    const int signal = host::wait_for_termination(signals);
+    int signal = 0;
+    while ((signal = wait_a_second(signals)) == 0) {
+        status->publish();
+    }
     if (signal != SIGUSR1) spdlog::info("{}: committing what is queued", strsignal(signal));
-    bus->unsubscribe(subscription);  // no measurement is being queued now, nor will be
+    bus->unsubscribe(measurements);  // no measurement is being queued now, nor will be
     queue.close();
     writer_thread.join();
+    status->publish(true);
+    bus->unsubscribe(requests);
     bus->stop();
     if (!failure.empty()) {
         spdlog::error("{}", failure);
         return 1;
     }
-    const CommitLoopTotals& totals = loop->totals();
-    spdlog::info("committed {} measurements in {} transactions; lost {} (seq gaps), {} malformed, {} dropped, "
+    const CommitLoopTotals totals = loop->totals();
+    const uint64_t malformed = bus->refusals().total();
+    spdlog::info("committed {} measurements in {} transactions; lost {} (seq gaps), {} refused, {} dropped, "
                  "{} deleted by retention; last id {}",
-                 totals.measurements, totals.transactions, loop->lost_total(), malformed.load(), queue.dropped(),
-                 totals.deleted, writer->last_measurement_id());
+                 totals.measurements, totals.transactions, totals.lost, malformed, queue.dropped(), totals.deleted,
+                 writer->last_measurement_id());
     return 0;
 }

@@ -4,7 +4,9 @@
 
 #include <sqlite3.h>
 
+#include <cstdio>
 #include <cstring>
+#include <random>
 
 namespace diddy::dbwriter {
 
@@ -96,14 +98,17 @@ WhiteboardWriter::WhiteboardWriter(const std::filesystem::path& file, Synchronou
         }
 
         execute(whiteboard::kSchema, "create the tables of");
+        add_missing_columns();
+        whiteboard_id_ = read_or_make_id();
         insert_sensor_ = prepare("INSERT OR IGNORE INTO sensor(name) VALUES(?1)");
         select_sensor_ = prepare("SELECT id FROM sensor WHERE name = ?1");
-        insert_measurement_ = prepare("INSERT INTO measurement(sensor_id, timestamp, utime, seq) VALUES(?1, ?2, ?3, ?4)");
+        insert_measurement_ = prepare(
+            "INSERT INTO measurement(sensor_id, timestamp, utime, seq, session, sim_time) VALUES(?1, ?2, ?3, ?4, ?5, ?6)");
         insert_load_ = prepare("INSERT INTO dataLoad(measurement_id, value, description) VALUES(?1, ?2, ?3)");
         save_loss_ = prepare(
-            "INSERT INTO sensor_loss(sensor_id, last_seq, received, lost) VALUES(?1, ?2, ?3, ?4) "
+            "INSERT INTO sensor_loss(sensor_id, last_seq, received, lost, session) VALUES(?1, ?2, ?3, ?4, ?5) "
             "ON CONFLICT(sensor_id) DO UPDATE SET last_seq = excluded.last_seq, received = excluded.received, "
-            "lost = excluded.lost");
+            "lost = excluded.lost, session = excluded.session");
     } catch (...) {
         for (auto* statement : {insert_sensor_, select_sensor_, insert_measurement_, insert_load_, save_loss_}) {
             sqlite3_finalize(statement);
@@ -119,6 +124,42 @@ WhiteboardWriter::~WhiteboardWriter() {
         sqlite3_finalize(statement);
     }
     sqlite3_close(database_);
+}
+
+void WhiteboardWriter::add_missing_columns() {
+    for (const auto& added : whiteboard::kAddedColumns) {
+        sqlite3_stmt* columns = prepare(("PRAGMA table_info(" + std::string(added.table) + ")").c_str());
+        bool present = false;
+        while (sqlite3_step(columns) == SQLITE_ROW) {
+            const auto* name = reinterpret_cast<const char*>(sqlite3_column_text(columns, 1));
+            present = present || (name != nullptr && std::strcmp(name, added.column) == 0);
+        }
+        sqlite3_finalize(columns);
+        if (!present) {
+            const std::string alter =
+                "ALTER TABLE " + std::string(added.table) + " ADD COLUMN " + added.column + " " + added.declaration;
+            execute(alter.c_str(), "add a column to");
+        }
+    }
+}
+
+std::string WhiteboardWriter::read_or_make_id() {
+    // 64 random bits in hex: the file's identity for as long as it lives.
+    std::mt19937_64 random(std::random_device{}());
+    char made[17];
+    std::snprintf(made, sizeof made, "%016llx", static_cast<unsigned long long>(random()));
+    sqlite3_stmt* insert = prepare("INSERT OR IGNORE INTO whiteboard(key, value) VALUES('id', ?1)");
+    sqlite3_bind_text(insert, 1, made, -1, SQLITE_TRANSIENT);
+    const int inserted = sqlite3_step(insert);
+    sqlite3_finalize(insert);
+    if (inserted != SQLITE_DONE) fail("give an id to", sqlite3_extended_errcode(database_));
+    sqlite3_stmt* select = prepare("SELECT value FROM whiteboard WHERE key = 'id'");
+    const int selected = sqlite3_step(select);
+    const std::string id =
+        selected == SQLITE_ROW ? reinterpret_cast<const char*>(sqlite3_column_text(select, 0)) : std::string();
+    sqlite3_finalize(select);
+    if (selected != SQLITE_ROW) fail("read the id of", sqlite3_extended_errcode(database_));
+    return id;
 }
 
 void WhiteboardWriter::begin() {
@@ -161,11 +202,13 @@ int64_t WhiteboardWriter::sensor_id(const std::string& name) {
 
 int64_t WhiteboardWriter::insert(const measurement_t& measurement) {
     const int64_t sensor = sensor_id(measurement.sensor);
-    const std::string timestamp = whiteboard::timestamp_text(measurement.utime);
+    const std::string timestamp = whiteboard::timestamp_text(measurement.utime, measurement.sim_time);
     sqlite3_bind_int64(insert_measurement_, 1, sensor);
     sqlite3_bind_text(insert_measurement_, 2, timestamp.c_str(), static_cast<int>(timestamp.size()), SQLITE_TRANSIENT);
     sqlite3_bind_int64(insert_measurement_, 3, measurement.utime);
     sqlite3_bind_int64(insert_measurement_, 4, measurement.seq);
+    sqlite3_bind_int64(insert_measurement_, 5, measurement.session);
+    sqlite3_bind_int(insert_measurement_, 6, measurement.sim_time ? 1 : 0);
     int status = sqlite3_step(insert_measurement_);
     sqlite3_reset(insert_measurement_);
     if (status != SQLITE_DONE) fail("insert a measurement into", sqlite3_extended_errcode(database_));
@@ -187,6 +230,7 @@ void WhiteboardWriter::save_loss(const std::string& sensor, const SensorLoss& lo
     sqlite3_bind_int64(save_loss_, 2, loss.last_seq);
     sqlite3_bind_int64(save_loss_, 3, loss.received);
     sqlite3_bind_int64(save_loss_, 4, loss.lost);
+    sqlite3_bind_int64(save_loss_, 5, loss.session);
     const int status = sqlite3_step(save_loss_);
     sqlite3_reset(save_loss_);
     if (status != SQLITE_DONE) fail("update sensor_loss in", sqlite3_extended_errcode(database_));
@@ -195,11 +239,12 @@ void WhiteboardWriter::save_loss(const std::string& sensor, const SensorLoss& lo
 std::map<std::string, SensorLoss> WhiteboardWriter::stored_losses() {
     std::map<std::string, SensorLoss> losses;
     sqlite3_stmt* select = prepare(
-        "SELECT s.name, l.last_seq, l.received, l.lost FROM sensor_loss l JOIN sensor s ON s.id = l.sensor_id");
+        "SELECT s.name, l.last_seq, l.received, l.lost, l.session FROM sensor_loss l JOIN sensor s ON s.id = l.sensor_id");
     int status;
     while ((status = sqlite3_step(select)) == SQLITE_ROW) {
         losses[reinterpret_cast<const char*>(sqlite3_column_text(select, 0))] = {
-            sqlite3_column_int64(select, 1), sqlite3_column_int64(select, 2), sqlite3_column_int64(select, 3)};
+            sqlite3_column_int64(select, 1), sqlite3_column_int64(select, 2), sqlite3_column_int64(select, 3),
+            sqlite3_column_int64(select, 4)};
     }
     sqlite3_finalize(select);
     if (status != SQLITE_DONE) fail("read sensor_loss from", sqlite3_extended_errcode(database_));

@@ -59,9 +59,13 @@ public:
     void checkpoint();
 
     const std::filesystem::path& file() const { return file_; }
+    // The whiteboard's identity (table whiteboard, key 'id'): made when the file is, kept for good.
+    const std::string& whiteboard_id() const { return whiteboard_id_; }
     sqlite3* handle() { return database_; }  // for tests
 
 private:
+    void add_missing_columns();  // of a whiteboard an older writer made
+    std::string read_or_make_id();
     int64_t sensor_id(const std::string& name);
     void execute(const char* sql, const char* doing);
     sqlite3_stmt* prepare(const char* sql);
@@ -69,6 +73,7 @@ private:
     static int on_wal_commit(void* self, sqlite3* database, const char* name, int pages_in_wal);
 
     std::filesystem::path file_;
+    std::string whiteboard_id_;
     sqlite3* database_ = nullptr;
     sqlite3_stmt* insert_sensor_ = nullptr;
     sqlite3_stmt* select_sensor_ = nullptr;

@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <string>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace diddy::dbwriter {
@@ -22,32 +23,45 @@ std::string read_pid(int descriptor) {
 }  // namespace
 
 WriterLock::WriterLock(const std::filesystem::path& database) : file_(database.string() + ".writer-lock") {
-    descriptor_ = open(file_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (descriptor_ < 0) {
-        const int error = errno;
-        throw WriterLockError("cannot create the writer lock " + file_.string() + ": " + std::strerror(error) +
-                              ": the directory of --database must be writable");
-    }
-    if (flock(descriptor_, LOCK_EX | LOCK_NB) != 0) {
-        const int error = errno;
-        const std::string pid = read_pid(descriptor_);
-        close(descriptor_);
-        descriptor_ = -1;
-        if (error == EWOULDBLOCK) {
-            throw WriterLockError("another diddy-dbwriter (pid " + pid + ") writes " + database.string() +
-                                  " already (lock " + file_.string() + "): stop it, or give another --database");
+    // A few rounds at most: each one lost means another writer removed the file just then.
+    for (int attempt = 0; attempt < 10; ++attempt) {
+        descriptor_ = open(file_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+        if (descriptor_ < 0) {
+            const int error = errno;
+            throw WriterLockError("cannot create the writer lock " + file_.string() + ": " + std::strerror(error) +
+                                  ": the directory of --database must be writable");
         }
-        throw WriterLockError("cannot lock " + file_.string() + ": " + std::strerror(error));
+        if (flock(descriptor_, LOCK_EX | LOCK_NB) != 0) {
+            const int error = errno;
+            const std::string pid = read_pid(descriptor_);
+            close(descriptor_);
+            descriptor_ = -1;
+            if (error == EWOULDBLOCK) {
+                throw WriterLockError("another diddy-dbwriter (pid " + pid + ") writes " + database.string() +
+                                      " already (lock " + file_.string() + "): stop it, or give another --database");
+            }
+            throw WriterLockError("cannot lock " + file_.string() + ": " + std::strerror(error));
+        }
+        struct stat locked {};
+        struct stat named {};
+        if (fstat(descriptor_, &locked) == 0 && stat(file_.c_str(), &named) == 0 && locked.st_dev == named.st_dev &&
+            locked.st_ino == named.st_ino) {
+            const std::string pid = std::to_string(getpid()) + "\n";
+            if (ftruncate(descriptor_, 0) != 0 || pwrite(descriptor_, pid.data(), pid.size(), 0) < 0) {
+                // The lock holds without the pid in it; only a refused second writer would miss it.
+            }
+            return;
+        }
+        close(descriptor_);  // the file we locked was removed by a writer that just exited
+        descriptor_ = -1;
     }
-    const std::string pid = std::to_string(getpid()) + "\n";
-    if (ftruncate(descriptor_, 0) != 0 || pwrite(descriptor_, pid.data(), pid.size(), 0) < 0) {
-        // The lock holds without the pid in it; only a refused second writer would miss it.
-    }
+    throw WriterLockError("cannot lock " + file_.string() + ": it keeps being removed and made anew");
 }
 
 WriterLock::~WriterLock() {
     if (descriptor_ >= 0) {
-        close(descriptor_);  // releases the lock; the file stays (removing it would race a new writer)
+        unlink(file_.c_str());  // while still holding the lock: see the header
+        close(descriptor_);
     }
 }
 

@@ -4,6 +4,8 @@
 //   diddy-host --config robot.toml --name bars --load mag_b=build/components/magnetometer.so
 
 #include "bus.hpp"
+#include "component_directories.hpp"
+#include "host_client.hpp"
 #include "host_config.hpp"
 #include "host_service.hpp"
 #include "load_spec.hpp"
@@ -14,12 +16,14 @@
 #include <spdlog/spdlog.h>
 
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <optional>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
+using namespace diddy;
 using namespace diddy::host;
 
 namespace {
@@ -30,12 +34,23 @@ std::string default_host_name() {
     return std::string(hostname) + "-" + std::to_string(getpid());
 }
 
+// A name given by hand may already be taken on the bus; then requests would reach both hosts.
+std::optional<std::string> name_in_use(runtime::Bus& bus, const std::string& name) {
+    host_client::HostClient client(bus);
+    const auto found = client.discover(name, std::chrono::milliseconds(300), std::chrono::milliseconds(0));
+    auto other = found.hosts.find(name);
+    if (other == found.hosts.end()) return std::nullopt;
+    return "another host named " + name + " (pid " + std::to_string(other->second.pid) + ") is on " + bus.url() +
+           " already: stop it, or give this one its own name with --name NAME (or [host] name)";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"diddy-host: loads diddy components (.so) and runs their life-cycle; "
                  "diddy-ctl changes them while the host runs"};
     std::vector<std::string> loads;
+    std::vector<std::string> component_dirs;
     std::optional<std::string> config_path, name, lcm_url, log_level;
     app.add_option("--load", loads,
                    "component libraries to install and start, as PATH or NAME=PATH (NAME: the instance name, "
@@ -44,7 +59,11 @@ int main(int argc, char** argv) {
     app.add_option("--config", config_path, "TOML config: a [host] table, and one table per instance");
     app.add_option("--name", name, "this host's name, unique on the bus (default: hostname-pid)");
     app.add_option("--lcm-url", lcm_url, "LCM URL (default: $LCM_DEFAULT_URL, else LCM's default)");
-    app.add_option("--log-level", log_level, "trace, debug, info, warn, error (default: info)");
+    app.add_option("--log-level", log_level, "trace, debug, info, warn, error (default: info)")
+        ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
+    app.add_option("--component-dir", component_dirs,
+                   "a directory components may be loaded from (repeatable; default: [host] component_dirs, else "
+                   "the components/ beside this program's bin/ and the installed lib/diddy/components/)");
     bool sim_time = false;
     app.add_flag("--sim-time", sim_time, "components take their time from the simulator (DIDDY_CLOCK)");
     CLI11_PARSE(app, argc, argv);
@@ -61,48 +80,61 @@ int main(int argc, char** argv) {
     spdlog::set_default_logger(spdlog::stderr_color_mt("host"));
     spdlog::set_level(spdlog::level::from_str(log_level.value_or(host_config.log_level.value_or("info"))));
 
-    const sigset_t termination_signals = block_termination_signals();
+    const sigset_t termination_signals = runtime::block_termination_signals();
 
-    std::unique_ptr<Bus> bus;
+    std::unique_ptr<runtime::Bus> bus;
     try {
-        bus = std::make_unique<Bus>(lcm_url.value_or(host_config.lcm_url.value_or("")));
-    } catch (const BusError& error) {
+        bus = std::make_unique<runtime::Bus>(lcm_url.value_or(host_config.lcm_url.value_or("")));
+    } catch (const runtime::BusError& error) {
         std::cerr << "diddy-host: " << error.what() << "\n";
         return 1;
     }
+    bus->start();
 
     HostServiceSettings settings;
     settings.name = name.value_or(host_config.name.value_or(default_host_name()));
+    if (name || host_config.name) {
+        if (auto taken = name_in_use(*bus, settings.name)) {
+            std::cerr << "diddy-host: " << *taken << "\n";
+            return 1;
+        }
+    }
     // Every component's logger shares these sinks: lines read "[host-name/component] ...".
     spdlog::set_pattern("%H:%M:%S.%e %^%-5l%$ [" + settings.name + "/%n] %v");
     settings.components.private_directory =
         fs::temp_directory_path() / ("diddy-host." + std::to_string(getpid()));
+    std::vector<fs::path> directories(component_dirs.begin(), component_dirs.end());
+    if (directories.empty()) directories = host_config.component_dirs;
+    if (directories.empty()) directories = ComponentDirectories::defaults_for(fs::read_symlink("/proc/self/exe"));
+    settings.components.directories = ComponentDirectories(directories);
     settings.components.instance.hook_timeout = host_config.hook_timeout;
     settings.sim_time = sim_time || host_config.sim_time;
     std::optional<fs::path> config_file;
     if (config_path) config_file = fs::absolute(*config_path);
+    settings.config_file = config_file;
     settings.components.config_for = [config_file](const std::string& instance) {
         return read_component_config(config_file, instance);
     };
 
     {
         HostService host(*bus, settings);
-        bus->start();
-        spdlog::info("host {} on {} (pid {})", settings.name, bus->url(), getpid());
+        spdlog::info("host {} on {} (pid {}); components from {}", settings.name, bus->url(), getpid(),
+                     settings.components.directories.describe());
 
         std::vector<std::string> all_loads = host_config.load;
         all_loads.insert(all_loads.end(), loads.begin(), loads.end());
         for (const auto& text : all_loads) {
             const LoadSpec spec = parse_load_spec(text);
-            const Reply reply = host.install(spec.name, spec.path);
-            if (reply.ok) {
-                spdlog::info("{}", reply.message);
+            const Result result = host.install(spec.name, spec.path);
+            if (result.ok) {
+                spdlog::info("{}", result.message);
             } else {
-                spdlog::error("{}", reply.message);  // the host keeps running with the others
+                spdlog::error("{}", result.message);  // the host keeps running with the others
             }
         }
+        host.check_config_tables();
 
-        const int signal = wait_for_termination(termination_signals);
+        const int signal = runtime::wait_for_termination(termination_signals);
         spdlog::info("{}: stopping components, last started first", strsignal(signal));
         host.shut_down();
     }

@@ -2,10 +2,17 @@
 //
 //   diddy-trace [--duration SECONDS] [--output FILE]     (Ctrl-C ends it)
 //
-// Columns: channel,utime,x,y,bearing_deg,velocity,movement_state,has_destination
-//   DIDDY_PHYSICAL_STATE: the pathfinder's estimate and decision
-//   DIDDY_GROUND_TRUTH:   the simulator's true pose (movement_state and has_destination empty)
-//   DIDDY_ENGINE_POWER:   x = left, y = right power (the other columns empty)
+// Columns (every line has all twelve; a column a channel does not fill is empty):
+//   channel          DIDDY_PHYSICAL_STATE (the pathfinder's estimate and decision),
+//                    DIDDY_GROUND_TRUTH (the simulator's true pose), DIDDY_ENGINE_POWER (the robot's)
+//   utime            the message's own: simulated time with sim time on, else the wall clock (µs)
+//   x, y             m, world frame (x east, y north)            estimate, truth
+//   bearing_deg      compass degrees, 0 north, 90 east            estimate, truth
+//   velocity         m/s along the robot's heading                estimate, truth
+//   movement_state   STOPPED, FORWARD, BREAKING, ROTATE_LEFT, ROTATE_RIGHT    estimate
+//   has_destination  1 while the pathfinder has a route, else 0  estimate
+//   dest_x, dest_y   m, where it is heading                       estimate (empty without a route)
+//   left_power, right_power   percent, -100..100                  engine power
 // Numbers are printed with 17 significant digits, so equal runs give equal files.
 
 #include "bus.hpp"
@@ -25,8 +32,25 @@
 
 using namespace diddy;
 
+namespace {
+
+const char* movement_state_name(int8_t state) {
+    switch (state) {
+        case physical_state_t::STOPPED: return "STOPPED";
+        case physical_state_t::FORWARD: return "FORWARD";
+        case physical_state_t::BREAKING: return "BREAKING";
+        case physical_state_t::ROTATE_LEFT: return "ROTATE_LEFT";
+        case physical_state_t::ROTATE_RIGHT: return "ROTATE_RIGHT";
+    }
+    return "UNKNOWN";
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-    CLI::App app{"diddy-trace: prints the robot's estimate, true pose and engine power as CSV"};
+    CLI::App app{"diddy-trace: prints the robot's estimate, true pose and engine power as CSV, one line per "
+                 "message; columns: channel,utime,x,y,bearing_deg,velocity,movement_state,has_destination,"
+                 "dest_x,dest_y,left_power,right_power (the README's diddy-trace section explains them)"};
     double duration_s = 0.0;
     std::string output_path, lcm_url;
     app.add_option("--duration", duration_s, "seconds to record (default: until SIGINT or SIGTERM)");
@@ -39,46 +63,47 @@ int main(int argc, char** argv) {
         std::cerr << "diddy-trace: cannot write " << output_path << "\n";
         return 1;
     }
-    const sigset_t signals = host::block_termination_signals();
+    const sigset_t signals = runtime::block_termination_signals();
 
-    std::unique_ptr<host::Bus> bus;
+    std::unique_ptr<runtime::Bus> bus;
     try {
-        bus = std::make_unique<host::Bus>(lcm_url);
-    } catch (const host::BusError& error) {
+        bus = std::make_unique<runtime::Bus>(lcm_url);
+    } catch (const runtime::BusError& error) {
         std::cerr << "diddy-trace: " << error.what() << "\n";
         return 1;
     }
     std::mutex output;
-    std::fprintf(out, "channel,utime,x,y,bearing_deg,velocity,movement_state,has_destination\n");
-    bus->subscribe(channel::physical_state, [&](const std::string&, const void* data, std::size_t size) {
-        physical_state_t state{};
-        if (state.decode(data, 0, static_cast<int>(size)) < 0) return;
+    std::fprintf(out, "channel,utime,x,y,bearing_deg,velocity,movement_state,has_destination,dest_x,dest_y,"
+                      "left_power,right_power\n");
+    bus->subscribe<physical_state_t>(channel::physical_state, [&](const physical_state_t& state) {
         std::lock_guard lock(output);
-        std::fprintf(out, "%s,%lld,%.17g,%.17g,%.17g,%.17g,%d,%d\n", channel::physical_state,
+        std::fprintf(out, "%s,%lld,%.17g,%.17g,%.17g,%.17g,%s,%d,", channel::physical_state,
                      static_cast<long long>(state.utime), state.x, state.y, state.bearing_deg, state.velocity,
-                     state.movement_state, state.has_destination ? 1 : 0);
+                     movement_state_name(state.movement_state), state.has_destination ? 1 : 0);
+        if (state.has_destination) {
+            std::fprintf(out, "%.17g,%.17g,,\n", state.dest_x, state.dest_y);
+        } else {
+            std::fprintf(out, ",,,\n");
+        }
     });
-    bus->subscribe(channel::ground_truth, [&](const std::string&, const void* data, std::size_t size) {
-        ground_truth_t truth{};
-        if (truth.decode(data, 0, static_cast<int>(size)) < 0) return;
+    bus->subscribe<ground_truth_t>(channel::ground_truth, [&](const ground_truth_t& truth) {
         std::lock_guard lock(output);
-        std::fprintf(out, "%s,%lld,%.17g,%.17g,%.17g,%.17g,,\n", channel::ground_truth,
+        std::fprintf(out, "%s,%lld,%.17g,%.17g,%.17g,%.17g,,,,,,\n", channel::ground_truth,
                      static_cast<long long>(truth.utime), truth.x, truth.y, truth.bearing_deg, truth.velocity);
     });
-    bus->subscribe(channel::engine_power, [&](const std::string&, const void* data, std::size_t size) {
-        engine_power_t power{};
-        if (power.decode(data, 0, static_cast<int>(size)) < 0) return;
+    bus->subscribe<engine_power_t>(channel::engine_power, [&](const engine_power_t& power) {
         std::lock_guard lock(output);
-        std::fprintf(out, "%s,%lld,%d,%d,,,,\n", channel::engine_power, static_cast<long long>(power.utime),
+        std::fprintf(out, "%s,%lld,,,,,,,,,%d,%d\n", channel::engine_power, static_cast<long long>(power.utime),
                      power.left, power.right);
     });
     bus->start();
 
     if (duration_s > 0) {
-        timespec timeout{static_cast<time_t>(duration_s), static_cast<long>((duration_s - static_cast<time_t>(duration_s)) * 1e9)};
+        timespec timeout{static_cast<time_t>(duration_s),
+                         static_cast<long>((duration_s - static_cast<time_t>(duration_s)) * 1e9)};
         sigtimedwait(&signals, nullptr, &timeout);
     } else {
-        host::wait_for_termination(signals);
+        runtime::wait_for_termination(signals);
     }
     bus->stop();
     std::fflush(out);

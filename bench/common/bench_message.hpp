@@ -21,7 +21,7 @@ inline int64_t monotonic_microseconds() {
 
 // Stamped now: build it right before publishing.
 inline diddy::measurement_t make_bench_message(int64_t seq) {
-    diddy::measurement_t message;
+    diddy::measurement_t message{};
     message.sensor = "bench";
     message.seq = seq;
     message.n_loads = 0;

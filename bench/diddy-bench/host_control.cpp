@@ -52,7 +52,7 @@ void HostControl::wait_until_active(const std::string& host, const std::vector<s
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     std::string last_seen = "no answer";
     while (std::chrono::steady_clock::now() < deadline) {
-        auto hosts = client_.discover(host, std::chrono::milliseconds(300), std::chrono::milliseconds(0));
+        auto hosts = client_.discover(host, std::chrono::milliseconds(300), std::chrono::milliseconds(0)).hosts;
         auto found = hosts.find(host);
         if (found != hosts.end()) {
             last_seen = not_yet_active(found->second, components);

@@ -32,11 +32,11 @@ public:
                                 std::chrono::milliseconds timeout = std::chrono::milliseconds(10000));
 
     // Its bus, for scenarios that also publish or watch the robot's channels.
-    host::Bus& bus() { return bus_; }
+    runtime::Bus& bus() { return bus_; }
 
 private:
-    host::Bus bus_;
-    ctl::HostClient client_;
+    runtime::Bus bus_;
+    host_client::HostClient client_;
 };
 
 }  // namespace diddy::bench

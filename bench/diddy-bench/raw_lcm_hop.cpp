@@ -31,7 +31,7 @@ LcmHandle open_lcm(const std::string& url) {
 }
 
 void on_message(const lcm_recv_buf_t* buffer, const char* /*channel*/, void* samples) {
-    diddy::measurement_t message;
+    diddy::measurement_t message{};
     if (message.decode(buffer->data, 0, static_cast<int>(buffer->data_size)) < 0) {
         return;
     }

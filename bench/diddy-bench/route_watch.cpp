@@ -23,7 +23,7 @@ std::optional<Message> decoded(const void* data, std::size_t size) {
 
 }  // namespace
 
-RouteWatch::RouteWatch(host::Bus& bus, double x, double y) : bus_(bus), x_(x), y_(y) {
+RouteWatch::RouteWatch(runtime::Bus& bus, double x, double y) : bus_(bus), x_(x), y_(y) {
     subscriptions_.push_back(
         bus_.subscribe(diddy::channel::physical_state, [this](const std::string&, const void* data, std::size_t size) {
             if (auto state = decoded<diddy::physical_state_t>(data, size)) on_state(*state);
@@ -55,7 +55,7 @@ void RouteWatch::on_state(const diddy::physical_state_t& state) {
 }
 
 void RouteWatch::send_goto() {
-    diddy::command_t command;
+    diddy::command_t command{};
     command.utime = std::chrono::duration_cast<std::chrono::microseconds>(
                         std::chrono::system_clock::now().time_since_epoch()).count();  // as diddy-ctl's: wall time
     command.action = diddy::command_t::GOTO;

@@ -19,7 +19,7 @@ namespace diddy::bench {
 
 class RouteWatch {
 public:
-    RouteWatch(host::Bus& bus, double x, double y);  // subscribes; send_goto() sends
+    RouteWatch(runtime::Bus& bus, double x, double y);  // subscribes; send_goto() sends
     ~RouteWatch();                                   // unsubscribes
     RouteWatch(const RouteWatch&) = delete;
     RouteWatch& operator=(const RouteWatch&) = delete;
@@ -48,9 +48,9 @@ private:
     void on_state(const diddy::physical_state_t& state);
     bool arrived() const;
 
-    host::Bus& bus_;
+    runtime::Bus& bus_;
     const double x_, y_;
-    std::vector<host::Bus::SubscriptionId> subscriptions_;
+    std::vector<runtime::Bus::SubscriptionId> subscriptions_;
     std::mutex mutex_;
     std::condition_variable changed_;
     bool sent_ = false, resent_ = false, taken_ = false;

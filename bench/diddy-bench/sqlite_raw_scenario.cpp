@@ -58,7 +58,7 @@ IngestRate measure_raw_sqlite(const BenchPaths& paths, const BenchOptions& optio
     database.execute(whiteboard::kSchema);
     database.execute("INSERT INTO sensor(id, name) VALUES(1, 'bench')");
     sqlite3_stmt* insert_measurement =
-        database.prepare("INSERT INTO measurement(sensor_id, timestamp, utime, seq) VALUES(1, ?1, ?2, ?3)");
+        database.prepare("INSERT INTO measurement(sensor_id, timestamp, utime, seq, session, sim_time) VALUES(1, ?1, ?2, ?3, 0, 0)");
     sqlite3_stmt* insert_load = database.prepare("INSERT INTO dataLoad(measurement_id, value, description) VALUES(?1, ?2, ?3)");
 
     const int64_t count = options.wb_measurements;
@@ -68,7 +68,7 @@ IngestRate measure_raw_sqlite(const BenchPaths& paths, const BenchOptions& optio
     timestamps.reserve(static_cast<std::size_t>(count));
     for (int64_t seq = 0; seq < count; ++seq) {
         rows.push_back(make_whiteboard_measurement(seq));
-        timestamps.push_back(whiteboard::timestamp_text(rows.back().utime));
+        timestamps.push_back(whiteboard::timestamp_text(rows.back().utime, rows.back().sim_time));
     }
 
     const auto began = std::chrono::steady_clock::now();

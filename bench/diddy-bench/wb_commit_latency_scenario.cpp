@@ -35,7 +35,7 @@ CommitLatency measure_rate(const BenchPaths& paths, const BenchOptions& options,
     std::mutex mutex;
     std::vector<Announced> announced;
     {
-        host::Bus bus(url);
+        runtime::Bus bus(url);
         bus.subscribe(diddy::channel::db_commit, [&](const std::string&, const void* data, std::size_t size) {
             const int64_t now = monotonic_microseconds();
             diddy::db_commit_t commit{};

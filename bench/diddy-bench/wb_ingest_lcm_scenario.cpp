@@ -21,7 +21,7 @@ LcmIngestStep measure_step(const BenchPaths& paths, const BenchOptions& options,
     const Workspace workspace(paths, "wb_ingest_lcm/" + std::to_string(static_cast<int64_t>(rate)) + "hz");
     const auto database = workspace.file("whiteboard.db");
     DbwriterProcess writer(paths, database, url, workspace.file("dbwriter.log"));
-    host::Bus bus(url);  // publishes only: never subscribed, never in the group
+    runtime::Bus bus(url);  // publishes only: never subscribed, never in the group
 
     LcmIngestStep step;
     step.rate_hz = rate;

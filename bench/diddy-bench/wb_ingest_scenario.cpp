@@ -1,6 +1,9 @@
 #include "wb_ingest_scenario.hpp"
 
 #include "commit_loop.hpp"
+#include "wall_clock.hpp"
+
+#include <diddy/wire_check.hpp>
 #include "ingest_queue.hpp"
 #include "whiteboard_writer.hpp"
 
@@ -30,14 +33,16 @@ InProcessIngest measure_in_process_ingest(const BenchPaths& paths, const BenchOp
         dbwriter::IngestQueue queue(static_cast<std::size_t>(count));
         const dbwriter::CommitLoopSettings settings;
         result.batch = settings.batch;
-        dbwriter::CommitLoop loop(writer, queue, settings,
-                                  [&](const diddy::db_commit_t&) { ++result.commits_announced; });
+        diddy::Refusals refusals;
+        dbwriter::CommitLoop loop(
+            writer, queue, settings, [&](const diddy::db_commit_t&) { ++result.commits_announced; }, refusals,
+            [] { return runtime::wall_utime(); });
         int64_t refused = 0;
         const auto began = std::chrono::steady_clock::now();
         std::thread feed([&] {
             for (const auto& bytes : encoded) {  // what main.cpp's on_measurement does
                 diddy::measurement_t measurement{};
-                if (measurement.decode(bytes.data(), 0, static_cast<int>(bytes.size())) < 0 ||
+                if (!diddy::wire::decode(bytes.data(), bytes.size(), measurement) ||
                     !queue.push(std::move(measurement))) {
                     ++refused;
                 }

@@ -7,11 +7,13 @@
 //   input_channel = "DIDDY_RAW_ACCEL"
 //   sensor = "<instance name>"
 //   offset_mps2 = [0.0, 0.0, 0.0]     calibration, subtracted from the reading
-//   breaking_below_mps2 = -0.005      "breaking" is 1 when x is below this
+//   breaking_below_mps2 = -0.005      "breaking" is 1 when x is below this (0 or less)
+//   max_ahead_ms = 1000               a raw sample stamped further ahead of the clock is refused
 
 #include "common/sensor_component.hpp"
 
 #include <diddy/channels.hpp>
+#include <diddy/load_names.hpp>
 #include <diddy/raw_accelerometer_t.hpp>
 #include <diddy/register_component.hpp>
 
@@ -25,10 +27,11 @@ public:
         : SensorComponent(context),
           input_channel_(config().get<std::string>("input_channel", diddy::channel::raw_accelerometer)),
           offset_mps2_(config().get_array<3>("offset_mps2", {0.0, 0.0, 0.0})),
-          breaking_below_mps2_(config().get<double>("breaking_below_mps2", -0.005)) {}
+          breaking_below_mps2_(config().get<double>("breaking_below_mps2", -0.005, diddy::at_most(0.0))) {}
 
     diddy::Result on_start() override {
         context().subscribe<diddy::raw_accelerometer_t>(input_channel_, [this](const diddy::raw_accelerometer_t& raw) {
+            if (!plausible(input_channel_, raw.utime)) return;
             const double x = raw.accel_mps2[0] - offset_mps2_[0];
             const double y = raw.accel_mps2[1] - offset_mps2_[1];
             const double z = raw.accel_mps2[2] - offset_mps2_[2];
@@ -37,7 +40,10 @@ public:
                 return;
             }
             const double breaking = x < breaking_below_mps2_ ? 1.0 : 0.0;
-            publish_measurement(raw.utime, {{"x", x}, {"y", y}, {"z", z}, {"breaking", breaking}});
+            publish_measurement(raw.utime, {{diddy::load::x, x},
+                                            {diddy::load::y, y},
+                                            {diddy::load::z, z},
+                                            {diddy::load::breaking, breaking}});
         });
         return diddy::Result::success();
     }

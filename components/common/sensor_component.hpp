@@ -1,13 +1,18 @@
 #pragma once
 // What every sensor component shares: it numbers the measurements of its sensor (+1 each,
-// so gaps reveal loss downstream), hands that count across a reload so the numbering never
-// restarts, and counts and logs the readings it rejects without flooding the log.
+// so gaps reveal loss downstream) within a session of its own (new at its first start, kept
+// across a reload, so the numbering never restarts and another run's never mixes with it),
+// refuses raw samples stamped implausibly far ahead of its clock, and counts and logs the
+// readings it rejects without flooding the log.
 
 #include <diddy/channels.hpp>
 #include <diddy/component.hpp>
+#include <diddy/log_throttle.hpp>
 #include <diddy/measurement_t.hpp>
 
 #include <cstdint>
+#include <random>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,22 +22,54 @@ namespace diddy::components {
 class SensorComponent : public diddy::Component {
 public:
     // The sensor's name in its measurements: config `sensor`, else the instance name.
+    // max_ahead_ms: a raw sample stamped further ahead of the host's clock is refused.
     explicit SensorComponent(diddy::Context& context)
-        : Component(context), sensor_(config().get<std::string>("sensor", context.name())) {}
+        : Component(context),
+          sensor_(config().get<std::string>("sensor", context.name())),
+          max_ahead_us_(config().get<int64_t>("max_ahead_ms", 1000, diddy::at_least(1)) * 1000),
+          session_(static_cast<int64_t>(std::mt19937_64(std::random_device{}())() >> 1)) {}
 
-    std::optional<std::string> save_state() override { return std::to_string(last_seq_); }
+    // "LAST_SEQ SESSION"
+    std::optional<std::string> save_state() override {
+        return std::to_string(last_seq_) + " " + std::to_string(session_);
+    }
     diddy::Result restore_state(const std::string& saved) override {
-        last_seq_ = std::stoll(saved);
+        std::istringstream text(saved);
+        int64_t last_seq = 0;
+        int64_t session = 0;
+        if (!(text >> last_seq >> session)) {
+            return diddy::Result::failure("cannot restore the sensor's numbering from '" + saved +
+                                          "' (expected LAST_SEQ SESSION)");
+        }
+        last_seq_ = last_seq;
+        session_ = session;
         return diddy::Result::success();
     }
 
 protected:
+    // False (and counted, with the reason) when a raw sample's utime lies more than
+    // max_ahead_ms ahead of the host's clock: it cannot have been measured yet, and a
+    // measurement stamped in the future would make the pathfinder refuse every real one.
+    bool plausible(const std::string& channel, int64_t raw_utime) {
+        const int64_t now = context().clock().now_utime();
+        if (now <= 0 || raw_utime <= now + max_ahead_us_) {
+            return true;  // before the first clock tick there is nothing to compare with
+        }
+        context().report_implausible(channel, "a sample stamped utime " + std::to_string(raw_utime) + ", " +
+                                                  std::to_string((raw_utime - now) / 1000) +
+                                                  " ms ahead of the clock (max_ahead_ms = " +
+                                                  std::to_string(max_ahead_us_ / 1000) + ")");
+        return false;
+    }
+
     // Publishes the next measurement on DIDDY_MEASUREMENT, stamped with the raw sample's utime.
     void publish_measurement(int64_t utime, const std::vector<std::pair<const char*, double>>& values) {
-        diddy::measurement_t measurement;
+        diddy::measurement_t measurement{};
         measurement.utime = utime;
         measurement.sensor = sensor_;
         measurement.seq = ++last_seq_;
+        measurement.session = session_;
+        measurement.sim_time = context().clock().simulated();
         for (const auto& [description, value] : values) {
             diddy::dataload_t load;
             load.description = description;
@@ -45,13 +82,15 @@ protected:
 
     // Counts a reading that cannot become a measurement; logs the first and every 1000th.
     void reject(const std::string& why) {
-        if (++rejected_ == 1 || rejected_ % 1000 == 0) {
+        if (diddy::worth_logging(++rejected_)) {
             log().warn("rejected a reading: {}; {} so far", why, rejected_);
         }
     }
 
 private:
     const std::string sensor_;
+    const int64_t max_ahead_us_;
+    int64_t session_;
     int64_t last_seq_ = 0;
     uint64_t rejected_ = 0;
 };

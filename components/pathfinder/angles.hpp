@@ -1,13 +1,10 @@
 #pragma once
 // Compass bearings (bus contract): degrees, 0 = north (+y), 90 = east (+x), clockwise positive.
+// Wrapping a bearing or a turn is the SDK's (diddy/bearing.hpp).
+
+#include <diddy/bearing.hpp>
 
 namespace diddy::pathfinder {
-
-// The same direction in [0, 360).
-double wrap_bearing_deg(double bearing_deg);
-
-// The same turn in (-180, 180]: negative turns left (counter-clockwise), positive turns right.
-double wrap_turn_deg(double turn_deg);
 
 // The compass bearing of the straight line from (from_x, from_y) to (to_x, to_y), in [0, 360).
 // atan2 of (east, north) gets every quadrant right, which the thesis's arcTan/pi did not.

@@ -14,7 +14,7 @@ Estimator::Estimator(const EstimatorSettings& settings) {
     estimate_.bearing_deg = wrap_bearing_deg(settings.start_bearing_deg);
 }
 
-void Estimator::apply(const SensorGroup& group) {
+void Estimator::apply(const Sample& group) {
     // Groups come in utime order; a repeated utime (ungrouped mode) moves nothing.
     double dt_s = 0.0;
     if (last_utime_ && group.utime > *last_utime_) {

@@ -6,7 +6,7 @@
 // sqrt(x^2 + y^2)), the step is the trapezoid of the old and new velocity, time comes from
 // the samples' utime (never the wall clock), and the robot never reverses (v >= 0).
 
-#include "sensor_group.hpp"
+#include "sample.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -33,7 +33,7 @@ public:
 
     // Applies one group: its bearing first, then its acceleration, then moves over the time
     // since the previous group (none for the first). A value the group lacks keeps its last value.
-    void apply(const SensorGroup& group);
+    void apply(const Sample& group);
 
     const Estimate& estimate() const { return estimate_; }
     // The utime of the last group applied; none before the first.

@@ -2,20 +2,12 @@
 
 namespace diddy::pathfinder {
 
-namespace {
-
-SensorGroup group_of(const SensorSample& sample) {
-    return {sample.utime, sample.bearing_deg, sample.acceleration_x_mps2};
-}
-
-}  // namespace
-
-void MeasurementGrouper::make_ready(const SensorGroup& group, GroupingOutcome& outcome) {
+void MeasurementGrouper::make_ready(const Sample& group, GroupingOutcome& outcome) {
     outcome.ready.push_back(group);
     last_ready_utime_ = group.utime;
 }
 
-GroupingOutcome MeasurementGrouper::add(const SensorSample& sample) {
+GroupingOutcome MeasurementGrouper::add(const Sample& sample) {
     GroupingOutcome outcome;
     const std::string utime = std::to_string(sample.utime);
     if (!group_by_utime_) {
@@ -24,7 +16,7 @@ GroupingOutcome MeasurementGrouper::add(const SensorSample& sample) {
                                 std::to_string(*last_ready_utime_) + ")";
             return outcome;
         }
-        make_ready(group_of(sample), outcome);
+        make_ready(sample, outcome);
         return outcome;
     }
 
@@ -38,14 +30,14 @@ GroupingOutcome MeasurementGrouper::add(const SensorSample& sample) {
         return outcome;
     }
     if (!pending_) {
-        pending_ = group_of(sample);
+        pending_ = sample;
     } else if (sample.utime < pending_->utime) {
         // A newer utime is already waiting, so this group is over: process it as it is.
-        make_ready(group_of(sample), outcome);
+        make_ready(sample, outcome);
         return outcome;
     } else if (sample.utime > pending_->utime) {
         make_ready(*pending_, outcome);
-        pending_ = group_of(sample);
+        pending_ = sample;
     } else {
         if (sample.bearing_deg && pending_->bearing_deg) {
             outcome.rejection = "the group at utime " + utime + " already has a bearing";
@@ -65,7 +57,7 @@ GroupingOutcome MeasurementGrouper::add(const SensorSample& sample) {
     return outcome;
 }
 
-void MeasurementGrouper::restore(std::optional<int64_t> last_ready_utime, std::optional<SensorGroup> pending) {
+void MeasurementGrouper::restore(std::optional<int64_t> last_ready_utime, std::optional<Sample> pending) {
     last_ready_utime_ = last_ready_utime;
     pending_ = std::move(pending);
 }

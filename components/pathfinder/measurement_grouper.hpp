@@ -8,8 +8,7 @@
 // then ready as it is). Grouping off: every sample is a group of its own, ready at once.
 // Either way, a sample older than the last ready group is refused.
 
-#include "measurement.hpp"
-#include "sensor_group.hpp"
+#include "sample.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -19,7 +18,7 @@
 namespace diddy::pathfinder {
 
 struct GroupingOutcome {
-    std::vector<SensorGroup> ready;  // to process now, oldest first
+    std::vector<Sample> ready;     // to process now, oldest first
     std::string rejection;           // set when the sample was refused (then nothing is ready)
 };
 
@@ -27,21 +26,21 @@ class MeasurementGrouper {
 public:
     explicit MeasurementGrouper(bool group_by_utime) : group_by_utime_(group_by_utime) {}
 
-    GroupingOutcome add(const SensorSample& sample);
+    GroupingOutcome add(const Sample& sample);
 
     std::optional<int64_t> last_ready_utime() const { return last_ready_utime_; }
     // The group still waiting for its other half (grouping on only).
-    const std::optional<SensorGroup>& pending() const { return pending_; }
+    const std::optional<Sample>& pending() const { return pending_; }
 
     // Continues from saved state (a reload).
-    void restore(std::optional<int64_t> last_ready_utime, std::optional<SensorGroup> pending);
+    void restore(std::optional<int64_t> last_ready_utime, std::optional<Sample> pending);
 
 private:
-    void make_ready(const SensorGroup& group, GroupingOutcome& outcome);
+    void make_ready(const Sample& group, GroupingOutcome& outcome);
 
     bool group_by_utime_;
     std::optional<int64_t> last_ready_utime_;
-    std::optional<SensorGroup> pending_;
+    std::optional<Sample> pending_;
 };
 
 }  // namespace diddy::pathfinder

@@ -1,5 +1,7 @@
 #include "pathfinder.hpp"
 
+#include "text.hpp"
+
 namespace diddy::pathfinder {
 
 Pathfinder::Pathfinder(const PathfinderSettings& settings)
@@ -8,10 +10,19 @@ Pathfinder::Pathfinder(const PathfinderSettings& settings)
       grouper_(settings.group_by_utime),
       navigator_(settings.navigation),
       route_(settings.arena, settings.max_route_waypoints),
-      stale_watch_(settings.stale_after_us) {}
+      sensor_watch_(settings.stale_after_us) {}
 
 MeasurementOutcome Pathfinder::on_measurement(const Reading& reading, int64_t now_utime) {
     MeasurementOutcome outcome;
+    // Before the clock's first tick (sim time) there is nothing to compare with.
+    if (now_utime > 0 && reading.utime > now_utime + settings_.max_ahead_us) {
+        outcome.implausible = "measurement from '" + reading.sensor + "' seq " + std::to_string(reading.seq) +
+                              " is stamped utime " + std::to_string(reading.utime) + ", " +
+                              number_text(static_cast<double>(reading.utime - now_utime) / 1e3) +
+                              " ms ahead of the clock (max_ahead_ms = " + std::to_string(settings_.max_ahead_us / 1000) +
+                              ")";
+        return outcome;
+    }
     const MeasurementCheck check = check_measurement(reading, settings_.limits);
     if (!check.sample) {
         ++rejected_measurements_;
@@ -24,16 +35,18 @@ MeasurementOutcome Pathfinder::on_measurement(const Reading& reading, int64_t no
         outcome.rejection = grouped.rejection;
         return outcome;
     }
-    outcome.sensors_back = stale_watch_.observe(reading.utime, now_utime) == StaleWatch::Change::became_fresh;
-    for (const SensorGroup& group : grouped.ready) {
+    outcome.sensors_back =
+        sensor_watch_.observe(reading.sensor, *check.sample, now_utime) == SensorWatch::Change::became_fresh;
+    for (const Sample& group : grouped.ready) {
         outcome.processed.push_back(process(group));
     }
     return outcome;
 }
 
-ProcessedGroup Pathfinder::process(const SensorGroup& group) {
+ProcessedGroup Pathfinder::process(const Sample& group) {
     estimator_.apply(group);
     ProcessedGroup result;
+    result.previous_movement_state = last_movement_state_;
     result.decision = navigator_.decide(estimator_.estimate(), route_, last_movement_state_);
     last_movement_state_ = result.decision.movement_state;
     result.state.utime = group.utime;
@@ -43,7 +56,14 @@ ProcessedGroup Pathfinder::process(const SensorGroup& group) {
     return result;
 }
 
-CommandOutcome Pathfinder::on_command(const RouteCommand& command) { return route_.apply(command); }
+CommandAnswer Pathfinder::on_command(const RouteCommand& command) {
+    if (auto earlier = answered_.find(command.request_id)) {
+        return {*earlier, true};
+    }
+    CommandOutcome outcome = route_.apply(command);
+    answered_.remember(command.request_id, outcome);
+    return {outcome, false};
+}
 
 PhysicalState Pathfinder::stopped_state(int64_t utime) const {
     PhysicalState state;
@@ -60,7 +80,7 @@ SavedState Pathfinder::save() const {
     saved.last_group_utime = grouper_.last_ready_utime();
     saved.pending_group = grouper_.pending();
     saved.route.assign(route_.waypoints().begin(), route_.waypoints().end());
-    saved.newest_measurement_utime = stale_watch_.newest_utime();
+    saved.sensors = sensor_watch_.state();
     saved.rejected_measurements = rejected_measurements_;
     return saved;
 }
@@ -68,7 +88,7 @@ SavedState Pathfinder::save() const {
 std::vector<std::string> Pathfinder::restore(const SavedState& saved) {
     estimator_.restore(saved.estimate, saved.last_group_utime);
     grouper_.restore(saved.last_group_utime, saved.pending_group);
-    stale_watch_.restore(saved.newest_measurement_utime);
+    sensor_watch_.restore(saved.sensors);
     rejected_measurements_ = saved.rejected_measurements;
 
     std::vector<std::string> warnings;

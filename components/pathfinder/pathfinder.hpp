@@ -4,15 +4,18 @@
 //
 //   Reading -> check_measurement -> MeasurementGrouper -> Estimator -> Navigator -> PhysicalState
 //   RouteCommand -> Route                                                ^ reads and pops the route
+//   SensorWatch: is every input of the estimate still coming?
 
+#include "answered_commands.hpp"
 #include "estimator.hpp"
 #include "measurement.hpp"
 #include "measurement_grouper.hpp"
 #include "movement_state.hpp"
 #include "navigator.hpp"
+#include "reading.hpp"
 #include "route.hpp"
 #include "saved_state.hpp"
-#include "stale_watch.hpp"
+#include "sensor_watch.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -30,6 +33,9 @@ struct PathfinderSettings {
     std::size_t max_route_waypoints = 1000;
     bool group_by_utime = true;
     int64_t stale_after_us = 500'000;
+    // A measurement stamped further ahead of the clock than this cannot have been taken yet:
+    // refused, so that it cannot make every real measurement look old.
+    int64_t max_ahead_us = 1'000'000;
 };
 
 // What DIDDY_PHYSICAL_STATE carries.
@@ -43,46 +49,56 @@ struct PhysicalState {
 struct ProcessedGroup {
     PhysicalState state;
     NavigationDecision decision;
+    MovementState previous_movement_state = MovementState::stopped;  // what the group before decided
 };
 
 struct MeasurementOutcome {
-    std::string rejection;                 // set when the measurement was refused
+    std::string rejection;                  // set when the measurement was refused as unusable
+    std::string implausible;                // set when it was refused as impossible (stamped in the future)
     std::vector<ProcessedGroup> processed;  // oldest first; often none (waiting for the other half)
-    bool sensors_back = false;             // this measurement ended a stale period
+    bool sensors_back = false;              // this measurement ended a silence
+};
+
+struct CommandAnswer {
+    CommandOutcome outcome;
+    bool repeated = false;  // a resend of a command already answered: nothing changed
 };
 
 class Pathfinder {
 public:
     explicit Pathfinder(const PathfinderSettings& settings);
 
-    // now_utime: the clock now, for the stale check only; the estimate uses sample time.
+    // now_utime: the clock now, for the plausibility and silence checks only; the estimate
+    // uses sample time.
     MeasurementOutcome on_measurement(const Reading& reading, int64_t now_utime);
-    CommandOutcome on_command(const RouteCommand& command);
+    CommandAnswer on_command(const RouteCommand& command);
 
-    // The periodic stale-sensor check.
-    StaleWatch::Change check_sensors(int64_t now_utime) { return stale_watch_.check(now_utime); }
-    bool sensors_stale() const { return stale_watch_.stale(); }
-    int64_t silence_us(int64_t now_utime) const { return stale_watch_.silence_us(now_utime); }
-    // The estimate, told to stop (published while the sensors are silent).
+    // The periodic silence check.
+    SensorWatch::Change check_sensors(int64_t now_utime) { return sensor_watch_.check(now_utime); }
+    bool sensors_stale() const { return sensor_watch_.stale(); }
+    std::vector<Silence> silences(int64_t now_utime) const { return sensor_watch_.silences(now_utime); }
+    // The estimate, told to stop (published while a sensor is silent).
     PhysicalState stopped_state(int64_t utime) const;
 
     const Estimate& estimate() const { return estimator_.estimate(); }
     const Route& route() const { return route_; }
     int64_t rejected_measurements() const { return rejected_measurements_; }
+    const PathfinderSettings& settings() const { return settings_; }
 
     SavedState save() const;
     // Continues from a saved state; returns a warning for every waypoint the arena now refuses.
     std::vector<std::string> restore(const SavedState& saved);
 
 private:
-    ProcessedGroup process(const SensorGroup& group);
+    ProcessedGroup process(const Sample& group);
 
     PathfinderSettings settings_;
     Estimator estimator_;
     MeasurementGrouper grouper_;
     Navigator navigator_;
     Route route_;
-    StaleWatch stale_watch_;
+    SensorWatch sensor_watch_;
+    AnsweredCommands answered_;
     int64_t rejected_measurements_ = 0;
     MovementState last_movement_state_ = MovementState::stopped;  // what the navigator decided last
 };

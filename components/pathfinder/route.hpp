@@ -41,6 +41,7 @@ struct RouteCommand {
     int action = 0;  // one of route_action
     double x = 0.0;
     double y = 0.0;
+    int64_t request_id = 0;  // the sender's, echoed in the answer; 0 = none
 };
 
 struct CommandOutcome {

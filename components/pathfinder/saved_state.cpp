@@ -10,7 +10,7 @@ namespace diddy::pathfinder {
 namespace {
 
 constexpr const char* format_name = "diddy.pathfinder.state";
-constexpr int format_version = 1;
+constexpr int format_version = 2;  // 1: no cursor, one freshness for all inputs
 
 using nlohmann::json;
 
@@ -32,6 +32,14 @@ double finite(const json& object, const char* key) {
         throw std::runtime_error(std::string("'") + key + "' is not finite");
     }
     return value;
+}
+
+json freshness_json(const InputFreshness& input) {
+    return {{"newest_utime", optional_json(input.newest_utime)}, {"sensor", input.sensor}};
+}
+
+InputFreshness freshness_from(const json& object) {
+    return {optional_from<int64_t>(object, "newest_utime"), object.at("sensor").get<std::string>()};
 }
 
 }  // namespace
@@ -60,8 +68,14 @@ std::string to_json(const SavedState& state) {
         {"last_group_utime", optional_json(state.last_group_utime)},
         {"pending_group", pending},
         {"route", route},
-        {"newest_measurement_utime", optional_json(state.newest_measurement_utime)},
+        {"sensors",
+         {{"started_utime", optional_json(state.sensors.started_utime)},
+          {"bearing", freshness_json(state.sensors.bearing)},
+          {"acceleration", freshness_json(state.sensors.acceleration)}}},
         {"rejected_measurements", state.rejected_measurements},
+        {"whiteboard", state.whiteboard ? json{{"whiteboard_id", state.whiteboard->whiteboard_id},
+                                               {"last_read_id", state.whiteboard->last_read_id}}
+                                        : json(nullptr)},
     };
     return document.dump();
 }
@@ -73,8 +87,8 @@ SavedState saved_state_from_json(const std::string& text) {
             throw std::runtime_error(std::string("not a pathfinder state (no \"format\": \"") + format_name + "\")");
         }
         const int version = document.at("version").get<int>();
-        if (version != format_version) {
-            throw std::runtime_error("state format version " + std::to_string(version) + ", this code reads " +
+        if (version != 1 && version != format_version) {
+            throw std::runtime_error("state format version " + std::to_string(version) + ", this code reads 1 to " +
                                      std::to_string(format_version));
         }
         SavedState state;
@@ -87,7 +101,7 @@ SavedState saved_state_from_json(const std::string& text) {
         state.last_group_utime = optional_from<int64_t>(document, "last_group_utime");
         const json& pending = document.at("pending_group");
         if (!pending.is_null()) {
-            SensorGroup group;
+            Sample group;
             group.utime = pending.at("utime").get<int64_t>();
             group.bearing_deg = optional_from<double>(pending, "bearing_deg");
             group.acceleration_x_mps2 = optional_from<double>(pending, "acceleration_x_mps2");
@@ -96,7 +110,21 @@ SavedState saved_state_from_json(const std::string& text) {
         for (const json& waypoint : document.at("route")) {
             state.route.push_back({waypoint.at(0).get<double>(), waypoint.at(1).get<double>()});
         }
-        state.newest_measurement_utime = optional_from<int64_t>(document, "newest_measurement_utime");
+        if (version == 1) {
+            // One freshness for every input: each input was as fresh as the newest measurement.
+            const auto newest = optional_from<int64_t>(document, "newest_measurement_utime");
+            state.sensors = {newest, {newest, ""}, {newest, ""}};
+        } else {
+            const json& sensors = document.at("sensors");
+            state.sensors.started_utime = optional_from<int64_t>(sensors, "started_utime");
+            state.sensors.bearing = freshness_from(sensors.at("bearing"));
+            state.sensors.acceleration = freshness_from(sensors.at("acceleration"));
+            const json& whiteboard = document.at("whiteboard");
+            if (!whiteboard.is_null()) {
+                state.whiteboard = WhiteboardCursor{whiteboard.at("whiteboard_id").get<std::string>(),
+                                                    whiteboard.at("last_read_id").get<int64_t>()};
+            }
+        }
         state.rejected_measurements = document.at("rejected_measurements").get<int64_t>();
         return state;
     } catch (const json::exception& error) {

@@ -1,11 +1,13 @@
 #pragma once
 // What a reload hands from the old pathfinder to the new one, as JSON: the estimate, the
-// route, the grouping position and the sensors' freshness, so that the robot keeps its
-// position and its route across a reload.
+// route, the grouping position, the sensors' freshness and the whiteboard cursor, so that the
+// robot keeps its position and its route across a reload and no committed row is skipped or
+// read twice. Version 1 (before the cursor and the per-input freshness) is read too.
 
 #include "estimator.hpp"
 #include "route.hpp"
-#include "sensor_group.hpp"
+#include "sample.hpp"
+#include "sensor_watch.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -14,13 +16,20 @@
 
 namespace diddy::pathfinder {
 
+// Where the pathfinder is in its whiteboard: the last measurement id it has read.
+struct WhiteboardCursor {
+    std::string whiteboard_id;  // the whiteboard's own id: a cursor means nothing in another file
+    int64_t last_read_id = 0;
+};
+
 struct SavedState {
     Estimate estimate;
     std::optional<int64_t> last_group_utime;         // the last group processed
-    std::optional<SensorGroup> pending_group;        // a group still waiting for its other half
+    std::optional<Sample> pending_group;             // a group still waiting for its other half
     std::vector<Waypoint> route;
-    std::optional<int64_t> newest_measurement_utime; // for the stale-sensor check
+    SensorWatch::State sensors;                      // for the silence check
     int64_t rejected_measurements = 0;
+    std::optional<WhiteboardCursor> whiteboard;      // in whiteboard mode, once a commit was read
 };
 
 std::string to_json(const SavedState& state);

@@ -4,10 +4,11 @@
 // (a causal timestamp), which is what lets the simulator run in lockstep.
 //
 // Config ([robot]):
-//   power_percent = 100      scales every power (the motor drivers limit the voltage themselves)
+//   power_percent = 100      scales every power, 0..100 (the motor drivers limit the voltage themselves)
 
 #include <diddy/channels.hpp>
 #include <diddy/engine_power_t.hpp>
+#include <diddy/log_throttle.hpp>
 #include <diddy/physical_state_t.hpp>
 #include <diddy/register_component.hpp>
 
@@ -21,12 +22,7 @@ using diddy::physical_state_t;
 class Robot final : public diddy::Component {
 public:
     explicit Robot(diddy::Context& context)
-        : Component(context), power_percent_(config().get<double>("power_percent", 100.0)) {
-        if (!(power_percent_ >= 0.0 && power_percent_ <= 100.0)) {
-            throw diddy::ConfigError("config [" + context.name() + "] power_percent = " + std::to_string(power_percent_) +
-                                     ": must be between 0 and 100");
-        }
-    }
+        : Component(context), power_percent_(config().get<double>("power_percent", 100.0, diddy::between(0.0, 100.0))) {}
 
     diddy::Result on_start() override {
         context().subscribe<physical_state_t>(diddy::channel::physical_state, [this](const physical_state_t& state) {
@@ -49,7 +45,7 @@ private:
             case physical_state_t::BREAKING:
             case physical_state_t::STOPPED: return {0, 0};
             default:
-                if (++unknown_states_ == 1 || unknown_states_ % 1000 == 0) {
+                if (diddy::worth_logging(++unknown_states_)) {
                     log().warn("unknown movement state {}: engines off; {} so far", movement_state, unknown_states_);
                 }
                 return {0, 0};

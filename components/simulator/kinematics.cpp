@@ -1,5 +1,7 @@
 #include "kinematics.hpp"
 
+#include <diddy/bearing.hpp>
+
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -67,7 +69,7 @@ Pose integrate(const Pose& pose, EnginePower power, const DynamicsParameters& dy
     Pose next;
     next.x_m = position.x();
     next.y_m = position.y();
-    next.bearing_deg = wrap_bearing_deg(pose.bearing_deg + bearing_change_deg);
+    next.bearing_deg = diddy::wrap_bearing_deg(pose.bearing_deg + bearing_change_deg);
     next.velocity_mps = speed_after;
     next.angular_velocity_dps = targets.bearing_rate_dps;
     next.acceleration_mps2 = (speed_after - speed_before) / dt_s;

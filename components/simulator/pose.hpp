@@ -13,7 +13,4 @@ struct Pose {
     double acceleration_mps2 = 0.0;      // mean forward acceleration over the last step
 };
 
-// Any angle in degrees as a compass bearing in [0, 360).
-double wrap_bearing_deg(double bearing_deg);
-
 }  // namespace diddy::simulator

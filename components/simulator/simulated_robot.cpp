@@ -1,5 +1,7 @@
 #include "simulated_robot.hpp"
 
+#include <diddy/bearing.hpp>
+
 #include "accelerometer_model.hpp"
 #include "kinematics.hpp"
 #include "magnetometer_model.hpp"
@@ -15,7 +17,7 @@ SimulatedRobot::SimulatedRobot(const SimulatorSettings& settings)
       accelerometer_noise_(settings.accelerometer),
       random_(settings.seed),
       pose_(settings.start) {
-    pose_.bearing_deg = wrap_bearing_deg(pose_.bearing_deg);
+    pose_.bearing_deg = diddy::wrap_bearing_deg(pose_.bearing_deg);
 }
 
 void SimulatedRobot::advance() {

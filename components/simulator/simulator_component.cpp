@@ -27,6 +27,7 @@
 #include <diddy/channels.hpp>
 #include <diddy/engine_power_t.hpp>
 #include <diddy/ground_truth_t.hpp>
+#include <diddy/log_throttle.hpp>
 #include <diddy/raw_accelerometer_t.hpp>
 #include <diddy/raw_magnetometer_t.hpp>
 #include <diddy/register_component.hpp>
@@ -50,35 +51,30 @@ using diddy::simulator::StepOutput;
 using diddy::simulator::Stepper;
 using diddy::simulator::TimeMode;
 
-bool first_or_every(uint64_t count, uint64_t every) { return count == 1 || count % every == 0; }
-
 class Simulator final : public diddy::Component {
 public:
     explicit Simulator(diddy::Context& context)
         : Component(context),
           settings_(diddy::simulator::settings_from_config(config())),
           stepper_(settings_, diddy::simulator::time_mode(context.clock().simulated(), settings_.rate),
-                   [this](const StepOutput& step) { publish(step); }) {
-        for (const std::string& key : diddy::simulator::unknown_keys(config())) {
-            log().warn("config [{}] {}: not a simulator key, ignored (a typo?)", config().section(), key);
-        }
-    }
+                   [this](const StepOutput& step) { publish(step); }) {}
 
     diddy::Result on_start() override {
         context().subscribe<diddy::engine_power_t>(
             diddy::channel::engine_power, [this](const diddy::engine_power_t& power) { on_engine_power(power); });
+        // The simulator makes sim time, so its own timers run by the wall clock.
         const std::chrono::microseconds step(settings_.step_us());
         switch (stepper_.mode()) {
             case TimeMode::wall_clock:
-                context().every(step, [this] { stepper_.tick(context().clock().now_utime()); });
+                context().every_wall_clock(step, [this] { stepper_.tick(context().clock().now_utime()); });
                 break;
             case TimeMode::sim_time:
-                context().every(std::chrono::microseconds(std::max<int64_t>(
-                                    1, std::llround(static_cast<double>(settings_.step_us()) / settings_.rate))),
-                                [this] { stepper_.tick(); });
+                context().every_wall_clock(std::chrono::microseconds(std::max<int64_t>(
+                                               1, std::llround(static_cast<double>(settings_.step_us()) / settings_.rate))),
+                                           [this] { stepper_.tick(); });
                 break;
             case TimeMode::lockstep:
-                context().every(std::chrono::milliseconds(settings_.lockstep_poll_ms), [this] { poll(); });
+                context().every_wall_clock(std::chrono::milliseconds(settings_.lockstep_poll_ms), [this] { poll(); });
                 break;
         }
         if (started_before_) {
@@ -159,7 +155,7 @@ private:
 
     void on_engine_power(const diddy::engine_power_t& power) {
         const auto outcome = stepper_.on_engine_power(power.utime, power.left, power.right);
-        if (outcome.clamped && first_or_every(stepper_.clamped_powers(), 1000)) {
+        if (outcome.clamped && diddy::worth_logging(stepper_.clamped_powers())) {
             log().warn("engine power ({}, {}) at utime {} is outside -100..100: clamped; {} clamped so far", power.left,
                        power.right, power.utime, stepper_.clamped_powers());
         }
@@ -174,7 +170,7 @@ private:
         const uint64_t timeouts_before = stepper_.lockstep_timeouts();
         stepper_.poll();
         const uint64_t timeouts = stepper_.lockstep_timeouts();
-        if (timeouts == timeouts_before || !first_or_every(timeouts, 100)) {
+        if (timeouts == timeouts_before || !diddy::worth_logging(timeouts)) {
             return;
         }
         const std::string problem =

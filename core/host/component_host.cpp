@@ -1,5 +1,7 @@
 #include "component_host.hpp"
 
+#include "instance_name.hpp"
+
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -21,26 +23,11 @@ std::string milliseconds_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-std::optional<std::string> invalid_instance_name(const std::string& name) {
-    if (name.empty()) {
-        return "an instance name may not be empty";
-    }
-    const bool allowed = std::all_of(name.begin(), name.end(), [](char c) {
-        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
-    });
-    if (!allowed) {
-        return "instance name '" + name + "' has a character other than letters, digits, _ - and .";
-    }
-    if (name == "host") {
-        return "instance name 'host' is taken by the host's own config section; choose another";
-    }
-    return std::nullopt;
-}
-
-ComponentHost::ComponentHost(Bus& bus, const Clock& clock, ComponentHostSettings settings,
+ComponentHost::ComponentHost(runtime::Bus& bus, const Clock& clock, SimClock* sim_clock, ComponentHostSettings settings,
                              FailureReporter report_failure, ProblemReporter report_problem)
     : bus_(bus),
       clock_(clock),
+      sim_clock_(sim_clock),
       settings_(std::move(settings)),
       report_failure_(std::move(report_failure)),
       report_problem_(std::move(report_problem)) {
@@ -71,9 +58,14 @@ std::string ComponentHost::unknown_component(const std::string& name) const {
            (installed.empty() ? " (it has none)" : " (it has: " + installed + ")");
 }
 
+void ComponentHost::changed() {
+    if (on_change_) on_change_();
+}
+
 void ComponentHost::enter(Record& record, State state, std::string error) {
     record.state = state;
-    record.error = std::move(error);
+    record.error = state == State::Failed ? std::move(error) : std::string();
+    if (state != State::Active) record.problem.clear();
     record.since_utime = wall_clock_.now_utime();
     const auto& name = record.instance->name();
     if (state == State::Failed) {
@@ -81,167 +73,172 @@ void ComponentHost::enter(Record& record, State state, std::string error) {
     } else {
         spdlog::info("{} is {}", name, to_string(state));
     }
-    if (on_change_) {
-        on_change_();
-    }
+    changed();
+}
+
+void ComponentHost::set_warning(Record& record, std::string warning) {
+    if (record.warning == warning) return;
+    record.warning = std::move(warning);
+    changed();
 }
 
 std::unique_ptr<ComponentInstance> ComponentHost::make_instance(const std::string& name, const fs::path& path) {
     auto logger = spdlog::default_logger()->clone(name);
-    return std::make_unique<ComponentInstance>(name, path, bus_, clock_, std::move(logger), settings_.instance,
-                                               report_failure_, report_problem_);
+    return std::make_unique<ComponentInstance>(name, path, bus_, clock_, sim_clock_, std::move(logger),
+                                               settings_.instance, report_failure_, report_problem_);
 }
 
-Reply ComponentHost::resolve(Record& record) {
+Result ComponentHost::resolve(Record& record, std::unique_ptr<ComponentLibrary> opened) {
     auto& instance = *record.instance;
-    std::unique_ptr<ComponentLibrary> library;
+    std::unique_ptr<ComponentLibrary> library = std::move(opened);
     Config config;
     try {
         config = settings_.config_for(instance.name());
-        library = ComponentLibrary::open(instance.path(), settings_.private_directory);
+        if (!library) {
+            library = ComponentLibrary::open(settings_.directories.admit(instance.path()), settings_.private_directory);
+        }
     } catch (const std::exception& error) {
         enter(record, State::Failed, error.what());
-        return {false, error.what()};
+        return Result::failure(error.what());
     }
     Result constructed = instance.construct(std::move(library), std::move(config));
     if (!constructed.ok) {
         enter(record, State::Failed, constructed.message);
-        return {false, instance.name() + ": " + constructed.message};
+        return Result::failure(instance.name() + ": " + constructed.message);
     }
     enter(record, State::Resolved);
-    return {true, instance.name() + " resolved"};
+    return Result::success(instance.name() + " resolved");
 }
 
-Reply ComponentHost::activate(Record& record) {
+Result ComponentHost::activate(Record& record) {
     auto& instance = *record.instance;
     enter(record, State::Starting);
     Result started = instance.start();
     if (!started.ok) {
         enter(record, State::Failed, started.message);
-        return {false, "failed to start: " + started.message};
+        return Result::failure("failed to start: " + started.message);
     }
     record.start_order = ++starts_;
     enter(record, State::Active);
-    return {true, "started " + instance.name()};
+    return Result::success("started " + instance.name());
 }
 
-Reply ComponentHost::install(const std::string& requested_name, const fs::path& given_path, bool start) {
+Result ComponentHost::stop_if_active(Record& record, const std::optional<std::string>& failure) {
+    if (record.state != State::Active) {
+        return Result::success();
+    }
+    enter(record, State::Stopping);
+    // on_stop runs also when it failed: a motor driver must get the chance to turn its motors off.
+    Result stopped = record.instance->stop();
+    if (failure) {
+        enter(record, State::Failed, stopped.ok ? *failure : *failure + "; then " + stopped.message);
+    } else if (!stopped.ok) {
+        enter(record, State::Failed, stopped.message);
+    } else {
+        enter(record, State::Resolved);
+    }
+    return stopped;
+}
+
+Result ComponentHost::install(const std::string& requested_name, const fs::path& given_path, bool start) {
     std::error_code ignored;
     const fs::path path = fs::absolute(given_path, ignored).lexically_normal();
-    std::string name = requested_name;
-    std::unique_ptr<ComponentLibrary> library;
-    if (name.empty()) {
-        // The component's own name is in its library: open it once to read the name.
-        try {
-            library = ComponentLibrary::open(path, settings_.private_directory);
-        } catch (const LoadError& error) {
-            return {false, error.what()};
+    if (!requested_name.empty()) {
+        if (auto invalid = invalid_instance_name(requested_name)) {
+            return Result::failure("cannot install " + path.string() + ": " + *invalid);
         }
-        name = library->descriptor().name;
     }
+    std::unique_ptr<ComponentLibrary> library;
+    try {
+        library = ComponentLibrary::open(settings_.directories.admit(path), settings_.private_directory);
+    } catch (const LoadError& error) {
+        return Result::failure(error.what());
+    }
+    // Without a name, the instance takes the component's own, which is in its library.
+    const std::string name = requested_name.empty() ? library->descriptor().name : requested_name;
     if (auto invalid = invalid_instance_name(name)) {
-        return {false, "cannot install " + path.string() + ": " + *invalid};
+        return Result::failure("cannot install " + path.string() + ": " + *invalid);
     }
     if (Record* existing = find(name)) {
-        return {false, "cannot install " + path.string() + ": a component named '" + name + "' is already installed (from " +
-                           existing->instance->path().string() + "); give this instance its own name: " + name +
-                           "_2=" + given_path.string()};
-    }
-    if (!library) {
-        try {
-            library = ComponentLibrary::open(path, settings_.private_directory);
-        } catch (const LoadError& error) {
-            return {false, error.what()};
-        }
-    }
-    Config config;
-    try {
-        config = settings_.config_for(name);
-    } catch (const std::exception& error) {
-        return {false, "cannot install " + name + ": " + error.what()};
+        return Result::failure("cannot install " + path.string() + ": a component named '" + name +
+                               "' is already installed (from " + existing->instance->path().string() +
+                               "); give this instance its own name: " + name + "_2=" + given_path.string());
     }
 
     Record& record = records_[name];
     record.instance = make_instance(name, path);
     enter(record, State::Installed);
-    Result constructed = record.instance->construct(std::move(library), std::move(config));
-    if (!constructed.ok) {
-        enter(record, State::Failed, constructed.message);
-        return {false, "installed " + name + " but it FAILED: " + constructed.message};
+    Result resolved = resolve(record, std::move(library));
+    if (!resolved.ok) {
+        return Result::failure("installed " + name + " but it FAILED: " + record.error);
     }
-    enter(record, State::Resolved);
     if (!start) {
-        return {true, "installed " + name + " from " + path.string() + " (" + to_string(record.state) + ")"};
+        return Result::success("installed " + name + " from " + path.string() + " (" + to_string(record.state) + ")");
     }
-    Reply started = activate(record);
+    Result started = activate(record);
     if (!started.ok) {
-        return {false, "installed " + name + " but it " + started.message};
+        return Result::failure("installed " + name + " but it " + started.message);
     }
-    return {true, "installed and started " + name + " " + record.instance->version() + " from " + path.string()};
+    return Result::success("installed and started " + name + " " + record.instance->version() + " from " +
+                           path.string());
 }
 
-Reply ComponentHost::start(const std::string& name) {
+Result ComponentHost::start(const std::string& name) {
     Record* record = find(name);
     if (record == nullptr) {
-        return {false, unknown_component(name)};
+        return Result::failure(unknown_component(name));
     }
     if (auto why = refusal(record->state, Verb::Start, name)) {
-        return {false, *why};
+        return Result::failure(*why);
     }
     if (record->instance->wedged()) {
-        return {false, name + " is wedged: a handler or hook never returned; restart the host"};
+        return Result::failure(name + " is wedged: a handler or hook never returned; restart the host");
     }
     if (!record->instance->loaded()) {
-        Reply resolved = resolve(*record);
+        Result resolved = resolve(*record);
         if (!resolved.ok) {
             return resolved;
         }
     }
-    Reply started = activate(*record);
-    return started.ok ? started : Reply{false, name + " " + started.message};
+    Result started = activate(*record);
+    return started.ok ? started : Result::failure(name + " " + started.message);
 }
 
-Reply ComponentHost::stop(const std::string& name) {
+Result ComponentHost::stop(const std::string& name) {
     Record* record = find(name);
     if (record == nullptr) {
-        return {false, unknown_component(name)};
+        return Result::failure(unknown_component(name));
     }
     if (auto why = refusal(record->state, Verb::Stop, name)) {
-        return {false, *why};
+        return Result::failure(*why);
     }
-    enter(*record, State::Stopping);
-    Result stopped = record->instance->stop();
+    Result stopped = stop_if_active(*record);
     if (!stopped.ok) {
-        enter(*record, State::Failed, stopped.message);
-        return {false, "stopped " + name + ", but " + stopped.message};
+        return Result::failure("stopped " + name + ", but " + stopped.message);
     }
-    enter(*record, State::Resolved);
-    return {true, "stopped " + name};
+    return Result::success("stopped " + name);
 }
 
-Reply ComponentHost::reload(const std::string& name) {
+Result ComponentHost::reload(const std::string& name) {
     Record* record = find(name);
     if (record == nullptr) {
-        return {false, unknown_component(name)};
+        return Result::failure(unknown_component(name));
     }
     if (auto why = refusal(record->state, Verb::Reload, name)) {
-        return {false, *why};
+        return Result::failure(*why);
     }
     auto& instance = *record->instance;
     if (instance.wedged()) {
-        return {false, name + " is wedged: a handler or hook never returned, so its code cannot be unloaded; "
-                              "restart the host"};
+        return Result::failure(name + " is wedged: a handler or hook never returned, so its code cannot be unloaded; "
+                                      "restart the host");
     }
     const auto began = std::chrono::steady_clock::now();
     // A RESOLVED component stays RESOLVED; an ACTIVE or FAILED one is meant to run.
     const bool run_after = record->state != State::Resolved && record->state != State::Installed;
 
-    if (record->state == State::Active) {
-        enter(*record, State::Stopping);
-        Result stopped = instance.stop();
-        if (!stopped.ok) {
-            spdlog::warn("{}: {} (reloading anyway)", name, stopped.message);
-        }
+    Result stopped = stop_if_active(*record);
+    if (!stopped.ok) {
+        spdlog::warn("{}: {} (reloading anyway)", name, stopped.message);
     }
     std::optional<std::string> saved;
     if (instance.loaded()) {
@@ -252,93 +249,80 @@ Reply ComponentHost::reload(const std::string& name) {
         }
     }
     const ComponentLibrary::Unload unloaded = instance.unload();
-    enter(*record, State::Installed, unloaded.unmapped ? "" : unloaded.message);
+    set_warning(*record, unloaded.unmapped ? "" : unloaded.message);
+    enter(*record, State::Installed);
 
-    Reply resolved = resolve(*record);
+    Result resolved = resolve(*record);
     if (!resolved.ok) {
-        return {false, "reload of " + name + " failed: " + resolved.message};
+        return Result::failure("reload of " + name + " failed: " + resolved.message);
     }
     if (saved) {
         Result restored = instance.restore_state(*saved);
         if (!restored.ok) {
             enter(*record, State::Failed, restored.message);
-            return {false, "reloaded " + name + " but " + restored.message +
-                               "; uninstall and install it to start fresh"};
+            return Result::failure("reloaded " + name + " but " + restored.message +
+                                   "; uninstall and install it to start fresh");
         }
     }
     if (run_after) {
-        Reply started = activate(*record);
+        Result started = activate(*record);
         if (!started.ok) {
-            return {false, "reloaded " + name + " but it " + started.message};
+            return Result::failure("reloaded " + name + " but it " + started.message);
         }
     }
-    std::string message = "reloaded " + name + " " + instance.version() + " from " + instance.path().string() +
-                          " in " + milliseconds_since(began) +
-                          (saved ? " (state handed over, " + std::to_string(saved->size()) + " bytes)" : " (fresh state)");
+    const std::string message =
+        "reloaded " + name + " " + instance.version() + " from " + instance.path().string() + " in " +
+        milliseconds_since(began) +
+        (saved ? " (state handed over, " + std::to_string(saved->size()) + " bytes)" : " (fresh state)");
     if (!unloaded.unmapped) {
-        record->error = unloaded.message;  // keep the warning in the status too
-        if (on_change_) on_change_();
-        return {true, message + "; WARNING: " + unloaded.message};
+        return Result::success(message + "; WARNING: " + unloaded.message);
     }
-    return {true, message + "; old library unmapped"};
+    return Result::success(message + "; old library unmapped");
 }
 
-Reply ComponentHost::uninstall(const std::string& name) {
+Result ComponentHost::uninstall(const std::string& name) {
     Record* record = find(name);
     if (record == nullptr) {
-        return {false, unknown_component(name)};
+        return Result::failure(unknown_component(name));
     }
     if (auto why = refusal(record->state, Verb::Uninstall, name)) {
-        return {false, *why};
+        return Result::failure(*why);
     }
-    std::string note;
-    if (record->state == State::Active) {
-        enter(*record, State::Stopping);
-        Result stopped = record->instance->stop();
-        if (!stopped.ok) {
-            note = " (" + stopped.message + ")";
-        }
-    }
+    Result stopped = stop_if_active(*record);
+    const std::string note = stopped.ok ? "" : " (" + stopped.message + ")";
     const ComponentLibrary::Unload unloaded = record->instance->unload();
-    enter(*record, State::Uninstalled, unloaded.unmapped ? "" : unloaded.message);
+    enter(*record, State::Uninstalled);
     if (record->instance->wedged()) {
         (void)record->instance.release();  // its code still runs: never free what it uses
     }
     records_.erase(name);
-    if (on_change_) {
-        on_change_();
-    }
+    changed();
     if (!unloaded.unmapped) {
-        return {true, "uninstalled " + name + note + "; WARNING: " + unloaded.message};
+        return Result::success("uninstalled " + name + note + "; WARNING: " + unloaded.message);
     }
-    return {true, "uninstalled " + name + note + "; library unmapped"};
+    return Result::success("uninstalled " + name + note + "; library unmapped");
 }
 
 void ComponentHost::fail(const std::string& name, const std::string& why) {
     Record* record = find(name);
-    if (record == nullptr || record->state != State::Active) {
-        return;  // already stopped, or gone: the failure is moot
+    if (record == nullptr) {
+        return;  // gone: the failure is moot
     }
-    enter(*record, State::Stopping);
-    // on_stop still runs: a motor driver must get the chance to turn its motors off.
-    Result stopped = record->instance->stop();
-    enter(*record, State::Failed, stopped.ok ? why : why + "; then " + stopped.message);
+    stop_if_active(*record, why);  // not ACTIVE: already stopped, the failure is moot
 }
 
 void ComponentHost::note_problem(const std::string& name, const std::string& problem) {
     Record* record = find(name);
-    if (record == nullptr || record->state != State::Active || record->error == problem) {
+    if (record == nullptr || record->state != State::Active || record->problem == problem) {
         return;
     }
     if (problem.empty()) {
-        spdlog::info("{}: problem over ({})", name, record->error);
+        spdlog::info("{}: problem over ({})", name, record->problem);
     } else {
         spdlog::warn("{}: {}", name, problem);
     }
-    record->error = problem;
-    if (on_change_) {
-        on_change_();
-    }
+    record->problem = problem;
+    changed();
 }
 
 void ComponentHost::stop_all() {
@@ -350,7 +334,7 @@ void ComponentHost::stop_all() {
     }
     std::sort(active.begin(), active.end(), [](Record* a, Record* b) { return a->start_order > b->start_order; });
     for (Record* record : active) {
-        stop(record->instance->name());
+        stop_if_active(*record);
     }
 }
 
@@ -358,7 +342,8 @@ std::vector<ComponentStatus> ComponentHost::status() const {
     std::vector<ComponentStatus> statuses;
     for (const auto& [name, record] : records_) {
         statuses.push_back({name, record.instance->path().string(), record.instance->version(), record.state,
-                            record.error, record.since_utime});
+                            record.error, record.problem, record.warning, record.since_utime,
+                            record.instance->refusals()});
     }
     return statuses;
 }

@@ -1,42 +1,46 @@
 #pragma once
 // The life-cycle manager: installs, starts, stops, reloads and uninstalls component
-// instances, and is the only place where a component's state changes.
+// instances, and is the only place where a component's state changes (enter()).
 // Not thread-safe by design: the host calls it from its one control thread.
 
 #include "bus.hpp"
+#include "component_directories.hpp"
 #include "component_instance.hpp"
 #include "lifecycle.hpp"
+#include "sim_clock.hpp"
 #include "wall_clock.hpp"
 
 #include "diddy/clock.hpp"
 #include "diddy/config.hpp"
+#include "diddy/refusals.hpp"
+#include "diddy/result.hpp"
 
 #include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace diddy::host {
-
-struct Reply {
-    bool ok;
-    std::string message;
-};
 
 struct ComponentStatus {
     std::string name;
     std::string path;
     std::string version;
     State state;
-    std::string error;
+    std::string error;    // why it is FAILED; "" otherwise
+    std::string problem;  // what it reports while ACTIVE (report_problem)
+    std::string warning;  // the host's, e.g. its old library stayed mapped after a reload
     int64_t since_utime;  // wall clock, also with sim time on
+    std::vector<ChannelRefusals> refused;
 };
 
 struct ComponentHostSettings {
     std::string host_name = "host";
     std::filesystem::path private_directory;  // where the private copies of libraries go
+    ComponentDirectories directories;         // the only places libraries are loaded from
     InstanceSettings instance;
     // The config section of an instance; read anew at every load, so a reload picks up edits.
     // Throws ConfigError when the config file cannot be read.
@@ -50,16 +54,17 @@ public:
     using FailureReporter = ComponentInstance::FailureReporter;
     using ProblemReporter = ComponentInstance::ProblemReporter;
 
-    ComponentHost(Bus& bus, const Clock& clock, ComponentHostSettings settings, FailureReporter report_failure,
-                  ProblemReporter report_problem = nullptr);
+    // sim_clock: the host's SimClock when sim time is on (then `clock` is it), else null.
+    ComponentHost(runtime::Bus& bus, const Clock& clock, SimClock* sim_clock, ComponentHostSettings settings,
+                  FailureReporter report_failure, ProblemReporter report_problem = nullptr);
     ~ComponentHost();
 
     // name "" = the component's own name. start: go on to ACTIVE after RESOLVED.
-    Reply install(const std::string& name, const std::filesystem::path& path, bool start = true);
-    Reply start(const std::string& name);
-    Reply stop(const std::string& name);
-    Reply reload(const std::string& name);
-    Reply uninstall(const std::string& name);
+    Result install(const std::string& name, const std::filesystem::path& path, bool start = true);
+    Result start(const std::string& name);
+    Result stop(const std::string& name);
+    Result reload(const std::string& name);
+    Result uninstall(const std::string& name);
     // A handler of `name` threw: stop it and mark it FAILED with the reason.
     void fail(const std::string& name, const std::string& why);
     // An ACTIVE component reports a problem it is handling (or "" when it is over).
@@ -68,7 +73,8 @@ public:
     void stop_all();
 
     std::vector<ComponentStatus> status() const;
-    // Called after every state change.
+    bool has(const std::string& name) const { return records_.count(name) > 0; }
+    // Called after every change of a state or of what the status shows.
     void on_change(std::function<void()> listener) { on_change_ = std::move(listener); }
 
 private:
@@ -76,21 +82,33 @@ private:
         std::unique_ptr<ComponentInstance> instance;
         State state = State::Installed;
         std::string error;
+        std::string problem;
+        std::string warning;
         int64_t since_utime = 0;
         uint64_t start_order = 0;
     };
 
     Record* find(const std::string& name);
     std::string unknown_component(const std::string& name) const;
+    // The one place a state changes: the state, its FAILED reason and since when, then the
+    // log line and the listener. Leaving ACTIVE ends a reported problem.
     void enter(Record& record, State state, std::string error = {});
-    // Opens the library and constructs the component: RESOLVED, or FAILED with the reason.
-    Reply resolve(Record& record);
-    Reply activate(Record& record);
+    void set_warning(Record& record, std::string warning);
+    // INSTALLED -> RESOLVED, or FAILED with the reason: opens the library (or takes `opened`)
+    // and constructs the component with its config.
+    Result resolve(Record& record, std::unique_ptr<ComponentLibrary> opened = nullptr);
+    // RESOLVED -> STARTING -> ACTIVE, or FAILED.
+    Result activate(Record& record);
+    // ACTIVE -> STOPPING -> RESOLVED (FAILED when on_stop fails, or when `failure` is given:
+    // the reason it is being stopped). Nothing when it is not ACTIVE.
+    Result stop_if_active(Record& record, const std::optional<std::string>& failure = std::nullopt);
     std::unique_ptr<ComponentInstance> make_instance(const std::string& name, const std::filesystem::path& path);
+    void changed();
 
-    Bus& bus_;
+    runtime::Bus& bus_;
     const Clock& clock_;       // the components' clock (sim time with sim time on)
-    WallClock wall_clock_;     // when a state was entered: a fact about the host, not the simulation
+    SimClock* sim_clock_;
+    runtime::WallClock wall_clock_;  // when a state was entered: a fact about the host, not the simulation
     ComponentHostSettings settings_;
     FailureReporter report_failure_;
     ProblemReporter report_problem_;
@@ -98,8 +116,5 @@ private:
     uint64_t starts_ = 0;
     std::function<void()> on_change_;
 };
-
-// Instance names are config section names and command-line words: letters, digits, _ - .
-std::optional<std::string> invalid_instance_name(const std::string& name);
 
 }  // namespace diddy::host

@@ -1,5 +1,7 @@
 #include "component_instance.hpp"
 
+#include "diddy/log_throttle.hpp"
+
 #include <exception>
 #include <future>
 #include <stdexcept>
@@ -20,18 +22,16 @@ Result guarded(const char* hook_name, Hook&& hook) {
     }
 }
 
-// Logs the first occurrence and then every 1000th, so a flood cannot flood the log.
-bool worth_logging(uint64_t count) { return count == 1 || count % 1000 == 0; }
-
 }  // namespace
 
-ComponentInstance::ComponentInstance(std::string name, std::filesystem::path path, Bus& bus, const Clock& clock, std::shared_ptr<spdlog::logger> logger,
-                                     InstanceSettings settings, FailureReporter on_failure,
-                                     ProblemReporter on_problem)
+ComponentInstance::ComponentInstance(std::string name, std::filesystem::path path, runtime::Bus& bus,
+                                     const Clock& clock, SimClock* sim_clock, std::shared_ptr<spdlog::logger> logger,
+                                     InstanceSettings settings, FailureReporter on_failure, ProblemReporter on_problem)
     : name_(std::move(name)),
       path_(std::move(path)),
       bus_(bus),
       clock_(clock),
+      sim_clock_(sim_clock),
       logger_(std::move(logger)),
       settings_(settings),
       on_failure_(std::move(on_failure)),
@@ -62,6 +62,12 @@ Result ComponentInstance::construct(std::unique_ptr<ComponentLibrary> library, C
     if (!created.ok) {
         library_->close();
         library_.reset();
+        return created;
+    }
+    // Every key the constructor asked for is known; anything else in the table is a typo.
+    if (std::string problem = config_.unknown_keys_problem(); !problem.empty()) {
+        unload();
+        return Result::failure(problem);
     }
     return created;
 }
@@ -82,6 +88,12 @@ Result ComponentInstance::start() {
         }
     });
     executor_->start();
+    if (sim_clock_ != nullptr) {
+        Executor* executor = executor_.get();
+        clock_listener_ = sim_clock_->add_listener([executor](int64_t utime) {
+            if (utime >= executor->next_simulated_due()) executor->advance_to(utime);
+        });
+    }
     // on_start runs on the component's own thread, so no handler runs beside it.
     auto done = std::make_shared<std::promise<Result>>();
     auto outcome = done->get_future();
@@ -112,7 +124,11 @@ void ComponentInstance::deactivate(std::chrono::milliseconds wait_for_handler) {
     if (executor_ && !executor_->stop(wait_for_handler)) {
         wedged_ = true;
     }
-    std::vector<Bus::SubscriptionId> subscriptions;
+    if (clock_listener_) {
+        sim_clock_->remove_listener(*clock_listener_);  // returns once no call to it runs
+        clock_listener_.reset();
+    }
+    std::vector<runtime::Bus::SubscriptionId> subscriptions;
     {
         std::lock_guard lock(subscriptions_mutex_);
         subscriptions.swap(subscriptions_);
@@ -193,14 +209,30 @@ void ComponentInstance::subscribe_raw(const std::string& channel, RawHandler han
 
 void ComponentInstance::every(std::chrono::microseconds period, std::function<void()> tick) {
     require_running("every()");
+    if (sim_clock_ != nullptr) {
+        executor_->every_simulated(period, sim_clock_->now_utime(), std::move(tick));
+    } else {
+        executor_->every(period, std::move(tick));
+    }
+}
+
+void ComponentInstance::every_wall_clock(std::chrono::microseconds period, std::function<void()> tick) {
+    require_running("every_wall_clock()");
     executor_->every(period, std::move(tick));
 }
 
-void ComponentInstance::report_malformed(const std::string& channel, std::size_t size, const std::string& type_name) {
-    const auto count = ++malformed_;
+void ComponentInstance::report_malformed(const std::string& channel, std::size_t size, const std::string& why) {
+    const uint64_t count = refusals_.malformed(channel, why);
     if (worth_logging(count)) {
-        logger_->warn("dropped a malformed message on {} ({} bytes do not decode as {}); {} so far", channel, size,
-                      type_name, count);
+        logger_->warn("dropped a malformed message on {} ({} bytes: {}); {} so far on {}", channel, size, why, count,
+                      channel);
+    }
+}
+
+void ComponentInstance::report_implausible(const std::string& channel, const std::string& why) {
+    const uint64_t count = refusals_.implausible(channel, why);
+    if (worth_logging(count)) {
+        logger_->warn("refused a message on {}: {}; {} so far on {}", channel, why, count, channel);
     }
 }
 

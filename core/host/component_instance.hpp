@@ -6,9 +6,11 @@
 #include "bus.hpp"
 #include "component_library.hpp"
 #include "executor.hpp"
+#include "sim_clock.hpp"
 
 #include "diddy/component.hpp"
 #include "diddy/config.hpp"
+#include "diddy/refusals.hpp"
 
 #include <spdlog/logger.h>
 
@@ -23,9 +25,13 @@
 
 namespace diddy::host {
 
+// How long on_start, or a handler still running at stop, may take: the one default of
+// [host] hook_timeout_ms.
+inline constexpr std::chrono::milliseconds kDefaultHookTimeout{5000};
+
 struct InstanceSettings {
-    std::chrono::milliseconds hook_timeout{5000};  // on_start, and waiting for a running handler at stop
-    std::size_t queue_limit = 10000;               // messages waiting for one component
+    std::chrono::milliseconds hook_timeout = kDefaultHookTimeout;
+    std::size_t queue_limit = 10000;  // messages waiting for one component
 };
 
 class ComponentInstance final : private Context {
@@ -34,9 +40,10 @@ public:
     using FailureReporter = std::function<void(const std::string& name, const std::string& why)>;
     using ProblemReporter = std::function<void(const std::string& name, const std::string& problem)>;
 
-    ComponentInstance(std::string name, std::filesystem::path path, Bus& bus, const Clock& clock,
-                      std::shared_ptr<spdlog::logger> logger, InstanceSettings settings, FailureReporter on_failure,
-                      ProblemReporter on_problem);
+    // sim_clock: the host's SimClock when sim time is on (then `clock` is it), else null.
+    ComponentInstance(std::string name, std::filesystem::path path, runtime::Bus& bus, const Clock& clock,
+                      SimClock* sim_clock, std::shared_ptr<spdlog::logger> logger, InstanceSettings settings,
+                      FailureReporter on_failure, ProblemReporter on_problem);
     ~ComponentInstance() override;
 
     const std::string& name() const override { return name_; }
@@ -46,7 +53,8 @@ public:
     // A handler or hook that never returned: the code is still running, so it can never be unloaded.
     bool wedged() const { return wedged_; }
 
-    // Takes an opened library and constructs the component from it with this config.
+    // Takes an opened library and constructs the component from it with this config. Fails
+    // (and destroys it again) when the config holds a key the component never asked for.
     Result construct(std::unique_ptr<ComponentLibrary> library, Config config);
     // Starts the component's thread and runs on_start() there.
     Result start();
@@ -57,6 +65,9 @@ public:
     // Destroys the component and closes its library; says whether the code left memory.
     ComponentLibrary::Unload unload();
 
+    // What it refused on its subscriptions, per channel.
+    std::vector<ChannelRefusals> refusals() const { return refusals_.snapshot(); }
+
 private:
     // diddy::Context, as the component sees it.
     const Config& config() const override { return config_; }
@@ -65,7 +76,9 @@ private:
     void publish_raw(const std::string& channel, const void* data, std::size_t size) override;
     void subscribe_raw(const std::string& channel, RawHandler handler) override;
     void every(std::chrono::microseconds period, std::function<void()> tick) override;
-    void report_malformed(const std::string& channel, std::size_t size, const std::string& type_name) override;
+    void every_wall_clock(std::chrono::microseconds period, std::function<void()> tick) override;
+    void report_malformed(const std::string& channel, std::size_t size, const std::string& why) override;
+    void report_implausible(const std::string& channel, const std::string& why) override;
     void report_problem(const std::string& problem) override { on_problem_(name_, problem); }
 
     void require_running(const char* what) const;
@@ -74,8 +87,9 @@ private:
     const std::string name_;
     const std::filesystem::path path_;
     Config config_;
-    Bus& bus_;
+    runtime::Bus& bus_;
     const Clock& clock_;
+    SimClock* sim_clock_;
     std::shared_ptr<spdlog::logger> logger_;
     const InstanceSettings settings_;
     FailureReporter on_failure_;
@@ -86,9 +100,10 @@ private:
     std::string version_;
     std::unique_ptr<Executor> executor_;
     std::mutex subscriptions_mutex_;
-    std::vector<Bus::SubscriptionId> subscriptions_;
+    std::vector<runtime::Bus::SubscriptionId> subscriptions_;
+    std::optional<SimClock::ListenerId> clock_listener_;  // feeds the simulated timers while it runs
     bool wedged_ = false;
-    std::atomic<uint64_t> malformed_{0};
+    Refusals refusals_;
     std::atomic<uint64_t> publish_failures_{0};
 };
 

@@ -63,6 +63,56 @@ void Executor::every(std::chrono::microseconds period, Task tick) {
     wake_.notify_one();
 }
 
+void Executor::every_simulated(std::chrono::microseconds period, int64_t now_utime, Task tick) {
+    std::lock_guard lock(mutex_);
+    if (!running_) {
+        return;
+    }
+    const int64_t period_us = std::max<int64_t>(period.count(), 1);
+    std::optional<int64_t> next;
+    if (now_utime > 0) next = now_utime + period_us;  // 0: the clock has no time yet
+    simulated_timers_.push_back({next, period_us, std::move(tick)});
+    update_next_simulated_due();
+}
+
+void Executor::advance_to(int64_t utime) {
+    post([this, utime] { run_simulated_timers(utime); });
+}
+
+void Executor::update_next_simulated_due() {
+    int64_t due = INT64_MAX;
+    for (const SimulatedTimer& timer : simulated_timers_) {
+        due = std::min(due, timer.next_utime.value_or(INT64_MIN));
+    }
+    next_simulated_due_.store(due, std::memory_order_release);
+}
+
+void Executor::run_simulated_timers(int64_t utime) {
+    // On the executor's thread. Ticks run without the lock (a tick may add timers); the
+    // list only grows while running, so indexes stay valid.
+    std::unique_lock lock(mutex_);
+    for (std::size_t i = 0; i < simulated_timers_.size() && running_; ++i) {
+        SimulatedTimer& timer = simulated_timers_[i];
+        // No time yet, or the clock went back (a restarted simulator): count from now.
+        if (!timer.next_utime || *timer.next_utime - timer.period_us > utime) {
+            timer.next_utime = utime + timer.period_us;
+            continue;
+        }
+        if (*timer.next_utime > utime) {
+            continue;
+        }
+        // Keep the phase; after a jump skip the missed ticks instead of bursting.
+        const int64_t missed = (utime - *timer.next_utime) / timer.period_us;
+        timer.next_utime = *timer.next_utime + (missed + 1) * timer.period_us;
+        Task tick = timer.tick;
+        update_next_simulated_due();
+        lock.unlock();
+        tick();
+        lock.lock();
+    }
+    update_next_simulated_due();
+}
+
 bool Executor::stop(std::chrono::milliseconds timeout) {
     std::unique_lock lock(mutex_);
     if (finished_) {
@@ -133,11 +183,15 @@ void Executor::run() {
     // Drop what is left here, on this thread, so that nothing of it outlives stop().
     std::deque<Task> pending;
     std::vector<Timer> timers;
+    std::vector<SimulatedTimer> simulated_timers;
     pending.swap(tasks_);
     timers.swap(timers_);
+    simulated_timers.swap(simulated_timers_);
+    next_simulated_due_.store(INT64_MAX, std::memory_order_release);
     lock.unlock();
     pending.clear();
     timers.clear();
+    simulated_timers.clear();
     lock.lock();
     finished_ = true;
     finished_changed_.notify_all();

@@ -2,7 +2,13 @@
 // A thread of one's own: runs posted tasks and periodic timers one at a time, in order.
 // Each component gets one, so a slow or blocked component delays nobody else; the host's
 // control loop runs on one too.
+//
+// Timers come in two kinds: by the steady clock (every), and by an outside clock that the
+// owner advances (every_simulated, advance_to): sim time, which moves only when the
+// simulator says so. A simulated timer's tick runs as a task in the queue, in the order in
+// which the clock's advance arrived among the messages, so a lockstep run is repeatable.
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
@@ -10,6 +16,7 @@
 #include <deque>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -38,6 +45,15 @@ public:
     void post(Task task);
     // Runs tick every period, first one period from now. Dropped by stop().
     void every(std::chrono::microseconds period, Task tick);
+    // Runs tick every period of the outside clock, first one period after the clock's time
+    // when it is set (its time now, or its first advance_to()). Dropped by stop().
+    void every_simulated(std::chrono::microseconds period, int64_t now_utime, Task tick);
+    // The outside clock reached utime: queues a task that runs the simulated timers due by then
+    // (each at most once: after a jump a timer does not burst, it keeps its phase).
+    void advance_to(int64_t utime);
+    // The earliest utime at which a simulated timer is due (INT64_MAX: none), so that the
+    // clock need not queue a task for every tick.
+    int64_t next_simulated_due() const { return next_simulated_due_.load(std::memory_order_acquire); }
 
     // Stops taking tasks, waits up to `timeout` for the running task to finish, then drops
     // every pending task and timer. Returns false when the running task did not finish in
@@ -54,13 +70,22 @@ private:
         std::chrono::microseconds period;
         Task tick;
     };
+    struct SimulatedTimer {
+        std::optional<int64_t> next_utime;  // none until the clock has a time
+        int64_t period_us;
+        Task tick;
+    };
     void run();
+    void run_simulated_timers(int64_t utime);
+    void update_next_simulated_due();  // with mutex_ held
 
     const std::size_t queue_limit_;
     mutable std::mutex mutex_;
     std::condition_variable wake_;
     std::deque<Task> tasks_;
     std::vector<Timer> timers_;
+    std::vector<SimulatedTimer> simulated_timers_;
+    std::atomic<int64_t> next_simulated_due_{INT64_MAX};
     ErrorHandler on_error_;
     DropHandler on_drop_;
     bool running_ = false;

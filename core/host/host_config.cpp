@@ -1,6 +1,5 @@
 #include "host_config.hpp"
 
-#include <set>
 
 namespace diddy::host {
 
@@ -14,6 +13,28 @@ toml::table parse_file(const std::filesystem::path& file) {
         throw ConfigError("cannot read config " + file.string() + " (line " + std::to_string(where.line) +
                           ", column " + std::to_string(where.column) + "): " + std::string(error.description()));
     }
+}
+
+std::vector<std::string> string_list(const std::filesystem::path& file, const toml::table& table, const char* key,
+                                     const char* example) {
+    std::vector<std::string> list;
+    const toml::node* node = table.get(key);
+    if (node == nullptr) {
+        return list;
+    }
+    const toml::array* entries = node->as_array();
+    if (entries == nullptr) {
+        throw ConfigError("config " + file.string() + ": [host] " + key + " must be a list, e.g. " + key + " = [\"" +
+                          example + "\"]");
+    }
+    for (const auto& entry : *entries) {
+        auto text = entry.value<std::string>();
+        if (!text) {
+            throw ConfigError("config " + file.string() + ": every entry of [host] " + key + " must be a string");
+        }
+        list.push_back(*text);
+    }
+    return list;
 }
 
 }  // namespace
@@ -32,33 +53,23 @@ HostConfig read_host_config(const std::filesystem::path& file) {
     if (host_table == nullptr) {
         throw ConfigError("config " + file.string() + ": host must be a table ([host])");
     }
-    static const std::set<std::string> known = {"name", "lcm_url", "load", "hook_timeout_ms", "log_level",
-                                                "sim_time"};
-    for (const auto& [key, value] : *host_table) {
-        if (known.count(std::string(key.str())) == 0) {
-            throw ConfigError("config " + file.string() + ": unknown key '" + std::string(key.str()) +
-                              "' in [host]; known keys: name, lcm_url, load, hook_timeout_ms, log_level, sim_time");
-        }
-    }
     const Config host("host", *host_table);
     if (host.contains("name")) config.name = host.get<std::string>("name", "");
     if (host.contains("lcm_url")) config.lcm_url = host.get<std::string>("lcm_url", "");
-    if (host.contains("log_level")) config.log_level = host.get<std::string>("log_level", "info");
-    config.hook_timeout = std::chrono::milliseconds(host.get<int64_t>("hook_timeout_ms", 5000));
+    if (host.contains("log_level")) {
+        config.log_level = host.get_choice("log_level", "info", {"trace", "debug", "info", "warn", "error"});
+    }
+    config.hook_timeout = std::chrono::milliseconds(
+        host.get<int64_t>("hook_timeout_ms", kDefaultHookTimeout.count(), at_least(1)));
     config.sim_time = host.get<bool>("sim_time", false);
-    if (const toml::node* load = host_table->get("load")) {
-        const toml::array* paths = load->as_array();
-        if (paths == nullptr) {
-            throw ConfigError("config " + file.string() + ": [host] load must be a list of paths, e.g. "
-                              "load = [\"build/components/simulator.so\"]");
-        }
-        for (const auto& entry : *paths) {
-            auto text = entry.value<std::string>();
-            if (!text) {
-                throw ConfigError("config " + file.string() + ": every entry of [host] load must be a string");
-            }
-            config.load.push_back(*text);
-        }
+    host.contains("load");  // read below as a list: marks them as known keys
+    host.contains("component_dirs");
+    config.load = string_list(file, *host_table, "load", "build/components/simulator.so");
+    for (const auto& directory : string_list(file, *host_table, "component_dirs", "build/components")) {
+        config.component_dirs.emplace_back(directory);
+    }
+    if (std::string problem = host.unknown_keys_problem(); !problem.empty()) {
+        throw ConfigError(file.string() + ": " + problem);
     }
     return config;
 }
@@ -78,6 +89,18 @@ Config read_component_config(const std::optional<std::filesystem::path>& file, c
                           "])");
     }
     return Config(instance_name, *table);
+}
+
+}  // namespace diddy::host
+
+namespace diddy::host {
+
+std::vector<std::string> instance_tables(const std::filesystem::path& file) {
+    std::vector<std::string> names;
+    for (const auto& [key, value] : parse_file(file)) {
+        if (key.str() != "host" && value.is_table()) names.emplace_back(key.str());
+    }
+    return names;
 }
 
 }  // namespace diddy::host

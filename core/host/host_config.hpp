@@ -7,9 +7,12 @@
 //     lcm_url = "udpm://239.255.76.67:7667?ttl=0"
 //     load = ["build/components/magnetometer.so", "mag_b=build/components/magnetometer.so"]
 //     sim_time = true                     # components take their time from DIDDY_CLOCK
+//     component_dirs = ["build/components", "/opt/robot/components"]   # where libraries may come from
 //
 //     [mag_b]                             # what mag_b reads through context.config()
 //     offset_ut = [1.5, -0.3, 0.0]
+
+#include "component_instance.hpp"
 
 #include "diddy/config.hpp"
 
@@ -25,9 +28,10 @@ struct HostConfig {
     std::optional<std::string> name;
     std::optional<std::string> lcm_url;
     std::vector<std::string> load;
-    std::chrono::milliseconds hook_timeout{5000};
+    std::chrono::milliseconds hook_timeout = kDefaultHookTimeout;
     std::optional<std::string> log_level;
     bool sim_time = false;
+    std::vector<std::filesystem::path> component_dirs;  // empty: the host's defaults
 };
 
 // Reads and checks the [host] table. Throws ConfigError naming the file, key and fix.
@@ -35,5 +39,8 @@ HostConfig read_host_config(const std::filesystem::path& file);
 
 // The table of one instance, read anew from the file (empty when there is no file or no table).
 Config read_component_config(const std::optional<std::filesystem::path>& file, const std::string& instance_name);
+
+// The names of the file's tables other than [host]: each should name an instance.
+std::vector<std::string> instance_tables(const std::filesystem::path& file);
 
 }  // namespace diddy::host

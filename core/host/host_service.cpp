@@ -1,7 +1,12 @@
 #include "host_service.hpp"
 
+#include "host_config.hpp"
+#include "refusals_message.hpp"
+
+#include <diddy/channels.hpp>
 #include <diddy/host_reply_t.hpp>
 #include <diddy/host_status_t.hpp>
+#include <diddy/log_throttle.hpp>
 
 #include <spdlog/spdlog.h>
 
@@ -16,16 +21,18 @@ const char* const kVerbs = "list, install, start, stop, reload, uninstall";
 
 }  // namespace
 
-HostService::HostService(Bus& bus, HostServiceSettings settings) : bus_(bus), settings_(std::move(settings)) {
+HostService::HostService(runtime::Bus& bus, HostServiceSettings settings) : bus_(bus), settings_(std::move(settings)) {
     settings_.components.host_name = settings_.name;
     if (settings_.sim_time) {
-        clock_ = std::make_unique<SimClock>(bus_);
+        sim_clock_ = std::make_unique<SimClock>(bus_);
+        clock_ = sim_clock_.get();
     } else {
-        clock_ = std::make_unique<WallClock>();
+        wall_clock_ = std::make_unique<runtime::WallClock>();
+        clock_ = wall_clock_.get();
     }
     // Reported from a component's own thread: the control thread decides.
     components_ = std::make_unique<ComponentHost>(
-        bus_, *clock_, settings_.components,
+        bus_, *clock_, sim_clock_.get(), settings_.components,
         [this](const std::string& component, const std::string& why) {
             control_.post([this, component, why] { components_->fail(component, why); });
         },
@@ -38,32 +45,20 @@ HostService::HostService(Bus& bus, HostServiceSettings settings) : bus_(bus), se
     control_.start();
     control_.every(settings_.heartbeat, [this] { publish_status(); });
 
-    request_subscription_ =
-        bus_.subscribe(channel::host_request, [this](const std::string&, const void* data, std::size_t size) {
-            diddy::host_request_t request;
-            if (request.decode(data, 0, static_cast<int>(size)) < 0) {
-                const auto count = ++malformed_requests_;
-                if (count == 1 || count % 1000 == 0) {
-                    spdlog::warn("dropped a malformed message on {} ({} bytes); {} so far", channel::host_request,
-                                 size, count);
-                }
-                return;
-            }
-            if (!request.host.empty() && request.host != settings_.name) {
-                return;  // addressed to another host
-            }
-            control_.post([this, request] { handle_request(request); });
-        });
-    status_subscription_ =
-        bus_.subscribe(channel::host_status, [this](const std::string&, const void* data, std::size_t size) {
-            diddy::host_status_t other;
-            if (other.decode(data, 0, static_cast<int>(size)) < 0 || other.host != settings_.name ||
-                other.pid == getpid() || name_clash_reported_.exchange(true)) {
-                return;
-            }
-            spdlog::error("another host named {} (pid {}) is on {}: requests to {} reach both; give each host its "
-                          "own --name", settings_.name, other.pid, bus_.url(), settings_.name);
-        });
+    request_subscription_ = bus_.subscribe<host_request_t>(channel::host_request, [this](const host_request_t& request) {
+        if (!request.host.empty() && request.host != settings_.name) {
+            return;  // addressed to another host
+        }
+        control_.post([this, request] { handle_request(request); });
+    });
+    status_subscription_ = bus_.subscribe<host_status_t>(channel::host_status, [this](const host_status_t& other) {
+        if (other.host != settings_.name || other.pid == getpid() || name_clash_reported_.exchange(true)) {
+            return;
+        }
+        // diddy-host refuses to start under a name in use; this one started at the same moment.
+        spdlog::error("another host named {} (pid {}) is on {}: requests to {} reach both; give each host its "
+                      "own --name", settings_.name, other.pid, bus_.url(), settings_.name);
+    });
     run_on_control_thread([this] { publish_status(); });
 }
 
@@ -88,10 +83,42 @@ void HostService::run_on_control_thread(std::function<void()> work) {
     finished.wait();
 }
 
-Reply HostService::install(const std::string& name, const std::filesystem::path& path) {
-    Reply reply{false, ""};
-    run_on_control_thread([&] { reply = components_->install(name, path); });
-    return reply;
+Result HostService::install(const std::string& name, const std::filesystem::path& path) {
+    Result result = Result::failure("");
+    run_on_control_thread([&] { result = components_->install(name, path); });
+    return result;
+}
+
+void HostService::check_config_tables() {
+    run_on_control_thread([this] {
+        check_tables_ = true;
+        update_config_problem();
+    });
+}
+
+void HostService::update_config_problem() {
+    if (!check_tables_ || !settings_.config_file) {
+        return;
+    }
+    std::string orphans;
+    try {
+        for (const std::string& table : instance_tables(*settings_.config_file)) {
+            if (!components_->has(table)) orphans += (orphans.empty() ? "[" : ", [") + table + "]";
+        }
+    } catch (const std::exception& error) {
+        orphans.clear();  // an unreadable file shows up at the next load, with its own message
+    }
+    std::string problem;
+    if (!orphans.empty()) {
+        problem = "config " + settings_.config_file->string() + ": " + orphans +
+                  " names no instance on this host (a typo?): rename the table after an instance "
+                  "(diddy-ctl list shows them), or install one of that name";
+    }
+    if (problem != problem_) {
+        if (!problem.empty()) spdlog::warn("{}", problem);
+        problem_ = problem;
+        publish_status();
+    }
 }
 
 void HostService::shut_down() {
@@ -104,59 +131,71 @@ void HostService::shut_down() {
 }
 
 void HostService::handle_request(const diddy::host_request_t& request) {
-    Reply reply = shut_down_ ? Reply{false, "host " + settings_.name + " is shutting down"} : perform(request);
-    if (!reply.ok) {
-        spdlog::warn("refused {} {}: {}", request.verb, request.component, reply.message);
+    Result result = shut_down_ ? Result::failure("host " + settings_.name + " is shutting down") : perform(request);
+    if (!result.ok) {
+        spdlog::warn("refused {} {}: {}", request.verb, request.component.substr(0, 80), result.message);
     }
     diddy::host_reply_t message;
     message.utime = clock_->now_utime();
     message.request_id = request.request_id;
     message.host = settings_.name;
-    message.ok = reply.ok;
-    message.message = reply.message;
+    message.ok = result.ok;
+    message.message = result.message;
     bus_.publish(channel::host_reply, message);
 }
 
-Reply HostService::perform(const diddy::host_request_t& request) {
+Result HostService::perform(const diddy::host_request_t& request) {
     const std::string& verb = request.verb;
     if (verb == "list") {
         publish_status();
-        return {true, std::to_string(components_->status().size()) + " components"};
+        return Result::success(std::to_string(components_->status().size()) + " components");
     }
     if (verb == "install") {
         if (request.path.empty()) {
-            return {false, "install needs the path of a component's .so"};
+            return Result::failure("install needs the path of a component's .so");
         }
-        return components_->install(request.component, request.path);
+        Result installed = components_->install(request.component, request.path);
+        update_config_problem();
+        return installed;
     }
     if (verb == "start" || verb == "stop" || verb == "reload" || verb == "uninstall") {
         if (request.component.empty()) {
-            return {false, verb + " needs a component name"};
+            return Result::failure(verb + " needs a component name");
         }
         if (verb == "start") return components_->start(request.component);
         if (verb == "stop") return components_->stop(request.component);
         if (verb == "reload") return components_->reload(request.component);
-        return components_->uninstall(request.component);
+        Result uninstalled = components_->uninstall(request.component);
+        update_config_problem();
+        return uninstalled;
     }
-    return {false, "unknown verb '" + verb + "'; use one of " + kVerbs};
+    return Result::failure("unknown verb '" + verb.substr(0, 40) + "'; use one of " + kVerbs);
 }
 
 void HostService::publish_status() {
-    diddy::host_status_t status;
+    diddy::host_status_t status{};
     status.utime = clock_->now_utime();
     status.host = settings_.name;
     status.pid = static_cast<int32_t>(getpid());
     for (const auto& component : components_->status()) {
-        diddy::component_status_t entry;
+        diddy::component_status_t entry{};
         entry.name = component.name;
         entry.path = component.path;
         entry.version = component.version;
         entry.state = static_cast<int8_t>(component.state);
         entry.error = component.error;
         entry.since_utime = component.since_utime;
+        entry.problem = component.problem;
+        entry.warning = component.warning;
+        entry.refused = runtime::refusals_message(component.refused);
+        entry.n_refused = static_cast<int32_t>(entry.refused.size());
         status.components.push_back(entry);
     }
     status.n_components = static_cast<int32_t>(status.components.size());
+    status.sim_time = clock_->simulated();
+    status.problem = problem_;
+    status.refused = runtime::refusals_message(bus_.refusals().snapshot());
+    status.n_refused = static_cast<int32_t>(status.refused.size());
     if (bus_.publish(channel::host_status, status) != 0) {
         spdlog::warn("could not publish {} on {}", channel::host_status, bus_.url());
     }

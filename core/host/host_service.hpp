@@ -9,55 +9,62 @@
 #include "sim_clock.hpp"
 #include "wall_clock.hpp"
 
-#include <diddy/channels.hpp>
 #include <diddy/host_request_t.hpp>
+#include <diddy/result.hpp>
 
-#include <condition_variable>
+#include <chrono>
 #include <filesystem>
 #include <memory>
-#include <mutex>
+#include <optional>
+#include <set>
 #include <string>
 
 namespace diddy::host {
-
-namespace channel = diddy::channel;
 
 struct HostServiceSettings {
     std::string name;                           // unique on the bus
     std::chrono::milliseconds heartbeat{1000};
     bool sim_time = false;                      // components read DIDDY_CLOCK's time, not the wall clock
     ComponentHostSettings components;           // host_name is set from name
+    std::optional<std::filesystem::path> config_file;  // its instance tables should each name an instance
 };
 
 class HostService {
 public:
-    HostService(Bus& bus, HostServiceSettings settings);
+    HostService(runtime::Bus& bus, HostServiceSettings settings);
     ~HostService();
 
     // Runs `work` on the control thread and waits for it.
     void run_on_control_thread(std::function<void()> work);
-    Reply install(const std::string& name, const std::filesystem::path& path);
+    Result install(const std::string& name, const std::filesystem::path& path);
+    // After the loads of the command line and [host] load: from now on, a table of the config
+    // file that names no instance is shown as the host's problem (a typo like [pathfnder]).
+    void check_config_tables();
     // Stops every component, last started first; the service then ignores requests.
     void shut_down();
 
     const std::string& name() const { return settings_.name; }
-    uint64_t malformed_requests() const { return malformed_requests_; }
+    const Clock& clock() const { return *clock_; }
 
 private:
     void handle_request(const diddy::host_request_t& request);
-    Reply perform(const diddy::host_request_t& request);
+    Result perform(const diddy::host_request_t& request);
+    void update_config_problem();  // control thread
     void publish_status();
 
-    Bus& bus_;
+    runtime::Bus& bus_;
     HostServiceSettings settings_;
-    std::unique_ptr<Clock> clock_;
+    std::unique_ptr<SimClock> sim_clock_;       // with sim time on
+    std::unique_ptr<Clock> wall_clock_;         // without
+    const Clock* clock_ = nullptr;
     Executor control_;
     std::unique_ptr<ComponentHost> components_;
-    Bus::SubscriptionId request_subscription_ = 0;
-    Bus::SubscriptionId status_subscription_ = 0;
+    runtime::Bus::SubscriptionId request_subscription_ = 0;
+    runtime::Bus::SubscriptionId status_subscription_ = 0;
     std::atomic<bool> name_clash_reported_{false};
-    std::atomic<uint64_t> malformed_requests_{0};
-    bool shut_down_ = false;  // control thread only
+    bool shut_down_ = false;           // control thread only
+    bool check_tables_ = false;        // control thread only
+    std::string problem_;              // control thread only
 };
 
 }  // namespace diddy::host

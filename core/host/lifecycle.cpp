@@ -1,19 +1,18 @@
 #include "lifecycle.hpp"
 
+#include "component_state_names.hpp"
+
 namespace diddy::host {
 
-const char* to_string(State state) {
-    switch (state) {
-        case State::Installed: return "INSTALLED";
-        case State::Resolved: return "RESOLVED";
-        case State::Starting: return "STARTING";
-        case State::Active: return "ACTIVE";
-        case State::Stopping: return "STOPPING";
-        case State::Uninstalled: return "UNINSTALLED";
-        case State::Failed: return "FAILED";
-    }
-    return "UNKNOWN";
-}
+static_assert(static_cast<int8_t>(State::Installed) == component_status_t::INSTALLED);
+static_assert(static_cast<int8_t>(State::Resolved) == component_status_t::RESOLVED);
+static_assert(static_cast<int8_t>(State::Starting) == component_status_t::STARTING);
+static_assert(static_cast<int8_t>(State::Active) == component_status_t::ACTIVE);
+static_assert(static_cast<int8_t>(State::Stopping) == component_status_t::STOPPING);
+static_assert(static_cast<int8_t>(State::Uninstalled) == component_status_t::UNINSTALLED);
+static_assert(static_cast<int8_t>(State::Failed) == component_status_t::FAILED);
+
+const char* to_string(State state) { return runtime::component_state_name(static_cast<int8_t>(state)); }
 
 const char* to_string(Verb verb) {
     switch (verb) {

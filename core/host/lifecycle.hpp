@@ -8,7 +8,7 @@
 
 namespace diddy::host {
 
-// Values match component_status_t's constants on the bus.
+// Values are component_status_t's constants on the bus (lifecycle.cpp checks them).
 enum class State : int8_t {
     Installed = 1,    // known to the host, library not loaded yet
     Resolved = 2,     // library loaded, ABI checked, component constructed

@@ -1,5 +1,5 @@
 #pragma once
-// The whiteboard database: SQLite, with the thesis's tables and column names (bus contract,
+// The whiteboard database: SQLite, with the thesis's tables and column names (docs/bus-contract.md,
 // "The whiteboard database"), so that the thesis's own query (its Figure 8.44) runs
 // unchanged. Only diddy-dbwriter writes it; readers open it read-only (WAL: they never
 // block the writer).
@@ -9,17 +9,24 @@
 
 namespace diddy::whiteboard {
 
-// Creates what is missing; safe on an existing whiteboard. Run by the writer only.
+// Creates what is missing; safe on an existing whiteboard. Run by the writer only, which
+// then adds the columns an older writer's file lacks (add_missing_columns).
 inline constexpr const char* kSchema = R"SQL(
+CREATE TABLE IF NOT EXISTS whiteboard(   -- about the file itself: key 'id' is its identity
+    key TEXT PRIMARY KEY,
+    value TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS sensor(
     id INTEGER PRIMARY KEY,
     name TEXT UNIQUE NOT NULL);
 CREATE TABLE IF NOT EXISTS measurement(
     id INTEGER PRIMARY KEY,
     sensor_id INTEGER NOT NULL REFERENCES sensor(id),
-    timestamp TEXT NOT NULL,          -- 'YYYY-MM-DD HH:MM:SS' (UTC) of utime, as the thesis had it
-    utime INTEGER NOT NULL,           -- microseconds, the measurement's own (sim time with sim time on)
-    seq INTEGER NOT NULL);            -- the sensor's own number: gaps are measurements lost on the way
+    timestamp TEXT NOT NULL,          -- utime as text: 'YYYY-MM-DD HH:MM:SS' (UTC) as the thesis had it,
+                                      -- or 'sim HHHH:MM:SS.mmm' for simulated time
+    utime INTEGER NOT NULL,           -- microseconds, the measurement's own
+    seq INTEGER NOT NULL,             -- the sensor's own number: gaps are measurements lost on the way
+    session INTEGER NOT NULL DEFAULT 0,   -- the sensor component's run that numbered it
+    sim_time INTEGER NOT NULL DEFAULT 0); -- 1: utime is simulated time (DIDDY_CLOCK), 0: the wall clock
 CREATE TABLE IF NOT EXISTS dataLoad(
     id INTEGER PRIMARY KEY,
     measurement_id INTEGER NOT NULL REFERENCES measurement(id),
@@ -28,10 +35,23 @@ CREATE TABLE IF NOT EXISTS dataLoad(
 CREATE INDEX IF NOT EXISTS dataLoad_by_measurement ON dataLoad(measurement_id);
 CREATE TABLE IF NOT EXISTS sensor_loss(  -- per sensor: what the writer saw of its numbering
     sensor_id INTEGER PRIMARY KEY REFERENCES sensor(id),
-    last_seq INTEGER NOT NULL,
+    last_seq INTEGER NOT NULL,        -- in its newest session
     received INTEGER NOT NULL,
-    lost INTEGER NOT NULL);
+    lost INTEGER NOT NULL,            -- over all its sessions
+    session INTEGER NOT NULL DEFAULT 0);
 )SQL";
+
+// The columns added since the first whiteboards: (table, column, its declaration).
+struct AddedColumn {
+    const char* table;
+    const char* column;
+    const char* declaration;
+};
+inline constexpr AddedColumn kAddedColumns[] = {
+    {"measurement", "session", "INTEGER NOT NULL DEFAULT 0"},
+    {"measurement", "sim_time", "INTEGER NOT NULL DEFAULT 0"},
+    {"sensor_loss", "session", "INTEGER NOT NULL DEFAULT 0"},
+};
 
 // The thesis's Figure 8.44, unchanged: the newest measurements with their loads.
 inline constexpr const char* kThesisQuery =
@@ -40,7 +60,9 @@ inline constexpr const char* kThesisQuery =
     "from measurement m, dataLoad d, sensor s where m.id = d.measurement_id and s.id = m.sensor_id "
     "ORDER BY timestamp DESC;";
 
-// 'YYYY-MM-DD HH:MM:SS' in UTC for a utime in microseconds.
-std::string timestamp_text(int64_t utime);
+// The timestamp column for a utime in microseconds: 'YYYY-MM-DD HH:MM:SS' in UTC on the wall
+// clock; with simulated time, which starts near 0 and would read as 1970, 'sim 0000:00:48.790'
+// (hours, minutes, seconds of sim time), which sorts the same way.
+std::string timestamp_text(int64_t utime, bool sim_time);
 
 }  // namespace diddy::whiteboard

@@ -25,18 +25,44 @@ WhiteboardReader::WhiteboardReader(const std::filesystem::path& file) : file_(fi
         throw WhiteboardError("cannot open whiteboard " + file_.string() + " read-only: " + why);
     }
     sqlite3_busy_timeout(database_, 1000);
-    if (sqlite3_prepare_v2(database_, kNewerMeasurements, -1, &newer_, nullptr) != SQLITE_OK) {
+    sqlite3_stmt* identity = nullptr;
+    if (sqlite3_prepare_v2(database_, kNewerMeasurements, -1, &newer_, nullptr) != SQLITE_OK ||
+        sqlite3_prepare_v2(database_, "SELECT COALESCE(MAX(id), 0) FROM measurement", -1, &last_id_, nullptr) !=
+            SQLITE_OK ||
+        sqlite3_prepare_v2(database_, "SELECT value FROM whiteboard WHERE key = 'id'", -1, &identity, nullptr) !=
+            SQLITE_OK) {
         const std::string why = sqlite3_errmsg(database_);
-        sqlite3_close(database_);
-        database_ = nullptr;
+        sqlite3_finalize(identity);
+        close();
         throw WhiteboardError("whiteboard " + file_.string() + " is not a diddy whiteboard (" + why +
                               "); give the file diddy-dbwriter writes");
     }
+    if (sqlite3_step(identity) == SQLITE_ROW) {
+        const auto* text = reinterpret_cast<const char*>(sqlite3_column_text(identity, 0));
+        whiteboard_id_ = text != nullptr ? text : "";
+    }
+    sqlite3_finalize(identity);
 }
 
-WhiteboardReader::~WhiteboardReader() {
+WhiteboardReader::~WhiteboardReader() { close(); }
+
+void WhiteboardReader::close() {
     sqlite3_finalize(newer_);
+    sqlite3_finalize(last_id_);
     sqlite3_close(database_);
+    newer_ = last_id_ = nullptr;
+    database_ = nullptr;
+}
+
+int64_t WhiteboardReader::last_measurement_id() {
+    sqlite3_reset(last_id_);
+    const int status = sqlite3_step(last_id_);
+    const int64_t id = status == SQLITE_ROW ? sqlite3_column_int64(last_id_, 0) : 0;
+    sqlite3_reset(last_id_);  // end the read transaction
+    if (status != SQLITE_ROW) {
+        throw WhiteboardError("reading whiteboard " + file_.string() + " failed: " + sqlite3_errmsg(database_));
+    }
+    return id;
 }
 
 std::vector<StoredMeasurement> WhiteboardReader::read_between(int64_t after_id, int64_t up_to_id) {
@@ -53,7 +79,7 @@ std::vector<StoredMeasurement> WhiteboardReader::read_between(int64_t after_id, 
                                     sqlite3_column_int64(newer_, 3), {}});
         }
         const auto* description = reinterpret_cast<const char*>(sqlite3_column_text(newer_, 4));
-        measurements.back().loads.emplace_back(description ? description : "", sqlite3_column_double(newer_, 5));
+        measurements.back().loads.push_back({description ? description : "", sqlite3_column_double(newer_, 5)});
     }
     if (status != SQLITE_DONE) {
         throw WhiteboardError("reading whiteboard " + file_.string() + " failed: " + sqlite3_errmsg(database_));

@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
-#include <utility>
 #include <vector>
 
 struct sqlite3;
@@ -19,12 +18,18 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+struct StoredLoad {
+    std::string description;
+    double value = 0.0;
+};
+
+// One measurement row with its loads: the same fields as measurement_t.
 struct StoredMeasurement {
-    int64_t id;
-    int64_t utime;
+    int64_t id = 0;
+    int64_t utime = 0;
     std::string sensor;
-    int64_t seq;
-    std::vector<std::pair<std::string, double>> loads;  // description, value, in dataLoad id order
+    int64_t seq = 0;
+    std::vector<StoredLoad> loads;  // in dataLoad id order
 };
 
 class WhiteboardReader {
@@ -38,13 +43,21 @@ public:
 
     // Measurements with after_id < id <= up_to_id, oldest first.
     std::vector<StoredMeasurement> read_between(int64_t after_id, int64_t up_to_id);
+    // The highest measurement id committed, 0 when there is none.
+    int64_t last_measurement_id();
+    // The whiteboard's identity, which diddy-dbwriter announces in every db_commit_t.
+    const std::string& whiteboard_id() const { return whiteboard_id_; }
 
     const std::filesystem::path& file() const { return file_; }
 
 private:
+    void close();
+
     std::filesystem::path file_;
     sqlite3* database_ = nullptr;
     sqlite3_stmt* newer_ = nullptr;
+    sqlite3_stmt* last_id_ = nullptr;
+    std::string whiteboard_id_;
 };
 
 }  // namespace diddy::whiteboard

@@ -5,6 +5,9 @@
 // A CANCEL ping reports a problem through report_problem(); an APPEND ping clears it.
 // Config: `throw_on_x` (number): a ping with that x makes the handler throw.
 //         `greeting` (string): read in the constructor, so a wrong type fails construction.
+//         `tick_ms` (integer, 0 = none): a timer by the host's clock (sim time with sim time
+//         on); each tick publishes an engine_power_t on TEST_TICK with utime = the clock's
+//         time and right = the tick's number.
 
 #include <diddy/command_t.hpp>
 #include <diddy/engine_power_t.hpp>
@@ -25,7 +28,8 @@ public:
     explicit Echo(diddy::Context& context)
         : Component(context),
           greeting_(config().get<std::string>("greeting", "hello")),
-          throw_on_x_(config().get<double>("throw_on_x", -1.0)) {}
+          throw_on_x_(config().get<double>("throw_on_x", -1.0)),
+          tick_ms_(config().get<int64_t>("tick_ms", 0, diddy::at_least(0))) {}
 
     diddy::Result on_start() override {
         context().subscribe<diddy::command_t>("TEST_PING", [this](const diddy::command_t& ping) {
@@ -41,6 +45,15 @@ public:
             pong.right = static_cast<int16_t>(++answered_);
             context().publish("TEST_PONG", pong);
         });
+        if (tick_ms_ > 0) {
+            context().every(std::chrono::milliseconds(tick_ms_), [this] {
+                diddy::engine_power_t tick;
+                tick.utime = context().clock().now_utime();
+                tick.left = ECHO_BEHAVIOUR;
+                tick.right = static_cast<int16_t>(++ticks_);
+                context().publish("TEST_TICK", tick);
+            });
+        }
         return diddy::Result::success();
     }
 
@@ -53,7 +66,9 @@ public:
 private:
     std::string greeting_;
     double throw_on_x_;
+    int64_t tick_ms_;
     int answered_ = 0;
+    int ticks_ = 0;
 };
 
 }  // namespace

@@ -46,9 +46,9 @@ echo "ok - a sensor whose seq goes back is logged as a restart, not counted as l
 
 feeder --malformed 2500 --count 0 --rate 0 >/dev/null
 sleep 0.5
-warnings=$(grep -c "malformed measurement_t" "$WORK/writer.log" || true)
-[ "$warnings" -ge 3 ] && [ "$warnings" -le 13 ] || fail "$warnings log lines for 2500 malformed packets"
-echo "ok - 2500 malformed packets: $warnings log lines (first ten, then every thousandth)"
+warnings=$(grep -c "malformed message on DIDDY_MEASUREMENT" "$WORK/writer.log" || true)
+[ "$warnings" -eq 3 ] || fail "$warnings log lines for 2500 malformed packets"
+echo "ok - 2500 malformed packets: $warnings log lines (the first, then every thousandth)"
 
 stop_dbwriter writer
 grep -q "committed 3106 measurements" "$WORK/writer.log" || fail "the summary does not say 3106 measurements"

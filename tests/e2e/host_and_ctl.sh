@@ -4,15 +4,17 @@
 source "$(dirname "$0")/lib.sh"
 
 start_host bars --load "$DIDDY_TEST_COMPONENTS/echo_v1.so" "log_b=$DIDDY_COMPONENTS/command_log.so" \
-  "$DIDDY_TEST_COMPONENTS/throws_in_start.so" /no/such/component.so
+  "$DIDDY_TEST_COMPONENTS/throws_in_start.so" /no/such/component.so "$DIDDY_TEST_COMPONENTS/missing.so"
 
 expect_output "list shows every component with its state" \
   'bars +echo +ACTIVE +1\.1' ctl list
 expect_output "list shows the second instance" 'bars +log_b +ACTIVE' ctl list
 expect_output "a component whose start throws is FAILED with the reason" \
   'throws_in_start: on_start threw: the motors are on fire' ctl list
-grep -q "cannot load /no/such/component.so: no such file" "$WORK/bars.log" || fail "no error for a missing path"
-echo "ok - a missing path is logged and the host keeps running"
+grep -q "cannot load /no/such/component.so: not in a component directory of this host" "$WORK/bars.log" ||
+  fail "no error for a path outside the component directories"
+grep -q "cannot load $DIDDY_TEST_COMPONENTS/missing.so: no such file" "$WORK/bars.log" || fail "no error for a missing file"
+echo "ok - a missing file and a path outside the component directories are logged and the host keeps running"
 
 expect_output "stop" '^stopped echo$' ctl stop echo
 expect_state bars echo RESOLVED

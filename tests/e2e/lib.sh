@@ -21,11 +21,13 @@ fail() {
 ctl() { "$DIDDY_BIN/diddy-ctl" "$@"; }
 
 # start_host NAME ARGS...: starts diddy-host in the background, logging to $WORK/NAME.log,
-# and waits until diddy-ctl sees it.
+# and waits until diddy-ctl sees it. It may load the build's components and the test
+# components (--component-dir).
 start_host() {
   local name=$1
   shift
-  "$DIDDY_BIN/diddy-host" --name "$name" "$@" >"$WORK/$name.log" 2>&1 &
+  "$DIDDY_BIN/diddy-host" --name "$name" --component-dir "$DIDDY_COMPONENTS" --component-dir "$DIDDY_TEST_COMPONENTS" \
+    "$@" >"$WORK/$name.log" 2>&1 &
   HOST_PIDS+=($!)
   eval "PID_$(echo "$name" | tr -c 'a-zA-Z0-9\n' _)=$!"
   for _ in $(seq 50); do

@@ -11,3 +11,10 @@ for command in "list" "stop echo" "install $DIDDY_COMPONENTS/command_log.so"; do
   [ "$elapsed_ms" -lt 3000 ] || fail "diddy-ctl $command took $elapsed_ms ms with a 1 s timeout"
 done
 expect_refusal "a named host that is not there" 3 "no diddy host named 'ghost'" ctl --host ghost --timeout 0.5 list
+for command in "goto 2.5 3.5" "goto --append 2.0 2.0" "cancel"; do
+  # shellcheck disable=SC2086
+  expect_refusal "diddy-ctl $command with nobody to answer it" 3 \
+    "no pathfinder answered .* on DIDDY_COMMAND_REPLY within 1 s .*is one running" ctl --timeout 1 $command
+done
+expect_output "--no-wait sends without waiting" "^sent destination \(2.500000, 3.500000\) \(not waiting" \
+  ctl goto 2.5 3.5 --no-wait

@@ -7,7 +7,7 @@ sim_config "$WORK/fast.toml" 10.0
 start_host bad --config "$WORK/fast.toml"
 expect_refusal "a NaN destination is refused by diddy-ctl" 2 "give finite coordinates" ctl goto nan 1.0
 ctl goto 3.0 3.0 >/dev/null
-expect_refusal "a destination outside the arena is not taken" 1 "no pathfinder took" ctl goto 50 50 --wait --within 5
+expect_refusal "a destination outside the arena is not taken" 1 "outside the arena" ctl goto 50 50 --wait --within 5
 grep -q "50" "$WORK/bad.log" || fail "the pathfinder logged no reason for refusing (50, 50)"
 trace_start "$WORK/kept.csv"
 sleep 0.5
@@ -27,7 +27,7 @@ expect_state bad pathfinder ACTIVE
 trace_start "$WORK/stale.csv"
 sleep 0.5
 trace_stop
-awk -F, '$1 == "DIDDY_ENGINE_POWER" { last = $3 "," $4 } END { exit !(last == "0,0") }' "$WORK/stale.csv" ||
+awk -F, '$1 == "DIDDY_ENGINE_POWER" { last = $11 "," $12 } END { exit !(last == "0,0") }' "$WORK/stale.csv" ||
   fail "the engines were not stopped with stale sensors"
 echo "ok - stale sensors stop the engines"
 ctl start magnetometer >/dev/null

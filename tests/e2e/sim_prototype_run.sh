@@ -33,8 +33,8 @@ truth() {
   grep '^DIDDY_GROUND_TRUTH' "$1" | sort -t, -k2,2n -u |
     awk -F, '!start && ($5 != 90 || $6 != 0) { start = $2 } start { print $2 - start "," $3 "," $4 "," $5 "," $6 }'
 }
-first_move=$(awk -F, '$1 == "DIDDY_PHYSICAL_STATE" && $7 != 0 { print $7; exit }' "$WORK/first.csv")
-[ "$first_move" = 3 ] || fail "the first movement state was $first_move, expected ROTATE_LEFT (3)"
+first_move=$(awk -F, '$1 == "DIDDY_PHYSICAL_STATE" && $7 != "STOPPED" { print $7; exit }' "$WORK/first.csv")
+[ "$first_move" = ROTATE_LEFT ] || fail "the first movement state was $first_move, expected ROTATE_LEFT"
 bearing_later=$(truth "$WORK/first.csv" | awk -F, 'NR == 100 { print $4 }')
 python3 -c "import sys; sys.exit(0 if $bearing_later < 90.0 else 1)" || fail "the true bearing went from 90 to $bearing_later: not left"
 echo "ok - the robot turns left first (ROTATE_LEFT, and the true bearing 90 -> $bearing_later after 1 s)"

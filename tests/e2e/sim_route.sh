@@ -27,7 +27,7 @@ start_host cancel --config "$WORK/fast.toml"
 trace_start "$WORK/cancel.csv"
 ctl goto 8.0 8.0 >/dev/null
 sleep 2
-expect_output "cancel" "sent cancel" ctl cancel
+expect_output "cancel" "CANCEL accepted" ctl cancel
 sleep 1
 trace_stop
 python3 - "$WORK/cancel.csv" <<'PY' || fail "cancel did not stop the robot"
@@ -37,7 +37,7 @@ states = [r for r in rows if r["channel"] == "DIDDY_PHYSICAL_STATE"]
 truth = [r for r in rows if r["channel"] == "DIDDY_GROUND_TRUTH"]
 assert any(int(s["has_destination"]) for s in states), "it never took the destination"
 last = states[-1]
-assert int(last["has_destination"]) == 0 and int(last["movement_state"]) == 0, last
+assert int(last["has_destination"]) == 0 and last["movement_state"] == "STOPPED", last
 assert float(truth[-1]["velocity"]) == 0.0, truth[-1]
 assert abs(float(truth[-1]["x"]) - 8.0) > 1.0 or abs(float(truth[-1]["y"]) - 8.0) > 1.0, truth[-1]
 PY

@@ -21,7 +21,9 @@ expect_output "install on the named host" 'installed and started command_log' \
   ctl --host right install "$DIDDY_COMPONENTS/command_log.so"
 expect_state right command_log ACTIVE
 
-start_host left --load "$DIDDY_TEST_COMPONENTS/echo_v1.so" || true  # a second host named left
-sleep 1.5  # a heartbeat
-grep -q "another host named left" "$WORK/left.log" || fail "two hosts named left went unnoticed"
-echo "ok - a second host of the same name is reported"
+# A second host named left would get every request to left too: it refuses to start.
+expect_refusal "a second host of the same name refuses to start, with the fix" 1 \
+  "another host named left \(pid [0-9]+\) is on .* already: stop it, or give this one its own name with --name" \
+  "$DIDDY_BIN/diddy-host" --name left --load "$DIDDY_TEST_COMPONENTS/echo_v2.so"
+expect_state left echo ACTIVE
+expect_output "the first host named left still answers alone" '^stopped echo$' ctl --host left stop echo

@@ -51,7 +51,7 @@ import csv, sys
 def estimates(path):
     return {int(r["utime"]): r for r in csv.DictReader(open(path)) if r["channel"] == "DIDDY_PHYSICAL_STATE"}
 recorded, replayed = estimates(sys.argv[1]), estimates(sys.argv[2])
-moving = {t for t, e in recorded.items() if e["movement_state"] != "0"}
+moving = {t for t, e in recorded.items() if e["movement_state"] != "STOPPED"}
 both = recorded.keys() & replayed.keys()
 assert moving and len(moving & both) >= 0.95 * len(moving), f"{len(moving & both)} of {len(moving)} moving estimates replayed"
 # Bit for bit as long as every measurement made it into the log and through the replay; a

@@ -4,8 +4,11 @@ add_executable(unit_tests
   bus_probe.cpp
   test_lifecycle.cpp
   test_load_spec.cpp
+  test_bearing.cpp
   test_config.cpp
   test_executor.cpp
+  test_time_follower.cpp
+  test_sim_time.cpp
   test_component_library.cpp
   test_component_host.cpp
   test_host_service.cpp

@@ -17,7 +17,7 @@ ScratchDirectory::~ScratchDirectory() {
     std::filesystem::remove_all(path_, ignored);
 }
 
-EchoProbe::EchoProbe(host::Bus& bus) : bus_(bus) {
+EchoProbe::EchoProbe(runtime::Bus& bus) : bus_(bus) {
     subscription_ = bus_.subscribe("TEST_PONG", [this](const std::string&, const void* data, std::size_t size) {
         diddy::engine_power_t pong;
         if (pong.decode(data, 0, static_cast<int>(size)) < 0) return;

@@ -33,7 +33,7 @@ private:
 
 class EchoProbe {
 public:
-    explicit EchoProbe(host::Bus& bus);
+    explicit EchoProbe(runtime::Bus& bus);
     ~EchoProbe();
     // Sends a ping with this x and returns the pong, or nullopt after timeout.
     std::optional<diddy::engine_power_t> ping(double x = 0.0,
@@ -43,8 +43,8 @@ public:
     void send_raw(const std::string& channel, const std::string& bytes);
 
 private:
-    host::Bus& bus_;
-    host::Bus::SubscriptionId subscription_;
+    runtime::Bus& bus_;
+    runtime::Bus::SubscriptionId subscription_;
     std::mutex mutex_;
     std::condition_variable arrived_;
     std::deque<diddy::engine_power_t> pongs_;

@@ -11,6 +11,9 @@
 #include <mutex>
 
 using namespace diddy::host;
+using diddy::Result;
+using diddy::runtime::Bus;
+using diddy::runtime::WallClock;
 using diddy::test::EchoProbe;
 using diddy::test::ScratchDirectory;
 using diddy::test::test_component;
@@ -34,10 +37,11 @@ struct HostFixture {
         settings.host_name = "test-host";
         settings.private_directory = scratch.path() / "private";
         settings.instance.hook_timeout = std::chrono::milliseconds(2000);
+        settings.directories = ComponentDirectories({TEST_COMPONENT_DIR, scratch.path()});
         settings.config_for = [this](const std::string& name) {
             return diddy::Config(name, toml::parse(config_text[name]));
         };
-        host = std::make_unique<ComponentHost>(bus, clock, settings, [this](const std::string& name, const std::string& why) {
+        host = std::make_unique<ComponentHost>(bus, clock, nullptr, settings, [this](const std::string& name, const std::string& why) {
             std::lock_guard lock(mutex);
             failures.emplace_back(name, why);
             reported.notify_all();
@@ -65,7 +69,7 @@ struct HostFixture {
 }  // namespace
 
 TEST_CASE_METHOD(HostFixture, "an installed component is ACTIVE and answers on the bus") {
-    Reply reply = host->install("", test_component("echo_v1"));
+    Result reply = host->install("", test_component("echo_v1"));
     INFO(reply.message);
     REQUIRE(reply.ok);
     CHECK(state("echo") == State::Active);
@@ -81,7 +85,7 @@ TEST_CASE_METHOD(HostFixture, "illegal requests are refused and change nothing")
     REQUIRE(host->install("", test_component("echo_v1")).ok);
     const auto before = status("echo").value();
 
-    Reply start_again = host->start("echo");
+    Result start_again = host->start("echo");
     CHECK_FALSE(start_again.ok);
     CHECK_THAT(start_again.message, Catch::Contains("echo is ACTIVE already"));
     CHECK(state("echo") == State::Active);
@@ -89,12 +93,12 @@ TEST_CASE_METHOD(HostFixture, "illegal requests are refused and change nothing")
 
     REQUIRE(host->stop("echo").ok);
     CHECK(state("echo") == State::Resolved);
-    Reply stop_again = host->stop("echo");
+    Result stop_again = host->stop("echo");
     CHECK_FALSE(stop_again.ok);
     CHECK_THAT(stop_again.message, Catch::Contains("RESOLVED and not running"));
     CHECK(state("echo") == State::Resolved);
 
-    Reply unknown = host->start("nobody");
+    Result unknown = host->start("nobody");
     CHECK_FALSE(unknown.ok);
     CHECK_THAT(unknown.message, Catch::Contains("no component named 'nobody'") && Catch::Contains("it has: echo"));
 }
@@ -113,7 +117,7 @@ TEST_CASE_METHOD(HostFixture, "a stopped component hears nothing: started again 
 
 TEST_CASE_METHOD(HostFixture, "two components may not share a name: one library runs as two instances") {
     REQUIRE(host->install("", test_component("echo_v1")).ok);
-    Reply duplicate = host->install("", test_component("echo_v2"));
+    Result duplicate = host->install("", test_component("echo_v2"));
     CHECK_FALSE(duplicate.ok);
     CHECK_THAT(duplicate.message, Catch::Contains("a component named 'echo' is already installed") &&
                                       Catch::Contains("give this instance its own name"));
@@ -132,7 +136,7 @@ TEST_CASE_METHOD(HostFixture, "two components may not share a name: one library 
 TEST_CASE_METHOD(HostFixture, "each instance reads its own config section") {
     config_text["strict"] = "greeting = 42";  // echo reads greeting as a string in its constructor
     REQUIRE(host->install("", test_component("echo_v1")).ok);
-    Reply reply = host->install("strict", test_component("echo_v1"));
+    Result reply = host->install("strict", test_component("echo_v1"));
     CHECK_FALSE(reply.ok);
     CHECK_THAT(reply.message, Catch::Contains("[strict] greeting: expected a string, found integer"));
     CHECK(state("strict") == State::Failed);
@@ -147,7 +151,7 @@ TEST_CASE_METHOD(HostFixture, "each instance reads its own config section") {
 
 TEST_CASE_METHOD(HostFixture, "a component whose start throws is FAILED with the message: the others keep running") {
     REQUIRE(host->install("", test_component("echo_v1")).ok);
-    Reply reply = host->install("", test_component("throws_in_start"));
+    Result reply = host->install("", test_component("throws_in_start"));
     CHECK_FALSE(reply.ok);
     CHECK_THAT(reply.message, Catch::Contains("the motors are on fire"));
     CHECK(state("throws_in_start") == State::Failed);
@@ -178,7 +182,7 @@ TEST_CASE_METHOD(HostFixture, "bad libraries are refused and nothing is installe
     REQUIRE(host->install("", test_component("echo_v1")).ok);
     for (const fs::path& bad : {fs::path("/no/such.so"), fs::path(LIBM_PATH), test_component("wrong_abi"),
                                 test_component("not_a_component")}) {
-        Reply reply = host->install("", bad);
+        Result reply = host->install("", bad);
         INFO(bad);
         CHECK_FALSE(reply.ok);
         CHECK_THAT(reply.message, Catch::Contains("cannot load " + bad.string()));
@@ -198,7 +202,7 @@ TEST_CASE_METHOD(HostFixture, "reload swaps in the rebuilt library with its stat
     CHECK(before->left == 1);
 
     fs::copy_file(test_component("echo_v2"), built, fs::copy_options::overwrite_existing);
-    Reply reply = host->reload("echo");
+    Result reply = host->reload("echo");
     INFO(reply.message);
     REQUIRE(reply.ok);
     CHECK_THAT(reply.message, Catch::Contains("old library unmapped") && Catch::Contains("state handed over"));
@@ -213,10 +217,11 @@ TEST_CASE_METHOD(HostFixture, "reload swaps in the rebuilt library with its stat
 
 TEST_CASE_METHOD(HostFixture, "a reload that cannot unmap the old code says so in the reply and the status") {
     REQUIRE(host->install("", test_component("echo_pinned")).ok);
-    Reply reply = host->reload("echo");
+    Result reply = host->reload("echo");
     REQUIRE(reply.ok);
     CHECK_THAT(reply.message, Catch::Contains("WARNING") && Catch::Contains("still mapped"));
-    CHECK_THAT(status("echo")->error, Catch::Contains("still mapped"));
+    CHECK_THAT(status("echo")->warning, Catch::Contains("still mapped"));
+    CHECK(status("echo")->error.empty());  // it runs: a warning, not a failure
 }
 
 TEST_CASE_METHOD(HostFixture, "a RESOLVED component stays RESOLVED through a reload") {
@@ -228,7 +233,7 @@ TEST_CASE_METHOD(HostFixture, "a RESOLVED component stays RESOLVED through a rel
 
 TEST_CASE_METHOD(HostFixture, "uninstall stops the component then unloads and forgets it") {
     REQUIRE(host->install("", test_component("echo_v1")).ok);
-    Reply reply = host->uninstall("echo");
+    Result reply = host->uninstall("echo");
     REQUIRE(reply.ok);
     CHECK_THAT(reply.message, Catch::Contains("library unmapped"));
     CHECK(host->status().empty());
@@ -291,21 +296,65 @@ TEST_CASE_METHOD(HostFixture, "a handler that never returns in time leaves its c
     ComponentHostSettings settings;
     settings.private_directory = scratch.path() / "private";
     settings.instance.hook_timeout = std::chrono::milliseconds(200);
-    settings.config_for = [](const std::string& name) { return diddy::Config(name, toml::parse("sleep_ms = 1500")); };
-    host = std::make_unique<ComponentHost>(bus, clock, settings, [](const std::string&, const std::string&) {});
+    settings.directories = ComponentDirectories({TEST_COMPONENT_DIR});
+    settings.config_for = [](const std::string& name) {
+        return diddy::Config(name, toml::parse(name == "slow" ? "sleep_ms = 1500" : ""));
+    };
+    host = std::make_unique<ComponentHost>(bus, clock, nullptr, settings, [](const std::string&, const std::string&) {});
 
     REQUIRE(host->install("", test_component("slow")).ok);
     REQUIRE(host->install("", test_component("echo_v1")).ok);
     send_slow_request(bus);
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    Reply stopped = host->stop("slow");
+    Result stopped = host->stop("slow");
     CHECK_FALSE(stopped.ok);
     CHECK_THAT(stopped.message, Catch::Contains("still running") && Catch::Contains("stays loaded"));
     CHECK(state("slow") == State::Failed);
-    Reply reload = host->reload("slow");
+    Result reload = host->reload("slow");
     CHECK_FALSE(reload.ok);
     CHECK_THAT(reload.message, Catch::Contains("wedged"));
     EchoProbe probe(bus);
     CHECK(probe.ping());
     std::this_thread::sleep_for(std::chrono::milliseconds(1600));  // let the sleeping handler end before the test does
+}
+
+TEST_CASE_METHOD(HostFixture, "a library outside the component directories is never opened") {
+    // Any process on the bus can ask for an install, and a library's constructors run at dlopen.
+    const fs::path outside = fs::temp_directory_path() / ("diddy-outside-" + std::to_string(getpid()) + ".so");
+    fs::copy_file(test_component("echo_v1"), outside, fs::copy_options::overwrite_existing);
+    for (const fs::path& hostile : {outside, fs::path("/etc/passwd"), fs::path("/dev/zero"), fs::path(LIBM_PATH),
+                                    scratch.path() / ".." / outside.filename()}) {
+        INFO(hostile);
+        Result refused = host->install("", hostile);
+        CHECK_FALSE(refused.ok);
+        CHECK_THAT(refused.message, Catch::Contains("not in a component directory of this host") &&
+                                        Catch::Contains("component_dirs") && Catch::Contains(TEST_COMPONENT_DIR));
+    }
+    // A symlink in a component directory to a file outside is judged by where it leads.
+    fs::create_symlink(outside, scratch.path() / "link.so");
+    CHECK_THAT(host->install("", scratch.path() / "link.so").message, Catch::Contains("not in a component directory"));
+    CHECK(host->status().empty());
+    fs::remove(outside);
+}
+
+TEST_CASE_METHOD(HostFixture, "a config key the component never reads makes it FAILED, naming the key and the known ones") {
+    config_text["typo"] = "greetng = 'hi'";
+    Result reply = host->install("typo", test_component("echo_v1"));
+    CHECK_FALSE(reply.ok);
+    CHECK_THAT(reply.message, Catch::Contains("unknown key 'greetng' (did you mean greeting?)"));
+    CHECK(state("typo") == State::Failed);
+    CHECK_THAT(status("typo")->error, Catch::Contains("the keys it reads: greeting, throw_on_x, tick_ms"));
+    config_text["typo"] = "greeting = 'hi'";  // fixed, then started: loaded and read anew
+    REQUIRE(host->start("typo").ok);
+}
+
+TEST_CASE_METHOD(HostFixture, "a reported problem, a FAILED reason and a warning are separate fields") {
+    REQUIRE(host->install("", test_component("echo_v1")).ok);
+    host->note_problem("echo", "sensor silent");
+    CHECK(status("echo")->problem == "sensor silent");
+    CHECK(status("echo")->error.empty());
+    host->fail("echo", "a handler threw: boom");
+    CHECK(status("echo")->error == "a handler threw: boom");
+    CHECK(status("echo")->problem.empty());  // it no longer runs: no live problem
+    CHECK(status("echo")->warning.empty());
 }

@@ -51,5 +51,41 @@ TEST_CASE("a broken config file is an error naming the file and the line") {
     CHECK_THROWS_WITH(diddy::host::read_host_config(file), Catch::Contains("broken.toml (line 2"));
     CHECK_THROWS_WITH(diddy::host::read_host_config(scratch.path() / "absent.toml"), Catch::Contains("does not exist"));
     std::ofstream(file) << "[host]\nnmae = 'bars'\n";
-    CHECK_THROWS_WITH(diddy::host::read_host_config(file), Catch::Contains("unknown key 'nmae' in [host]"));
+    CHECK_THROWS_WITH(diddy::host::read_host_config(file),
+                      Catch::Contains("[host]: unknown key 'nmae' (did you mean name?)"));
+}
+
+TEST_CASE("Config checks ranges and names the key, the value and what is allowed") {
+    Config config("simulator", toml::parse("rate = -1\nstep_ms = 0\nmargin = 200.0\nnoise = nan\nok = 5"));
+    CHECK_THROWS_WITH(config.get<double>("rate", 1.0, diddy::at_least(0.0)),
+                      Catch::Contains("[simulator] rate = -1: must be at least 0"));
+    CHECK_THROWS_WITH(config.get<int64_t>("step_ms", 10, diddy::at_least(1)),
+                      Catch::Contains("[simulator] step_ms = 0: must be at least 1"));
+    CHECK_THROWS_WITH(config.get<double>("margin", 5.0, diddy::Range{0.0, 180.0, false, false}),
+                      Catch::Contains("margin = 200: must be above 0 and below 180"));
+    CHECK_THROWS_WITH(config.get<double>("noise", 0.0), Catch::Contains("noise = nan: must be a finite number"));
+    CHECK(config.get<double>("ok", 0.0, diddy::between(0.0, 10.0)) == 5.0);
+    CHECK(config.get<double>("absent", 42.0, diddy::between(0.0, 10.0)) == 42.0);  // the default is the author's
+}
+
+TEST_CASE("Config offers a choice of strings and lists them when the value is none of them") {
+    Config config("pathfinder", toml::parse("source = 'bus'"));
+    CHECK_THROWS_WITH(config.get_choice("source", "whiteboard", {"whiteboard", "direct"}),
+                      Catch::Contains("source = \"bus\": expected one of \"whiteboard\", \"direct\""));
+    CHECK(Config("p", toml::parse("")).get_choice("source", "whiteboard", {"whiteboard", "direct"}) == "whiteboard");
+}
+
+TEST_CASE("Config knows the keys it was asked for and names the others with the nearest known one") {
+    Config config("pathfinder", toml::parse("destinaton_margin_m = 0.2\nstart_x = 1.0\nwhatever = 3"));
+    config.get<double>("destination_margin_m", 0.1);
+    config.get<double>("start_x", 1.0);
+    config.get<double>("start_y", 1.0);
+    CHECK(config.unknown_keys() == std::vector<std::string>{"destinaton_margin_m", "whatever"});
+    const std::string problem = config.unknown_keys_problem();
+    CHECK_THAT(problem, Catch::Contains("config [pathfinder]: unknown keys 'destinaton_margin_m' "
+                                        "(did you mean destination_margin_m?), 'whatever'"));
+    CHECK_THAT(problem, Catch::Contains("the keys it reads: destination_margin_m, start_x, start_y"));
+    Config clean("robot", toml::parse("power_percent = 50"));
+    clean.get<double>("power_percent", 100.0);
+    CHECK(clean.unknown_keys_problem().empty());
 }

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <future>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -145,4 +146,53 @@ TEST_CASE("a dropped task is reported to the drop handler") {
     executor.post([] {});
     CHECK(reported == 1);
     release.set_value();
+}
+
+TEST_CASE("a simulated timer follows the clock it is given: every 25 steps of 10 ms for 250 ms") {
+    Executor executor;
+    executor.start();
+    std::mutex mutex;
+    std::vector<int64_t> fired;
+    std::atomic<int64_t> now{1'000'000};
+    executor.every_simulated(250ms, now, [&] {
+        std::lock_guard lock(mutex);
+        fired.push_back(now);
+    });
+    CHECK(executor.next_simulated_due() == 1'250'000);
+    for (int step = 1; step <= 100; ++step) {
+        now = 1'000'000 + step * 10'000;
+        executor.advance_to(now);
+        // Each advance runs before the next: wait for it as the bus would pace a lockstep run.
+        std::promise<void> done;
+        executor.post([&] { done.set_value(); });
+        done.get_future().wait();
+    }
+    REQUIRE(executor.stop());
+    CHECK(fired == std::vector<int64_t>{1'250'000, 1'500'000, 1'750'000, 2'000'000});
+}
+
+TEST_CASE("a simulated timer waits while the clock stands still, skips what a jump missed, and follows it back") {
+    Executor executor;
+    executor.start();
+    std::atomic<int> ticks{0};
+    executor.every_simulated(100ms, 0, [&] { ++ticks; });  // no time yet: counts from the first advance
+    CHECK(executor.next_simulated_due() == INT64_MIN);   // so the clock must tell it
+    auto advance = [&](int64_t utime) {
+        executor.advance_to(utime);
+        std::promise<void> done;
+        executor.post([&] { done.set_value(); });
+        done.get_future().wait();
+    };
+    advance(5'000'000);
+    for (int i = 0; i < 10; ++i) advance(5'000'000);  // a paused simulation
+    CHECK(ticks == 0);
+    advance(5'100'000);
+    CHECK(ticks == 1);
+    advance(9'000'000);  // a jump of 39 periods: one tick, not 39
+    CHECK(ticks == 2);
+    CHECK(executor.next_simulated_due() == 9'100'000);
+    advance(1'000'000);  // a restarted simulator: the timer counts from there
+    advance(1'100'000);
+    CHECK(ticks == 3);
+    REQUIRE(executor.stop());
 }

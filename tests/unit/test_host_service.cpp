@@ -1,6 +1,8 @@
 #include "bus_probe.hpp"
 #include "host_service.hpp"
 
+#include <diddy/channels.hpp>
+
 #include <diddy/command_t.hpp>
 #include <diddy/host_reply_t.hpp>
 #include <diddy/host_request_t.hpp>
@@ -12,7 +14,9 @@
 #include <mutex>
 
 using namespace diddy::host;
+using diddy::runtime::Bus;
 using diddy::test::EchoProbe;
+namespace channel = diddy::channel;
 using diddy::test::ScratchDirectory;
 using diddy::test::test_component;
 
@@ -34,6 +38,7 @@ struct ServiceFixture {
         settings.name = "svc";
         settings.heartbeat = std::chrono::milliseconds(100);
         settings.components.private_directory = scratch.path();
+        settings.components.directories = ComponentDirectories({TEST_COMPONENT_DIR});
         service = std::make_unique<HostService>(bus, settings);
         bus.subscribe(channel::host_reply, [this](const std::string&, const void* data, std::size_t size) {
             diddy::host_reply_t reply;
@@ -43,7 +48,7 @@ struct ServiceFixture {
             changed.notify_all();
         });
         bus.subscribe(channel::host_status, [this](const std::string&, const void* data, std::size_t size) {
-            diddy::host_status_t status;
+            diddy::host_status_t status{};
             if (status.decode(data, 0, static_cast<int>(size)) < 0) return;
             std::lock_guard lock(mutex);
             statuses.push_back(status);
@@ -126,7 +131,10 @@ TEST_CASE_METHOD(ServiceFixture, "malformed and truncated packets are dropped: t
     auto reply = request("list");
     REQUIRE(reply);
     CHECK(reply->ok);
-    CHECK(service->malformed_requests() == 3);
+    const auto refused = bus.refusals().snapshot();
+    REQUIRE(refused.size() == 1);
+    CHECK(refused.front().channel == channel::host_request);
+    CHECK(refused.front().malformed == 3);
     auto pong = probe.ping();
     REQUIRE(pong);
     CHECK(pong->right == 1);  // the bad ping was not counted as one
@@ -152,7 +160,7 @@ TEST_CASE_METHOD(ServiceFixture, "a problem a component reports shows in its sta
     auto status_shows = [&](const std::string& error) {
         std::unique_lock lock(mutex);
         return changed.wait_for(lock, std::chrono::seconds(1),
-                                [&] { return statuses.back().components.at(0).error == error; });
+                                [&] { return statuses.back().components.at(0).problem == error; });
     };
     REQUIRE(probe.ping(0.0, std::chrono::milliseconds(2000), diddy::command_t::CANCEL));
     CHECK(status_shows("asked to worry"));

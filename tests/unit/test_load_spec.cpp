@@ -1,4 +1,4 @@
-#include "component_host.hpp"
+#include "instance_name.hpp"
 #include "load_spec.hpp"
 
 #include <catch2/catch.hpp>
@@ -24,4 +24,14 @@ TEST_CASE("instance names are plain words and not the host's own section") {
     CHECK(diddy::host::invalid_instance_name(""));
     CHECK(diddy::host::invalid_instance_name("two words"));
     CHECK(diddy::host::invalid_instance_name("host"));
+}
+
+TEST_CASE("instance names are short and never a path of their own") {
+    CHECK_FALSE(diddy::host::invalid_instance_name(std::string(64, 'a')));
+    CHECK_THAT(*diddy::host::invalid_instance_name(std::string(10000, 'a')), Catch::Contains("at most 64 characters"));
+    CHECK_THAT(*diddy::host::invalid_instance_name("."), Catch::Contains("begin with a letter or a digit"));
+    CHECK(diddy::host::invalid_instance_name(".."));
+    CHECK(diddy::host::invalid_instance_name(".hidden"));
+    CHECK(diddy::host::invalid_instance_name("-x"));
+    CHECK(diddy::host::invalid_instance_name("../x"));
 }

@@ -19,6 +19,8 @@
 #include <mutex>
 
 using namespace diddy::host;
+using diddy::runtime::Bus;
+using diddy::runtime::WallClock;
 namespace channel = diddy::channel;
 
 namespace {
@@ -42,8 +44,9 @@ struct LoopFixture {
     explicit LoopFixture(const char* output_channel) {
         ComponentHostSettings settings;
         settings.private_directory = scratch.path();
+        settings.directories = ComponentDirectories({COMPONENT_DIR});
         settings.config_for = [this](const std::string& name) { return diddy::Config(name, toml::parse(config_text)); };
-        host = std::make_unique<ComponentHost>(bus, clock, settings, [](const std::string&, const std::string&) {});
+        host = std::make_unique<ComponentHost>(bus, clock, nullptr, settings, [](const std::string&, const std::string&) {});
         bus.subscribe(output_channel, [this](const std::string&, const void* data, std::size_t size) {
             Message message;
             if (message.decode(data, 0, static_cast<int>(size)) < 0) return;
@@ -108,6 +111,39 @@ TEST_CASE("the magnetometer gives the compass bearing with its offsets and numbe
     REQUIRE(loop.host->reload("magnetometer").ok);
     auto after_reload = loop.answer_to(channel::raw_magnetometer, field(400, 14.5, -2.0));
     CHECK(after_reload.seq == 4);  // the numbering goes on across a reload
+    CHECK(after_reload.session == east.session);  // in the same session
+    CHECK(east.session > 0);
+    CHECK_FALSE(east.sim_time);  // this host's clock is the wall clock
+}
+
+TEST_CASE("a raw sample stamped far ahead of the clock is refused and counted, and the next real one is taken") {
+    LoopFixture<diddy::measurement_t> loop(channel::measurement);
+    REQUIRE(loop.host->install("", component("magnetometer")).ok);
+    const int64_t now = diddy::runtime::wall_utime();
+    loop.bus.publish(channel::raw_magnetometer, field(now + 60'000'000, 1.0, 13.5));  // a minute ahead
+    loop.bus.publish(channel::raw_magnetometer, field(INT64_MAX, 1.0, 13.5));
+    auto real = loop.answer_to(channel::raw_magnetometer, field(now, 1.0, 13.5));
+    CHECK(real.utime == now);
+    CHECK(real.seq == 1);  // the refused ones were never numbered
+    const auto refused = loop.host->status().front().refused;
+    REQUIRE(refused.size() == 1);
+    CHECK(refused.front().channel == channel::raw_magnetometer);
+    CHECK(refused.front().implausible == 2);
+    CHECK_THAT(refused.front().last, Catch::Contains("ahead of the clock (max_ahead_ms = 1000)"));
+}
+
+TEST_CASE("two instances of one sensor component number in sessions of their own") {
+    LoopFixture<diddy::measurement_t> loop(channel::measurement);
+    loop.config_text = "sensor = 'compass'";
+    REQUIRE(loop.host->install("mag_a", component("magnetometer")).ok);
+    auto first = loop.answer_to(channel::raw_magnetometer, field(100, 1.0, 13.5));
+    auto second = loop.answer_to(channel::raw_magnetometer, field(100, 1.0, 13.5));  // not yet the other
+    REQUIRE(loop.host->uninstall("mag_a").ok);
+    REQUIRE(loop.host->install("mag_b", component("magnetometer")).ok);
+    auto other = loop.answer_to(channel::raw_magnetometer, field(200, 1.0, 13.5));
+    CHECK(first.session == second.session);
+    CHECK(other.session != first.session);  // a new run of the component: its numbers are its own
+    CHECK(other.seq == 1);
 }
 
 TEST_CASE("the accelerometer gives x y z and breaking with its offsets") {

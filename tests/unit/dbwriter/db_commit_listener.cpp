@@ -31,12 +31,12 @@ int main(int argc, char** argv) {
         std::cerr << "db-commit-listener: cannot write " << output_path << "\n";
         return 1;
     }
-    const sigset_t signals = diddy::host::block_termination_signals();
+    const sigset_t signals = diddy::runtime::block_termination_signals();
 
-    std::unique_ptr<host::Bus> bus;
+    std::unique_ptr<runtime::Bus> bus;
     try {
-        bus = std::make_unique<host::Bus>(lcm_url);
-    } catch (const host::BusError& error) {
+        bus = std::make_unique<runtime::Bus>(lcm_url);
+    } catch (const runtime::BusError& error) {
         std::cerr << "db-commit-listener: " << error.what() << "\n";
         return 1;
     }
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
         std::fflush(out);
     });
     bus->start();
-    diddy::host::wait_for_termination(signals);
+    diddy::runtime::wait_for_termination(signals);
     bus->stop();
     if (out != stdout) std::fclose(out);
     return 0;

@@ -37,10 +37,10 @@ int main(int argc, char** argv) {
     app.add_option("--lcm-url", lcm_url, "LCM URL (default: $LCM_DEFAULT_URL)");
     CLI11_PARSE(app, argc, argv);
 
-    std::unique_ptr<host::Bus> bus;
+    std::unique_ptr<runtime::Bus> bus;
     try {
-        bus = std::make_unique<host::Bus>(lcm_url);
-    } catch (const host::BusError& error) {
+        bus = std::make_unique<runtime::Bus>(lcm_url);
+    } catch (const runtime::BusError& error) {
         std::cerr << "measurement-feeder: " << error.what() << "\n";
         return 1;
     }

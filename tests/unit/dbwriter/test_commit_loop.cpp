@@ -21,11 +21,15 @@ struct Fixture {
     WhiteboardWriter writer{file, Synchronous::normal};
     IngestQueue queue;
     std::vector<diddy::db_commit_t> announced;
+    diddy::Refusals refusals;
+    int64_t wall_now = kStart + 1000;  // the writer's wall clock, by hand
 
-    void run(CommitLoopSettings settings = {}) {
-        CommitLoop loop(writer, queue, settings, [&](const diddy::db_commit_t& commit) { announced.push_back(commit); });
-        loop.run();
+    CommitLoop make_loop(IngestQueue& from, CommitLoopSettings settings = {}) {
+        return CommitLoop(
+            writer, from, settings, [&](const diddy::db_commit_t& commit) { announced.push_back(commit); }, refusals,
+            [&] { return wall_now; });
     }
+    void run(CommitLoopSettings settings = {}) { make_loop(queue, settings).run(); }
     int64_t count(const std::string& sql) { return query_int(writer.handle(), sql); }
 };
 
@@ -92,9 +96,9 @@ TEST_CASE("a restarted writer continues sensor_loss and the ids") {
     IngestQueue again;
     for (int64_t seq = 9; seq <= 10; ++seq) again.push(make_measurement("mag", seq, kStart + seq));  // 6..8 lost meanwhile
     again.close();
-    std::vector<diddy::db_commit_t> announced;
-    CommitLoop loop(fixture.writer, again, {}, [&](const diddy::db_commit_t& commit) { announced.push_back(commit); });
-    loop.run();
+    fixture.announced.clear();
+    fixture.make_loop(again).run();
+    const auto& announced = fixture.announced;
     REQUIRE(announced.size() == 1);
     CHECK(announced.back().last_measurement_id == 7);
     CHECK(announced.back().lost_total == 3);
@@ -141,10 +145,13 @@ TEST_CASE("the loop checkpoints the WAL itself when the queue is empty and no co
     Fixture fixture;
     std::vector<int> wal_pages_at_announce;
     std::atomic<int64_t> committed{0};
-    CommitLoop loop(fixture.writer, fixture.queue, CommitLoopSettings{}, [&](const diddy::db_commit_t& commit) {
-        wal_pages_at_announce.push_back(fixture.writer.wal_pages());
-        committed = commit.last_measurement_id;
-    });
+    CommitLoop loop(
+        fixture.writer, fixture.queue, CommitLoopSettings{},
+        [&](const diddy::db_commit_t& commit) {
+            wal_pages_at_announce.push_back(fixture.writer.wal_pages());
+            committed = commit.last_measurement_id;
+        },
+        fixture.refusals, [] { return kStart; });
     std::thread writer_thread([&] { loop.run(); });
     // A sensor's pace: 50 at a time, each lot committed (and the checkpoint, if due, under
     // way) before the next arrives.
@@ -166,4 +173,81 @@ TEST_CASE("the loop checkpoints the WAL itself when the queue is empty and no co
     }
     CHECK(restarted);
     CHECK(query_int(fixture.writer.handle(), "SELECT COUNT(*) FROM measurement") == 40000);
+}
+
+TEST_CASE("every commit names its whiteboard: the id stored in the file, and the file") {
+    Fixture fixture;
+    fixture.queue.push(make_measurement("mag", 1, kStart));
+    fixture.queue.close();
+    fixture.run();
+    REQUIRE(fixture.announced.size() == 1);
+    CHECK(fixture.announced.back().whiteboard_id.size() == 16);
+    CHECK(fixture.announced.back().whiteboard_id ==
+          query_text(fixture.writer.handle(), "SELECT value FROM whiteboard WHERE key = 'id'"));
+    CHECK(fixture.announced.back().database == fixture.file.string());
+}
+
+TEST_CASE("retention by age counts from the wall clock for wall-clock measurements") {
+    Fixture fixture;
+    CommitLoopSettings settings;
+    settings.keep_seconds = 10;
+    fixture.wall_now = kStart + 100 * 1'000'000;  // 100 s after the first measurement
+    for (int64_t seq = 1; seq <= 100; ++seq) {
+        fixture.queue.push(make_measurement("mag", seq, kStart + seq * 1'000'000));  // one a second
+    }
+    fixture.queue.close();
+    fixture.run(settings);
+    // Kept: the last 10 s (91..100), and the newest row always.
+    CHECK(fixture.count("SELECT MIN(seq) FROM measurement") == 90);
+    CHECK(fixture.count("SELECT MAX(seq) FROM measurement") == 100);
+}
+
+TEST_CASE("one measurement stamped far in the future cannot make retention delete the real ones") {
+    Fixture fixture;
+    CommitLoopSettings settings;
+    settings.keep_seconds = 60;
+    for (int64_t seq = 1; seq <= 50; ++seq) {
+        auto measurement = make_measurement("mag", seq, 1'000'000 + seq * 10'000);  // sim time, 10 ms apart
+        measurement.sim_time = true;
+        fixture.queue.push(measurement);
+        if (seq == 25) {
+            auto forged = make_measurement("stranger", 1, INT64_MAX - 1);
+            forged.sim_time = true;
+            fixture.queue.push(forged);
+        }
+    }
+    fixture.queue.close();
+    fixture.run(settings);
+    CHECK(fixture.count("SELECT COUNT(*) FROM measurement WHERE sensor_id = (SELECT id FROM sensor WHERE name = 'mag')") ==
+          50);
+    const auto refused = fixture.refusals.snapshot();
+    REQUIRE(refused.size() == 1);
+    CHECK(refused.front().implausible == 1);
+    CHECK_THAT(refused.front().last, Catch::Contains("ahead of"));
+}
+
+TEST_CASE("sim-time timestamps read as sim time, not as 1970") {
+    Fixture fixture;
+    auto measurement = make_measurement("mag", 1, 48'790'000);
+    measurement.sim_time = true;
+    fixture.queue.push(measurement);
+    fixture.queue.close();
+    fixture.run();
+    CHECK(query_text(fixture.writer.handle(), "SELECT timestamp FROM measurement") == "sim 0000:00:48.790");
+    CHECK(fixture.count("SELECT sim_time FROM measurement") == 1);
+}
+
+TEST_CASE("two runs with the same sensor names on one bus are no loss") {
+    Fixture fixture;
+    for (int64_t i = 1; i <= 100; ++i) {
+        auto live = make_measurement("magnetometer", 40'000 + i, kStart + i);
+        live.session = 1;
+        auto replayed = make_measurement("magnetometer", i, kStart + i);
+        replayed.session = 2;
+        fixture.queue.push(live);
+        fixture.queue.push(replayed);
+    }
+    fixture.queue.close();
+    fixture.run();
+    CHECK(fixture.announced.back().lost_total == 0);
 }

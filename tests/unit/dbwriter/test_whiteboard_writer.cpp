@@ -89,8 +89,8 @@ TEST_CASE("Figure 8.44's query returns the newest measurements first with the th
     }
     sqlite3_finalize(statement);
     REQUIRE(timestamps.size() == 6);  // 3 measurements, 2 loads each
-    CHECK(timestamps.front() == whiteboard::timestamp_text(kStart + 3 * kSecond));
-    CHECK(timestamps.back() == whiteboard::timestamp_text(kStart + 1 * kSecond));
+    CHECK(timestamps.front() == whiteboard::timestamp_text(kStart + 3 * kSecond, false));
+    CHECK(timestamps.back() == whiteboard::timestamp_text(kStart + 1 * kSecond, false));
     CHECK(names.front() == "sim_mag");
 }
 
@@ -139,8 +139,10 @@ TEST_CASE("the whiteboard reader reads back what was written") {
         CHECK(all[i].sensor == written[i].sensor);
         CHECK(all[i].seq == written[i].seq);
         REQUIRE(all[i].loads.size() == 2);
-        CHECK(all[i].loads[0] == std::pair<std::string, double>{"x", static_cast<double>(written[i].seq)});
-        CHECK(all[i].loads[1] == std::pair<std::string, double>{"y", -static_cast<double>(written[i].seq)});
+        CHECK(all[i].loads[0].description == "x");
+        CHECK(all[i].loads[0].value == static_cast<double>(written[i].seq));
+        CHECK(all[i].loads[1].description == "y");
+        CHECK(all[i].loads[1].value == -static_cast<double>(written[i].seq));
     }
     const auto newer = reader.read_between(ids[2], ids.back());
     REQUIRE(newer.size() == 2);

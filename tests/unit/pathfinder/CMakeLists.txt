@@ -8,8 +8,11 @@ add_executable(pathfinder_tests
   test_route.cpp
   test_measurement.cpp
   test_grouper.cpp
-  test_stale_watch.cpp
+  test_sensor_watch.cpp
   test_saved_state.cpp
-  test_prototype_run.cpp)
-target_link_libraries(pathfinder_tests PRIVATE pathfinder_logic Catch2::Catch2)
+  test_prototype_run.cpp
+  test_whiteboard_source.cpp
+  test_plausibility.cpp)
+# The whiteboard source is tested against files written by diddy-dbwriter's own writer.
+target_link_libraries(pathfinder_tests PRIVATE pathfinder_logic diddy_dbwriter_logic Catch2::Catch2)
 catch_discover_tests(pathfinder_tests TEST_PREFIX "pathfinder: ")

@@ -17,11 +17,11 @@ inline diddy::pathfinder::Reading accelerometer(int64_t utime, double x, double 
     return {utime, "accelerometer", 0, {{"x", x}, {"y", 0.0}, {"z", 9.81}, {"breaking", breaking}}};
 }
 
-inline diddy::pathfinder::SensorSample bearing_sample(int64_t utime, double bearing_deg) {
+inline diddy::pathfinder::Sample bearing_sample(int64_t utime, double bearing_deg) {
     return {utime, bearing_deg, std::nullopt};
 }
 
-inline diddy::pathfinder::SensorSample acceleration_sample(int64_t utime, double x) {
+inline diddy::pathfinder::Sample acceleration_sample(int64_t utime, double x) {
     return {utime, std::nullopt, x};
 }
 

@@ -27,27 +27,3 @@ TEST_CASE("optimal bearing: atan2 gets all four quadrants right", "[angles]") {
 TEST_CASE("optimal bearing of the prototype run is about 30.96 degrees", "[angles]") {
     CHECK(bearing_towards_deg(1.0, 1.0, 2.5, 3.5) == Approx(30.96375653));
 }
-
-TEST_CASE("bearings wrap into 0 up to 360", "[angles]") {
-    CHECK(wrap_bearing_deg(0.0) == 0.0);
-    CHECK(wrap_bearing_deg(359.5) == 359.5);
-    CHECK(wrap_bearing_deg(360.0) == 0.0);
-    CHECK(wrap_bearing_deg(370.0) == Approx(10.0));
-    CHECK(wrap_bearing_deg(-10.0) == Approx(350.0));
-    CHECK(wrap_bearing_deg(-720.5) == Approx(359.5));
-    // A hair below 0 must not round up to 360.
-    const double tiny = wrap_bearing_deg(-1e-17);
-    CHECK(tiny >= 0.0);
-    CHECK(tiny < 360.0);
-}
-
-TEST_CASE("turns wrap into -180 exclusive up to 180 inclusive", "[angles]") {
-    CHECK(wrap_turn_deg(10.0) == Approx(10.0));
-    CHECK(wrap_turn_deg(-10.0) == Approx(-10.0));
-    CHECK(wrap_turn_deg(200.0) == Approx(-160.0));
-    CHECK(wrap_turn_deg(-200.0) == Approx(160.0));
-    CHECK(wrap_turn_deg(180.0) == Approx(180.0));
-    CHECK(wrap_turn_deg(-180.0) == Approx(180.0));
-    CHECK(wrap_turn_deg(10.0 - 350.0) == Approx(20.0));   // from 350 to 10: 20 to the right
-    CHECK(wrap_turn_deg(350.0 - 10.0) == Approx(-20.0));  // from 10 to 350: 20 to the left
-}

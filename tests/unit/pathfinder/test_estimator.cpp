@@ -18,7 +18,7 @@ EstimatorSettings at_origin_facing(double bearing_deg) {
     return settings;
 }
 
-SensorGroup group(int64_t utime, std::optional<double> bearing, std::optional<double> acceleration) {
+Sample group(int64_t utime, std::optional<double> bearing, std::optional<double> acceleration) {
     return {utime, bearing, acceleration};
 }
 

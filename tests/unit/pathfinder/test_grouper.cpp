@@ -157,7 +157,7 @@ std::vector<PhysicalState> run(bool magnetometer_first, bool group_by_utime) {
     PathfinderSettings settings;
     settings.group_by_utime = group_by_utime;
     Pathfinder pathfinder(settings);
-    REQUIRE(pathfinder.on_command({route_action::go_to, 8.0, 8.0}).accepted);
+    REQUIRE(pathfinder.on_command({route_action::go_to, 8.0, 8.0}).outcome.accepted);
     std::vector<PhysicalState> states;
     for (const Step& step : drive()) {
         const Reading mag = test::magnetometer(step.utime, step.bearing);
@@ -218,7 +218,7 @@ TEST_CASE("pathfinder: every rejected measurement is counted and nothing is proc
 
 TEST_CASE("pathfinder: a processed group's state carries the group's utime and the destination", "[grouping]") {
     Pathfinder pathfinder(PathfinderSettings{});
-    REQUIRE(pathfinder.on_command({route_action::go_to, 2.5, 3.5}).accepted);
+    REQUIRE(pathfinder.on_command({route_action::go_to, 2.5, 3.5}).outcome.accepted);
     CHECK(pathfinder.on_measurement(test::accelerometer(7'000'000, 0.0), 9'000'000).processed.empty());
     const MeasurementOutcome outcome = pathfinder.on_measurement(test::magnetometer(7'000'000, 90.0), 9'000'000);
     REQUIRE(outcome.processed.size() == 1);
@@ -233,7 +233,7 @@ TEST_CASE("pathfinder: a processed group's state carries the group's utime and t
 
 TEST_CASE("pathfinder: CANCEL makes a moving robot brake then stop", "[grouping]") {
     Pathfinder pathfinder(PathfinderSettings{});
-    REQUIRE(pathfinder.on_command({route_action::go_to, 1.0, 9.0}).accepted);
+    REQUIRE(pathfinder.on_command({route_action::go_to, 1.0, 9.0}).outcome.accepted);
     int64_t utime = 0;
     auto step = [&](double bearing, double acceleration) {
         utime += 100'000;
@@ -242,7 +242,7 @@ TEST_CASE("pathfinder: CANCEL makes a moving robot brake then stop", "[grouping]
     };
     CHECK(step(0.0, 0.01).movement_state == MovementState::forward);
     for (int i = 0; i < 50; ++i) step(0.0, 0.01);
-    REQUIRE(pathfinder.on_command({route_action::cancel, 0, 0}).accepted);
+    REQUIRE(pathfinder.on_command({route_action::cancel, 0, 0}).outcome.accepted);
     const PhysicalState braking = step(0.0, -0.04);
     CHECK(braking.movement_state == MovementState::breaking);
     CHECK_FALSE(braking.destination.has_value());

@@ -58,7 +58,7 @@ PhysicalState sense(Pathfinder& pathfinder, const TrueRobot& robot, int64_t utim
 
 TEST_CASE("prototype run: from (1 1) facing east to (2.5 3.5) turning left first", "[prototype]") {
     Pathfinder pathfinder(PathfinderSettings{});
-    REQUIRE(pathfinder.on_command({route_action::go_to, 2.5, 3.5}).accepted);
+    REQUIRE(pathfinder.on_command({route_action::go_to, 2.5, 3.5}).outcome.accepted);
     TrueRobot robot;
     constexpr int64_t step_us = 100'000;
     int64_t utime = 0;

@@ -29,10 +29,11 @@ TEST_CASE("saved state: JSON round trip keeps every bit", "[saved state]") {
     SavedState state;
     state.estimate = {1.2345678901234567, 3.3333333333333335, 30.963756532073521, 0.07999999999999999, -0.04};
     state.last_group_utime = 1'234'567'890'123'456;
-    state.pending_group = SensorGroup{1'234'567'890'223'456, 31.1, std::nullopt};
+    state.pending_group = Sample{1'234'567'890'223'456, 31.1, std::nullopt};
     state.route = {{2.5, 3.5}, {0.1, 9.9}};
-    state.newest_measurement_utime = 1'234'567'890'223'456;
+    state.sensors = {1'234'567'890'000'000, {1'234'567'890'223'456, "mag_b"}, {std::nullopt, ""}};
     state.rejected_measurements = 17;
+    state.whiteboard = WhiteboardCursor{"00c0ffee00c0ffee", 4242};
 
     const SavedState back = saved_state_from_json(to_json(state));
     CHECK(test::same_bits(back.estimate.x, state.estimate.x));
@@ -46,8 +47,27 @@ TEST_CASE("saved state: JSON round trip keeps every bit", "[saved state]") {
     CHECK(back.pending_group->bearing_deg == 31.1);
     CHECK_FALSE(back.pending_group->acceleration_x_mps2.has_value());
     CHECK(back.route == state.route);
-    CHECK(back.newest_measurement_utime == state.newest_measurement_utime);
+    CHECK(back.sensors.started_utime == state.sensors.started_utime);
+    CHECK(back.sensors.bearing.newest_utime == state.sensors.bearing.newest_utime);
+    CHECK(back.sensors.bearing.sensor == "mag_b");
+    CHECK_FALSE(back.sensors.acceleration.newest_utime.has_value());
     CHECK(back.rejected_measurements == 17);
+    REQUIRE(back.whiteboard.has_value());
+    CHECK(back.whiteboard->whiteboard_id == "00c0ffee00c0ffee");
+    CHECK(back.whiteboard->last_read_id == 4242);
+}
+
+TEST_CASE("saved state: a version 1 state (before the cursor) still restores", "[saved state]") {
+    const std::string version_1 = R"({"format": "diddy.pathfinder.state", "version": 1,
+        "estimate": {"x": 2.0, "y": 3.0, "bearing_deg": 45.0, "velocity_mps": 0.05, "acceleration_mps2": 0.0},
+        "last_group_utime": 1500000, "pending_group": null, "route": [[2.5, 3.5]],
+        "newest_measurement_utime": 1500000, "rejected_measurements": 2})";
+    const SavedState back = saved_state_from_json(version_1);
+    CHECK(back.estimate.x == 2.0);
+    CHECK(back.route.size() == 1);
+    CHECK(back.sensors.bearing.newest_utime == 1'500'000);
+    CHECK(back.sensors.acceleration.newest_utime == 1'500'000);
+    CHECK_FALSE(back.whiteboard.has_value());
 }
 
 TEST_CASE("saved state: a fresh pathfinder round-trips too", "[saved state]") {
@@ -71,8 +91,8 @@ TEST_CASE("saved state: malformed text is refused with a reason", "[saved state]
 TEST_CASE("saved state: a reloaded pathfinder continues bit for bit", "[saved state]") {
     PathfinderSettings settings;
     Pathfinder original(settings);
-    REQUIRE(original.on_command({route_action::go_to, 8.0, 9.0}).accepted);
-    REQUIRE(original.on_command({route_action::append, 2.0, 9.0}).accepted);
+    REQUIRE(original.on_command({route_action::go_to, 8.0, 9.0}).outcome.accepted);
+    REQUIRE(original.on_command({route_action::append, 2.0, 9.0}).outcome.accepted);
     drive(original, 1'000'000, 50);
     // Reload between the two halves of a group.
     original.on_measurement(test::magnetometer(6'000'000, 31.0), 6'000'000);
@@ -104,8 +124,8 @@ TEST_CASE("saved state: a reloaded pathfinder continues bit for bit", "[saved st
 
 TEST_CASE("saved state: waypoints outside a new arena are dropped with a warning", "[saved state]") {
     Pathfinder original(PathfinderSettings{});
-    REQUIRE(original.on_command({route_action::go_to, 8.0, 9.0}).accepted);
-    REQUIRE(original.on_command({route_action::append, 2.0, 2.0}).accepted);
+    REQUIRE(original.on_command({route_action::go_to, 8.0, 9.0}).outcome.accepted);
+    REQUIRE(original.on_command({route_action::append, 2.0, 2.0}).outcome.accepted);
 
     PathfinderSettings smaller;
     smaller.arena = {0.0, 0.0, 5.0, 5.0};

@@ -214,11 +214,3 @@ TEST_CASE("the same inputs give bit-identical poses") {
     REQUIRE(first.size() == second.size());
     CHECK(std::memcmp(first.data(), second.data(), first.size() * sizeof(Pose)) == 0);
 }
-
-TEST_CASE("wrap_bearing_deg maps any angle into 0 to 360") {
-    CHECK(wrap_bearing_deg(0.0) == 0.0);
-    CHECK(wrap_bearing_deg(360.0) == 0.0);
-    CHECK(wrap_bearing_deg(-90.0) == 270.0);
-    CHECK(wrap_bearing_deg(725.0) == 5.0);
-    CHECK(wrap_bearing_deg(-1e-17) == 0.0);
-}

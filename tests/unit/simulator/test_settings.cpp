@@ -81,17 +81,46 @@ TEST_CASE("a wrong type names the key") {
 TEST_CASE("a value out of range names the key and the value") {
     CHECK_THROWS_WITH(settings_from_config(config("step_ms = 0")), Catch::Contains("[simulator] step_ms = 0: must be"));
     CHECK_THROWS_WITH(settings_from_config(config("mag_dropout = 1.0")),
-                      Catch::Contains("[simulator] mag_dropout = 1: must be a probability"));
+                      Catch::Contains("[simulator] mag_dropout = 1: must be at least 0 and below 1"));
     CHECK_THROWS_WITH(settings_from_config(config("braking_mps2 = -0.04")),
-                      Catch::Contains("[simulator] braking_mps2 = -0.04: must be more than 0"));
+                      Catch::Contains("[simulator] braking_mps2 = -0.04: must be above 0"));
     CHECK_THROWS_WITH(settings_from_config(config("rate = -1")), Catch::Contains("[simulator] rate = -1"));
     CHECK_THROWS_WITH(settings_from_config(config("sensor_rate_hz = 0")), Catch::Contains("sensor_rate_hz = 0"));
     CHECK_THROWS_WITH(settings_from_config(config("start_x = nan")), Catch::Contains("start_x = nan"));
 }
 
-TEST_CASE("keys the simulator does not read are listed") {
-    const auto unknown = unknown_keys(config("step_ms = 10\nstep_mss = 5\nrate = 0\ntopspeed = 1"));
-    CHECK(unknown.size() == 2);
-    CHECK(std::find(unknown.begin(), unknown.end(), "step_mss") != unknown.end());
-    CHECK(std::find(unknown.begin(), unknown.end(), "topspeed") != unknown.end());
+TEST_CASE("every key the simulator reads is known, and only those") {
+    const diddy::Config typo = config("step_ms = 10\nstep_mss = 5\nrate = 0\ntopspeed = 1");
+    settings_from_config(typo);
+    CHECK(typo.unknown_keys() == std::vector<std::string>{"step_mss", "topspeed"});
+    CHECK_THAT(typo.unknown_keys_problem(), Catch::Contains("'step_mss' (did you mean step_ms?)"));
+    const diddy::Config every_key = config(R"(
+        start_x = 1
+        start_y = 1
+        start_bearing_deg = 90
+        acceleration_mps2 = 0.01
+        braking_mps2 = 0.04
+        top_speed_mps = 0.08
+        rotation_dps = 23
+        track_width_m = 0.2
+        step_ms = 10
+        sensor_rate_hz = 100
+        earth_field_ut = [0, 13.5, -50]
+        mag_noise_ut = 0
+        mag_bias_ut = [0, 0, 0]
+        mag_dropout = 0
+        accel_noise_mps2 = 0
+        accel_bias_mps2 = [0, 0, 0]
+        accel_dropout = 0
+        seed = 1
+        battery_volts = 12
+        temperature_c = 20
+        start_utime = 1000000
+        rate = 1
+        lockstep_timeout_ms = 100
+        lockstep_poll_ms = 2
+        latency_report_path = ""
+    )");
+    settings_from_config(every_key);
+    CHECK(every_key.unknown_keys().empty());
 }

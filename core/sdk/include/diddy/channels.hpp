@@ -1,6 +1,6 @@
 #pragma once
-// The channel names of the bus contract (shared/design/bus-contract.md). Tools and tests
-// rely on them: add channels, never rename one.
+// The channel names of the bus contract (docs/bus-contract.md). Tools and tests rely on
+// them: add channels, never rename one. The load names are in load_names.hpp.
 
 namespace diddy::channel {
 
@@ -8,7 +8,9 @@ inline constexpr const char* raw_magnetometer = "DIDDY_RAW_MAG";      // raw_mag
 inline constexpr const char* raw_accelerometer = "DIDDY_RAW_ACCEL";   // raw_accelerometer_t
 inline constexpr const char* measurement = "DIDDY_MEASUREMENT";       // measurement_t
 inline constexpr const char* db_commit = "DIDDY_DB_COMMIT";           // db_commit_t
+inline constexpr const char* dbwriter_status = "DIDDY_DBWRITER_STATUS"; // dbwriter_status_t
 inline constexpr const char* command = "DIDDY_COMMAND";               // command_t
+inline constexpr const char* command_reply = "DIDDY_COMMAND_REPLY";   // command_reply_t
 inline constexpr const char* physical_state = "DIDDY_PHYSICAL_STATE"; // physical_state_t
 inline constexpr const char* engine_power = "DIDDY_ENGINE_POWER";     // engine_power_t
 inline constexpr const char* ground_truth = "DIDDY_GROUND_TRUTH";     // ground_truth_t

@@ -1,15 +1,31 @@
 #pragma once
 // A component's own config: the TOML table named after its instance in the host's config.
-// Reading a key with the wrong type throws ConfigError naming the key, what it held and
-// what was expected, so a typo in a config file is a clear FAILED state, not a silent default.
+//
+// Read every key in the component's constructor, with its default and, for numbers, the
+// range it must lie in:
+//
+//     rate_ = config().get<double>("rate", 1.0, diddy::at_least(0.0));
+//     source_ = config().get_choice("source", "whiteboard", {"whiteboard", "direct"});
+//
+// A value of the wrong type, out of its range, not finite, or not one of the choices throws
+// ConfigError naming the key, the value and what is allowed. The config remembers which keys
+// were asked for: after the constructor, the host makes the instance FAILED when the table
+// holds a key that was never asked for (a typo like `rat = 0` must not pass silently on a robot).
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdio>
+#include <initializer_list>
+#include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace diddy {
 
@@ -18,37 +34,88 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// Where a number must lie. Bounds are doubles, so one range serves integers and reals.
+struct Range {
+    std::optional<double> min;
+    std::optional<double> max;
+    bool min_inclusive = true;
+    bool max_inclusive = true;
+
+    bool contains(double value) const {
+        if (min && (min_inclusive ? value < *min : value <= *min)) return false;
+        if (max && (max_inclusive ? value > *max : value >= *max)) return false;
+        return true;
+    }
+    // "at least 0", "above 0 and below 180", "from 0 to 100"
+    std::string describe() const {
+        const std::string low = min ? (min_inclusive ? "at least " : "above ") + number_text(*min) : "";
+        const std::string high = max ? (max_inclusive ? "at most " : "below ") + number_text(*max) : "";
+        if (min && max && min_inclusive && max_inclusive) return "from " + number_text(*min) + " to " + number_text(*max);
+        if (min && max) return low + " and " + high;
+        return min ? low : high;
+    }
+    bool unbounded() const { return !min && !max; }
+
+    static std::string number_text(double value) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.15g", value);
+        return text;
+    }
+};
+
+inline Range at_least(double min) { return {min, std::nullopt, true, true}; }
+inline Range above(double min) { return {min, std::nullopt, false, true}; }
+inline Range at_most(double max) { return {std::nullopt, max, true, true}; }
+inline Range below(double max) { return {std::nullopt, max, true, false}; }
+inline Range between(double min, double max) { return {min, max, true, true}; }  // bounds included
+
 class Config {
 public:
     Config() = default;
     Config(std::string section, toml::table table) : section_(std::move(section)), table_(std::move(table)) {}
 
-    bool contains(const std::string& key) const { return table_.contains(key); }
+    bool contains(const std::string& key) const {
+        asked_.insert(key);
+        return table_.contains(key);
+    }
 
-    // The value at key, or fallback when the key is absent.
+    // The value at key, or fallback when the key is absent. Numbers must lie in `range` and be
+    // finite; an integer is accepted where a real number is asked for (`rate = 100`).
     template <class T>
-    T get(const std::string& key, T fallback) const {
+    T get(const std::string& key, T fallback, Range range = {}) const {
+        asked_.insert(key);
         const toml::node* node = table_.get(key);
         if (node == nullptr) {
             return fallback;
         }
-        if constexpr (std::is_floating_point_v<T>) {
-            if (auto integer = node->value_exact<int64_t>()) {  // allow `rate = 100` for a double
-                return static_cast<T>(*integer);
-            }
+        T value{};
+        if (!read(*node, value)) {
+            std::ostringstream found;
+            found << node->type();
+            throw ConfigError(where(key) + ": expected " + type_name<T>() + ", found " + found.str() + fix());
         }
-        if (auto value = node->value_exact<T>()) {
-            return *value;
+        if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+            check_number(key, static_cast<double>(value), range);
         }
-        std::ostringstream found;
-        found << node->type();
-        throw ConfigError("config [" + section_ + "] " + key + ": expected " + type_name<T>() + ", found " +
-                          found.str() + "; fix the value in the host's config file");
+        return value;
     }
 
-    // A list of N numbers, e.g. `offset_ut = [1.5, -0.3, 0.0]`, or fallback when the key is absent.
+    // One of `choices`, or fallback when the key is absent.
+    std::string get_choice(const std::string& key, const std::string& fallback,
+                           std::initializer_list<const char*> choices) const {
+        const std::string value = get<std::string>(key, fallback);
+        std::string listed;
+        for (const char* choice : choices) {
+            if (value == choice) return value;
+            listed += (listed.empty() ? "\"" : ", \"") + std::string(choice) + "\"";
+        }
+        throw ConfigError(where(key) + " = \"" + value + "\": expected one of " + listed + fix());
+    }
+
+    // A list of N numbers, e.g. `offset_ut = [1.5, -0.3, 0.0]`, each finite and in `range`.
     template <std::size_t N>
-    std::array<double, N> get_array(const std::string& key, std::array<double, N> fallback) const {
+    std::array<double, N> get_array(const std::string& key, std::array<double, N> fallback, Range range = {}) const {
+        asked_.insert(key);
         const toml::node* node = table_.get(key);
         if (node == nullptr) {
             return fallback;
@@ -62,16 +129,100 @@ public:
             if (fits) values[i] = *value;
         }
         if (!fits) {
-            throw ConfigError("config [" + section_ + "] " + key + ": expected a list of " + std::to_string(N) +
-                              " numbers, e.g. " + key + " = [0.0, 0.0, 0.0]; fix the value in the host's config file");
+            throw ConfigError(where(key) + ": expected a list of " + std::to_string(N) + " numbers, e.g. " + key +
+                              " = [0.0, 0.0, 0.0]" + fix());
         }
+        for (double value : values) check_number(key, value, range);
         return values;
+    }
+
+    // Keys of the table that no getter has asked for: most likely typos.
+    std::vector<std::string> unknown_keys() const {
+        std::vector<std::string> unknown;
+        for (const auto& [key, value] : table_) {
+            if (asked_.count(std::string(key.str())) == 0) unknown.emplace_back(key.str());
+        }
+        return unknown;
+    }
+    // The keys asked for so far, in order: what the component reads.
+    std::vector<std::string> known_keys() const { return {asked_.begin(), asked_.end()}; }
+
+    // Why the table is refused, or "" when every key in it was asked for.
+    std::string unknown_keys_problem() const {
+        const auto unknown = unknown_keys();
+        if (unknown.empty()) return "";
+        std::string text = "config [" + section_ + "]: unknown key";
+        text += unknown.size() == 1 ? " " : "s ";
+        for (std::size_t i = 0; i < unknown.size(); ++i) {
+            text += (i == 0 ? "'" : ", '") + unknown[i] + "'";
+            if (auto near = closest_known(unknown[i])) text += " (did you mean " + *near + "?)";
+        }
+        std::string known;
+        for (const auto& key : known_keys()) known += (known.empty() ? "" : ", ") + key;
+        text += "; the keys it reads: " + (known.empty() ? std::string("none") : known) +
+                "; fix the key in the host's config file";
+        return text;
     }
 
     const toml::table& table() const { return table_; }
     const std::string& section() const { return section_; }
 
 private:
+    template <class T>
+    static bool read(const toml::node& node, T& value) {
+        if constexpr (std::is_floating_point_v<T>) {
+            if (auto integer = node.value_exact<int64_t>()) {
+                value = static_cast<T>(*integer);
+                return true;
+            }
+        }
+        if (auto exact = node.value_exact<T>()) {
+            value = *exact;
+            return true;
+        }
+        return false;
+    }
+
+    void check_number(const std::string& key, double value, const Range& range) const {
+        if (!std::isfinite(value)) {
+            throw ConfigError(where(key) + " = " + Range::number_text(value) + ": must be a finite number" + fix());
+        }
+        if (!range.contains(value)) {
+            throw ConfigError(where(key) + " = " + Range::number_text(value) + ": must be " + range.describe() + fix());
+        }
+    }
+
+    // A known key at most two edits away, for "did you mean".
+    std::optional<std::string> closest_known(const std::string& key) const {
+        std::optional<std::string> best;
+        std::size_t best_distance = 3;
+        for (const auto& known : asked_) {
+            const std::size_t distance = edit_distance(key, known);
+            if (distance < best_distance) {
+                best_distance = distance;
+                best = known;
+            }
+        }
+        return best;
+    }
+    static std::size_t edit_distance(const std::string& a, const std::string& b) {
+        std::vector<std::size_t> row(b.size() + 1);
+        for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+        for (std::size_t i = 1; i <= a.size(); ++i) {
+            std::size_t diagonal = row[0];
+            row[0] = i;
+            for (std::size_t j = 1; j <= b.size(); ++j) {
+                const std::size_t above = row[j];
+                row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+                diagonal = above;
+            }
+        }
+        return row[b.size()];
+    }
+
+    std::string where(const std::string& key) const { return "config [" + section_ + "] " + key; }
+    static std::string fix() { return "; fix the value in the host's config file"; }
+
     template <class T>
     static std::string type_name() {
         if constexpr (std::is_same_v<T, bool>) return "a boolean";
@@ -83,6 +234,7 @@ private:
 
     std::string section_;
     toml::table table_;
+    mutable std::set<std::string> asked_;  // read in the constructor, on the host's control thread
 };
 
 }  // namespace diddy

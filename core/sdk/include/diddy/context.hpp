@@ -12,6 +12,8 @@
 #include "diddy/clock.hpp"
 #include "diddy/config.hpp"
 
+#include <diddy/wire_check.hpp>  // generated with the types: checks a message before LCM decodes it
+
 #include <spdlog/logger.h>
 
 #include <chrono>
@@ -43,13 +45,22 @@ public:
 
     virtual void publish_raw(const std::string& channel, const void* data, std::size_t size) = 0;
     virtual void subscribe_raw(const std::string& channel, RawHandler handler) = 0;
-    // Runs tick every period on the component's thread, first after one period.
+    // Runs tick every period of the host's clock on the component's thread, first one period
+    // from now. With sim time on that is simulated time: in lockstep a 250 ms timer fires
+    // every 25 steps of 10 ms, deterministically, and not at all while the simulation waits.
     virtual void every(std::chrono::microseconds period, std::function<void()> tick) = 0;
+    // The same by the wall clock, whatever the host's clock: for what must happen in real
+    // time even when simulated time stands still (the simulator's own stepping, a watchdog).
+    virtual void every_wall_clock(std::chrono::microseconds period, std::function<void()> tick) = 0;
     // Shows a problem in the component's status (diddy-ctl list) while it keeps running,
     // e.g. "no measurement for 612 ms: robot stopped"; "" clears it. Any thread.
     virtual void report_problem(const std::string& problem) = 0;
-    // Counts and logs a message that could not be decoded; the handler is not called.
-    virtual void report_malformed(const std::string& channel, std::size_t size, const std::string& type_name) = 0;
+    // Counts (per channel, in the component's status) and logs a message that could not be
+    // decoded; the handler is not called.
+    virtual void report_malformed(const std::string& channel, std::size_t size, const std::string& why) = 0;
+    // Counts and logs a message that decoded but cannot be true (a sample stamped far in the
+    // future, a clock that jumps): the component refuses it and says why.
+    virtual void report_implausible(const std::string& channel, const std::string& why) = 0;
 
     // Encodes an LCM-generated message and publishes it on channel.
     template <class Message>
@@ -60,13 +71,16 @@ public:
         publish_raw(channel, buffer.data(), buffer.size());
     }
 
-    // Calls handler with every well-formed Message received on channel.
+    // Calls handler with every well-formed Message received on channel. The bytes are
+    // checked before LCM decodes them (diddy/wire_check.hpp), so no packet of any content
+    // can make the decoder throw or allocate more than a small multiple of its size.
     template <class Message>
     void subscribe(const std::string& channel, std::function<void(const Message&)> handler) {
         subscribe_raw(channel, [this, handler = std::move(handler)](const RawMessage& raw) {
             Message message;
-            if (message.decode(raw.data, 0, static_cast<int>(raw.size)) < 0) {
-                report_malformed(raw.channel, raw.size, Message::getTypeName());
+            std::string why;
+            if (!wire::decode(raw.data, raw.size, message, &why)) {
+                report_malformed(raw.channel, raw.size, why);
                 return;
             }
             handler(message);

@@ -1,9 +1,19 @@
 #pragma once
-// The host's one LCM connection: a receive thread, and a dispatch table from channel to
-// the handlers that want it. Handlers run on the receive thread and must be quick: the
-// host's handlers only queue the bytes onto a component's executor.
+// The one LCM connection of a diddy program: a receive thread, and a dispatch table from
+// channel to the handlers that want it. diddy-host, diddy-dbwriter, diddy-ctl, diddy-trace
+// and the benchmarks all talk to the bus through it.
+//
+// Handlers run on the receive thread and must be quick: the host's only queue the bytes
+// onto a component's executor. subscribe<Message>() checks every message before LCM
+// decodes it (diddy/wire_check.hpp) and counts what it refuses, per channel.
 
 #include <lcm/lcm.h>
+
+#include <diddy/log_throttle.hpp>
+#include <diddy/refusals.hpp>
+#include <diddy/wire_check.hpp>
+
+#include <spdlog/spdlog.h>
 
 #include <atomic>
 #include <cstddef>
@@ -17,7 +27,7 @@
 #include <string>
 #include <thread>
 
-namespace diddy::host {
+namespace diddy::runtime {
 
 class BusError : public std::runtime_error {
 public:
@@ -33,8 +43,8 @@ public:
     // (LCM's own default is 30: a few milliseconds of a busy receive thread at kilohertz rates).
     static constexpr int kDefaultQueueCapacity = 10000;
 
-    // Connects to url ("" = LCM_DEFAULT_URL, else LCM's default). Throws BusError with
-    // the fix when LCM cannot be created (bad URL, no multicast route).
+    // Connects to url ("" = default_lcm_url()). Throws BusError with the fix, in one line,
+    // when LCM cannot be created (bad URL, no multicast route).
     explicit Bus(const std::string& url, int queue_capacity = kDefaultQueueCapacity);
     ~Bus();
     Bus(const Bus&) = delete;
@@ -52,10 +62,32 @@ public:
         return publish(channel, buffer.data(), buffer.size());
     }
 
-    // Safe from any thread. After unsubscribe() returns, the handler is not running and
-    // will not be called again.
+    // The raw bytes of every message on channel. Safe from any thread. After unsubscribe()
+    // returns, the handler is not running and will not be called again.
     SubscriptionId subscribe(const std::string& channel, Handler handler);
     void unsubscribe(SubscriptionId id);
+
+    // Every well-formed Message on channel; the rest is counted in refusals() and logged
+    // (the first, then every 1000th).
+    template <class Message>
+    SubscriptionId subscribe(const std::string& channel, std::function<void(const Message&)> handler) {
+        return subscribe(channel, [this, handler = std::move(handler)](const std::string& from, const void* data,
+                                                                      std::size_t size) {
+            Message message;
+            std::string why;
+            if (!wire::decode(data, size, message, &why)) {
+                count_malformed(from, size, why);
+                return;
+            }
+            handler(message);
+        });
+    }
+
+    // What this program refused on its subscriptions, per channel (shown in its status).
+    void count_malformed(const std::string& channel, std::size_t size, const std::string& why);
+    void count_implausible(const std::string& channel, const std::string& why);
+    Refusals& refusals() { return refusals_; }
+    const Refusals& refusals() const { return refusals_; }
 
     // Starts the receive thread; stop() (and the destructor) ends it.
     void start();
@@ -79,12 +111,10 @@ private:
     SubscriptionId next_id_ = 1;
     std::mutex lcm_channels_mutex_;
     std::set<std::string> lcm_channels_;  // channels LCM already delivers to us
+    Refusals refusals_;
 
     std::atomic<bool> receiving_{false};
     std::thread receive_thread_;
 };
 
-// The URL a host uses when none is given: $LCM_DEFAULT_URL, else LCM's own default.
-std::string default_lcm_url();
-
-}  // namespace diddy::host
+}  // namespace diddy::runtime

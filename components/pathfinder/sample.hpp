@@ -1,13 +1,15 @@
 #pragma once
-// The sensor values the pathfinder uses from one instant: everything measured at one utime.
+// What the estimate uses of the sensors' measurements at one instant: a bearing, a forward
+// acceleration, or both. One measurement gives a sample; the grouper joins the samples of one
+// utime into one (measurement_grouper.hpp).
 
 #include <cstdint>
 #include <optional>
 
 namespace diddy::pathfinder {
 
-struct SensorGroup {
-    int64_t utime = 0;                           // microseconds, the samples' own time
+struct Sample {
+    int64_t utime = 0;                           // microseconds, the measurement's own time
     std::optional<double> bearing_deg;           // from a magnetometer
     std::optional<double> acceleration_x_mps2;   // from an accelerometer, body x (forward), signed
 

@@ -5,16 +5,20 @@
 
 #include <csignal>
 
-namespace diddy::host {
+namespace diddy::runtime {
 
 // Blocks SIGINT, SIGTERM and `extra` (0 = none) in this thread and every thread it starts
-// from now on. Returns the set to wait on.
+// from now on. Returns the set to wait on. A program started in the background by a shell
+// inherits SIGINT ignored, and an ignored signal never reaches sigwait: the dispositions
+// go back to the default first, so `kill -INT` works however the program was started.
 inline sigset_t block_termination_signals(int extra = 0) {
     sigset_t signals;
     sigemptyset(&signals);
-    sigaddset(&signals, SIGINT);
-    sigaddset(&signals, SIGTERM);
-    if (extra != 0) sigaddset(&signals, extra);
+    for (int signal : {SIGINT, SIGTERM, extra}) {
+        if (signal == 0) continue;
+        std::signal(signal, SIG_DFL);
+        sigaddset(&signals, signal);
+    }
     pthread_sigmask(SIG_BLOCK, &signals, nullptr);
     return signals;
 }
@@ -26,4 +30,4 @@ inline int wait_for_termination(const sigset_t& signals) {
     return signal;
 }
 
-}  // namespace diddy::host
+}  // namespace diddy::runtime

@@ -1,15 +1,14 @@
 #include "bus.hpp"
 
+#include "lcm_url.hpp"
+
 #include <cstdio>
-#include <cstdlib>
 #include <unistd.h>
 #include <regex>
 
-namespace diddy::host {
+namespace diddy::runtime {
 
 namespace {
-
-constexpr const char* kLcmDefaultUrl = "udpm://239.255.76.67:7667?ttl=0";
 
 // LCM subscribes by regular expression; we want exactly this channel name.
 std::string exact_channel_pattern(const std::string& channel) {
@@ -18,11 +17,6 @@ std::string exact_channel_pattern(const std::string& channel) {
 }
 
 }  // namespace
-
-std::string default_lcm_url() {
-    const char* from_environment = std::getenv("LCM_DEFAULT_URL");
-    return from_environment != nullptr && from_environment[0] != '\0' ? from_environment : kLcmDefaultUrl;
-}
 
 namespace {
 
@@ -99,6 +93,20 @@ void Bus::unsubscribe(SubscriptionId id) {
     subscriptions_.erase(id);
 }
 
+void Bus::count_malformed(const std::string& channel, std::size_t size, const std::string& why) {
+    const uint64_t count = refusals_.malformed(channel, why);
+    if (worth_logging(count)) {
+        spdlog::warn("dropped a malformed message on {} ({} bytes: {}); {} so far", channel, size, why, count);
+    }
+}
+
+void Bus::count_implausible(const std::string& channel, const std::string& why) {
+    const uint64_t count = refusals_.implausible(channel, why);
+    if (worth_logging(count)) {
+        spdlog::warn("refused a message on {}: {}; {} so far", channel, why, count);
+    }
+}
+
 void Bus::on_lcm_message(const lcm_recv_buf_t* buffer, const char* channel, void* self) {
     static_cast<Bus*>(self)->dispatch(channel, buffer->data, buffer->data_size);
 }
@@ -132,4 +140,4 @@ void Bus::receive_loop() {
     }
 }
 
-}  // namespace diddy::host
+}  // namespace diddy::runtime

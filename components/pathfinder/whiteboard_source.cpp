@@ -1,0 +1,88 @@
+#include "whiteboard_source.hpp"
+
+#include <algorithm>
+
+namespace diddy::pathfinder {
+
+namespace fs = std::filesystem;
+
+WhiteboardSource::WhiteboardSource(fs::path database) : database_(fs::absolute(database).lexically_normal()) {}
+
+bool WhiteboardSource::same_file(const std::string& announced_database) const {
+    std::error_code error;
+    if (fs::equivalent(database_, announced_database, error)) return true;
+    return fs::path(announced_database).lexically_normal() == database_;
+}
+
+bool WhiteboardSource::open(std::string& why) {
+    try {
+        reader_ = std::make_unique<whiteboard::WhiteboardReader>(database_);
+        return true;
+    } catch (const whiteboard::WhiteboardError& error) {
+        reader_.reset();
+        why = error.what();
+        return false;
+    }
+}
+
+CommitOutcome WhiteboardSource::on_commit(const Commit& commit) {
+    CommitOutcome outcome;
+    auto other_whiteboard = [&](const std::string& ours) {
+        outcome.kind = CommitOutcome::Kind::other_whiteboard;
+        outcome.message = "DIDDY_DB_COMMIT announces whiteboard " + commit.whiteboard_id + " (" + commit.database +
+                          "), not this pathfinder's " + database_.string() + " (" + ours +
+                          "): start diddy-dbwriter --database " + database_.string() +
+                          ", or set database to the file that is written";
+        return outcome;
+    };
+    std::string why;
+    if (!reader_ && !open(why)) {
+        if (!same_file(commit.database)) return other_whiteboard("not there");
+        outcome.kind = CommitOutcome::Kind::unreadable;
+        outcome.message = why;
+        return outcome;
+    }
+    if (commit.whiteboard_id != reader_->whiteboard_id()) {
+        // The same path with another id: the file was made anew (a writer on a fresh file).
+        if (!same_file(commit.database) || !open(why) || commit.whiteboard_id != reader_->whiteboard_id()) {
+            return other_whiteboard(reader_ ? "whiteboard " + reader_->whiteboard_id() : why);
+        }
+        cursor_.reset();
+    }
+    try {
+        if (!cursor_) {
+            outcome.started = true;
+            if (saved_ && saved_->whiteboard_id == commit.whiteboard_id) {
+                cursor_ = saved_;  // a reload: on from the row after the last one read
+            } else {
+                // A fresh pathfinder starts at this commit: older rows are earlier runs.
+                const int64_t newest = std::min(commit.last_measurement_id, reader_->last_measurement_id());
+                const int64_t backlog = std::clamp<int64_t>(commit.n_measurements, 0, kMaxFirstBacklog);
+                cursor_ = WhiteboardCursor{commit.whiteboard_id, std::max<int64_t>(0, newest - backlog)};
+            }
+            saved_.reset();
+        }
+        if (commit.last_measurement_id <= cursor_->last_read_id) {
+            return outcome;  // read already
+        }
+        const auto rows = reader_->read_between(cursor_->last_read_id, commit.last_measurement_id);
+        for (const auto& row : rows) {
+            outcome.readings.push_back(reading_of(row));
+        }
+        const int64_t newest_read = rows.empty() ? cursor_->last_read_id : rows.back().id;
+        if (newest_read < commit.last_measurement_id) {
+            outcome.implausible = "DIDDY_DB_COMMIT announced measurement id " +
+                                  std::to_string(commit.last_measurement_id) + ", but " + database_.string() +
+                                  " holds only up to " + std::to_string(newest_read);
+        }
+        cursor_->last_read_id = newest_read;  // only ever to a row that is there
+    } catch (const whiteboard::WhiteboardError& error) {
+        reader_.reset();  // open it anew at the next commit
+        outcome.kind = CommitOutcome::Kind::unreadable;
+        outcome.message = error.what();
+        outcome.readings.clear();
+    }
+    return outcome;
+}
+
+}  // namespace diddy::pathfinder

@@ -1,0 +1,60 @@
+#include "component_directories.hpp"
+
+#include "component_library.hpp"
+
+#include <algorithm>
+
+namespace diddy::host {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Resolves symlinks and `..` as far as the path exists; the rest is normalised as text.
+fs::path resolved(const fs::path& path) {
+    std::error_code ignored;
+    fs::path absolute = fs::absolute(path, ignored);
+    fs::path real = fs::weakly_canonical(absolute, ignored);
+    return (real.empty() ? absolute : real).lexically_normal();
+}
+
+bool inside(const fs::path& file, const fs::path& directory) {
+    const auto mismatch = std::mismatch(directory.begin(), directory.end(), file.begin(), file.end());
+    // Every part of the directory matched, and the file has more parts after it.
+    return mismatch.first == directory.end() && mismatch.second != file.end();
+}
+
+}  // namespace
+
+ComponentDirectories::ComponentDirectories(std::vector<fs::path> directories) {
+    for (const fs::path& directory : directories) {
+        fs::path clean = resolved(directory);
+        if (!clean.empty() && clean.filename().empty()) clean = clean.parent_path();  // no trailing slash
+        directories_.push_back(clean);
+    }
+}
+
+std::vector<fs::path> ComponentDirectories::defaults_for(const fs::path& executable) {
+    const fs::path prefix = resolved(executable).parent_path().parent_path();
+    return {prefix / "components", prefix / "lib" / "diddy" / "components"};
+}
+
+fs::path ComponentDirectories::admit(const fs::path& file) const {
+    const fs::path real = resolved(file);
+    for (const fs::path& directory : directories_) {
+        if (inside(real, directory)) return real;
+    }
+    const std::string shown = real == fs::absolute(file).lexically_normal() ? real.string()
+                                                                            : file.string() + " (" + real.string() + ")";
+    throw LoadError("cannot load " + shown + ": not in a component directory of this host (" +
+                    (directories_.empty() ? std::string("it has none") : describe()) +
+                    "); build or copy the component there, or add its directory to [host] component_dirs "
+                    "(or diddy-host --component-dir DIR)");
+}
+
+std::string ComponentDirectories::describe() const {
+    std::string text;
+    for (const fs::path& directory : directories_) text += (text.empty() ? "" : ", ") + directory.string();
+    return text;
+}
+
+}  // namespace diddy::host

@@ -1,0 +1,34 @@
+#pragma once
+// Where a host may load components from. A library's constructors run at dlopen, and any
+// process on the bus may send an install request, so a host loads only files under its
+// component directories ([host] component_dirs, --component-dir), judged after symlinks and
+// `..` are resolved. The default: the components/ folder beside the host's own bin/ (the
+// build tree's build/components/) and the installed prefix's lib/diddy/components/.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace diddy::host {
+
+class ComponentDirectories {
+public:
+    // Directories that do not exist (yet) are kept: a build may create them later.
+    explicit ComponentDirectories(std::vector<std::filesystem::path> directories = {});
+
+    // The defaults for a host whose executable is `executable`.
+    static std::vector<std::filesystem::path> defaults_for(const std::filesystem::path& executable);
+
+    // The file to open: `file` with symlinks and `..` resolved. Throws LoadError naming the
+    // file, the directories and the setting to change when it lies outside all of them.
+    std::filesystem::path admit(const std::filesystem::path& file) const;
+
+    const std::vector<std::filesystem::path>& directories() const { return directories_; }
+    // "/a/components, /b/lib/diddy/components"
+    std::string describe() const;
+
+private:
+    std::vector<std::filesystem::path> directories_;  // absolute, resolved as far as they exist
+};
+
+}  // namespace diddy::host

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Every route command gets the pathfinder's answer: diddy-ctl prints it and exits 1 on a
+# refusal, 3 when nobody answers. (That 5,000 refusals do not flood the log is fuzz_bus.sh's.)
+source "$(dirname "$0")/lib.sh"
+
+sim_config "$WORK/loop.toml" 10.0
+start_host answers --config "$WORK/loop.toml"
+
+expect_refusal "a destination outside the arena is refused, with the reason" 1 \
+  "refused: pathfinder: refused GOTO \(12, 3\): outside the arena x \[0, 10\] y \[0, 10\]; route kept" ctl goto 12 3
+expect_refusal "a waypoint outside the arena is refused too" 1 "refused: pathfinder: refused APPEND \(3, 30\)" \
+  ctl goto --append 3 30
+expect_output "a destination inside is accepted" "^pathfinder: GOTO \(2, 2\) accepted" ctl goto 2 2
+expect_output "a waypoint is queued" "APPEND \(3, 3\) accepted: route has 2 waypoints" ctl goto --append 3 3
+expect_output "cancel says what it dropped" "CANCEL accepted: dropped the route \(2 waypoints\)" ctl cancel
+json=$(ctl --json goto 12 3 || true)
+[ "$(json_field "$json" answers 0 accepted)" = False ] || fail "--json does not say the goto was refused: $json"
+echo "ok - --json gives the answers"
+
+ctl stop pathfinder >/dev/null
+expect_refusal "with no pathfinder running, nobody answers" 3 "no pathfinder answered destination" \
+  ctl --timeout 1 goto 2 2
+ctl start pathfinder >/dev/null
+
+expect_state answers pathfinder ACTIVE

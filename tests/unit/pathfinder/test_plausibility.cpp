@@ -1,0 +1,57 @@
+// What a stranger's message on the bus cannot do to the pathfinder: measurements stamped in
+// the future are refused (and do not make the real ones look old), and a resent command is
+// answered again without being done twice.
+
+#include "pathfinder.hpp"
+#include "readings.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace diddy::pathfinder;
+
+TEST_CASE("plausibility: samples stamped in the future are refused and the real ones still count", "[plausibility]") {
+    Pathfinder pathfinder(PathfinderSettings{});
+    const int64_t now = 5'000'000;
+    for (const int64_t forged : {now + 1'000'001, INT64_MAX}) {
+        const MeasurementOutcome outcome = pathfinder.on_measurement(test::magnetometer(forged, 10.0), now);
+        CHECK_THAT(outcome.implausible, Catch::Contains("ms ahead of the clock (max_ahead_ms = 1000)"));
+        CHECK(outcome.processed.empty());
+    }
+    CHECK(pathfinder.rejected_measurements() == 0);  // refused as impossible, not as unusable
+    pathfinder.on_measurement(test::magnetometer(now, 45.0), now);
+    const MeasurementOutcome real = pathfinder.on_measurement(test::accelerometer(now, 0.0), now);
+    CHECK(real.rejection.empty());
+    REQUIRE(real.processed.size() == 1);
+    CHECK(real.processed.front().state.estimate.bearing_deg == 45.0);
+    CHECK(pathfinder.on_measurement(test::magnetometer(now + 999'000, 45.0), now).implausible.empty());  // within
+}
+
+TEST_CASE("plausibility: before the clock's first tick nothing is refused as being in the future", "[plausibility]") {
+    Pathfinder pathfinder(PathfinderSettings{});
+    CHECK(pathfinder.on_measurement(test::magnetometer(1'000'000, 45.0), 0).implausible.empty());
+}
+
+TEST_CASE("commands: a resent request is answered again and not done twice", "[plausibility]") {
+    Pathfinder pathfinder(PathfinderSettings{});
+    REQUIRE(pathfinder.on_command({route_action::go_to, 2.0, 2.0, 41}).outcome.accepted);
+    const CommandAnswer first = pathfinder.on_command({route_action::append, 3.0, 3.0, 42});
+    const CommandAnswer again = pathfinder.on_command({route_action::append, 3.0, 3.0, 42});
+    CHECK(first.outcome.accepted);
+    CHECK_FALSE(first.repeated);
+    CHECK(again.repeated);
+    CHECK(again.outcome.message == first.outcome.message);
+    CHECK(pathfinder.route().waypoints().size() == 2);
+    // Without a request id (an old script) every command is done.
+    pathfinder.on_command({route_action::append, 4.0, 4.0, 0});
+    pathfinder.on_command({route_action::append, 4.0, 4.0, 0});
+    CHECK(pathfinder.route().waypoints().size() == 4);
+}
+
+TEST_CASE("commands: a refusal says why and keeps the route", "[plausibility]") {
+    Pathfinder pathfinder(PathfinderSettings{});
+    REQUIRE(pathfinder.on_command({route_action::go_to, 2.0, 2.0, 1}).outcome.accepted);
+    const CommandAnswer outside = pathfinder.on_command({route_action::go_to, 12.0, 3.0, 2});
+    CHECK_FALSE(outside.outcome.accepted);
+    CHECK_THAT(outside.outcome.message, Catch::Contains("outside the arena"));
+    CHECK(pathfinder.route().waypoints().size() == 1);
+}

@@ -1,0 +1,112 @@
+// Sim time in a host: the SimClock follows DIDDY_CLOCK (and refuses what cannot be true),
+// and a component's timers tick in simulated time, deterministically.
+
+#include "bus_probe.hpp"
+#include "component_host.hpp"
+#include "sim_clock.hpp"
+
+#include <diddy/channels.hpp>
+#include <diddy/engine_power_t.hpp>
+#include <diddy/sim_clock_t.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+using namespace diddy::host;
+using diddy::runtime::Bus;
+using diddy::test::ScratchDirectory;
+using diddy::test::test_component;
+
+namespace {
+
+struct SimFixture {
+    ScratchDirectory scratch;
+    Bus bus{"memq://"};
+    std::unique_ptr<SimClock> clock;
+    std::unique_ptr<ComponentHost> host;
+    std::mutex mutex;
+    std::condition_variable arrived;
+    std::vector<diddy::engine_power_t> ticks;
+
+    SimFixture() {
+        clock = std::make_unique<SimClock>(bus);
+        ComponentHostSettings settings;
+        settings.private_directory = scratch.path();
+        settings.directories = ComponentDirectories({TEST_COMPONENT_DIR});
+        settings.config_for = [](const std::string& name) { return diddy::Config(name, toml::parse("tick_ms = 250")); };
+        host = std::make_unique<ComponentHost>(bus, *clock, clock.get(), settings,
+                                               [](const std::string&, const std::string&) {});
+        bus.subscribe<diddy::engine_power_t>("TEST_TICK", [this](const diddy::engine_power_t& tick) {
+            std::lock_guard lock(mutex);
+            ticks.push_back(tick);
+            arrived.notify_all();
+        });
+        bus.start();
+    }
+    ~SimFixture() {
+        host.reset();
+        bus.stop();
+    }
+
+    void tick(int64_t utime) {
+        diddy::sim_clock_t message{};
+        message.utime = utime;
+        bus.publish(diddy::channel::clock, message);
+    }
+    // Until the clock shows utime (the bus thread has handled the tick).
+    void wait_for_clock(int64_t utime) {
+        for (int i = 0; i < 200 && clock->now_utime() != utime; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        REQUIRE(clock->now_utime() == utime);
+    }
+};
+
+}  // namespace
+
+TEST_CASE_METHOD(SimFixture, "a component's 250 ms timer fires every 25 steps of 10 ms of sim time, at those times") {
+    tick(1'000'000);
+    wait_for_clock(1'000'000);
+    REQUIRE(host->install("", test_component("echo_v1")).ok);
+    // Paced as lockstep paces it: the next step only once the component has answered this one
+    // (a ping answered on its thread, after any timer of this step).
+    diddy::test::EchoProbe probe(bus);
+    for (int64_t step = 1; step <= 100; ++step) {
+        tick(1'000'000 + step * 10'000);
+        REQUIRE(probe.ping());
+    }
+    wait_for_clock(2'000'000);
+    std::unique_lock lock(mutex);
+    REQUIRE(arrived.wait_for(lock, std::chrono::seconds(2), [&] { return ticks.size() >= 4; }));
+    lock.unlock();
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));  // and no more than those
+    lock.lock();
+    REQUIRE(ticks.size() == 4);
+    for (std::size_t i = 0; i < ticks.size(); ++i) {
+        CHECK(ticks[i].utime == 1'000'000 + static_cast<int64_t>(i + 1) * 250'000);
+        CHECK(ticks[i].right == static_cast<int16_t>(i + 1));
+    }
+}
+
+TEST_CASE_METHOD(SimFixture, "no timer fires while sim time stands still, however long the wall clock runs") {
+    tick(1'000'000);
+    wait_for_clock(1'000'000);
+    REQUIRE(host->install("", test_component("echo_v1")).ok);
+    std::this_thread::sleep_for(std::chrono::milliseconds(600));
+    std::lock_guard lock(mutex);
+    CHECK(ticks.empty());
+}
+
+TEST_CASE_METHOD(SimFixture, "a forged tick of 2^63-1 is refused and counted, and sim time goes on") {
+    tick(1'000'000);
+    wait_for_clock(1'000'000);
+    tick(INT64_MAX);
+    tick(1'010'000);
+    wait_for_clock(1'010'000);
+    const auto refused = bus.refusals().snapshot();
+    REQUIRE(refused.size() == 1);
+    CHECK(refused.front().channel == diddy::channel::clock);
+    CHECK(refused.front().implausible == 1);
+    CHECK_THAT(refused.front().last, Catch::Contains("ahead of 1000000"));
+}
