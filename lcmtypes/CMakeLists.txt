@@ -27,8 +27,19 @@ add_custom_command(OUTPUT ${out}/diddy_lcmtypes.jar
   COMMAND ${Java_JAR_EXECUTABLE} cf ${out}/diddy_lcmtypes.jar -C ${out}/classes .
   DEPENDS ${lcm_files} COMMENT "lcm-gen + javac: diddy_lcmtypes.jar for lcm-spy")
 
+# diddy/wire_check.hpp: diddy::wire::well_formed<T>() refuses the bytes that would make LCM's
+# generated decode throw or allocate without bound, before it runs (see wire_check_gen.py).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+set(wire_check_header ${out}/cpp/diddy/wire_check.hpp)
+add_custom_command(OUTPUT ${wire_check_header}
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/wire_check_gen.py
+    --template ${CMAKE_CURRENT_SOURCE_DIR}/wire_check.hpp.in --output ${wire_check_header} ${lcm_files}
+  DEPENDS ${lcm_files} ${CMAKE_CURRENT_SOURCE_DIR}/wire_check_gen.py ${CMAKE_CURRENT_SOURCE_DIR}/lcm_grammar.py
+    ${CMAKE_CURRENT_SOURCE_DIR}/wire_check.hpp.in
+  COMMENT "wire_check_gen: diddy/wire_check.hpp")
+
 add_custom_target(diddy_lcmtypes_generated ALL
-  DEPENDS ${cpp_headers} ${python_modules} ${out}/diddy_lcmtypes.jar)
+  DEPENDS ${cpp_headers} ${python_modules} ${out}/diddy_lcmtypes.jar ${wire_check_header})
 
 add_library(diddy_lcmtypes_cpp INTERFACE)
 add_dependencies(diddy_lcmtypes_cpp diddy_lcmtypes_generated)

@@ -1,0 +1,238 @@
+#pragma once
+// The members of every diddy LCM type, written out by hand from lcmtypes/*.lcm. The wire
+// tests, the fuzz harness's seeds and bus-fuzzer build their messages from these lists: a
+// description of the contract that wire_check_gen.py did not write, so a mistake in the
+// generator shows up as a disagreement instead of being copied into the tests.
+//
+// A visitor has: integer(name, value) for every integer that is not an array's count,
+// flag(name, int8_t&) for booleans, real(name, double&), reals(name, double (&)[N]),
+// text(name, std::string&), and array(name, count, std::vector<E>&) for a variable array
+// and the member that counts it. Members come in declaration order.
+
+#include "diddy/adaptation_event_t.hpp"
+#include "diddy/battery_t.hpp"
+#include "diddy/channel_refusals_t.hpp"
+#include "diddy/command_reply_t.hpp"
+#include "diddy/command_t.hpp"
+#include "diddy/component_status_t.hpp"
+#include "diddy/dataload_t.hpp"
+#include "diddy/db_commit_t.hpp"
+#include "diddy/dbwriter_status_t.hpp"
+#include "diddy/engine_power_t.hpp"
+#include "diddy/ground_truth_t.hpp"
+#include "diddy/host_reply_t.hpp"
+#include "diddy/host_request_t.hpp"
+#include "diddy/host_status_t.hpp"
+#include "diddy/measurement_t.hpp"
+#include "diddy/physical_state_t.hpp"
+#include "diddy/raw_accelerometer_t.hpp"
+#include "diddy/raw_magnetometer_t.hpp"
+#include "diddy/sim_clock_t.hpp"
+
+#include <tuple>
+
+namespace test::wire {
+
+// Every type, as a list for Catch's TEMPLATE_TEST_CASE (which then names each test after its
+// type) and as a tuple.
+#define DIDDY_LCM_TYPES                                                                              \
+    diddy::adaptation_event_t, diddy::battery_t, diddy::channel_refusals_t, diddy::command_reply_t, \
+        diddy::command_t, diddy::component_status_t, diddy::dataload_t, diddy::db_commit_t,         \
+        diddy::dbwriter_status_t, diddy::engine_power_t, diddy::ground_truth_t, diddy::host_reply_t, \
+        diddy::host_request_t, diddy::host_status_t, diddy::measurement_t, diddy::physical_state_t,  \
+        diddy::raw_accelerometer_t, diddy::raw_magnetometer_t, diddy::sim_clock_t
+
+using AllTypes = std::tuple<DIDDY_LCM_TYPES>;
+
+template <class V>
+void visit_fields(diddy::adaptation_event_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.text("rule", m.rule);
+    v.text("observed", m.observed);
+    v.text("action", m.action);
+    v.flag("ok", m.ok);
+    v.text("message", m.message);
+}
+
+template <class V>
+void visit_fields(diddy::battery_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.text("source", m.source);
+    v.real("volts", m.volts);
+}
+
+template <class V>
+void visit_fields(diddy::channel_refusals_t& m, V& v) {
+    v.text("channel", m.channel);
+    v.integer("malformed", m.malformed);
+    v.integer("implausible", m.implausible);
+    v.text("last", m.last);
+}
+
+template <class V>
+void visit_fields(diddy::command_reply_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.integer("request_id", m.request_id);
+    v.text("pathfinder", m.pathfinder);
+    v.flag("accepted", m.accepted);
+    v.text("message", m.message);
+    v.integer("waypoints", m.waypoints);
+}
+
+template <class V>
+void visit_fields(diddy::command_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.integer("action", m.action);
+    v.real("x", m.x);
+    v.real("y", m.y);
+    v.integer("request_id", m.request_id);
+}
+
+template <class V>
+void visit_fields(diddy::component_status_t& m, V& v) {
+    v.text("name", m.name);
+    v.text("path", m.path);
+    v.text("version", m.version);
+    v.integer("state", m.state);
+    v.text("error", m.error);
+    v.integer("since_utime", m.since_utime);
+    v.text("problem", m.problem);
+    v.text("warning", m.warning);
+    v.array("refused", m.n_refused, m.refused);
+}
+
+template <class V>
+void visit_fields(diddy::dataload_t& m, V& v) {
+    v.text("description", m.description);
+    v.real("value", m.value);
+}
+
+template <class V>
+void visit_fields(diddy::db_commit_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.integer("last_measurement_id", m.last_measurement_id);
+    v.integer("n_measurements", m.n_measurements);
+    v.integer("lost_total", m.lost_total);
+    v.text("whiteboard_id", m.whiteboard_id);
+    v.text("database", m.database);
+}
+
+template <class V>
+void visit_fields(diddy::dbwriter_status_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.text("name", m.name);
+    v.integer("pid", m.pid);
+    v.text("database", m.database);
+    v.text("whiteboard_id", m.whiteboard_id);
+    v.integer("measurements", m.measurements);
+    v.real("rate", m.rate);
+    v.integer("lost_total", m.lost_total);
+    v.integer("dropped", m.dropped);
+    v.integer("last_measurement_id", m.last_measurement_id);
+    v.integer("last_commit_utime", m.last_commit_utime);
+    v.integer("deleted", m.deleted);
+    v.integer("keep_rows", m.keep_rows);
+    v.integer("keep_seconds", m.keep_seconds);
+    v.flag("stopping", m.stopping);
+    v.array("refused", m.n_refused, m.refused);
+}
+
+template <class V>
+void visit_fields(diddy::engine_power_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.integer("left", m.left);
+    v.integer("right", m.right);
+}
+
+template <class V>
+void visit_fields(diddy::ground_truth_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.real("x", m.x);
+    v.real("y", m.y);
+    v.real("bearing_deg", m.bearing_deg);
+    v.real("velocity", m.velocity);
+    v.real("angular_velocity_dps", m.angular_velocity_dps);
+}
+
+template <class V>
+void visit_fields(diddy::host_reply_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.integer("request_id", m.request_id);
+    v.text("host", m.host);
+    v.flag("ok", m.ok);
+    v.text("message", m.message);
+}
+
+template <class V>
+void visit_fields(diddy::host_request_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.integer("request_id", m.request_id);
+    v.text("host", m.host);
+    v.text("verb", m.verb);
+    v.text("component", m.component);
+    v.text("path", m.path);
+}
+
+template <class V>
+void visit_fields(diddy::host_status_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.text("host", m.host);
+    v.integer("pid", m.pid);
+    v.array("components", m.n_components, m.components);
+    v.flag("sim_time", m.sim_time);
+    v.text("problem", m.problem);
+    v.array("refused", m.n_refused, m.refused);
+}
+
+template <class V>
+void visit_fields(diddy::measurement_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.text("sensor", m.sensor);
+    v.integer("seq", m.seq);
+    v.array("loads", m.n_loads, m.loads);
+    v.integer("session", m.session);
+    v.flag("sim_time", m.sim_time);
+}
+
+template <class V>
+void visit_fields(diddy::physical_state_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.real("x", m.x);
+    v.real("y", m.y);
+    v.real("bearing_deg", m.bearing_deg);
+    v.real("velocity", m.velocity);
+    v.real("acceleration", m.acceleration);
+    v.integer("movement_state", m.movement_state);
+    v.flag("has_destination", m.has_destination);
+    v.real("dest_x", m.dest_x);
+    v.real("dest_y", m.dest_y);
+}
+
+template <class V>
+void visit_fields(diddy::raw_accelerometer_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.text("sensor", m.sensor);
+    v.reals("accel_mps2", m.accel_mps2);
+}
+
+template <class V>
+void visit_fields(diddy::raw_magnetometer_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.text("sensor", m.sensor);
+    v.reals("field_ut", m.field_ut);
+    v.real("temperature_c", m.temperature_c);
+}
+
+template <class V>
+void visit_fields(diddy::sim_clock_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.real("rate", m.rate);
+}
+
+// Calls f(T{}) once for every type of AllTypes.
+template <class F>
+void for_each_type(F&& f) {
+    std::apply([&](auto... none) { (f(none), ...); }, AllTypes{});
+}
+
+}  // namespace test::wire

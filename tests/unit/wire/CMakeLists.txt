@@ -1,0 +1,17 @@
+# diddy::wire (lcmtypes/wire_check_gen.py): every encoding that would make LCM's generated
+# decode throw or allocate without bound is refused before decode runs, for every type.
+include(Catch)
+add_executable(wire_tests
+  main.cpp
+  allocation_counter.cpp
+  test_valid_messages.cpp
+  test_truncated_and_trailing.cpp
+  test_lying_strings.cpp
+  test_lying_counts.cpp
+  test_fuzzer_killers.cpp
+  test_random_mutations.cpp)
+# tests/support: the types' fields written out by hand, and samples built from them.
+target_include_directories(wire_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(wire_tests PRIVATE diddy::lcmtypes Catch2::Catch2)
+target_compile_definitions(wire_tests PRIVATE LCMTYPES_DIR="${PROJECT_SOURCE_DIR}/lcmtypes")
+catch_discover_tests(wire_tests TEST_PREFIX "wire: ")
