@@ -14,5 +14,6 @@ add_library(not_a_component MODULE components/not_a_component.cpp)
 set_target_properties(not_a_component PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${TEST_COMPONENT_DIR})
 set(test_components echo_v1 echo_v2 echo_pinned slow throws_in_start wrong_abi not_a_component)
 
+add_subdirectory(tools)
 add_subdirectory(unit)
 add_subdirectory(e2e)

@@ -136,14 +136,14 @@ inline Bytes string_encoding(const std::string& content) {
     return bytes;
 }
 
-// Where the count of `array` starts in sample<T>(2).bytes. The encodings with two elements and
-// with one first differ in the count's last byte (2 against 1): everything before is the same.
+// Where the count of `array` starts in sample<T>(elements).bytes. The encodings with that many
+// elements and with one fewer first differ in the count's last byte: everything before is the same.
 template <class T>
-std::size_t count_offset(const ArrayField& array) {
-    const Bytes two = sample<T>(2).bytes;
-    const Bytes one = sample<T>(2, array.path).bytes;
-    const auto first_difference = std::mismatch(two.begin(), two.end(), one.begin(), one.end()).first;
-    return static_cast<std::size_t>(first_difference - two.begin()) - static_cast<std::size_t>(array.count_bytes - 1);
+std::size_t count_offset(const ArrayField& array, int elements = 2) {
+    const Bytes full = sample<T>(elements).bytes;
+    const Bytes shorter = sample<T>(elements, array.path).bytes;
+    const auto first_difference = std::mismatch(full.begin(), full.end(), shorter.begin(), shorter.end()).first;
+    return static_cast<std::size_t>(first_difference - full.begin()) - static_cast<std::size_t>(array.count_bytes - 1);
 }
 
 }  // namespace test::wire

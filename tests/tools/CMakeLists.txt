@@ -1,0 +1,6 @@
+# bus-fuzzer: hostile packets on the real bus, for end-to-end tests (not a ctest of its own).
+add_executable(bus-fuzzer bus_fuzzer.cpp)
+# tests/support: the types' fields and samples the packets are made from.
+target_include_directories(bus-fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(bus-fuzzer PRIVATE lcm::lcm diddy::lcmtypes CLI11::CLI11)
+set_target_properties(bus-fuzzer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
