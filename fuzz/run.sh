@@ -73,6 +73,8 @@ campaign() {
   mkdir -p "$out/corpus/$type" "$out/crashes/$type"
   # -malloc_limit_mb: a decode that allocates more than this for one input of at most a few kB
   # is a failure, the very bloat the check prevents. -seed: the same run every time.
+  # ASan's quarantine of freed memory (256 MB by default) would count against -rss_limit_mb.
+  ASAN_OPTIONS=${ASAN_OPTIONS:-quarantine_size_mb=64} \
   "$out/decode_fuzzer" "$out/corpus/$type" "$out/seeds/$type" \
     -max_total_time="$seconds" -seed="$seed" -malloc_limit_mb=64 -rss_limit_mb=512 \
     -artifact_prefix="$out/crashes/$type/" -print_final_stats=1 >"$out/$type.log" 2>&1 || true

@@ -32,7 +32,7 @@ add_custom_command(OUTPUT ${out}/diddy_lcmtypes.jar
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 set(wire_check_header ${out}/cpp/diddy/wire_check.hpp)
 add_custom_command(OUTPUT ${wire_check_header}
-  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/wire_check_gen.py
+  COMMAND Python3::Interpreter -B ${CMAKE_CURRENT_SOURCE_DIR}/wire_check_gen.py
     --template ${CMAKE_CURRENT_SOURCE_DIR}/wire_check.hpp.in --output ${wire_check_header} ${lcm_files}
   DEPENDS ${lcm_files} ${CMAKE_CURRENT_SOURCE_DIR}/wire_check_gen.py ${CMAKE_CURRENT_SOURCE_DIR}/lcm_grammar.py
     ${CMAKE_CURRENT_SOURCE_DIR}/wire_check.hpp.in

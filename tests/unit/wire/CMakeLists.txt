@@ -17,3 +17,8 @@ target_include_directories(wire_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/suppor
 target_link_libraries(wire_tests PRIVATE diddy::lcmtypes Catch2::Catch2)
 target_compile_definitions(wire_tests PRIVATE LCMTYPES_DIR="${PROJECT_SOURCE_DIR}/lcmtypes")
 catch_discover_tests(wire_tests TEST_PREFIX "wire: ")
+
+# The generator itself: what it refuses (with file and line) and the sizes it computes.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME "wire: wire_check_gen.py" COMMAND Python3::Interpreter -B ${CMAKE_CURRENT_SOURCE_DIR}/test_wire_check_gen.py
+  ${PROJECT_SOURCE_DIR}/lcmtypes)
