@@ -24,24 +24,7 @@ while [ $# -gt 0 ]; do
 done
 
 # clang, and libclang_rt.fuzzer, which Debian 12 ships in libclang-rt-14-dev, not in clang.
-# Installed the way scripts/bootstrap.sh installs the project's packages.
-packages=(clang libclang-rt-14-dev)
-missing=()
-for package in "${packages[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
-    missing+=("$package")
-  fi
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "run.sh: installing ${missing[*]}"
-  sudo=""
-  if [ "$(id -u)" -ne 0 ]; then
-    command -v sudo >/dev/null || { echo "run.sh: need root or sudo to install ${missing[*]}" >&2; exit 1; }
-    sudo="sudo"
-  fi
-  $sudo apt-get update -q
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
-fi
+"$root/scripts/bootstrap.sh" clang libclang-rt-14-dev
 
 # Compiles share the machine: one at a time through the same lock as the project's builds.
 lock=${DIDDY_BUILD_LOCK:-/tmp/diddy-build.lock}

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages diddy needs to build, run and test, and nothing else.
 # Does nothing (and needs no root) when every package is already there.
+#   bootstrap.sh [PACKAGE...]   those packages instead (fuzz/run.sh installs clang so)
 # The same package names exist on Raspberry Pi OS bookworm.
 set -euo pipefail
 
@@ -13,6 +14,9 @@ packages=(
   catch2                                    # unit tests
   iproute2 util-linux xvfb                  # tests: private network namespaces, a display for lcm-spy
 )
+if [ $# -gt 0 ]; then
+  packages=("$@")
+fi
 
 missing=()
 for package in "${packages[@]}"; do

@@ -29,7 +29,11 @@
 #include "diddy/raw_magnetometer_t.hpp"
 #include "diddy/sim_clock_t.hpp"
 
+#include <cstddef>
+#include <cstdint>
+#include <string>
 #include <tuple>
+#include <vector>
 
 namespace test::wire {
 
@@ -228,6 +232,30 @@ void visit_fields(diddy::sim_clock_t& m, V& v) {
     v.integer("utime", m.utime);
     v.real("rate", m.rate);
 }
+
+// A visitor that passes over every field and into every array's elements: derive from it
+// (FieldVisitor<YourVisitor>) and define only the member functions that matter to you.
+template <class Derived>
+class FieldVisitor {
+public:
+    template <class Int>
+    void integer(const char*, Int&) {}
+    void flag(const char*, std::int8_t&) {}
+    void real(const char*, double&) {}
+    template <std::size_t N>
+    void reals(const char* name, double (&values)[N]) {
+        for (double& value : values) {
+            static_cast<Derived&>(*this).real(name, value);
+        }
+    }
+    void text(const char*, std::string&) {}
+    template <class Count, class Element>
+    void array(const char*, Count&, std::vector<Element>& elements) {
+        for (Element& element : elements) {
+            visit_fields(element, static_cast<Derived&>(*this));
+        }
+    }
+};
 
 // Calls f(T{}) once for every type of AllTypes.
 template <class F>

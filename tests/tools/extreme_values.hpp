@@ -10,7 +10,7 @@
 
 namespace bus_fuzzer {
 
-class ExtremeValues {
+class ExtremeValues : public test::wire::FieldVisitor<ExtremeValues> {
 public:
     explicit ExtremeValues(Random& random) : random_(random) {}
 
@@ -28,19 +28,6 @@ public:
     void real(const char*, double& value) {
         value = one_of<double>(random_, {std::numeric_limits<double>::quiet_NaN(), INFINITY, -INFINITY, 1e308, -1e308,
                                           DBL_MAX, DBL_MIN / 2});
-    }
-    template <std::size_t N>
-    void reals(const char* name, double (&values)[N]) {
-        for (double& value : values) {
-            real(name, value);
-        }
-    }
-    void text(const char*, std::string&) {}
-    template <class Count, class Element>
-    void array(const char*, Count&, std::vector<Element>& elements) {
-        for (Element& element : elements) {
-            test::wire::visit_fields(element, *this);
-        }
     }
 
 private:

@@ -10,26 +10,14 @@ namespace bus_fuzzer {
 inline constexpr std::size_t long_string_size = 100 * 1000;
 
 // Replaces the string that holds `target` (a sample's strings hold their own paths).
-class ReplaceString {
+class ReplaceString : public test::wire::FieldVisitor<ReplaceString> {
 public:
     ReplaceString(std::string target, std::string replacement)
         : target_(std::move(target)), replacement_(std::move(replacement)) {}
 
-    template <class Int>
-    void integer(const char*, Int&) {}
-    void flag(const char*, std::int8_t&) {}
-    void real(const char*, double&) {}
-    template <std::size_t N>
-    void reals(const char*, double (&)[N]) {}
     void text(const char*, std::string& value) {
         if (value == target_) {
             value = replacement_;
-        }
-    }
-    template <class Count, class Element>
-    void array(const char*, Count&, std::vector<Element>& elements) {
-        for (Element& element : elements) {
-            test::wire::visit_fields(element, *this);
         }
     }
 

@@ -52,16 +52,9 @@ private:
 
 // Every variable array of the message gets `elements` empty elements: the most C++ objects
 // decode can be made to build per byte of a well-formed message.
-class DenseArrays {
+class DenseArrays : public FieldVisitor<DenseArrays> {
 public:
     explicit DenseArrays(int elements) : elements_(elements) {}
-    template <class Int>
-    void integer(const char*, Int&) {}
-    void flag(const char*, std::int8_t&) {}
-    void real(const char*, double&) {}
-    template <std::size_t N>
-    void reals(const char*, double (&)[N]) {}
-    void text(const char*, std::string&) {}
     template <class Count, class Element>
     void array(const char*, Count& count, std::vector<Element>& elements) {
         count = static_cast<Count>(elements_);
