@@ -95,6 +95,16 @@ std::string rate_text(double rate) {
     return text;
 }
 
+std::string retention_text(const dbwriter_status_t& writer) {
+    std::vector<std::string> kept;
+    if (writer.keep_rows > 0) kept.push_back("the newest " + std::to_string(writer.keep_rows) + " rows");
+    if (writer.keep_seconds > 0) kept.push_back("the last " + std::to_string(writer.keep_seconds) + " s");
+    if (kept.empty()) return "keeps everything";
+    std::string text = "keep " + kept.front();
+    if (kept.size() > 1) text += " and " + kept.back();
+    return text + ", deleted " + std::to_string(writer.deleted);
+}
+
 void print_writers(std::ostream& out, const host_client::BusDirectory& directory) {
     if (directory.dbwriters.empty()) return;
     std::size_t name_width = 6, database_width = 8;
@@ -142,7 +152,7 @@ nlohmann::json to_json(const host_client::BusDirectory& directory, const std::st
 }
 
 nlohmann::json to_json(const host_reply_t& reply) {
-    return {{"host", reply.host}, {"ok", reply.ok}, {"message", reply.message}, {"request_id", reply.request_id}};
+    return {{"host", reply.host}, {"ok", reply.ok != 0}, {"message", reply.message}, {"request_id", reply.request_id}};
 }
 
 void print_list(std::ostream& out, const host_client::BusDirectory& directory) {
@@ -214,13 +224,7 @@ void print_status(std::ostream& out, const host_client::BusDirectory& directory,
             << "  written:      " << writer.measurements << " measurements, " << rate_text(writer.rate) << "\n"
             << "  lost:         " << writer.lost_total << " (seq gaps), dropped " << writer.dropped << "\n"
             << "  last commit:  " << last_commit_text(writer) << ", id " << writer.last_measurement_id << "\n"
-            << "  retention:    "
-            << (writer.keep_rows > 0 || writer.keep_seconds > 0
-                    ? "keep " + (writer.keep_rows > 0 ? std::to_string(writer.keep_rows) + " rows " : std::string()) +
-                          (writer.keep_seconds > 0 ? std::to_string(writer.keep_seconds) + " s" : std::string()) +
-                          ", deleted " + std::to_string(writer.deleted)
-                    : std::string("keeps everything"))
-            << "\n";
+            << "  retention:    " << retention_text(writer) << "\n";
         for (const auto& refused : writer.refused) out << "  " << refusal_text(refused) << "\n";
     }
 }

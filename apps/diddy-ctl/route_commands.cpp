@@ -110,7 +110,7 @@ int run_route_command(runtime::Bus& bus, const RouteRequest& request) {
     nlohmann::json answered = nlohmann::json::array();
     for (const auto& answer : answers) {
         refused = refused || !answer.accepted;
-        answered.push_back({{"pathfinder", answer.pathfinder}, {"accepted", answer.accepted},
+        answered.push_back({{"pathfinder", answer.pathfinder}, {"accepted", answer.accepted != 0},
                             {"message", answer.message}, {"waypoints", answer.waypoints}});
         if (!request.json) {
             (answer.accepted ? std::cout : std::cerr)

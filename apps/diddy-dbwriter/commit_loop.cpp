@@ -131,7 +131,12 @@ void CommitLoop::run() {
             }
             if (batch.empty()) {
                 if (queue_.closed_and_empty()) break;
-                if (!retention_idle_) retention_step();  // idle: catch up on retention
+                // Idle: catch up on retention; by age, rows keep growing old while nothing comes.
+                const auto now = SteadyClock::now();
+                if (!retention_idle_ || (settings_.keep_seconds > 0 && now - last_idle_retention_ >= std::chrono::seconds(1))) {
+                    last_idle_retention_ = now;
+                    retention_step();
+                }
                 continue;
             }
             writer_.begin();

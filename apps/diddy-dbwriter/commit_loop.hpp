@@ -19,6 +19,7 @@
 #include <diddy/db_commit_t.hpp>
 #include <diddy/refusals.hpp>
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -84,6 +85,7 @@ private:
     int64_t last_id_ = 0;
     int64_t newest_utime_ = 0;               // announced in db_commit_t.utime
     bool retention_idle_ = false;            // the last retention step found nothing to delete
+    std::chrono::steady_clock::time_point last_idle_retention_{};
     mutable std::mutex totals_mutex_;
     CommitLoopTotals totals_;
 };

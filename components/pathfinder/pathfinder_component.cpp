@@ -131,6 +131,15 @@ public:
             " and " + settings_.command_channel + ", publishing " + settings_.physical_state_channel);
     }
 
+    diddy::Result on_stop() override {
+        if (whiteboard_) {
+            const auto cursor = whiteboard_->cursor();
+            log().info("read {} measurements of the whiteboard {}, up to id {}", whiteboard_rows_read_,
+                       whiteboard_->database().string(), cursor ? cursor->last_read_id : 0);
+        }
+        return diddy::Result::success();
+    }
+
     std::optional<std::string> save_state() override {
         logic::SavedState state = pathfinder_.save();
         if (whiteboard_) state.whiteboard = whiteboard_->cursor();
@@ -170,6 +179,7 @@ private:
                            whiteboard_->database().string(), message.whiteboard_id, outcome.readings.size());
             }
             whiteboard_problem_.clear();
+            whiteboard_rows_read_ += outcome.readings.size();
             for (const logic::Reading& reading : outcome.readings) on_reading(reading, settings_.commit_channel);
         } else if (!whiteboard_->cursor()) {
             whiteboard_problem_ = outcome.message;  // not reading yet: say why
@@ -285,6 +295,7 @@ private:
     std::string whiteboard_problem_;                       // why the whiteboard is not read (yet)
     std::optional<SteadyClock::time_point> writer_heard_;  // its diddy-dbwriter's last status
     std::string reported_problem_;
+    uint64_t whiteboard_rows_read_ = 0;  // by this instance, since it was loaded
     uint64_t unreadable_ = 0;
     uint64_t refused_commands_ = 0;
     uint64_t stale_checks_ = 0;

@@ -55,11 +55,14 @@ public:
     // Returns 0 on success, like lcm_publish.
     int publish(const std::string& channel, const void* data, std::size_t size);
 
+    // Sends the bytes encode() wrote: for a string with a NUL in it LCM writes fewer than
+    // getEncodedSize() says, and the zeros after them would make receivers refuse the message.
     template <class Message>
     int publish(const std::string& channel, const Message& message) {
         std::string buffer(static_cast<std::size_t>(message.getEncodedSize()), '\0');
-        message.encode(buffer.data(), 0, static_cast<int>(buffer.size()));
-        return publish(channel, buffer.data(), buffer.size());
+        const int written = message.encode(buffer.data(), 0, static_cast<int>(buffer.size()));
+        if (written < 0) return written;
+        return publish(channel, buffer.data(), static_cast<std::size_t>(written));
     }
 
     // The raw bytes of every message on channel. Safe from any thread. After unsubscribe()

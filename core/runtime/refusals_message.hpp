@@ -11,7 +11,7 @@ namespace diddy::runtime {
 inline std::vector<channel_refusals_t> refusals_message(const std::vector<ChannelRefusals>& refusals) {
     std::vector<channel_refusals_t> all;
     for (const ChannelRefusals& refused : refusals) {
-        channel_refusals_t entry;
+        channel_refusals_t entry{};
         entry.channel = refused.channel;
         entry.malformed = static_cast<int64_t>(refused.malformed);
         entry.implausible = static_cast<int64_t>(refused.implausible);

@@ -33,18 +33,25 @@ diddy_e2e_test(no_multicast_route NO_MULTICAST_ROUTE)
 diddy_e2e_test(lcm_spy)
 diddy_e2e_test(components_unloadable)
 diddy_e2e_test(python_types)
+diddy_e2e_test(config_typos)
 
 # The simulation loop over the bus.
 diddy_e2e_test(sim_prototype_run SIMULATION_LOOP)
 diddy_e2e_test(sim_route SIMULATION_LOOP)
 diddy_e2e_test(sim_bad_input SIMULATION_LOOP)
 diddy_e2e_test(sim_noise SIMULATION_LOOP)
+diddy_e2e_test(ctl_route_answers SIMULATION_LOOP)
+diddy_e2e_test(sim_silent_sensor SIMULATION_LOOP)
+diddy_e2e_test(first_host_example SIMULATION_LOOP)
+diddy_e2e_test(run_simulation_signals SIMULATION_LOOP)
 
 # diddy-dbwriter: the whiteboard's one writer, fed by measurement-feeder (tests/unit/dbwriter).
 diddy_e2e_test(dbwriter_ingest)
 diddy_e2e_test(dbwriter_refusals)
 diddy_e2e_test(dbwriter_faults)
+diddy_e2e_test(dbwriter_status)
 
 # The whiteboard: the simulation loop through diddy-dbwriter, and a replay from a log.
 diddy_e2e_test(whiteboard_prototype_run SIMULATION_LOOP)
 diddy_e2e_test(whiteboard_replay SIMULATION_LOOP)
+diddy_e2e_test(whiteboard_reload SIMULATION_LOOP)

@@ -40,5 +40,8 @@ assert set(loads["accelerometer"].split(",")) == {"x", "y", "z", "breaking"}, lo
 # The thesis's own query (Figure 8.44), unchanged.
 rows = db.execute("""select m.id AS mID, m.sensor_id AS sID, s.name AS sName, m.timestamp AS timestamp, d.id AS dID, d.measurement_id AS dmID, d.value AS value, d.description AS description from measurement m, dataLoad d, sensor s where m.id = d.measurement_id and s.id = m.sensor_id ORDER BY timestamp DESC;""").fetchall()
 assert len(rows) == db.execute("SELECT count(*) FROM dataLoad").fetchone()[0] and rows, len(rows)
-print(f"ok - Figure 8.44's query returns {len(rows)} rows, newest first")
+# Simulated time reads as what it is, not as 1970.
+newest = rows[0][3]
+assert newest.startswith("sim 0000:00:") and not any(row[3].startswith("1970") for row in rows), newest
+print(f"ok - Figure 8.44's query returns {len(rows)} rows, newest first, stamped with sim time ({newest})")
 PY

@@ -2,7 +2,8 @@
 # Replay: a run recorded with Debian's lcm-logger, played back with lcm-logplayer into
 # diddy-dbwriter and a pathfinder in whiteboard mode, with no simulator, reproduces the
 # recorded estimates. (The recording is made in direct mode: the two modes give the same
-# estimates from the same measurements.)
+# estimates from the same measurements.) As the README's recipe runs it: on an LCM URL of
+# its own, beside a live robot that never hears it.
 source "$(dirname "$0")/lib.sh"
 
 # 1. Record a run at 10x real time: slow enough that lcm-logger keeps every message even on
@@ -20,7 +21,23 @@ kill -TERM "$PID_recorded"; wait "$PID_recorded" || true
 kill -INT "$logger"; wait "$logger" || true
 [ -s "$WORK/run.lcmlog" ] || fail "lcm-logger recorded nothing"
 
-# 2. Replay the sensors' measurements, the command and the clock into a writer and a pathfinder.
+# 2. A live robot on the bus meanwhile, with its own whiteboard: the replay must not touch it.
+live_url=$LCM_DEFAULT_URL
+"$DIDDY_BIN/diddy-dbwriter" --database "$WORK/live.db" >"$WORK/live-dbwriter.log" 2>&1 &
+HOST_PIDS+=($!)
+for _ in $(seq 50); do [ -e "$WORK/live.db" ] && break; sleep 0.1; done
+sim_config "$WORK/live.toml" 1.0 "" "source = \"whiteboard\"
+database = \"$WORK/live.db\""
+start_host live --config "$WORK/live.toml"
+"$DIDDY_BIN/diddy-trace" --output "$WORK/live.csv" &
+live_trace=$!
+HOST_PIDS+=($live_trace)
+
+# 3. Replay the sensors' measurements, the command and the clock into a writer and a
+# pathfinder, on the replay's own bus (the README's recipe).
+live_port=${live_url##*:}
+live_port=${live_port%%\?*}
+export LCM_DEFAULT_URL="udpm://239.255.76.67:$((live_port + 1000))?ttl=0"
 database="$WORK/replay.db"
 "$DIDDY_BIN/diddy-dbwriter" --database "$database" >"$WORK/dbwriter.log" 2>&1 &
 writer=$!
@@ -45,6 +62,7 @@ lcm-logplayer -e '^(DIDDY_MEASUREMENT|DIDDY_COMMAND|DIDDY_CLOCK)$' "$WORK/run.lc
   fail "lcm-logplayer failed: $(cat "$WORK/player.log")"
 sleep 1
 trace_stop
+kill -TERM "$live_trace"; wait "$live_trace" || true
 
 python3 - "$WORK/recorded.csv" "$WORK/replayed.csv" <<'PY' || fail "the replay did not reproduce the recorded estimates"
 import csv, sys
@@ -69,4 +87,20 @@ decided = [t for t in both if t not in without_route and recorded[t]["movement_s
 assert not decided, f"{len(decided)} decisions differ, the first at {min(decided)}"
 identical = sum(1 for t in both if recorded[t] == replayed[t])
 print(f"ok - the replay reproduces the {len(both)} recorded estimates it has ({identical} bit for bit, the rest within 1e-6)")
+PY
+
+python3 - "$WORK/live.csv" <<'PY' || fail "the live robot heard the replay"
+import csv, sys
+states = [r for r in csv.DictReader(open(sys.argv[1])) if r["channel"] == "DIDDY_PHYSICAL_STATE"]
+assert states, "nothing from the live robot"
+assert all(r["has_destination"] == "0" for r in states), "the live robot took the replayed destination"
+print(f"ok - the live robot on its own bus never took the replayed destination ({len(states)} of its states)")
+PY
+export LCM_DEFAULT_URL=$live_url
+json=$(ctl --json list)
+python3 - "$json" "$WORK/live.db" <<'PY' || fail "the live writer counted the replay's measurements: $json"
+import json, sys
+writer = next(e for e in json.loads(sys.argv[1]) if e["kind"] == "dbwriter" and e["database"] == sys.argv[2])
+assert writer["lost_total"] == 0, writer
+print(f"ok - the live writer lost nothing and wrote only its own robot's {writer['measurements']} measurements")
 PY

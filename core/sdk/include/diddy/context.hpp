@@ -62,13 +62,13 @@ public:
     // future, a clock that jumps): the component refuses it and says why.
     virtual void report_implausible(const std::string& channel, const std::string& why) = 0;
 
-    // Encodes an LCM-generated message and publishes it on channel.
+    // Encodes an LCM-generated message and publishes it on channel: the bytes encode()
+    // wrote, which for a string with a NUL in it are fewer than getEncodedSize() says.
     template <class Message>
     void publish(const std::string& channel, const Message& message) {
-        const int size = message.getEncodedSize();
-        std::string buffer(static_cast<std::size_t>(size), '\0');
-        message.encode(buffer.data(), 0, size);
-        publish_raw(channel, buffer.data(), buffer.size());
+        std::string buffer(static_cast<std::size_t>(message.getEncodedSize()), '\0');
+        const int written = message.encode(buffer.data(), 0, static_cast<int>(buffer.size()));
+        if (written > 0) publish_raw(channel, buffer.data(), static_cast<std::size_t>(written));
     }
 
     // Calls handler with every well-formed Message received on channel. The bytes are

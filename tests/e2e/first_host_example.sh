@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The README's first host example, as a new user runs it from the repository: every
+# component, no config, no diddy-dbwriter yet. The pathfinder says from the start that no
+# writer announced a commit and what to do; once diddy-dbwriter runs the robot drives.
+source "$(dirname "$0")/lib.sh"
+
+cd "$WORK"  # the pathfinder's default whiteboard is ./diddy-whiteboard.db, as diddy-dbwriter's
+start_host example --load "$DIDDY_COMPONENTS"/*.so
+for component in accelerometer command_log magnetometer pathfinder robot simulator; do
+  expect_state example "$component" ACTIVE
+done
+expect_output "without diddy-dbwriter the pathfinder says so, and what to do" \
+  "pathfinder: no diddy-dbwriter announced DIDDY_DB_COMMIT on this bus yet: start it \(diddy-dbwriter --database $WORK/diddy-whiteboard.db\), or set source = \"direct\"" \
+  ctl list
+expect_output "a destination is still accepted (the route waits for measurements)" "GOTO \(1.2, 1\) accepted" \
+  ctl goto 1.2 1.0
+
+"$DIDDY_BIN/diddy-dbwriter" >"$WORK/dbwriter.log" 2>&1 &
+HOST_PIDS+=($!)
+for _ in $(seq 50); do
+  ctl list | grep -q "pathfinder: no diddy-dbwriter" || break
+  sleep 0.1
+done
+! ctl list | grep -q "pathfinder: no diddy-dbwriter" || fail "the pathfinder's problem stayed with diddy-dbwriter running"
+echo "ok - with diddy-dbwriter running the problem is gone"
+expect_output "and the robot drives there" "^arrived at destination \(1.200000, 1.000000\)" \
+  ctl goto 1.2 1.0 --wait --within 40
