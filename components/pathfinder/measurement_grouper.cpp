@@ -1,11 +1,8 @@
 #include "measurement_grouper.hpp"
 
-namespace diddy::pathfinder {
+#include <algorithm>
 
-void MeasurementGrouper::make_ready(const Sample& group, GroupingOutcome& outcome) {
-    outcome.ready.push_back(group);
-    last_ready_utime_ = group.utime;
-}
+namespace diddy::pathfinder {
 
 GroupingOutcome MeasurementGrouper::add(const Sample& sample) {
     GroupingOutcome outcome;
@@ -16,7 +13,8 @@ GroupingOutcome MeasurementGrouper::add(const Sample& sample) {
                                 std::to_string(*last_ready_utime_) + ")";
             return outcome;
         }
-        make_ready(sample, outcome);
+        outcome.ready.push_back(sample);
+        last_ready_utime_ = sample.utime;
         return outcome;
     }
 
@@ -29,37 +27,51 @@ GroupingOutcome MeasurementGrouper::add(const Sample& sample) {
                                       std::to_string(*last_ready_utime_) + ")";
         return outcome;
     }
-    if (!pending_) {
-        pending_ = sample;
-    } else if (sample.utime < pending_->utime) {
-        // A newer utime is already waiting, so this group is over: process it as it is.
-        make_ready(sample, outcome);
+    outcome.rejection = join(sample);
+    if (!outcome.rejection.empty()) {
         return outcome;
-    } else if (sample.utime > pending_->utime) {
-        make_ready(*pending_, outcome);
-        pending_ = sample;
-    } else {
-        if (sample.bearing_deg && pending_->bearing_deg) {
-            outcome.rejection = "the group at utime " + utime + " already has a bearing";
-            return outcome;
-        }
-        if (sample.acceleration_x_mps2 && pending_->acceleration_x_mps2) {
-            outcome.rejection = "the group at utime " + utime + " already has an x acceleration";
-            return outcome;
-        }
-        if (sample.bearing_deg) pending_->bearing_deg = sample.bearing_deg;
-        if (sample.acceleration_x_mps2) pending_->acceleration_x_mps2 = sample.acceleration_x_mps2;
     }
-    if (pending_->complete()) {
-        make_ready(*pending_, outcome);
-        pending_.reset();
+    while (!waiting_.empty() && front_is_ready()) {
+        outcome.ready.push_back(waiting_.front());
+        last_ready_utime_ = waiting_.front().utime;
+        waiting_.pop_front();
     }
     return outcome;
 }
 
-void MeasurementGrouper::restore(std::optional<int64_t> last_ready_utime, std::optional<Sample> pending) {
+std::string MeasurementGrouper::join(const Sample& sample) {
+    auto at = std::lower_bound(waiting_.begin(), waiting_.end(), sample.utime,
+                               [](const Sample& group, int64_t utime) { return group.utime < utime; });
+    if (at == waiting_.end() || at->utime != sample.utime) {
+        waiting_.insert(at, sample);
+        return "";
+    }
+    const std::string utime = std::to_string(sample.utime);
+    if (sample.bearing_deg && at->bearing_deg) {
+        return "the group at utime " + utime + " already has a bearing";
+    }
+    if (sample.acceleration_x_mps2 && at->acceleration_x_mps2) {
+        return "the group at utime " + utime + " already has an x acceleration";
+    }
+    if (sample.bearing_deg) at->bearing_deg = sample.bearing_deg;
+    if (sample.acceleration_x_mps2) at->acceleration_x_mps2 = sample.acceleration_x_mps2;
+    return "";
+}
+
+bool MeasurementGrouper::front_is_ready() const {
+    const Sample& oldest = waiting_.front();
+    if (oldest.complete() || waiting_.size() > kMaxWaiting) {
+        return true;
+    }
+    // A newer group holds the input this one lacks: that input's sample of this instant was lost.
+    return std::any_of(waiting_.begin() + 1, waiting_.end(), [&](const Sample& newer) {
+        return (!oldest.bearing_deg && newer.bearing_deg) || (!oldest.acceleration_x_mps2 && newer.acceleration_x_mps2);
+    });
+}
+
+void MeasurementGrouper::restore(std::optional<int64_t> last_ready_utime, std::deque<Sample> waiting) {
     last_ready_utime_ = last_ready_utime;
-    pending_ = std::move(pending);
+    waiting_ = std::move(waiting);
 }
 
 }  // namespace diddy::pathfinder

@@ -78,7 +78,7 @@ SavedState Pathfinder::save() const {
     SavedState saved;
     saved.estimate = estimator_.estimate();
     saved.last_group_utime = grouper_.last_ready_utime();
-    saved.pending_group = grouper_.pending();
+    saved.waiting_groups = grouper_.waiting();
     saved.route.assign(route_.waypoints().begin(), route_.waypoints().end());
     saved.sensors = sensor_watch_.state();
     saved.rejected_measurements = rejected_measurements_;
@@ -87,7 +87,7 @@ SavedState Pathfinder::save() const {
 
 std::vector<std::string> Pathfinder::restore(const SavedState& saved) {
     estimator_.restore(saved.estimate, saved.last_group_utime);
-    grouper_.restore(saved.last_group_utime, saved.pending_group);
+    grouper_.restore(saved.last_group_utime, saved.waiting_groups);
     sensor_watch_.restore(saved.sensors);
     rejected_measurements_ = saved.rejected_measurements;
 

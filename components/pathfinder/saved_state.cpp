@@ -34,6 +34,17 @@ double finite(const json& object, const char* key) {
     return value;
 }
 
+json sample_json(const Sample& sample) {
+    return {{"utime", sample.utime},
+            {"bearing_deg", optional_json(sample.bearing_deg)},
+            {"acceleration_x_mps2", optional_json(sample.acceleration_x_mps2)}};
+}
+
+Sample sample_from(const json& object) {
+    return {object.at("utime").get<int64_t>(), optional_from<double>(object, "bearing_deg"),
+            optional_from<double>(object, "acceleration_x_mps2")};
+}
+
 json freshness_json(const InputFreshness& input) {
     return {{"newest_utime", optional_json(input.newest_utime)}, {"sensor", input.sensor}};
 }
@@ -49,12 +60,8 @@ std::string to_json(const SavedState& state) {
     for (const Waypoint& waypoint : state.route) {
         route.push_back({waypoint.x, waypoint.y});
     }
-    json pending = nullptr;
-    if (state.pending_group) {
-        pending = {{"utime", state.pending_group->utime},
-                   {"bearing_deg", optional_json(state.pending_group->bearing_deg)},
-                   {"acceleration_x_mps2", optional_json(state.pending_group->acceleration_x_mps2)}};
-    }
+    json waiting = json::array();
+    for (const Sample& group : state.waiting_groups) waiting.push_back(sample_json(group));
     // nlohmann writes doubles with enough digits to read back the same bits.
     const json document = {
         {"format", format_name},
@@ -66,7 +73,7 @@ std::string to_json(const SavedState& state) {
           {"velocity_mps", state.estimate.velocity_mps},
           {"acceleration_mps2", state.estimate.acceleration_mps2}}},
         {"last_group_utime", optional_json(state.last_group_utime)},
-        {"pending_group", pending},
+        {"waiting_groups", waiting},
         {"route", route},
         {"sensors",
          {{"started_utime", optional_json(state.sensors.started_utime)},
@@ -99,13 +106,11 @@ SavedState saved_state_from_json(const std::string& text) {
         state.estimate.velocity_mps = finite(estimate, "velocity_mps");
         state.estimate.acceleration_mps2 = finite(estimate, "acceleration_mps2");
         state.last_group_utime = optional_from<int64_t>(document, "last_group_utime");
-        const json& pending = document.at("pending_group");
-        if (!pending.is_null()) {
-            Sample group;
-            group.utime = pending.at("utime").get<int64_t>();
-            group.bearing_deg = optional_from<double>(pending, "bearing_deg");
-            group.acceleration_x_mps2 = optional_from<double>(pending, "acceleration_x_mps2");
-            state.pending_group = group;
+        if (version == 1) {
+            const json& pending = document.at("pending_group");  // version 1 kept one group at most
+            if (!pending.is_null()) state.waiting_groups.push_back(sample_from(pending));
+        } else {
+            for (const json& group : document.at("waiting_groups")) state.waiting_groups.push_back(sample_from(group));
         }
         for (const json& waypoint : document.at("route")) {
             state.route.push_back({waypoint.at(0).get<double>(), waypoint.at(1).get<double>()});

@@ -10,6 +10,7 @@
 #include "sensor_watch.hpp"
 
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,7 +26,7 @@ struct WhiteboardCursor {
 struct SavedState {
     Estimate estimate;
     std::optional<int64_t> last_group_utime;         // the last group processed
-    std::optional<Sample> pending_group;             // a group still waiting for its other half
+    std::deque<Sample> waiting_groups;               // groups still waiting for an input, oldest first
     std::vector<Waypoint> route;
     SensorWatch::State sensors;                      // for the silence check
     int64_t rejected_measurements = 0;

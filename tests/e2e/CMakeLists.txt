@@ -55,3 +55,6 @@ diddy_e2e_test(dbwriter_status)
 diddy_e2e_test(whiteboard_prototype_run SIMULATION_LOOP)
 diddy_e2e_test(whiteboard_replay SIMULATION_LOOP)
 diddy_e2e_test(whiteboard_reload SIMULATION_LOOP)
+
+# Hostile packets of every kind on every channel, against a live host and diddy-dbwriter.
+diddy_e2e_test(fuzz_bus SIMULATION_LOOP)

@@ -12,14 +12,14 @@ TEST_CASE("grouping: a group is ready as soon as it has a bearing and an x", "[g
     GroupingOutcome first = grouper.add(test::bearing_sample(100, 45.0));
     CHECK(first.ready.empty());
     CHECK(first.rejection.empty());
-    REQUIRE(grouper.pending().has_value());
+    REQUIRE(grouper.waiting().size() == 1);
 
     GroupingOutcome second = grouper.add(test::acceleration_sample(100, 0.01));
     REQUIRE(second.ready.size() == 1);
     CHECK(second.ready[0].utime == 100);
     CHECK(second.ready[0].bearing_deg == 45.0);
     CHECK(second.ready[0].acceleration_x_mps2 == 0.01);
-    CHECK_FALSE(grouper.pending().has_value());
+    CHECK(grouper.waiting().empty());
     CHECK(grouper.last_ready_utime() == 100);
 }
 
@@ -36,21 +36,47 @@ TEST_CASE("grouping: the group is the same whichever half arrives first", "[grou
     CHECK(a.ready[0].acceleration_x_mps2 == b.ready[0].acceleration_x_mps2);
 }
 
-TEST_CASE("grouping: a newer utime flushes an incomplete group as it is", "[grouping]") {
+TEST_CASE("grouping: a group whose sample was lost goes as it is once that sensor has moved on", "[grouping]") {
     MeasurementGrouper grouper(true);
     grouper.add(test::bearing_sample(100, 45.0));  // its accelerometer sample was lost
-    const GroupingOutcome outcome = grouper.add(test::bearing_sample(200, 46.0));
-    REQUIRE(outcome.ready.size() == 1);
+    CHECK(grouper.add(test::bearing_sample(200, 46.0)).ready.empty());  // the accelerometer may just be late
+    const GroupingOutcome outcome = grouper.add(test::acceleration_sample(200, 0.0));  // it was lost
+    REQUIRE(outcome.ready.size() == 2);
     CHECK(outcome.ready[0].utime == 100);
     CHECK(outcome.ready[0].bearing_deg == 45.0);
     CHECK_FALSE(outcome.ready[0].acceleration_x_mps2.has_value());
-    REQUIRE(grouper.pending().has_value());
-    CHECK(grouper.pending()->utime == 200);
+    CHECK(outcome.ready[1].utime == 200);
+    CHECK(outcome.ready[1].acceleration_x_mps2 == 0.0);
+    CHECK(grouper.waiting().empty());
+}
 
-    // The newer group completes later as usual.
-    const GroupingOutcome completed = grouper.add(test::acceleration_sample(200, 0.0));
-    REQUIRE(completed.ready.size() == 1);
-    CHECK(completed.ready[0].utime == 200);
+TEST_CASE("grouping: a sensor a step or two behind the other still joins its groups", "[grouping]") {
+    // The order a busy machine delivered them in (seen in the whiteboard of a loaded run): the
+    // magnetometer's next sample came before the accelerometer's of this instant.
+    MeasurementGrouper grouper(true);
+    CHECK(grouper.add(test::bearing_sample(100, 45.0)).ready.empty());
+    CHECK(grouper.add(test::bearing_sample(200, 46.0)).ready.empty());
+    CHECK(grouper.add(test::bearing_sample(300, 47.0)).ready.empty());
+    const GroupingOutcome first = grouper.add(test::acceleration_sample(100, 0.01));
+    REQUIRE(first.ready.size() == 1);
+    CHECK(first.ready[0].utime == 100);
+    CHECK(first.ready[0].complete());
+    CHECK(first.rejection.empty());
+    const GroupingOutcome second = grouper.add(test::acceleration_sample(200, 0.02));
+    REQUIRE(second.ready.size() == 1);
+    CHECK(second.ready[0].acceleration_x_mps2 == 0.02);
+    CHECK(grouper.waiting().size() == 1);
+}
+
+TEST_CASE("grouping: a sensor that stopped holds the others back for a few groups only", "[grouping]") {
+    MeasurementGrouper grouper(true);
+    std::size_t ready = 0;
+    for (int64_t utime = 100; utime <= 100 * static_cast<int64_t>(MeasurementGrouper::kMaxWaiting + 5); utime += 100) {
+        ready += grouper.add(test::bearing_sample(utime, 45.0)).ready.size();
+    }
+    CHECK(ready == 5);  // the oldest go as they are, in order
+    CHECK(grouper.waiting().size() == MeasurementGrouper::kMaxWaiting);
+    CHECK(grouper.last_ready_utime() == 500);
 }
 
 TEST_CASE("grouping: a complete newer sample flushes the older group first", "[grouping]") {
@@ -60,7 +86,7 @@ TEST_CASE("grouping: a complete newer sample flushes the older group first", "[g
     REQUIRE(outcome.ready.size() == 2);
     CHECK(outcome.ready[0].utime == 100);
     CHECK(outcome.ready[1].utime == 200);
-    CHECK_FALSE(grouper.pending().has_value());
+    CHECK(grouper.waiting().empty());
 }
 
 TEST_CASE("grouping: a measurement older than the last processed group is rejected", "[grouping]") {
@@ -76,13 +102,13 @@ TEST_CASE("grouping: a measurement older than the last processed group is reject
     CHECK_THAT(again.rejection, Contains("already processed"));
 }
 
-TEST_CASE("grouping: a late half of a flushed group is rejected", "[grouping]") {
+TEST_CASE("grouping: a late half of a group that went without it is rejected", "[grouping]") {
     MeasurementGrouper grouper(true);
     grouper.add(test::bearing_sample(100, 45.0));
-    grouper.add(test::bearing_sample(200, 45.0));  // flushes 100
+    grouper.add({200, 45.0, 0.0});  // the accelerometer moved on: 100 goes without its x
     const GroupingOutcome late = grouper.add(test::acceleration_sample(100, 0.01));
     CHECK(late.ready.empty());
-    CHECK_FALSE(late.rejection.empty());
+    CHECK_THAT(late.rejection, Contains("older than the last processed group"));
 }
 
 TEST_CASE("grouping: a sample older than the waiting group but newer than the last is processed at once",
@@ -91,10 +117,10 @@ TEST_CASE("grouping: a sample older than the waiting group but newer than the la
     grouper.add({100, 45.0, 0.0});             // processed
     grouper.add(test::bearing_sample(300, 45.0));  // waiting
     const GroupingOutcome outcome = grouper.add(test::acceleration_sample(200, 0.01));
-    REQUIRE(outcome.ready.size() == 1);
+    REQUIRE(outcome.ready.size() == 1);  // its bearing was lost: a newer one waits already
     CHECK(outcome.ready[0].utime == 200);
-    REQUIRE(grouper.pending().has_value());
-    CHECK(grouper.pending()->utime == 300);
+    REQUIRE(grouper.waiting().size() == 1);
+    CHECK(grouper.waiting().front().utime == 300);
 }
 
 TEST_CASE("grouping: a second bearing for the same utime is rejected", "[grouping]") {
@@ -102,7 +128,7 @@ TEST_CASE("grouping: a second bearing for the same utime is rejected", "[groupin
     grouper.add(test::bearing_sample(100, 45.0));
     const GroupingOutcome outcome = grouper.add(test::bearing_sample(100, 50.0));
     CHECK_THAT(outcome.rejection, Contains("already has a bearing"));
-    CHECK(grouper.pending()->bearing_deg == 45.0);
+    CHECK(grouper.waiting().front().bearing_deg == 45.0);
     grouper.add(test::acceleration_sample(200, 0.0));
     MeasurementGrouper accelerations(true);
     accelerations.add(test::acceleration_sample(100, 0.01));

@@ -29,7 +29,8 @@ TEST_CASE("saved state: JSON round trip keeps every bit", "[saved state]") {
     SavedState state;
     state.estimate = {1.2345678901234567, 3.3333333333333335, 30.963756532073521, 0.07999999999999999, -0.04};
     state.last_group_utime = 1'234'567'890'123'456;
-    state.pending_group = Sample{1'234'567'890'223'456, 31.1, std::nullopt};
+    state.waiting_groups = {Sample{1'234'567'890'223'456, 31.1, std::nullopt},
+                            Sample{1'234'567'890'233'456, 31.2, std::nullopt}};
     state.route = {{2.5, 3.5}, {0.1, 9.9}};
     state.sensors = {1'234'567'890'000'000, {1'234'567'890'223'456, "mag_b"}, {std::nullopt, ""}};
     state.rejected_measurements = 17;
@@ -42,10 +43,11 @@ TEST_CASE("saved state: JSON round trip keeps every bit", "[saved state]") {
     CHECK(test::same_bits(back.estimate.velocity_mps, state.estimate.velocity_mps));
     CHECK(test::same_bits(back.estimate.acceleration_mps2, state.estimate.acceleration_mps2));
     CHECK(back.last_group_utime == state.last_group_utime);
-    REQUIRE(back.pending_group.has_value());
-    CHECK(back.pending_group->utime == state.pending_group->utime);
-    CHECK(back.pending_group->bearing_deg == 31.1);
-    CHECK_FALSE(back.pending_group->acceleration_x_mps2.has_value());
+    REQUIRE(back.waiting_groups.size() == 2);
+    CHECK(back.waiting_groups[0].utime == state.waiting_groups[0].utime);
+    CHECK(back.waiting_groups[0].bearing_deg == 31.1);
+    CHECK_FALSE(back.waiting_groups[0].acceleration_x_mps2.has_value());
+    CHECK(back.waiting_groups[1].bearing_deg == 31.2);
     CHECK(back.route == state.route);
     CHECK(back.sensors.started_utime == state.sensors.started_utime);
     CHECK(back.sensors.bearing.newest_utime == state.sensors.bearing.newest_utime);
@@ -60,7 +62,8 @@ TEST_CASE("saved state: JSON round trip keeps every bit", "[saved state]") {
 TEST_CASE("saved state: a version 1 state (before the cursor) still restores", "[saved state]") {
     const std::string version_1 = R"({"format": "diddy.pathfinder.state", "version": 1,
         "estimate": {"x": 2.0, "y": 3.0, "bearing_deg": 45.0, "velocity_mps": 0.05, "acceleration_mps2": 0.0},
-        "last_group_utime": 1500000, "pending_group": null, "route": [[2.5, 3.5]],
+        "last_group_utime": 1500000, "pending_group": {"utime": 1510000, "bearing_deg": 44.0, "acceleration_x_mps2": null},
+        "route": [[2.5, 3.5]],
         "newest_measurement_utime": 1500000, "rejected_measurements": 2})";
     const SavedState back = saved_state_from_json(version_1);
     CHECK(back.estimate.x == 2.0);
@@ -68,6 +71,8 @@ TEST_CASE("saved state: a version 1 state (before the cursor) still restores", "
     CHECK(back.sensors.bearing.newest_utime == 1'500'000);
     CHECK(back.sensors.acceleration.newest_utime == 1'500'000);
     CHECK_FALSE(back.whiteboard.has_value());
+    REQUIRE(back.waiting_groups.size() == 1);
+    CHECK(back.waiting_groups.front().bearing_deg == 44.0);
 }
 
 TEST_CASE("saved state: a fresh pathfinder round-trips too", "[saved state]") {
@@ -75,7 +80,7 @@ TEST_CASE("saved state: a fresh pathfinder round-trips too", "[saved state]") {
     const SavedState back = saved_state_from_json(to_json(pathfinder.save()));
     CHECK(back.estimate.x == 1.0);
     CHECK_FALSE(back.last_group_utime.has_value());
-    CHECK_FALSE(back.pending_group.has_value());
+    CHECK(back.waiting_groups.empty());
     CHECK(back.route.empty());
 }
 
