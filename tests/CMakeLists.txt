@@ -17,3 +17,8 @@ set(test_components echo_v1 echo_v2 echo_pinned slow throws_in_start wrong_abi n
 add_subdirectory(tools)
 add_subdirectory(unit)
 add_subdirectory(e2e)
+
+# The documents point only at what the repository holds (no shared/, no missing files).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME "docs: every path the documents name is in the repository"
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_links.py)
