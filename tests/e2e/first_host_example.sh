@@ -15,12 +15,9 @@ expect_output "without diddy-dbwriter the pathfinder says so, and what to do" \
 expect_output "a destination is still accepted (the route waits for measurements)" "GOTO \(1.2, 1\) accepted" \
   ctl goto 1.2 1.0
 
-"$DIDDY_BIN/diddy-dbwriter" >"$WORK/dbwriter.log" 2>&1 &
+"$DIDDY_BIN/diddy-dbwriter" >"$WORK/dbwriter.log" 2>&1 &  # as the README says: no options
 HOST_PIDS+=($!)
-for _ in $(seq 50); do
-  ctl list | grep -q "pathfinder: no diddy-dbwriter" || break
-  sleep 0.1
-done
+wait_until_gone "pathfinder: no diddy-dbwriter"
 ! ctl list | grep -q "pathfinder: no diddy-dbwriter" || fail "the pathfinder's problem stayed with diddy-dbwriter running"
 echo "ok - with diddy-dbwriter running the problem is gone"
 expect_output "and the robot drives there" "^arrived at destination \(1.200000, 1.000000\)" \

@@ -8,10 +8,8 @@ source "$(dirname "$0")/lib.sh"
 
 rss_kib() { awk '/^VmRSS:/ { print $2 }' "/proc/$1/status"; }
 
-"$DIDDY_BIN/diddy-dbwriter" --database "$WORK/wb.db" >"$WORK/dbwriter.log" 2>&1 &
-writer=$!
-HOST_PIDS+=($writer)
-for _ in $(seq 50); do [ -e "$WORK/wb.db" ] && break; sleep 0.1; done
+start_whiteboard_writer "$WORK/wb.db"
+writer=$WRITER_PID
 sim_config "$WORK/loop.toml" 10.0 "" "source = \"whiteboard\"
 database = \"$WORK/wb.db\""
 start_host fuzzed --config "$WORK/loop.toml"

@@ -36,6 +36,29 @@ start_host() {
   fail "host $name did not answer within 10 s"
 }
 
+# start_whiteboard_writer FILE [ARGS...]: diddy-dbwriter on FILE in the background, logging to
+# $WORK/dbwriter.log; waits until it has created the file. Its pid is in WRITER_PID.
+start_whiteboard_writer() {
+  local file=$1
+  shift
+  "$DIDDY_BIN/diddy-dbwriter" --database "$file" "$@" >>"$WORK/dbwriter.log" 2>&1 &
+  WRITER_PID=$!
+  HOST_PIDS+=($WRITER_PID)
+  for _ in $(seq 50); do [ -e "$file" ] && return 0; sleep 0.1; done
+  fail "diddy-dbwriter did not create $file"
+}
+
+# wait_for_list PATTERN / wait_until_gone PATTERN: until `diddy-ctl list` shows (no longer
+# shows) PATTERN (grep -E), for at most 6 s; the caller then checks.
+wait_for_list() {
+  for _ in $(seq 30); do ctl list 2>/dev/null | grep -Eq -- "$1" && return 0; sleep 0.2; done
+  return 0
+}
+wait_until_gone() {
+  for _ in $(seq 30); do ctl list 2>/dev/null | grep -Eq -- "$1" || return 0; sleep 0.2; done
+  return 0
+}
+
 # expect_output "DESCRIPTION" PATTERN COMMAND...: runs COMMAND, which must succeed and print PATTERN (grep -E).
 expect_output() {
   local what=$1 pattern=$2

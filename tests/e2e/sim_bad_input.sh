@@ -18,10 +18,7 @@ echo "ok - the robot keeps its route to (3, 3)"
 
 ctl stop magnetometer >/dev/null
 ctl stop accelerometer >/dev/null
-for _ in $(seq 30); do
-  ctl list | grep -q "pathfinder: no measurement for" && break
-  sleep 0.2
-done
+wait_for_list "pathfinder: no measurement for"
 expect_output "a stale sensor shows in the pathfinder's status" "pathfinder: no measurement for [0-9]+ ms" ctl list
 expect_state bad pathfinder ACTIVE
 trace_start "$WORK/stale.csv"
@@ -32,9 +29,6 @@ awk -F, '$1 == "DIDDY_ENGINE_POWER" { last = $11 "," $12 } END { exit !(last == 
 echo "ok - stale sensors stop the engines"
 ctl start magnetometer >/dev/null
 ctl start accelerometer >/dev/null
-for _ in $(seq 30); do
-  ctl list | grep -q "pathfinder: no measurement" || break
-  sleep 0.2
-done
+wait_until_gone "pathfinder: no measurement"
 ! ctl list | grep -q "pathfinder: no measurement" || fail "the problem stayed after the sensors came back"
 echo "ok - the problem clears when the sensors come back"

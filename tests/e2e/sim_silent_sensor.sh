@@ -5,13 +5,7 @@
 # run command runs it.
 source "$(dirname "$0")/lib.sh"
 
-start_writer() {
-  "$DIDDY_BIN/diddy-dbwriter" --database "$WORK/wb.db" >"$WORK/dbwriter.log" 2>&1 &
-  HOST_PIDS+=($!)
-  for _ in $(seq 50); do [ -e "$WORK/wb.db" ] && return 0; sleep 0.1; done
-  fail "diddy-dbwriter did not start"
-}
-start_writer
+start_whiteboard_writer "$WORK/wb.db"
 sim_config "$WORK/loop.toml" 2.0 "" "source = \"whiteboard\"
 database = \"$WORK/wb.db\""
 start_host silent --config "$WORK/loop.toml"
@@ -20,10 +14,7 @@ start_host silent --config "$WORK/loop.toml"
 ctl goto 0.5 1.0 >/dev/null
 sleep 0.5
 ctl --host silent stop magnetometer >/dev/null
-for _ in $(seq 40); do
-  ctl list | grep -q "pathfinder: no bearing from 'magnetometer'" && break
-  sleep 0.1
-done
+wait_for_list "pathfinder: no bearing from 'magnetometer'"
 expect_output "the silent compass is named in the pathfinder's status" \
   "pathfinder: no bearing from 'magnetometer' for [0-9]+ ms \(stale_after_ms = 500\): robot stopped; the acceleration still comes" \
   ctl list
@@ -44,10 +35,7 @@ print(f"ok - with the compass silent the robot stops mid-turn and stands still (
 PY
 
 ctl start magnetometer >/dev/null
-for _ in $(seq 40); do
-  ctl list | grep -q "pathfinder: no bearing" || break
-  sleep 0.1
-done
+wait_until_gone "pathfinder: no bearing"
 ! ctl list | grep -q "pathfinder: no bearing" || fail "the problem stayed after the compass came back"
 echo "ok - the problem clears when the compass comes back"
 expect_output "and the robot carries on to its destination" "^arrived at destination \(0.500000, 1.000000\)" \
@@ -56,10 +44,7 @@ expect_output "and the robot carries on to its destination" "^arrived at destina
 # All silent: the status says the sensors are missing, and that diddy-dbwriter is running.
 ctl stop magnetometer >/dev/null
 ctl stop accelerometer >/dev/null
-for _ in $(seq 40); do
-  ctl list | grep -q "pathfinder: no measurement for" && break
-  sleep 0.1
-done
+wait_for_list "pathfinder: no measurement for"
 expect_output "with every sensor silent the status blames them, not the running dbwriter" \
   "pathfinder: no measurement for [0-9]+ ms \(bearing from 'magnetometer', acceleration from 'accelerometer'\).*diddy-dbwriter on $WORK/wb.db is running but has committed nothing new" \
   ctl list

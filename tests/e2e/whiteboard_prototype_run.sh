@@ -5,11 +5,8 @@
 source "$(dirname "$0")/lib.sh"
 
 database="$WORK/whiteboard.db"
-"$DIDDY_BIN/diddy-dbwriter" --database "$database" >"$WORK/dbwriter.log" 2>&1 &
-writer=$!
-HOST_PIDS+=($writer)
-for _ in $(seq 50); do [ -e "$database" ] && break; sleep 0.1; done
-[ -e "$database" ] || fail "diddy-dbwriter did not create $database"
+start_whiteboard_writer "$database"
+writer=$WRITER_PID
 
 sim_config "$WORK/whiteboard.toml" 0.0 "" "source = \"whiteboard\"
 database = \"$database\""

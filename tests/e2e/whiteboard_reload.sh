@@ -5,10 +5,7 @@
 source "$(dirname "$0")/lib.sh"
 
 database="$WORK/whiteboard.db"
-"$DIDDY_BIN/diddy-dbwriter" --database "$database" >"$WORK/dbwriter.log" 2>&1 &
-writer=$!
-HOST_PIDS+=($writer)
-for _ in $(seq 50); do [ -e "$database" ] && break; sleep 0.1; done
+start_whiteboard_writer "$database"
 sim_config "$WORK/reload.toml" 0.0 "" "source = \"whiteboard\"
 database = \"$database\""
 start_host reload --config "$WORK/reload.toml"

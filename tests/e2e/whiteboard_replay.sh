@@ -23,9 +23,7 @@ kill -INT "$logger"; wait "$logger" || true
 
 # 2. A live robot on the bus meanwhile, with its own whiteboard: the replay must not touch it.
 live_url=$LCM_DEFAULT_URL
-"$DIDDY_BIN/diddy-dbwriter" --database "$WORK/live.db" >"$WORK/live-dbwriter.log" 2>&1 &
-HOST_PIDS+=($!)
-for _ in $(seq 50); do [ -e "$WORK/live.db" ] && break; sleep 0.1; done
+start_whiteboard_writer "$WORK/live.db"
 sim_config "$WORK/live.toml" 1.0 "" "source = \"whiteboard\"
 database = \"$WORK/live.db\""
 start_host live --config "$WORK/live.toml"
@@ -39,9 +37,7 @@ live_port=${live_url##*:}
 live_port=${live_port%%\?*}
 export LCM_DEFAULT_URL="udpm://239.255.76.67:$((live_port + 1000))?ttl=0"
 database="$WORK/replay.db"
-"$DIDDY_BIN/diddy-dbwriter" --database "$database" >"$WORK/dbwriter.log" 2>&1 &
-writer=$!
-HOST_PIDS+=($writer)
+start_whiteboard_writer "$database"
 cat >"$WORK/replay.toml" <<TOML
 [host]
 sim_time = true
@@ -55,7 +51,6 @@ database = "$database"
 # of wall time. Staleness is not what this test is about.
 stale_after_ms = 60000
 TOML
-for _ in $(seq 50); do [ -e "$database" ] && break; sleep 0.1; done
 start_host replay --config "$WORK/replay.toml"
 trace_start "$WORK/replayed.csv"
 lcm-logplayer -e '^(DIDDY_MEASUREMENT|DIDDY_COMMAND|DIDDY_CLOCK)$' "$WORK/run.lcmlog" >"$WORK/player.log" 2>&1 ||
