@@ -64,7 +64,7 @@ DbwriterTotals DbwriterProcess::stop() {
         throw BenchError("diddy-dbwriter did not exit 0 after SIGTERM: " + last_line_of(log));
     }
     static const std::regex totals(
-        R"(committed (\d+) measurements in (\d+) transactions; lost (\d+) \(seq gaps\), \d+ malformed, (\d+) dropped)");
+        R"(committed (\d+) measurements in (\d+) transactions; lost (\d+) \(seq gaps\), \d+ refused, (\d+) dropped)");
     std::smatch found;
     if (!std::regex_search(log, found, totals)) {
         throw BenchError("diddy-dbwriter logged no totals at exit; see " + log_.string());

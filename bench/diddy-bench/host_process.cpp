@@ -50,8 +50,12 @@ int end_process(pid_t pid, std::chrono::milliseconds timeout) {
 }
 
 HostProcess::HostProcess(const HostLaunch& launch) : name_(launch.name) {
+    // The build's components and the benchmark's own (build-bench/bench/components/): a host
+    // loads only from the directories it is given.
+    const std::filesystem::path build = launch.executable.parent_path().parent_path();
     std::vector<std::string> arguments = {launch.executable.string(), "--name", launch.name, "--lcm-url",
-                                          launch.lcm_url};
+                                          launch.lcm_url, "--component-dir", (build / "components").string(),
+                                          "--component-dir", (build / "bench" / "components").string()};
     if (!launch.config.empty()) {
         arguments.insert(arguments.end(), {"--config", launch.config.string()});
     }

@@ -49,6 +49,17 @@ ComponentHost::Record* ComponentHost::find(const std::string& name) {
     return found == records_.end() ? nullptr : &found->second;
 }
 
+ComponentHost::Record* ComponentHost::find_for(const std::string& name, Verb verb, Result& refused) {
+    Record* record = find(name);
+    if (record == nullptr) {
+        refused = Result::failure(unknown_component(name));
+    } else if (auto why = refusal(record->state, verb, name)) {
+        refused = Result::failure(*why);
+        record = nullptr;
+    }
+    return record;
+}
+
 std::string ComponentHost::unknown_component(const std::string& name) const {
     std::string installed;
     for (const auto& [known, record] : records_) {
@@ -184,12 +195,10 @@ Result ComponentHost::install(const std::string& requested_name, const fs::path&
 }
 
 Result ComponentHost::start(const std::string& name) {
-    Record* record = find(name);
+    Result refused;
+    Record* record = find_for(name, Verb::Start, refused);
     if (record == nullptr) {
-        return Result::failure(unknown_component(name));
-    }
-    if (auto why = refusal(record->state, Verb::Start, name)) {
-        return Result::failure(*why);
+        return refused;
     }
     if (record->instance->wedged()) {
         return Result::failure(name + " is wedged: a handler or hook never returned; restart the host");
@@ -205,12 +214,10 @@ Result ComponentHost::start(const std::string& name) {
 }
 
 Result ComponentHost::stop(const std::string& name) {
-    Record* record = find(name);
+    Result refused;
+    Record* record = find_for(name, Verb::Stop, refused);
     if (record == nullptr) {
-        return Result::failure(unknown_component(name));
-    }
-    if (auto why = refusal(record->state, Verb::Stop, name)) {
-        return Result::failure(*why);
+        return refused;
     }
     Result stopped = stop_if_active(*record);
     if (!stopped.ok) {
@@ -220,12 +227,10 @@ Result ComponentHost::stop(const std::string& name) {
 }
 
 Result ComponentHost::reload(const std::string& name) {
-    Record* record = find(name);
+    Result refused;
+    Record* record = find_for(name, Verb::Reload, refused);
     if (record == nullptr) {
-        return Result::failure(unknown_component(name));
-    }
-    if (auto why = refusal(record->state, Verb::Reload, name)) {
-        return Result::failure(*why);
+        return refused;
     }
     auto& instance = *record->instance;
     if (instance.wedged()) {
@@ -281,12 +286,10 @@ Result ComponentHost::reload(const std::string& name) {
 }
 
 Result ComponentHost::uninstall(const std::string& name) {
-    Record* record = find(name);
+    Result refused;
+    Record* record = find_for(name, Verb::Uninstall, refused);
     if (record == nullptr) {
-        return Result::failure(unknown_component(name));
-    }
-    if (auto why = refusal(record->state, Verb::Uninstall, name)) {
-        return Result::failure(*why);
+        return refused;
     }
     Result stopped = stop_if_active(*record);
     const std::string note = stopped.ok ? "" : " (" + stopped.message + ")";

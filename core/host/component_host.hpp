@@ -89,6 +89,8 @@ private:
     };
 
     Record* find(const std::string& name);
+    // The record of `name` when `verb` may be applied to it now; else null, and why not in `refused`.
+    Record* find_for(const std::string& name, Verb verb, Result& refused);
     std::string unknown_component(const std::string& name) const;
     // The one place a state changes: the state, its FAILED reason and since when, then the
     // log line and the listener. Leaving ACTIVE ends a reported problem.

@@ -25,10 +25,6 @@
 
 namespace diddy::host {
 
-// How long on_start, or a handler still running at stop, may take: the one default of
-// [host] hook_timeout_ms.
-inline constexpr std::chrono::milliseconds kDefaultHookTimeout{5000};
-
 struct InstanceSettings {
     std::chrono::milliseconds hook_timeout = kDefaultHookTimeout;
     std::size_t queue_limit = 10000;  // messages waiting for one component

@@ -23,6 +23,10 @@
 
 namespace diddy::host {
 
+// How long a running task (a component's hook or handler) may take to finish when its
+// executor stops: the one default of [host] hook_timeout_ms.
+inline constexpr std::chrono::milliseconds kDefaultHookTimeout{5000};
+
 class Executor {
 public:
     using Task = std::function<void()>;
@@ -58,7 +62,7 @@ public:
     // Stops taking tasks, waits up to `timeout` for the running task to finish, then drops
     // every pending task and timer. Returns false when the running task did not finish in
     // time: the thread is then left to finish on its own and nothing it uses may be freed.
-    bool stop(std::chrono::milliseconds timeout = std::chrono::milliseconds(5000));
+    bool stop(std::chrono::milliseconds timeout = kDefaultHookTimeout);
 
     bool running() const;
     bool on_executor_thread() const { return std::this_thread::get_id() == thread_id_; }

@@ -132,8 +132,11 @@ void HostService::shut_down() {
 
 void HostService::handle_request(const diddy::host_request_t& request) {
     Result result = shut_down_ ? Result::failure("host " + settings_.name + " is shutting down") : perform(request);
-    if (!result.ok) {
-        spdlog::warn("refused {} {}: {}", request.verb, request.component.substr(0, 80), result.message);
+    // The reply says it all to the requester; the log keeps a few, shortened, so that a flood
+    // of hostile requests (10,000-character names, 100 kB paths) cannot flood it.
+    if (!result.ok && worth_logging(++refused_requests_)) {
+        spdlog::warn("refused {} {}: {} ({} requests refused so far)", request.verb.substr(0, 40),
+                     request.component.substr(0, 80), result.message.substr(0, 400), refused_requests_);
     }
     diddy::host_reply_t message;
     message.utime = clock_->now_utime();

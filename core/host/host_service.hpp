@@ -63,6 +63,7 @@ private:
     runtime::Bus::SubscriptionId status_subscription_ = 0;
     std::atomic<bool> name_clash_reported_{false};
     bool shut_down_ = false;           // control thread only
+    uint64_t refused_requests_ = 0;    // control thread only
     bool check_tables_ = false;        // control thread only
     std::string problem_;              // control thread only
 };
