@@ -23,3 +23,14 @@ expect_refusal "with no pathfinder running, nobody answers" 3 "no pathfinder ans
 ctl start pathfinder >/dev/null
 
 expect_state answers pathfinder ACTIVE
+
+# --json labels its times: a component's since is the wall clock, the host's utime its own clock.
+json=$(ctl --json status pathfinder)
+python3 - "$json" <<'PY' || fail "--json status does not say which clock its times are: $json"
+import json, sys, time
+host = json.loads(sys.argv[1])[0]
+assert host["clock"] == "sim" and host["utime"] < 1e12, host  # simulated: seconds since the run began
+component = host["components"][0]
+assert "since_utime" not in component and abs(component["since_wall_utime"] / 1e6 - time.time()) < 3600, component
+PY
+echo "ok - --json names its clocks: the host's utime is simulated, a component's since_wall_utime the wall clock"

@@ -10,6 +10,10 @@ ctl goto 2.0 1.0 >/dev/null
 ctl goto --append 2.0 2.5 --wait --within 60 >"$WORK/route.txt" || fail "the route was not completed: $(cat "$WORK/route.txt")"
 trace_stop
 grep -q "true: .*(2\.[01][0-9]*, 2\.[45][0-9]*)" "$WORK/route.txt" || fail "did not end at (2.0, 2.5): $(cat "$WORK/route.txt")"
+# The margin is per axis: the arrival says so, with each axis's offset.
+grep -Eq "estimate: \(2\.[0-9]+, 2\.[0-9]+\) bearing [0-9.]+, off by dx [-+][0-9.]+, dy [-+][0-9.]+ \([0-9.]+ m\)" "$WORK/route.txt" &&
+  grep -q "destination_margin_m in x and in y" "$WORK/route.txt" || fail "the arrival gives no offsets per axis: $(cat "$WORK/route.txt")"
+echo "ok - the arrival gives the offset in x and in y and says the margin is per axis"
 python3 - "$WORK/route.csv" <<'PY' || fail "the robot did not pass the first waypoint before the second"
 import csv, sys
 truth = [(int(r["utime"]), float(r["x"]), float(r["y"])) for r in csv.DictReader(open(sys.argv[1])) if r["channel"] == "DIDDY_GROUND_TRUTH"]
