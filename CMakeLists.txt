@@ -17,24 +17,33 @@ find_package(spdlog REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(Java REQUIRED COMPONENTS Development)
 find_package(Catch2 REQUIRED)
 # Debian's LCM ships a pkg-config file that needs glib's development files; LCM itself does not.
 find_library(LCM_LIBRARY lcm REQUIRED)
-find_path(LCM_INCLUDE_DIR lcm/lcm.h REQUIRED)
 find_program(LCM_GEN lcm-gen REQUIRED)
-find_file(LCM_JAR lcm.jar PATHS /usr/share/java REQUIRED)
-find_file(JCHART2D_JAR jchart2d.jar PATHS /usr/share/java REQUIRED)
+include(cmake/LcmHeaders.cmake)
+if(NOT TARGET lcm::headers)
+  message(FATAL_ERROR "${LCM_HEADERS_MISSING} (scripts/bootstrap.sh installs it)")
+endif()
 add_library(lcm::lcm UNKNOWN IMPORTED)
-set_target_properties(lcm::lcm PROPERTIES IMPORTED_LOCATION ${LCM_LIBRARY} INTERFACE_INCLUDE_DIRECTORIES ${LCM_INCLUDE_DIR})
+set_target_properties(lcm::lcm PROPERTIES IMPORTED_LOCATION ${LCM_LIBRARY} INTERFACE_LINK_LIBRARIES lcm::headers)
+include(cmake/LcmSpySupport.cmake)
 
 include(cmake/DiddyComponent.cmake)
+
+# `cmake --install` uses fixed folders under the prefix, not GNUInstallDirs': an installed
+# diddy-host finds its components from its own bin/ (core/host/component_directories.cpp),
+# and the installed diddy-spy its jar.
+set(DIDDY_INSTALL_JAVA_DIR share/diddy/java)
 
 add_subdirectory(lcmtypes)
 add_subdirectory(core)
 add_subdirectory(apps)
 add_subdirectory(components)
 add_subdirectory(bench)
+install(DIRECTORY config/ DESTINATION share/diddy/config FILES_MATCHING PATTERN "*.toml")
+# The CMake package of the SDK: find_package(diddy) for components outside this tree.
+include(cmake/DiddyPackage.cmake)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -5,8 +5,19 @@ add_executable(diddy-ctl diddy-ctl/main.cpp diddy-ctl/output.cpp diddy-ctl/route
 target_link_libraries(diddy-ctl PRIVATE diddy::host_client CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # diddy-spy: lcm-spy with the diddy types, started the way that works on Debian 12's Java 17.
-configure_file(diddy-spy/diddy-spy.in ${CMAKE_BINARY_DIR}/bin/diddy-spy @ONLY
-  FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+# Only with the type jar (cmake/LcmSpySupport.cmake).
+if(DIDDY_WITH_SPY)
+  configure_file(diddy-spy/diddy-spy.in ${CMAKE_BINARY_DIR}/bin/diddy-spy @ONLY
+    FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  # The installed copy finds the installed jar from where it lies itself, so the prefix
+  # (cmake --install --prefix) can be anything and can move.
+  block()
+    file(RELATIVE_PATH jar_from_bin /bin /${DIDDY_INSTALL_JAVA_DIR}/diddy_lcmtypes.jar)
+    set(DIDDY_LCMTYPES_JAR "$(dirname \"$(readlink -f \"$0\")\")/${jar_from_bin}")
+    configure_file(diddy-spy/diddy-spy.in ${CMAKE_CURRENT_BINARY_DIR}/installed/diddy-spy @ONLY)
+  endblock()
+  install(PROGRAMS ${CMAKE_CURRENT_BINARY_DIR}/installed/diddy-spy DESTINATION bin)
+endif()
 
 add_executable(diddy-trace diddy-trace/main.cpp)
 target_link_libraries(diddy-trace PRIVATE diddy::runtime CLI11::CLI11)
@@ -23,3 +34,5 @@ target_include_directories(diddy_dbwriter_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(diddy_dbwriter_logic PUBLIC diddy::whiteboard diddy::runtime spdlog::spdlog Threads::Threads)
 add_executable(diddy-dbwriter diddy-dbwriter/main.cpp)
 target_link_libraries(diddy-dbwriter PRIVATE diddy_dbwriter_logic CLI11::CLI11)
+
+install(TARGETS diddy-host diddy-ctl diddy-dbwriter diddy-trace RUNTIME DESTINATION bin)

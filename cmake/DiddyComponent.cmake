@@ -1,4 +1,8 @@
 # How diddy builds code that a host loads with dlopen and must be able to unload again.
+# One definition for both kinds of component: this tree's own (CMakeLists.txt includes this
+# file) and those built against the installed SDK (installed beside diddyConfig.cmake, which
+# includes it). Either way a component links diddy::sdk: the target in this tree, the
+# imported one from the installed package.
 #
 #   diddy_make_unloadable(TARGET)
 #     -fno-gnu-unique, position-independent code, hidden symbols: without -fno-gnu-unique,
@@ -11,8 +15,11 @@
 #     Its users include its headers from INCLUDE_DIRECTORY (default: its own folder).
 #
 #   diddy_add_component(NAME SOURCES file... [LIBRARIES lib...] [HARDWARE] [OUTPUT_DIRECTORY dir])
-#     A component library NAME.so in build/components/ (build/components/hw/ for a HARDWARE
+#     A component library NAME.so in the build's components/ (components/hw/ for a HARDWARE
 #     driver), linked with -z defs so that a missing symbol fails the build, not the host's dlopen.
+#     `cmake --install` puts it in PREFIX/lib/diddy/components/ (hw/), where an installed
+#     diddy-host looks by default (core/host/component_directories.cpp). A component given an
+#     OUTPUT_DIRECTORY (a test's, a benchmark's) is not installed.
 
 function(diddy_make_unloadable target)
   target_compile_options(${target} PRIVATE -fno-gnu-unique)
@@ -35,12 +42,6 @@ endfunction()
 
 function(diddy_add_component name)
   cmake_parse_arguments(ARG "HARDWARE;ALLOW_GNU_UNIQUE" "OUTPUT_DIRECTORY" "SOURCES;LIBRARIES" ${ARGN})
-  if(NOT ARG_OUTPUT_DIRECTORY)
-    set(ARG_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/components)
-    if(ARG_HARDWARE)
-      set(ARG_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/components/hw)
-    endif()
-  endif()
   add_library(${name} MODULE ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE diddy::sdk ${ARG_LIBRARIES})
   if(ARG_ALLOW_GNU_UNIQUE)  # only the test that shows what goes wrong without -fno-gnu-unique
@@ -49,5 +50,13 @@ function(diddy_add_component name)
     diddy_make_unloadable(${name})
   endif()
   target_link_options(${name} PRIVATE -Wl,-z,defs)
+  set(subdirectory "")
+  if(ARG_HARDWARE)
+    set(subdirectory /hw)
+  endif()
+  if(NOT ARG_OUTPUT_DIRECTORY)
+    set(ARG_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/components${subdirectory})
+    install(TARGETS ${name} LIBRARY DESTINATION lib/diddy/components${subdirectory})
+  endif()
   set_target_properties(${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${ARG_OUTPUT_DIRECTORY})
 endfunction()

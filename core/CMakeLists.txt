@@ -1,9 +1,13 @@
-# The SDK: the headers a component includes, nothing to link but what they use.
+# The SDK: the headers a component includes, nothing to link but what they use. Installed
+# and exported as diddy::sdk (cmake/DiddyPackage.cmake), so that the same name works in this
+# tree and for a component built against the installed SDK.
 add_library(diddy_sdk INTERFACE)
-target_include_directories(diddy_sdk INTERFACE
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sdk/include>
-  $<INSTALL_INTERFACE:include>)
+file(GLOB sdk_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sdk/include/diddy/*.h*)
+target_sources(diddy_sdk INTERFACE FILE_SET HEADERS BASE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/sdk/include FILES ${sdk_headers})
 target_link_libraries(diddy_sdk INTERFACE diddy::lcmtypes spdlog::spdlog tomlplusplus::tomlplusplus)
+# The standard the host is built with, for a component whose project sets none.
+target_compile_features(diddy_sdk INTERFACE cxx_std_20)
+set_target_properties(diddy_sdk PROPERTIES EXPORT_NAME sdk)
 add_library(diddy::sdk ALIAS diddy_sdk)
 
 # What every diddy program uses: the LCM bus (typed, checked), the default URL, the wall
