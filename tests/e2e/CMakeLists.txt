@@ -5,7 +5,8 @@ set(e2e_environment
   DIDDY_COMPONENTS=${CMAKE_BINARY_DIR}/components
   DIDDY_TEST_COMPONENTS=${TEST_COMPONENT_DIR}
   DIDDY_LCM_TYPE_COUNT=${DIDDY_LCM_TYPE_COUNT}
-  DIDDY_LCMTYPES_PYTHON=${DIDDY_LCMTYPES_PYTHON})
+  DIDDY_LCMTYPES_PYTHON=${DIDDY_LCMTYPES_PYTHON}
+  DIDDY_BUILD_DIR=${CMAKE_BINARY_DIR})
 set(port 17701)
 function(diddy_e2e_test name)
   cmake_parse_arguments(ARG "NO_MULTICAST_ROUTE;SIMULATION_LOOP" "" "" ${ARGN})
@@ -36,6 +37,8 @@ endif()
 diddy_e2e_test(components_unloadable)
 diddy_e2e_test(python_types)
 diddy_e2e_test(config_typos)
+# The installed SDK, used the way docs/writing-a-component.md tells a user to.
+diddy_e2e_test(sdk_out_of_tree)
 
 # The simulation loop over the bus.
 diddy_e2e_test(sim_prototype_run SIMULATION_LOOP)

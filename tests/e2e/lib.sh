@@ -1,6 +1,6 @@
 # Helpers for the end-to-end tests: start hosts, run diddy-ctl, check what they print.
-# The test's CMake entry sets DIDDY_BIN, DIDDY_COMPONENTS, DIDDY_TEST_COMPONENTS and
-# LCM_DEFAULT_URL (a port of its own).
+# The test's CMake entry sets DIDDY_BIN, DIDDY_COMPONENTS, DIDDY_TEST_COMPONENTS,
+# DIDDY_BUILD_DIR (the build tree) and LCM_DEFAULT_URL (a port of its own).
 set -euo pipefail
 
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/diddy-e2e.XXXXXX")
@@ -26,8 +26,15 @@ ctl() { "$DIDDY_BIN/diddy-ctl" "$@"; }
 start_host() {
   local name=$1
   shift
-  "$DIDDY_BIN/diddy-host" --name "$name" --component-dir "$DIDDY_COMPONENTS" --component-dir "$DIDDY_TEST_COMPONENTS" \
-    "$@" >"$WORK/$name.log" 2>&1 &
+  start_plain_host "$name" --component-dir "$DIDDY_COMPONENTS" --component-dir "$DIDDY_TEST_COMPONENTS" "$@"
+}
+
+# start_plain_host NAME ARGS...: the same with no component directories but those in ARGS
+# (none: the host's defaults).
+start_plain_host() {
+  local name=$1
+  shift
+  "$DIDDY_BIN/diddy-host" --name "$name" "$@" >"$WORK/$name.log" 2>&1 &
   HOST_PIDS+=($!)
   eval "PID_$(echo "$name" | tr -c 'a-zA-Z0-9\n' _)=$!"
   for _ in $(seq 50); do
