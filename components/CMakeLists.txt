@@ -1,5 +1,4 @@
 # One folder per component; each builds build/components/NAME.so with diddy_add_component().
-# common/ holds what several components share (header-only).
 add_subdirectory(command_log)
 add_subdirectory(magnetometer)
 add_subdirectory(accelerometer)

@@ -10,7 +10,7 @@
 //   breaking_below_mps2 = -0.005      "breaking" is 1 when x is below this (0 or less)
 //   max_ahead_ms = 1000               a raw sample stamped further ahead of the clock is refused
 
-#include "common/sensor_component.hpp"
+#include <diddy/sensor_component.hpp>
 
 #include <diddy/channels.hpp>
 #include <diddy/load_names.hpp>
@@ -21,7 +21,7 @@
 
 namespace {
 
-class Accelerometer final : public diddy::components::SensorComponent {
+class Accelerometer final : public diddy::SensorComponent {
 public:
     explicit Accelerometer(diddy::Context& context)
         : SensorComponent(context),

@@ -12,7 +12,7 @@
 // Bearing: compass convention (0 north, 90 east, clockwise) from the horizontal field in the
 // body frame (x forward, y left): atan2(y, x). No tilt compensation: the robot drives on the flat.
 
-#include "common/sensor_component.hpp"
+#include <diddy/sensor_component.hpp>
 
 #include <diddy/bearing.hpp>
 #include <diddy/channels.hpp>
@@ -27,7 +27,7 @@
 
 namespace {
 
-class Magnetometer final : public diddy::components::SensorComponent {
+class Magnetometer final : public diddy::SensorComponent {
 public:
     explicit Magnetometer(diddy::Context& context)
         : SensorComponent(context),

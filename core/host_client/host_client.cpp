@@ -9,6 +9,10 @@ namespace diddy::host_client {
 
 using SteadyClock = std::chrono::steady_clock;
 
+namespace {
+constexpr auto kAskAgainAfter = std::chrono::milliseconds(250);
+}  // namespace
+
 HostClient::HostClient(runtime::Bus& bus) : bus_(bus) {
     subscriptions_.push_back(bus_.subscribe<host_reply_t>(channel::host_reply, [this](const host_reply_t& reply) {
         std::lock_guard lock(mutex_);
@@ -36,9 +40,14 @@ HostClient::~HostClient() {
 
 int64_t HostClient::send(const std::string& host, const std::string& verb, const std::string& component,
                          const std::string& path) {
+    return resend(static_cast<int64_t>(random_() >> 1), host, verb, component, path);
+}
+
+int64_t HostClient::resend(int64_t request_id, const std::string& host, const std::string& verb,
+                           const std::string& component, const std::string& path) {
     host_request_t request;
     request.utime = runtime::wall_utime();
-    request.request_id = static_cast<int64_t>(random_() >> 1);
+    request.request_id = request_id;
     request.host = host;
     request.verb = verb;
     request.component = component;
@@ -64,8 +73,16 @@ BusDirectory HostClient::discover(const std::string& host, std::chrono::millisec
     // A host publishes its status before it replies, so a reply means its status is here.
     // A dbwriter only publishes its status: that counts as an answer too.
     auto answered = [&] { return !replies_[id].empty() || (host.empty() && !dbwriters_.empty()); };
-    if (!changed_.wait_until(lock, deadline, answered)) {
-        return {};
+    // Asked again now and then until the timeout: a host started a moment ago (by the same
+    // script) did not hear the first request.
+    while (!changed_.wait_until(lock, std::min(deadline, SteadyClock::now() + kAskAgainAfter), answered)) {
+        if (SteadyClock::now() >= deadline) {
+            replies_.erase(id);
+            return {};
+        }
+        lock.unlock();
+        resend(id, host, "list");
+        lock.lock();
     }
     if (host.empty()) {
         changed_.wait_until(lock, std::min(deadline, SteadyClock::now() + gather), [] { return false; });

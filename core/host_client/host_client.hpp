@@ -35,9 +35,10 @@ public:
     HostClient(const HostClient&) = delete;
     HostClient& operator=(const HostClient&) = delete;
 
-    // Asks every host (or just `host`) to report; returns the status of each that answered
-    // within `timeout`, waiting `gather` after the first answer for the others. diddy-dbwriters
-    // answer a list request with their status too (not when one host is asked).
+    // Asks every host (or just `host`) to report, again every 250 ms until one answers;
+    // returns the status of each that answered within `timeout`, waiting `gather` after the
+    // first answer for the others. diddy-dbwriters answer a list request with their status
+    // too (not when one host is asked).
     BusDirectory discover(const std::string& host, std::chrono::milliseconds timeout,
                           std::chrono::milliseconds gather);
 
@@ -48,6 +49,9 @@ public:
 private:
     int64_t send(const std::string& host, const std::string& verb, const std::string& component,
                  const std::string& path);
+    // The same request again (a list is safe to repeat; the replies keep its id).
+    int64_t resend(int64_t request_id, const std::string& host, const std::string& verb,
+                   const std::string& component = "", const std::string& path = "");
 
     runtime::Bus& bus_;
     std::vector<runtime::Bus::SubscriptionId> subscriptions_;

@@ -6,7 +6,8 @@ config files mention must exist (a glob must match something); nothing may send 
 shared/, which is not part of the repository; and every "docs/X.md" or README section a file
 names must be there. A path is looked for from the repository's top and from the document's
 own folder; a path with a placeholder in it (a part in capitals, NAME, or one beginning with
-my_, as in components/my_sensor/) is an example of what a reader makes, not a pointer.
+my_, as in components/my_sensor/) is an example of what a reader makes, not a pointer; so is
+a path under a prefix the document declares in a comment <!-- made by the reader: PREFIX -->.
 """
 import glob
 import os
@@ -42,11 +43,12 @@ def main():
     checked = 0
     for name in documents():
         text = open(os.path.join(ROOT, name), encoding="utf-8").read()
+        made = re.findall(r"<!-- made by the reader: (\S+) -->", text)
         for number, line in enumerate(text.splitlines(), 1):
             if re.search(r"(?<![\w/])shared/", line):
                 problems.append(f"{name}:{number}: points into shared/, which is not part of the repository: {line.strip()}")
             for path in PATH.findall(line):
-                if placeholder(path):
+                if placeholder(path) or any(path.startswith(prefix) for prefix in made):
                     continue
                 checked += 1
                 if not exists(path, os.path.dirname(name)):

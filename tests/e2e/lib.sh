@@ -7,7 +7,18 @@ WORK=$(mktemp -d "${TMPDIR:-/tmp}/diddy-e2e.XXXXXX")
 HOST_PIDS=()
 
 cleanup() {
-  for pid in "${HOST_PIDS[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
+  # TERM first, so that hosts remove their private copies of libraries; KILL what stays.
+  for pid in "${HOST_PIDS[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
+  for _ in $(seq 20); do
+    local alive=0
+    for pid in "${HOST_PIDS[@]}"; do kill -0 "$pid" 2>/dev/null && alive=1; done
+    [ "$alive" -eq 0 ] && break
+    sleep 0.1
+  done
+  for pid in "${HOST_PIDS[@]}"; do
+    kill -KILL "$pid" 2>/dev/null || true
+    rm -rf "${TMPDIR:-/tmp}/diddy-host.$pid"
+  done
   if [ -n "${KEEP_WORK:-}" ]; then echo "kept $WORK" >&2; else rm -rf "$WORK"; fi
 }
 trap cleanup EXIT

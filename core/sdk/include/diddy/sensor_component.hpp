@@ -1,5 +1,6 @@
 #pragma once
-// What every sensor component shares: it numbers the measurements of its sensor (+1 each,
+// The base of a sensor component (raw readings in, measurements out on DIDDY_MEASUREMENT),
+// with what every one shares: it numbers the measurements of its sensor (+1 each,
 // so gaps reveal loss downstream) within a session of its own (new at its first start, kept
 // across a reload, so the numbering never restarts and another run's never mixes with it),
 // refuses raw samples stamped implausibly far ahead of its clock, and counts and logs the
@@ -17,7 +18,7 @@
 #include <utility>
 #include <vector>
 
-namespace diddy::components {
+namespace diddy {
 
 class SensorComponent : public diddy::Component {
 public:
@@ -95,4 +96,4 @@ private:
     uint64_t rejected_ = 0;
 };
 
-}  // namespace diddy::components
+}  // namespace diddy
