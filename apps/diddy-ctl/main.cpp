@@ -11,6 +11,7 @@
 // 2 bad usage, 3 nobody answered within the timeout (or the robot did not arrive in time).
 
 #include "bus.hpp"
+#include "command_line.hpp"
 #include "host_client.hpp"
 #include "output.hpp"
 #include "route_commands.hpp"
@@ -170,7 +171,7 @@ int main(int argc, char** argv) {
     go->add_flag("--no-wait", no_wait, "send it and return at once, without waiting for an answer");
     auto* cancel = app.add_subcommand("cancel", "clear the route: the robot brakes and stops");
     cancel->add_flag("--no-wait", no_wait, "send it and return at once, without waiting for an answer");
-    CLI11_PARSE(app, argc, argv);
+    if (auto exit_code = runtime::parse_command_line(app, argc, argv)) return *exit_code;
     if (no_wait && route.arrival) {
         std::cerr << "diddy-ctl: goto --wait waits for the arrival, --no-wait for nothing: give one of them\n";
         return 2;

@@ -11,6 +11,7 @@
 // cannot write, is refused with one line and a non-zero exit.
 
 #include "bus.hpp"
+#include "command_line.hpp"
 #include "commit_loop.hpp"
 #include "ingest_queue.hpp"
 #include "lcm_url.hpp"
@@ -91,7 +92,7 @@ int main(int argc, char** argv) {
     app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
         ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
         ->capture_default_str();
-    CLI11_PARSE(app, argc, argv);
+    if (auto exit_code = runtime::parse_command_line(app, argc, argv)) return *exit_code;
 
     spdlog::set_default_logger(spdlog::stderr_color_mt("dbwriter"));
     spdlog::set_pattern("%H:%M:%S.%e %^%-5l%$ [dbwriter] %v");

@@ -4,6 +4,7 @@
 //   diddy-host --config robot.toml --name bars --load mag_b=build/components/magnetometer.so
 
 #include "bus.hpp"
+#include "command_line.hpp"
 #include "component_directories.hpp"
 #include "host_client.hpp"
 #include "host_config.hpp"
@@ -66,7 +67,7 @@ int main(int argc, char** argv) {
                    "the components/ beside this program's bin/ and the installed lib/diddy/components/)");
     bool sim_time = false;
     app.add_flag("--sim-time", sim_time, "components take their time from the simulator (DIDDY_CLOCK)");
-    CLI11_PARSE(app, argc, argv);
+    if (auto exit_code = runtime::parse_command_line(app, argc, argv)) return *exit_code;
 
     HostConfig host_config;
     try {

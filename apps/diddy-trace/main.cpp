@@ -16,6 +16,7 @@
 // Numbers are printed with 17 significant digits, so equal runs give equal files.
 
 #include "bus.hpp"
+#include "command_line.hpp"
 #include "termination_signals.hpp"
 
 #include <diddy/channels.hpp>
@@ -56,7 +57,7 @@ int main(int argc, char** argv) {
     app.add_option("--duration", duration_s, "seconds to record (default: until SIGINT or SIGTERM)");
     app.add_option("--output", output_path, "write to FILE instead of standard output");
     app.add_option("--lcm-url", lcm_url, "LCM URL (default: $LCM_DEFAULT_URL, else LCM's default)");
-    CLI11_PARSE(app, argc, argv);
+    if (auto exit_code = runtime::parse_command_line(app, argc, argv)) return *exit_code;
 
     FILE* out = stdout;
     if (!output_path.empty() && (out = std::fopen(output_path.c_str(), "w")) == nullptr) {

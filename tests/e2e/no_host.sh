@@ -18,3 +18,5 @@ for command in "goto 2.5 3.5" "goto --append 2.0 2.0" "cancel"; do
 done
 expect_output "--no-wait sends without waiting" "^sent destination \(2.500000, 3.500000\) \(not waiting" \
   ctl goto 2.5 3.5 --no-wait
+expect_refusal "a command line missing an argument is bad usage: exit 2, with what is missing" 2 "y is required" \
+  ctl goto 1 --wait
