@@ -65,7 +65,7 @@ int show_hosts(host_client::HostClient& client, const runtime::Bus& bus, const O
         }
     }
     if (options.json) {
-        std::cout << ctl::to_json(found, options.component).dump(2) << "\n";
+        std::cout << ctl::json_text(ctl::to_json(found, options.component)) << "\n";
     } else if (detailed) {
         ctl::print_status(std::cout, found, options.component);
     } else {
@@ -128,7 +128,7 @@ int send_verb(host_client::HostClient& client, const runtime::Bus& bus, const Op
         return kNoHost;
     }
     if (options.json) {
-        std::cout << ctl::to_json(*reply).dump(2) << "\n";
+        std::cout << ctl::json_text(ctl::to_json(*reply)) << "\n";
     } else {
         (reply->ok ? std::cout : std::cerr) << (reply->ok ? "" : "diddy-ctl: refused: ") << reply->message << "\n";
     }

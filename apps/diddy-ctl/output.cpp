@@ -155,6 +155,10 @@ nlohmann::json to_json(const host_reply_t& reply) {
     return {{"host", reply.host}, {"ok", reply.ok != 0}, {"message", reply.message}, {"request_id", reply.request_id}};
 }
 
+std::string json_text(const nlohmann::json& value) {
+    return value.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 void print_list(std::ostream& out, const host_client::BusDirectory& directory) {
     std::size_t host_width = 4, name_width = 9, version_width = 7;
     for (const auto& [name, host] : directory.hosts) {

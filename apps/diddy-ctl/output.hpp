@@ -18,6 +18,9 @@ namespace diddy::ctl {
 // diddy-dbwriter ("kind": "dbwriter", "components": []). Only `component` when it is not "".
 nlohmann::json to_json(const host_client::BusDirectory& directory, const std::string& component);
 nlohmann::json to_json(const host_reply_t& reply);
+// Indented JSON text. A name or reason from the bus may hold invalid UTF-8: such bytes come
+// out as U+FFFD instead of stopping diddy-ctl.
+std::string json_text(const nlohmann::json& value);
 
 // One line per component, grouped by host, with what is wrong under it; then the writers.
 void print_list(std::ostream& out, const host_client::BusDirectory& directory);

@@ -1,5 +1,6 @@
 #include "route_commands.hpp"
 
+#include "output.hpp"
 #include "route_session.hpp"
 
 #include <diddy/command_t.hpp>
@@ -66,7 +67,7 @@ int report_arrival(const RouteSession::Arrival& arrival, const RouteRequest& req
             out["truth"] = offsets_json(truth.x, truth.y, truth.bearing_deg, request);
             out["truth_distance_m"] = std::hypot(truth.x - request.x, truth.y - request.y);
         }
-        std::cout << out.dump(2) << "\n";
+        std::cout << json_text(out) << "\n";
         return 0;
     }
     std::printf("arrived at %s in %.2f s of robot time (%.2f s wall)\n", what.c_str(), robot_s, wall_s);
@@ -118,7 +119,7 @@ int run_route_command(runtime::Bus& bus, const RouteRequest& request) {
         }
     }
     if (request.json && (refused || !request.arrival)) {
-        std::cout << nlohmann::json({{"answers", answered}}).dump(2) << "\n";
+        std::cout << json_text({{"answers", answered}}) << "\n";
     }
     if (refused) {
         return kRefused;

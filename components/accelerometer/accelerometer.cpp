@@ -9,6 +9,7 @@
 //   offset_mps2 = [0.0, 0.0, 0.0]     calibration, subtracted from the reading
 //   breaking_below_mps2 = -0.005      "breaking" is 1 when x is below this (0 or less)
 //   max_ahead_ms = 1000               a raw sample stamped further ahead of the clock is refused
+//   max_behind_ms = 10000            and one stamped further behind
 
 #include <diddy/sensor_component.hpp>
 

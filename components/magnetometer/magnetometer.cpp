@@ -8,6 +8,7 @@
 //   offset_ut = [0.0, 0.0, 0.0]      hard-iron calibration, subtracted from the field (body frame)
 //   declination_deg = 0.0            added to the magnetic bearing, -180..180
 //   max_ahead_ms = 1000              a raw sample stamped further ahead of the clock is refused
+//   max_behind_ms = 10000            and one stamped further behind
 //
 // Bearing: compass convention (0 north, 90 east, clockwise) from the horizontal field in the
 // body frame (x forward, y left): atan2(y, x). No tilt compensation: the robot drives on the flat.

@@ -14,12 +14,16 @@ Pathfinder::Pathfinder(const PathfinderSettings& settings)
 
 MeasurementOutcome Pathfinder::on_measurement(const Reading& reading, int64_t now_utime) {
     MeasurementOutcome outcome;
-    // Before the clock's first tick (sim time) there is nothing to compare with.
-    if (now_utime > 0 && reading.utime > now_utime + settings_.max_ahead_us) {
+    // Before the clock's first tick (sim time) there is nothing to compare with. In a wider
+    // type: a hostile utime of INT64_MIN must not overflow the difference.
+    const __int128 ahead = static_cast<__int128>(reading.utime) - now_utime;
+    if (now_utime > 0 && (ahead > settings_.max_ahead_us || -ahead > settings_.max_behind_us)) {
+        const bool future = ahead > 0;
         outcome.implausible = "measurement from '" + reading.sensor + "' seq " + std::to_string(reading.seq) +
                               " is stamped utime " + std::to_string(reading.utime) + ", " +
-                              number_text(static_cast<double>(reading.utime - now_utime) / 1e3) +
-                              " ms ahead of the clock (max_ahead_ms = " + std::to_string(settings_.max_ahead_us / 1000) +
+                              number_text(static_cast<double>(future ? ahead : -ahead) / 1e3) +
+                              (future ? " ms ahead of the clock (max_ahead_ms = " + std::to_string(settings_.max_ahead_us / 1000)
+                                      : " ms behind the clock (max_behind_ms = " + std::to_string(settings_.max_behind_us / 1000)) +
                               ")";
         return outcome;
     }

@@ -34,8 +34,11 @@ struct PathfinderSettings {
     bool group_by_utime = true;
     int64_t stale_after_us = 500'000;
     // A measurement stamped further ahead of the clock than this cannot have been taken yet:
-    // refused, so that it cannot make every real measurement look old.
+    // refused, so that it cannot make every real measurement look old. One stamped further
+    // behind is not of this run (or is forged): refused, so that dead reckoning never
+    // integrates over the gap between it and the real ones.
     int64_t max_ahead_us = 1'000'000;
+    int64_t max_behind_us = 10'000'000;
 };
 
 // What DIDDY_PHYSICAL_STATE carries.
@@ -54,7 +57,7 @@ struct ProcessedGroup {
 
 struct MeasurementOutcome {
     std::string rejection;                  // set when the measurement was refused as unusable
-    std::string implausible;                // set when it was refused as impossible (stamped in the future)
+    std::string implausible;                // set when it was refused as impossible (stamped far from the clock)
     std::vector<ProcessedGroup> processed;  // oldest first; often none (waiting for the other half)
     bool sensors_back = false;              // this measurement ended a silence
 };

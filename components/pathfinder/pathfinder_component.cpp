@@ -29,7 +29,8 @@
 //                                    utime together, in a fixed order (deterministic)
 //   stale_after_ms = 500             an input silent this long -> robot stopped
 //   stale_check_period_ms = 50       how often to check
-//   max_ahead_ms = 1000              a measurement stamped further ahead of the clock is refused
+//   max_ahead_ms = 1000              a measurement stamped further ahead of the clock is refused,
+//   max_behind_ms = 10000            and one stamped further behind
 //   measurement_channel = "DIDDY_MEASUREMENT", command_channel = "DIDDY_COMMAND",
 //   physical_state_channel = "DIDDY_PHYSICAL_STATE", commit_channel = "DIDDY_DB_COMMIT"
 //   source = "whiteboard"            where measurements come from: "whiteboard" (the thesis's design:

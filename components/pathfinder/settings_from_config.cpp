@@ -28,6 +28,7 @@ ComponentSettings settings_from_config(const diddy::Config& config) {
     logic.group_by_utime = config.get<bool>("group_by_utime", true);
     logic.stale_after_us = config.get<int64_t>("stale_after_ms", 500, diddy::at_least(1)) * 1000;
     logic.max_ahead_us = config.get<int64_t>("max_ahead_ms", 1000, diddy::at_least(1)) * 1000;
+    logic.max_behind_us = config.get<int64_t>("max_behind_ms", 10000, diddy::at_least(1)) * 1000;
     settings.stale_check_period_ms = config.get<int64_t>("stale_check_period_ms", 50, diddy::at_least(1));
 
     settings.measurement_channel = config.get<std::string>("measurement_channel", channel::measurement);

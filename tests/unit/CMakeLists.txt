@@ -6,6 +6,7 @@ add_executable(unit_tests
   test_load_spec.cpp
   test_bearing.cpp
   test_config.cpp
+  test_refusals.cpp
   test_executor.cpp
   test_time_follower.cpp
   test_sim_time.cpp

@@ -79,9 +79,13 @@ double load(const diddy::measurement_t& measurement, const std::string& descript
     return 0.0;
 }
 
-diddy::raw_magnetometer_t field(int64_t utime, double x, double y) {
+// The hosts of these tests run on the wall clock, so their sensors stamp samples with it:
+// a sample is `offset` microseconds after the test began.
+const int64_t kNow = diddy::runtime::wall_utime();
+
+diddy::raw_magnetometer_t field(int64_t offset, double x, double y) {
     diddy::raw_magnetometer_t raw{};
-    raw.utime = utime;
+    raw.utime = kNow + offset;
     raw.sensor = "test";
     raw.field_ut[0] = x;
     raw.field_ut[1] = y;
@@ -97,7 +101,7 @@ TEST_CASE("the magnetometer gives the compass bearing with its offsets and numbe
     REQUIRE(loop.host->install("", component("magnetometer")).ok);
     // Body frame x forward, y left: the field pointing left means north is to the left: facing east.
     auto east = loop.answer_to(channel::raw_magnetometer, field(100, 1.0, 13.5 - 2.0));
-    CHECK(east.utime == 100);
+    CHECK(east.utime == kNow + 100);
     CHECK(east.sensor == "magnetometer");
     CHECK(east.seq == 1);
     REQUIRE(east.n_loads == 1);
@@ -119,17 +123,20 @@ TEST_CASE("the magnetometer gives the compass bearing with its offsets and numbe
 TEST_CASE("a raw sample stamped far ahead of the clock is refused and counted, and the next real one is taken") {
     LoopFixture<diddy::measurement_t> loop(channel::measurement);
     REQUIRE(loop.host->install("", component("magnetometer")).ok);
-    const int64_t now = diddy::runtime::wall_utime();
-    loop.bus.publish(channel::raw_magnetometer, field(now + 60'000'000, 1.0, 13.5));  // a minute ahead
-    loop.bus.publish(channel::raw_magnetometer, field(INT64_MAX, 1.0, 13.5));
-    auto real = loop.answer_to(channel::raw_magnetometer, field(now, 1.0, 13.5));
-    CHECK(real.utime == now);
+    loop.bus.publish(channel::raw_magnetometer, field(60'000'000, 1.0, 13.5));  // a minute ahead
+    auto forged = field(0, 1.0, 13.5);
+    forged.utime = INT64_MAX;
+    loop.bus.publish(channel::raw_magnetometer, forged);
+    forged.utime = INT64_MIN;  // and far behind: not of this run
+    loop.bus.publish(channel::raw_magnetometer, forged);
+    auto real = loop.answer_to(channel::raw_magnetometer, field(0, 1.0, 13.5));
+    CHECK(real.utime == kNow);
     CHECK(real.seq == 1);  // the refused ones were never numbered
     const auto refused = loop.host->status().front().refused;
     REQUIRE(refused.size() == 1);
     CHECK(refused.front().channel == channel::raw_magnetometer);
-    CHECK(refused.front().implausible == 2);
-    CHECK_THAT(refused.front().last, Catch::Contains("ahead of the clock (max_ahead_ms = 1000)"));
+    CHECK(refused.front().implausible == 3);
+    CHECK_THAT(refused.front().last, Catch::Contains("behind the clock (max_behind_ms = 10000)"));
 }
 
 TEST_CASE("two instances of one sensor component number in sessions of their own") {
@@ -151,7 +158,7 @@ TEST_CASE("the accelerometer gives x y z and breaking with its offsets") {
     loop.config_text = "offset_mps2 = [0.001, 0.0, 0.1]\nsensor = 'front_accel'";
     REQUIRE(loop.host->install("", component("accelerometer")).ok);
     diddy::raw_accelerometer_t braking{};
-    braking.utime = 7;
+    braking.utime = kNow + 7;
     braking.accel_mps2[0] = -0.039;
     braking.accel_mps2[2] = 9.9;
     auto measurement = loop.answer_to(channel::raw_accelerometer, braking);

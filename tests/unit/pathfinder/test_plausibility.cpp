@@ -26,6 +26,21 @@ TEST_CASE("plausibility: samples stamped in the future are refused and the real 
     CHECK(pathfinder.on_measurement(test::magnetometer(now + 999'000, 45.0), now).implausible.empty());  // within
 }
 
+TEST_CASE("plausibility: a sample stamped far behind the clock is refused too, even INT64_MIN", "[plausibility]") {
+    // Dead reckoning from a group at INT64_MIN to the next real one would integrate over
+    // 292,000 years.
+    Pathfinder pathfinder(PathfinderSettings{});
+    const int64_t now = 50'000'000;
+    for (const int64_t forged : {now - 10'000'001, INT64_MIN}) {
+        const MeasurementOutcome outcome = pathfinder.on_measurement(test::magnetometer(forged, 10.0), now);
+        CHECK_THAT(outcome.implausible, Catch::Contains("ms behind the clock (max_behind_ms = 10000)"));
+    }
+    pathfinder.on_measurement(test::magnetometer(now, 45.0), now);
+    const MeasurementOutcome real = pathfinder.on_measurement(test::accelerometer(now, 0.0), now);
+    REQUIRE(real.processed.size() == 1);
+    CHECK(real.processed.front().state.estimate.x == 1.0);  // nothing integrated from the forged one
+}
+
 TEST_CASE("plausibility: before the clock's first tick nothing is refused as being in the future", "[plausibility]") {
     Pathfinder pathfinder(PathfinderSettings{});
     CHECK(pathfinder.on_measurement(test::magnetometer(1'000'000, 45.0), 0).implausible.empty());

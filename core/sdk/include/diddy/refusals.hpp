@@ -19,19 +19,32 @@ struct ChannelRefusals {
     std::string last;  // why the last one was refused
 };
 
+// `text` made safe to show: at most `limit` bytes, and every byte that is not printable
+// ASCII replaced by '?'. A refusal's reason often quotes what was refused (a sensor's name,
+// a path), and a hostile packet may put invalid UTF-8 or terminal escapes there.
+inline std::string printable(const std::string& text, std::size_t limit = 300) {
+    std::string shown = text.substr(0, limit);
+    for (char& c : shown) {
+        if (c < 0x20 || c > 0x7e) c = '?';
+    }
+    if (text.size() > limit) shown += "...";
+    return shown;
+}
+
 class Refusals {
 public:
-    // Each returns that channel's count of its kind so far (for worth_logging()).
+    // Each returns that channel's count of its kind so far (for worth_logging()). The reason
+    // is kept as printable() makes it.
     uint64_t malformed(const std::string& channel, const std::string& why) {
         std::lock_guard lock(mutex_);
         ChannelRefusals& entry = entry_for(channel);
-        entry.last = why;
+        entry.last = printable(why);
         return ++entry.malformed;
     }
     uint64_t implausible(const std::string& channel, const std::string& why) {
         std::lock_guard lock(mutex_);
         ChannelRefusals& entry = entry_for(channel);
-        entry.last = why;
+        entry.last = printable(why);
         return ++entry.implausible;
     }
 

@@ -23,11 +23,13 @@ namespace diddy {
 class SensorComponent : public diddy::Component {
 public:
     // The sensor's name in its measurements: config `sensor`, else the instance name.
-    // max_ahead_ms: a raw sample stamped further ahead of the host's clock is refused.
+    // max_ahead_ms, max_behind_ms: a raw sample stamped further ahead of the host's clock, or
+    // further behind it, is refused.
     explicit SensorComponent(diddy::Context& context)
         : Component(context),
           sensor_(config().get<std::string>("sensor", context.name())),
           max_ahead_us_(config().get<int64_t>("max_ahead_ms", 1000, diddy::at_least(1)) * 1000),
+          max_behind_us_(config().get<int64_t>("max_behind_ms", 10000, diddy::at_least(1)) * 1000),
           session_(static_cast<int64_t>(std::mt19937_64(std::random_device{}())() >> 1)) {}
 
     // "LAST_SEQ SESSION"
@@ -49,17 +51,23 @@ public:
 
 protected:
     // False (and counted, with the reason) when a raw sample's utime lies more than
-    // max_ahead_ms ahead of the host's clock: it cannot have been measured yet, and a
-    // measurement stamped in the future would make the pathfinder refuse every real one.
+    // max_ahead_ms ahead of the host's clock (it cannot have been measured yet, and a
+    // measurement stamped in the future would make the pathfinder refuse every real one) or
+    // more than max_behind_ms behind it (not of this run).
     bool plausible(const std::string& channel, int64_t raw_utime) {
         const int64_t now = context().clock().now_utime();
-        if (now <= 0 || raw_utime <= now + max_ahead_us_) {
+        // A wider type: a hostile utime of INT64_MIN must not overflow the difference.
+        const __int128 ahead = static_cast<__int128>(raw_utime) - now;
+        if (now <= 0 || (ahead <= max_ahead_us_ && -ahead <= max_behind_us_)) {
             return true;  // before the first clock tick there is nothing to compare with
         }
-        context().report_implausible(channel, "a sample stamped utime " + std::to_string(raw_utime) + ", " +
-                                                  std::to_string((raw_utime - now) / 1000) +
-                                                  " ms ahead of the clock (max_ahead_ms = " +
-                                                  std::to_string(max_ahead_us_ / 1000) + ")");
+        const bool future = ahead > 0;
+        const long long off_ms = static_cast<long long>((future ? ahead : -ahead) / 1000);
+        context().report_implausible(
+            channel, "a sample stamped utime " + std::to_string(raw_utime) + ", " + std::to_string(off_ms) +
+                         (future ? " ms ahead of the clock (max_ahead_ms = " + std::to_string(max_ahead_us_ / 1000)
+                                 : " ms behind the clock (max_behind_ms = " + std::to_string(max_behind_us_ / 1000)) +
+                         ")");
         return false;
     }
 
@@ -91,6 +99,7 @@ protected:
 private:
     const std::string sensor_;
     const int64_t max_ahead_us_;
+    const int64_t max_behind_us_;
     int64_t session_;
     int64_t last_seq_ = 0;
     uint64_t rejected_ = 0;
