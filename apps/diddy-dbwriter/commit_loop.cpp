@@ -66,13 +66,12 @@ void CommitLoop::write(const measurement_t& measurement) {
     if (seen.lost > 0) {
         spdlog::debug("sensor {}: {} measurements lost before seq {}", measurement.sensor, seen.lost, measurement.seq);
     }
-    sim_time_seen_ = measurement.sim_time;
     if (measurement.sim_time &&
         sim_time_.offer(measurement.utime) == runtime::TimeFollower::Verdict::implausible) {
         refusals_.implausible(channel::measurement, "as the whiteboard's time: " + sim_time_.refusal());
     }
     last_id_ = writer_.insert(measurement);
-    newest_utime_ = std::max(newest_utime_, measurement.utime);
+    newest_utime_ = std::max(newest_utime_, measurement.utime);  // of this transaction
     touched_sensors_.insert(measurement.sensor);
 }
 
@@ -96,19 +95,27 @@ void CommitLoop::commit_transaction(int32_t n_measurements) {
     commit.whiteboard_id = writer_.whiteboard_id();
     commit.database = writer_.file().string();
     announce_(commit);
+    newest_utime_ = INT64_MIN;  // one forged time must not stamp every later commit
     retention_idle_ = false;
 }
 
-int64_t CommitLoop::keep_after_utime() const {
-    if (settings_.keep_seconds <= 0) return 0;
-    const int64_t now = sim_time_seen_ ? sim_time_.now().value_or(0) : wall_clock_();
-    return now > 0 ? now - settings_.keep_seconds * 1000000 : 0;
+WhiteboardWriter::Retention CommitLoop::retention() const {
+    WhiteboardWriter::Retention retention;
+    retention.keep_rows = settings_.keep_rows;
+    if (settings_.keep_seconds > 0) {
+        retention.by_age = true;
+        const int64_t keep_us = settings_.keep_seconds * 1'000'000;
+        // Wall-clock rows by the writer's own clock; sim-time rows by the newest plausible
+        // simulated time (none yet: they stay).
+        retention.wall_cutoff = wall_clock_() - keep_us;
+        if (auto sim_now = sim_time_.now()) retention.sim_cutoff = std::max<int64_t>(1, *sim_now - keep_us);
+    }
+    return retention;
 }
 
 void CommitLoop::retention_step() {
-    const int64_t keep_after = keep_after_utime();
-    if (settings_.keep_rows <= 0 && keep_after <= 0) return;
-    const int deleted = writer_.delete_oldest(settings_.keep_rows, keep_after, settings_.retention_batch);
+    if (settings_.keep_rows <= 0 && settings_.keep_seconds <= 0) return;
+    const int deleted = writer_.delete_oldest(retention(), settings_.retention_batch);
     {
         std::lock_guard lock(totals_mutex_);
         totals_.deleted += static_cast<uint64_t>(deleted);

@@ -7,9 +7,10 @@
 // drained or `batch` measurements are in it. With pulse_ms > 0 it commits every pulse_ms
 // instead, whatever is queued then (the thesis's 200 ms pulse).
 //
-// Retention by age counts from "now": the wall clock for wall-clock measurements; for
-// simulated time the newest plausible measurement time (runtime::TimeFollower), so that one
-// measurement stamped 2^63-1 cannot make every real row look old enough to delete.
+// Retention by age judges each row by its own clock: a wall-clock row against the writer's
+// wall clock; a simulated-time row against the newest plausible simulated measurement time
+// (runtime::TimeFollower), so that one measurement stamped far ahead cannot make every real
+// row look old enough to delete.
 
 #include "ingest_queue.hpp"
 #include "loss_tracker.hpp"
@@ -34,7 +35,7 @@ struct CommitLoopSettings {
     int pulse_ms = 0;
     // Retention (0 = keep everything): the oldest rows go, a few at a time between commits.
     int64_t keep_rows = 0;
-    int64_t keep_seconds = 0;      // older than now (see above) minus this
+    int64_t keep_seconds = 0;      // older than their clock's now (see above) minus this
     int retention_batch = 500;     // measurements deleted per retention transaction
 };
 
@@ -70,7 +71,7 @@ private:
     void write(const measurement_t& measurement);
     void commit_transaction(int32_t n_measurements);
     void retention_step();
-    int64_t keep_after_utime() const;  // retention by age: rows older than this go (0 = none)
+    WhiteboardWriter::Retention retention() const;  // what retention deletes now
 
     WhiteboardWriter& writer_;
     IngestQueue& queue_;
@@ -80,10 +81,9 @@ private:
     WallClock wall_clock_;
     LossTracker tracker_;
     runtime::TimeFollower sim_time_;         // the newest plausible simulated measurement time
-    bool sim_time_seen_ = false;             // the newest measurement was stamped with sim time
     std::set<std::string> touched_sensors_;  // in the open transaction
     int64_t last_id_ = 0;
-    int64_t newest_utime_ = 0;               // announced in db_commit_t.utime
+    int64_t newest_utime_ = INT64_MIN;       // of the open transaction: its db_commit_t.utime
     bool retention_idle_ = false;            // the last retention step found nothing to delete
     std::chrono::steady_clock::time_point last_idle_retention_{};
     mutable std::mutex totals_mutex_;

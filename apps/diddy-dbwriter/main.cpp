@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
     app.add_option("--keep-seconds", settings.keep_seconds,
                    "keep only the measurements of the last S seconds: of the wall clock, or of simulated time "
                    "for measurements stamped with it (0 = all)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(CLI::Range(int64_t{0}, int64_t{10} * 365 * 24 * 3600));  // up to ten years
     app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
         ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
         ->capture_default_str();

@@ -260,15 +260,17 @@ int64_t WhiteboardWriter::last_measurement_id() {
     return id;
 }
 
-int WhiteboardWriter::delete_oldest(int64_t keep_rows, int64_t keep_after_utime, int limit) {
-    if (keep_rows <= 0 && keep_after_utime <= 0) return 0;
+int WhiteboardWriter::delete_oldest(const Retention& retention, int limit) {
+    if (retention.keep_rows <= 0 && !retention.by_age) return 0;
     // Only the oldest `limit` rows are looked at, so one call costs little however big the
-    // table is; the newest row always stays, so ids keep growing (readers count on it).
+    // table is; the newest row always stays, so ids keep growing (readers count on it). Each
+    // row's age is judged by its own clock: a wall-clock time and a simulated one say nothing
+    // of each other.
     static constexpr const char* kDoomed =
-        "SELECT id FROM (SELECT id, utime FROM measurement ORDER BY id LIMIT ?1) "
+        "SELECT id FROM (SELECT id, utime, sim_time FROM measurement ORDER BY id LIMIT ?1) "
         "WHERE id < (SELECT MAX(id) FROM measurement) "
         "AND (?2 <= 0 OR id <= (SELECT MAX(id) FROM measurement) - ?2) "
-        "AND (?3 <= 0 OR utime < ?3)";
+        "AND (?5 = 0 OR (sim_time = 0 AND ?3 > 0 AND utime < ?3) OR (sim_time <> 0 AND ?4 > 0 AND utime < ?4))";
     const std::string delete_loads = std::string("DELETE FROM dataLoad WHERE measurement_id IN (") + kDoomed + ")";
     const std::string delete_measurements = std::string("DELETE FROM measurement WHERE id IN (") + kDoomed + ")";
     begin();
@@ -277,8 +279,10 @@ int WhiteboardWriter::delete_oldest(int64_t keep_rows, int64_t keep_after_utime,
         for (const std::string* sql : {&delete_loads, &delete_measurements}) {
             sqlite3_stmt* statement = prepare(sql->c_str());
             sqlite3_bind_int(statement, 1, limit);
-            sqlite3_bind_int64(statement, 2, keep_rows);
-            sqlite3_bind_int64(statement, 3, keep_after_utime);
+            sqlite3_bind_int64(statement, 2, retention.keep_rows);
+            sqlite3_bind_int64(statement, 3, retention.wall_cutoff);
+            sqlite3_bind_int64(statement, 4, retention.sim_cutoff);
+            sqlite3_bind_int(statement, 5, retention.by_age ? 1 : 0);
             const int status = sqlite3_step(statement);
             sqlite3_finalize(statement);
             if (status != SQLITE_DONE) fail("delete old measurements from", sqlite3_extended_errcode(database_));

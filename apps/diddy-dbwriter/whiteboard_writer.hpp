@@ -49,9 +49,17 @@ public:
     int64_t last_measurement_id();  // highest measurement.id committed, 0 if none
 
     // Retention: deletes up to `limit` of the oldest measurements (and their loads) that are
-    // beyond the newest `keep_rows` (0 = no limit) or older than `keep_after_utime` (0 = no
-    // limit), in a transaction of its own. Returns how many it deleted.
-    int delete_oldest(int64_t keep_rows, int64_t keep_after_utime, int limit);
+    // beyond the newest `keep_rows` (0 = no limit) and older than their clock's cut-off: a
+    // wall-clock row older than `wall_cutoff`, a simulated-time row older than `sim_cutoff`
+    // (0 = no cut-off for that clock; both 0 = by count only). In a transaction of its own.
+    // Returns how many it deleted.
+    struct Retention {
+        int64_t keep_rows = 0;
+        int64_t wall_cutoff = 0;
+        int64_t sim_cutoff = 0;
+        bool by_age = false;  // keep_seconds is set: a row with no cut-off for its clock stays
+    };
+    int delete_oldest(const Retention& retention, int limit);
 
     // Pages written to the WAL since it was last checkpointed whole.
     int wal_pages() const { return wal_pages_; }

@@ -2,6 +2,10 @@
 
 #include "text.hpp"
 
+#include <diddy/clock.hpp>
+
+#include <algorithm>
+
 namespace diddy::pathfinder {
 
 Pathfinder::Pathfinder(const PathfinderSettings& settings)
@@ -14,9 +18,13 @@ Pathfinder::Pathfinder(const PathfinderSettings& settings)
 
 MeasurementOutcome Pathfinder::on_measurement(const Reading& reading, int64_t now_utime) {
     MeasurementOutcome outcome;
-    // Before the clock's first tick (sim time) there is nothing to compare with. In a wider
-    // type: a hostile utime of INT64_MIN must not overflow the difference.
-    const __int128 ahead = static_cast<__int128>(reading.utime) - now_utime;
+    if (!utime_in_range(reading.utime)) {
+        outcome.implausible = "measurement from '" + reading.sensor + "' seq " + std::to_string(reading.seq) +
+                              " is stamped utime " + std::to_string(reading.utime) + ", beyond any clock";
+        return outcome;
+    }
+    // Before the clock's first tick (sim time) there is nothing more to compare with.
+    const int64_t ahead = reading.utime - now_utime;  // both within 2^53 of 0: no overflow
     if (now_utime > 0 && (ahead > settings_.max_ahead_us || -ahead > settings_.max_behind_us)) {
         const bool future = ahead > 0;
         outcome.implausible = "measurement from '" + reading.sensor + "' seq " + std::to_string(reading.seq) +
@@ -45,6 +53,23 @@ MeasurementOutcome Pathfinder::on_measurement(const Reading& reading, int64_t no
         outcome.processed.push_back(process(group));
     }
     return outcome;
+}
+
+std::optional<std::string> Pathfinder::follow_clock(int64_t now_utime) {
+    std::optional<int64_t> newest = grouper_.last_ready_utime();
+    if (!grouper_.waiting().empty()) newest = std::max(newest.value_or(INT64_MIN), grouper_.waiting().back().utime);
+    for (const auto& input : {sensor_watch_.state().bearing, sensor_watch_.state().acceleration}) {
+        if (input.newest_utime) newest = std::max(newest.value_or(INT64_MIN), *input.newest_utime);
+    }
+    if (now_utime <= 0 || !newest || *newest <= now_utime + settings_.max_ahead_us) {
+        return std::nullopt;
+    }
+    grouper_.restore(std::nullopt, {});
+    estimator_.restore(estimator_.estimate(), std::nullopt);
+    sensor_watch_.restore({});
+    return "the clock went back from utime " + std::to_string(*newest) + " to " + std::to_string(now_utime) +
+           " (a simulator started anew, or another run): the pathfinder starts its timing again, keeping its "
+           "estimate and its route";
 }
 
 ProcessedGroup Pathfinder::process(const Sample& group) {

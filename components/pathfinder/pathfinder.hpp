@@ -78,6 +78,10 @@ public:
 
     // The periodic silence check.
     SensorWatch::Change check_sensors(int64_t now_utime) { return sensor_watch_.check(now_utime); }
+    // When the clock went back past the times this pathfinder has seen (a simulator started
+    // anew, another run): forgets them (grouping, integration, freshness; the estimate and the
+    // route stay) and says so; otherwise nothing. Called before each measurement and check.
+    std::optional<std::string> follow_clock(int64_t now_utime);
     bool sensors_stale() const { return sensor_watch_.stale(); }
     std::vector<Silence> silences(int64_t now_utime) const { return sensor_watch_.silences(now_utime); }
     // The estimate, told to stop (published while a sensor is silent).

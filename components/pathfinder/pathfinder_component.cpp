@@ -192,6 +192,7 @@ private:
 
     void on_reading(const logic::Reading& reading, const std::string& channel) {
         const int64_t now = context().clock().now_utime();
+        follow_clock(now);
         const logic::MeasurementOutcome outcome = pathfinder_.on_measurement(reading, now);
         if (!outcome.implausible.empty()) {
             context().report_implausible(channel, outcome.implausible);
@@ -251,8 +252,16 @@ private:
         }
     }
 
+    void follow_clock(int64_t now) {
+        if (auto reset = pathfinder_.follow_clock(now)) {
+            log().warn("{}", *reset);
+            update_problem();
+        }
+    }
+
     void check_sensors() {
         const int64_t now = context().clock().now_utime();
+        follow_clock(now);
         const logic::SensorWatch::Change change = pathfinder_.check_sensors(now);
         if (change != logic::SensorWatch::Change::none) {
             update_problem();

@@ -90,8 +90,11 @@ Result ComponentInstance::start() {
     executor_->start();
     if (sim_clock_ != nullptr) {
         Executor* executor = executor_.get();
-        clock_listener_ = sim_clock_->add_listener([executor](int64_t utime) {
-            if (utime >= executor->next_simulated_due()) executor->advance_to(utime);
+        // On the bus's thread only. Every due time, and every step back (a restarted
+        // simulator), which the executor needs to count its timers from there.
+        clock_listener_ = sim_clock_->add_listener([executor, last = sim_clock_->now_utime()](int64_t utime) mutable {
+            if (utime >= executor->next_simulated_due() || utime < last) executor->advance_to(utime);
+            last = utime;
         });
     }
     // on_start runs on the component's own thread, so no handler runs beside it.

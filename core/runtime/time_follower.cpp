@@ -1,5 +1,7 @@
 #include "time_follower.hpp"
 
+#include <diddy/clock.hpp>
+
 #include <cstdio>
 
 namespace diddy::runtime {
@@ -15,9 +17,19 @@ std::string seconds_text(__int128 microseconds) {
 }  // namespace
 
 TimeFollower::Verdict TimeFollower::offer(int64_t utime) {
+    if (!utime_in_range(utime)) {
+        refusal_ = "utime " + std::to_string(utime) + " is beyond any clock (more than 2^53 us from 0)";
+        return Verdict::implausible;
+    }
     if (!now_) {
-        now_ = utime;
-        return Verdict::accepted;
+        // No time yet: the first one is believed when start_after in a row agree.
+        if (continues_candidate(utime, settings_.start_after)) {
+            now_ = utime;
+            candidate_.reset();
+            candidate_run_ = 0;
+            return Verdict::accepted;
+        }
+        return Verdict::unchanged;
     }
     // Differences of int64 times can overflow; compare in a wider type.
     const __int128 ahead = static_cast<__int128>(utime) - static_cast<__int128>(*now_);
@@ -30,7 +42,7 @@ TimeFollower::Verdict TimeFollower::offer(int64_t utime) {
         candidate_run_ = 0;
         return Verdict::accepted;
     }
-    if (continues_candidate(utime)) {
+    if (continues_candidate(utime, settings_.adopt_after)) {
         refusal_ = "moved from " + std::to_string(*now_) + " to " + std::to_string(utime) + " after " +
                    std::to_string(settings_.adopt_after) + " times in a row that agreed with each other";
         now_ = utime;
@@ -47,12 +59,14 @@ TimeFollower::Verdict TimeFollower::offer(int64_t utime) {
     return Verdict::implausible;
 }
 
-bool TimeFollower::continues_candidate(int64_t utime) {
-    const bool continues = candidate_ && utime > *candidate_ &&
-                           static_cast<__int128>(utime) - *candidate_ <= settings_.max_jump_us;
+bool TimeFollower::continues_candidate(int64_t utime, int needed) {
+    if (candidate_ && utime == *candidate_) {
+        return candidate_run_ >= needed;  // the same time again (two sensors of one instant)
+    }
+    const bool continues = candidate_ && utime > *candidate_ && utime - *candidate_ <= settings_.max_jump_us;
     candidate_run_ = continues ? candidate_run_ + 1 : 1;
     candidate_ = utime;
-    return candidate_run_ >= settings_.adopt_after;
+    return candidate_run_ >= needed;
 }
 
 }  // namespace diddy::runtime

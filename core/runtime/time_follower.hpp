@@ -5,11 +5,13 @@
 // behind the current one by less is late: ignored, not counted (messages of one instant
 // arrive in any order).
 //
-// When the stream really moved (a simulator restarted, another run began), the next
-// `adopt_after` times that are not accepted agree with each other (each ahead of the one
-// before by at most max_jump) with none accepted in between: then the follower goes there.
-// A burst of forged times can thus move it only until the real stream has spoken
-// `adopt_after` times, never for good.
+// The first time is believed only once `start_after` times in a row agree with each other,
+// so one forged packet before the real stream begins cannot set it; no time beyond
+// diddy::kMaxUtime is ever believed. When the stream really moved (a simulator restarted,
+// another run began), the next `adopt_after` times that are not accepted agree with each
+// other (each ahead of the one before by at most max_jump) with none accepted in between:
+// then the follower goes there. Forged times can thus hold it only while they keep coming,
+// and a burst of them moves it only until the real stream has spoken `adopt_after` times.
 
 #include <cstdint>
 #include <optional>
@@ -20,6 +22,7 @@ namespace diddy::runtime {
 struct TimeFollowerSettings {
     int64_t max_jump_us = 10'000'000;  // 10 s: a step of the simulator is 10 ms
     int adopt_after = 100;             // 1 s of a 100 Hz clock
+    int start_after = 3;               // 20 ms of it, before the first time is believed
 };
 
 class TimeFollower {
@@ -35,14 +38,14 @@ public:
 
     Verdict offer(int64_t utime);
 
-    // None before the first time offered.
+    // None until the first times agreed.
     std::optional<int64_t> now() const { return now_; }
     // Why the last implausible time was refused, or what the last adoption did.
     const std::string& refusal() const { return refusal_; }
 
 private:
-    // Extends (or restarts) the run of times that are not accepted; true when it is long enough.
-    bool continues_candidate(int64_t utime);
+    // Extends (or restarts) the run of times that are not accepted; true once it is `needed` long.
+    bool continues_candidate(int64_t utime, int needed);
 
     TimeFollowerSettings settings_;
     std::optional<int64_t> now_;

@@ -127,15 +127,16 @@ TEST_CASE("a raw sample stamped far ahead of the clock is refused and counted, a
     auto forged = field(0, 1.0, 13.5);
     forged.utime = INT64_MAX;
     loop.bus.publish(channel::raw_magnetometer, forged);
-    forged.utime = INT64_MIN;  // and far behind: not of this run
+    forged.utime = INT64_MIN;
     loop.bus.publish(channel::raw_magnetometer, forged);
+    loop.bus.publish(channel::raw_magnetometer, field(-60'000'000, 1.0, 13.5));  // a minute behind: not of this run
     auto real = loop.answer_to(channel::raw_magnetometer, field(0, 1.0, 13.5));
     CHECK(real.utime == kNow);
     CHECK(real.seq == 1);  // the refused ones were never numbered
     const auto refused = loop.host->status().front().refused;
     REQUIRE(refused.size() == 1);
     CHECK(refused.front().channel == channel::raw_magnetometer);
-    CHECK(refused.front().implausible == 3);
+    CHECK(refused.front().implausible == 4);
     CHECK_THAT(refused.front().last, Catch::Contains("behind the clock (max_behind_ms = 10000)"));
 }
 

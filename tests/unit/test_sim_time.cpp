@@ -56,6 +56,13 @@ struct SimFixture {
         message.utime = utime;
         bus.publish(diddy::channel::clock, message);
     }
+    // The clock believes its first time once three ticks agree: these end at utime.
+    void start_clock_at(int64_t utime) {
+        tick(utime - 20'000);
+        tick(utime - 10'000);
+        tick(utime);
+        wait_for_clock(utime);
+    }
     // Until the clock shows utime (the bus thread has handled the tick).
     void wait_for_clock(int64_t utime) {
         for (int i = 0; i < 200 && clock->now_utime() != utime; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -66,8 +73,7 @@ struct SimFixture {
 }  // namespace
 
 TEST_CASE_METHOD(SimFixture, "a component's 250 ms timer fires every 25 steps of 10 ms of sim time, at those times") {
-    tick(1'000'000);
-    wait_for_clock(1'000'000);
+    start_clock_at(1'000'000);
     REQUIRE(host->install("", test_component("echo_v1")).ok);
     // Paced as lockstep paces it: the next step only once the component has answered this one
     // (a ping answered on its thread, after any timer of this step).
@@ -90,8 +96,7 @@ TEST_CASE_METHOD(SimFixture, "a component's 250 ms timer fires every 25 steps of
 }
 
 TEST_CASE_METHOD(SimFixture, "no timer fires while sim time stands still, however long the wall clock runs") {
-    tick(1'000'000);
-    wait_for_clock(1'000'000);
+    start_clock_at(1'000'000);
     REQUIRE(host->install("", test_component("echo_v1")).ok);
     std::this_thread::sleep_for(std::chrono::milliseconds(600));
     std::lock_guard lock(mutex);
@@ -99,8 +104,7 @@ TEST_CASE_METHOD(SimFixture, "no timer fires while sim time stands still, howeve
 }
 
 TEST_CASE_METHOD(SimFixture, "a forged tick of 2^63-1 is refused and counted, and sim time goes on") {
-    tick(1'000'000);
-    wait_for_clock(1'000'000);
+    start_clock_at(1'000'000);
     tick(INT64_MAX);
     tick(1'010'000);
     wait_for_clock(1'010'000);
@@ -108,5 +112,21 @@ TEST_CASE_METHOD(SimFixture, "a forged tick of 2^63-1 is refused and counted, an
     REQUIRE(refused.size() == 1);
     CHECK(refused.front().channel == diddy::channel::clock);
     CHECK(refused.front().implausible == 1);
-    CHECK_THAT(refused.front().last, Catch::Contains("ahead of 1000000"));
+    CHECK_THAT(refused.front().last, Catch::Contains("beyond any clock"));
+}
+
+TEST_CASE_METHOD(SimFixture, "a timer follows sim time back when a simulator starts anew") {
+    start_clock_at(5'000'000);
+    REQUIRE(host->install("", test_component("echo_v1")).ok);
+    diddy::test::EchoProbe probe(bus);
+    // A new simulator from 1 s: the clock follows after 100 ticks that agree, then the timer.
+    for (int64_t step = 0; step <= 150; ++step) {
+        tick(1'000'000 + step * 10'000);
+        REQUIRE(probe.ping());
+    }
+    wait_for_clock(2'500'000);
+    std::lock_guard lock(mutex);
+    REQUIRE_FALSE(ticks.empty());
+    CHECK(ticks.back().utime < 2'600'000);  // ticking in the new run's time
+    CHECK(ticks.back().utime > 2'000'000);
 }

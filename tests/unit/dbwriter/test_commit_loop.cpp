@@ -223,7 +223,39 @@ TEST_CASE("one measurement stamped far in the future cannot make retention delet
     const auto refused = fixture.refusals.snapshot();
     REQUIRE(refused.size() == 1);
     CHECK(refused.front().implausible == 1);
-    CHECK_THAT(refused.front().last, Catch::Contains("ahead of"));
+    CHECK_THAT(refused.front().last, Catch::Contains("beyond any clock"));
+}
+
+TEST_CASE("retention judges each row by its own clock: wall-clock rows are never aged by sim time") {
+    Fixture fixture;
+    CommitLoopSettings settings;
+    settings.keep_seconds = 60;
+    fixture.wall_now = kStart + 10 * 1'000'000;
+    for (int64_t seq = 1; seq <= 20; ++seq) fixture.queue.push(make_measurement("wall", seq, kStart + seq));
+    // A stranger's measurements in simulated time, far "ahead" of the wall rows' numbers.
+    for (int64_t seq = 1; seq <= 20; ++seq) {
+        auto simulated = make_measurement("sim", seq, 1'000'000 + seq * 10'000'000);  // 10 s apart
+        simulated.sim_time = true;
+        fixture.queue.push(simulated);
+    }
+    fixture.queue.close();
+    fixture.run(settings);
+    // Every wall row is within 60 s of the wall clock: all stay. Sim rows older than the
+    // newest sim time (201 s) minus 60 s go, but not the newest of them.
+    CHECK(fixture.count("SELECT COUNT(*) FROM measurement WHERE sim_time = 0") == 20);
+    CHECK(fixture.count("SELECT MIN(seq) FROM measurement WHERE sim_time = 1") == 14);  // 141 s: not older than 201 - 60
+}
+
+TEST_CASE("a commit's utime is its own transaction's newest, not the newest ever") {
+    Fixture fixture;
+    CommitLoopSettings settings;
+    settings.batch = 1;
+    fixture.queue.push(make_measurement("mag", 1, 9'000'000'000'000));  // one forged, far ahead
+    fixture.queue.push(make_measurement("mag", 2, kStart + 2));
+    fixture.queue.close();
+    fixture.run(settings);
+    REQUIRE(fixture.announced.size() == 2);
+    CHECK(fixture.announced.back().utime == kStart + 2);
 }
 
 TEST_CASE("sim-time timestamps read as sim time, not as 1970") {

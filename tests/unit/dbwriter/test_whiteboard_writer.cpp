@@ -232,17 +232,19 @@ TEST_CASE("retention deletes the oldest measurements and their loads a batch at 
     writer.begin();
     for (int64_t seq = 1; seq <= 100; ++seq) writer.insert(make_measurement("sim_mag", seq, kStart + seq * kSecond));
     writer.commit();
-    CHECK(writer.delete_oldest(30, 0, 50) == 50);  // at most one batch
-    CHECK(writer.delete_oldest(30, 0, 50) == 20);  // the rest beyond the newest 30
-    CHECK(writer.delete_oldest(30, 0, 50) == 0);
+    const WhiteboardWriter::Retention by_count{30, 0, 0, false};
+    CHECK(writer.delete_oldest(by_count, 50) == 50);  // at most one batch
+    CHECK(writer.delete_oldest(by_count, 50) == 20);  // the rest beyond the newest 30
+    CHECK(writer.delete_oldest(by_count, 50) == 0);
     CHECK(query_int(writer.handle(), "SELECT COUNT(*) FROM measurement") == 30);
     CHECK(query_int(writer.handle(), "SELECT MIN(seq) FROM measurement") == 71);
     CHECK(query_int(writer.handle(), "SELECT COUNT(*) FROM dataLoad") == 60);
     // By age: older than the 91st second goes.
-    CHECK(writer.delete_oldest(0, kStart + 91 * kSecond, 500) == 20);
+    CHECK(writer.delete_oldest({0, kStart + 91 * kSecond, 0, true}, 500) == 20);
     CHECK(query_int(writer.handle(), "SELECT MIN(seq) FROM measurement") == 91);
     // The newest measurement always stays, so ids keep growing.
-    CHECK(writer.delete_oldest(0, kStart + 1000 * kSecond, 500) == 9);
+    CHECK(writer.delete_oldest({0, 0, kStart + 1000 * kSecond, true}, 500) == 0);  // a sim-time cut-off: not these rows
+    CHECK(writer.delete_oldest({0, kStart + 1000 * kSecond, 0, true}, 500) == 9);
     CHECK(query_int(writer.handle(), "SELECT COUNT(*) FROM measurement") == 1);
     CHECK(query_text(writer.handle(), "PRAGMA foreign_key_check") == "");
 }

@@ -12,11 +12,14 @@ using namespace diddy::pathfinder;
 TEST_CASE("plausibility: samples stamped in the future are refused and the real ones still count", "[plausibility]") {
     Pathfinder pathfinder(PathfinderSettings{});
     const int64_t now = 5'000'000;
-    for (const int64_t forged : {now + 1'000'001, INT64_MAX}) {
-        const MeasurementOutcome outcome = pathfinder.on_measurement(test::magnetometer(forged, 10.0), now);
-        CHECK_THAT(outcome.implausible, Catch::Contains("ms ahead of the clock (max_ahead_ms = 1000)"));
-        CHECK(outcome.processed.empty());
-    }
+    CHECK_THAT(pathfinder.on_measurement(test::magnetometer(now + 1'000'001, 10.0), now).implausible,
+               Catch::Contains("ms ahead of the clock (max_ahead_ms = 1000)"));
+    const MeasurementOutcome forged = pathfinder.on_measurement(test::magnetometer(INT64_MAX, 10.0), now);
+    CHECK_THAT(forged.implausible, Catch::Contains("beyond any clock"));
+    CHECK(forged.processed.empty());
+    // Beyond any clock is refused even before the clock's first tick.
+    CHECK_THAT(pathfinder.on_measurement(test::magnetometer(INT64_MAX, 10.0), 0).implausible,
+               Catch::Contains("beyond any clock"));
     CHECK(pathfinder.rejected_measurements() == 0);  // refused as impossible, not as unusable
     pathfinder.on_measurement(test::magnetometer(now, 45.0), now);
     const MeasurementOutcome real = pathfinder.on_measurement(test::accelerometer(now, 0.0), now);
@@ -31,10 +34,10 @@ TEST_CASE("plausibility: a sample stamped far behind the clock is refused too, e
     // 292,000 years.
     Pathfinder pathfinder(PathfinderSettings{});
     const int64_t now = 50'000'000;
-    for (const int64_t forged : {now - 10'000'001, INT64_MIN}) {
-        const MeasurementOutcome outcome = pathfinder.on_measurement(test::magnetometer(forged, 10.0), now);
-        CHECK_THAT(outcome.implausible, Catch::Contains("ms behind the clock (max_behind_ms = 10000)"));
-    }
+    CHECK_THAT(pathfinder.on_measurement(test::magnetometer(now - 10'000'001, 10.0), now).implausible,
+               Catch::Contains("ms behind the clock (max_behind_ms = 10000)"));
+    CHECK_THAT(pathfinder.on_measurement(test::magnetometer(INT64_MIN, 10.0), now).implausible,
+               Catch::Contains("beyond any clock"));
     pathfinder.on_measurement(test::magnetometer(now, 45.0), now);
     const MeasurementOutcome real = pathfinder.on_measurement(test::accelerometer(now, 0.0), now);
     REQUIRE(real.processed.size() == 1);
@@ -69,4 +72,24 @@ TEST_CASE("commands: a refusal says why and keeps the route", "[plausibility]") 
     CHECK_FALSE(outside.outcome.accepted);
     CHECK_THAT(outside.outcome.message, Catch::Contains("outside the arena"));
     CHECK(pathfinder.route().waypoints().size() == 1);
+}
+
+TEST_CASE("plausibility: a clock that went back (a simulator started anew) is followed, not refused", "[plausibility]") {
+    Pathfinder pathfinder(PathfinderSettings{});
+    REQUIRE(pathfinder.on_command({route_action::go_to, 2.5, 3.5, 1}).outcome.accepted);
+    for (int64_t utime = 50'000'000; utime <= 50'100'000; utime += 10'000) {
+        pathfinder.on_measurement(test::magnetometer(utime, 45.0), utime);
+        pathfinder.on_measurement(test::accelerometer(utime, 0.0), utime);
+    }
+    CHECK_FALSE(pathfinder.follow_clock(50'100'000).has_value());
+    // The simulator starts again at 1 s: its measurements are older than every group seen.
+    const auto reset = pathfinder.follow_clock(1'000'000);
+    REQUIRE(reset.has_value());
+    CHECK_THAT(*reset, Catch::Contains("the clock went back from utime 50100000 to 1000000"));
+    pathfinder.on_measurement(test::magnetometer(1'000'000, 45.0), 1'000'000);
+    const MeasurementOutcome taken = pathfinder.on_measurement(test::accelerometer(1'000'000, 0.0), 1'000'000);
+    CHECK(taken.rejection.empty());
+    CHECK(taken.processed.size() == 1);
+    CHECK(pathfinder.route().waypoints().size() == 1);  // the route stays
+    CHECK(pathfinder.check_sensors(1'200'000) == SensorWatch::Change::none);  // and it is watched from there
 }

@@ -6,6 +6,12 @@
 
 namespace diddy {
 
+// No utime of diddy's is further from 0 than 2^53 µs (285 years: the wall clock until the
+// year 2255, any simulated time). One that is can only be forged, and refusing it keeps
+// every sum and difference of two utimes far from overflowing.
+inline constexpr int64_t kMaxUtime = int64_t{1} << 53;
+inline bool utime_in_range(int64_t utime) { return utime >= -kMaxUtime && utime <= kMaxUtime; }
+
 class Clock {
 public:
     virtual ~Clock() = default;

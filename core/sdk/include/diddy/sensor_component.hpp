@@ -7,6 +7,7 @@
 // readings it rejects without flooding the log.
 
 #include <diddy/channels.hpp>
+#include <diddy/clock.hpp>
 #include <diddy/component.hpp>
 #include <diddy/log_throttle.hpp>
 #include <diddy/measurement_t.hpp>
@@ -55,9 +56,13 @@ protected:
     // measurement stamped in the future would make the pathfinder refuse every real one) or
     // more than max_behind_ms behind it (not of this run).
     bool plausible(const std::string& channel, int64_t raw_utime) {
+        if (!diddy::utime_in_range(raw_utime)) {
+            context().report_implausible(channel, "a sample stamped utime " + std::to_string(raw_utime) +
+                                                      ", beyond any clock");
+            return false;
+        }
         const int64_t now = context().clock().now_utime();
-        // A wider type: a hostile utime of INT64_MIN must not overflow the difference.
-        const __int128 ahead = static_cast<__int128>(raw_utime) - now;
+        const int64_t ahead = raw_utime - now;  // both within 2^53 of 0: no overflow
         if (now <= 0 || (ahead <= max_ahead_us_ && -ahead <= max_behind_us_)) {
             return true;  // before the first clock tick there is nothing to compare with
         }
