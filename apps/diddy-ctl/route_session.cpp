@@ -3,6 +3,7 @@
 #include "wall_clock.hpp"
 
 #include <diddy/channels.hpp>
+#include <diddy/random_id.hpp>
 
 namespace diddy::ctl {
 
@@ -18,7 +19,7 @@ RouteSession::RouteSession(runtime::Bus& bus, int8_t action, double x, double y)
     command_.action = action;
     command_.x = x;
     command_.y = y;
-    command_.request_id = static_cast<int64_t>(std::mt19937_64{std::random_device{}()}() >> 1);
+    command_.request_id = random_id();
 
     subscriptions_.push_back(bus_.subscribe<command_reply_t>(channel::command_reply, [this](const command_reply_t& reply) {
         if (reply.request_id != command_.request_id) return;  // another sender's command

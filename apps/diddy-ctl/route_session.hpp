@@ -17,7 +17,6 @@
 #include <cstdint>
 #include <mutex>
 #include <optional>
-#include <random>
 #include <vector>
 
 namespace diddy::ctl {

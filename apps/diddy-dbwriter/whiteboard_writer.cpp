@@ -6,7 +6,7 @@
 
 #include <cstdio>
 #include <cstring>
-#include <random>
+#include <diddy/random_id.hpp>
 
 namespace diddy::dbwriter {
 
@@ -144,10 +144,9 @@ void WhiteboardWriter::add_missing_columns() {
 }
 
 std::string WhiteboardWriter::read_or_make_id() {
-    // 64 random bits in hex: the file's identity for as long as it lives.
-    std::mt19937_64 random(std::random_device{}());
+    // 63 random bits in hex: the file's identity for as long as it lives.
     char made[17];
-    std::snprintf(made, sizeof made, "%016llx", static_cast<unsigned long long>(random()));
+    std::snprintf(made, sizeof made, "%016llx", static_cast<unsigned long long>(random_id()));
     sqlite3_stmt* insert = prepare("INSERT OR IGNORE INTO whiteboard(key, value) VALUES('id', ?1)");
     sqlite3_bind_text(insert, 1, made, -1, SQLITE_TRANSIENT);
     const int inserted = sqlite3_step(insert);
@@ -187,6 +186,7 @@ void WhiteboardWriter::rollback() {
 
 int64_t WhiteboardWriter::sensor_id(const std::string& name) {
     if (auto known = sensor_ids_.find(name); known != sensor_ids_.end()) return known->second;
+    if (sensor_ids_.size() >= 4096) sensor_ids_.clear();  // made-up names: the table knows them all anyway
     sqlite3_bind_text(insert_sensor_, 1, name.c_str(), static_cast<int>(name.size()), SQLITE_TRANSIENT);
     int status = sqlite3_step(insert_sensor_);
     sqlite3_reset(insert_sensor_);

@@ -84,7 +84,9 @@ std::string to_json(const SavedState& state) {
                                                {"last_read_id", state.whiteboard->last_read_id}}
                                         : json(nullptr)},
     };
-    return document.dump();
+    // A sensor's name comes from the bus and may hold invalid UTF-8: replaced, so that the
+    // state can always be written.
+    return document.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 SavedState saved_state_from_json(const std::string& text) {

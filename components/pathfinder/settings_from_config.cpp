@@ -26,10 +26,10 @@ ComponentSettings settings_from_config(const diddy::Config& config) {
         static_cast<std::size_t>(config.get<int64_t>("max_route_waypoints", 1000, diddy::at_least(1)));
     logic.limits.max_acceleration_mps2 = config.get<double>("max_acceleration_mps2", 100.0, diddy::above(0.0));
     logic.group_by_utime = config.get<bool>("group_by_utime", true);
-    logic.stale_after_us = config.get<int64_t>("stale_after_ms", 500, diddy::at_least(1)) * 1000;
-    logic.max_ahead_us = config.get<int64_t>("max_ahead_ms", 1000, diddy::at_least(1)) * 1000;
-    logic.max_behind_us = config.get<int64_t>("max_behind_ms", 10000, diddy::at_least(1)) * 1000;
-    settings.stale_check_period_ms = config.get<int64_t>("stale_check_period_ms", 50, diddy::at_least(1));
+    logic.stale_after_us = config.get<int64_t>("stale_after_ms", 500, diddy::duration_ms()) * 1000;
+    logic.max_ahead_us = config.get<int64_t>("max_ahead_ms", 1000, diddy::duration_ms()) * 1000;
+    logic.max_behind_us = config.get<int64_t>("max_behind_ms", 10000, diddy::duration_ms()) * 1000;
+    settings.stale_check_period_ms = config.get<int64_t>("stale_check_period_ms", 50, diddy::duration_ms());
 
     settings.measurement_channel = config.get<std::string>("measurement_channel", channel::measurement);
     settings.command_channel = config.get<std::string>("command_channel", channel::command);

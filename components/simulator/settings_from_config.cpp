@@ -35,7 +35,7 @@ SimulatorSettings settings_from_config(const diddy::Config& config) {
     dynamics.rotation_dps = config.get<double>("rotation_dps", dynamics.rotation_dps, diddy::at_least(0.0));
     dynamics.track_width_m = config.get<double>("track_width_m", dynamics.track_width_m, diddy::above(0.0));
 
-    settings.step_ms = config.get<int64_t>("step_ms", settings.step_ms, diddy::at_least(1));
+    settings.step_ms = config.get<int64_t>("step_ms", settings.step_ms, diddy::duration_ms());
     settings.sensor_rate_hz = config.get<double>("sensor_rate_hz", settings.sensor_rate_hz, diddy::above(0.0));
 
     settings.earth_field_ut = vector(config, "earth_field_ut", settings.earth_field_ut);  // [east, north, up]
@@ -45,12 +45,12 @@ SimulatorSettings settings_from_config(const diddy::Config& config) {
     settings.battery_volts = config.get<double>("battery_volts", settings.battery_volts);
     settings.temperature_c = config.get<double>("temperature_c", settings.temperature_c);
 
-    settings.start_utime = config.get<int64_t>("start_utime", settings.start_utime, diddy::at_least(0));
+    settings.start_utime = config.get<int64_t>("start_utime", settings.start_utime, diddy::between(0, 1e15));
     // 0 is lockstep; above it, sim seconds per wall second.
     settings.rate = config.get<double>("rate", settings.rate, diddy::at_least(0.0));
     settings.lockstep_timeout_ms =
-        config.get<int64_t>("lockstep_timeout_ms", settings.lockstep_timeout_ms, diddy::at_least(1));
-    settings.lockstep_poll_ms = config.get<int64_t>("lockstep_poll_ms", settings.lockstep_poll_ms, diddy::at_least(1));
+        config.get<int64_t>("lockstep_timeout_ms", settings.lockstep_timeout_ms, diddy::duration_ms());
+    settings.lockstep_poll_ms = config.get<int64_t>("lockstep_poll_ms", settings.lockstep_poll_ms, diddy::duration_ms());
     settings.latency_report_path = config.get<std::string>("latency_report_path", settings.latency_report_path);
     return settings;
 }

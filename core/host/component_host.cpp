@@ -32,7 +32,7 @@ ComponentHost::ComponentHost(runtime::Bus& bus, const Clock& clock, SimClock* si
       report_failure_(std::move(report_failure)),
       report_problem_(std::move(report_problem)) {
     if (!report_problem_) {
-        report_problem_ = [](const std::string&, const std::string&) {};
+        report_problem_ = [](const std::string&, uint64_t, const std::string&) {};
     }
     if (!settings_.config_for) {
         settings_.config_for = [](const std::string& name) { return Config(name, {}); };
@@ -41,7 +41,11 @@ ComponentHost::ComponentHost(runtime::Bus& bus, const Clock& clock, SimClock* si
 
 ComponentHost::~ComponentHost() {
     stop_all();
-    // Instances unload their libraries as they are destroyed.
+    // Instances unload their libraries as they are destroyed; a wedged one's code still runs
+    // and uses it: it is never freed (as uninstall does).
+    for (auto& [name, record] : records_) {
+        if (record.instance && record.instance->wedged()) (void)record.instance.release();
+    }
 }
 
 ComponentHost::Record* ComponentHost::find(const std::string& name) {
@@ -306,16 +310,21 @@ Result ComponentHost::uninstall(const std::string& name) {
     return Result::success("uninstalled " + name + note + "; library unmapped");
 }
 
-void ComponentHost::fail(const std::string& name, const std::string& why) {
+ComponentHost::Record* ComponentHost::find_load(const std::string& name, uint64_t load) {
     Record* record = find(name);
+    return record != nullptr && record->instance->load() == load ? record : nullptr;
+}
+
+void ComponentHost::fail(const std::string& name, uint64_t load, const std::string& why) {
+    Record* record = find_load(name, load);
     if (record == nullptr) {
-        return;  // gone: the failure is moot
+        return;  // gone or reloaded: the failure is of code that no longer runs
     }
     stop_if_active(*record, why);  // not ACTIVE: already stopped, the failure is moot
 }
 
-void ComponentHost::note_problem(const std::string& name, const std::string& problem) {
-    Record* record = find(name);
+void ComponentHost::note_problem(const std::string& name, uint64_t load, const std::string& problem) {
+    Record* record = find_load(name, load);
     if (record == nullptr || record->state != State::Active || record->problem == problem) {
         return;
     }

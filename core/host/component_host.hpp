@@ -65,10 +65,10 @@ public:
     Result stop(const std::string& name);
     Result reload(const std::string& name);
     Result uninstall(const std::string& name);
-    // A handler of `name` threw: stop it and mark it FAILED with the reason.
-    void fail(const std::string& name, const std::string& why);
+    // A handler of load `load` of `name` threw: stop it and mark it FAILED with the reason.
+    void fail(const std::string& name, uint64_t load, const std::string& why);
     // An ACTIVE component reports a problem it is handling (or "" when it is over).
-    void note_problem(const std::string& name, const std::string& problem);
+    void note_problem(const std::string& name, uint64_t load, const std::string& problem);
     // Stops every active component, the last started first.
     void stop_all();
 
@@ -89,6 +89,8 @@ private:
     };
 
     Record* find(const std::string& name);
+    // The record of `name` while it still runs load `load` of its code; else null.
+    Record* find_load(const std::string& name, uint64_t load);
     // The record of `name` when `verb` may be applied to it now; else null, and why not in `refused`.
     Record* find_for(const std::string& name, Verb verb, Result& refused);
     std::string unknown_component(const std::string& name) const;

@@ -55,6 +55,7 @@ Result ComponentInstance::construct(std::unique_ptr<ComponentLibrary> library, C
     config_ = std::move(config);
     const auto& descriptor = library_->descriptor();
     version_ = descriptor.version != nullptr ? descriptor.version : "";
+    load_.fetch_add(1, std::memory_order_acq_rel);
     Result created = guarded("the constructor", [&] {
         object_ = static_cast<Component*>(descriptor.create(static_cast<Context*>(this)));
         return object_ != nullptr ? Result::success() : Result::failure("create returned no component");
@@ -77,9 +78,9 @@ Result ComponentInstance::start() {
         return Result::failure("not loaded");
     }
     executor_ = std::make_unique<Executor>(settings_.queue_limit);
-    executor_->set_error_handler([this](const std::string& what) {
+    executor_->set_error_handler([this, load = load()](const std::string& what) {
         // The host stops a component whose handler threw; it decides on its own thread.
-        on_failure_(name_, "a handler threw: " + what);
+        on_failure_(name_, load, "a handler threw: " + what);
     });
     executor_->set_drop_handler([this](uint64_t dropped) {
         if (worth_logging(dropped)) {

@@ -32,9 +32,11 @@ struct InstanceSettings {
 
 class ComponentInstance final : private Context {
 public:
-    // Both are called from the component's own thread; the receiver hands them to the host's control thread.
-    using FailureReporter = std::function<void(const std::string& name, const std::string& why)>;
-    using ProblemReporter = std::function<void(const std::string& name, const std::string& problem)>;
+    // Both are called from the component's own thread; the receiver hands them to the host's
+    // control thread. `load` is the load they come from (see load()): a report of the code
+    // before a reload must not touch the code after it.
+    using FailureReporter = std::function<void(const std::string& name, uint64_t load, const std::string& why)>;
+    using ProblemReporter = std::function<void(const std::string& name, uint64_t load, const std::string& problem)>;
 
     // sim_clock: the host's SimClock when sim time is on (then `clock` is it), else null.
     ComponentInstance(std::string name, std::filesystem::path path, runtime::Bus& bus, const Clock& clock,
@@ -46,6 +48,8 @@ public:
     const std::filesystem::path& path() const { return path_; }
     const std::string& version() const { return version_; }
     bool loaded() const { return object_ != nullptr; }
+    // Counts the component objects constructed: 1 for the first, +1 at every reload or restart.
+    uint64_t load() const { return load_.load(std::memory_order_acquire); }
     // A handler or hook that never returned: the code is still running, so it can never be unloaded.
     bool wedged() const { return wedged_; }
 
@@ -75,7 +79,7 @@ private:
     void every_wall_clock(std::chrono::microseconds period, std::function<void()> tick) override;
     void report_malformed(const std::string& channel, std::size_t size, const std::string& why) override;
     void report_implausible(const std::string& channel, const std::string& why) override;
-    void report_problem(const std::string& problem) override { on_problem_(name_, problem); }
+    void report_problem(const std::string& problem) override { on_problem_(name_, load(), problem); }
 
     void require_running(const char* what) const;
     void deactivate(std::chrono::milliseconds wait_for_handler);
@@ -99,6 +103,7 @@ private:
     std::vector<runtime::Bus::SubscriptionId> subscriptions_;
     std::optional<SimClock::ListenerId> clock_listener_;  // feeds the simulated timers while it runs
     bool wedged_ = false;
+    std::atomic<uint64_t> load_{0};
     Refusals refusals_;
     std::atomic<uint64_t> publish_failures_{0};
 };

@@ -60,7 +60,7 @@ HostConfig read_host_config(const std::filesystem::path& file) {
         config.log_level = host.get_choice("log_level", "info", {"trace", "debug", "info", "warn", "error"});
     }
     config.hook_timeout = std::chrono::milliseconds(
-        host.get<int64_t>("hook_timeout_ms", kDefaultHookTimeout.count(), at_least(1)));
+        host.get<int64_t>("hook_timeout_ms", kDefaultHookTimeout.count(), duration_ms()));
     config.sim_time = host.get<bool>("sim_time", false);
     host.contains("load");  // read below as a list: marks them as known keys
     host.contains("component_dirs");

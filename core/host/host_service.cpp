@@ -33,11 +33,11 @@ HostService::HostService(runtime::Bus& bus, HostServiceSettings settings) : bus_
     // Reported from a component's own thread: the control thread decides.
     components_ = std::make_unique<ComponentHost>(
         bus_, *clock_, sim_clock_.get(), settings_.components,
-        [this](const std::string& component, const std::string& why) {
-            control_.post([this, component, why] { components_->fail(component, why); });
+        [this](const std::string& component, uint64_t load, const std::string& why) {
+            control_.post([this, component, load, why] { components_->fail(component, load, why); });
         },
-        [this](const std::string& component, const std::string& problem) {
-            control_.post([this, component, problem] { components_->note_problem(component, problem); });
+        [this](const std::string& component, uint64_t load, const std::string& problem) {
+            control_.post([this, component, load, problem] { components_->note_problem(component, load, problem); });
         });
     components_->on_change([this] { publish_status(); });
 

@@ -4,6 +4,7 @@
 
 #include <diddy/channels.hpp>
 #include <diddy/host_request_t.hpp>
+#include <diddy/random_id.hpp>
 
 namespace diddy::host_client {
 
@@ -40,7 +41,7 @@ HostClient::~HostClient() {
 
 int64_t HostClient::send(const std::string& host, const std::string& verb, const std::string& component,
                          const std::string& path) {
-    return resend(static_cast<int64_t>(random_() >> 1), host, verb, component, path);
+    return resend(random_id(), host, verb, component, path);
 }
 
 int64_t HostClient::resend(int64_t request_id, const std::string& host, const std::string& verb,

@@ -15,7 +15,6 @@
 #include <map>
 #include <mutex>
 #include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -58,7 +57,6 @@ private:
     std::mutex mutex_;
     std::condition_variable changed_;
     std::map<int64_t, std::map<std::string, host_reply_t>> replies_;  // of our requests: by id, then host
-    std::mt19937_64 random_{std::random_device{}()};                   // request ids (send() is called from one thread)
     std::map<std::string, host_status_t> statuses_;                    // newest of each host
     std::map<std::string, dbwriter_status_t> dbwriters_;               // newest of each writer
 };

@@ -29,6 +29,7 @@ struct HostFixture {
     std::mutex mutex;
     std::condition_variable reported;
     std::vector<std::pair<std::string, std::string>> failures;
+    std::vector<uint64_t> failed_loads;
     std::map<std::string, std::string> config_text;  // instance name -> TOML of its section
     std::unique_ptr<ComponentHost> host;
 
@@ -41,9 +42,10 @@ struct HostFixture {
         settings.config_for = [this](const std::string& name) {
             return diddy::Config(name, toml::parse(config_text[name]));
         };
-        host = std::make_unique<ComponentHost>(bus, clock, nullptr, settings, [this](const std::string& name, const std::string& why) {
+        host = std::make_unique<ComponentHost>(bus, clock, nullptr, settings, [this](const std::string& name, uint64_t load, const std::string& why) {
             std::lock_guard lock(mutex);
             failures.emplace_back(name, why);
+            failed_loads.push_back(load);
             reported.notify_all();
         });
         bus.start();
@@ -170,7 +172,7 @@ TEST_CASE_METHOD(HostFixture, "a handler that throws makes its component FAILED 
     REQUIRE(wait_for_failure(std::chrono::milliseconds(2000)));
     CHECK(failures.front().first == "fragile");
     CHECK_THAT(failures.front().second, Catch::Contains("ping with x = 13"));
-    host->fail(failures.front().first, failures.front().second);  // what the control thread does
+    host->fail(failures.front().first, failed_loads.front(), failures.front().second);  // what the control thread does
     CHECK(state("fragile") == State::Failed);
     CHECK(state("echo") == State::Active);
     auto pong = probe.ping();
@@ -300,7 +302,7 @@ TEST_CASE_METHOD(HostFixture, "a handler that never returns in time leaves its c
     settings.config_for = [](const std::string& name) {
         return diddy::Config(name, toml::parse(name == "slow" ? "sleep_ms = 1500" : ""));
     };
-    host = std::make_unique<ComponentHost>(bus, clock, nullptr, settings, [](const std::string&, const std::string&) {});
+    host = std::make_unique<ComponentHost>(bus, clock, nullptr, settings, [](const std::string&, uint64_t, const std::string&) {});
 
     REQUIRE(host->install("", test_component("slow")).ok);
     REQUIRE(host->install("", test_component("echo_v1")).ok);
@@ -350,11 +352,22 @@ TEST_CASE_METHOD(HostFixture, "a config key the component never reads makes it F
 
 TEST_CASE_METHOD(HostFixture, "a reported problem, a FAILED reason and a warning are separate fields") {
     REQUIRE(host->install("", test_component("echo_v1")).ok);
-    host->note_problem("echo", "sensor silent");
+    host->note_problem("echo", 1, "sensor silent");
     CHECK(status("echo")->problem == "sensor silent");
     CHECK(status("echo")->error.empty());
-    host->fail("echo", "a handler threw: boom");
+    host->fail("echo", 1, "a handler threw: boom");
     CHECK(status("echo")->error == "a handler threw: boom");
     CHECK(status("echo")->problem.empty());  // it no longer runs: no live problem
     CHECK(status("echo")->warning.empty());
+}
+
+TEST_CASE_METHOD(HostFixture, "a failure or a problem of the code before a reload does not touch the code after it") {
+    REQUIRE(host->install("", test_component("echo_v1")).ok);
+    REQUIRE(host->reload("echo").ok);  // load 2 runs now
+    host->fail("echo", 1, "the old code's last handler threw");
+    CHECK(state("echo") == State::Active);
+    host->note_problem("echo", 1, "an old worry");
+    CHECK(status("echo")->problem.empty());
+    host->note_problem("echo", 2, "a new worry");
+    CHECK(status("echo")->problem == "a new worry");
 }

@@ -46,7 +46,7 @@ struct LoopFixture {
         settings.private_directory = scratch.path();
         settings.directories = ComponentDirectories({COMPONENT_DIR});
         settings.config_for = [this](const std::string& name) { return diddy::Config(name, toml::parse(config_text)); };
-        host = std::make_unique<ComponentHost>(bus, clock, nullptr, settings, [](const std::string&, const std::string&) {});
+        host = std::make_unique<ComponentHost>(bus, clock, nullptr, settings, [](const std::string&, uint64_t, const std::string&) {});
         bus.subscribe(output_channel, [this](const std::string&, const void* data, std::size_t size) {
             Message message;
             if (message.decode(data, 0, static_cast<int>(size)) < 0) return;

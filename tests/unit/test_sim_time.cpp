@@ -38,7 +38,7 @@ struct SimFixture {
         settings.directories = ComponentDirectories({TEST_COMPONENT_DIR});
         settings.config_for = [](const std::string& name) { return diddy::Config(name, toml::parse("tick_ms = 250")); };
         host = std::make_unique<ComponentHost>(bus, *clock, clock.get(), settings,
-                                               [](const std::string&, const std::string&) {});
+                                               [](const std::string&, uint64_t, const std::string&) {});
         bus.subscribe<diddy::engine_power_t>("TEST_TICK", [this](const diddy::engine_power_t& tick) {
             std::lock_guard lock(mutex);
             ticks.push_back(tick);

@@ -98,3 +98,24 @@ TEST_CASE("a flood of made-up sessions keeps only the newest few per sensor") {
     CHECK(tracker.observe("mag", 1, 50).new_session);  // forgotten: counted anew, not as 48 lost
     CHECK(tracker.lost_total() == 0);
 }
+
+TEST_CASE("a forged seq far ahead, or near the ends of int64, is a restart, never a million losses") {
+    LossTracker tracker;
+    tracker.observe("mag", kSession, 10);
+    CHECK(tracker.observe("mag", kSession, INT64_MAX).restarted);
+    CHECK(tracker.observe("mag", kSession, INT64_MIN).restarted);
+    CHECK(tracker.observe("mag", kSession, INT64_MIN + 5).lost == 4);
+    CHECK(tracker.observe("mag", kSession, 10 + LossTracker::kMaxGap * 2).restarted);
+    CHECK(tracker.lost_total() == 4);
+}
+
+TEST_CASE("made-up sensor names beyond the bound push out the longest unheard") {
+    LossTracker tracker;
+    tracker.observe("real", kSession, 1);
+    for (std::size_t i = 0; i < LossTracker::kMaxSensors * 2; ++i) {
+        tracker.observe("made-up-" + std::to_string(i), kSession, 1);
+        if (i % 100 == 0) tracker.observe("real", kSession, static_cast<int64_t>(i / 100 + 2));
+    }
+    CHECK(tracker.find("real") != nullptr);  // heard often: kept
+    CHECK(tracker.find("made-up-0") == nullptr);
+}

@@ -68,6 +68,9 @@ inline Range above(double min) { return {min, std::nullopt, false, true}; }
 inline Range at_most(double max) { return {std::nullopt, max, true, true}; }
 inline Range below(double max) { return {std::nullopt, max, true, false}; }
 inline Range between(double min, double max) { return {min, max, true, true}; }  // bounds included
+// A duration in milliseconds: from 1 ms to a day. Beyond a day it is a mistake, and it keeps
+// the microseconds and nanoseconds it becomes far from overflowing.
+inline Range duration_ms() { return between(1, 86'400'000); }
 
 class Config {
 public:

@@ -11,9 +11,9 @@
 #include <diddy/component.hpp>
 #include <diddy/log_throttle.hpp>
 #include <diddy/measurement_t.hpp>
+#include <diddy/random_id.hpp>
 
 #include <cstdint>
-#include <random>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -29,9 +29,9 @@ public:
     explicit SensorComponent(diddy::Context& context)
         : Component(context),
           sensor_(config().get<std::string>("sensor", context.name())),
-          max_ahead_us_(config().get<int64_t>("max_ahead_ms", 1000, diddy::at_least(1)) * 1000),
-          max_behind_us_(config().get<int64_t>("max_behind_ms", 10000, diddy::at_least(1)) * 1000),
-          session_(static_cast<int64_t>(std::mt19937_64(std::random_device{}())() >> 1)) {}
+          max_ahead_us_(config().get<int64_t>("max_ahead_ms", 1000, diddy::duration_ms()) * 1000),
+          max_behind_us_(config().get<int64_t>("max_behind_ms", 10000, diddy::duration_ms()) * 1000),
+          session_(diddy::random_id()) {}
 
     // "LAST_SEQ SESSION"
     std::optional<std::string> save_state() override {
