@@ -1,7 +1,7 @@
 #pragma once
 // Between the bus thread and the writer thread: the bus thread only decodes and pushes,
-// so it never waits for the disk. Bounded: when the writer falls that far behind, new
-// measurements are dropped (and show up as seq gaps, i.e. as loss).
+// so it never waits for the disk. Bounded in measurements and in their bytes: when the writer
+// falls that far behind, new measurements are dropped (and show up as seq gaps, i.e. as loss).
 
 #include <diddy/measurement_t.hpp>
 
@@ -17,16 +17,19 @@ namespace diddy::dbwriter {
 
 class IngestQueue {
 public:
-    explicit IngestQueue(std::size_t capacity = 200000) : capacity_(capacity) {}
+    explicit IngestQueue(std::size_t capacity = 200000, std::size_t byte_capacity = 256 * 1024 * 1024)
+        : capacity_(capacity), byte_capacity_(byte_capacity) {}
 
     // False when full or closed (the measurement is dropped).
     bool push(measurement_t measurement) {
+        const std::size_t size = bytes_of(measurement);
         {
             std::lock_guard lock(mutex_);
-            if (closed_ || queue_.size() >= capacity_) {
+            if (closed_ || queue_.size() >= capacity_ || bytes_ + size > byte_capacity_) {
                 ++dropped_;
                 return false;
             }
+            bytes_ += size;
             queue_.push_back(std::move(measurement));
         }
         ready_.notify_one();
@@ -79,8 +82,16 @@ public:
     }
 
 private:
+    // What a measurement holds in memory, about.
+    static std::size_t bytes_of(const measurement_t& measurement) {
+        std::size_t size = sizeof(measurement_t) + measurement.sensor.size();
+        for (const auto& load : measurement.loads) size += sizeof(load) + load.description.size();
+        return size;
+    }
+
     void take(std::vector<measurement_t>& out, std::size_t limit) {
         while (!queue_.empty() && out.size() < limit) {
+            bytes_ -= bytes_of(queue_.front());
             out.push_back(std::move(queue_.front()));
             queue_.pop_front();
         }
@@ -90,6 +101,8 @@ private:
     std::condition_variable ready_;
     std::deque<measurement_t> queue_;
     std::size_t capacity_;
+    std::size_t byte_capacity_;
+    std::size_t bytes_ = 0;
     bool closed_ = false;
     uint64_t dropped_ = 0;
 };

@@ -30,6 +30,8 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstring>
 #include <ctime>
@@ -54,10 +56,10 @@ std::string with_receive_buffer(std::string url) {
     return url + (url.find('?') == std::string::npos ? "?" : "&") + "recv_buf_size=4194304";
 }
 
-// Waits for a termination signal (or SIGUSR1, the writer thread's failure) for up to a second.
-int wait_a_second(const sigset_t& signals) {
-    const timespec second{1, 0};
-    const int signal = sigtimedwait(&signals, nullptr, &second);
+// Waits for a termination signal (or SIGUSR1, the writer thread's failure) for up to 50 ms.
+int wait_a_moment(const sigset_t& signals) {
+    const timespec moment{0, 50'000'000};
+    const int signal = sigtimedwait(&signals, nullptr, &moment);
     return signal > 0 ? signal : 0;
 }
 
@@ -100,7 +102,11 @@ int main(int argc, char** argv) {
     // SIGINT and SIGTERM end the writer; SIGUSR1 is how the writer thread says it failed.
     const sigset_t signals = runtime::block_termination_signals(SIGUSR1);
 
-    const fs::path file = fs::absolute(database).lexically_normal();
+    // Resolved as the file system does: two spellings of one file (a symlink, `..`) are one
+    // whiteboard, with one lock.
+    std::error_code unresolved;
+    fs::path file = fs::weakly_canonical(fs::absolute(database), unresolved);
+    if (unresolved) file = fs::absolute(database).lexically_normal();
     std::cout << "diddy-dbwriter: whiteboard " << file.string() << std::endl;
 
     std::unique_ptr<WriterLock> lock;
@@ -150,9 +156,12 @@ int main(int argc, char** argv) {
                 }
             }
         });
-    // `diddy-ctl list` asks every host; the writer answers with its status.
+    // `diddy-ctl list` asks every host; the writer answers with its status, from the main
+    // thread within 50 ms: a flood of requests makes at most 20 statuses a second, and the
+    // bus thread goes on taking measurements.
+    std::atomic<bool> asked{false};
     const auto requests = bus->subscribe<host_request_t>(channel::host_request, [&](const host_request_t& request) {
-        if (request.verb == "list" && request.host.empty()) status->publish();
+        if (request.verb == "list" && request.host.empty()) asked = true;
     });
     bus->start();
     spdlog::info("writing {} (whiteboard {}, pid {}, synchronous {}, batch {}, {}); measurements from {} on {}",
@@ -163,8 +172,13 @@ int main(int argc, char** argv) {
     status->publish();
 
     int signal = 0;
-    while ((signal = wait_a_second(signals)) == 0) {
-        status->publish();
+    auto heartbeat = std::chrono::steady_clock::now();
+    while ((signal = wait_a_moment(signals)) == 0) {
+        const auto now = std::chrono::steady_clock::now();
+        if (asked.exchange(false) || now - heartbeat >= std::chrono::seconds(1)) {
+            heartbeat = now;
+            status->publish();
+        }
     }
     if (signal != SIGUSR1) spdlog::info("{}: committing what is queued", strsignal(signal));
     bus->unsubscribe(measurements);  // no measurement is being queued now, nor will be

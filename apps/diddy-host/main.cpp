@@ -16,7 +16,9 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <cerrno>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -102,8 +104,16 @@ int main(int argc, char** argv) {
     }
     // Every component's logger shares these sinks: lines read "[host-name/component] ...".
     spdlog::set_pattern("%H:%M:%S.%e %^%-5l%$ [" + settings.name + "/%n] %v");
-    settings.components.private_directory =
-        fs::temp_directory_path() / ("diddy-host." + std::to_string(getpid()));
+    // The private copies of libraries: a directory only this host can write (mkdtemp makes it
+    // 0700, under a name nobody could have made beforehand), so no one swaps a copy before dlopen.
+    std::string private_directory =
+        (fs::temp_directory_path() / ("diddy-host." + std::to_string(getpid()) + ".XXXXXX")).string();
+    if (mkdtemp(private_directory.data()) == nullptr) {
+        std::cerr << "diddy-host: cannot make a private directory in " << fs::temp_directory_path().string() << ": "
+                  << std::strerror(errno) << "; set TMPDIR to a writable directory\n";
+        return 1;
+    }
+    settings.components.private_directory = private_directory;
     std::vector<fs::path> directories(component_dirs.begin(), component_dirs.end());
     if (directories.empty()) directories = host_config.component_dirs;
     if (directories.empty()) directories = ComponentDirectories::defaults_for(fs::read_symlink("/proc/self/exe"));

@@ -27,6 +27,7 @@ bool inside(const fs::path& file, const fs::path& directory) {
 
 ComponentDirectories::ComponentDirectories(std::vector<fs::path> directories) {
     for (const fs::path& directory : directories) {
+        if (directory.empty()) continue;  // not the working directory by accident
         fs::path clean = resolved(directory);
         if (!clean.empty() && clean.filename().empty()) clean = clean.parent_path();  // no trailing slash
         directories_.push_back(clean);

@@ -157,10 +157,18 @@ Result ComponentHost::stop_if_active(Record& record, const std::optional<std::st
 
 Result ComponentHost::install(const std::string& requested_name, const fs::path& given_path, bool start) {
     std::error_code ignored;
-    const fs::path path = fs::absolute(given_path, ignored).lexically_normal();
+    // Not normalised as text: `dir/link/../x.so` is where the link leads, and the component
+    // directories judge the path as the file system resolves it.
+    const fs::path path = fs::absolute(given_path, ignored);
     if (!requested_name.empty()) {
         if (auto invalid = invalid_instance_name(requested_name)) {
             return Result::failure("cannot install " + path.string() + ": " + *invalid);
+        }
+        // Before the library is opened: its constructors run at dlopen.
+        if (Record* existing = find(requested_name)) {
+            return Result::failure("cannot install " + path.string() + ": a component named '" + requested_name +
+                                   "' is already installed (from " + existing->instance->path().string() +
+                                   "); give this instance another name");
         }
     }
     std::unique_ptr<ComponentLibrary> library;

@@ -202,11 +202,28 @@ void ComponentInstance::subscribe_raw(const std::string& channel, RawHandler han
     require_running("subscribe()");
     auto shared_handler = std::make_shared<RawHandler>(std::move(handler));
     Executor* executor = executor_.get();
+    std::shared_ptr<std::atomic<std::size_t>> queued = queued_bytes_;
     std::lock_guard lock(subscriptions_mutex_);
     subscriptions_.push_back(bus_.subscribe(
-        channel, [executor, shared_handler](const std::string& from, const void* data, std::size_t size) {
-            // Copy off the receive thread; the handler runs later on the component's thread.
-            auto bytes = std::make_shared<std::string>(static_cast<const char*>(data), size);
+        channel, [this, executor, shared_handler, queued](const std::string& from, const void* data, std::size_t size) {
+            // A component slower than its input holds its messages: in count (the executor's
+            // limit) and in bytes, so that large ones cannot pile up gigabytes.
+            if (queued->load(std::memory_order_relaxed) + size > settings_.queue_byte_limit) {
+                if (worth_logging(++dropped_for_bytes_)) {
+                    logger_->warn("{} bytes of messages wait for it already: dropped one on {}, {} so far; the "
+                                  "component is slower than its input", settings_.queue_byte_limit, from,
+                                  dropped_for_bytes_.load());
+                }
+                return;
+            }
+            queued->fetch_add(size, std::memory_order_relaxed);
+            // Copy off the receive thread; the handler runs later on the component's thread. The
+            // bytes count as queued until the task is gone, run or dropped.
+            auto bytes = std::shared_ptr<std::string>(new std::string(static_cast<const char*>(data), size),
+                                                      [queued](std::string* copy) {
+                                                          queued->fetch_sub(copy->size(), std::memory_order_relaxed);
+                                                          delete copy;
+                                                      });
             executor->post([shared_handler, bytes, from] { (*shared_handler)(RawMessage{from, bytes->data(), bytes->size()}); });
         }));
 }
@@ -226,18 +243,11 @@ void ComponentInstance::every_wall_clock(std::chrono::microseconds period, std::
 }
 
 void ComponentInstance::report_malformed(const std::string& channel, std::size_t size, const std::string& why) {
-    const uint64_t count = refusals_.malformed(channel, why);
-    if (worth_logging(count)) {
-        logger_->warn("dropped a malformed message on {} ({} bytes: {}); {} so far on {}", channel, size, why, count,
-                      channel);
-    }
+    log_malformed(refusals_, *logger_, channel, size, why);
 }
 
 void ComponentInstance::report_implausible(const std::string& channel, const std::string& why) {
-    const uint64_t count = refusals_.implausible(channel, why);
-    if (worth_logging(count)) {
-        logger_->warn("refused a message on {}: {}; {} so far on {}", channel, why, count, channel);
-    }
+    log_implausible(refusals_, *logger_, channel, why);
 }
 
 }  // namespace diddy::host

@@ -27,7 +27,8 @@ namespace diddy::host {
 
 struct InstanceSettings {
     std::chrono::milliseconds hook_timeout = kDefaultHookTimeout;
-    std::size_t queue_limit = 10000;  // messages waiting for one component
+    std::size_t queue_limit = 10000;                  // messages waiting for one component
+    std::size_t queue_byte_limit = 16 * 1024 * 1024;  // and their bytes
 };
 
 class ComponentInstance final : private Context {
@@ -106,6 +107,8 @@ private:
     std::atomic<uint64_t> load_{0};
     Refusals refusals_;
     std::atomic<uint64_t> publish_failures_{0};
+    std::shared_ptr<std::atomic<std::size_t>> queued_bytes_ = std::make_shared<std::atomic<std::size_t>>(0);
+    std::atomic<uint64_t> dropped_for_bytes_{0};
 };
 
 }  // namespace diddy::host

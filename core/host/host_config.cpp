@@ -66,6 +66,10 @@ HostConfig read_host_config(const std::filesystem::path& file) {
     host.contains("component_dirs");
     config.load = string_list(file, *host_table, "load", "build/components/simulator.so");
     for (const auto& directory : string_list(file, *host_table, "component_dirs", "build/components")) {
+        if (directory.empty()) {
+            throw ConfigError("config " + file.string() + ": [host] component_dirs has an empty entry; name a directory, "
+                              "e.g. component_dirs = [\"build/components\"]");
+        }
         config.component_dirs.emplace_back(directory);
     }
     if (std::string problem = host.unknown_keys_problem(); !problem.empty()) {

@@ -7,6 +7,7 @@
 #include <diddy/host_reply_t.hpp>
 #include <diddy/host_status_t.hpp>
 #include <diddy/log_throttle.hpp>
+#include <diddy/refusals.hpp>
 
 #include <spdlog/spdlog.h>
 
@@ -49,7 +50,23 @@ HostService::HostService(runtime::Bus& bus, HostServiceSettings settings) : bus_
         if (!request.host.empty() && request.host != settings_.name) {
             return;  // addressed to another host
         }
-        control_.post([this, request] { handle_request(request); });
+        // A flood of requests must not crowd out the control thread's own work (a failure to
+        // act on, the shutdown): only so many wait, and lists (a status each) only so often.
+        if (request.verb == "list" && !list_requests_.allow(std::chrono::steady_clock::now())) {
+            bus_.count_implausible(channel::host_request, "more than " + std::to_string(kListsPerSecond) +
+                                                              " list requests in a second: dropped one");
+            return;
+        }
+        if (waiting_requests_.fetch_add(1) >= kMaxWaitingRequests) {
+            --waiting_requests_;
+            bus_.count_implausible(channel::host_request, "more than " + std::to_string(kMaxWaitingRequests) +
+                                                              " requests wait for the host: dropped one");
+            return;
+        }
+        control_.post([this, request] {
+            --waiting_requests_;
+            handle_request(request);
+        });
     });
     status_subscription_ = bus_.subscribe<host_status_t>(channel::host_status, [this](const host_status_t& other) {
         if (other.host != settings_.name || other.pid == getpid() || name_clash_reported_.exchange(true)) {
@@ -135,8 +152,8 @@ void HostService::handle_request(const diddy::host_request_t& request) {
     // The reply says it all to the requester; the log keeps a few, shortened, so that a flood
     // of hostile requests (10,000-character names, 100 kB paths) cannot flood it.
     if (!result.ok && worth_logging(++refused_requests_)) {
-        spdlog::warn("refused {} {}: {} ({} requests refused so far)", request.verb.substr(0, 40),
-                     request.component.substr(0, 80), result.message.substr(0, 400), refused_requests_);
+        spdlog::warn("refused {} {}: {} ({} requests refused so far)", printable(request.verb, 40),
+                     printable(request.component, 80), printable(result.message, 400), refused_requests_);
     }
     diddy::host_reply_t message;
     message.utime = clock_->now_utime();

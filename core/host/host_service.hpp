@@ -29,8 +29,29 @@ struct HostServiceSettings {
     std::optional<std::filesystem::path> config_file;  // its instance tables should each name an instance
 };
 
+// At most `limit` events a second (on one thread: the bus's).
+class RateLimit {
+public:
+    explicit RateLimit(int limit) : limit_(limit) {}
+    bool allow(std::chrono::steady_clock::time_point now) {
+        if (now - window_ >= std::chrono::seconds(1)) {
+            window_ = now;
+            count_ = 0;
+        }
+        return ++count_ <= limit_;
+    }
+
+private:
+    int limit_;
+    std::chrono::steady_clock::time_point window_{};
+    int count_ = 0;
+};
+
 class HostService {
 public:
+    static constexpr int kMaxWaitingRequests = 100;
+    static constexpr int kListsPerSecond = 100;
+
     HostService(runtime::Bus& bus, HostServiceSettings settings);
     ~HostService();
 
@@ -62,6 +83,8 @@ private:
     runtime::Bus::SubscriptionId request_subscription_ = 0;
     runtime::Bus::SubscriptionId status_subscription_ = 0;
     std::atomic<bool> name_clash_reported_{false};
+    std::atomic<int> waiting_requests_{0};
+    RateLimit list_requests_{kListsPerSecond};  // the bus thread's
     bool shut_down_ = false;           // control thread only
     uint64_t refused_requests_ = 0;    // control thread only
     bool check_tables_ = false;        // control thread only

@@ -94,17 +94,11 @@ void Bus::unsubscribe(SubscriptionId id) {
 }
 
 void Bus::count_malformed(const std::string& channel, std::size_t size, const std::string& why) {
-    const uint64_t count = refusals_.malformed(channel, why);
-    if (worth_logging(count)) {
-        spdlog::warn("dropped a malformed message on {} ({} bytes: {}); {} so far", channel, size, why, count);
-    }
+    log_malformed(refusals_, *spdlog::default_logger(), channel, size, why);
 }
 
 void Bus::count_implausible(const std::string& channel, const std::string& why) {
-    const uint64_t count = refusals_.implausible(channel, why);
-    if (worth_logging(count)) {
-        spdlog::warn("refused a message on {}: {}; {} so far", channel, why, count);
-    }
+    log_implausible(refusals_, *spdlog::default_logger(), channel, why);
 }
 
 void Bus::on_lcm_message(const lcm_recv_buf_t* buffer, const char* channel, void* self) {
@@ -112,6 +106,11 @@ void Bus::on_lcm_message(const lcm_recv_buf_t* buffer, const char* channel, void
 }
 
 void Bus::dispatch(const std::string& channel, const void* data, std::size_t size) {
+    if (size > kMaxMessageBytes) {
+        count_malformed(channel, size, "larger than the " + std::to_string(kMaxMessageBytes / 1024) +
+                                           " KiB a diddy message may be");
+        return;
+    }
     std::lock_guard lock(dispatch_mutex_);
     for (auto& [id, subscription] : subscriptions_) {
         if (subscription.channel == channel) {

@@ -42,6 +42,9 @@ public:
     // LCM queues at most this many received messages per channel until they are dispatched
     // (LCM's own default is 30: a few milliseconds of a busy receive thread at kilohertz rates).
     static constexpr int kDefaultQueueCapacity = 10000;
+    // No diddy message is larger (a host's status with fifty components is some 50 KiB): a
+    // larger one is refused before any handler sees it, so that queues of messages stay small.
+    static constexpr std::size_t kMaxMessageBytes = 256 * 1024;
 
     // Connects to url ("" = default_lcm_url()). Throws BusError with the fix, in one line,
     // when LCM cannot be created (bad URL, no multicast route).

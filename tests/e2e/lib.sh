@@ -17,7 +17,7 @@ cleanup() {
   done
   for pid in "${HOST_PIDS[@]}"; do
     kill -KILL "$pid" 2>/dev/null || true
-    rm -rf "${TMPDIR:-/tmp}/diddy-host.$pid"
+    rm -rf "${TMPDIR:-/tmp}/diddy-host.$pid".*
   done
   if [ -n "${KEEP_WORK:-}" ]; then echo "kept $WORK" >&2; else rm -rf "$WORK"; fi
 }

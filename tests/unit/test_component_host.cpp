@@ -335,8 +335,17 @@ TEST_CASE_METHOD(HostFixture, "a library outside the component directories is ne
     // A symlink in a component directory to a file outside is judged by where it leads.
     fs::create_symlink(outside, scratch.path() / "link.so");
     CHECK_THAT(host->install("", scratch.path() / "link.so").message, Catch::Contains("not in a component directory"));
+    // And `..` after a symlink climbs from where the link leads, not from the link: as text,
+    // scratch/into/../evil.so would be scratch/evil.so, inside.
+    const fs::path elsewhere = fs::temp_directory_path() / ("diddy-elsewhere-" + std::to_string(getpid()));
+    fs::create_directories(elsewhere / "deep");
+    fs::copy_file(test_component("echo_v1"), elsewhere / "evil.so", fs::copy_options::overwrite_existing);
+    fs::create_symlink(elsewhere / "deep", scratch.path() / "into");
+    CHECK_THAT(host->install("", scratch.path() / "into" / ".." / "evil.so").message,
+               Catch::Contains("not in a component directory"));
     CHECK(host->status().empty());
     fs::remove(outside);
+    fs::remove_all(elsewhere);
 }
 
 TEST_CASE_METHOD(HostFixture, "a config key the component never reads makes it FAILED, naming the key and the known ones") {

@@ -23,7 +23,7 @@ TEST_CASE("refusals are counted per channel and kind, with the last reason") {
 TEST_CASE("a reason quoting hostile bytes is kept short and printable") {
     diddy::Refusals refusals;
     refusals.implausible("DIDDY_MEASUREMENT", std::string("sensor '\x1b[2J\x80\xff") + "' stamped far ahead");
-    CHECK(refusals.snapshot().front().last == "sensor '?[2J??' stamped far ahead");
+    CHECK(refusals.snapshot().front().last == "sensor '?[2J?" "?' stamped far ahead");  // split: no trigraph
     const std::string long_reason(10'000, 'x');
     CHECK(diddy::printable(long_reason).size() == 303);  // 300 and "..."
     CHECK(diddy::printable("plain words: 12 ms") == "plain words: 12 ms");

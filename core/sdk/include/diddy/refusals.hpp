@@ -4,6 +4,10 @@
 // diddy-dbwriter count here and show it in their status (channel_refusals_t).
 // Safe from any thread.
 
+#include "diddy/log_throttle.hpp"
+
+#include <spdlog/logger.h>
+
 #include <cstdint>
 #include <map>
 #include <mutex>
@@ -72,5 +76,24 @@ private:
     mutable std::mutex mutex_;
     std::map<std::string, ChannelRefusals> by_channel_;
 };
+
+// Counts a message that did not decode, and logs it the first time and every 1000th, its
+// reason shortened and printable.
+inline void log_malformed(Refusals& refusals, spdlog::logger& log, const std::string& channel, std::size_t size,
+                          const std::string& why) {
+    const uint64_t count = refusals.malformed(channel, why);
+    if (worth_logging(count)) {
+        log.warn("dropped a malformed message on {} ({} bytes: {}); {} so far on that channel", printable(channel, 64),
+                 size, printable(why), count);
+    }
+}
+
+// Counts a message that cannot be true, and logs it likewise.
+inline void log_implausible(Refusals& refusals, spdlog::logger& log, const std::string& channel, const std::string& why) {
+    const uint64_t count = refusals.implausible(channel, why);
+    if (worth_logging(count)) {
+        log.warn("refused a message on {}: {}; {} so far on that channel", printable(channel, 64), printable(why), count);
+    }
+}
 
 }  // namespace diddy

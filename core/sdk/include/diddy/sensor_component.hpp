@@ -12,6 +12,7 @@
 #include <diddy/log_throttle.hpp>
 #include <diddy/measurement_t.hpp>
 #include <diddy/random_id.hpp>
+#include <diddy/refusals.hpp>
 
 #include <cstdint>
 #include <sstream>
@@ -97,7 +98,7 @@ protected:
     // Counts a reading that cannot become a measurement; logs the first and every 1000th.
     void reject(const std::string& why) {
         if (diddy::worth_logging(++rejected_)) {
-            log().warn("rejected a reading: {}; {} so far", why, rejected_);
+            log().warn("rejected a reading: {}; {} so far", diddy::printable(why), rejected_);
         }
     }
 
