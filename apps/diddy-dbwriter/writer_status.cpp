@@ -1,5 +1,6 @@
 #include "writer_status.hpp"
 
+#include "bus_name.hpp"
 #include "refusals_message.hpp"
 #include "wall_clock.hpp"
 
@@ -16,12 +17,6 @@ namespace {
 
 constexpr auto kRateWindow = std::chrono::seconds(5);
 
-std::string writer_name() {
-    char hostname[256] = {};
-    gethostname(hostname, sizeof hostname - 1);
-    return std::string(hostname) + "-" + std::to_string(getpid());
-}
-
 }  // namespace
 
 WriterStatus::WriterStatus(runtime::Bus& bus, const CommitLoop& loop, const IngestQueue& queue,
@@ -29,7 +24,7 @@ WriterStatus::WriterStatus(runtime::Bus& bus, const CommitLoop& loop, const Inge
     : bus_(bus),
       loop_(loop),
       queue_(queue),
-      name_(writer_name()),
+      name_(runtime::default_bus_name()),
       database_(writer.file().string()),
       whiteboard_id_(writer.whiteboard_id()),
       keep_rows_(settings.keep_rows),

@@ -4,6 +4,7 @@
 //   diddy-host --config robot.toml --name bars --load mag_b=build/components/magnetometer.so
 
 #include "bus.hpp"
+#include "bus_name.hpp"
 #include "command_line.hpp"
 #include "component_directories.hpp"
 #include "host_client.hpp"
@@ -30,12 +31,6 @@ using namespace diddy;
 using namespace diddy::host;
 
 namespace {
-
-std::string default_host_name() {
-    char hostname[256] = {};
-    gethostname(hostname, sizeof hostname - 1);
-    return std::string(hostname) + "-" + std::to_string(getpid());
-}
 
 // A name given by hand may already be taken on the bus; then requests would reach both hosts.
 std::optional<std::string> name_in_use(runtime::Bus& bus, const std::string& name) {
@@ -95,7 +90,7 @@ int main(int argc, char** argv) {
     bus->start();
 
     HostServiceSettings settings;
-    settings.name = name.value_or(host_config.name.value_or(default_host_name()));
+    settings.name = name.value_or(host_config.name.value_or(runtime::default_bus_name()));
     if (name || host_config.name) {
         if (auto taken = name_in_use(*bus, settings.name)) {
             std::cerr << "diddy-host: " << *taken << "\n";

@@ -13,6 +13,7 @@ diddy_add_logic_library(pathfinder_logic
     saved_state.cpp
     sensor_problem.cpp
     sensor_watch.cpp
+    standstill.cpp
     text.cpp
     whiteboard_source.cpp
   LIBRARIES diddy::whiteboard diddy::sdk)

@@ -39,6 +39,9 @@ public:
     // The utime of the last group applied; none before the first.
     std::optional<int64_t> last_utime() const { return last_utime_; }
 
+    // The robot is known to stand (Standstill): the velocity is 0, whatever was integrated.
+    void stand_still() { estimate_.velocity_mps = 0.0; }
+
     // Continues from a saved estimate (a reload).
     void restore(const Estimate& estimate, std::optional<int64_t> last_utime);
 

@@ -6,10 +6,11 @@ namespace diddy::pathfinder {
 
 GroupingOutcome MeasurementGrouper::add(const Sample& sample) {
     GroupingOutcome outcome;
-    const std::string utime = std::to_string(sample.utime);
+    // Texts are made only for a rejection: this runs for every measurement.
+    const auto utime = [&] { return std::to_string(sample.utime); };
     if (!group_by_utime_) {
         if (last_ready_utime_ && sample.utime < *last_ready_utime_) {
-            outcome.rejection = "utime " + utime + " is older than the last processed measurement (utime " +
+            outcome.rejection = "utime " + utime() + " is older than the last processed measurement (utime " +
                                 std::to_string(*last_ready_utime_) + ")";
             return outcome;
         }
@@ -22,8 +23,8 @@ GroupingOutcome MeasurementGrouper::add(const Sample& sample) {
     // would make the result depend on arrival order.
     if (last_ready_utime_ && sample.utime <= *last_ready_utime_) {
         outcome.rejection = sample.utime == *last_ready_utime_
-                                ? "the group at utime " + utime + " was already processed"
-                                : "utime " + utime + " is older than the last processed group (utime " +
+                                ? "the group at utime " + utime() + " was already processed"
+                                : "utime " + utime() + " is older than the last processed group (utime " +
                                       std::to_string(*last_ready_utime_) + ")";
         return outcome;
     }
@@ -46,12 +47,11 @@ std::string MeasurementGrouper::join(const Sample& sample) {
         waiting_.insert(at, sample);
         return "";
     }
-    const std::string utime = std::to_string(sample.utime);
     if (sample.bearing_deg && at->bearing_deg) {
-        return "the group at utime " + utime + " already has a bearing";
+        return "the group at utime " + std::to_string(sample.utime) + " already has a bearing";
     }
     if (sample.acceleration_x_mps2 && at->acceleration_x_mps2) {
-        return "the group at utime " + utime + " already has an x acceleration";
+        return "the group at utime " + std::to_string(sample.utime) + " already has an x acceleration";
     }
     if (sample.bearing_deg) at->bearing_deg = sample.bearing_deg;
     if (sample.acceleration_x_mps2) at->acceleration_x_mps2 = sample.acceleration_x_mps2;

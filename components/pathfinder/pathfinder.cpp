@@ -11,6 +11,7 @@ namespace diddy::pathfinder {
 Pathfinder::Pathfinder(const PathfinderSettings& settings)
     : settings_(settings),
       estimator_(settings.estimator),
+      standstill_(settings.standstill),
       grouper_(settings.group_by_utime),
       navigator_(settings.navigation),
       route_(settings.arena, settings.max_route_waypoints),
@@ -67,6 +68,7 @@ std::optional<std::string> Pathfinder::follow_clock(int64_t now_utime) {
     grouper_.restore(std::nullopt, {});
     estimator_.restore(estimator_.estimate(), std::nullopt);
     sensor_watch_.restore({});
+    standstill_.restore(std::nullopt);
     return "the clock went back from utime " + std::to_string(*newest) + " to " + std::to_string(now_utime) +
            " (a simulator started anew, or another run): the pathfinder starts its timing again, keeping its "
            "estimate and its route";
@@ -74,6 +76,7 @@ std::optional<std::string> Pathfinder::follow_clock(int64_t now_utime) {
 
 ProcessedGroup Pathfinder::process(const Sample& group) {
     estimator_.apply(group);
+    if (standstill_.observe(last_movement_state_, group)) estimator_.stand_still();
     ProcessedGroup result;
     result.previous_movement_state = last_movement_state_;
     result.decision = navigator_.decide(estimator_.estimate(), route_, last_movement_state_);
@@ -111,6 +114,8 @@ SavedState Pathfinder::save() const {
     saved.route.assign(route_.waypoints().begin(), route_.waypoints().end());
     saved.sensors = sensor_watch_.state();
     saved.rejected_measurements = rejected_measurements_;
+    saved.movement_state = last_movement_state_;
+    saved.quiet_since_utime = standstill_.quiet_since_utime();
     return saved;
 }
 
@@ -119,6 +124,8 @@ std::vector<std::string> Pathfinder::restore(const SavedState& saved) {
     grouper_.restore(saved.last_group_utime, saved.waiting_groups);
     sensor_watch_.restore(saved.sensors);
     rejected_measurements_ = saved.rejected_measurements;
+    last_movement_state_ = saved.movement_state;
+    standstill_.restore(saved.quiet_since_utime);
 
     std::vector<std::string> warnings;
     route_ = Route(settings_.arena, settings_.max_route_waypoints);

@@ -5,6 +5,7 @@
 //   Reading -> check_measurement -> MeasurementGrouper -> Estimator -> Navigator -> PhysicalState
 //   RouteCommand -> Route                                                ^ reads and pops the route
 //   SensorWatch: is every input of the estimate still coming?
+//   Standstill: engines off and nothing measured for a while: the robot stands (velocity 0).
 
 #include "answered_commands.hpp"
 #include "estimator.hpp"
@@ -16,6 +17,7 @@
 #include "route.hpp"
 #include "saved_state.hpp"
 #include "sensor_watch.hpp"
+#include "standstill.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -28,6 +30,7 @@ namespace diddy::pathfinder {
 struct PathfinderSettings {
     EstimatorSettings estimator;
     NavigationSettings navigation;
+    StandstillSettings standstill;
     MeasurementLimits limits;
     Arena arena;
     std::size_t max_route_waypoints = 1000;
@@ -101,6 +104,7 @@ private:
 
     PathfinderSettings settings_;
     Estimator estimator_;
+    Standstill standstill_;
     MeasurementGrouper grouper_;
     Navigator navigator_;
     Route route_;

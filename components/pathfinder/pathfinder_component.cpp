@@ -21,6 +21,8 @@
 //   aim_margin_deg = 1.0             once rotating, how close to the optimal bearing to turn
 //                                    (= bearing_margin_deg for the thesis's stop-go behaviour)
 //   moving_threshold_mps = 0.001     slower than this counts as standing still
+//   still_acceleration_mps2 = 0.01   with the engines off, an |x| load within this for
+//   still_after_ms = 500             this long means the robot stands: its velocity is set to 0
 //   arena_min_x = 0.0, arena_min_y = 0.0, arena_max_x = 10.0, arena_max_y = 10.0
 //                                    m, destinations outside are refused
 //   max_route_waypoints = 1000       APPEND beyond this is refused
@@ -110,7 +112,9 @@ public:
                                                     [this](const diddy::db_commit_t& commit) { on_commit(commit); });
             context().subscribe<diddy::dbwriter_status_t>(
                 diddy::channel::dbwriter_status, [this](const diddy::dbwriter_status_t& status) {
-                    if (status.database == whiteboard_->database().string()) writer_heard_ = SteadyClock::now();
+                    if (whiteboard_->is_this_whiteboard(status.database, status.whiteboard_id)) {
+                        writer_heard_ = SteadyClock::now();
+                    }
                 });
         } else {
             context().subscribe<diddy::measurement_t>(settings_.measurement_channel,

@@ -10,7 +10,8 @@ namespace diddy::pathfinder {
 namespace {
 
 constexpr const char* format_name = "diddy.pathfinder.state";
-constexpr int format_version = 2;  // 1: no cursor, one freshness for all inputs
+// 1: no cursor, one freshness for all inputs; 2: no movement state, no standstill wait
+constexpr int format_version = 3;
 
 using nlohmann::json;
 
@@ -80,6 +81,8 @@ std::string to_json(const SavedState& state) {
           {"bearing", freshness_json(state.sensors.bearing)},
           {"acceleration", freshness_json(state.sensors.acceleration)}}},
         {"rejected_measurements", state.rejected_measurements},
+        {"movement_state", static_cast<int>(state.movement_state)},
+        {"quiet_since_utime", optional_json(state.quiet_since_utime)},
         {"whiteboard", state.whiteboard ? json{{"whiteboard_id", state.whiteboard->whiteboard_id},
                                                {"last_read_id", state.whiteboard->last_read_id}}
                                         : json(nullptr)},
@@ -96,7 +99,7 @@ SavedState saved_state_from_json(const std::string& text) {
             throw std::runtime_error(std::string("not a pathfinder state (no \"format\": \"") + format_name + "\")");
         }
         const int version = document.at("version").get<int>();
-        if (version != 1 && version != format_version) {
+        if (version < 1 || version > format_version) {
             throw std::runtime_error("state format version " + std::to_string(version) + ", this code reads 1 to " +
                                      std::to_string(format_version));
         }
@@ -133,6 +136,14 @@ SavedState saved_state_from_json(const std::string& text) {
             }
         }
         state.rejected_measurements = document.at("rejected_measurements").get<int64_t>();
+        if (version >= 3) {
+            const int movement = document.at("movement_state").get<int>();
+            if (movement < 0 || movement > static_cast<int>(MovementState::rotate_right)) {
+                throw std::runtime_error("movement_state " + std::to_string(movement) + " is none of 0 to 4");
+            }
+            state.movement_state = static_cast<MovementState>(movement);
+            state.quiet_since_utime = optional_from<int64_t>(document, "quiet_since_utime");
+        }
         return state;
     } catch (const json::exception& error) {
         throw std::runtime_error(std::string("malformed pathfinder state: ") + error.what());

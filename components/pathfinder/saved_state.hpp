@@ -2,9 +2,11 @@
 // What a reload hands from the old pathfinder to the new one, as JSON: the estimate, the
 // route, the grouping position, the sensors' freshness and the whiteboard cursor, so that the
 // robot keeps its position and its route across a reload and no committed row is skipped or
-// read twice. Version 1 (before the cursor and the per-input freshness) is read too.
+// read twice. Versions 1 (before the cursor and the per-input freshness) and 2 (before the
+// movement state and the standstill wait) are read too.
 
 #include "estimator.hpp"
+#include "movement_state.hpp"
 #include "route.hpp"
 #include "sample.hpp"
 #include "sensor_watch.hpp"
@@ -31,6 +33,8 @@ struct SavedState {
     SensorWatch::State sensors;                      // for the silence check
     int64_t rejected_measurements = 0;
     std::optional<WhiteboardCursor> whiteboard;      // in whiteboard mode, once a commit was read
+    MovementState movement_state = MovementState::stopped;  // what the navigator decided last
+    std::optional<int64_t> quiet_since_utime;        // Standstill's wait
 };
 
 std::string to_json(const SavedState& state);

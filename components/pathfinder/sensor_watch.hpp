@@ -45,7 +45,6 @@ public:
     bool stale() const { return stale_; }
     // The inputs silent now (none before the first measurement).
     std::vector<Silence> silences(int64_t now_utime) const;
-    int64_t stale_after_us() const { return stale_after_us_; }
 
     // For a reload.
     struct State {

@@ -18,6 +18,10 @@ ComponentSettings settings_from_config(const diddy::Config& config) {
         config.get<double>("aim_margin_deg", 1.0, {0.0, navigation.bearing_margin_deg, false, true});
     navigation.moving_threshold_mps = config.get<double>("moving_threshold_mps", 0.001, diddy::above(0.0));
 
+    logic.standstill.still_acceleration_mps2 =
+        config.get<double>("still_acceleration_mps2", 0.01, diddy::at_least(0.0));
+    logic.standstill.still_after_us = config.get<int64_t>("still_after_ms", 500, diddy::duration_ms()) * 1000;
+
     logic.arena.min_x = config.get<double>("arena_min_x", 0.0);
     logic.arena.min_y = config.get<double>("arena_min_y", 0.0);
     logic.arena.max_x = config.get<double>("arena_max_x", 10.0, diddy::above(logic.arena.min_x));

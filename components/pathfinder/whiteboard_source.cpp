@@ -25,7 +25,7 @@ bool WhiteboardSource::open(std::string& why) {
     }
 }
 
-CommitOutcome WhiteboardSource::on_commit(const Commit& commit) {
+CommitOutcome WhiteboardSource::on_commit(const Commit& commit, std::chrono::steady_clock::time_point now) {
     CommitOutcome outcome;
     auto other_whiteboard = [&](const std::string& ours) {
         outcome.kind = CommitOutcome::Kind::other_whiteboard;
@@ -35,19 +35,32 @@ CommitOutcome WhiteboardSource::on_commit(const Commit& commit) {
                           ", or set database to the file that is written";
         return outcome;
     };
+    // Both must be this pathfinder's: the file (a copy of it elsewhere has the same id) and
+    // the id (a file made anew on the same path has another).
+    if (!same_file(commit.database)) {
+        return other_whiteboard(reader_ ? "whiteboard " + reader_->whiteboard_id() : "not read yet");
+    }
     std::string why;
     if (!reader_ && !open(why)) {
-        if (!same_file(commit.database)) return other_whiteboard("not there");
         outcome.kind = CommitOutcome::Kind::unreadable;
         outcome.message = why;
         return outcome;
     }
     if (commit.whiteboard_id != reader_->whiteboard_id()) {
-        // The same path with another id: the file was made anew (a writer on a fresh file).
-        if (!same_file(commit.database) || !open(why) || commit.whiteboard_id != reader_->whiteboard_id()) {
+        // The same path with another id: the file may have been made anew (a writer on a fresh
+        // file). It is looked at again at most once a second, so that forged commits cannot
+        // make the pathfinder reopen the file for each of them.
+        if (last_reopen_ && now - *last_reopen_ < kReopenInterval) return other_whiteboard("whiteboard " + reader_->whiteboard_id());
+        last_reopen_ = now;
+        if (!open(why) || commit.whiteboard_id != reader_->whiteboard_id()) {
             return other_whiteboard(reader_ ? "whiteboard " + reader_->whiteboard_id() : why);
         }
-        cursor_.reset();
+        if (cursor_) {
+            // Followed from its first row: all of a file made since are this run's, including
+            // those of commits not looked at.
+            cursor_ = WhiteboardCursor{commit.whiteboard_id, 0};
+            outcome.started = true;
+        }
     }
     try {
         if (!cursor_) {
@@ -65,12 +78,14 @@ CommitOutcome WhiteboardSource::on_commit(const Commit& commit) {
         if (commit.last_measurement_id <= cursor_->last_read_id) {
             return outcome;  // read already
         }
-        const auto rows = reader_->read_between(cursor_->last_read_id, commit.last_measurement_id);
+        const auto rows = reader_->read_between(cursor_->last_read_id, commit.last_measurement_id, kMaxRowsPerRead);
         for (const auto& row : rows) {
             outcome.readings.push_back(reading_of(row));
         }
         const int64_t newest_read = rows.empty() ? cursor_->last_read_id : rows.back().id;
-        if (newest_read < commit.last_measurement_id) {
+        // A full read leaves the rest to the next commit; a short one means the commit
+        // announced rows that are not there.
+        if (newest_read < commit.last_measurement_id && static_cast<int64_t>(rows.size()) < kMaxRowsPerRead) {
             outcome.implausible = "DIDDY_DB_COMMIT announced measurement id " +
                                   std::to_string(commit.last_measurement_id) + ", but " + database_.string() +
                                   " holds only up to " + std::to_string(newest_read);

@@ -3,17 +3,19 @@
 // after each DIDDY_DB_COMMIT of its own whiteboard, the rows committed since the last read,
 // oldest first, over a read-only connection.
 //
-// Its own: a commit carries the whiteboard's id (stored in the file), and only commits with
-// the id of the file this pathfinder reads are followed, so a second writer on the bus (a
-// replay, another robot) is never mistaken for this one. Plausible: the cursor only ever
-// moves to rows actually read, so a commit announcing an id the file does not hold is
-// counted and cannot make the pathfinder wait for a row that never comes.
+// Its own: a commit carries the whiteboard's path and id (stored in the file), and only
+// commits naming this pathfinder's file with that file's id are followed, so a second writer
+// on the bus (a replay, even of a copy of this file; another robot) is never mistaken for
+// this one. Plausible: the cursor only ever moves to rows actually read, so a commit
+// announcing an id the file does not hold is counted and cannot make the pathfinder wait
+// for a row that never comes.
 
 #include "reading.hpp"
 #include "saved_state.hpp"
 
 #include "whiteboard_reader.hpp"
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -48,12 +50,23 @@ class WhiteboardSource {
 public:
     // The most rows a fresh pathfinder reads from before its first commit: its own run's.
     static constexpr int64_t kMaxFirstBacklog = 10000;
+    // The most rows one commit reads (the rest follow at the next): a pathfinder far behind,
+    // or resuming an old cursor, never holds the whole file in memory at once.
+    static constexpr int64_t kMaxRowsPerRead = 10000;
+    // How often a commit announcing another id for this file makes it look at the file again.
+    static constexpr std::chrono::seconds kReopenInterval{1};
 
     explicit WhiteboardSource(std::filesystem::path database);
 
-    CommitOutcome on_commit(const Commit& commit);
+    CommitOutcome on_commit(const Commit& commit,
+                            std::chrono::steady_clock::time_point now = std::chrono::steady_clock::now());
 
     const std::filesystem::path& database() const { return database_; }
+    // Whether a writer announcing this file and id (its status) writes this pathfinder's
+    // whiteboard: the same file however spelled, and its id once the file was read.
+    bool is_this_whiteboard(const std::string& announced_database, const std::string& whiteboard_id) const {
+        return same_file(announced_database) && (!reader_ || reader_->whiteboard_id() == whiteboard_id);
+    }
     // Set once a commit of its own whiteboard was read.
     std::optional<WhiteboardCursor> cursor() const { return cursor_; }
     // Continue where a reloaded pathfinder stopped, if the commits are of that whiteboard.
@@ -67,6 +80,7 @@ private:
     std::unique_ptr<whiteboard::WhiteboardReader> reader_;
     std::optional<WhiteboardCursor> cursor_;
     std::optional<WhiteboardCursor> saved_;  // from a reload, until the first commit
+    std::optional<std::chrono::steady_clock::time_point> last_reopen_;
 };
 
 }  // namespace diddy::pathfinder

@@ -23,7 +23,6 @@ public:
     // file, the directories and the setting to change when it lies outside all of them.
     std::filesystem::path admit(const std::filesystem::path& file) const;
 
-    const std::vector<std::filesystem::path>& directories() const { return directories_; }
     // "/a/components, /b/lib/diddy/components"
     std::string describe() const;
 

@@ -2,8 +2,10 @@
 // Sim time: the clock every component reads when the simulator owns time. It follows
 // DIDDY_CLOCK, which the simulator publishes at every step; 0 until the first tick.
 //
-// A tick is believed only when it is plausible (runtime::TimeFollower): one forged tick
-// of 2^63-1 is refused and counted on the bus's refusals, not obeyed for good. Listeners
+// A tick is believed only when it is plausible (runtime::TimeFollower): the first time once
+// three ticks in a row agree, so one forged packet before the simulator starts cannot set
+// it; later a forged tick of 2^63-1 is refused and counted on the bus's refusals, not
+// obeyed for good. Listeners
 // hear every advance, on the bus's thread: the components' simulated timers run from it.
 
 #include "bus.hpp"

@@ -9,6 +9,7 @@
 
 #include <lcm/lcm.h>
 
+#include <diddy/encoded.hpp>
 #include <diddy/log_throttle.hpp>
 #include <diddy/refusals.hpp>
 #include <diddy/wire_check.hpp>
@@ -22,6 +23,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -58,14 +60,12 @@ public:
     // Returns 0 on success, like lcm_publish.
     int publish(const std::string& channel, const void* data, std::size_t size);
 
-    // Sends the bytes encode() wrote: for a string with a NUL in it LCM writes fewer than
-    // getEncodedSize() says, and the zeros after them would make receivers refuse the message.
+    // Encodes an LCM-generated message (diddy/encoded.hpp) and publishes it; -1 when it
+    // cannot be encoded.
     template <class Message>
     int publish(const std::string& channel, const Message& message) {
-        std::string buffer(static_cast<std::size_t>(message.getEncodedSize()), '\0');
-        const int written = message.encode(buffer.data(), 0, static_cast<int>(buffer.size()));
-        if (written < 0) return written;
-        return publish(channel, buffer.data(), static_cast<std::size_t>(written));
+        const std::optional<std::string> bytes = encoded(message);
+        return bytes ? publish(channel, bytes->data(), bytes->size()) : -1;
     }
 
     // The raw bytes of every message on channel. Safe from any thread. After unsubscribe()

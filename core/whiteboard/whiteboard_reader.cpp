@@ -8,8 +8,9 @@ namespace {
 
 constexpr const char* kNewerMeasurements =
     "SELECT m.id, m.utime, s.name, m.seq, d.description, d.value "
-    "FROM measurement m JOIN sensor s ON s.id = m.sensor_id JOIN dataLoad d ON d.measurement_id = m.id "
-    "WHERE m.id > ?1 AND m.id <= ?2 ORDER BY m.id, d.id";
+    "FROM measurement m JOIN sensor s ON s.id = m.sensor_id LEFT JOIN dataLoad d ON d.measurement_id = m.id "
+    "WHERE m.id IN (SELECT id FROM measurement WHERE id > ?1 AND id <= ?2 ORDER BY id LIMIT ?3) "
+    "ORDER BY m.id, d.id";
 
 }  // namespace
 
@@ -65,11 +66,12 @@ int64_t WhiteboardReader::last_measurement_id() {
     return id;
 }
 
-std::vector<StoredMeasurement> WhiteboardReader::read_between(int64_t after_id, int64_t up_to_id) {
+std::vector<StoredMeasurement> WhiteboardReader::read_between(int64_t after_id, int64_t up_to_id, int64_t max_rows) {
     std::vector<StoredMeasurement> measurements;
     sqlite3_reset(newer_);
     sqlite3_bind_int64(newer_, 1, after_id);
     sqlite3_bind_int64(newer_, 2, up_to_id);
+    sqlite3_bind_int64(newer_, 3, max_rows);
     int status;
     while ((status = sqlite3_step(newer_)) == SQLITE_ROW) {
         const int64_t id = sqlite3_column_int64(newer_, 0);
@@ -78,6 +80,7 @@ std::vector<StoredMeasurement> WhiteboardReader::read_between(int64_t after_id, 
             measurements.push_back({id, sqlite3_column_int64(newer_, 1), sensor ? sensor : "",
                                     sqlite3_column_int64(newer_, 3), {}});
         }
+        if (sqlite3_column_type(newer_, 4) == SQLITE_NULL) continue;  // a measurement without loads
         const auto* description = reinterpret_cast<const char*>(sqlite3_column_text(newer_, 4));
         measurements.back().loads.push_back({description ? description : "", sqlite3_column_double(newer_, 5)});
     }

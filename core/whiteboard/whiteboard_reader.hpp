@@ -41,8 +41,9 @@ public:
     WhiteboardReader(const WhiteboardReader&) = delete;
     WhiteboardReader& operator=(const WhiteboardReader&) = delete;
 
-    // Measurements with after_id < id <= up_to_id, oldest first.
-    std::vector<StoredMeasurement> read_between(int64_t after_id, int64_t up_to_id);
+    // Measurements with after_id < id <= up_to_id, oldest first: the first `max_rows` of
+    // them, so that one read never holds the whole file in memory.
+    std::vector<StoredMeasurement> read_between(int64_t after_id, int64_t up_to_id, int64_t max_rows);
     // The highest measurement id committed, 0 when there is none.
     int64_t last_measurement_id();
     // The whiteboard's identity, which diddy-dbwriter announces in every db_commit_t.

@@ -54,16 +54,29 @@ start_plain_host() {
   fail "host $name did not answer within 10 s"
 }
 
+# How many writers logged to $WORK/dbwriter.log that they listen for measurements.
+writers_listening() {
+  [ -e "$WORK/dbwriter.log" ] || { echo 0; return; }
+  grep -c "measurements from" "$WORK/dbwriter.log" || true
+}
+
 # start_whiteboard_writer FILE [ARGS...]: diddy-dbwriter on FILE in the background, logging to
-# $WORK/dbwriter.log; waits until it has created the file. Its pid is in WRITER_PID.
+# $WORK/dbwriter.log; waits until it listens for measurements (its "writing ..." line), so
+# nothing published after this returns is missed. Its pid is in WRITER_PID.
 start_whiteboard_writer() {
   local file=$1
   shift
+  local before
+  before=$(writers_listening)
   "$DIDDY_BIN/diddy-dbwriter" --database "$file" "$@" >>"$WORK/dbwriter.log" 2>&1 &
   WRITER_PID=$!
   HOST_PIDS+=($WRITER_PID)
-  for _ in $(seq 50); do [ -e "$file" ] && return 0; sleep 0.1; done
-  fail "diddy-dbwriter did not create $file"
+  for _ in $(seq 100); do
+    [ "$(writers_listening)" -gt "$before" ] && return 0
+    kill -0 "$WRITER_PID" 2>/dev/null || fail "diddy-dbwriter on $file exited: $(tail -n 5 "$WORK/dbwriter.log")"
+    sleep 0.1
+  done
+  fail "diddy-dbwriter on $file did not start listening within 10 s: $(tail -n 5 "$WORK/dbwriter.log")"
 }
 
 # wait_for_list PATTERN / wait_until_gone PATTERN: until `diddy-ctl list` shows (no longer

@@ -131,7 +131,7 @@ TEST_CASE("the whiteboard reader reads back what was written") {
     CHECK(writer.last_measurement_id() == ids.back());
 
     whiteboard::WhiteboardReader reader(file);
-    const auto all = reader.read_between(0, ids.back());
+    const auto all = reader.read_between(0, ids.back(), 100);
     REQUIRE(all.size() == written.size());
     for (std::size_t i = 0; i < all.size(); ++i) {
         CHECK(all[i].id == ids[i]);
@@ -144,9 +144,33 @@ TEST_CASE("the whiteboard reader reads back what was written") {
         CHECK(all[i].loads[1].description == "y");
         CHECK(all[i].loads[1].value == -static_cast<double>(written[i].seq));
     }
-    const auto newer = reader.read_between(ids[2], ids.back());
+    const auto newer = reader.read_between(ids[2], ids.back(), 100);
     REQUIRE(newer.size() == 2);
     CHECK(newer.front().seq == 4);
+    const auto first_two = reader.read_between(0, ids.back(), 2);  // whole measurements, loads and all
+    REQUIRE(first_two.size() == 2);
+    CHECK(first_two.back().id == ids[1]);
+    CHECK(first_two.back().loads.size() == 2);
+}
+
+TEST_CASE("the whiteboard reader reads a measurement that has no loads") {
+    TemporaryDirectory directory;
+    const auto file = directory.path / "whiteboard.db";
+    WhiteboardWriter writer(file, Synchronous::normal);
+    writer.begin();
+    auto empty = make_measurement("sim_mag", 1, kStart);
+    empty.loads.clear();
+    empty.n_loads = 0;
+    const int64_t empty_id = writer.insert(empty);
+    const int64_t full_id = writer.insert(make_measurement("sim_mag", 2, kStart + 1000));
+    writer.commit();
+
+    whiteboard::WhiteboardReader reader(file);
+    const auto rows = reader.read_between(0, full_id, 100);
+    REQUIRE(rows.size() == 2);
+    CHECK(rows[0].id == empty_id);
+    CHECK(rows[0].loads.empty());
+    CHECK(rows[1].loads.size() == 2);
 }
 
 TEST_CASE("what is not committed is not readable and a rollback leaves no trace") {

@@ -35,6 +35,8 @@ TEST_CASE("saved state: JSON round trip keeps every bit", "[saved state]") {
     state.sensors = {1'234'567'890'000'000, {1'234'567'890'223'456, "mag_b"}, {std::nullopt, ""}};
     state.rejected_measurements = 17;
     state.whiteboard = WhiteboardCursor{"00c0ffee00c0ffee", 4242};
+    state.movement_state = MovementState::rotate_left;
+    state.quiet_since_utime = 1'234'567'890'100'000;
 
     const SavedState back = saved_state_from_json(to_json(state));
     CHECK(test::same_bits(back.estimate.x, state.estimate.x));
@@ -57,6 +59,8 @@ TEST_CASE("saved state: JSON round trip keeps every bit", "[saved state]") {
     REQUIRE(back.whiteboard.has_value());
     CHECK(back.whiteboard->whiteboard_id == "00c0ffee00c0ffee");
     CHECK(back.whiteboard->last_read_id == 4242);
+    CHECK(back.movement_state == MovementState::rotate_left);
+    CHECK(back.quiet_since_utime == state.quiet_since_utime);
 }
 
 TEST_CASE("saved state: a version 1 state (before the cursor) still restores", "[saved state]") {
@@ -73,6 +77,8 @@ TEST_CASE("saved state: a version 1 state (before the cursor) still restores", "
     CHECK_FALSE(back.whiteboard.has_value());
     REQUIRE(back.waiting_groups.size() == 1);
     CHECK(back.waiting_groups.front().bearing_deg == 44.0);
+    CHECK(back.movement_state == MovementState::stopped);  // not in version 1: as a fresh pathfinder
+    CHECK_FALSE(back.quiet_since_utime.has_value());
 }
 
 TEST_CASE("saved state: a fresh pathfinder round-trips too", "[saved state]") {
@@ -91,6 +97,12 @@ TEST_CASE("saved state: malformed text is refused with a reason", "[saved state]
                       Contains("version 99"));
     CHECK_THROWS_AS(saved_state_from_json(R"({"format": "diddy.pathfinder.state", "version": 1})"),
                     std::runtime_error);
+    SavedState state;
+    std::string text = to_json(state);
+    const std::string stopped = "\"movement_state\":0";
+    REQUIRE(text.find(stopped) != std::string::npos);
+    text.replace(text.find(stopped), stopped.size(), "\"movement_state\":7");
+    CHECK_THROWS_WITH(saved_state_from_json(text), Contains("movement_state 7 is none of 0 to 4"));
 }
 
 TEST_CASE("saved state: a reloaded pathfinder continues bit for bit", "[saved state]") {

@@ -9,7 +9,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <filesystem>
+#include <memory>
 #include <random>
 #include <string>
 
@@ -167,4 +169,68 @@ TEST_CASE("whiteboard: no file yet is unreadable, and says what to start", "[whi
     const CommitOutcome outcome = source.on_commit({5, 1, "abc", (scratch.path / "run.db").string()});
     CHECK(outcome.kind == CommitOutcome::Kind::unreadable);
     CHECK_THAT(outcome.message, Catch::Contains("is diddy-dbwriter running with --database"));
+}
+
+TEST_CASE("whiteboard: a copy of this whiteboard written elsewhere is another whiteboard", "[whiteboard]") {
+    Scratch scratch;
+    Board mine(scratch.path / "run.db");
+    WhiteboardSource source(mine.file);
+    CHECK(seqs(source.on_commit(mine.write(2))) == std::vector<int64_t>{1, 2});
+    // A replay of a copy: the same id in the file, but another path.
+    const Commit copy{50, 48, mine.writer.whiteboard_id(), (scratch.path / "replay-copy.db").string()};
+    const CommitOutcome outcome = source.on_commit(copy);
+    CHECK(outcome.kind == CommitOutcome::Kind::other_whiteboard);
+    CHECK_THAT(outcome.message, Catch::Contains("replay-copy.db"));
+    CHECK(source.cursor()->last_read_id == 2);
+}
+
+TEST_CASE("whiteboard: commits announcing another id for this file look at it at most once a second",
+          "[whiteboard]") {
+    Scratch scratch;
+    const fs::path file = scratch.path / "run.db";
+    const auto start = std::chrono::steady_clock::now();
+    WhiteboardSource source(file);
+    auto old_run = std::make_unique<Board>(file);
+    source.on_commit(old_run->write(3), start);
+    const Commit forged{1, 1, "not-this-file", file.string()};
+    CHECK(source.on_commit(forged, start).kind == CommitOutcome::Kind::other_whiteboard);  // looked: not it
+    old_run.reset();
+    fs::remove(file);
+    Board new_run(file);
+    // Within the second the file is not looked at again, even for the real new writer...
+    CHECK(source.on_commit(new_run.write(2), start + std::chrono::milliseconds(500)).kind ==
+          CommitOutcome::Kind::other_whiteboard);
+    // ...after it, it is, and the new file is read from its first row.
+    const CommitOutcome later = source.on_commit(new_run.write(1), start + std::chrono::milliseconds(1100));
+    CHECK(later.kind == CommitOutcome::Kind::read);
+    CHECK(seqs(later) == std::vector<int64_t>{1, 2, 3});
+}
+
+TEST_CASE("whiteboard: a long backlog is read a bounded part per commit, and none of it is lost", "[whiteboard]") {
+    Scratch scratch;
+    Board board(scratch.path / "run.db");
+    WhiteboardSource source(board.file);
+    source.on_commit(board.write(1));
+    const WhiteboardCursor saved = *source.cursor();
+    board.write(static_cast<int>(WhiteboardSource::kMaxRowsPerRead) + 500);  // while the pathfinder reloads
+    WhiteboardSource after(board.file);
+    after.restore(saved);
+    const CommitOutcome first = after.on_commit(board.write(1));
+    CHECK(static_cast<int64_t>(first.readings.size()) == WhiteboardSource::kMaxRowsPerRead);
+    CHECK(first.implausible.empty());  // more to read is not a forged commit
+    const CommitOutcome second = after.on_commit(board.write(1));
+    CHECK(second.readings.size() == 502);
+    CHECK(second.readings.back().seq == board.seq);
+}
+
+TEST_CASE("whiteboard: a writer's status is this whiteboard's by file, however spelled, and by id", "[whiteboard]") {
+    Scratch scratch;
+    Board board(scratch.path / "run.db");
+    fs::create_directory_symlink(scratch.path, scratch.path / "link");
+    WhiteboardSource source(scratch.path / "link" / "run.db");
+    CHECK(source.is_this_whiteboard(board.file.string(), board.writer.whiteboard_id()));  // not read yet: by file
+    CHECK_FALSE(source.is_this_whiteboard((scratch.path / "other.db").string(), board.writer.whiteboard_id()));
+    source.on_commit(board.write(1));
+    CHECK(source.is_this_whiteboard(board.file.string(), board.writer.whiteboard_id()));
+    CHECK_FALSE(source.is_this_whiteboard(board.file.string(), "0000000000000000"));
 }

@@ -54,7 +54,6 @@ struct Range {
         if (min && max) return low + " and " + high;
         return min ? low : high;
     }
-    bool unbounded() const { return !min && !max; }
 
     static std::string number_text(double value) {
         char text[32];

@@ -11,6 +11,7 @@
 
 #include "diddy/clock.hpp"
 #include "diddy/config.hpp"
+#include "diddy/encoded.hpp"
 
 #include <diddy/wire_check.hpp>  // generated with the types: checks a message before LCM decodes it
 
@@ -62,13 +63,12 @@ public:
     // future, a clock that jumps): the component refuses it and says why.
     virtual void report_implausible(const std::string& channel, const std::string& why) = 0;
 
-    // Encodes an LCM-generated message and publishes it on channel: the bytes encode()
-    // wrote, which for a string with a NUL in it are fewer than getEncodedSize() says.
+    // Encodes an LCM-generated message (diddy/encoded.hpp) and publishes it on channel.
     template <class Message>
     void publish(const std::string& channel, const Message& message) {
-        std::string buffer(static_cast<std::size_t>(message.getEncodedSize()), '\0');
-        const int written = message.encode(buffer.data(), 0, static_cast<int>(buffer.size()));
-        if (written > 0) publish_raw(channel, buffer.data(), static_cast<std::size_t>(written));
+        if (const std::optional<std::string> bytes = encoded(message)) {
+            publish_raw(channel, bytes->data(), bytes->size());
+        }
     }
 
     // Calls handler with every well-formed Message received on channel. The bytes are
