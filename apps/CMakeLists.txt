@@ -1,7 +1,7 @@
 add_executable(diddy-host diddy-host/main.cpp)
 target_link_libraries(diddy-host PRIVATE diddy::host_core diddy::host_client CLI11::CLI11)
 
-add_executable(diddy-ctl diddy-ctl/main.cpp diddy-ctl/output.cpp diddy-ctl/route_commands.cpp diddy-ctl/route_session.cpp)
+add_executable(diddy-ctl diddy-ctl/main.cpp diddy-ctl/adaptation_command.cpp diddy-ctl/output.cpp diddy-ctl/route_commands.cpp diddy-ctl/route_session.cpp)
 target_link_libraries(diddy-ctl PRIVATE diddy::host_client CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # diddy-spy: lcm-spy with the diddy types, started the way that works on Debian 12's Java 17.

@@ -32,6 +32,7 @@ add_library(diddy_host_core STATIC
   host/host_service.cpp
   host/instance_name.cpp
   host/lifecycle.cpp
+  host/load_list.cpp
   host/load_spec.cpp
   host/sim_clock.cpp)
 target_include_directories(diddy_host_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/host)

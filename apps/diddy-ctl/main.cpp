@@ -6,10 +6,12 @@
 //   diddy-ctl start|stop|reload|uninstall NAME
 //   diddy-ctl goto X Y [--append] [--wait [--within SECONDS]] [--no-wait]
 //   diddy-ctl cancel [--no-wait]
+//   diddy-ctl adaptation           the adaptation components: mode, rules, last decisions
 //
 // Exit codes: 0 done, 1 refused by a host or a pathfinder (its message is printed),
 // 2 bad usage, 3 nobody answered within the timeout (or the robot did not arrive in time).
 
+#include "adaptation_command.hpp"
 #include "bus.hpp"
 #include "command_line.hpp"
 #include "host_client.hpp"
@@ -171,6 +173,8 @@ int main(int argc, char** argv) {
     go->add_flag("--no-wait", no_wait, "send it and return at once, without waiting for an answer");
     auto* cancel = app.add_subcommand("cancel", "clear the route: the robot brakes and stops");
     cancel->add_flag("--no-wait", no_wait, "send it and return at once, without waiting for an answer");
+    auto* adaptation = app.add_subcommand("adaptation", "the adaptation components: mode, each rule's state, the "
+                                                        "last decisions");
     if (auto exit_code = runtime::parse_command_line(app, argc, argv)) return *exit_code;
     if (no_wait && route.arrival) {
         std::cerr << "diddy-ctl: goto --wait waits for the arrival, --no-wait for nothing: give one of them\n";
@@ -195,6 +199,7 @@ int main(int argc, char** argv) {
         route.json = options.json;
         return ctl::run_route_command(*bus, route);
     }
+    if (adaptation->parsed()) return ctl::show_adaptation(*bus, timeout_of(options), options.json);
     if (list->parsed()) return show_hosts(client, *bus, options, false);
     if (status->parsed()) return show_hosts(client, *bus, options, true);
     if (install->parsed()) {

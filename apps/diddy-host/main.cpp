@@ -122,31 +122,31 @@ int main(int argc, char** argv) {
         return read_component_config(config_file, instance);
     };
 
+    int exit_code = 0;
     {
         HostService host(*bus, settings);
         spdlog::info("host {} on {} (pid {}); components from {}", settings.name, bus->url(), getpid(),
                      settings.components.directories.describe());
 
-        std::vector<std::string> all_loads = host_config.load;
-        all_loads.insert(all_loads.end(), loads.begin(), loads.end());
-        for (const auto& text : all_loads) {
-            const LoadSpec spec = parse_load_spec(text);
-            const Result result = host.install(spec.name, spec.path);
-            if (result.ok) {
-                spdlog::info("{}", result.message);
-            } else {
-                spdlog::error("{}", result.message);  // the host keeps running with the others
-            }
+        std::vector<LoadSpec> all_loads;
+        for (const auto& text : host_config.load) all_loads.push_back(parse_load_spec(text));
+        for (const auto& text : loads) all_loads.push_back(parse_load_spec(text));
+        try {
+            host.load(all_loads, host_config.not_started);
+        } catch (const ConfigError& error) {
+            std::cerr << "diddy-host: " << error.what() << "\n";  // nothing was started
+            exit_code = 2;
         }
-        host.check_config_tables();
-
-        const int signal = runtime::wait_for_termination(termination_signals);
-        spdlog::info("{}: stopping components, last started first", strsignal(signal));
+        if (exit_code == 0) {
+            host.check_config_tables();
+            const int signal = runtime::wait_for_termination(termination_signals);
+            spdlog::info("{}: stopping components, last started first", strsignal(signal));
+        }
         host.shut_down();
     }
     bus->stop();
     std::error_code ignored;
     fs::remove_all(settings.components.private_directory, ignored);
     spdlog::info("host {} exits", settings.name);
-    return 0;
+    return exit_code;
 }

@@ -5,6 +5,9 @@
 //
 // Config ([accelerometer], or the section of its instance name):
 //   input_channel = "DIDDY_RAW_ACCEL"
+//   input_sensor = ""                 the raw samples it takes, by their `sensor` ("sim_accel");
+//                                     "" takes all. Others are another instance's: ignored, not
+//                                     counted as rejected
 //   sensor = "<instance name>"
 //   offset_mps2 = [0.0, 0.0, 0.0]     calibration, subtracted from the reading
 //   breaking_below_mps2 = -0.005      "breaking" is 1 when x is below this (0 or less)
@@ -32,6 +35,7 @@ public:
 
     diddy::Result on_start() override {
         context().subscribe<diddy::raw_accelerometer_t>(input_channel_, [this](const diddy::raw_accelerometer_t& raw) {
+            if (!from_input_sensor(raw.sensor)) return;  // another instance's sensor
             if (!plausible(input_channel_, raw.utime)) return;
             const double x = raw.accel_mps2[0] - offset_mps2_[0];
             const double y = raw.accel_mps2[1] - offset_mps2_[1];

@@ -4,6 +4,9 @@
 //
 // Config ([magnetometer], or the section of its instance name):
 //   input_channel = "DIDDY_RAW_MAG"
+//   input_sensor = ""                the raw samples it takes, by their `sensor` (the simulator's
+//                                    magnetometers = [...] names, "xloborg_mag3110"); "" takes all.
+//                                    Others are another instance's: ignored, not counted as rejected
 //   sensor = "<instance name>"       the name measurements carry (the whiteboard's sensor.name)
 //   offset_ut = [0.0, 0.0, 0.0]      hard-iron calibration, subtracted from the field (body frame)
 //   declination_deg = 0.0            added to the magnetic bearing, -180..180
@@ -38,6 +41,7 @@ public:
 
     diddy::Result on_start() override {
         context().subscribe<diddy::raw_magnetometer_t>(input_channel_, [this](const diddy::raw_magnetometer_t& raw) {
+            if (!from_input_sensor(raw.sensor)) return;  // another instance's sensor
             if (!plausible(input_channel_, raw.utime)) return;
             const double x = raw.field_ut[0] - offset_ut_[0];
             const double y = raw.field_ut[1] - offset_ut_[1];

@@ -3,6 +3,9 @@
 //   STOPPED (0, 0). Every engine_power_t carries the utime of the physical state it came from
 // (a causal timestamp), which is what lets the simulator run in lockstep.
 //
+// A limit on DIDDY_POWER_LIMIT (power_limit_t, e.g. from an adaptation rule when the battery
+// runs low) caps the scale further until another limit lifts it (percent = 100).
+//
 // Config ([robot]):
 //   power_percent = 100      scales every power, 0..100 (the motor drivers limit the voltage themselves)
 
@@ -10,8 +13,11 @@
 #include <diddy/engine_power_t.hpp>
 #include <diddy/log_throttle.hpp>
 #include <diddy/physical_state_t.hpp>
+#include <diddy/power_limit_t.hpp>
+#include <diddy/refusals.hpp>
 #include <diddy/register_component.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -33,7 +39,32 @@ public:
             power.right = scaled(right);
             context().publish(diddy::channel::engine_power, power);
         });
+        context().subscribe<diddy::power_limit_t>(diddy::channel::power_limit, [this](const diddy::power_limit_t& limit) {
+            if (!std::isfinite(limit.percent) || limit.percent < 0.0 || limit.percent > 100.0) {
+                context().report_implausible(diddy::channel::power_limit,
+                                             "a power limit of " + std::to_string(limit.percent) + " % (0..100)");
+                return;
+            }
+            if (limit.percent != limit_percent_) {
+                log().info("power limited to {:g} % by {} (power_percent {:g})", limit.percent, diddy::printable(limit.source),
+                           power_percent_);
+            }
+            limit_percent_ = limit.percent;
+        });
         return diddy::Result::success();
+    }
+
+    std::optional<std::string> save_state() override { return std::to_string(limit_percent_); }
+    diddy::Result restore_state(const std::string& saved) override {
+        try {
+            const double percent = std::stod(saved);
+            if (percent >= 0.0 && percent <= 100.0) {
+                limit_percent_ = percent;
+                return diddy::Result::success();
+            }
+        } catch (const std::exception&) {
+        }
+        return diddy::Result::failure("cannot restore the power limit from '" + saved + "' (expected 0..100)");
     }
 
 private:
@@ -52,9 +83,12 @@ private:
         }
     }
 
-    int16_t scaled(int percent) const { return static_cast<int16_t>(std::lround(percent * power_percent_ / 100.0)); }
+    int16_t scaled(int percent) const {
+        return static_cast<int16_t>(std::lround(percent * std::min(power_percent_, limit_percent_) / 100.0));
+    }
 
     const double power_percent_;
+    double limit_percent_ = 100.0;  // from DIDDY_POWER_LIMIT
     uint64_t unknown_states_ = 0;
 };
 

@@ -1,4 +1,4 @@
-# The simulator: the true robot. Its logic (kinematics, sensor models, noise, stepping) is a
+# The simulator: the true robot. Its logic (kinematics, sensor models, noise, faults, stepping) is a
 # static library free of the bus, tested by tests/unit/simulator; the component wires it to LCM.
 find_package(Eigen3 REQUIRED NO_MODULE)
 
@@ -6,6 +6,7 @@ diddy_add_logic_library(simulator_logic
   SOURCES
     accelerometer_model.cpp
     engine_power.cpp
+    fault_schedule.cpp
     kinematics.cpp
     latency_recorder.cpp
     lockstep_gate.cpp
@@ -18,4 +19,5 @@ diddy_add_logic_library(simulator_logic
   LIBRARIES Eigen3::Eigen diddy::sdk)
 target_link_libraries(simulator_logic PRIVATE nlohmann_json::nlohmann_json)
 
-diddy_add_component(simulator SOURCES simulator_component.cpp settings_from_config.cpp LIBRARIES simulator_logic)
+diddy_add_component(simulator SOURCES simulator_component.cpp settings_from_config.cpp faults_from_config.cpp
+  LIBRARIES simulator_logic)

@@ -8,7 +8,7 @@ namespace diddy::simulator {
 
 std::string to_json(const SavedState& state) {
     const Pose& pose = state.robot.pose;
-    const nlohmann::json json = {
+    nlohmann::json json = {
         {"x", pose.x_m},
         {"y", pose.y_m},
         {"bearing_deg", pose.bearing_deg},
@@ -21,6 +21,14 @@ std::string to_json(const SavedState& state) {
         {"sim_utime", state.sim_utime},
         {"random_state", state.robot.random_state},
     };
+    nlohmann::json readings = nlohmann::json::object();
+    for (const auto& [sensor, reading] : state.robot.last_readings) {
+        readings[sensor] = {reading.x(), reading.y(), reading.z()};
+    }
+    json["last_readings"] = readings;
+    if (state.robot.last_battery_volts) {
+        json["last_battery_volts"] = *state.robot.last_battery_volts;
+    }
     return json.dump();  // doubles round-trip exactly
 }
 
@@ -39,6 +47,16 @@ SavedState saved_state_from_json(const std::string& text) {
         state.robot.step_index = json.at("step_index").get<int64_t>();
         state.sim_utime = json.at("sim_utime").get<int64_t>();
         state.robot.random_state = json.at("random_state").get<std::string>();
+        // Absent in the state of a simulator built before the fault schedule: nothing was stuck.
+        if (json.contains("last_readings")) {
+            for (const auto& [sensor, reading] : json.at("last_readings").items()) {
+                state.robot.last_readings[sensor] = {reading.at(0).get<double>(), reading.at(1).get<double>(),
+                                                     reading.at(2).get<double>()};
+            }
+        }
+        if (json.contains("last_battery_volts")) {
+            state.robot.last_battery_volts = json.at("last_battery_volts").get<double>();
+        }
         return state;
     } catch (const nlohmann::json::exception& error) {
         throw std::invalid_argument(std::string("saved simulator state is not usable: ") + error.what());

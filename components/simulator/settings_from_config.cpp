@@ -1,5 +1,10 @@
 #include "settings_from_config.hpp"
 
+#include "faults_from_config.hpp"
+
+#include <diddy/refusals.hpp>
+
+#include <algorithm>
 #include <string>
 
 namespace diddy::simulator {
@@ -17,6 +22,38 @@ NoiseParameters noise(const diddy::Config& config, const std::string& prefix, co
     // A probability up to, not including, 1: a sensor that never reports is not a model.
     noise.dropout = config.get<double>(prefix + "_dropout", 0.0, diddy::Range{0.0, 1.0, true, false});
     return noise;
+}
+
+// Each name is what its samples carry in DIDDY_RAW_MAG's `sensor` and what a fault names it by.
+std::vector<std::string> magnetometer_names(const diddy::Config& config, const std::vector<std::string>& fallback) {
+    constexpr std::size_t max_length = 64;
+    const std::vector<std::string> names = config.get_strings("magnetometers", fallback);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        const std::string& name = names[i];
+        const std::string entry = "config [" + config.section() + "] magnetometers: entry " + std::to_string(i + 1) +
+                                  " (\"" + diddy::printable(name, max_length) + "\")";
+        std::string wrong;
+        if (name.empty()) {
+            wrong = "is empty";
+        } else if (name.size() > max_length) {
+            wrong = "has " + std::to_string(name.size()) + " characters";
+        } else if (!std::all_of(name.begin(), name.end(), [](char c) { return c >= 0x20 && c <= 0x7e; })) {
+            wrong = "has a character that is not printable ASCII (shown as ?)";
+        } else if (std::find(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(i), name) !=
+                   names.begin() + static_cast<std::ptrdiff_t>(i)) {
+            wrong = "names a magnetometer already listed";
+        } else if (name == accelerometer_name || name == battery_name) {
+            wrong = "is what the fault schedule calls the " +
+                    std::string(name == battery_name ? "battery" : "accelerometer");
+        }
+        if (!wrong.empty()) {
+            throw diddy::ConfigError(entry + " " + wrong + ": give each magnetometer a name of its own, 1 to " +
+                                     std::to_string(max_length) + " printable characters, other than \"" +
+                                     accelerometer_name + "\" and \"" + battery_name +
+                                     "\"; fix the value in the host's config file");
+        }
+    }
+    return names;
 }
 
 }  // namespace
@@ -39,10 +76,12 @@ SimulatorSettings settings_from_config(const diddy::Config& config) {
     settings.sensor_rate_hz = config.get<double>("sensor_rate_hz", settings.sensor_rate_hz, diddy::above(0.0));
 
     settings.earth_field_ut = vector(config, "earth_field_ut", settings.earth_field_ut);  // [east, north, up]
+    settings.magnetometers = magnetometer_names(config, settings.magnetometers);
     settings.magnetometer = noise(config, "mag", "ut");
     settings.accelerometer = noise(config, "accel", "mps2");
     settings.seed = static_cast<uint64_t>(config.get<int64_t>("seed", static_cast<int64_t>(settings.seed)));
     settings.battery_volts = config.get<double>("battery_volts", settings.battery_volts);
+    settings.battery_drain_v_per_s = config.get<double>("battery_drain_v_per_s", settings.battery_drain_v_per_s);
     settings.temperature_c = config.get<double>("temperature_c", settings.temperature_c);
 
     settings.start_utime = config.get<int64_t>("start_utime", settings.start_utime, diddy::between(0, 1e15));
@@ -52,6 +91,7 @@ SimulatorSettings settings_from_config(const diddy::Config& config) {
         config.get<int64_t>("lockstep_timeout_ms", settings.lockstep_timeout_ms, diddy::duration_ms());
     settings.lockstep_poll_ms = config.get<int64_t>("lockstep_poll_ms", settings.lockstep_poll_ms, diddy::duration_ms());
     settings.latency_report_path = config.get<std::string>("latency_report_path", settings.latency_report_path);
+    settings.faults = faults_from_config(config, settings.magnetometers);
     return settings;
 }
 

@@ -1,8 +1,12 @@
 // simulator: the true robot, which the estimator never sees (thesis 7.1-7.3.3 and 8.1.7).
 // It drives with the engine power on DIDDY_ENGINE_POWER and publishes what the sensors on it
-// measure (DIDDY_RAW_MAG, DIDDY_RAW_ACCEL), its true pose (DIDDY_GROUND_TRUTH), the battery
+// measure (DIDDY_RAW_MAG, one sample per magnetometer, each with its own `sensor` name;
+// DIDDY_RAW_ACCEL as "sim_accel"), its true pose (DIDDY_GROUND_TRUTH), the battery
 // (DIDDY_BATTERY, once a second of sim time) and, with sim time on, the time (DIDDY_CLOCK).
-// The logic lives in simulator_logic (stepper.hpp says when it steps); this file is the bus.
+// A fault schedule makes sensors fail and the battery drain at given moments of sim time,
+// each logged once as it takes effect ("fault at 20.00 s: sim_mag goes silent").
+// The logic lives in simulator_logic (stepper.hpp says when it steps, fault_schedule.hpp what
+// a fault does); this file is the bus.
 //
 // Config ([simulator]), every key optional:
 //   start_x = 1.0, start_y = 1.0, start_bearing_deg = 90.0     the start pose (m, compass degrees)
@@ -11,14 +15,35 @@
 //   step_ms = 10                 the fixed integration step
 //   sensor_rate_hz = 100.0       a sample every round(1000 / rate / step_ms) steps
 //   earth_field_ut = [0.0, 13.5, -50.0]                         [east, north, up]
-//   mag_noise_ut = 0.0, mag_bias_ut = [0, 0, 0], mag_dropout = 0.0
+//   magnetometers = ["sim_mag"]  their names: unique, 1 to 64 printable characters, not
+//                                "sim_accel" or "battery"; [] simulates none. Each draws its own
+//                                noise and dropout, in this order, then the accelerometer
+//   mag_noise_ut = 0.0, mag_bias_ut = [0, 0, 0], mag_dropout = 0.0      each magnetometer's
 //   accel_noise_mps2 = 0.0, accel_bias_mps2 = [0, 0, 0], accel_dropout = 0.0
 //   seed = 1                     the one generator behind every noise and dropout
 //   battery_volts = 12.0, temperature_c = 20.0                 DIDDY_BATTERY, DIDDY_RAW_MAG's temperature
+//   battery_drain_v_per_s = 0.0  the battery's voltage falls at this rate from the first step
+//                                (negative: rises), never below 0
 //   start_utime = 1000000        sim time of the first step (sim time on)
 //   rate = 1.0                   sim seconds per wall second; 0 = lockstep (sim time on)
 //   lockstep_timeout_ms = 100, lockstep_poll_ms = 2
 //   latency_report_path = ""     where on_stop writes the latency report as JSON
+//
+// The fault schedule, any number of entries in any order, applied in at_s order (in the file's
+// order for equal times), each from the first step at or after at_s:
+//   [[simulator.fault]]
+//   at_s = 20.0                  simulated seconds after the first step, at least 0
+//   sensor = "sim_mag"           a magnetometer's name, "sim_accel" or "battery"
+//   kind = "silent"              silent: publishes nothing; stuck: repeats its last reading
+//                                (new utime, same values); bias: value = [x, y, z] added to its
+//                                readings (replaces an earlier bias fault's); noise: value = the
+//                                standard deviation instead of the configured one; recover: as
+//                                configured again; drain (battery only): value = volts per
+//                                second from then on (recover: battery_drain_v_per_s again).
+//                                The battery takes silent, stuck, drain and recover.
+// A silent or stuck sensor still draws its noise, so the others' samples stay as they were.
+// In lockstep the simulator waits for the engine power after a step when every sample due
+// was published, but those a silent fault keeps back.
 
 #include "settings_from_config.hpp"
 #include "stepper.hpp"
@@ -115,24 +140,29 @@ public:
 
 private:
     void publish(const StepOutput& step) {
+        for (const auto& fault : step.faults_taking_effect) {
+            log().info("fault at {:.2f} s: {}", fault.at_s, diddy::simulator::describe(fault));
+        }
         if (stepper_.mode() != TimeMode::wall_clock) {
             diddy::sim_clock_t clock;
             clock.utime = step.utime;
             clock.rate = settings_.rate;
             context().publish(diddy::channel::clock, clock);
         }
-        if (step.magnetic_field_ut) {
+        for (std::size_t i = 0; i < step.magnetic_fields_ut.size(); ++i) {
+            const auto& field = step.magnetic_fields_ut[i];
+            if (!field) continue;
             diddy::raw_magnetometer_t raw;
             raw.utime = step.utime;
-            raw.sensor = "sim_mag";
-            std::copy(step.magnetic_field_ut->begin(), step.magnetic_field_ut->end(), raw.field_ut);
+            raw.sensor = settings_.magnetometers[i];
+            std::copy(field->begin(), field->end(), raw.field_ut);
             raw.temperature_c = settings_.temperature_c;
             context().publish(diddy::channel::raw_magnetometer, raw);
         }
         if (step.acceleration_mps2) {
             diddy::raw_accelerometer_t raw;
             raw.utime = step.utime;
-            raw.sensor = "sim_accel";
+            raw.sensor = diddy::simulator::accelerometer_name;
             std::copy(step.acceleration_mps2->begin(), step.acceleration_mps2->end(), raw.accel_mps2);
             context().publish(diddy::channel::raw_accelerometer, raw);
         }
@@ -144,11 +174,11 @@ private:
         truth.velocity = step.pose.velocity_mps;
         truth.angular_velocity_dps = step.pose.angular_velocity_dps;
         context().publish(diddy::channel::ground_truth, truth);
-        if (step.battery_due) {
+        if (step.battery_volts) {
             diddy::battery_t battery;
             battery.utime = step.utime;
             battery.source = "sim";
-            battery.volts = settings_.battery_volts;
+            battery.volts = *step.battery_volts;
             context().publish(diddy::channel::battery, battery);
         }
     }

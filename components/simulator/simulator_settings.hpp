@@ -2,6 +2,7 @@
 // Everything the simulator is configured with, as plain values with the defaults of the
 // thesis (settings_from_config.hpp reads them from the component's config table).
 
+#include "fault_schedule.hpp"
 #include "kinematics.hpp"
 #include "pose.hpp"
 #include "sensor_noise.hpp"
@@ -10,6 +11,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace diddy::simulator {
 
@@ -19,10 +21,13 @@ struct SimulatorSettings {
     int64_t step_ms = 10;                     // one integration step
     double sensor_rate_hz = 100.0;
     Eigen::Vector3d earth_field_ut{0.0, 13.5, -50.0};  // [east, north, up]
-    NoiseParameters magnetometer;             // mag_noise_ut, mag_bias_ut, mag_dropout
+    std::vector<std::string> magnetometers{"sim_mag"};  // their names, DIDDY_RAW_MAG's `sensor`
+    NoiseParameters magnetometer;             // mag_noise_ut, mag_bias_ut, mag_dropout: each magnetometer's
     NoiseParameters accelerometer;            // accel_noise_mps2, accel_bias_mps2, accel_dropout
     uint64_t seed = 1;
     double battery_volts = 12.0;
+    double battery_drain_v_per_s = 0.0;       // from the first step on; negative charges
+    std::vector<Fault> faults;                // [[simulator.fault]], in the file's order
     double temperature_c = 20.0;             // the magnetometer chip's, in DIDDY_RAW_MAG
     int64_t start_utime = 1000000;            // sim time of the first step
     double rate = 1.0;                        // sim seconds per wall second; 0 = lockstep
@@ -32,6 +37,9 @@ struct SimulatorSettings {
 
     int64_t step_us() const { return step_ms * 1000; }
     double step_s() const { return static_cast<double>(step_ms) / 1000.0; }
+    // Seconds of sim time from the first step to step `step_index`: the faults' clock. Exact
+    // for whole milliseconds, so a fault at 20.0 s takes effect at step 2000 of 10 ms.
+    double elapsed_s(int64_t step_index) const { return static_cast<double>(step_index * step_ms) / 1000.0; }
     // A sample every round(1000 / rate / step_ms) steps, at least every step.
     int64_t steps_per_sample() const;
     // The battery once a second of sim time.

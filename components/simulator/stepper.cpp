@@ -97,6 +97,7 @@ void Stepper::publish_current(int64_t wall_utime) {
     // The pathfinder answers a step at once only when it has both sensors' samples of it;
     // with one dropped it answers when the next step's samples arrive, so waiting here
     // would only cost a timeout. The late answer is ignored: the trajectory stays the same.
+    // A sensor a silent fault keeps quiet sends nothing to wait for: the others' samples are all.
     if (mode_ == TimeMode::lockstep && output.has_all_samples()) {
         gate_.await(utime, steady_now_());
     }

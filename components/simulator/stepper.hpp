@@ -3,9 +3,10 @@
 //
 //   wall_clock  sim time off: a step per timer tick, stamped with the wall clock the caller passes.
 //   sim_time    sim time on, rate > 0: a step per timer tick, stamped with sim time.
-//   lockstep    sim time on, rate 0: after a step whose samples were published, wait for the
-//               engine power stamped with their utime, then step at once; a wait that lasts
-//               the timeout steps with the previous power. Steps with no sample do not wait.
+//   lockstep    sim time on, rate 0: after a step whose samples were published (every one due
+//               but those a silent fault keeps back), wait for the engine power stamped with
+//               their utime, then step at once; a wait that lasts the timeout steps with the
+//               previous power. Steps with no sample, or with one dropped, do not wait.
 //
 // Outside lockstep the newest engine power is adopted whenever it arrives. Every step is
 // handed to the publish callback; integration always uses the fixed step, never a clock.

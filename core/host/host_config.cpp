@@ -64,7 +64,10 @@ HostConfig read_host_config(const std::filesystem::path& file) {
     config.sim_time = host.get<bool>("sim_time", false);
     host.contains("load");  // read below as a list: marks them as known keys
     host.contains("component_dirs");
+    host.contains("not_started");
     config.load = string_list(file, *host_table, "load", "build/components/simulator.so");
+    // Checked against the loaded instances once they are installed (load_list.hpp).
+    config.not_started = string_list(file, *host_table, "not_started", "mag_b");
     for (const auto& directory : string_list(file, *host_table, "component_dirs", "build/components")) {
         if (directory.empty()) {
             throw ConfigError("config " + file.string() + ": [host] component_dirs has an empty entry; name a directory, "

@@ -6,6 +6,9 @@
 //     name = "bars"                       # unique on the bus
 //     lcm_url = "udpm://239.255.76.67:7667?ttl=0"
 //     load = ["build/components/magnetometer.so", "mag_b=build/components/magnetometer.so"]
+//     not_started = ["mag_b"]             # installed and RESOLVED, not started: a request starts
+//                                         # it (diddy-ctl start mag_b, a self-adaptation mode);
+//                                         # a name that is no loaded instance stops the host
 //     sim_time = true                     # components take their time from DIDDY_CLOCK
 //     component_dirs = ["build/components", "/opt/robot/components"]   # where libraries may come from
 //
@@ -28,6 +31,7 @@ struct HostConfig {
     std::optional<std::string> name;
     std::optional<std::string> lcm_url;
     std::vector<std::string> load;
+    std::vector<std::string> not_started;  // instances of the load list left RESOLVED
     std::chrono::milliseconds hook_timeout = kDefaultHookTimeout;
     std::optional<std::string> log_level;
     bool sim_time = false;

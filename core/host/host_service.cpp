@@ -1,6 +1,7 @@
 #include "host_service.hpp"
 
 #include "host_config.hpp"
+#include "load_list.hpp"
 #include "refusals_message.hpp"
 
 #include <diddy/channels.hpp>
@@ -100,10 +101,19 @@ void HostService::run_on_control_thread(std::function<void()> work) {
     finished.wait();
 }
 
-Result HostService::install(const std::string& name, const std::filesystem::path& path) {
-    Result result = Result::failure("");
-    run_on_control_thread([&] { result = components_->install(name, path); });
-    return result;
+void HostService::load(const std::vector<LoadSpec>& loads, const std::vector<std::string>& not_started) {
+    std::optional<std::string> refused;
+    run_on_control_thread([&] {
+        try {
+            load_all(*components_, loads, not_started);
+        } catch (const ConfigError& error) {
+            refused = error.what();
+        }
+    });
+    if (refused) {
+        const std::string file = settings_.config_file ? "config " + settings_.config_file->string() + ": " : "";
+        throw ConfigError(file + *refused);
+    }
 }
 
 void HostService::check_config_tables() {

@@ -6,6 +6,7 @@
 #include "bus.hpp"
 #include "component_host.hpp"
 #include "executor.hpp"
+#include "load_spec.hpp"
 #include "sim_clock.hpp"
 #include "wall_clock.hpp"
 
@@ -18,6 +19,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace diddy::host {
 
@@ -57,7 +59,10 @@ public:
 
     // Runs `work` on the control thread and waits for it.
     void run_on_control_thread(std::function<void()> work);
-    Result install(const std::string& name, const std::filesystem::path& path);
+    // The load list at start-up (load_list.hpp): installs every load, then starts them but
+    // those of not_started. Throws ConfigError, naming the config file, before anything starts
+    // when a name of not_started is none of the loaded instances.
+    void load(const std::vector<LoadSpec>& loads, const std::vector<std::string>& not_started);
     // After the loads of the command line and [host] load: from now on, a table of the config
     // file that names no instance is shown as the host's problem (a typo like [pathfnder]).
     void check_config_tables();

@@ -6,7 +6,8 @@ set(e2e_environment
   DIDDY_TEST_COMPONENTS=${TEST_COMPONENT_DIR}
   DIDDY_LCM_TYPE_COUNT=${DIDDY_LCM_TYPE_COUNT}
   DIDDY_LCMTYPES_PYTHON=${DIDDY_LCMTYPES_PYTHON}
-  DIDDY_BUILD_DIR=${CMAKE_BINARY_DIR})
+  DIDDY_BUILD_DIR=${CMAKE_BINARY_DIR}
+  DIDDY_SOURCE_DIR=${CMAKE_SOURCE_DIR})
 set(port 17701)
 function(diddy_e2e_test name)
   cmake_parse_arguments(ARG "NO_MULTICAST_ROUTE;SIMULATION_LOOP" "" "" ${ARGN})
@@ -63,3 +64,4 @@ diddy_e2e_test(whiteboard_reload SIMULATION_LOOP)
 
 # Hostile packets of every kind on every channel, against a live host and diddy-dbwriter.
 diddy_e2e_test(fuzz_bus SIMULATION_LOOP)
+diddy_e2e_test(adaptation_fallback SIMULATION_LOOP)

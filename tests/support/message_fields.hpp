@@ -10,6 +10,8 @@
 // and the member that counts it. Members come in declaration order.
 
 #include "diddy/adaptation_event_t.hpp"
+#include "diddy/adaptation_rule_status_t.hpp"
+#include "diddy/adaptation_status_t.hpp"
 #include "diddy/battery_t.hpp"
 #include "diddy/channel_refusals_t.hpp"
 #include "diddy/command_reply_t.hpp"
@@ -25,6 +27,7 @@
 #include "diddy/host_status_t.hpp"
 #include "diddy/measurement_t.hpp"
 #include "diddy/physical_state_t.hpp"
+#include "diddy/power_limit_t.hpp"
 #include "diddy/raw_accelerometer_t.hpp"
 #include "diddy/raw_magnetometer_t.hpp"
 #include "diddy/sim_clock_t.hpp"
@@ -40,10 +43,12 @@ namespace test::wire {
 // Every type, as a list for Catch's TEMPLATE_TEST_CASE (which then names each test after its
 // type) and as a tuple.
 #define DIDDY_LCM_TYPES                                                                              \
-    diddy::adaptation_event_t, diddy::battery_t, diddy::channel_refusals_t, diddy::command_reply_t, \
-        diddy::command_t, diddy::component_status_t, diddy::dataload_t, diddy::db_commit_t,         \
+    diddy::adaptation_event_t, diddy::adaptation_rule_status_t, diddy::adaptation_status_t,          \
+        diddy::battery_t, diddy::channel_refusals_t, diddy::command_reply_t, diddy::command_t,        \
+        diddy::component_status_t, diddy::dataload_t, diddy::db_commit_t,         \
         diddy::dbwriter_status_t, diddy::engine_power_t, diddy::ground_truth_t, diddy::host_reply_t, \
         diddy::host_request_t, diddy::host_status_t, diddy::measurement_t, diddy::physical_state_t,  \
+        diddy::power_limit_t,                                                                         \
         diddy::raw_accelerometer_t, diddy::raw_magnetometer_t, diddy::sim_clock_t
 
 using AllTypes = std::tuple<DIDDY_LCM_TYPES>;
@@ -56,6 +61,35 @@ void visit_fields(diddy::adaptation_event_t& m, V& v) {
     v.text("action", m.action);
     v.flag("ok", m.ok);
     v.text("message", m.message);
+}
+
+template <class V>
+void visit_fields(diddy::adaptation_rule_status_t& m, V& v) {
+    v.text("rule", m.rule);
+    v.text("state", m.state);
+    v.integer("since_utime", m.since_utime);
+    v.integer("fired", m.fired);
+    v.text("detail", m.detail);
+}
+
+template <class V>
+void visit_fields(diddy::adaptation_status_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.text("instance", m.instance);
+    v.text("host", m.host);
+    v.text("mode", m.mode);
+    v.flag("dry_run", m.dry_run);
+    v.flag("busy", m.busy);
+    v.text("problem", m.problem);
+    v.array("rules", m.n_rules, m.rules);
+    v.array("recent", m.n_recent, m.recent);
+}
+
+template <class V>
+void visit_fields(diddy::power_limit_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.text("source", m.source);
+    v.real("percent", m.percent);
 }
 
 template <class V>

@@ -1,5 +1,6 @@
 #include "bus_probe.hpp"
 #include "component_host.hpp"
+#include "load_list.hpp"
 #include "wall_clock.hpp"
 
 #include <catch2/catch.hpp>
@@ -231,6 +232,39 @@ TEST_CASE_METHOD(HostFixture, "a RESOLVED component stays RESOLVED through a rel
     CHECK(state("echo") == State::Resolved);
     REQUIRE(host->reload("echo").ok);
     CHECK(state("echo") == State::Resolved);
+}
+
+TEST_CASE_METHOD(HostFixture, "the load list starts its instances but those of not_started, which stay RESOLVED") {
+    load_all(*host,
+             {{"", test_component("echo_v1")}, {"echo_b", test_component("echo_v1")},
+              {"echo_c", test_component("echo_v1")}, {"gone", scratch.path() / "absent.so"}},
+             {"echo_b", "echo", "gone"});  // by the component's own name too; a load that failed still counts
+    CHECK(state("echo") == State::Resolved);
+    CHECK(state("echo_b") == State::Resolved);
+    CHECK(state("echo_c") == State::Active);
+    CHECK_FALSE(status("gone"));
+    EchoProbe probe(bus);
+    auto pong = probe.ping();  // only echo_c listens
+    REQUIRE(pong);
+    CHECK(pong->right == 1);
+
+    Result started = host->start("echo_b");  // what diddy-ctl start echo_b asks for
+    INFO(started.message);
+    REQUIRE(started.ok);
+    CHECK(state("echo_b") == State::Active);
+    CHECK(state("echo") == State::Resolved);
+}
+
+TEST_CASE_METHOD(HostFixture, "a not_started name that is no loaded instance is refused before anything starts") {
+    CHECK_THROWS_WITH(load_all(*host, {{"", test_component("echo_v1")}, {"echo_b", test_component("echo_v1")}},
+                               {"echo_b", "mag_b"}),
+                      Catch::Contains("[host] not_started names \"mag_b\", which is not one of the loaded instances "
+                                      "(echo, echo_b); name one of them, or load it under that name: "
+                                      "load = [\"mag_b=PATH\"]"));
+    CHECK(state("echo") == State::Resolved);
+    CHECK(state("echo_b") == State::Resolved);
+    CHECK_THROWS_WITH(check_not_started({"echo"}, {}), Catch::Contains("loaded instances (none)"));
+    CHECK_NOTHROW(check_not_started({}, {}));
 }
 
 TEST_CASE_METHOD(HostFixture, "uninstall stops the component then unloads and forgets it") {

@@ -44,6 +44,35 @@ TEST_CASE("the host config file gives the [host] table and one table per instanc
     CHECK(diddy::host::read_component_config(file, "a").table().empty());
 }
 
+TEST_CASE("[host] not_started lists the instances the host installs but does not start") {
+    diddy::test::ScratchDirectory scratch;
+    const auto file = scratch.path() / "robot.toml";
+    std::ofstream(file) << "[host]\nload = ['mag_b=m.so', 'm.so']\nnot_started = ['mag_b']\n";
+    CHECK(diddy::host::read_host_config(file).not_started == std::vector<std::string>{"mag_b"});
+    std::ofstream(file) << "[host]\nload = ['m.so']\n";
+    CHECK(diddy::host::read_host_config(file).not_started.empty());
+    std::ofstream(file) << "[host]\nnot_started = 'mag_b'\n";
+    CHECK_THROWS_WITH(diddy::host::read_host_config(file),
+                      Catch::Contains("[host] not_started must be a list, e.g. not_started = [\"mag_b\"]"));
+    std::ofstream(file) << "[host]\nnot_started = [1]\n";
+    CHECK_THROWS_WITH(diddy::host::read_host_config(file),
+                      Catch::Contains("every entry of [host] not_started must be a string"));
+    std::ofstream(file) << "[host]\nnot_startd = ['mag_b']\n";
+    CHECK_THROWS_WITH(diddy::host::read_host_config(file), Catch::Contains("(did you mean not_started?)"));
+}
+
+TEST_CASE("Config reads lists of strings and names the key and the entry that is not one") {
+    Config config("simulator", toml::parse("names = ['a', 'b c']\nnone = []\nmixed = ['a', 2]\nword = 'a'"));
+    CHECK(config.get_strings("names", {}) == std::vector<std::string>{"a", "b c"});
+    CHECK(config.get_strings("none", {"x"}).empty());
+    CHECK(config.get_strings("missing", {"x"}) == std::vector<std::string>{"x"});
+    CHECK_THROWS_WITH(config.get_strings("mixed", {}),
+                      Catch::Contains("[simulator] mixed: expected a list of strings, e.g. mixed = [\"name\"], found "
+                                      "integer as entry 2"));
+    CHECK_THROWS_WITH(config.get_strings("word", {}), Catch::Contains("[simulator] word: expected a list of strings"));
+    CHECK(config.unknown_keys().empty());
+}
+
 TEST_CASE("a broken config file is an error naming the file and the line") {
     diddy::test::ScratchDirectory scratch;
     const auto file = scratch.path() / "broken.toml";

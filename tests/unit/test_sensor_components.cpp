@@ -17,6 +17,7 @@
 #include <condition_variable>
 #include <deque>
 #include <mutex>
+#include <thread>
 
 using namespace diddy::host;
 using diddy::runtime::Bus;
@@ -28,6 +29,11 @@ namespace {
 std::filesystem::path component(const std::string& name) {
     return std::filesystem::path(COMPONENT_DIR) / (name + ".so");
 }
+
+// The hosts of these tests run on the wall clock, so their sensors stamp samples with it: a
+// sample is `offset` microseconds after the test began. Taken when the test begins, not when the
+// program did: a sample stamped further back than max_behind_ms (10 s) would be refused.
+int64_t test_began_utime = 0;
 
 // A host with components from build/components, and the messages they publish on one channel.
 template <class Message>
@@ -42,6 +48,7 @@ struct LoopFixture {
     std::deque<Message> received;
 
     explicit LoopFixture(const char* output_channel) {
+        test_began_utime = diddy::runtime::wall_utime();
         ComponentHostSettings settings;
         settings.private_directory = scratch.path();
         settings.directories = ComponentDirectories({COMPONENT_DIR});
@@ -79,13 +86,9 @@ double load(const diddy::measurement_t& measurement, const std::string& descript
     return 0.0;
 }
 
-// The hosts of these tests run on the wall clock, so their sensors stamp samples with it:
-// a sample is `offset` microseconds after the test began.
-const int64_t kNow = diddy::runtime::wall_utime();
-
 diddy::raw_magnetometer_t field(int64_t offset, double x, double y) {
     diddy::raw_magnetometer_t raw{};
-    raw.utime = kNow + offset;
+    raw.utime = test_began_utime + offset;
     raw.sensor = "test";
     raw.field_ut[0] = x;
     raw.field_ut[1] = y;
@@ -101,7 +104,7 @@ TEST_CASE("the magnetometer gives the compass bearing with its offsets and numbe
     REQUIRE(loop.host->install("", component("magnetometer")).ok);
     // Body frame x forward, y left: the field pointing left means north is to the left: facing east.
     auto east = loop.answer_to(channel::raw_magnetometer, field(100, 1.0, 13.5 - 2.0));
-    CHECK(east.utime == kNow + 100);
+    CHECK(east.utime == test_began_utime + 100);
     CHECK(east.sensor == "magnetometer");
     CHECK(east.seq == 1);
     REQUIRE(east.n_loads == 1);
@@ -131,7 +134,7 @@ TEST_CASE("a raw sample stamped far ahead of the clock is refused and counted, a
     loop.bus.publish(channel::raw_magnetometer, forged);
     loop.bus.publish(channel::raw_magnetometer, field(-60'000'000, 1.0, 13.5));  // a minute behind: not of this run
     auto real = loop.answer_to(channel::raw_magnetometer, field(0, 1.0, 13.5));
-    CHECK(real.utime == kNow);
+    CHECK(real.utime == test_began_utime);
     CHECK(real.seq == 1);  // the refused ones were never numbered
     const auto refused = loop.host->status().front().refused;
     REQUIRE(refused.size() == 1);
@@ -154,12 +157,62 @@ TEST_CASE("two instances of one sensor component number in sessions of their own
     CHECK(other.seq == 1);
 }
 
+TEST_CASE("a sensor component with input_sensor takes only that sensor's samples: the others are another's") {
+    LoopFixture<diddy::measurement_t> loop(channel::measurement);
+    loop.config_text = "input_sensor = 'sim_mag'";  // read at install: each instance its own
+    REQUIRE(loop.host->install("mag_a", component("magnetometer")).ok);
+    loop.config_text = "input_sensor = 'mag_b'";
+    REQUIRE(loop.host->install("mag_b", component("magnetometer")).ok);
+
+    auto raw = field(100, 1.0, 13.5);
+    raw.sensor = "mag_b";
+    CHECK(loop.answer_to(channel::raw_magnetometer, raw).sensor == "mag_b");
+    raw.sensor = "sim_mag";
+    const auto first = loop.answer_to(channel::raw_magnetometer, raw);
+    CHECK(first.sensor == "mag_a");
+    CHECK(first.seq == 1);
+    // A third sensor's samples are nobody's here: not measured, not refused, even one stamped a
+    // minute ahead (which an instance taking every sensor refuses and counts).
+    raw.sensor = "xloborg_mag3110";
+    loop.bus.publish(channel::raw_magnetometer, field(60'000'000, 1.0, 13.5));
+    raw.utime = test_began_utime + 60'000'000;
+    loop.bus.publish(channel::raw_magnetometer, raw);
+    raw.sensor = "sim_mag";
+    raw.utime = test_began_utime + 200;
+    const auto second = loop.answer_to(channel::raw_magnetometer, raw);
+    CHECK(second.sensor == "mag_a");
+    CHECK(second.seq == 2);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    {
+        std::lock_guard lock(loop.mutex);
+        CHECK(loop.received.empty());  // mag_b did not answer sim_mag's sample, nor anyone the others
+    }
+    for (const auto& status : loop.host->status()) {
+        INFO(status.name);
+        CHECK(status.refused.empty());
+    }
+
+    diddy::raw_accelerometer_t other{};
+    other.utime = test_began_utime + 300;
+    other.sensor = "front_accel";
+    other.accel_mps2[0] = 0.5;
+    loop.config_text = "input_sensor = 'sim_accel'";
+    REQUIRE(loop.host->install("", component("accelerometer")).ok);
+    loop.bus.publish(channel::raw_accelerometer, other);
+    other.sensor = "sim_accel";
+    other.accel_mps2[0] = 0.25;
+    const auto acceleration = loop.answer_to(channel::raw_accelerometer, other);
+    CHECK(acceleration.sensor == "accelerometer");
+    CHECK(acceleration.seq == 1);  // the first it took: front_accel's was not its own
+    CHECK(load(acceleration, "x") == 0.25);
+}
+
 TEST_CASE("the accelerometer gives x y z and breaking with its offsets") {
     LoopFixture<diddy::measurement_t> loop(channel::measurement);
     loop.config_text = "offset_mps2 = [0.001, 0.0, 0.1]\nsensor = 'front_accel'";
     REQUIRE(loop.host->install("", component("accelerometer")).ok);
     diddy::raw_accelerometer_t braking{};
-    braking.utime = kNow + 7;
+    braking.utime = test_began_utime + 7;
     braking.accel_mps2[0] = -0.039;
     braking.accel_mps2[2] = 9.9;
     auto measurement = loop.answer_to(channel::raw_accelerometer, braking);

@@ -1,4 +1,4 @@
-# The simulator's logic, tested without a bus: kinematics, sensor models, noise, the stepper.
+# The simulator's logic, tested without a bus: kinematics, sensor models, noise, faults, the stepper.
 include(Catch)
 add_executable(simulator_tests
   main.cpp
@@ -10,7 +10,11 @@ add_executable(simulator_tests
   test_latency_recorder.cpp
   test_saved_state.cpp
   test_settings.cpp
-  # The config reader is compiled into the component; the tests build it too.
-  ${PROJECT_SOURCE_DIR}/components/simulator/settings_from_config.cpp)
+  test_fault_schedule.cpp
+  test_faults_from_config.cpp
+  test_simulated_faults.cpp
+  # The config readers are compiled into the component; the tests build them too.
+  ${PROJECT_SOURCE_DIR}/components/simulator/settings_from_config.cpp
+  ${PROJECT_SOURCE_DIR}/components/simulator/faults_from_config.cpp)
 target_link_libraries(simulator_tests PRIVATE simulator_logic diddy::sdk nlohmann_json::nlohmann_json Catch2::Catch2)
 catch_discover_tests(simulator_tests TEST_PREFIX "simulator: ")

@@ -20,6 +20,23 @@ TEST_CASE("the saved state round-trips through JSON bit for bit") {
     CHECK(back.robot.step_index == 123456);
     CHECK(back.robot.random_state == "1 2 3");
     CHECK(back.sim_utime == 2234560000);
+    CHECK(back.robot.last_readings.empty());
+    CHECK_FALSE(back.robot.last_battery_volts);
+}
+
+TEST_CASE("the saved state carries each sensor's last reading, which a stuck sensor repeats") {
+    SavedState state;
+    state.robot.last_readings = {{"sim_mag", {1.0 / 3.0, 13.5, -50.0}}, {"sim_accel", {0.01, -0.0, 9.80665}}};
+    state.robot.last_battery_volts = 11.5 / 7.0;
+    const SavedState back = saved_state_from_json(to_json(state));
+    CHECK(back.robot.last_readings == state.robot.last_readings);
+    CHECK(back.robot.last_battery_volts == state.robot.last_battery_volts);
+    // The state of a simulator from before the fault schedule: nothing was stuck.
+    const SavedState old = saved_state_from_json(R"({"x": 1, "y": 1, "bearing_deg": 90, "velocity": 0,
+        "angular_velocity_dps": 0, "acceleration_mps2": 0, "left": 0, "right": 0, "step_index": 5,
+        "sim_utime": 1050000, "random_state": ""})");
+    CHECK(old.robot.step_index == 5);
+    CHECK(old.robot.last_readings.empty());
 }
 
 TEST_CASE("a saved state that does not fit is refused with the reason") {

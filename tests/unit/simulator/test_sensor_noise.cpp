@@ -1,5 +1,6 @@
 #include "sensor_noise.hpp"
 #include "simulated_robot.hpp"
+#include "simulator_test_helpers.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -8,6 +9,7 @@
 #include <vector>
 
 using namespace diddy::simulator;
+using diddy::simulator::test::noisy_settings;
 
 namespace {
 
@@ -21,14 +23,6 @@ std::vector<std::optional<Eigen::Vector3d>> readings(const NoiseParameters& para
         out.push_back(noise.corrupt(truth, random));
     }
     return out;
-}
-
-SimulatorSettings noisy_settings() {
-    SimulatorSettings settings;
-    settings.magnetometer = {0.5, Eigen::Vector3d(1.0, 0.0, -1.0), 0.0};
-    settings.accelerometer = {0.02, Eigen::Vector3d(0.0, 0.01, 0.0), 0.0};
-    settings.seed = 7;
-    return settings;
 }
 
 std::vector<StepOutput> drive(SimulatedRobot& robot, int steps) {
@@ -108,10 +102,10 @@ TEST_CASE("two simulated robots with the same seed publish identical noisy sampl
     const auto a = drive(first, 300);
     const auto b = drive(second, 300);
     for (std::size_t i = 0; i < a.size(); ++i) {
-        REQUIRE(a[i].magnetic_field_ut == b[i].magnetic_field_ut);
+        REQUIRE(a[i].magnetic_fields_ut == b[i].magnetic_fields_ut);
         REQUIRE(a[i].acceleration_mps2 == b[i].acceleration_mps2);
     }
-    CHECK(*a[5].magnetic_field_ut != *a[6].magnetic_field_ut);  // the noise is really there
+    CHECK(*a[5].magnetic_fields_ut[0] != *a[6].magnetic_fields_ut[0]);  // the noise is really there
 }
 
 TEST_CASE("a robot restored from a saved state carries on with the same noise") {
@@ -123,7 +117,7 @@ TEST_CASE("a robot restored from a saved state carries on with the same noise") 
     const auto carried_on = drive(restored, 50);
     for (std::size_t i = 0; i < expected.size(); ++i) {
         REQUIRE(expected[i].pose.x_m == carried_on[i].pose.x_m);
-        REQUIRE(expected[i].magnetic_field_ut == carried_on[i].magnetic_field_ut);
+        REQUIRE(expected[i].magnetic_fields_ut == carried_on[i].magnetic_fields_ut);
         REQUIRE(expected[i].acceleration_mps2 == carried_on[i].acceleration_mps2);
     }
 }

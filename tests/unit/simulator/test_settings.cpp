@@ -31,6 +31,9 @@ TEST_CASE("the simulator settings default to the thesis's robot") {
     CHECK(settings.accelerometer.dropout == 0.0);
     CHECK(settings.seed == 1);
     CHECK(settings.battery_volts == 12.0);
+    CHECK(settings.battery_drain_v_per_s == 0.0);
+    CHECK(settings.magnetometers == std::vector<std::string>{"sim_mag"});
+    CHECK(settings.faults.empty());
     CHECK(settings.start_utime == 1000000);
     CHECK(settings.rate == 1.0);
     CHECK(settings.lockstep_timeout_ms == 100);
@@ -50,7 +53,11 @@ TEST_CASE("the simulator settings read every key") {
         seed = 77
         temperature_c = 25
         latency_report_path = "/tmp/latency.json"
+        magnetometers = ["front", "mag b"]
+        battery_drain_v_per_s = -0.5
     )"));
+    CHECK(settings.magnetometers == std::vector<std::string>{"front", "mag b"});
+    CHECK(settings.battery_drain_v_per_s == -0.5);
     CHECK(settings.start.x_m == 2.0);
     CHECK(settings.start.bearing_deg == 45.5);
     CHECK(settings.step_ms == 5);
@@ -120,7 +127,38 @@ TEST_CASE("every key the simulator reads is known, and only those") {
         lockstep_timeout_ms = 100
         lockstep_poll_ms = 2
         latency_report_path = ""
+        magnetometers = ["sim_mag"]
+        battery_drain_v_per_s = 0.0
+        [[fault]]
+        at_s = 1.0
+        sensor = "sim_mag"
+        kind = "recover"
     )");
     settings_from_config(every_key);
     CHECK(every_key.unknown_keys().empty());
+}
+
+TEST_CASE("magnetometer names are non-empty, unique, printable, at most 64 characters and not another sensor's") {
+    CHECK(settings_from_config(config("magnetometers = []")).magnetometers.empty());
+    CHECK(settings_from_config(config("magnetometers = ['" + std::string(64, 'm') + "']")).magnetometers.size() == 1);
+    CHECK_THROWS_WITH(settings_from_config(config("magnetometers = ['a', '']")),
+                      Catch::Contains("config [simulator] magnetometers: entry 2 (\"\") is empty: give each "
+                                      "magnetometer a name of its own, 1 to 64 printable characters"));
+    CHECK_THROWS_WITH(settings_from_config(config("magnetometers = ['sim_mag', 'mag_b', 'sim_mag']")),
+                      Catch::Contains("entry 3 (\"sim_mag\") names a magnetometer already listed"));
+    CHECK_THROWS_WITH(settings_from_config(config("magnetometers = ['" + std::string(65, 'm') + "']")),
+                      Catch::Contains("has 65 characters"));
+    CHECK_THROWS_WITH(settings_from_config(config("magnetometers = [\"mag\\tb\"]")),
+                      Catch::Contains("entry 1 (\"mag?b\") has a character that is not printable"));
+    CHECK_THROWS_WITH(settings_from_config(config("magnetometers = ['battery']")),
+                      Catch::Contains("is what the fault schedule calls the battery"));
+    CHECK_THROWS_WITH(settings_from_config(config("magnetometers = ['sim_accel']")),
+                      Catch::Contains("is what the fault schedule calls the accelerometer"));
+    CHECK_THROWS_WITH(settings_from_config(config("magnetometers = 'sim_mag'")),
+                      Catch::Contains("[simulator] magnetometers: expected a list of strings, e.g. magnetometers = "
+                                      "[\"name\"], found string"));
+    CHECK_THROWS_WITH(settings_from_config(config("magnetometers = ['a', 2]")),
+                      Catch::Contains("found integer as entry 2"));
+    CHECK_THROWS_WITH(settings_from_config(config("battery_drain_v_per_s = inf")),
+                      Catch::Contains("battery_drain_v_per_s = inf: must be a finite number"));
 }

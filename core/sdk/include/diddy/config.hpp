@@ -138,6 +138,34 @@ public:
         return values;
     }
 
+    // A list of strings, e.g. `magnetometers = ["sim_mag", "mag_b"]`, or fallback when the key is absent.
+    std::vector<std::string> get_strings(const std::string& key, std::vector<std::string> fallback) const {
+        asked_.insert(key);
+        const toml::node* node = table_.get(key);
+        if (node == nullptr) {
+            return fallback;
+        }
+        const toml::array* list = node->as_array();
+        const std::string expected = ": expected a list of strings, e.g. " + key + " = [\"name\"]";
+        if (list == nullptr) {
+            std::ostringstream found;
+            found << node->type();
+            throw ConfigError(where(key) + expected + ", found " + found.str() + fix());
+        }
+        std::vector<std::string> values;
+        for (std::size_t i = 0; i < list->size(); ++i) {
+            auto value = list->get(i)->value_exact<std::string>();
+            if (!value) {
+                std::ostringstream found;
+                found << list->get(i)->type();
+                throw ConfigError(where(key) + expected + ", found " + found.str() + " as entry " +
+                                  std::to_string(i + 1) + fix());
+            }
+            values.push_back(*value);
+        }
+        return values;
+    }
+
     // Keys of the table that no getter has asked for: most likely typos.
     std::vector<std::string> unknown_keys() const {
         std::vector<std::string> unknown;

@@ -3,8 +3,9 @@
 // with what every one shares: it numbers the measurements of its sensor (+1 each,
 // so gaps reveal loss downstream) within a session of its own (new at its first start, kept
 // across a reload, so the numbering never restarts and another run's never mixes with it),
-// refuses raw samples stamped implausibly far ahead of its clock, and counts and logs the
-// readings it rejects without flooding the log.
+// takes only the raw samples of its own sensor when several share a channel, refuses raw
+// samples stamped implausibly far ahead of its clock, and counts and logs the readings it
+// rejects without flooding the log.
 
 #include <diddy/channels.hpp>
 #include <diddy/clock.hpp>
@@ -25,11 +26,13 @@ namespace diddy {
 class SensorComponent : public diddy::Component {
 public:
     // The sensor's name in its measurements: config `sensor`, else the instance name.
+    // input_sensor: the raw samples it takes, by their `sensor` field; "" takes every one.
     // max_ahead_ms, max_behind_ms: a raw sample stamped further ahead of the host's clock, or
     // further behind it, is refused.
     explicit SensorComponent(diddy::Context& context)
         : Component(context),
           sensor_(config().get<std::string>("sensor", context.name())),
+          input_sensor_(config().get<std::string>("input_sensor", "")),
           max_ahead_us_(config().get<int64_t>("max_ahead_ms", 1000, diddy::duration_ms()) * 1000),
           max_behind_us_(config().get<int64_t>("max_behind_ms", 10000, diddy::duration_ms()) * 1000),
           session_(diddy::random_id()) {}
@@ -52,6 +55,12 @@ public:
     }
 
 protected:
+    // True when a raw sample from the sensor of this name is this component's to take. The
+    // others belong to another instance on the same channel: ignored, neither counted nor logged.
+    bool from_input_sensor(const std::string& raw_sensor) const {
+        return input_sensor_.empty() || raw_sensor == input_sensor_;
+    }
+
     // False (and counted, with the reason) when a raw sample's utime lies more than
     // max_ahead_ms ahead of the host's clock (it cannot have been measured yet, and a
     // measurement stamped in the future would make the pathfinder refuse every real one) or
@@ -104,6 +113,7 @@ protected:
 
 private:
     const std::string sensor_;
+    const std::string input_sensor_;  // "" = every sensor's samples
     const int64_t max_ahead_us_;
     const int64_t max_behind_us_;
     int64_t session_;

@@ -1,0 +1,229 @@
+// adaptation: rules and modes that start, stop and swap components while the robot runs
+// (thesis 3.4: the adaptation concern in a module of its own). The logic is adaptation_logic
+// (adaptation_engine.hpp); this file is the bus: it subscribes to the channels the rules
+// watch, to DIDDY_HOST_STATUS and DIDDY_HOST_REPLY, sends host requests on
+// DIDDY_HOST_REQUEST as diddy-ctl does, publishes every decision on DIDDY_ADAPTATION and its
+// own state on DIDDY_ADAPTATION_STATUS (at 1 Hz and on every decision). docs/adaptation.md
+// describes the language; rules_from_config.hpp every key:
+//
+//   initial_mode = ""            the mode to switch to at start ("" = none)
+//   dry_run = false              decide and report, send nothing
+//   check_period_ms = 10         how often holds and silences are judged, on the host's clock
+//   request_timeout_ms = 2000    a host request without a reply by then has failed
+//   host_wait_ms = 5000          a host the rules name that has not reported by then is a problem
+//   [NAME.modes]  [[NAME.rule]]
+
+#include "adaptation_engine.hpp"
+#include "channel_catalog.hpp"
+#include "rules_from_config.hpp"
+
+#include <diddy/adaptation_event_t.hpp>
+#include <diddy/adaptation_status_t.hpp>
+#include <diddy/channels.hpp>
+#include <diddy/command_t.hpp>
+#include <diddy/host_reply_t.hpp>
+#include <diddy/host_request_t.hpp>
+#include <diddy/host_status_t.hpp>
+#include <diddy/power_limit_t.hpp>
+#include <diddy/random_id.hpp>
+#include <diddy/register_component.hpp>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <set>
+
+namespace {
+
+using namespace diddy::adaptation;
+
+int64_t wall_us() {
+    return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+
+diddy::adaptation_event_t to_message(const Event& event) {
+    diddy::adaptation_event_t message;
+    message.utime = event.utime;
+    message.rule = event.rule;
+    message.observed = event.observed;
+    message.action = event.action;
+    message.ok = event.ok;
+    message.message = event.message;
+    return message;
+}
+
+// A message's own utime stands for when it was heard, so that in lockstep a silence ends at
+// the same step every run; one far from the clock (a forged or another run's) does not.
+int64_t heard_utime(int64_t message_utime, int64_t now_utime) {
+    constexpr int64_t kBehind = 10'000'000, kAhead = 1'000'000;
+    if (now_utime <= 0) return message_utime;
+    if (message_utime < now_utime - kBehind || message_utime > now_utime + kAhead) return now_utime;
+    return message_utime;
+}
+
+class Adaptation final : public diddy::Component {
+public:
+    explicit Adaptation(diddy::Context& context)
+        : Component(context), settings_(settings_from_config(config(), context.name())) {}
+
+    diddy::Result on_start() override {
+        const int64_t now = context().clock().now_utime();
+        started_wall_us_ = wall_us();
+        engine_.emplace(settings_, context().name(), now, outputs());
+        for (const auto& channel : watched_channels()) {
+            context().subscribe_raw(channel, [this](const diddy::RawMessage& raw) { on_message(raw); });
+        }
+        context().subscribe<diddy::host_status_t>(diddy::channel::host_status,
+                                                  [this](const diddy::host_status_t& status) { on_host_status(status); });
+        context().subscribe<diddy::host_reply_t>(diddy::channel::host_reply, [this](const diddy::host_reply_t& reply) {
+            engine_->on_reply(reply.request_id, reply.host, reply.ok, reply.message, wall_us());
+        });
+        context().every(std::chrono::microseconds(settings_.check_period_us),
+                        [this] { engine_->tick(context().clock().now_utime(), wall_us()); });
+        // Replies and timeouts are real time, also when simulated time stands still.
+        context().every_wall_clock(std::chrono::milliseconds(20), [this] { engine_->poll(wall_us()); });
+        context().every_wall_clock(std::chrono::seconds(1), [this] { publish_status(); });
+        ask_hosts();
+        engine_->start(wall_us());
+        return diddy::Result::success(std::to_string(settings_.rules.size()) + " rules, " +
+                                      std::to_string(settings_.modes.size()) + " modes" +
+                                      (settings_.dry_run ? ", dry run: nothing is sent" : ""));
+    }
+
+    diddy::Result on_stop() override {
+        engine_.reset();
+        return diddy::Result::success();
+    }
+
+private:
+    std::set<std::string> watched_channels() const {
+        std::set<std::string> channels;
+        std::function<void(const Condition&)> collect = [&](const Condition& condition) {
+            if (condition.kind == Condition::Kind::field) channels.insert(condition.field.channel);
+            if (condition.kind == Condition::Kind::silence) channels.insert(condition.silence.channel);
+            for (const auto& child : condition.children) collect(child);
+        };
+        for (const auto& rule : settings_.rules) {
+            collect(rule.when);
+            if (rule.clear_when) collect(*rule.clear_when);
+        }
+        return channels;
+    }
+
+    Outputs outputs() {
+        Outputs out;
+        out.request = [this](const std::string& host, const std::string& verb, const std::string& component,
+                             const std::string& path) { return send_request(host, verb, component, path); };
+        out.limit_power = [this](double percent, const std::string& source) {
+            diddy::power_limit_t limit;
+            limit.utime = context().clock().now_utime();
+            limit.source = source;
+            limit.percent = percent;
+            context().publish(diddy::channel::power_limit, limit);
+        };
+        out.cancel_route = [this] {
+            diddy::command_t command{};
+            command.utime = context().clock().now_utime();
+            command.action = diddy::command_t::CANCEL;
+            command.request_id = diddy::random_id();
+            context().publish(diddy::channel::command, command);
+        };
+        out.event = [this](const Event& event) { on_event(event); };
+        return out;
+    }
+
+    int64_t send_request(const std::string& host, const std::string& verb, const std::string& component,
+                         const std::string& path) {
+        diddy::host_request_t request;
+        request.utime = context().clock().now_utime();
+        request.request_id = diddy::random_id();
+        request.host = host;
+        request.verb = verb;
+        request.component = component;
+        request.path = path;
+        context().publish(diddy::channel::host_request, request);
+        return request.request_id;
+    }
+
+    // Every host answers a list request with its status, so the rules know the instances at once.
+    void ask_hosts() { send_request("", "list", "", ""); }
+
+    void on_message(const diddy::RawMessage& raw) {
+        std::string why;
+        const auto observation = observe(raw.channel, raw.data, raw.size, &why);
+        if (!observation) {
+            context().report_malformed(raw.channel, raw.size, why);
+            return;
+        }
+        const int64_t now = context().clock().now_utime();
+        engine_->observe(raw.channel, *observation, heard_utime(observation->utime, now), now, wall_us());
+    }
+
+    void on_host_status(const diddy::host_status_t& status) {
+        std::map<std::string, InstanceState> instances;
+        bool lists_me = false;
+        for (const auto& component : status.components) {
+            instances[component.name] = {component.state, 0, component.error};
+            lists_me = lists_me || component.name == context().name();
+        }
+        const bool own = status.pid == static_cast<int32_t>(::getpid()) && lists_me;
+        engine_->host_status(status.host, own, instances, context().clock().now_utime(), wall_us());
+        show_problem();
+    }
+
+    void on_event(const Event& event) {
+        context().publish(diddy::channel::adaptation, to_message(event));
+        if (event.ok) {
+            log().info("{}: {} -> {}: {}", event.rule, event.observed, event.action, event.message);
+        } else {
+            log().warn("{}: {} -> {} FAILED: {}", event.rule, event.observed, event.action, event.message);
+        }
+        publish_status();
+    }
+
+    void show_problem() {
+        const std::string problem = engine_->missing((wall_us() - started_wall_us_) / 1000);
+        if (problem != problem_) {
+            problem_ = problem;
+            context().report_problem(problem);
+            if (!problem.empty()) log().warn("{}", problem);
+        }
+    }
+
+    void publish_status() {
+        if (!engine_) return;
+        show_problem();
+        const int64_t now = context().clock().now_utime();
+        diddy::adaptation_status_t status;
+        status.utime = now;
+        status.instance = context().name();
+        status.host = engine_->world().own_host();
+        status.mode = engine_->mode();
+        status.dry_run = settings_.dry_run;
+        status.busy = engine_->busy();
+        status.problem = problem_;
+        for (const auto& rule : engine_->rule_statuses(now)) {
+            diddy::adaptation_rule_status_t entry;
+            entry.rule = rule.rule;
+            entry.state = rule.state;
+            entry.since_utime = rule.since_utime;
+            entry.fired = rule.fired;
+            entry.detail = rule.detail;
+            status.rules.push_back(entry);
+        }
+        status.n_rules = static_cast<int32_t>(status.rules.size());
+        for (const auto& event : engine_->recent()) status.recent.push_back(to_message(event));
+        status.n_recent = static_cast<int32_t>(status.recent.size());
+        context().publish(diddy::channel::adaptation_status, status);
+    }
+
+    const AdaptationSettings settings_;
+    std::optional<AdaptationEngine> engine_;
+    int64_t started_wall_us_ = 0;
+    std::string problem_;
+};
+
+}  // namespace
+
+DIDDY_REGISTER_COMPONENT(Adaptation, "adaptation", "1.0.0")

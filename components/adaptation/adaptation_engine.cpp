@@ -1,0 +1,169 @@
+#include "adaptation_engine.hpp"
+
+#include "mode_plan.hpp"
+
+#include <fmt/format.h>
+
+#include <set>
+#include <utility>
+
+namespace diddy::adaptation {
+
+AdaptationEngine::AdaptationEngine(AdaptationSettings settings, std::string self, int64_t started_utime,
+                                   Outputs outputs)
+    : settings_(std::move(settings)),
+      self_(std::move(self)),
+      world_(started_utime),
+      outputs_(std::move(outputs)),
+      runner_(settings_, world_, Outputs{outputs_.request, outputs_.limit_power, outputs_.cancel_route,
+                                         [this](const Event& event) { record(event); }}) {}
+
+void AdaptationEngine::record(const Event& event) {
+    recent_.push_back(event);
+    while (recent_.size() > kRecentEvents) recent_.pop_front();
+    if (outputs_.event) outputs_.event(event);
+}
+
+void AdaptationEngine::start(int64_t now_wall_us) {
+    if (settings_.initial_mode.empty()) return;
+    Action action;
+    action.kind = Action::Kind::mode;
+    action.mode = settings_.initial_mode;
+    action.text = "mode " + settings_.initial_mode;
+    runner_.enqueue({"initial_mode", "the adaptation started", 0, {action}, {}}, now_wall_us);
+}
+
+void AdaptationEngine::observe(const std::string& channel, const Observation& observation, int64_t heard_utime,
+                               int64_t now_utime, int64_t now_wall_us) {
+    world_.observe(channel, observation, heard_utime);
+    evaluate(now_utime, now_wall_us);
+}
+
+void AdaptationEngine::host_status(const std::string& host, bool own,
+                                   const std::map<std::string, InstanceState>& instances, int64_t now_utime,
+                                   int64_t now_wall_us) {
+    if (own && world_.own_host().empty()) world_.set_own_host(host);
+    world_.host_status(host, instances, now_utime);
+    evaluate(now_utime, now_wall_us);
+    runner_.poll(now_wall_us);  // a job may have waited for the own host
+}
+
+void AdaptationEngine::on_reply(int64_t request_id, const std::string& host, bool ok, const std::string& message,
+                                int64_t now_wall_us) {
+    runner_.on_reply(request_id, host, ok, message, now_wall_us);
+}
+
+void AdaptationEngine::tick(int64_t now_utime, int64_t now_wall_us) {
+    evaluate(now_utime, now_wall_us);
+    runner_.poll(now_wall_us);
+}
+
+void AdaptationEngine::evaluate(int64_t now_utime, int64_t now_wall_us) {
+    for (std::size_t index = 0; index < settings_.rules.size(); ++index) {
+        const Rule& rule = settings_.rules[index];
+        std::vector<Binding> bindings;
+        if (rule.when.has_wildcard()) {
+            for (const auto& binding : world_.matches(rule.when)) {
+                const bool itself = binding.instance.instance == self_ && binding.instance.host == world_.own_host();
+                if (!itself) bindings.push_back(binding);
+            }
+        } else {
+            bindings.push_back({});
+        }
+        for (const auto& binding : bindings) {
+            const std::string key = binding.empty() ? "" : binding.instance.text();
+            auto tracker = trackers_.try_emplace({index, key}, rule).first;
+            const auto holds = world_.holds_since(rule.when, binding, now_utime);
+            const auto clears = rule.clear_when ? world_.holds_since(*rule.clear_when, binding, now_utime) : std::nullopt;
+            const Transition transition = tracker->second.update(holds, clears, now_utime);
+            const std::string name = key.empty() ? rule.name : rule.name + " {" + key + "}";
+            switch (transition.kind) {
+                case Transition::Kind::none: break;
+                case Transition::Kind::fire:
+                    runner_.enqueue({name, world_.explain(rule.when, binding, now_utime), transition.utime, rule.actions,
+                                     binding},
+                                    now_wall_us);
+                    break;
+                case Transition::Kind::clear:
+                    if (!rule.clear_actions.empty()) {
+                        const Condition& cleared = rule.clear_when ? *rule.clear_when : rule.when;
+                        runner_.enqueue({name, "cleared: " + world_.explain(cleared, binding, now_utime),
+                                         transition.utime, rule.clear_actions, binding},
+                                        now_wall_us);
+                    }
+                    break;
+                case Transition::Kind::limit_reached:
+                    record({transition.utime, name, world_.explain(rule.when, binding, now_utime), "none", false,
+                            fmt::format("limit reached: fired {} times within {:g} s (max_fires, per_s); left as it "
+                                        "is until the window has passed",
+                                        rule.max_fires, static_cast<double>(rule.window_us) / 1e6)});
+                    break;
+            }
+        }
+    }
+}
+
+std::vector<RuleStatus> AdaptationEngine::rule_statuses(int64_t now_utime) const {
+    std::vector<RuleStatus> statuses;
+    for (std::size_t index = 0; index < settings_.rules.size(); ++index) {
+        const Rule& rule = settings_.rules[index];
+        bool any = false;
+        for (const auto& [key, tracker] : trackers_) {
+            if (key.first != index) continue;
+            any = true;
+            Binding binding;
+            if (!key.second.empty()) {
+                const auto at = key.second.rfind('@');
+                binding.instance = {key.second.substr(0, at), key.second.substr(at + 1)};
+            }
+            statuses.push_back({key.second.empty() ? rule.name : rule.name + " {" + key.second + "}",
+                                rule_state_name(tracker.state()), tracker.state_since(), tracker.fired(),
+                                world_.explain(rule.when, binding, now_utime)});
+        }
+        if (!any) {
+            statuses.push_back({rule.name, "armed", 0, 0,
+                                rule.when.has_wildcard() ? "nothing matches yet" : world_.explain(rule.when, {}, now_utime)});
+        }
+    }
+    return statuses;
+}
+
+std::string AdaptationEngine::missing(int64_t waited_ms) const {
+    std::set<std::string> problems;
+    auto check = [&](const InstanceRef& ref, const std::string& who) {
+        if (ref.instance == "*" || ref.host == "*" || ref.text().find('{') != std::string::npos) return;
+        const std::string host = world_.host_of(ref);
+        if (host.empty()) {
+            if (waited_ms >= settings_.host_wait_ms) problems.insert("its own host has not reported on DIDDY_HOST_STATUS");
+            return;
+        }
+        const auto* instances = world_.instances(host);
+        if (instances == nullptr) {
+            if (waited_ms >= settings_.host_wait_ms) {
+                problems.insert(who + " names host '" + host + "', which has not reported: is it running, is its name right?");
+            }
+            return;
+        }
+        if (instances->count(ref.instance) == 0) {
+            std::string names;
+            for (const auto& [name, state] : *instances) names += (names.empty() ? "" : ", ") + name;
+            problems.insert(who + " names '" + ref.instance + "', which host '" + host + "' does not have (it has: " +
+                            names + "); fix the name or load it there");
+        }
+    };
+    for (const auto& mode : settings_.modes) {
+        for (const auto& ref : mode.instances) check(ref, "mode '" + mode.name + "'");
+    }
+    for (const auto& rule : settings_.rules) {
+        for (const auto* actions : {&rule.actions, &rule.clear_actions}) {
+            for (const auto& action : *actions) {
+                if (action.is_host_request() && action.kind != Action::Kind::install) check(action.target, "rule '" + rule.name + "'");
+            }
+        }
+    }
+    std::string text;
+    for (const auto& problem : problems) text += (text.empty() ? "" : "; ") + problem;
+    return text;
+}
+
+}  // namespace diddy::adaptation

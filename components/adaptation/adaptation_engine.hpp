@@ -1,0 +1,72 @@
+#pragma once
+// The adaptation's logic, free of the bus: it is fed what the bus brings (observations, host
+// statuses, replies) and the time, judges every rule against the World, and hands what
+// fires to the ActionRunner. A rule whose condition names every instance ("* is FAILED")
+// runs once per instance it matches, each with its own tracker.
+
+#include "action_runner.hpp"
+#include "rule_tracker.hpp"
+#include "rules.hpp"
+#include "world.hpp"
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace diddy::adaptation {
+
+struct RuleStatus {
+    std::string rule;      // "name", or "name {instance@host}" for one match of a "*"
+    std::string state;
+    int64_t since_utime = 0;
+    int fired = 0;
+    std::string detail;    // what its condition sees now
+};
+
+class AdaptationEngine {
+public:
+    static constexpr std::size_t kRecentEvents = 10;
+
+    // self: the instance name of the adaptation component, which its "*" rules never match.
+    AdaptationEngine(AdaptationSettings settings, std::string self, int64_t started_utime, Outputs outputs);
+
+    // Switches to the initial mode, if there is one, once the own host is known.
+    void start(int64_t now_wall_us);
+
+    void observe(const std::string& channel, const Observation& observation, int64_t heard_utime, int64_t now_utime,
+                 int64_t now_wall_us);
+    // own: this status is of the host the adaptation runs in.
+    void host_status(const std::string& host, bool own, const std::map<std::string, InstanceState>& instances,
+                     int64_t now_utime, int64_t now_wall_us);
+    void on_reply(int64_t request_id, const std::string& host, bool ok, const std::string& message,
+                  int64_t now_wall_us);
+    // The periodic check: holds that end by the clock (silences, hold times), request timeouts.
+    void tick(int64_t now_utime, int64_t now_wall_us);
+    void poll(int64_t now_wall_us) { runner_.poll(now_wall_us); }
+
+    const AdaptationSettings& settings() const { return settings_; }
+    const World& world() const { return world_; }
+    std::vector<RuleStatus> rule_statuses(int64_t now_utime) const;
+    const std::deque<Event>& recent() const { return recent_; }
+    const std::string& mode() const { return runner_.mode(); }
+    bool busy() const { return runner_.busy(); }
+    // Instances and hosts the rules and modes name that their host does not have, or hosts
+    // that have not reported after host_wait_ms; "" when there is nothing to say.
+    std::string missing(int64_t waited_ms) const;
+
+private:
+    void evaluate(int64_t now_utime, int64_t now_wall_us);
+    void record(const Event& event);
+
+    AdaptationSettings settings_;
+    std::string self_;
+    World world_;
+    Outputs outputs_;
+    ActionRunner runner_;
+    std::map<std::pair<std::size_t, std::string>, RuleTracker> trackers_;  // by rule, then match ("" for none)
+    std::deque<Event> recent_;
+};
+
+}  // namespace diddy::adaptation

@@ -1,0 +1,27 @@
+#pragma once
+// Reads the simulator's fault schedule: the array of tables `fault` in its config table,
+//
+//     [[simulator.fault]]
+//     at_s = 20.0          # simulated seconds after the first step
+//     sensor = "sim_mag"   # a magnetometer's name, "sim_accel" or "battery"
+//     kind = "bias"        # silent | stuck | bias | noise | recover | drain
+//     value = [2.0, 0.0, 0.0]
+//
+// Every entry is checked: a mistake throws diddy::ConfigError naming the entry
+// ("[simulator] fault #2 (at_s = 20)"), the key, the value and what is allowed. Marks `fault`
+// as asked for, so the host does not refuse the table for it.
+
+#include "fault_schedule.hpp"
+
+#include <diddy/config.hpp>
+
+#include <string>
+#include <vector>
+
+namespace diddy::simulator {
+
+// In the file's order; `magnetometers` are the names a fault's sensor may take besides
+// accelerometer_name and battery_name.
+std::vector<Fault> faults_from_config(const diddy::Config& config, const std::vector<std::string>& magnetometers);
+
+}  // namespace diddy::simulator

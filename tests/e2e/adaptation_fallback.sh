@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# Self-adaptation, the README's first example (config/adaptation/sensor-fallback.toml), in
+# lockstep: compass A falls silent at 20 s; 300 ms later the rule switches to the degraded
+# mode (A's instance stopped, B's started) and the robot still arrives. Two runs make the same
+# decisions at the same simulated steps. A dry run decides the same and sends no host request.
+source "$(dirname "$0")/lib.sh"
+
+example() {  # example OUT [EXTRA_ADAPTATION_LINE]: the example with this build's paths
+  sed -e "s|build/components/|$DIDDY_COMPONENTS/|g" \
+      -e "s|^\[adaptation\]$|[adaptation]\n${2:-}|" "$DIDDY_SOURCE_DIR/config/adaptation/sensor-fallback.toml" >"$1"
+}
+[ -e "$DIDDY_SOURCE_DIR/config/adaptation/sensor-fallback.toml" ] ||
+  fail "config/adaptation/sensor-fallback.toml is missing from $DIDDY_SOURCE_DIR"
+
+decisions() {  # the decisions as "utime rule: action ok", one a line
+  ctl --json --timeout 3 adaptation | python3 -c 'import json, sys
+for status in json.load(sys.stdin):
+    for e in status["recent"]:
+        print(e["utime"], e["rule"] + ":", e["action"], "ok" if e["ok"] else "FAILED", e["message"])'
+}
+
+stop_host() {  # stop_host PID
+  kill -TERM "$1"; wait "$1" 2>/dev/null || true
+}
+
+run_once() {  # run_once N: the example, a goto, its decisions in $WORK/decisions.N
+  example "$WORK/fallback.$1.toml"
+  start_host "fallback$1" --config "$WORK/fallback.$1.toml"
+  ctl goto 2.5 3.5 --wait --within 100 >"$WORK/arrival.$1" || fail "run $1: the robot did not arrive: $(cat "$WORK/arrival.$1")"
+  decisions >"$WORK/decisions.$1"
+  ctl list >"$WORK/list.$1"
+  local pid_var="PID_fallback$1"
+  stop_host "${!pid_var}"
+}
+
+run_once 1
+grep -q "^21290000 compass-fallback: mode degraded ok now in mode degraded" "$WORK/decisions.1" ||
+  fail "no switch to the degraded mode at 21.29 s (A's last sample at 20.99 s plus 300 ms): $(cat "$WORK/decisions.1")"
+grep -q "^21290000 compass-fallback: mode degraded: stop magnetometer@fallback1 ok" "$WORK/decisions.1" ||
+  fail "A's instance was not stopped first: $(cat "$WORK/decisions.1")"
+grep -Eq "^fallback1 +mag_b +ACTIVE" "$WORK/list.1" && grep -Eq "fallback1 +magnetometer +RESOLVED" "$WORK/list.1" ||
+  fail "after the switch mag_b should be ACTIVE and magnetometer RESOLVED: $(cat "$WORK/list.1")"
+grep -q "arrived at destination" "$WORK/arrival.1" || fail "no arrival: $(cat "$WORK/arrival.1")"
+echo "ok - compass A silent at 20 s: at 21.29 s of sim time the degraded mode, and the robot arrived"
+
+run_once 2
+sed 's/fallback2/fallback1/g' "$WORK/decisions.2" | diff - "$WORK/decisions.1" ||
+  fail "two runs of the same config made different decisions"
+echo "ok - a second run makes the same decisions at the same simulated steps"
+
+# The dry run: the same decisions, reported, and no host request but list on the bus.
+lcm-logger --quiet --channel=DIDDY_HOST_REQUEST "$WORK/requests.lcmlog" &
+LISTENER=$!
+HOST_PIDS+=($LISTENER)
+sleep 0.3
+example "$WORK/dry.toml" "dry_run = true"
+start_host dry --config "$WORK/dry.toml"
+for _ in $(seq 100); do
+  decisions >"$WORK/decisions.dry" 2>/dev/null || true
+  grep -q "compass-fallback: mode degraded ok" "$WORK/decisions.dry" && break
+  sleep 0.2
+done
+grep -q "^21290000 compass-fallback: mode degraded: start mag_b@dry ok dry run: not sent" "$WORK/decisions.dry" ||
+  fail "the dry run did not decide the switch at 21.29 s: $(cat "$WORK/decisions.dry")"
+expect_state dry mag_b RESOLVED
+expect_state dry magnetometer ACTIVE
+kill -INT $LISTENER; wait $LISTENER 2>/dev/null || true
+# The log's events, each: sync word, number, time, channel and data lengths, channel, data.
+PYTHONPATH=$DIDDY_LCMTYPES_PYTHON python3 - "$WORK/requests.lcmlog" >"$WORK/requests.txt" <<'PY'
+import struct, sys
+from diddy.host_request_t import host_request_t
+data = open(sys.argv[1], "rb").read()
+at = 0
+while at + 28 <= len(data):
+    sync, number, utime, channel_length, data_length = struct.unpack(">IqqII", data[at:at + 28])
+    assert sync == 0xEDA1DA01, f"not an LCM log at byte {at}"
+    at += 28 + channel_length
+    print(host_request_t.decode(data[at:at + data_length]).verb)
+    at += data_length
+PY
+if grep -v "^list$" "$WORK/requests.txt"; then fail "the dry run sent host requests (above)"; fi
+grep -q "^list$" "$WORK/requests.txt" || fail "the logger heard no request at all, so it proves nothing"
+echo "ok - a dry run decides the same switch, reports it, and sends no host request but list"
