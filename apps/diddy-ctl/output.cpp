@@ -1,6 +1,6 @@
 #include "output.hpp"
 
-#include "component_state_names.hpp"
+#include <diddy/component_states.hpp>
 #include "wall_clock.hpp"
 
 #include <algorithm>
@@ -13,7 +13,7 @@ namespace diddy::ctl {
 
 namespace {
 
-using runtime::component_state_name;
+using diddy::component_state_name;
 
 // "3 s", "4 min", "2 h": how long ago a wall-clock utime was.
 std::string age(int64_t since_utime) {

@@ -8,6 +8,14 @@
 #include <utility>
 
 namespace diddy::adaptation {
+namespace {
+
+// "restart-failed {robot@sim}": one match of a "*" rule; the rule's own name for one without.
+std::string match_name(const Rule& rule, const std::string& key) {
+    return key.empty() ? rule.name : rule.name + " {" + key + "}";
+}
+
+}  // namespace
 
 AdaptationEngine::AdaptationEngine(AdaptationSettings settings, std::string self, int64_t started_utime,
                                    Outputs outputs)
@@ -72,11 +80,11 @@ void AdaptationEngine::evaluate(int64_t now_utime, int64_t now_wall_us) {
         }
         for (const auto& binding : bindings) {
             const std::string key = binding.empty() ? "" : binding.instance.text();
-            auto tracker = trackers_.try_emplace({index, key}, rule).first;
+            RuleTracker& tracker = trackers_.try_emplace({index, key}, Tracked{binding, RuleTracker(rule)}).first->second.tracker;
             const auto holds = world_.holds_since(rule.when, binding, now_utime);
             const auto clears = rule.clear_when ? world_.holds_since(*rule.clear_when, binding, now_utime) : std::nullopt;
-            const Transition transition = tracker->second.update(holds, clears, now_utime);
-            const std::string name = key.empty() ? rule.name : rule.name + " {" + key + "}";
+            const Transition transition = tracker.update(holds, clears, now_utime);
+            const std::string name = match_name(rule, key);
             switch (transition.kind) {
                 case Transition::Kind::none: break;
                 case Transition::Kind::fire:
@@ -108,17 +116,13 @@ std::vector<RuleStatus> AdaptationEngine::rule_statuses(int64_t now_utime) const
     for (std::size_t index = 0; index < settings_.rules.size(); ++index) {
         const Rule& rule = settings_.rules[index];
         bool any = false;
-        for (const auto& [key, tracker] : trackers_) {
+        for (const auto& [key, tracked] : trackers_) {
             if (key.first != index) continue;
             any = true;
-            Binding binding;
-            if (!key.second.empty()) {
-                const auto at = key.second.rfind('@');
-                binding.instance = {key.second.substr(0, at), key.second.substr(at + 1)};
-            }
-            statuses.push_back({key.second.empty() ? rule.name : rule.name + " {" + key.second + "}",
+            const RuleTracker& tracker = tracked.tracker;
+            statuses.push_back({match_name(rule, key.second),
                                 rule_state_name(tracker.state()), tracker.state_since(), tracker.fired(),
-                                world_.explain(rule.when, binding, now_utime)});
+                                world_.explain(rule.when, tracked.binding, now_utime)});
         }
         if (!any) {
             statuses.push_back({rule.name, "armed", 0, 0,

@@ -65,7 +65,11 @@ private:
     World world_;
     Outputs outputs_;
     ActionRunner runner_;
-    std::map<std::pair<std::size_t, std::string>, RuleTracker> trackers_;  // by rule, then match ("" for none)
+    struct Tracked {
+        Binding binding;  // what the rule's "*" matched; empty for a rule without one
+        RuleTracker tracker;
+    };
+    std::map<std::pair<std::size_t, std::string>, Tracked> trackers_;  // by rule, then match ("" for none)
     std::deque<Event> recent_;
 };
 

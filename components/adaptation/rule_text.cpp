@@ -1,6 +1,6 @@
 #include "rule_text.hpp"
 
-#include <diddy/component_status_t.hpp>
+#include <diddy/component_states.hpp>
 
 #include <algorithm>
 #include <array>
@@ -17,11 +17,6 @@ std::string trimmed(const std::string& text) {
     if (first == std::string::npos) return "";
     const auto last = text.find_last_not_of(" \t");
     return text.substr(first, last - first + 1);
-}
-
-std::string upper(std::string text) {
-    std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::toupper(c); });
-    return text;
 }
 
 double number(const std::string& text, const std::string& whole) {
@@ -53,34 +48,6 @@ const std::string kExamples =
     "'magnetometer@sim is FAILED'";
 
 }  // namespace
-
-std::optional<int8_t> state_from_name(const std::string& name) {
-    static const std::array<std::pair<const char*, int8_t>, 7> states{{{"INSTALLED", component_status_t::INSTALLED},
-                                                                      {"RESOLVED", component_status_t::RESOLVED},
-                                                                      {"STARTING", component_status_t::STARTING},
-                                                                      {"ACTIVE", component_status_t::ACTIVE},
-                                                                      {"STOPPING", component_status_t::STOPPING},
-                                                                      {"UNINSTALLED", component_status_t::UNINSTALLED},
-                                                                      {"FAILED", component_status_t::FAILED}}};
-    const std::string wanted = upper(name);
-    for (const auto& [state_name, state] : states) {
-        if (wanted == state_name) return state;
-    }
-    return std::nullopt;
-}
-
-const char* state_name(int8_t state) {
-    switch (state) {
-        case component_status_t::INSTALLED: return "INSTALLED";
-        case component_status_t::RESOLVED: return "RESOLVED";
-        case component_status_t::STARTING: return "STARTING";
-        case component_status_t::ACTIVE: return "ACTIVE";
-        case component_status_t::STOPPING: return "STOPPING";
-        case component_status_t::UNINSTALLED: return "UNINSTALLED";
-        case component_status_t::FAILED: return "FAILED";
-        default: return "UNKNOWN";
-    }
-}
 
 InstanceRef parse_instance(const std::string& text) {
     const std::string whole = trimmed(text);
@@ -118,7 +85,7 @@ Condition parse_condition(const std::string& raw) {
         return condition;
     }
     if (std::regex_match(text, match, state)) {
-        const auto wanted = state_from_name(match[3]);
+        const auto wanted = component_state_from_name(match[3]);
         if (!wanted) {
             throw ParseError("'" + text + "': '" + match[3].str() +
                              "' is no state; the states: INSTALLED, RESOLVED, STARTING, ACTIVE, STOPPING, "

@@ -12,7 +12,8 @@
 //
 // Only the syntax is checked here (ParseError says what was expected where); whether a
 // channel or field exists is for channel_catalog.hpp. Comparisons: < <= > >= == !=.
-// Durations: a number and ms or s. States: component_status_t's, in any case.
+// Durations: a number and ms or s. States: component_status_t's, in any case
+// (diddy/component_states.hpp).
 
 #include "rules.hpp"
 
@@ -29,9 +30,5 @@ public:
 Condition parse_condition(const std::string& text);
 Action parse_action(const std::string& text);
 InstanceRef parse_instance(const std::string& text);  // "name" or "name@host"
-
-// "FAILED" -> component_status_t::FAILED; nullopt for no state of that name.
-std::optional<int8_t> state_from_name(const std::string& name);
-const char* state_name(int8_t state);
 
 }  // namespace diddy::adaptation

@@ -39,7 +39,6 @@ public:
     RuleState state() const { return state_; }
     int64_t state_since() const { return state_since_; }
     int fired() const { return fired_; }
-    std::optional<int64_t> holding_since() const { return holding_since_; }
 
 private:
     void enter(RuleState state, int64_t utime);

@@ -18,9 +18,6 @@ struct InstanceRef {
     std::string host;      // "*" in a condition: every host
     std::string text() const;  // "mag_b", "mag_b@sim"
     bool operator==(const InstanceRef&) const = default;
-    bool operator<(const InstanceRef& other) const {
-        return host != other.host ? host < other.host : instance < other.instance;
-    }
 };
 
 enum class Comparison { less, less_equal, greater, greater_equal, equal, not_equal };

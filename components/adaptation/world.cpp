@@ -1,6 +1,6 @@
 #include "world.hpp"
 
-#include "rule_text.hpp"
+#include <diddy/component_states.hpp>
 
 #include <fmt/format.h>
 
@@ -131,7 +131,7 @@ std::string World::explain(const Condition& condition, const Binding& binding, i
             const auto state = state_of(target);
             const std::string name = InstanceRef{target.instance, host_of(target)}.text();
             if (!state) return name + " not installed";
-            std::string text = name + " is " + state_name(state->state);
+            std::string text = name + " is " + component_state_name(state->state);
             if (!state->error.empty()) text += " (" + state->error + ")";
             return text;
         }

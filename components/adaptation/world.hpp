@@ -47,7 +47,6 @@ public:
     void set_own_host(const std::string& host) { own_host_ = host; }
     const std::string& own_host() const { return own_host_; }
     std::string host_of(const InstanceRef& ref) const { return ref.host.empty() ? own_host_ : ref.host; }
-    bool host_reported(const std::string& host) const { return hosts_.count(host) != 0; }
     const std::map<std::string, InstanceState>* instances(const std::string& host) const;
     std::optional<InstanceState> state_of(const InstanceRef& ref) const;
 

@@ -1,6 +1,6 @@
 #include "lifecycle.hpp"
 
-#include "component_state_names.hpp"
+#include <diddy/component_states.hpp>
 
 namespace diddy::host {
 
@@ -12,7 +12,7 @@ static_assert(static_cast<int8_t>(State::Stopping) == component_status_t::STOPPI
 static_assert(static_cast<int8_t>(State::Uninstalled) == component_status_t::UNINSTALLED);
 static_assert(static_cast<int8_t>(State::Failed) == component_status_t::FAILED);
 
-const char* to_string(State state) { return runtime::component_state_name(static_cast<int8_t>(state)); }
+const char* to_string(State state) { return diddy::component_state_name(static_cast<int8_t>(state)); }
 
 const char* to_string(Verb verb) {
     switch (verb) {
