@@ -4,6 +4,7 @@ add_subdirectory(components)
 # diddy-bench drives real diddy-hosts; it talks to them with diddy-ctl's HostClient.
 add_executable(diddy-bench
   diddy-bench/main.cpp
+  diddy-bench/adaptation_scenario.cpp
   diddy-bench/bench_setup.cpp
   diddy-bench/footprint_scenario.cpp
   diddy-bench/hop_samples.cpp
@@ -32,4 +33,4 @@ target_link_libraries(diddy-bench PRIVATE diddy_host_client diddy_dbwriter_logic
   nlohmann_json::nlohmann_json)
 # Building diddy-bench builds everything it runs, the simulation loop's components included.
 add_dependencies(diddy-bench diddy-host diddy-dbwriter command_log bench_sender bench_receiver
-  magnetometer accelerometer pathfinder robot simulator)
+  magnetometer accelerometer pathfinder robot simulator adaptation)

@@ -4,9 +4,10 @@
 #
 #   bench/run.sh              the full run: 10,000 messages per hop, 100 reloads, 10 s idle,
 #                             5 lockstep prototype runs, a 20 s real-time loop (twice more for
-#                             the whiteboard), 300,000 whiteboard measurements, 3 s ingest steps
+#                             the whiteboard), 300,000 whiteboard measurements, 3 s ingest steps,
+#                             200 adaptation triggers per check period, 5 real-time fallbacks
 #   bench/run.sh --quick      a quick look: 1,000 messages, 10 reloads, 3 s idle, 2 runs, 5 s,
-#                             50,000 measurements, 1 s steps, 2 s commit windows
+#                             50,000 measurements, 1 s steps, 2 s commit windows, 30 triggers, 2 fallbacks
 #   bench/run.sh [--quick] [diddy-bench options]     e.g. --scenarios raw,one_host --rate 2000
 #
 # Results: build-bench/bench/results.md (Markdown, to paste in the README). Builds in
@@ -21,7 +22,8 @@ arguments=()
 if [ "${1:-}" = "--quick" ]; then
   shift
   arguments=(--messages 1000 --reloads 10 --idle-seconds 3 --lockstep-runs 2 --latency-seconds 5
-             --wb-measurements 50000 --wb-step-seconds 1 --wb-commit-seconds 2)
+             --wb-measurements 50000 --wb-step-seconds 1 --wb-commit-seconds 2 --adaptation-triggers 30
+             --fallback-runs 2)
 fi
 
 lock=/tmp/diddy-build.lock

@@ -37,6 +37,9 @@ struct BenchOptions {
     double wb_step_seconds = 3;        // each step's publishing
     std::vector<double> wb_commit_rates = {100, 1000};  // commit latency, per second
     double wb_commit_seconds = 5;      // each rate's window
+    // Self-adaptation:
+    int adaptation_triggers = 200;     // fires (and as many clears) per check period
+    int fallback_runs = 5;             // real-time sensor fallbacks, each in a fresh host
 
     int64_t messages_per_round() const { return (messages + rounds - 1) / rounds; }
 };

@@ -40,7 +40,8 @@ namespace {
 
 const std::vector<std::string> kScenarios = {"raw",         "one_host",      "two_hosts",      "reload",
                                                "footprint",   "sim_lockstep",  "sim_latency",    "sqlite_raw",
-                                               "wb_ingest",   "wb_ingest_lcm", "wb_commit_latency", "sim_whiteboard"};
+                                               "wb_ingest",   "wb_ingest_lcm", "wb_commit_latency", "sim_whiteboard",
+                                               "adaptation"};
 
 // The benchmark's multicast must never reach a real network: run.sh gives it a network
 // namespace whose only interface is lo. Anything else there means it runs outside one.
@@ -127,6 +128,10 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1.0, 20000.0))->delimiter(',')->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
         ->capture_default_str();
     app.add_option("--wb-commit-seconds", options.wb_commit_seconds, "each commit latency rate's window")
+        ->check(CLI::PositiveNumber)->capture_default_str();
+    app.add_option("--adaptation-triggers", options.adaptation_triggers, "adaptation fires timed per check period")
+        ->check(CLI::PositiveNumber)->capture_default_str();
+    app.add_option("--fallback-runs", options.fallback_runs, "real-time sensor fallbacks, each in a fresh host")
         ->check(CLI::PositiveNumber)->capture_default_str();
     app.add_option("--port", options.first_port, "UDP port of the first scenario; each takes the next")
         ->capture_default_str();
@@ -235,6 +240,12 @@ int main(int argc, char** argv) {
                      [&] { results.whiteboard_loop = measure_whiteboard_loop_latency(paths, options, port); });
     }
     // sim_whiteboard takes port and port + 1 (direct, whiteboard): any scenario after it, port + 2.
+    if (wanted("adaptation")) {
+        run_scenario(results, "adaptation",
+                     " (" + std::to_string(options.adaptation_triggers) + " triggers per check period, " +
+                         std::to_string(options.fallback_runs) + " fallbacks)",
+                     [&] { results.adaptation = measure_adaptation(paths, options, port + 2); });
+    }
     results.load_after = first_line_of("/proc/loadavg");
 
     const std::string report = render_markdown(results);

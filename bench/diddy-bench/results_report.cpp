@@ -310,6 +310,44 @@ void whiteboard_loop_section(std::ostream& out, const BenchResults& results) {
 
 }  // namespace
 
+void adaptation_section(std::ostream& out, const BenchResults& results) {
+    if (!results.adaptation) return;
+    const AdaptationMeasurement& adaptation = *results.adaptation;
+    const double baseline_p50 = percentile(adaptation.baseline_ms, 50);
+    const double baseline_p99 = percentile(adaptation.baseline_ms, 99);
+    out << "### Self-adaptation in real time\n\n"
+        << "Reaction: the rule `DIDDY_BATTERY[bench].volts < 10`, held 20 ms, stops command_log; it clears at 12 V "
+           "and starts it again. Fire: from the end of the hold to the host's reply arriving; clear: from the "
+           "battery's publishing to the reply. "
+        << results.options.adaptation_triggers << " of each per check period. Baseline: the benchmark's own "
+        << adaptation.baseline_ms.size() << " stop/start requests to that host, request to reply (ms).\n\n"
+        << "| | p50 | p99 | max | p50 vs baseline | p99 vs baseline |\n|---|---:|---:|---:|---:|---:|\n"
+        << "| baseline: a host request's round trip | " << fixed(baseline_p50, 2) << " | " << fixed(baseline_p99, 2)
+        << " | " << fixed(percentile(adaptation.baseline_ms, 100), 2) << " | 1.00× | 1.00× |\n";
+    bool fire_goal_met = true;
+    for (const auto& reaction : adaptation.reaction) {
+        for (const auto& [what, values] : {std::pair<const char*, const std::vector<double>&>{"fire", reaction.fire_ms},
+                                           {"clear", reaction.clear_ms}}) {
+            const double p50 = percentile(values, 50), p99 = percentile(values, 99);
+            if (std::string(what) == "fire" && reaction.check_period_ms == 10) fire_goal_met = p99 < 20.0;
+            out << "| " << what << ", check_period_ms = " << reaction.check_period_ms << " | " << fixed(p50, 2) << " | "
+                << fixed(p99, 2) << " | " << fixed(percentile(values, 100), 2) << " | " << ratio(p50, baseline_p50)
+                << " | " << ratio(p99, baseline_p99) << " |\n";
+        }
+    }
+    out << "\nGoal: p99 under 20 ms beyond the hold (default check period): " << goal(fire_goal_met) << ".\n\n";
+    if (adaptation.fallback_ms.empty()) return;
+    out << "Sensor fallback (sensor-fallback.toml, simulator in real time, sensor A silent at 2 s, 300 ms hold), "
+        << adaptation.fallback_ms.size() << " runs: from sensor A's last raw sample to mag_b's first measurement, "
+           "as they arrive (ms): ";
+    for (std::size_t i = 0; i < adaptation.fallback_ms.size(); ++i) {
+        out << (i ? ", " : "") << fixed(adaptation.fallback_ms[i], 1) << " (" << fixed(adaptation.fallback_sim_ms[i], 0)
+            << " of sim time)";
+    }
+    out << "; median **" << fixed(percentile(adaptation.fallback_ms, 50), 1)
+        << " ms**. Goal: under 400 ms in every run: " << goal(percentile(adaptation.fallback_ms, 100) < 400.0) << ".\n\n";
+}
+
 std::string render_markdown(const BenchResults& results) {
     std::ostringstream out;
     out << "## diddy benchmark, " << results.started_at << "\n\n"
@@ -323,6 +361,7 @@ std::string render_markdown(const BenchResults& results) {
     ingest_section(out, results);
     commit_latency_section(out, results);
     whiteboard_loop_section(out, results);
+    adaptation_section(out, results);
     for (const auto& [scenario, why] : results.failed) {
         out << "**" << scenario << " could not run:** " << why << "\n\n";
     }

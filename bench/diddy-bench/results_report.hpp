@@ -1,6 +1,7 @@
 #pragma once
 // The figures of one run, and the Markdown table they are printed as (to paste in the README).
 
+#include "adaptation_scenario.hpp"
 #include "bench_setup.hpp"
 #include "footprint_scenario.hpp"
 #include "hop_samples.hpp"
@@ -35,6 +36,7 @@ struct BenchResults {
     std::vector<LcmIngestStep> lcm_ingest;
     std::vector<CommitLatency> commit_latency;
     std::optional<WhiteboardLoopLatency> whiteboard_loop;
+    std::optional<AdaptationMeasurement> adaptation;
     std::map<std::string, std::string> failed;  // scenario -> why it could not run
 };
 

@@ -27,6 +27,7 @@
 #include <diddy/power_limit_t.hpp>
 #include <diddy/random_id.hpp>
 #include <diddy/register_component.hpp>
+#include <diddy/queue_clock.hpp>
 
 #include <unistd.h>
 
@@ -68,8 +69,9 @@ public:
         : Component(context), settings_(settings_from_config(config(), context.name())) {}
 
     diddy::Result on_start() override {
-        const int64_t now = context().clock().now_utime();
+        const int64_t now = clock_.now_utime();
         started_wall_us_ = wall_us();
+        clock_.start();  // the time the rules are judged at: the host's, in this queue's order
         engine_.emplace(settings_, context().name(), now, outputs());
         for (const auto& channel : watched_channels()) {
             context().subscribe_raw(channel, [this](const diddy::RawMessage& raw) { on_message(raw); });
@@ -80,7 +82,7 @@ public:
             engine_->on_reply(reply.request_id, reply.host, reply.ok, reply.message, wall_us());
         });
         context().every(std::chrono::microseconds(settings_.check_period_us),
-                        [this] { engine_->tick(context().clock().now_utime(), wall_us()); });
+                        [this] { engine_->tick(clock_.now_utime(), wall_us()); });
         // Replies and timeouts are real time, also when simulated time stands still.
         context().every_wall_clock(std::chrono::milliseconds(20), [this] { engine_->poll(wall_us()); });
         context().every_wall_clock(std::chrono::seconds(1), [this] { publish_status(); });
@@ -117,14 +119,14 @@ private:
                              const std::string& path) { return send_request(host, verb, component, path); };
         out.limit_power = [this](double percent, const std::string& source) {
             diddy::power_limit_t limit;
-            limit.utime = context().clock().now_utime();
+            limit.utime = clock_.now_utime();
             limit.source = source;
             limit.percent = percent;
             context().publish(diddy::channel::power_limit, limit);
         };
         out.cancel_route = [this] {
             diddy::command_t command{};
-            command.utime = context().clock().now_utime();
+            command.utime = clock_.now_utime();
             command.action = diddy::command_t::CANCEL;
             command.request_id = diddy::random_id();
             context().publish(diddy::channel::command, command);
@@ -136,7 +138,7 @@ private:
     int64_t send_request(const std::string& host, const std::string& verb, const std::string& component,
                          const std::string& path) {
         diddy::host_request_t request;
-        request.utime = context().clock().now_utime();
+        request.utime = clock_.now_utime();
         request.request_id = diddy::random_id();
         request.host = host;
         request.verb = verb;
@@ -156,7 +158,7 @@ private:
             context().report_malformed(raw.channel, raw.size, why);
             return;
         }
-        const int64_t now = context().clock().now_utime();
+        const int64_t now = clock_.now_utime();
         engine_->observe(raw.channel, *observation, heard_utime(observation->utime, now), now, wall_us());
     }
 
@@ -168,7 +170,7 @@ private:
             lists_me = lists_me || component.name == context().name();
         }
         const bool own = status.pid == static_cast<int32_t>(::getpid()) && lists_me;
-        engine_->host_status(status.host, own, instances, context().clock().now_utime(), wall_us());
+        engine_->host_status(status.host, own, instances, clock_.now_utime(), wall_us());
         show_problem();
     }
 
@@ -194,7 +196,7 @@ private:
     void publish_status() {
         if (!engine_) return;
         show_problem();
-        const int64_t now = context().clock().now_utime();
+        const int64_t now = clock_.now_utime();
         diddy::adaptation_status_t status;
         status.utime = now;
         status.instance = context().name();
@@ -221,6 +223,7 @@ private:
     const AdaptationSettings settings_;
     std::optional<AdaptationEngine> engine_;
     int64_t started_wall_us_ = 0;
+    diddy::QueueClock clock_{context()};
     std::string problem_;
 };
 

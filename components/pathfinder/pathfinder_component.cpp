@@ -9,7 +9,8 @@
 //
 // A physical state is published for every processed group of measurements, stamped with the
 // group's utime. While an input of the estimate (the bearing, the acceleration) has been
-// silent for stale_after_ms (by the host's clock, the simulator's with sim time on), a
+// silent for stale_after_ms (by the host's clock, the simulator's with sim time on, as far as
+// this component's queue has got: diddy/queue_clock.hpp), a
 // STOPPED state stamped with the clock is published every check, and the status says which
 // sensor is silent until it comes back.
 //
@@ -55,6 +56,7 @@
 #include <diddy/log_throttle.hpp>
 #include <diddy/measurement_t.hpp>
 #include <diddy/physical_state_t.hpp>
+#include <diddy/queue_clock.hpp>
 #include <diddy/register_component.hpp>
 
 #include <chrono>
@@ -107,6 +109,7 @@ public:
     }
 
     diddy::Result on_start() override {
+        clock_.start();
         if (whiteboard_) {
             context().subscribe<diddy::db_commit_t>(settings_.commit_channel,
                                                     [this](const diddy::db_commit_t& commit) { on_commit(commit); });
@@ -195,7 +198,7 @@ private:
     }
 
     void on_reading(const logic::Reading& reading, const std::string& channel) {
-        const int64_t now = context().clock().now_utime();
+        const int64_t now = clock_.now_utime();
         follow_clock(now);
         const logic::MeasurementOutcome outcome = pathfinder_.on_measurement(reading, now);
         if (!outcome.implausible.empty()) {
@@ -239,7 +242,7 @@ private:
         const logic::CommandAnswer answer =
             pathfinder_.on_command({message.action, message.x, message.y, message.request_id});
         diddy::command_reply_t reply{};
-        reply.utime = context().clock().now_utime();
+        reply.utime = clock_.now_utime();
         reply.request_id = message.request_id;
         reply.pathfinder = context().name();
         reply.accepted = answer.outcome.accepted;
@@ -264,7 +267,7 @@ private:
     }
 
     void check_sensors() {
-        const int64_t now = context().clock().now_utime();
+        const int64_t now = clock_.now_utime();
         follow_clock(now);
         const logic::SensorWatch::Change change = pathfinder_.check_sensors(now);
         if (change != logic::SensorWatch::Change::none) {
@@ -292,7 +295,7 @@ private:
                         std::chrono::duration_cast<std::chrono::microseconds>(SteadyClock::now() - *writer_heard_).count();
                 }
             }
-            problem = logic::silence_problem(pathfinder_.silences(context().clock().now_utime()),
+            problem = logic::silence_problem(pathfinder_.silences(clock_.now_utime()),
                                              settings_.logic.stale_after_us, source);
         } else {
             problem = whiteboard_problem_;
@@ -313,6 +316,7 @@ private:
     uint64_t unreadable_ = 0;
     uint64_t refused_commands_ = 0;
     uint64_t stale_checks_ = 0;
+    diddy::QueueClock clock_{context()};  // silences are judged by it, not by the host's clock
 };
 
 }  // namespace

@@ -65,3 +65,6 @@ diddy_e2e_test(whiteboard_reload SIMULATION_LOOP)
 # Hostile packets of every kind on every channel, against a live host and diddy-dbwriter.
 diddy_e2e_test(fuzz_bus SIMULATION_LOOP)
 diddy_e2e_test(adaptation_fallback SIMULATION_LOOP)
+diddy_e2e_test(adaptation_low_battery SIMULATION_LOOP)
+diddy_e2e_test(adaptation_restart_failed)
+diddy_e2e_test(adaptation_flapping SIMULATION_LOOP)

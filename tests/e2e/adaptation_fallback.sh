@@ -4,27 +4,14 @@
 # mode (A's instance stopped, B's started) and the robot still arrives. Two runs make the same
 # decisions at the same simulated steps. A dry run decides the same and sends no host request.
 source "$(dirname "$0")/lib.sh"
-
-example() {  # example OUT [EXTRA_ADAPTATION_LINE]: the example with this build's paths
-  sed -e "s|build/components/|$DIDDY_COMPONENTS/|g" \
-      -e "s|^\[adaptation\]$|[adaptation]\n${2:-}|" "$DIDDY_SOURCE_DIR/config/adaptation/sensor-fallback.toml" >"$1"
-}
-[ -e "$DIDDY_SOURCE_DIR/config/adaptation/sensor-fallback.toml" ] ||
-  fail "config/adaptation/sensor-fallback.toml is missing from $DIDDY_SOURCE_DIR"
-
-decisions() {  # the decisions as "utime rule: action ok", one a line
-  ctl --json --timeout 3 adaptation | python3 -c 'import json, sys
-for status in json.load(sys.stdin):
-    for e in status["recent"]:
-        print(e["utime"], e["rule"] + ":", e["action"], "ok" if e["ok"] else "FAILED", e["message"])'
-}
+source "$(dirname "$0")/adaptation_lib.sh"
 
 stop_host() {  # stop_host PID
   kill -TERM "$1"; wait "$1" 2>/dev/null || true
 }
 
 run_once() {  # run_once N: the example, a goto, its decisions in $WORK/decisions.N
-  example "$WORK/fallback.$1.toml"
+  adaptation_example sensor-fallback "$WORK/fallback.$1.toml"
   start_host "fallback$1" --config "$WORK/fallback.$1.toml"
   ctl goto 2.5 3.5 --wait --within 100 >"$WORK/arrival.$1" || fail "run $1: the robot did not arrive: $(cat "$WORK/arrival.$1")"
   decisions >"$WORK/decisions.$1"
@@ -53,13 +40,10 @@ lcm-logger --quiet --channel=DIDDY_HOST_REQUEST "$WORK/requests.lcmlog" &
 LISTENER=$!
 HOST_PIDS+=($LISTENER)
 sleep 0.3
-example "$WORK/dry.toml" "dry_run = true"
+adaptation_example sensor-fallback "$WORK/dry.toml" "dry_run = true"
 start_host dry --config "$WORK/dry.toml"
-for _ in $(seq 100); do
-  decisions >"$WORK/decisions.dry" 2>/dev/null || true
-  grep -q "compass-fallback: mode degraded ok" "$WORK/decisions.dry" && break
-  sleep 0.2
-done
+wait_for_decision "compass-fallback: mode degraded ok"
+cp "$WORK/decisions" "$WORK/decisions.dry"
 grep -q "^21290000 compass-fallback: mode degraded: start mag_b@dry ok dry run: not sent" "$WORK/decisions.dry" ||
   fail "the dry run did not decide the switch at 21.29 s: $(cat "$WORK/decisions.dry")"
 expect_state dry mag_b RESOLVED

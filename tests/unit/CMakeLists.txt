@@ -13,7 +13,8 @@ add_executable(unit_tests
   test_component_library.cpp
   test_component_host.cpp
   test_host_service.cpp
-  test_sensor_components.cpp)
+  test_sensor_components.cpp
+  test_queue_clock.cpp)
 target_link_libraries(unit_tests PRIVATE diddy::host_core Catch2::Catch2)
 target_compile_definitions(unit_tests PRIVATE
   TEST_COMPONENT_DIR="${TEST_COMPONENT_DIR}"

@@ -12,8 +12,7 @@ namespace {
 constexpr int64_t kMs = 1000;
 
 Rule rule_with(int64_t hold_ms, int64_t cooldown_ms = 0) {
-    Rule rule;
-    rule.name = "r";
+    Rule rule;  // unnamed: the tracker never reads the name
     rule.hold_us = hold_ms * kMs;
     rule.cooldown_us = cooldown_ms * kMs;
     return rule;
