@@ -32,6 +32,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <stdexcept>
 #include <set>
 
 namespace {
@@ -95,6 +96,7 @@ public:
 
     diddy::Result on_stop() override {
         engine_.reset();
+        checked_hosts_.clear();
         return diddy::Result::success();
     }
 
@@ -171,6 +173,14 @@ private:
         }
         const bool own = status.pid == static_cast<int32_t>(::getpid()) && lists_me;
         engine_->host_status(status.host, own, instances, clock_.now_utime(), wall_us());
+        // A name no host has is a mistake in the config, found as soon as that host reports:
+        // the host makes the component FAILED with it (a handler that throws), so that it
+        // does not pass silently. Only at the first report: later, rules may uninstall.
+        if (checked_hosts_.insert(status.host).second) {
+            if (const std::string unknown = engine_->unknown_instances(status.host); !unknown.empty()) {
+                throw std::runtime_error("config [" + config().section() + "]: " + unknown);
+            }
+        }
         show_problem();
     }
 
@@ -185,7 +195,7 @@ private:
     }
 
     void show_problem() {
-        const std::string problem = engine_->missing((wall_us() - started_wall_us_) / 1000);
+        const std::string problem = engine_->unreported_hosts((wall_us() - started_wall_us_) / 1000);
         if (problem != problem_) {
             problem_ = problem;
             context().report_problem(problem);
@@ -225,6 +235,7 @@ private:
     int64_t started_wall_us_ = 0;
     diddy::QueueClock clock_{context()};
     std::string problem_;
+    std::set<std::string> checked_hosts_;  // whose first report was checked for unknown names
 };
 
 }  // namespace

@@ -132,39 +132,70 @@ std::vector<RuleStatus> AdaptationEngine::rule_statuses(int64_t now_utime) const
     return statuses;
 }
 
-std::string AdaptationEngine::missing(int64_t waited_ms) const {
-    std::set<std::string> problems;
-    auto check = [&](const InstanceRef& ref, const std::string& who) {
+void AdaptationEngine::for_each_named(const std::function<void(const InstanceRef&, const std::string&)>& visit) const {
+    auto named = [&](const InstanceRef& ref, const std::string& who) {
         if (ref.instance == "*" || ref.host == "*" || ref.text().find('{') != std::string::npos) return;
-        const std::string host = world_.host_of(ref);
-        if (host.empty()) {
-            if (waited_ms >= settings_.host_wait_ms) problems.insert("its own host has not reported on DIDDY_HOST_STATUS");
-            return;
-        }
-        const auto* instances = world_.instances(host);
-        if (instances == nullptr) {
-            if (waited_ms >= settings_.host_wait_ms) {
-                problems.insert(who + " names host '" + host + "', which has not reported: is it running, is its name right?");
-            }
-            return;
-        }
-        if (instances->count(ref.instance) == 0) {
-            std::string names;
-            for (const auto& [name, state] : *instances) names += (names.empty() ? "" : ", ") + name;
-            problems.insert(who + " names '" + ref.instance + "', which host '" + host + "' does not have (it has: " +
-                            names + "); fix the name or load it there");
-        }
+        visit(ref, who);
     };
     for (const auto& mode : settings_.modes) {
-        for (const auto& ref : mode.instances) check(ref, "mode '" + mode.name + "'");
+        for (const auto& ref : mode.instances) named(ref, "mode '" + mode.name + "'");
     }
     for (const auto& rule : settings_.rules) {
         for (const auto* actions : {&rule.actions, &rule.clear_actions}) {
             for (const auto& action : *actions) {
-                if (action.is_host_request() && action.kind != Action::Kind::install) check(action.target, "rule '" + rule.name + "'");
+                if (action.is_host_request() && action.kind != Action::Kind::install) {
+                    named(action.target, "rule '" + rule.name + "'");
+                }
             }
         }
     }
+}
+
+std::string AdaptationEngine::unknown_instances(const std::string& host) const {
+    const auto* instances = world_.instances(host);
+    if (instances == nullptr) return "";
+    // An instance that an install action makes is not there before it runs.
+    std::set<std::string> installed;
+    for (const auto& rule : settings_.rules) {
+        for (const auto* actions : {&rule.actions, &rule.clear_actions}) {
+            for (const auto& action : *actions) {
+                if (action.kind == Action::Kind::install && world_.host_of(action.target) == host) {
+                    installed.insert(action.target.instance);
+                }
+            }
+        }
+    }
+    std::set<std::string> problems;
+    for_each_named([&](const InstanceRef& ref, const std::string& who) {
+        if (world_.host_of(ref) != host) return;
+        // Named with its host, the parser could not know it for the adaptation itself.
+        if (ref.instance == self_ && host == world_.own_host()) {
+            problems.insert(who + " names " + ref.text() + ", the adaptation component itself: it must not "
+                            "change its own life-cycle (a switch or a stop would end it mid-way); leave it out");
+            return;
+        }
+        if (instances->count(ref.instance) || installed.count(ref.instance)) return;
+        std::string names;
+        for (const auto& [name, state] : *instances) names += (names.empty() ? "" : ", ") + name;
+        problems.insert(who + " names '" + ref.instance + "', which host '" + host + "' does not have (it has: " +
+                        names + "); fix the name in the config, or load it there before the adaptation starts");
+    });
+    std::string text;
+    for (const auto& problem : problems) text += (text.empty() ? "" : "; ") + problem;
+    return text;
+}
+
+std::string AdaptationEngine::unreported_hosts(int64_t waited_ms) const {
+    if (waited_ms < settings_.host_wait_ms) return "";
+    std::set<std::string> problems;
+    for_each_named([&](const InstanceRef& ref, const std::string& who) {
+        const std::string host = world_.host_of(ref);
+        if (host.empty()) {
+            problems.insert("its own host has not reported on DIDDY_HOST_STATUS");
+        } else if (world_.instances(host) == nullptr) {
+            problems.insert(who + " names host '" + host + "', which has not reported: is it running, is its name right?");
+        }
+    });
     std::string text;
     for (const auto& problem : problems) text += (text.empty() ? "" : "; ") + problem;
     return text;

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -52,11 +53,16 @@ public:
     const std::deque<Event>& recent() const { return recent_; }
     const std::string& mode() const { return runner_.mode(); }
     bool busy() const { return runner_.busy(); }
-    // Instances and hosts the rules and modes name that their host does not have, or hosts
-    // that have not reported after host_wait_ms; "" when there is nothing to say.
-    std::string missing(int64_t waited_ms) const;
+    // What the rules and modes name on `host` that its status does not list (an instance an
+    // install action makes excepted); "" when all is there or the host has not reported.
+    // Judged at the host's first report: later, rules may uninstall what they name.
+    std::string unknown_instances(const std::string& host) const;
+    // The hosts the rules and modes name that have not reported after host_wait_ms; "" for none.
+    std::string unreported_hosts(int64_t waited_ms) const;
 
 private:
+    // Every instance a mode or a host-request action names one by one, with who names it.
+    void for_each_named(const std::function<void(const InstanceRef&, const std::string&)>& visit) const;
     void evaluate(int64_t now_utime, int64_t now_wall_us);
     void record(const Event& event);
 

@@ -30,6 +30,17 @@ grep -Eq "^fallback1 +mag_b +ACTIVE" "$WORK/list.1" && grep -Eq "fallback1 +magn
 grep -q "arrived at destination" "$WORK/arrival.1" || fail "no arrival: $(cat "$WORK/arrival.1")"
 echo "ok - compass A silent at 20 s: at 21.29 s of sim time the degraded mode, and the robot arrived"
 
+# Without the rule: the robot stops at the silence (a stale compass), and the status says why.
+adaptation_example sensor-fallback "$WORK/without.toml"
+sed -i -E 's|"[^"]*/adaptation\.so",[[:space:]]*||' "$WORK/without.toml"
+! grep -q adaptation.so "$WORK/without.toml" || fail "the test's edit of the example did not remove adaptation.so"
+start_host without --config "$WORK/without.toml"
+ctl goto 2.5 3.5 >/dev/null
+wait_for_list "pathfinder: no bearing from 'magnetometer'"
+expect_output "without the rule, the robot stops when compass A falls silent" \
+  "pathfinder: no bearing from 'magnetometer' for [0-9]+ ms \(stale_after_ms = 500\): robot stopped" ctl list
+stop_host "$PID_without"
+
 run_once 2
 sed 's/fallback2/fallback1/g' "$WORK/decisions.2" | diff - "$WORK/decisions.1" ||
   fail "two runs of the same config made different decisions"

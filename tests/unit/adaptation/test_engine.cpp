@@ -155,3 +155,40 @@ on_clear = ["limit_power 100", "start command_log"]
                                                                     {33, "limit_power 100"},
                                                                     {33, "start command_log@sim"}});
 }
+
+TEST_CASE("engine: names a host does not have are found at its report, unreported hosts after the wait",
+          "[engine]") {
+    Run run(R"(
+host_wait_ms = 1000
+initial_mode = "normal"
+[modes]
+normal = ["magnetometer", "robot@elsewhere"]
+degraded = ["mag_c"]
+[[rule]]
+name = "spare"
+when = "DIDDY_BATTERY.volts < 10"
+do = ["install mag_d=/x/magnetometer.so", "start mag_d", "stop mag_e"]
+)");
+    CHECK(run.engine.unknown_instances("sim").empty());  // not reported yet: nothing to judge
+    run.status({{"magnetometer", state::active}}, 0);
+    const std::string unknown = run.engine.unknown_instances("sim");
+    CHECK_THAT(unknown, Catch::Matchers::Contains("mode 'degraded' names 'mag_c', which host 'sim' does not have (it "
+                                                  "has: adaptation, magnetometer)"));
+    CHECK_THAT(unknown, Catch::Matchers::Contains("rule 'spare' names 'mag_e'"));
+    CHECK(unknown.find("mag_d") == std::string::npos);  // its install action makes it
+    CHECK(run.engine.unreported_hosts(999).empty());
+    CHECK_THAT(run.engine.unreported_hosts(1000),
+               Catch::Matchers::Contains("mode 'normal' names host 'elsewhere', which has not reported"));
+}
+
+TEST_CASE("engine: the adaptation itself named with its own host is refused at that host's report", "[engine]") {
+    Run run(R"(
+[[rule]]
+name = "oops"
+when = "DIDDY_BATTERY.volts < 10"
+do = "stop adaptation@sim"
+)");
+    run.status({}, 0);
+    CHECK_THAT(run.engine.unknown_instances("sim"),
+               Catch::Matchers::Contains("rule 'oops' names adaptation@sim, the adaptation component itself"));
+}
