@@ -39,6 +39,8 @@ namespace {
 
 using namespace diddy::adaptation;
 
+// Real time for replies and timeouts, monotonic (the steady clock, not the date): the
+// ActionRunner's "wall" times, which go on when simulated time stands still.
 int64_t wall_us() {
     return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now().time_since_epoch())
         .count();

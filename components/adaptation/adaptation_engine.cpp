@@ -10,6 +10,11 @@
 namespace diddy::adaptation {
 namespace {
 
+// What was observed, and for how long it held when the rule has a hold: "... (held 2000 ms)".
+std::string held(const std::string& observed, int64_t hold_us) {
+    return hold_us > 0 ? observed + " (held " + std::to_string(hold_us / 1000) + " ms)" : observed;
+}
+
 // "restart-failed {robot@sim}": one match of a "*" rule; the rule's own name for one without.
 std::string match_name(const Rule& rule, const std::string& key) {
     return key.empty() ? rule.name : rule.name + " {" + key + "}";
@@ -88,15 +93,15 @@ void AdaptationEngine::evaluate(int64_t now_utime, int64_t now_wall_us) {
             switch (transition.kind) {
                 case Transition::Kind::none: break;
                 case Transition::Kind::fire:
-                    runner_.enqueue({name, world_.explain(rule.when, binding, now_utime), transition.utime, rule.actions,
-                                     binding},
+                    runner_.enqueue({name, held(world_.explain(rule.when, binding, now_utime), rule.hold_us),
+                                     transition.utime, rule.actions, binding},
                                     now_wall_us);
                     break;
                 case Transition::Kind::clear:
                     if (!rule.clear_actions.empty()) {
                         const Condition& cleared = rule.clear_when ? *rule.clear_when : rule.when;
-                        runner_.enqueue({name, "cleared: " + world_.explain(cleared, binding, now_utime),
-                                         transition.utime, rule.clear_actions, binding},
+                        const std::string observed = held(world_.explain(cleared, binding, now_utime), rule.clear_hold_us);
+                        runner_.enqueue({name, "cleared: " + observed, transition.utime, rule.clear_actions, binding},
                                         now_wall_us);
                     }
                     break;

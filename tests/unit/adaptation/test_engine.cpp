@@ -149,6 +149,8 @@ on_clear = ["limit_power 100", "start command_log"]
     }
     std::vector<std::pair<int64_t, std::string>> decisions;
     for (const auto& event : run.events) decisions.emplace_back(event.utime / kMs / 1000, event.action);
+    REQUIRE_FALSE(run.events.empty());
+    CHECK_THAT(run.events[0].observed, Catch::Matchers::EndsWith("(< 10.8) (held 2000 ms)"));
     // Below 10.8 V from 13 s (10.7 V), held 2 s: 15 s. Above 11.2 V from 33 s (11.3 V): cleared there.
     CHECK(decisions == std::vector<std::pair<int64_t, std::string>>{{15, "limit_power 50"},
                                                                     {15, "stop command_log@sim"},
