@@ -38,6 +38,7 @@ set(DIDDY_INSTALL_JAVA_DIR share/diddy/java)
 
 add_subdirectory(lcmtypes)
 add_subdirectory(core)
+add_subdirectory(hardware)
 add_subdirectory(apps)
 add_subdirectory(components)
 add_subdirectory(bench)

@@ -6,11 +6,13 @@ add_executable(diddy-bench
   diddy-bench/main.cpp
   diddy-bench/adaptation_scenario.cpp
   diddy-bench/bench_setup.cpp
+  diddy-bench/deadman_scenario.cpp
   diddy-bench/footprint_scenario.cpp
   diddy-bench/hop_samples.cpp
   diddy-bench/hop_scenario.cpp
   diddy-bench/host_control.cpp
   diddy-bench/host_process.cpp
+  diddy-bench/hw_io_scenario.cpp
   diddy-bench/process_usage.cpp
   diddy-bench/raw_lcm_hop.cpp
   diddy-bench/reload_scenario.cpp
@@ -29,8 +31,9 @@ add_executable(diddy-bench
 target_include_directories(diddy-bench PRIVATE common)
 # diddy_dbwriter_logic: the in-process ingest drives the dbwriter's WhiteboardWriter, CommitLoop
 # and IngestQueue directly (it brings SQLite and the whiteboard's schema along).
-target_link_libraries(diddy-bench PRIVATE diddy_host_client diddy_dbwriter_logic CLI11::CLI11
-  nlohmann_json::nlohmann_json)
+# diddy_hardware and the fakes: hw_io drives the XLoBorg and motor drivers' logic on the fakes in-process.
+target_link_libraries(diddy-bench PRIVATE diddy_host_client diddy_dbwriter_logic diddy_hardware diddy::hw_fakes
+  CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Building diddy-bench builds everything it runs, the simulation loop's components included.
 add_dependencies(diddy-bench diddy-host diddy-dbwriter command_log bench_sender bench_receiver
-  magnetometer accelerometer pathfinder robot simulator adaptation)
+  magnetometer accelerometer pathfinder robot simulator adaptation thunderborg fake_world)

@@ -53,6 +53,10 @@ function(diddy_add_component name)
   set(subdirectory "")
   if(ARG_HARDWARE)
     set(subdirectory /hw)
+    # A driver needs libdiddy_hw_fakes.so (the fake buses): found in the installed lib/, by an
+    # absolute path, since the host loads a private copy of the .so from elsewhere ($ORIGIN
+    # would be that copy's directory).
+    set_target_properties(${name} PROPERTIES INSTALL_RPATH ${CMAKE_INSTALL_PREFIX}/lib)
   endif()
   if(NOT ARG_OUTPUT_DIRECTORY)
     set(ARG_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/components${subdirectory})

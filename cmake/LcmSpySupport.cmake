@@ -4,6 +4,15 @@
 #
 # In CI (the environment variable CI set, as CI services do) a missing piece is a configure
 # error instead: CI must build and test all of it, never skip the spy silently.
+#
+# Off when cross-compiling (cmake/toolchain-arm64.cmake): the jar and diddy-spy run on a PC
+# with Java, not on the robot, and the native build makes them; the sysroot has no lcm.jar.
+if(CMAKE_CROSSCOMPILING)
+  set(DIDDY_WITH_SPY OFF)
+  message(STATUS "lcm-spy support is off: cross-compiling (the native build makes the type jar and diddy-spy)")
+  return()
+endif()
+
 find_package(Java COMPONENTS Development)
 find_file(LCM_JAR lcm.jar PATHS /usr/share/java)
 find_file(JCHART2D_JAR jchart2d.jar PATHS /usr/share/java)

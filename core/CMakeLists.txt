@@ -55,3 +55,19 @@ diddy_add_logic_library(diddy_whiteboard
   LIBRARIES SQLite::SQLite3
   INCLUDE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/whiteboard)
 add_library(diddy::whiteboard ALIAS diddy_whiteboard)
+
+# The calibrations: the fits' maths (diddy-ctl calibrate) and the calibration file that
+# diddy-ctl writes and components read (linked into magnetometer.so, hence built unloadable).
+find_package(Eigen3 REQUIRED NO_MODULE)
+diddy_add_logic_library(diddy_calibration
+  SOURCES
+    calibration/calibration_file.cpp
+    calibration/circle_fit.cpp
+    calibration/ellipse_fit.cpp
+    calibration/fit_verdict.cpp
+    calibration/magnetometer_calibration.cpp
+    calibration/magnetometer_fit.cpp
+    calibration/turn_coverage.cpp
+  LIBRARIES diddy::sdk Eigen3::Eigen
+  INCLUDE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/calibration)
+add_library(diddy::calibration ALIAS diddy_calibration)

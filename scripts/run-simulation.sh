@@ -24,18 +24,8 @@ keep_seconds=${DIDDY_KEEP_SECONDS:-600}
 
 "$root/scripts/build.sh"
 
-# LCM needs a multicast route, even on one machine. A machine with no network has none:
-# then route multicast over loopback (nothing leaves the machine; ttl=0 keeps it so anyway).
-if ! ip route get 239.255.76.67 >/dev/null 2>&1; then
-  if [ "$(id -u)" -eq 0 ]; then
-    echo "run-simulation: no multicast route; adding one on lo (ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo)"
-    ip link set lo multicast on
-    ip route add 224.0.0.0/4 dev lo
-  else
-    echo "run-simulation: no multicast route; as root run: ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo" >&2
-    exit 1
-  fi
-fi
+source "$root/scripts/run-lib.sh"
+ensure_multicast_route run-simulation
 
 cd "$root"
 config="$root/config/simulation.toml"
@@ -45,36 +35,9 @@ if [ -n "${DIDDY_WHITEBOARD:-}" ]; then
   sed "s|^database = .*|database = \"$whiteboard\"|" "$config" >"$work/simulation.toml"
   config="$work/simulation.toml"
 fi
-if [ "$keep_seconds" -gt 0 ]; then
-  echo "run-simulation: the whiteboard $whiteboard keeps the last $keep_seconds s of measurements" \
-       "(DIDDY_KEEP_SECONDS=0 keeps them all)"
-fi
-# The whiteboard: diddy-dbwriter is its one writer; the pathfinder reads it (config/simulation.toml).
-"$build/bin/diddy-dbwriter" --database "$whiteboard" --keep-seconds "$keep_seconds" &
-dbwriter=$!
-host=""
-stop_all() {
-  [ -n "$host" ] && kill -TERM "$host" 2>/dev/null && wait "$host" 2>/dev/null
-  kill -TERM "$dbwriter" 2>/dev/null
-  wait "$dbwriter" 2>/dev/null || true
-  rm -rf "$work"
-}
-trap stop_all EXIT
-sleep 0.5
-kill -0 "$dbwriter" 2>/dev/null || { echo "run-simulation: diddy-dbwriter did not start (its message is above)" >&2; exit 1; }
-
 shopt -s nullglob
 load=()
 for component in "$build"/components/*.so; do load+=(--load "$component"); done
-"$build/bin/diddy-host" --config "$config" \
-  --component-dir "$build/components" "${load[@]}" "$@" &
-host=$!
-# Ctrl-C reaches the whole process group; a SIGINT or SIGTERM to this script alone is passed on.
-trap 'kill -TERM $host 2>/dev/null' INT TERM
-status=0
-wait "$host" || status=$?
-if kill -0 "$host" 2>/dev/null; then  # the wait was cut short by a signal: let the host finish
-  status=0
-  wait "$host" || status=$?
-fi
-exit "$status"
+# The whiteboard: diddy-dbwriter is its one writer; the pathfinder reads it (config/simulation.toml).
+run_host_with_dbwriter run-simulation "$config" "$whiteboard" "$keep_seconds" \
+  --component-dir "$build/components" "${load[@]}" "$@"

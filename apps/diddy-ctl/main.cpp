@@ -7,16 +7,24 @@
 //   diddy-ctl goto X Y [--append] [--wait [--within SECONDS]] [--no-wait]
 //   diddy-ctl cancel [--no-wait]
 //   diddy-ctl adaptation           the adaptation components: mode, rules, last decisions
+//   diddy-ctl calibrate magnetometer [--sensor NAME] [--power P] [--seconds S] [--file PATH]
+//                                  [--robot NAME] [--magnetometer NAME] [--dry-run] [--force] [--hard-iron-only]
+//                                  turns the robot in place, fits the magnetometer's offsets, writes
+//                                  them into the calibration file and reloads it (docs/calibration.md)
 //
 // Exit codes: 0 done, 1 refused by a host or a pathfinder (its message is printed),
 // 2 bad usage, 3 nobody answered within the timeout (or the robot did not arrive in time).
+// calibrate: 1 also for a poor fit, a file it cannot write, an interruption; 3 for no samples
+// or no full turn in time.
 
 #include "adaptation_command.hpp"
+#include "calibrate_command.hpp"
 #include "bus.hpp"
 #include "command_line.hpp"
 #include "host_client.hpp"
 #include "output.hpp"
 #include "route_commands.hpp"
+#include "termination_signals.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -52,11 +60,14 @@ int no_host(const Options& options, const runtime::Bus& bus) {
     return kNoHost;
 }
 
-int show_hosts(host_client::HostClient& client, const runtime::Bus& bus, const Options& options, bool detailed) {
+int show_hosts(host_client::HostClient& client, runtime::Bus& bus, const Options& options, bool detailed) {
+    ctl::HardwareWatch drivers(bus);  // from before the hosts answer
     const auto found = client.discover(options.host, timeout_of(options), std::chrono::milliseconds(300));
     if (found.empty()) {
         return no_host(options, bus);
     }
+    // The drivers publish their status once a second: wait a little longer for those found.
+    const ctl::HardwareStatuses hardware = drivers.wait_for(found, std::chrono::milliseconds(1200));
     if (!options.component.empty()) {
         bool known = false;
         for (const auto& [name, host] : found.hosts)
@@ -69,9 +80,9 @@ int show_hosts(host_client::HostClient& client, const runtime::Bus& bus, const O
     if (options.json) {
         std::cout << ctl::json_text(ctl::to_json(found, options.component)) << "\n";
     } else if (detailed) {
-        ctl::print_status(std::cout, found, options.component);
+        ctl::print_status(std::cout, found, options.component, hardware);
     } else {
-        ctl::print_list(std::cout, found);
+        ctl::print_list(std::cout, found, hardware);
     }
     return 0;
 }
@@ -175,7 +186,39 @@ int main(int argc, char** argv) {
     cancel->add_flag("--no-wait", no_wait, "send it and return at once, without waiting for an answer");
     auto* adaptation = app.add_subcommand("adaptation", "the adaptation components: mode, each rule's state, the "
                                                         "last decisions");
+    ctl::CalibrateRequest calibrate_request;
+    auto* calibrate = app.add_subcommand("calibrate", "calibrate a sensor by moving the robot (docs/calibration.md)");
+    calibrate->require_subcommand(1);
+    auto* calibrate_magnetometer = calibrate->add_subcommand(
+        "magnetometer", "turn the robot slowly in place for a full turn, fit the magnetometer's hard-iron offsets (and "
+                        "soft-iron scale), show the fit, write it into the calibration file and reload the magnetometer");
+    calibrate_magnetometer->add_option("--sensor", calibrate_request.sensor,
+                                       "the raw sensor on DIDDY_RAW_MAG (default: the only one publishing)");
+    calibrate_magnetometer->add_option("--power", calibrate_request.power_percent,
+                                       "percent per side while turning: left -P, right +P")
+        ->check(CLI::Range(1, 100))
+        ->capture_default_str();
+    calibrate_magnetometer->add_option("--seconds", calibrate_request.seconds, "how long the full turn may take")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    calibrate_magnetometer->add_option("--file", calibrate_request.file,
+                                       "the calibration file: the magnetometer's calibration_file, as diddy-host "
+                                       "resolves it (relative to its working directory)")
+        ->capture_default_str();
+    calibrate_magnetometer->add_option("--robot", calibrate_request.robot,
+                                       "the robot instance to stop while turning (default: the one loaded from robot.so)");
+    calibrate_magnetometer->add_option("--magnetometer", calibrate_request.magnetometer,
+                                       "the magnetometer instance: its table in the file, and what is reloaded "
+                                       "(default: the one loaded from magnetometer.so)");
+    calibrate_magnetometer->add_flag("--dry-run", calibrate_request.dry_run,
+                                     "turn and show the fit; write nothing, reload nothing");
+    calibrate_magnetometer->add_flag("--force", calibrate_request.force, "write the fit even when it is poor");
+    calibrate_magnetometer->add_flag("--hard-iron-only", calibrate_request.hard_iron_only,
+                                     "fit offsets only: the soft-iron scale stays 1");
     if (auto exit_code = runtime::parse_command_line(app, argc, argv)) return *exit_code;
+    // Before the bus's threads start, so that every thread has them blocked: the turn waits
+    // for them itself and starts the robot again, however it is stopped.
+    if (calibrate_magnetometer->parsed()) calibrate_request.signals = runtime::block_termination_signals(SIGHUP);
     if (no_wait && route.arrival) {
         std::cerr << "diddy-ctl: goto --wait waits for the arrival, --no-wait for nothing: give one of them\n";
         return 2;
@@ -200,6 +243,13 @@ int main(int argc, char** argv) {
         return ctl::run_route_command(*bus, route);
     }
     if (adaptation->parsed()) return ctl::show_adaptation(*bus, timeout_of(options), options.json);
+    if (calibrate_magnetometer->parsed()) {
+        calibrate_request.host = options.host;
+        calibrate_request.json = options.json;
+        calibrate_request.timeout = timeout_of(options);
+        for (int i = 0; i < argc; ++i) calibrate_request.command_line += (i == 0 ? "diddy-ctl" : std::string(" ") + argv[i]);
+        return ctl::run_calibrate_magnetometer(*bus, client, calibrate_request);
+    }
     if (list->parsed()) return show_hosts(client, *bus, options, false);
     if (status->parsed()) return show_hosts(client, *bus, options, true);
     if (install->parsed()) {

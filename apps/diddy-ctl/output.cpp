@@ -159,7 +159,7 @@ std::string json_text(const nlohmann::json& value) {
     return value.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
-void print_list(std::ostream& out, const host_client::BusDirectory& directory) {
+void print_list(std::ostream& out, const host_client::BusDirectory& directory, const HardwareStatuses& hardware) {
     std::size_t host_width = 4, name_width = 9, version_width = 7;
     for (const auto& [name, host] : directory.hosts) {
         host_width = std::max(host_width, name.size());
@@ -182,6 +182,9 @@ void print_list(std::ostream& out, const host_client::BusDirectory& directory) {
         for (const auto& component : host.components) {
             row(name, component.name, component_state_name(component.state), component.version,
                 age(component.since_utime), component.path);
+            if (auto driver = hardware.find(component.name); driver != hardware.end()) {
+                out << "    " << component.name << ": " << hardware_line(driver->second) << "\n";
+            }
             for (const std::string* text : {&component.error, &component.problem}) {
                 if (!text->empty()) out << "    " << component.name << ": " << *text << "\n";
             }
@@ -196,7 +199,8 @@ void print_list(std::ostream& out, const host_client::BusDirectory& directory) {
     print_writers(out, directory);
 }
 
-void print_status(std::ostream& out, const host_client::BusDirectory& directory, const std::string& only) {
+void print_status(std::ostream& out, const host_client::BusDirectory& directory, const std::string& only,
+                  const HardwareStatuses& hardware) {
     for (const auto& [name, host] : directory.hosts) {
         if (only.empty()) {
             out << "host " << name << " (pid " << host.pid << "), " << host.n_components << " components, clock "
@@ -218,6 +222,9 @@ void print_status(std::ostream& out, const host_client::BusDirectory& directory,
                 << indent << "error:   " << or_none(component.error) << "\n"
                 << indent << "problem: " << or_none(component.problem) << "\n"
                 << indent << "warning: " << or_none(component.warning) << "\n";
+            if (auto driver = hardware.find(component.name); driver != hardware.end()) {
+                print_hardware(out, driver->second, indent);
+            }
             for (const auto& refused : component.refused) out << indent << refusal_text(refused) << "\n";
         }
     }

@@ -3,6 +3,7 @@
 // people, JSON for scripts. Times are labelled: a component's `since` is the wall clock, a
 // host's `utime` is its own clock (simulated with sim time on).
 
+#include "hardware_status.hpp"
 #include "host_client.hpp"
 
 #include <diddy/host_reply_t.hpp>
@@ -23,8 +24,9 @@ nlohmann::json to_json(const host_reply_t& reply);
 std::string json_text(const nlohmann::json& value);
 
 // One line per component, grouped by host, with what is wrong under it; then the writers.
-void print_list(std::ostream& out, const host_client::BusDirectory& directory);
+void print_list(std::ostream& out, const host_client::BusDirectory& directory, const HardwareStatuses& hardware = {});
 // Every field of each component (or of just `component` when it is not ""), and of each writer.
-void print_status(std::ostream& out, const host_client::BusDirectory& directory, const std::string& component);
+void print_status(std::ostream& out, const host_client::BusDirectory& directory, const std::string& component,
+                  const HardwareStatuses& hardware = {});
 
 }  // namespace diddy::ctl

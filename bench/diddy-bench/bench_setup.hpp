@@ -40,6 +40,9 @@ struct BenchOptions {
     // Self-adaptation:
     int adaptation_triggers = 200;     // fires (and as many clears) per check period
     int fallback_runs = 5;             // real-time sensor fallbacks, each in a fresh host
+    // The Raspberry Pi's drivers on the fakes:
+    double hw_io_seconds = 60;         // simulated control loop of hw_io
+    int deadman_trials = 100;          // deadman reactions timed
 
     int64_t messages_per_round() const { return (messages + rounds - 1) / rounds; }
 };
@@ -52,6 +55,13 @@ struct BenchPaths {
         return build / "bench" / "components" / (name + ".so");
     }
     std::filesystem::path component(const std::string& name) const { return build / "components" / (name + ".so"); }
+    // The hardware drivers and the fakes: build/components/hw/, build/components/fakes/.
+    std::filesystem::path hw_component(const std::string& name) const {
+        return build / "components" / "hw" / (name + ".so");
+    }
+    std::filesystem::path fake_component(const std::string& name) const {
+        return build / "components" / "fakes" / (name + ".so");
+    }
 };
 
 // udpm on 239.255.76.67 with ttl=0, so no packet leaves the machine.

@@ -3,14 +3,17 @@
 // the simulation loop: the prototype run's speed-up in lockstep, its sensor-to-actuator
 // latency in real time; and the whiteboard: diddy-dbwriter's ingest rate (over LCM, and its
 // logic in-process) beside raw SQLite's, its commit latency, and what whiteboard mode adds
-// to the loop's latency.
+// to the loop's latency; and the Raspberry Pi's drivers on the fakes: their I2C traffic per
+// control step (in-process) and the motor deadman's reaction time (in a real host).
 // It reports figures and never fails on a missed goal: it is not a test.
 //
 //   bench/run.sh [--quick] [diddy-bench options]     builds, then runs this in a private network
 //   build-bench/bin/diddy-bench --help
 
+#include "deadman_scenario.hpp"
 #include "footprint_scenario.hpp"
 #include "hop_scenario.hpp"
+#include "hw_io_scenario.hpp"
 #include "raw_lcm_hop.hpp"
 #include "reload_scenario.hpp"
 #include "results_report.hpp"
@@ -41,7 +44,7 @@ namespace {
 const std::vector<std::string> kScenarios = {"raw",         "one_host",      "two_hosts",      "reload",
                                                "footprint",   "sim_lockstep",  "sim_latency",    "sqlite_raw",
                                                "wb_ingest",   "wb_ingest_lcm", "wb_commit_latency", "sim_whiteboard",
-                                               "adaptation"};
+                                               "adaptation",  "hw_io",         "deadman"};
 
 // The benchmark's multicast must never reach a real network: run.sh gives it a network
 // namespace whose only interface is lo. Anything else there means it runs outside one.
@@ -132,6 +135,10 @@ int main(int argc, char** argv) {
     app.add_option("--adaptation-triggers", options.adaptation_triggers, "adaptation fires timed per check period")
         ->check(CLI::PositiveNumber)->capture_default_str();
     app.add_option("--fallback-runs", options.fallback_runs, "real-time sensor fallbacks, each in a fresh host")
+        ->check(CLI::PositiveNumber)->capture_default_str();
+    app.add_option("--hw-io-seconds", options.hw_io_seconds, "hw_io's simulated 100 Hz control loop")
+        ->check(CLI::PositiveNumber)->capture_default_str();
+    app.add_option("--deadman-trials", options.deadman_trials, "deadman reactions timed")
         ->check(CLI::PositiveNumber)->capture_default_str();
     app.add_option("--port", options.first_port, "UDP port of the first scenario; each takes the next")
         ->capture_default_str();
@@ -245,6 +252,16 @@ int main(int argc, char** argv) {
                      " (" + std::to_string(options.adaptation_triggers) + " triggers per check period, " +
                          std::to_string(options.fallback_runs) + " fallbacks)",
                      [&] { results.adaptation = measure_adaptation(paths, options, port + 2); });
+    }
+    // The Raspberry Pi's drivers: hw_io needs no bus; deadman takes port + 3.
+    if (wanted("hw_io")) {
+        std::ostringstream window;
+        window << " (" << options.hw_io_seconds << " s of simulated 100 Hz control)";
+        run_scenario(results, "hw_io", window.str(), [&] { results.hw_io = measure_hw_io(options); });
+    }
+    if (wanted("deadman")) {
+        run_scenario(results, "deadman", " (" + std::to_string(options.deadman_trials) + " trials)",
+                     [&] { results.deadman = measure_deadman(paths, options, port + 3); });
     }
     results.load_after = first_line_of("/proc/loadavg");
 

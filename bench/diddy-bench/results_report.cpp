@@ -348,6 +348,85 @@ void adaptation_section(std::ostream& out, const BenchResults& results) {
         << " ms**. Goal: under 400 ms in every run: " << goal(percentile(adaptation.fallback_ms, 100) < 400.0) << ".\n\n";
 }
 
+namespace {
+
+void hw_io_row(std::ostream& out, const std::string& what, double transactions, double write_reads, double bytes,
+               const std::vector<double>& bits, double step_us) {
+    double mean_bits = 0;
+    for (const double b : bits) mean_bits += b;
+    if (!bits.empty()) mean_bits /= static_cast<double>(bits.size());
+    const double max_bits = percentile(bits, 100);
+    out << "| " << what << " | " << fixed(transactions, 2) << " (" << fixed(write_reads, 2) << ") | " << fixed(bytes, 2);
+    for (const double clock : {100e3, 400e3}) {
+        out << " | " << fixed(bus_time_us(mean_bits, clock), 0) << " / " << fixed(bus_time_us(percentile(bits, 99), clock), 0)
+            << " / " << fixed(bus_time_us(max_bits, clock), 0);
+    }
+    out << " | " << fixed(100.0 * bus_time_us(mean_bits, 100e3) / step_us, 1) << " % / "
+        << fixed(100.0 * bus_time_us(max_bits, 100e3) / step_us, 1) << " % | "
+        << fixed(100.0 * bus_time_us(mean_bits, 400e3) / step_us, 1) << " % / "
+        << fixed(100.0 * bus_time_us(max_bits, 400e3) / step_us, 1) << " % |\n";
+}
+
+}  // namespace
+
+void hw_io_section(std::ostream& out, const BenchResults& results) {
+    if (!results.hw_io) return;
+    const HwIoMeasurement& io = *results.hw_io;
+    const double step_us = static_cast<double>(io.step_us);
+    std::vector<double> both(io.sensors.bits.size());
+    for (std::size_t i = 0; i < both.size(); ++i) both[i] = io.sensors.bits[i] + io.motors.bits[i];
+    out << "### I2C traffic per control step (Raspberry Pi drivers, on the fakes)\n\n"
+        << fixed(io.seconds, 0) << " s of a " << fixed(1e6 / step_us, 0) << " Hz control loop in simulated time ("
+        << io.steps << " steps of " << fixed(step_us / 1000.0, 0)
+        << " ms), in-process: each step Xloborg::read (MMA8452Q at 100 Hz, MAG3110 at 80 Hz, the driver's defaults) "
+           "and one engine power and one tick of the ThunderBorg's motor driver (default settings: ramp, 100 ms "
+           "refresh, 1 s checks), the power FORWARD (100, 100), ROTATE_LEFT (-100, 100), BREAKING (0, 0), "
+           "ROTATE_RIGHT (100, -100) in turn, 2 s each; all on one FakeI2cBus, counted by its counters. Bus time "
+           "by the I2C framing: START and STOP 1 bit each, the address byte 9 bits with its ACK, 9 bits per data "
+           "byte, a write_read a repeated START and a second address byte more. Bus time and share of the step: "
+           "mean / p99 / max over the steps.\n\n"
+        << "| per step | transactions (write_reads) | data bytes | µs at 100 kHz | µs at 400 kHz | share at 100 kHz | "
+           "share at 400 kHz |\n|---|---:|---:|---:|---:|---:|---:|\n";
+    hw_io_row(out, "XLoBorg: both chips", io.sensors.transactions_per_step, io.sensors.write_reads_per_step,
+              io.sensors.bytes_per_step, io.sensors.bits, step_us);
+    hw_io_row(out, "ThunderBorg: motor driver", io.motors.transactions_per_step, io.motors.write_reads_per_step,
+              io.motors.bytes_per_step, io.motors.bits, step_us);
+    hw_io_row(out, "both", io.sensors.transactions_per_step + io.motors.transactions_per_step,
+              io.sensors.write_reads_per_step + io.motors.write_reads_per_step,
+              io.sensors.bytes_per_step + io.motors.bytes_per_step, both, step_us);
+    const double worst_share = bus_time_us(percentile(both, 100), 100e3) / step_us;
+    const double mean_share = bus_time_us(percentile(both, 50), 100e3) / step_us;
+    out << "\nIs 100 Hz control with both sensors feasible on the Pi's default 100 kHz bus? On the wire, "
+        << (worst_share < 1.0 ? "yes" : "**no**") << ": the median step needs " << fixed(100.0 * mean_share, 1)
+        << " % of the " << fixed(step_us / 1000.0, 0) << " ms step, the busiest (the motor driver's 1 s check) "
+        << fixed(100.0 * worst_share, 1) << " %. Not included: the kernel's per-transaction overhead on the Pi (the ioctl, the controller's "
+           "interrupt, clock stretching), which is not measured here; multiply the transactions per step by it "
+           "to add it.";
+    if (io.io_errors > 0) out << " **" << io.io_errors << " I/O errors on the fakes: the figures are suspect.**";
+    out << "\n\n";
+}
+
+void deadman_section(std::ostream& out, const BenchResults& results) {
+    if (!results.deadman) return;
+    const DeadmanMeasurement& deadman = *results.deadman;
+    const double goal_ms = 300.0;
+    const double p50 = percentile(deadman.reaction_ms, 50), p99 = percentile(deadman.reaction_ms, 99),
+                 max = percentile(deadman.reaction_ms, 100);
+    out << "### Motor deadman, real processes\n\n"
+        << "One diddy-host with fake_world and the thunderborg driver on \"fake:robot\" (deadman_ms = "
+        << deadman.deadman_ms << ", control_period_ms = " << deadman.control_period_ms << "). "
+        << deadman.reaction_ms.size()
+        << " trials: engine power (100, 100) on DIDDY_ENGINE_POWER at 100 Hz for about 300 ms, until "
+           "DIDDY_FAKE_MOTORS shows both motors running, then none; from the last publish to the arrival of the "
+           "first DIDDY_FAKE_MOTORS (published every 10 ms) with both motors at 0, wall clock (ms).\n\n"
+        << "| reaction (ms) | p50 | p99 | max |\n|---|---:|---:|---:|\n"
+        << "| last engine power → motors off | " << fixed(p50, 1) << " | " << fixed(p99, 1) << " | " << fixed(max, 1)
+        << " |\n\n"
+        << "Goal: under " << fixed(goal_ms, 0) << " ms (the 250 ms deadman plus a control period and a fake-world step) in every trial: "
+        << goal(!deadman.reaction_ms.empty() && max < goal_ms) << ". The board's own failsafe tripped "
+        << deadman.failsafe_trips << " times during the trials (the driver refreshes it every 100 ms: 0 expected).\n\n";
+}
+
 std::string render_markdown(const BenchResults& results) {
     std::ostringstream out;
     out << "## diddy benchmark, " << results.started_at << "\n\n"
@@ -362,6 +441,8 @@ std::string render_markdown(const BenchResults& results) {
     commit_latency_section(out, results);
     whiteboard_loop_section(out, results);
     adaptation_section(out, results);
+    hw_io_section(out, results);
+    deadman_section(out, results);
     for (const auto& [scenario, why] : results.failed) {
         out << "**" << scenario << " could not run:** " << why << "\n\n";
     }

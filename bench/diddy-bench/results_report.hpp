@@ -3,8 +3,10 @@
 
 #include "adaptation_scenario.hpp"
 #include "bench_setup.hpp"
+#include "deadman_scenario.hpp"
 #include "footprint_scenario.hpp"
 #include "hop_samples.hpp"
+#include "hw_io_scenario.hpp"
 #include "reload_scenario.hpp"
 #include "sim_latency_scenario.hpp"
 #include "sim_lockstep_scenario.hpp"
@@ -37,6 +39,8 @@ struct BenchResults {
     std::vector<CommitLatency> commit_latency;
     std::optional<WhiteboardLoopLatency> whiteboard_loop;
     std::optional<AdaptationMeasurement> adaptation;
+    std::optional<HwIoMeasurement> hw_io;
+    std::optional<DeadmanMeasurement> deadman;
     std::map<std::string, std::string> failed;  // scenario -> why it could not run
 };
 

@@ -1,1 +1,1 @@
-diddy_add_component(magnetometer SOURCES magnetometer.cpp)
+diddy_add_component(magnetometer SOURCES magnetometer.cpp LIBRARIES diddy::calibration)

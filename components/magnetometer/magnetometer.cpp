@@ -8,13 +8,22 @@
 //                                    magnetometers = [...] names, "xloborg_mag3110"); "" takes all.
 //                                    Others are another instance's: ignored, not counted as rejected
 //   sensor = "<instance name>"       the name measurements carry (the whiteboard's sensor.name)
-//   offset_ut = [0.0, 0.0, 0.0]      hard-iron calibration, subtracted from the field (body frame)
+//   calibration_file = ""            the robot's calibration file (docs/calibration.md), relative
+//                                    to the host's working directory or absolute: its table named
+//                                    after this instance gives offset_ut and scale. A missing file
+//                                    or table is no error (uncalibrated: said in the log and the
+//                                    status), a malformed one is (FAILED, with the line and the fix).
+//                                    Read at construction, so `diddy-ctl reload` picks up a new
+//                                    one; `diddy-ctl calibrate magnetometer` writes it and reloads
+//   offset_ut = [0.0, 0.0, 0.0]      hard-iron calibration by hand, subtracted from the field (body
+//                                    frame); not with calibration_file (which one would count?)
 //   declination_deg = 0.0            added to the magnetic bearing, -180..180
 //   max_ahead_ms = 1000              a raw sample stamped further ahead of the clock is refused
 //   max_behind_ms = 10000            and one stamped further behind
 //
 // Bearing: compass convention (0 north, 90 east, clockwise) from the horizontal field in the
-// body frame (x forward, y left): atan2(y, x). No tilt compensation: the robot drives on the flat.
+// body frame (x forward, y left): atan2(y, x) of (field - offset) * scale. No tilt
+// compensation: the robot drives on the flat, so z (and its offset) plays no part.
 
 #include <diddy/sensor_component.hpp>
 
@@ -24,27 +33,38 @@
 #include <diddy/raw_magnetometer_t.hpp>
 #include <diddy/register_component.hpp>
 
+#include "calibration_file.hpp"
+#include "magnetometer_calibration.hpp"
+
 #include <fmt/format.h>
 
+#include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 namespace {
+
+using diddy::calibration::MagnetometerCalibration;
 
 class Magnetometer final : public diddy::SensorComponent {
 public:
     explicit Magnetometer(diddy::Context& context)
         : SensorComponent(context),
           input_channel_(config().get<std::string>("input_channel", diddy::channel::raw_magnetometer)),
-          offset_ut_(config().get_array<3>("offset_ut", {0.0, 0.0, 0.0})),
+          calibration_(read_calibration()),
           declination_deg_(config().get<double>("declination_deg", 0.0, diddy::between(-180.0, 180.0))) {}
 
     diddy::Result on_start() override {
         context().subscribe<diddy::raw_magnetometer_t>(input_channel_, [this](const diddy::raw_magnetometer_t& raw) {
             if (!from_input_sensor(raw.sensor)) return;  // another instance's sensor
             if (!plausible(input_channel_, raw.utime)) return;
-            const double x = raw.field_ut[0] - offset_ut_[0];
-            const double y = raw.field_ut[1] - offset_ut_[1];
+            // Shown from the first sample on: a problem reported before the host has it ACTIVE is lost.
+            if (!uncalibrated_.empty() && !uncalibrated_shown_) {
+                context().report_problem(uncalibrated_);
+                uncalibrated_shown_ = true;
+            }
+            const auto [x, y] = diddy::calibration::calibrated_horizontal(calibration_, raw.field_ut[0], raw.field_ut[1]);
             if (!std::isfinite(x) || !std::isfinite(y) || (x == 0.0 && y == 0.0)) {
                 reject(fmt::format("{} gave no usable horizontal field ({}, {}) uT", raw.sensor, x, y));
                 return;
@@ -55,9 +75,60 @@ public:
         return diddy::Result::success();
     }
 
+    diddy::Result on_stop() override {
+        uncalibrated_shown_ = false;  // the host clears the problem at stop; the next start shows it again
+        return diddy::Result::success();
+    }
+
 private:
+    // offset_ut from the config, or offset and scale from the calibration file: never both,
+    // since it could not be told which counts (and a stale offset_ut would silently win or lose).
+    MagnetometerCalibration read_calibration() {
+        const auto file = config().get<std::string>("calibration_file", "");
+        MagnetometerCalibration calibration;
+        if (file.empty()) {
+            calibration.offset_ut = config().get_array<3>("offset_ut", {0.0, 0.0, 0.0});
+            return calibration;
+        }
+        if (config().contains("offset_ut")) {
+            throw diddy::ConfigError("config [" + context().name() + "]: set offset_ut or calibration_file, not both: "
+                                     "the file's offsets take the place of offset_ut; remove offset_ut from the "
+                                     "host's config file (diddy-ctl calibrate magnetometer writes the file)");
+        }
+        const std::filesystem::path path = std::filesystem::absolute(file);
+        std::optional<MagnetometerCalibration> found;
+        std::string missing;
+        try {
+            const auto root = diddy::calibration::read_calibration_file(path);
+            if (root) found = diddy::calibration::magnetometer_calibration(*root, context().name(), path);
+            missing = root ? "no [" + context().name() + "] table in the calibration file " + path.string()
+                           : "no calibration file " + path.string();
+        } catch (const diddy::calibration::CalibrationFileError& error) {
+            throw diddy::ConfigError(error.what());
+        }
+        if (!found) {
+            uncalibrated_ = "uncalibrated: " + missing + " (the bearing may be off by tens of degrees); "
+                            "`diddy-ctl calibrate magnetometer` makes it";
+            log().warn("{}", uncalibrated_);
+            return calibration;
+        }
+        const std::string input_sensor = config().get<std::string>("input_sensor", "");
+        if (!input_sensor.empty() && !found->sensor.empty() && found->sensor != input_sensor) {
+            throw diddy::ConfigError("calibration file " + path.string() + ": [" + context().name() +
+                                     "] was made with sensor '" + found->sensor + "', but input_sensor = '" +
+                                     input_sensor + "'; calibrate this sensor (diddy-ctl calibrate magnetometer "
+                                     "--sensor " + input_sensor + ")");
+        }
+        log().info("calibration from {}: offset_ut [{:g}, {:g}, {:g}], scale [{:g}, {:g}, {:g}]", path.string(),
+                   found->offset_ut[0], found->offset_ut[1], found->offset_ut[2], found->scale[0], found->scale[1],
+                   found->scale[2]);
+        return *found;
+    }
+
     const std::string input_channel_;
-    const std::array<double, 3> offset_ut_;
+    std::string uncalibrated_;  // the problem to show, "" when calibrated (before calibration_: it sets it)
+    std::atomic<bool> uncalibrated_shown_ = false;  // set by the handler, cleared at stop
+    const MagnetometerCalibration calibration_;
     const double declination_deg_;
 };
 

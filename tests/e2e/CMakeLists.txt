@@ -69,3 +69,11 @@ diddy_e2e_test(adaptation_low_battery SIMULATION_LOOP)
 diddy_e2e_test(adaptation_restart_failed)
 diddy_e2e_test(adaptation_flapping SIMULATION_LOOP)
 diddy_e2e_test(adaptation_mistakes SIMULATION_LOOP)
+
+# The robot profile on the fakes (components/fakes/fake_world) with the real drivers.
+diddy_e2e_test(robot_fakes_route)
+diddy_e2e_test(robot_deadman)
+
+# diddy-ctl calibrate magnetometer: the turn, the fit, the file and the reload; and its mistakes.
+diddy_e2e_test(calibrate_magnetometer SIMULATION_LOOP)
+diddy_e2e_test(calibrate_mistakes SIMULATION_LOOP)

@@ -28,6 +28,8 @@
 #include "diddy/measurement_t.hpp"
 #include "diddy/physical_state_t.hpp"
 #include "diddy/power_limit_t.hpp"
+#include "diddy/fake_motors_t.hpp"
+#include "diddy/hw_status_t.hpp"
 #include "diddy/raw_accelerometer_t.hpp"
 #include "diddy/raw_magnetometer_t.hpp"
 #include "diddy/sim_clock_t.hpp"
@@ -48,7 +50,7 @@ namespace test::wire {
         diddy::component_status_t, diddy::dataload_t, diddy::db_commit_t,         \
         diddy::dbwriter_status_t, diddy::engine_power_t, diddy::ground_truth_t, diddy::host_reply_t, \
         diddy::host_request_t, diddy::host_status_t, diddy::measurement_t, diddy::physical_state_t,  \
-        diddy::power_limit_t,                                                                         \
+        diddy::power_limit_t, diddy::hw_status_t, diddy::fake_motors_t,                              \
         diddy::raw_accelerometer_t, diddy::raw_magnetometer_t, diddy::sim_clock_t
 
 using AllTypes = std::tuple<DIDDY_LCM_TYPES>;
@@ -90,6 +92,43 @@ void visit_fields(diddy::power_limit_t& m, V& v) {
     v.integer("utime", m.utime);
     v.text("source", m.source);
     v.real("percent", m.percent);
+}
+
+template <class V>
+void visit_fields(diddy::hw_status_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.text("instance", m.instance);
+    v.text("device", m.device);
+    v.text("bus", m.bus);
+    v.text("addresses", m.addresses);
+    v.integer("board_id", m.board_id);
+    v.flag("connected", m.connected);
+    v.text("last_error", m.last_error);
+    v.integer("last_error_utime", m.last_error_utime);
+    v.integer("io_errors", m.io_errors);
+    v.integer("recoveries", m.recoveries);
+    v.integer("board_resets", m.board_resets);
+    v.integer("i2c_transactions", m.i2c_transactions);
+    v.integer("i2c_bytes", m.i2c_bytes);
+    v.flag("failsafe_on", m.failsafe_on);
+    v.real("motor1", m.motor1);
+    v.real("motor2", m.motor2);
+    v.flag("deadman_tripped", m.deadman_tripped);
+    v.integer("deadman_trips", m.deadman_trips);
+    v.real("battery_volts", m.battery_volts);
+    v.text("faults", m.faults);
+    v.integer("samples", m.samples);
+    v.real("temperature_c", m.temperature_c);
+}
+
+template <class V>
+void visit_fields(diddy::fake_motors_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.text("board", m.board);
+    v.real("motor1", m.motor1);
+    v.real("motor2", m.motor2);
+    v.flag("failsafe_on", m.failsafe_on);
+    v.integer("failsafe_trips", m.failsafe_trips);
 }
 
 template <class V>

@@ -32,6 +32,7 @@ inline const std::vector<ChannelContract>& bus_contract() {
         {"DIDDY_HOST_REPLY", "host_reply_t", &make_packet<diddy::host_reply_t>},
         {"DIDDY_COMMAND_REPLY", "command_reply_t", &make_packet<diddy::command_reply_t>},
         {"DIDDY_DBWRITER_STATUS", "dbwriter_status_t", &make_packet<diddy::dbwriter_status_t>},
+        {"DIDDY_HW_STATUS", "hw_status_t", &make_packet<diddy::hw_status_t>},
     };
     return channels;
 }

@@ -22,5 +22,7 @@ inline constexpr const char* power_limit = "DIDDY_POWER_LIMIT";       // power_l
 inline constexpr const char* host_status = "DIDDY_HOST_STATUS";       // host_status_t
 inline constexpr const char* host_request = "DIDDY_HOST_REQUEST";     // host_request_t
 inline constexpr const char* host_reply = "DIDDY_HOST_REPLY";         // host_reply_t
+inline constexpr const char* hw_status = "DIDDY_HW_STATUS";           // hw_status_t
+inline constexpr const char* fake_motors = "DIDDY_FAKE_MOTORS";       // fake_motors_t: the fake world's board, for tests
 
 }  // namespace diddy::channel

@@ -1,0 +1,104 @@
+#include "turn_in_place.hpp"
+
+#include "circle_fit.hpp"
+
+#include <diddy/channels.hpp>
+#include <diddy/engine_power_t.hpp>
+
+#include <cerrno>
+#include <ctime>
+#include <thread>
+
+namespace diddy::ctl {
+
+namespace {
+
+using SteadyClock = std::chrono::steady_clock;
+
+// How often the coverage is judged: the fit takes some milliseconds for thousands of samples.
+constexpr auto kJudgeEvery = std::chrono::milliseconds(250);
+// A running fit whose samples scatter more than this about it (relative to its radius) is no
+// circle yet: the first samples of a noisy sensor are a cloud, and a circle fitted through a
+// cloud has its centre inside it, where the noise alone winds round and round. Counted from
+// such a centre, the robot would seem to have turned before it has.
+constexpr double kMaxRunningScatter = 0.1;
+
+void publish_power(runtime::Bus& bus, const FieldRecorder& recorder, int left, int right) {
+    engine_power_t power;
+    power.utime = recorder.newest_utime();  // a causal stamp: the newest sample it follows
+    power.left = static_cast<int16_t>(left);
+    power.right = static_cast<int16_t>(right);
+    bus.publish(channel::engine_power, power);
+}
+
+// Waits one period, or less when a signal comes: the signal, else 0.
+int wait_for_signal(const sigset_t& signals, std::chrono::milliseconds period) {
+    timespec wait{};
+    wait.tv_sec = period.count() / 1000;
+    wait.tv_nsec = (period.count() % 1000) * 1'000'000;
+    const int signal = sigtimedwait(&signals, nullptr, &wait);
+    return signal > 0 ? signal : 0;
+}
+
+std::vector<calibration::PlanePoint> horizontal(const std::vector<FieldSample>& samples) {
+    std::vector<calibration::PlanePoint> points;
+    points.reserve(samples.size());
+    for (const auto& sample : samples) points.push_back({sample.field_ut[0], sample.field_ut[1]});
+    return points;
+}
+
+}  // namespace
+
+TurnResult turn_in_place(runtime::Bus& bus, const FieldRecorder& recorder, const TurnSettings& settings) {
+    TurnResult result;
+    const auto began = SteadyClock::now();
+    auto next_judgement = began + kJudgeEvery;
+    int quarters_told = 0;
+    for (;;) {
+        publish_power(bus, recorder, -settings.power_percent, settings.power_percent);
+        if (const int signal = wait_for_signal(settings.signals, settings.period)) {
+            result.outcome = TurnResult::Outcome::interrupted;
+            result.signal = signal;
+            break;
+        }
+        const auto now = SteadyClock::now();
+        if (now - recorder.last_arrival() > settings.silent_after) {
+            result.outcome = TurnResult::Outcome::sensor_silent;
+            break;
+        }
+        if (now < next_judgement) continue;
+        next_judgement = now + kJudgeEvery;
+        result.points = horizontal(recorder.samples());
+        const auto circle = calibration::fit_circle(result.points);
+        if (circle) result.scatter_percent = 100.0 * circle->rms / circle->radius;
+        if (circle && circle->rms <= kMaxRunningScatter * circle->radius) {
+            result.coverage = calibration::turn_coverage(result.points, {circle->centre_x, circle->centre_y});
+        }
+        for (; settings.progress && quarters_told < 4 && result.coverage.swept_deg >= 90.0 * (quarters_told + 1);
+             ++quarters_told) {
+            *settings.progress << " " << 90 * (quarters_told + 1) << " deg" << std::flush;
+        }
+        if (result.coverage.swept_deg >= kFullTurnDeg) {
+            result.outcome = TurnResult::Outcome::full_turn;
+            break;
+        }
+        if (now - began >= settings.within) {
+            result.outcome = TurnResult::Outcome::timed_out;
+            break;
+        }
+    }
+    result.points = horizontal(recorder.samples());
+    result.seconds = std::chrono::duration<double>(SteadyClock::now() - began).count();
+    return result;
+}
+
+void brake(runtime::Bus& bus, const FieldRecorder& recorder, const TurnSettings& settings,
+           std::chrono::milliseconds duration) {
+    const auto until = SteadyClock::now() + duration;
+    do {
+        publish_power(bus, recorder, 0, 0);
+        std::this_thread::sleep_for(settings.period);  // signals wait: the robot must stop first
+    } while (SteadyClock::now() < until);
+}
+
+}  // namespace diddy::ctl

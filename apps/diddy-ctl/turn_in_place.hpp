@@ -1,0 +1,52 @@
+#pragma once
+// The turn of a magnetometer calibration: publishes engine power on DIDDY_ENGINE_POWER often
+// enough for the motor drivers' deadman (250 ms), turning the robot in place, while a running
+// circle fit of the samples says how far round it has come (counted only once the samples
+// scatter less than 10 % of its radius about it); until a full turn, the time
+// limit, a signal (SIGINT, SIGTERM, SIGHUP) or the sensor's silence. It does not stop the
+// motors itself: brake() does, and the caller calls it however the turn ended.
+
+#include "bus.hpp"
+#include "field_recorder.hpp"
+
+#include "plane_point.hpp"
+#include "turn_coverage.hpp"
+
+#include <chrono>
+#include <csignal>
+#include <ostream>
+#include <vector>
+
+namespace diddy::ctl {
+
+struct TurnSettings {
+    int power_percent = 30;                          // left -P, right +P: counter-clockwise
+    std::chrono::milliseconds within{120'000};      // --seconds
+    std::chrono::milliseconds period{40};            // between engine powers: 25 Hz
+    std::chrono::milliseconds silent_after{2'000};   // no sample for this long: the sensor is gone
+    sigset_t signals{};                              // blocked in every thread; ends the turn
+    std::ostream* progress = nullptr;                // "90 deg", "180 deg", ...
+};
+
+struct TurnResult {
+    enum class Outcome { full_turn, timed_out, interrupted, sensor_silent };
+    Outcome outcome = Outcome::timed_out;
+    int signal = 0;                                  // interrupted: which
+    std::vector<calibration::PlanePoint> points;     // the horizontal field of every sample
+    calibration::TurnCoverage coverage;              // around the running fit's centre, once it is a circle
+    double scatter_percent = 0.0;                    // the running fit's rms about it, % of its radius
+    double seconds = 0.0;                            // wall clock
+};
+
+// How far round counts as a full turn: a little more than 360 deg, so that the circle closes
+// even while the running fit's centre still moves a little.
+inline constexpr double kFullTurnDeg = 365.0;
+
+TurnResult turn_in_place(runtime::Bus& bus, const FieldRecorder& recorder, const TurnSettings& settings);
+
+// Publishes power 0 on both sides for `duration`, at the settings' period, so that motors
+// stop whether or not an earlier message was lost.
+void brake(runtime::Bus& bus, const FieldRecorder& recorder, const TurnSettings& settings,
+           std::chrono::milliseconds duration);
+
+}  // namespace diddy::ctl

@@ -1,0 +1,1 @@
+diddy_add_component(picoborg_rev HARDWARE SOURCES picoborg_rev_component.cpp LIBRARIES motor_driver_component)

@@ -1,0 +1,1 @@
+diddy_add_component(thunderborg HARDWARE SOURCES thunderborg_component.cpp LIBRARIES motor_driver_component)

@@ -1,0 +1,2 @@
+diddy_add_component(xloborg HARDWARE SOURCES xloborg_component.cpp xloborg_settings_from_config.cpp
+  LIBRARIES hw_driver_common)

@@ -1,0 +1,31 @@
+#include "turn_coverage.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+namespace diddy::calibration {
+
+TurnCoverage turn_coverage(std::span<const PlanePoint> points, PlanePoint centre) {
+    constexpr double degrees = 180.0 / std::numbers::pi;
+    std::vector<double> angles;
+    angles.reserve(points.size());
+    for (const auto& point : points) {
+        angles.push_back(std::atan2(point.y - centre.y, point.x - centre.x) * degrees);
+    }
+    TurnCoverage coverage;
+    double swept = 0.0;
+    for (std::size_t i = 1; i < angles.size(); ++i) {
+        swept += std::remainder(angles[i] - angles[i - 1], 360.0);  // each step the short way round
+    }
+    coverage.swept_deg = std::abs(swept);
+    if (angles.size() < 2) return coverage;
+    std::sort(angles.begin(), angles.end());
+    double gap = angles.front() + 360.0 - angles.back();  // across -180/180
+    for (std::size_t i = 1; i < angles.size(); ++i) gap = std::max(gap, angles[i] - angles[i - 1]);
+    coverage.largest_gap_deg = gap;
+    return coverage;
+}
+
+}  // namespace diddy::calibration

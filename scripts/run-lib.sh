@@ -1,0 +1,57 @@
+# What the run scripts share (sourced by run-simulation.sh and run-robot.sh): the multicast
+# route LCM needs, and running one host beside diddy-dbwriter until Ctrl-C.
+#
+#   ensure_multicast_route SCRIPT      adds a route on lo when there is none (as root), or
+#                                      says the command and exits
+#   run_host_with_dbwriter SCRIPT CONFIG WHITEBOARD KEEP_SECONDS HOST_ARGS...
+#                                      starts diddy-dbwriter on WHITEBOARD, then diddy-host with
+#                                      CONFIG; stops both cleanly on Ctrl-C, SIGINT or SIGTERM
+
+ensure_multicast_route() {
+  local script=$1
+  # LCM needs a multicast route, even on one machine. A machine with no network has none:
+  # then route multicast over loopback (nothing leaves the machine; ttl=0 keeps it so anyway).
+  if ! ip route get 239.255.76.67 >/dev/null 2>&1; then
+    if [ "$(id -u)" -eq 0 ]; then
+      echo "$script: no multicast route; adding one on lo (ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo)"
+      ip link set lo multicast on
+      ip route add 224.0.0.0/4 dev lo
+    else
+      echo "$script: no multicast route; as root run: ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo" >&2
+      exit 1
+    fi
+  fi
+}
+
+run_host_with_dbwriter() {
+  local script=$1 config=$2 whiteboard=$3 keep_seconds=$4
+  shift 4
+  if [ "$keep_seconds" -gt 0 ]; then
+    echo "$script: the whiteboard $whiteboard keeps the last $keep_seconds s of measurements" \
+         "(DIDDY_KEEP_SECONDS=0 keeps them all)"
+  fi
+  "$build/bin/diddy-dbwriter" --database "$whiteboard" --keep-seconds "$keep_seconds" &
+  dbwriter=$!
+  host=""
+  trap stop_all EXIT
+  sleep 0.5
+  kill -0 "$dbwriter" 2>/dev/null || { echo "$script: diddy-dbwriter did not start (its message is above)" >&2; exit 1; }
+  "$build/bin/diddy-host" --config "$config" "$@" &
+  host=$!
+  # Ctrl-C reaches the whole process group; a SIGINT or SIGTERM to the script alone is passed on.
+  trap 'kill -TERM $host 2>/dev/null' INT TERM
+  status=0
+  wait "$host" || status=$?
+  if kill -0 "$host" 2>/dev/null; then  # the wait was cut short by a signal: let the host finish
+    status=0
+    wait "$host" || status=$?
+  fi
+  exit "$status"
+}
+
+stop_all() {
+  [ -n "$host" ] && kill -TERM "$host" 2>/dev/null && wait "$host" 2>/dev/null
+  kill -TERM "$dbwriter" 2>/dev/null
+  wait "$dbwriter" 2>/dev/null || true
+  [ -n "${work:-}" ] && rm -rf "$work"
+}

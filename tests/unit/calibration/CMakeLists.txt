@@ -1,0 +1,13 @@
+# Unit tests of the calibrations (core/calibration): the fits against synthetic circles and
+# ellipses, the verdict, and the calibration file.
+include(Catch)
+add_executable(calibration_tests
+  main.cpp
+  test_circle_fit.cpp
+  test_ellipse_fit.cpp
+  test_turn_coverage.cpp
+  test_magnetometer_fit.cpp
+  test_calibration_file.cpp
+  test_magnetometer_calibration.cpp)
+target_link_libraries(calibration_tests PRIVATE diddy::calibration Catch2::Catch2)
+catch_discover_tests(calibration_tests TEST_PREFIX "calibration: ")
