@@ -7,12 +7,13 @@
 # the drivers of one host share the buses and the fakes' code stays mapped while anyone uses it.
 add_library(diddy_hw_fakes SHARED
   fakes/fake_i2c_bus.cpp
+  fakes/fake_motor_board.cpp
+  fakes/fake_register_chip.cpp
   fakes/fake_bus_registry.cpp
   fakes/fake_mma8452q.cpp
   fakes/fake_mag3110.cpp
   fakes/fake_thunderborg.cpp
-  fakes/fake_picoborg_rev.cpp
-  i2c/errno_text.cpp)
+  fakes/fake_picoborg_rev.cpp)
 target_include_directories(diddy_hw_fakes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(diddy_hw_fakes PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(diddy_hw_fakes PRIVATE -fno-gnu-unique)
@@ -22,6 +23,7 @@ add_library(diddy::hw_fakes ALIAS diddy_hw_fakes)
 # The drivers' logic: linked into each driver component, and tested directly against the fakes.
 diddy_add_logic_library(diddy_hardware
   SOURCES
+    i2c/io_error.cpp
     i2c/linux_i2c_bus.cpp
     i2c/open_bus.cpp
     chips/register_io.cpp

@@ -1,11 +1,24 @@
-# What the run scripts share (sourced by run-simulation.sh and run-robot.sh): the multicast
-# route LCM needs, and running one host beside diddy-dbwriter until Ctrl-C.
+# What the run scripts share (sourced by run-simulation.sh and run-robot.sh): SIGINT that
+# reaches them however they were started, the multicast route LCM needs, and running one host
+# beside diddy-dbwriter until Ctrl-C.
 #
+#   with_default_signals "$@"          first thing in a script: restarts it with SIGINT and
+#                                      SIGTERM at their defaults (once)
 #   ensure_multicast_route SCRIPT      adds a route on lo when there is none (as root), or
 #                                      says the command and exits
 #   run_host_with_dbwriter SCRIPT CONFIG WHITEBOARD KEEP_SECONDS HOST_ARGS...
 #                                      starts diddy-dbwriter on WHITEBOARD, then diddy-host with
 #                                      CONFIG; stops both cleanly on Ctrl-C, SIGINT or SIGTERM
+
+with_default_signals() {
+  # A script started in the background (`... &`) inherits SIGINT ignored, and bash cannot trap
+  # a signal that was ignored when it started: start again with SIGINT and SIGTERM at their
+  # defaults, so that `kill -INT` reaches the script's trap however it was started.
+  if [ -z "${DIDDY_SIGNALS_RESET:-}" ]; then
+    export DIDDY_SIGNALS_RESET=1
+    exec env --default-signal=INT,TERM "$0" "$@"
+  fi
+}
 
 ensure_multicast_route() {
   local script=$1

@@ -13,12 +13,9 @@
 #   DIDDY_BUILD_DIR=DIR        the build (default build/)
 set -euo pipefail
 
-if [ -z "${DIDDY_SIGNALS_RESET:-}" ]; then  # as run-simulation.sh: SIGINT reachable when started with &
-  export DIDDY_SIGNALS_RESET=1
-  exec env --default-signal=INT,TERM "$0" "$@"
-fi
-
 root=$(cd "$(dirname "$0")/.." && pwd)
+source "$root/scripts/run-lib.sh"
+with_default_signals "$@"  # SIGINT reaches the trap below also when started with `&`
 build=${DIDDY_BUILD_DIR:-$root/build}
 whiteboard=${DIDDY_WHITEBOARD:-$root/diddy-whiteboard.db}
 keep_seconds=${DIDDY_KEEP_SECONDS:-600}
@@ -33,7 +30,6 @@ esac
 config="$root/config/robot-$board.toml"
 
 "$root/scripts/build.sh"
-source "$root/scripts/run-lib.sh"
 ensure_multicast_route run-robot
 
 cd "$root"

@@ -9,22 +9,15 @@
 #   DIDDY_BUILD_DIR=DIR         the build (default build/)
 set -euo pipefail
 
-# A script started in the background (`... &`) inherits SIGINT ignored, and bash cannot trap
-# a signal that was ignored when it started: start again with SIGINT and SIGTERM at their
-# defaults, so that `kill -INT` reaches the trap below however the script was started.
-if [ -z "${DIDDY_SIGNALS_RESET:-}" ]; then
-  export DIDDY_SIGNALS_RESET=1
-  exec env --default-signal=INT,TERM "$0" "$@"
-fi
-
 root=$(cd "$(dirname "$0")/.." && pwd)
+source "$root/scripts/run-lib.sh"
+with_default_signals "$@"  # SIGINT reaches the trap below also when started with `&`
 build=${DIDDY_BUILD_DIR:-$root/build}
 whiteboard=${DIDDY_WHITEBOARD:-$root/diddy-whiteboard.db}
 keep_seconds=${DIDDY_KEEP_SECONDS:-600}
 
 "$root/scripts/build.sh"
 
-source "$root/scripts/run-lib.sh"
 ensure_multicast_route run-simulation
 
 cd "$root"

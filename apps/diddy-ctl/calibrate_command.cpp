@@ -2,6 +2,7 @@
 
 #include "bearing_check.hpp"
 #include "calibration_report.hpp"
+#include "exit_codes.hpp"
 #include "field_recorder.hpp"
 #include "instance_lookup.hpp"
 #include "magnetometer_reload.hpp"
@@ -33,12 +34,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kRefused = 1;
-constexpr int kNoAnswer = 3;
 // After the turn: power 0 for this long before the robot component takes over again.
 constexpr auto kBrakeFor = std::chrono::milliseconds(500);
 
-std::string seconds_text(std::chrono::milliseconds duration) { return fmt::format("{:g} s", duration.count() / 1000.0); }
 
 // What the command acts on: the robot instance it stops, the magnetometer instance it reloads
 // (none running: the file is written, nothing reloaded), and the table it writes.
@@ -53,9 +51,7 @@ std::optional<Targets> find_targets(host_client::HostClient& client, runtime::Bu
     const auto directory = client.discover(request.host, request.timeout, std::chrono::milliseconds(300));
     exit_code = kRefused;
     if (directory.hosts.empty()) {
-        std::cerr << "diddy-ctl: no diddy host " << (request.host.empty() ? "" : "named '" + request.host + "' ")
-                  << "answered on " << bus.url() << " within " << seconds_text(request.timeout)
-                  << "; is diddy-host running with the same --lcm-url?\n";
+        say_no_host(std::cerr, request.host, bus.url(), request.timeout);
         exit_code = kNoAnswer;
         return std::nullopt;
     }

@@ -1,5 +1,8 @@
 #include "magnetometer_reload.hpp"
 
+#include "exit_codes.hpp"
+#include "output.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -12,8 +15,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kRefused = 1;
-constexpr int kNoAnswer = 3;
 // Bearings that agree within this agree: the magnetometer and diddy-ctl compute them from the
 // same samples with the same numbers, so only rounding separates them.
 constexpr double kAgreeDeg = 0.5;
@@ -23,7 +24,6 @@ constexpr std::size_t kCheckPairs = 20;
 // After the reload's reply, before the bearings count (see below).
 constexpr auto kSettleAfterReload = std::chrono::milliseconds(200);
 
-std::string seconds_text(std::chrono::milliseconds duration) { return fmt::format("{:g} s", duration.count() / 1000.0); }
 
 // Says whether the reloaded magnetometer applies what was written (bearing_check.hpp); false
 // when it clearly does not.

@@ -18,10 +18,12 @@
 // or no full turn in time.
 
 #include "adaptation_command.hpp"
+#include "exit_codes.hpp"
 #include "calibrate_command.hpp"
 #include "bus.hpp"
 #include "command_line.hpp"
 #include "host_client.hpp"
+#include "instance_lookup.hpp"
 #include "output.hpp"
 #include "route_commands.hpp"
 #include "termination_signals.hpp"
@@ -36,8 +38,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kRefused = 1;
-constexpr int kNoHost = 3;
+using ctl::kNoAnswer;
+using ctl::kRefused;
 
 struct Options {
     std::string host;
@@ -54,10 +56,8 @@ std::chrono::milliseconds timeout_of(const Options& options) {
 }
 
 int no_host(const Options& options, const runtime::Bus& bus) {
-    std::cerr << "diddy-ctl: no diddy host " << (options.host.empty() ? "" : "named '" + options.host + "' ")
-              << "answered on " << bus.url() << " within " << options.timeout_s
-              << " s; is diddy-host running with the same --lcm-url?\n";
-    return kNoHost;
+    ctl::say_no_host(std::cerr, options.host, bus.url(), timeout_of(options));
+    return kNoAnswer;
 }
 
 int show_hosts(host_client::HostClient& client, runtime::Bus& bus, const Options& options, bool detailed) {
@@ -93,7 +93,8 @@ std::optional<std::string> target_host(host_client::HostClient& client, const ru
     if (!options.host.empty()) {
         return options.host;
     }
-    const auto hosts = client.discover("", timeout_of(options), std::chrono::milliseconds(300)).hosts;
+    const auto directory = client.discover("", timeout_of(options), std::chrono::milliseconds(300));
+    const auto& hosts = directory.hosts;
     if (hosts.empty()) {
         exit_code = no_host(options, bus);
         return std::nullopt;
@@ -108,8 +109,7 @@ std::optional<std::string> target_host(host_client::HostClient& client, const ru
             if (component.name == options.component) candidates.push_back(name);
         }
     }
-    std::string listed;
-    for (const auto& [name, host] : hosts) listed += (listed.empty() ? "" : ", ") + name;
+    const std::string listed = ctl::host_list(directory);
     if (candidates.size() == 1) {
         return candidates.front();
     }
@@ -138,7 +138,7 @@ int send_verb(host_client::HostClient& client, const runtime::Bus& bus, const Op
     if (!reply) {
         std::cerr << "diddy-ctl: host '" << *host << "' did not answer " << verb << " within " << options.timeout_s
                   << " s; raise --timeout, or check `diddy-ctl list`\n";
-        return kNoHost;
+        return kNoAnswer;
     }
     if (options.json) {
         std::cout << ctl::json_text(ctl::to_json(*reply)) << "\n";
@@ -229,7 +229,7 @@ int main(int argc, char** argv) {
         bus = std::make_unique<runtime::Bus>(options.lcm_url);
     } catch (const runtime::BusError& error) {
         std::cerr << "diddy-ctl: " << error.what() << "\n";
-        return kNoHost;
+        return kNoAnswer;
     }
     host_client::HostClient client(*bus);
     bus->start();

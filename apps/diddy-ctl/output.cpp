@@ -3,6 +3,8 @@
 #include <diddy/component_states.hpp>
 #include "wall_clock.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
@@ -157,6 +159,13 @@ nlohmann::json to_json(const host_reply_t& reply) {
 
 std::string json_text(const nlohmann::json& value) {
     return value.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+std::string seconds_text(std::chrono::milliseconds duration) { return fmt::format("{:g} s", duration.count() / 1000.0); }
+
+void say_no_host(std::ostream& out, const std::string& host, const std::string& url, std::chrono::milliseconds timeout) {
+    out << "diddy-ctl: no diddy host " << (host.empty() ? "" : "named '" + host + "' ") << "answered on " << url
+        << " within " << seconds_text(timeout) << "; is diddy-host running with the same --lcm-url?\n";
 }
 
 void print_list(std::ostream& out, const host_client::BusDirectory& directory, const HardwareStatuses& hardware) {

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <ostream>
 #include <string>
 
@@ -24,6 +25,11 @@ nlohmann::json to_json(const host_reply_t& reply);
 std::string json_text(const nlohmann::json& value);
 
 // One line per component, grouped by host, with what is wrong under it; then the writers.
+// "3 s", "0.5 s"
+std::string seconds_text(std::chrono::milliseconds duration);
+// "diddy-ctl: no diddy host answered on URL within 3 s; is diddy-host running with the same --lcm-url?"
+void say_no_host(std::ostream& out, const std::string& host, const std::string& url, std::chrono::milliseconds timeout);
+
 void print_list(std::ostream& out, const host_client::BusDirectory& directory, const HardwareStatuses& hardware = {});
 // Every field of each component (or of just `component` when it is not ""), and of each writer.
 void print_status(std::ostream& out, const host_client::BusDirectory& directory, const std::string& component,

@@ -1,5 +1,6 @@
 #include "route_commands.hpp"
 
+#include "exit_codes.hpp"
 #include "output.hpp"
 #include "route_session.hpp"
 
@@ -16,8 +17,6 @@ namespace diddy::ctl {
 
 namespace {
 
-constexpr int kRefused = 1;
-constexpr int kNoAnswer = 3;
 // After the first answer, how long the others' (several pathfinders) may take.
 constexpr auto kGatherAnswers = std::chrono::milliseconds(100);
 // How close (per axis, m) a robot whose route is over must be to the request to count as

@@ -1,6 +1,5 @@
 #include "chips/mag3110.hpp"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 
@@ -15,7 +14,6 @@ constexpr uint8_t ctrl_reg2 = 0x11;
 constexpr uint8_t active_bit = 0x01;
 constexpr uint8_t auto_mrst_en = 0x80;  // reset the sensor before each conversion: no drift after a strong field
 constexpr uint8_t raw_bit = 0x20;       // outputs without the chip's user offsets
-constexpr uint8_t zyxdr_bit = 0x08;
 
 int oversampling_code(int oversampling) {
     switch (oversampling) {
@@ -64,11 +62,9 @@ Mag3110::Mag3110(I2cBus& bus, uint8_t address, Mag3110Settings settings)
     : device_(bus, address, "MAG3110 magnetometer"), settings_(settings) {}
 
 IoResult Mag3110::setup() {
-    uint8_t id = 0;
-    if (auto failed = device_.read_registers(who_am_i_reg, {&id, 1}, "read WHO_AM_I")) return failed;
-    if (id != who_am_i_value) {
-        return IoError{EPROTO, "WHO_AM_I of the " + device_.label() + " is " + hex_byte(id) + ", not " +
-                                   hex_byte(who_am_i_value) + ": another chip answers there (check mag_address)"};
+    if (auto failed = device_.expect_register(who_am_i_reg, "WHO_AM_I", who_am_i_value,
+                                              "another chip answers there (check mag_address)")) {
+        return failed;
     }
     if (auto failed = device_.write_register(ctrl_reg1, 0x00, "enter standby")) return failed;
     if (auto failed = device_.write_register(ctrl_reg2, auto_mrst_en | raw_bit, "set raw output")) return failed;
@@ -76,23 +72,17 @@ IoResult Mag3110::setup() {
     const uint8_t ctrl1 =
         static_cast<uint8_t>(((rate_code(settings_.data_rate_hz, os) << 2 | os) << 3) | active_bit);
     if (auto failed = device_.write_register(ctrl_reg1, ctrl1, "set the rate and activate")) return failed;
-    uint8_t readback = 0;
-    if (auto failed = device_.read_registers(ctrl_reg1, {&readback, 1}, "read CTRL_REG1 back")) return failed;
-    if (readback != ctrl1) {
-        return IoError{EPROTO, "CTRL_REG1 of the " + device_.label() + " reads " + hex_byte(readback) +
-                                   " after writing " + hex_byte(ctrl1)};
-    }
-    return std::nullopt;
+    return device_.expect_register(ctrl_reg1, "CTRL_REG1", ctrl1, "the chip did not take the configuration");
 }
 
 IoResult Mag3110::read(std::optional<FieldSample>& sample) {
     sample.reset();
-    uint8_t bytes[7];
-    if (auto failed = device_.read_registers(dr_status_reg, bytes, "read the field")) return failed;
-    if ((bytes[0] & zyxdr_bit) == 0) return std::nullopt;
+    std::optional<std::array<uint16_t, 3>> words;
+    if (auto failed = device_.read_new_xyz(dr_status_reg, words, "read the field")) return failed;
+    if (!words) return std::nullopt;
     FieldSample read;
     for (int axis = 0; axis < 3; ++axis) {
-        read.counts[axis] = static_cast<int16_t>((bytes[1 + 2 * axis] << 8) | bytes[2 + 2 * axis]);
+        read.counts[axis] = static_cast<int16_t>((*words)[axis]);
         read.ut[axis] = read.counts[axis] * mag3110_ut_per_count;
     }
     sample = read;

@@ -1,6 +1,5 @@
 #include "chips/mma8452q.hpp"
 
-#include <cerrno>
 #include <cmath>
 
 namespace diddy::hw {
@@ -14,7 +13,6 @@ constexpr uint8_t ctrl_reg1 = 0x2A;
 constexpr uint8_t ctrl_reg2 = 0x2B;
 constexpr uint8_t active_bit = 0x01;
 constexpr uint8_t lnoise_bit = 0x04;
-constexpr uint8_t zyxdr_bit = 0x08;
 constexpr double standard_gravity = 9.80665;
 
 constexpr std::array<double, 8> data_rates_hz{800.0, 400.0, 200.0, 100.0, 50.0, 12.5, 6.25, 1.56};
@@ -69,11 +67,9 @@ Mma8452q::Mma8452q(I2cBus& bus, uint8_t address, Mma8452qSettings settings)
     : device_(bus, address, "MMA8452Q accelerometer"), settings_(std::move(settings)) {}
 
 IoResult Mma8452q::setup() {
-    uint8_t id = 0;
-    if (auto failed = device_.read_registers(who_am_i_reg, {&id, 1}, "read WHO_AM_I")) return failed;
-    if (id != who_am_i_value) {
-        return IoError{EPROTO, "WHO_AM_I of the " + device_.label() + " is " + hex_byte(id) + ", not " +
-                                   hex_byte(who_am_i_value) + ": another chip answers there (check accel_address)"};
+    if (auto failed = device_.expect_register(who_am_i_reg, "WHO_AM_I", who_am_i_value,
+                                              "another chip answers there (check accel_address)")) {
+        return failed;
     }
     // Every register but CTRL_REG1 takes a value only in standby.
     if (auto failed = device_.write_register(ctrl_reg1, 0x00, "enter standby")) return failed;
@@ -88,23 +84,17 @@ IoResult Mma8452q::setup() {
     const uint8_t ctrl1 = static_cast<uint8_t>((rate_code(settings_.data_rate_hz) << 3) |
                                                (settings_.low_noise ? lnoise_bit : 0) | active_bit);
     if (auto failed = device_.write_register(ctrl_reg1, ctrl1, "set the data rate and activate")) return failed;
-    uint8_t readback = 0;
-    if (auto failed = device_.read_registers(ctrl_reg1, {&readback, 1}, "read CTRL_REG1 back")) return failed;
-    if (readback != ctrl1) {
-        return IoError{EPROTO, "CTRL_REG1 of the " + device_.label() + " reads " + hex_byte(readback) +
-                                   " after writing " + hex_byte(ctrl1)};
-    }
-    return std::nullopt;
+    return device_.expect_register(ctrl_reg1, "CTRL_REG1", ctrl1, "the chip did not take the configuration");
 }
 
 IoResult Mma8452q::read(std::optional<AccelerationSample>& sample) {
     sample.reset();
-    uint8_t bytes[7];
-    if (auto failed = device_.read_registers(status_reg, bytes, "read the acceleration")) return failed;
-    if ((bytes[0] & zyxdr_bit) == 0) return std::nullopt;
+    std::optional<std::array<uint16_t, 3>> words;
+    if (auto failed = device_.read_new_xyz(status_reg, words, "read the acceleration")) return failed;
+    if (!words) return std::nullopt;
     AccelerationSample read;
     for (int axis = 0; axis < 3; ++axis) {
-        read.counts[axis] = mma8452q_counts(bytes[1 + 2 * axis], bytes[2 + 2 * axis]);
+        read.counts[axis] = mma8452q_counts(uint8_t((*words)[axis] >> 8), uint8_t((*words)[axis] & 0xFF));
         read.mps2[axis] = mma8452q_mps2(read.counts[axis], settings_.range_g);
     }
     sample = read;

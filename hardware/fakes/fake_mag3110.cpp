@@ -28,13 +28,6 @@ constexpr uint8_t sensor_reset_bit = 0x10;  // CTRL_REG2 MAG_RST
 constexpr uint8_t system_mode_active_raw = 0x01;
 constexpr uint8_t system_mode_active_corrected = 0x02;
 
-// DR_STATUS: XDR, YDR, ZDR in bits 0-2, ZYXDR bit 3; the overwrite flags XOW.. bits 4-6, ZYXOW 7.
-constexpr uint8_t axis_ready(int axis) { return uint8_t(0x01 << axis); }
-constexpr uint8_t axis_overwritten(int axis) { return uint8_t(0x10 << axis); }
-constexpr uint8_t any_ready = 0x08;
-constexpr uint8_t any_overwritten = 0x80;
-constexpr uint8_t every_axis_ready = 0x07;
-
 constexpr int full_scale_counts = 10'000;  // +-1000 uT at 0.1 uT per count
 
 // The sensor's reading of `field_ut` in counts, saturated at its range.
@@ -47,7 +40,7 @@ int16_t big_endian_pair(uint8_t msb, uint8_t lsb) { return static_cast<int16_t>(
 
 }  // namespace
 
-FakeMag3110::FakeMag3110() { registers_[who_am_i] = device_id; }
+FakeMag3110::FakeMag3110() : FakeRegisterChip(last_register) { registers_[who_am_i] = device_id; }
 
 bool FakeMag3110::active() const { return (registers_[ctrl_reg1] & active_bit) != 0; }
 
@@ -63,35 +56,6 @@ void FakeMag3110::set_field_ut(std::array<double, 3> field) { field_ = field; }
 
 void FakeMag3110::set_die_temperature_c(double celsius) { temperature_c_ = celsius; }
 
-int FakeMag3110::on_write(std::span<const uint8_t> bytes, int64_t now_us) {
-    advance(now_us);
-    if (bytes.empty()) return 0;  // the address alone: a probe, acknowledged
-    pointer_ = bytes[0];
-    for (const uint8_t value : bytes.subspan(1)) {
-        write_register(pointer_, value, now_us);
-        pointer_ = pointer_ >= last_register ? 0 : pointer_ + 1;
-    }
-    return 0;
-}
-
-int FakeMag3110::on_read(std::span<uint8_t> into, int64_t now_us) {
-    advance(now_us);
-    for (uint8_t& byte : into) {
-        byte = read_register(pointer_);
-        pointer_ = next_read_address(pointer_);
-    }
-    return 0;
-}
-
-void FakeMag3110::advance(int64_t now_us) {
-    if (!active() || now_us < next_update_us_) return;
-    const int64_t period = sample_period_us();
-    const int64_t samples_due = (now_us - next_update_us_) / period + 1;
-    // Only the newest of several samples due is kept, as the chip's registers keep only one.
-    update_outputs(samples_due > 1);
-    next_update_us_ += samples_due * period;
-}
-
 void FakeMag3110::write_register(uint8_t reg, uint8_t value, int64_t now_us) {
     if (reg == ctrl_reg1) {
         if (active()) {
@@ -100,7 +64,7 @@ void FakeMag3110::write_register(uint8_t reg, uint8_t value, int64_t now_us) {
         } else {
             registers_[ctrl_reg1] = value & uint8_t(~trigger_bit);  // TM clears itself
             if ((value & active_bit) != 0) {
-                next_update_us_ = now_us + sample_period_us();  // the first sample takes one period
+                start_sampling(now_us);
             } else if ((value & trigger_bit) != 0) {
                 update_outputs(false);  // a triggered measurement, ready at once
             }
@@ -120,13 +84,7 @@ void FakeMag3110::write_register(uint8_t reg, uint8_t value, int64_t now_us) {
 uint8_t FakeMag3110::read_register(uint8_t reg) {
     if (reg > last_register) return 0;
     const uint8_t value = registers_[reg];
-    const bool an_msb = reg >= out_x_msb && reg <= out_z_msb && (reg - out_x_msb) % 2 == 0;
-    if (an_msb) {
-        uint8_t& status = registers_[status_register];
-        const int axis = (reg - out_x_msb) / 2;
-        status &= uint8_t(~(axis_ready(axis) | axis_overwritten(axis)));
-        if ((status & every_axis_ready) == 0) status &= uint8_t(~(any_ready | any_overwritten));
-    }
+    note_read(registers_, reg);
     return value;
 }
 
@@ -150,20 +108,15 @@ void FakeMag3110::update_system_mode() {
 }
 
 void FakeMag3110::update_outputs(bool samples_lost) {
-    uint8_t& status = registers_[status_register];
     const bool raw = (registers_[ctrl_reg2] & raw_bit) != 0;
+    std::array<uint16_t, 3> outputs{};
     for (int axis = 0; axis < 3; ++axis) {
-        if (samples_lost || (status & axis_ready(axis)) != 0) status |= axis_overwritten(axis) | any_overwritten;
         const int offset_msb = offset_x_msb + 2 * axis;
         const int user_offset = big_endian_pair(registers_[offset_msb], registers_[offset_msb + 1]) >> 1;
         const int sensed = sensed_counts(field_[axis]);
-        const int output = std::clamp(raw ? sensed : sensed - user_offset, -32768, 32767);
-        const auto value = static_cast<uint16_t>(output);
-        registers_[out_x_msb + 2 * axis] = uint8_t(value >> 8);
-        registers_[out_x_msb + 2 * axis + 1] = uint8_t(value & 0xFF);
-        status |= axis_ready(axis);
+        outputs[axis] = static_cast<uint16_t>(std::clamp(raw ? sensed : sensed - user_offset, -32768, 32767));
     }
-    status |= any_ready;
+    store_sample(registers_, outputs, samples_lost);
     const double celsius = std::isnan(temperature_c_) ? 0.0 : std::round(temperature_c_);
     registers_[die_temperature] = static_cast<uint8_t>(static_cast<int8_t>(std::clamp(celsius, -128.0, 127.0)));
 }

@@ -11,22 +11,19 @@
 // With FR, a read auto-increments over the MSBs only. docs/hardware-fakes.md says what the
 // fake does not model.
 
-#include "fakes/fake_i2c_device.hpp"
+#include "fakes/fake_register_chip.hpp"
 
 #include <array>
 #include <cstdint>
 
 namespace diddy::hw::fakes {
 
-class FakeMag3110 final : public FakeI2cDevice {
+class FakeMag3110 final : public FakeRegisterChip {
 public:
     static constexpr uint8_t default_address = 0x0E;
 
     FakeMag3110();  // powered on: the reset values, in standby
 
-    int on_write(std::span<const uint8_t> bytes, int64_t now_us) override;
-    int on_read(std::span<uint8_t> into, int64_t now_us) override;
-    void advance(int64_t now_us) override;
 
     // What the chip's sensing elements see, body frame, uT: the Earth's field plus the
     // robot's own hard-iron field. Quantised to 0.1 uT at the next output update.
@@ -35,22 +32,20 @@ public:
     void set_die_temperature_c(double celsius);
 
     uint8_t register_value(uint8_t reg) const { return registers_.at(reg); }  // for tests
-    bool active() const;
+    bool active() const override;
     // The time between two output updates at CTRL_REG1's DR_OS rate: 12.5 ms (80 Hz) .. 12.8 s.
-    int64_t sample_period_us() const;
+    int64_t sample_period_us() const override;
 
 private:
-    void write_register(uint8_t reg, uint8_t value, int64_t now_us);
-    uint8_t read_register(uint8_t reg);  // with the side effects a read has on the chip
-    uint8_t next_read_address(uint8_t reg) const;
+    void write_register(uint8_t reg, uint8_t value, int64_t now_us) override;
+    uint8_t read_register(uint8_t reg) override;
+    uint8_t next_read_address(uint8_t reg) const override;
     void update_system_mode();
-    void update_outputs(bool samples_lost);
+    void update_outputs(bool samples_lost) override;
 
     std::array<uint8_t, 0x12> registers_{};
-    uint8_t pointer_ = 0;
     std::array<double, 3> field_{0.0, 0.0, 0.0};
     double temperature_c_ = 20.0;
-    int64_t next_update_us_ = 0;
 };
 
 }  // namespace diddy::hw::fakes

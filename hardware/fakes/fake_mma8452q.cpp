@@ -27,13 +27,6 @@ constexpr uint8_t fast_read_bit = 0x02;       // CTRL_REG1 F_READ
 constexpr uint8_t software_reset_bit = 0x40;  // CTRL_REG2 RST
 constexpr uint8_t system_mode_wake = 0x01;
 
-// STATUS: XDR, YDR, ZDR in bits 0-2, ZYXDR bit 3; the overwrite flags XOW.. bits 4-6, ZYXOW 7.
-constexpr uint8_t axis_ready(int axis) { return uint8_t(0x01 << axis); }
-constexpr uint8_t axis_overwritten(int axis) { return uint8_t(0x10 << axis); }
-constexpr uint8_t any_ready = 0x08;
-constexpr uint8_t any_overwritten = 0x80;
-constexpr uint8_t every_axis_ready = 0x07;
-
 // CTRL_REG1 DR (bits 5:3): 800, 400, 200, 100, 50, 12.5, 6.25 and 1.5625 Hz.
 constexpr int64_t sample_periods_us[8] = {1'250, 2'500, 5'000, 10'000, 20'000, 80'000, 160'000, 640'000};
 
@@ -60,7 +53,7 @@ uint16_t left_justified_count(double acceleration_mps2, int counts_per_g) {
 
 }  // namespace
 
-FakeMma8452q::FakeMma8452q() { reset(); }
+FakeMma8452q::FakeMma8452q() : FakeRegisterChip(last_register) { reset(); }
 
 bool FakeMma8452q::active() const { return (registers_[ctrl_reg1] & active_bit) != 0; }
 
@@ -68,42 +61,13 @@ int64_t FakeMma8452q::sample_period_us() const { return sample_periods_us[(regis
 
 void FakeMma8452q::set_acceleration_mps2(std::array<double, 3> acceleration) { acceleration_ = acceleration; }
 
-int FakeMma8452q::on_write(std::span<const uint8_t> bytes, int64_t now_us) {
-    advance(now_us);
-    if (bytes.empty()) return 0;  // the address alone: a probe, acknowledged
-    pointer_ = bytes[0];
-    for (const uint8_t value : bytes.subspan(1)) {
-        write_register(pointer_, value, now_us);
-        pointer_ = pointer_ >= last_register ? 0 : pointer_ + 1;
-    }
-    return 0;
-}
-
-int FakeMma8452q::on_read(std::span<uint8_t> into, int64_t now_us) {
-    advance(now_us);
-    for (uint8_t& byte : into) {
-        byte = read_register(pointer_);
-        pointer_ = next_read_address(pointer_);
-    }
-    return 0;
-}
-
-void FakeMma8452q::advance(int64_t now_us) {
-    if (!active() || now_us < next_update_us_) return;
-    const int64_t period = sample_period_us();
-    const int64_t samples_due = (now_us - next_update_us_) / period + 1;
-    // Only the newest of several samples due is kept, as the chip's registers keep only one.
-    update_outputs(samples_due > 1);
-    next_update_us_ += samples_due * period;
-}
-
 void FakeMma8452q::reset() {
     registers_.fill(0);
     registers_[who_am_i] = device_id;
     registers_[pl_cfg] = 0x80;
     registers_[pl_bf_zcomp] = 0x44;
     registers_[p_l_ths_reg] = 0x84;
-    next_update_us_ = 0;
+    stop_sampling();
 }
 
 void FakeMma8452q::write_register(uint8_t reg, uint8_t value, int64_t now_us) {
@@ -122,20 +86,14 @@ void FakeMma8452q::write_register(uint8_t reg, uint8_t value, int64_t now_us) {
     registers_[reg] = value;
     if (reg == ctrl_reg1 && (value & active_bit) != 0) {
         registers_[system_mode] = system_mode_wake;
-        next_update_us_ = now_us + sample_period_us();  // the first sample takes one period
+        start_sampling(now_us);
     }
 }
 
 uint8_t FakeMma8452q::read_register(uint8_t reg) {
     if (reg > last_register) return 0;
     const uint8_t value = registers_[reg];
-    const bool an_msb = reg >= out_x_msb && reg <= out_z_msb && (reg - out_x_msb) % 2 == 0;
-    if (an_msb) {
-        uint8_t& status = registers_[status_register];
-        const int axis = (reg - out_x_msb) / 2;
-        status &= uint8_t(~(axis_ready(axis) | axis_overwritten(axis)));
-        if ((status & every_axis_ready) == 0) status &= uint8_t(~(any_ready | any_overwritten));
-    }
+    note_read(registers_, reg);
     return value;
 }
 
@@ -150,16 +108,10 @@ uint8_t FakeMma8452q::next_read_address(uint8_t reg) const {
 }
 
 void FakeMma8452q::update_outputs(bool samples_lost) {
-    uint8_t& status = registers_[status_register];
     const int counts = counts_per_g(registers_[xyz_data_cfg]);
-    for (int axis = 0; axis < 3; ++axis) {
-        if (samples_lost || (status & axis_ready(axis)) != 0) status |= axis_overwritten(axis) | any_overwritten;
-        const uint16_t value = left_justified_count(acceleration_[axis], counts);
-        registers_[out_x_msb + 2 * axis] = uint8_t(value >> 8);
-        registers_[out_x_msb + 2 * axis + 1] = uint8_t(value & 0xFF);
-        status |= axis_ready(axis);
-    }
-    status |= any_ready;
+    std::array<uint16_t, 3> outputs{};
+    for (int axis = 0; axis < 3; ++axis) outputs[axis] = left_justified_count(acceleration_[axis], counts);
+    store_sample(registers_, outputs, samples_lost);
 }
 
 }  // namespace diddy::hw::fakes

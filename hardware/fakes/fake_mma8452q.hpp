@@ -12,23 +12,20 @@
 // registers, a read goes on from it, auto-incrementing. docs/hardware-fakes.md says what the
 // fake does not model (the event functions, interrupts, sleep, the high-pass filter).
 
-#include "fakes/fake_i2c_device.hpp"
+#include "fakes/fake_register_chip.hpp"
 
 #include <array>
 #include <cstdint>
 
 namespace diddy::hw::fakes {
 
-class FakeMma8452q final : public FakeI2cDevice {
+class FakeMma8452q final : public FakeRegisterChip {
 public:
     static constexpr uint8_t default_address = 0x1C;
     static constexpr double standard_gravity_mps2 = 9.80665;
 
     FakeMma8452q();  // powered on: the reset values, in standby
 
-    int on_write(std::span<const uint8_t> bytes, int64_t now_us) override;
-    int on_read(std::span<uint8_t> into, int64_t now_us) override;
-    void advance(int64_t now_us) override;
 
     // What the chip feels, body frame, m/s^2 (at rest: [0, 0, +9.80665]). The next output
     // update quantises it at the configured range, rounding to the nearest count and
@@ -36,21 +33,19 @@ public:
     void set_acceleration_mps2(std::array<double, 3> acceleration);
 
     uint8_t register_value(uint8_t reg) const { return registers_.at(reg); }  // for tests
-    bool active() const;
+    bool active() const override;
     // The time between two output updates at CTRL_REG1's data rate.
-    int64_t sample_period_us() const;
+    int64_t sample_period_us() const override;
 
 private:
     void reset();
-    void write_register(uint8_t reg, uint8_t value, int64_t now_us);
-    uint8_t read_register(uint8_t reg);  // with the side effects a read has on the chip
-    uint8_t next_read_address(uint8_t reg) const;
-    void update_outputs(bool samples_lost);
+    void write_register(uint8_t reg, uint8_t value, int64_t now_us) override;
+    uint8_t read_register(uint8_t reg) override;
+    uint8_t next_read_address(uint8_t reg) const override;
+    void update_outputs(bool samples_lost) override;
 
     std::array<uint8_t, 0x32> registers_{};
-    uint8_t pointer_ = 0;
     std::array<double, 3> acceleration_{0.0, 0.0, standard_gravity_mps2};
-    int64_t next_update_us_ = 0;
 };
 
 }  // namespace diddy::hw::fakes

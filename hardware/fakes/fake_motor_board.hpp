@@ -11,7 +11,10 @@
 
 #include "fakes/fake_i2c_device.hpp"
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
+#include <span>
 
 namespace diddy::hw::fakes {
 
@@ -56,21 +59,65 @@ private:
     int trips_ = 0;
 };
 
+// PiBorg's protocol and what both boards have, once: the transactions, the two signed
+// outputs, the failsafe, the brownout and the GET_ID answer. A board adds its command numbers
+// (execute, reply_to) and what it has beyond the motors.
 class FakeMotorBoard : public FakeI2cDevice {
 public:
     static constexpr int64_t failsafe_timeout_us = CommsFailsafe::timeout_us;
     static constexpr uint8_t board_id = 0x15;  // GET_ID's byte 1, on both boards
 
+    int on_write(std::span<const uint8_t> bytes, int64_t now_us) final;
+    int on_read(std::span<uint8_t> into, int64_t now_us) final;
+    // The read of a combined write-read answers zeros, as the boards did for PiBorg's old
+    // smbus reads on kernels after 4.4.
+    int on_write_read(std::span<const uint8_t> bytes, std::span<uint8_t> into, int64_t now_us) final;
+    void advance(int64_t now_us) override;
+
     // Motor 1 and motor 2 as the board drives them: -1 (full reverse) .. 1 (full forward),
     // pwm / 255. 0 when off (all off, failsafe, EPO, brownout). Another number throws
     // std::out_of_range.
-    virtual double motor(int number) const = 0;
-    virtual bool failsafe_enabled() const = 0;
+    double motor(int number) const;
+    bool failsafe_enabled() const { return failsafe_.enabled(); }
     // A 5 V dip: motors off, every setting back to its power-on value (failsafe off), and no
     // transaction acknowledged (EREMOTEIO) until `until_us` of the bus's time.
-    virtual void brownout(int64_t until_us) = 0;
+    void brownout(int64_t until_us);
     // How many times the failsafe has timed out (and turned the motors off).
-    virtual int failsafe_trips() const = 0;
+    int failsafe_trips() const { return failsafe_.trips(); }
+
+protected:
+    FakeMotorBoard(const char* board, std::size_t reply_length) : board_(board), reply_length_(reply_length) {}
+
+    // A write of a command with its values (at least one).
+    virtual void execute(uint8_t command, std::span<const uint8_t> values, int64_t now_us) = 0;
+    // Bytes 1.. of the reply to `command` (byte 0, the echo, and zeros are already there).
+    virtual void reply_to(uint8_t command, std::span<uint8_t> reply) const = 0;
+    // The board's own settings back to their power-on values (the outputs, the failsafe and
+    // the last command are reset already).
+    virtual void reset_settings() = 0;
+    // While true, a motor command is heard (it feeds the failsafe) but drives nothing: the EPO.
+    virtual bool motors_held_off() const { return false; }
+
+    // motor 1 or 2 at -255..255.
+    void set_motor(int number, int signed_pwm, int64_t now_us);
+    // SET_ALL_FWD, SET_ALL_REV or ALL_OFF: both motors at once.
+    void set_both(int signed_pwm, int64_t now_us);
+    // GET_A / GET_B's reply: byte 1 the direction (1 forward, 2 reverse), byte 2 the pwm.
+    void motor_reply(int number, std::span<uint8_t> reply) const;
+    void check_motor_number(int number) const;
+    void stop_motors() { pwm_ = {}; }
+    void enable_failsafe(bool on, int64_t now_us) { failsafe_.set_enabled(on, now_us); }
+
+private:
+    bool in_brownout(int64_t now_us) const { return now_us < brownout_until_us_; }
+    void reset();
+
+    const char* board_;
+    const std::size_t reply_length_;
+    std::array<int, 3> pwm_{};  // [1], [2]: signed, -255..255
+    CommsFailsafe failsafe_;
+    int64_t brownout_until_us_ = 0;
+    int last_command_ = -1;  // the command a following read answers
 };
 
 }  // namespace diddy::hw::fakes

@@ -1,7 +1,7 @@
 #pragma once
 // PiBorg's PicoBorg Reverse motor board (default address 0x44), at command level as PiBorg's
 // PicoBorgRev.py talks to it: writes [command, value...]; reads are a write of the command
-// byte, then a separate read of 4 bytes echoing it. Motor 1 is the B commands (6, 7, 8) and
+// byte, then a separate read of 4 bytes echoing it (fake_motor_board.hpp). Motor 1 is the B commands (6, 7, 8) and
 // motor 2 the A commands (3, 4, 5), swapped against the ThunderBorg; ALL_OFF 9; RESET_EPO 10,
 // GET_EPO 11, SET_EPO_IGNORE 12, GET_EPO_IGNORE 13; GET_DRIVE_FAULT 14; SET_ALL_FWD/REV 15,
 // 16; SET_FAILSAFE 17, GET_FAILSAFE 18; LED 1, 2; GET_ID 0x99 answers 0x15. The encoder
@@ -25,15 +25,9 @@ public:
     static constexpr uint8_t default_address = 0x44;
     static constexpr int reply_length = 4;
 
-    int on_write(std::span<const uint8_t> bytes, int64_t now_us) override;
-    int on_read(std::span<uint8_t> into, int64_t now_us) override;
-    int on_write_read(std::span<const uint8_t> bytes, std::span<uint8_t> into, int64_t now_us) override;
-    void advance(int64_t now_us) override;
+    FakePicoBorgRev() : FakeMotorBoard("PicoBorg Reverse", reply_length) {}
 
-    double motor(int number) const override;
-    bool failsafe_enabled() const override { return failsafe_.enabled(); }
-    void brownout(int64_t until_us) override;
-    int failsafe_trips() const override { return failsafe_.trips(); }
+    void advance(int64_t now_us) override;
 
     // The EPO loop: open trips the EPO (it stays tripped after closing, until RESET_EPO).
     void set_epo_loop_closed(bool closed);
@@ -41,24 +35,18 @@ public:
     void set_drive_fault(bool fault) { drive_fault_ = fault; }
 
 private:
-    bool in_brownout(int64_t now_us) const { return now_us < brownout_until_us_; }
-    bool epo_stops_motors() const { return epo_tripped_ && !epo_ignore_; }
-    void reset();
+    void execute(uint8_t command, std::span<const uint8_t> values, int64_t now_us) override;
+    void reply_to(uint8_t command, std::span<uint8_t> reply) const override;
+    void reset_settings() override;
+    bool motors_held_off() const override { return epo_tripped_ && !epo_ignore_; }
     // Latches the EPO when its loop is open, and holds the motors off while it stops them.
     void check_epo();
-    void execute(uint8_t command, std::span<const uint8_t> values, int64_t now_us);
-    void set_motor(int number, int signed_pwm, int64_t now_us);
-    std::array<uint8_t, reply_length> reply_to(uint8_t command) const;
 
-    std::array<int, 3> pwm_{};  // [1], [2]: signed, -255..255
-    CommsFailsafe failsafe_;
-    int64_t brownout_until_us_ = 0;
     bool epo_loop_closed_ = true;
     bool epo_tripped_ = false;
     bool epo_ignore_ = false;
     bool drive_fault_ = false;
     bool led_ = false;
-    int last_command_ = -1;  // the command a following read answers
 };
 
 }  // namespace diddy::hw::fakes

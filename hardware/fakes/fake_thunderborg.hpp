@@ -2,7 +2,7 @@
 // PiBorg's ThunderBorg motor board (default address 0x15), at command level as PiBorg's
 // ThunderBorg.py talks to it: a write is one transaction [command, value...]; a read is a
 // write of the command byte alone, then a separate read of 6 bytes whose byte 0 echoes the
-// command. Motor 1 is the A commands (8, 9, 10), motor 2 the B commands (11, 12, 13); ALL_OFF
+// command (fake_motor_board.hpp). Motor 1 is the A commands (8, 9, 10), motor 2 the B commands (11, 12, 13); ALL_OFF
 // 14; drive faults 15, 16; SET_ALL_FWD/REV 17, 18; SET_FAILSAFE 19, GET_FAILSAFE 20;
 // GET_BATT_VOLT 21 (10 bits, 36.3 V full scale); battery limits 22, 23 (kept through a
 // brownout, as the board keeps them in EEPROM); LEDs 1-7; GET_ID 0x99 answers 0x15. A read
@@ -22,38 +22,24 @@ public:
     static constexpr uint8_t default_address = 0x15;
     static constexpr int reply_length = 6;
 
-    int on_write(std::span<const uint8_t> bytes, int64_t now_us) override;
-    int on_read(std::span<uint8_t> into, int64_t now_us) override;
-    int on_write_read(std::span<const uint8_t> bytes, std::span<uint8_t> into, int64_t now_us) override;
-    void advance(int64_t now_us) override;
-
-    double motor(int number) const override;
-    bool failsafe_enabled() const override { return failsafe_.enabled(); }
-    void brownout(int64_t until_us) override;
-    int failsafe_trips() const override { return failsafe_.trips(); }
+    FakeThunderBorg() : FakeMotorBoard("ThunderBorg", reply_length) {}
 
     // What the board's battery monitor measures (GET_BATT_VOLT), volts.
-    void set_battery_volts(double volts);
+    void set_battery_volts(double volts) { battery_volts_ = volts; }
     // The drive chip's fault flag of motor 1 or 2 (GET_DRIVE_A_FAULT, GET_DRIVE_B_FAULT).
     void set_drive_fault(int motor_number, bool fault);
 
 private:
-    bool in_brownout(int64_t now_us) const { return now_us < brownout_until_us_; }
-    void reset();
-    void execute(uint8_t command, std::span<const uint8_t> values, int64_t now_us);
-    void set_motor(int number, int signed_pwm, int64_t now_us);
-    std::array<uint8_t, reply_length> reply_to(uint8_t command) const;
+    void execute(uint8_t command, std::span<const uint8_t> values, int64_t now_us) override;
+    void reply_to(uint8_t command, std::span<uint8_t> reply) const override;
+    void reset_settings() override;
 
-    std::array<int, 3> pwm_{};  // [1], [2]: signed, -255..255
-    CommsFailsafe failsafe_;
-    int64_t brownout_until_us_ = 0;
     double battery_volts_ = 12.0;
     std::array<bool, 3> drive_fault_{};
     // PiBorg's defaults, 7.0 V and 35.0 V, each as int(V / 36.3 * 255).
     std::array<uint8_t, 2> battery_limits_{49, 245};
     std::array<std::array<uint8_t, 3>, 2> led_colours_{};  // LED1, LED2: red, green, blue
     bool leds_show_battery_ = true;
-    int last_command_ = -1;  // the command a following read answers
 };
 
 }  // namespace diddy::hw::fakes

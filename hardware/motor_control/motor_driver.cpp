@@ -18,7 +18,8 @@ double limited(double percent, double limit) {
 }  // namespace
 
 MotorDriver::MotorDriver(MotorBoard& board, BoardExtras& extras, MotorSettings settings)
-    : board_(board), extras_(extras), settings_(settings), ramp_(settings.slew_per_s) {}
+    : board_(board), extras_(extras), settings_(settings), ramp_(settings.slew_per_s),
+      retry_(settings.retry_first_us, settings.retry_max_us) {}
 
 IoResult MotorDriver::setup() {
     uint8_t id = 0;
@@ -66,7 +67,7 @@ void MotorDriver::command(double left_percent, double right_percent, int64_t now
 
 void MotorDriver::tick(int64_t now_us) {
     if (!status_.connected) {
-        if (now_us >= retry_at_us_) try_again(now_us);
+        if (retry_.due(now_us)) try_again(now_us);
         return;
     }
     if (last_command_us_ >= 0 && !status_.deadman_tripped && now_us - last_command_us_ >= settings_.deadman_us) {
@@ -131,9 +132,7 @@ void MotorDriver::lost(const IoError& error, int64_t now_us) {
     ++status_.io_errors;
     status_.last_error = error.text();
     status_.last_error_utime = now_us;
-    retry_delay_us_ = retry_delay_us_ == 0 ? settings_.retry_first_us
-                                           : std::min(retry_delay_us_ * 2, settings_.retry_max_us);
-    retry_at_us_ = now_us + retry_delay_us_;
+    retry_.failed(now_us);
 }
 
 void MotorDriver::try_again(int64_t now_us) {
@@ -143,7 +142,7 @@ void MotorDriver::try_again(int64_t now_us) {
         return;
     }
     ++status_.recoveries;
-    retry_delay_us_ = 0;
+    retry_.succeeded();
     next_check_us_ = now_us + settings_.check_period_us;
     if (last_command_us_ >= 0 && now_us - last_command_us_ >= settings_.deadman_us) {
         target1_ = target2_ = 0.0;
@@ -163,7 +162,7 @@ void MotorDriver::stop() {
 
 std::string MotorDriver::problem() const {
     if (!status_.connected) {
-        const double retry_s = static_cast<double>(retry_delay_us_) / 1e6;
+        const double retry_s = static_cast<double>(retry_.delay_us()) / 1e6;
         char text[64];
         std::snprintf(text, sizeof text, "; motors off, setting it up again every %.1f s", retry_s);
         return status_.last_error + text;

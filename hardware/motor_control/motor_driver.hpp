@@ -15,6 +15,7 @@
 #include "motor_control/driver_status.hpp"
 #include "motor_control/motor_settings.hpp"
 #include "motor_control/power_ramp.hpp"
+#include "i2c/retry_backoff.hpp"
 
 #include <cstdint>
 #include <string>
@@ -59,8 +60,7 @@ private:
     int64_t last_sent_us_ = -1;
     int64_t last_ramp_us_ = -1;
     int64_t next_check_us_ = 0;
-    int64_t retry_at_us_ = 0;
-    int64_t retry_delay_us_ = 0;
+    RetryBackoff retry_;
 };
 
 }  // namespace diddy::hw

@@ -12,6 +12,7 @@
 
 #include <cerrno>
 #include <stdexcept>
+#include <tuple>
 
 namespace diddy::hw {
 
@@ -62,13 +63,15 @@ Result MotorDriverComponent::on_start() {
 
 void MotorDriverComponent::tick() {
     const int64_t now = context().clock().now_utime();
-    const DriverStatus before = driver_->status();
-    driver_->tick(now);
+    // The counters only: the tick runs every control period, the texts change rarely.
     const DriverStatus& after = driver_->status();
-    if (after.io_errors > before.io_errors) log().warn("{}", after.last_error);
-    if (after.recoveries > before.recoveries) log().info("{} answers again: set up anew", board_.board->label());
-    if (after.board_resets > before.board_resets) log().warn("{}", after.last_error);
-    if (after.deadman_trips > before.deadman_trips) {
+    const auto [io_errors, recoveries, board_resets, deadman_trips] =
+        std::tuple{after.io_errors, after.recoveries, after.board_resets, after.deadman_trips};
+    driver_->tick(now);
+    if (after.io_errors > io_errors) log().warn("{}", after.last_error);
+    if (after.recoveries > recoveries) log().info("{} answers again: set up anew", board_.board->label());
+    if (after.board_resets > board_resets) log().warn("{}", after.last_error);
+    if (after.deadman_trips > deadman_trips) {
         log().warn("deadman: no DIDDY_ENGINE_POWER for {} ms: motors off", settings_.deadman_us / 1000);
     }
     after_tick(after, now);

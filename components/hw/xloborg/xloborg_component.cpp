@@ -14,6 +14,7 @@
 
 #include "i2c/counting_bus.hpp"
 #include "i2c/open_bus.hpp"
+#include "i2c/retry_backoff.hpp"
 
 #include <diddy/channels.hpp>
 #include <diddy/raw_accelerometer_t.hpp>
@@ -35,7 +36,10 @@ using namespace diddy::hw;
 class XloborgDriver final : public diddy::Component {
 public:
     explicit XloborgDriver(diddy::Context& context)
-        : Component(context), name_(context.name()), settings_(xloborg_settings_from_config(config())) {}
+        : Component(context),
+          name_(context.name()),
+          settings_(xloborg_settings_from_config(config())),
+          retry_(settings_.retry_first_us, settings_.retry_max_us) {}
 
     diddy::Result on_start() override {
         try {
@@ -85,7 +89,7 @@ private:
     void tick() {
         const int64_t now = context().clock().now_utime();
         if (!connected_) {
-            if (now >= retry_at_us_) retry(now);
+            if (retry_.due(now)) retry(now);
             publish_status();
             return;
         }
@@ -121,12 +125,10 @@ private:
         ++io_errors_;
         last_error_ = error.text();
         last_error_utime_ = now;
-        retry_delay_us_ = retry_delay_us_ == 0 ? settings_.retry_first_us
-                                               : std::min(retry_delay_us_ * 2, settings_.retry_max_us);
-        retry_at_us_ = now + retry_delay_us_;
-        log().warn("{}; setting the chips up again in {} ms", last_error_, retry_delay_us_ / 1000);
+        retry_.failed(now);
+        log().warn("{}; setting the chips up again in {} ms", last_error_, retry_.delay_us() / 1000);
         context().report_problem(fmt::format("{}; no samples, setting the chips up again every {:.1f} s", last_error_,
-                                             retry_delay_us_ / 1e6));
+                                             retry_.delay_us() / 1e6));
     }
 
     void retry(int64_t now) {
@@ -135,7 +137,7 @@ private:
             return;
         }
         connected_ = true;
-        retry_delay_us_ = 0;
+        retry_.succeeded();
         ++recoveries_;
         log().info("the XLoBorg answers again: set up anew");
         context().report_problem("");
@@ -167,8 +169,7 @@ private:
     int64_t recoveries_ = 0;
     int64_t samples_ = 0;
     double temperature_c_ = 0.0;
-    int64_t retry_at_us_ = 0;
-    int64_t retry_delay_us_ = 0;
+    RetryBackoff retry_;
 };
 
 }  // namespace

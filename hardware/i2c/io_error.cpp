@@ -1,5 +1,6 @@
-#include "i2c/i2c_bus.hpp"
+#include "i2c/io_error.hpp"
 
+#include <cstdio>
 #include <cstring>
 
 namespace diddy::hw {
@@ -7,14 +8,6 @@ namespace diddy::hw {
 std::string errno_text(int error) {
     return std::string(std::strerror(error)) + " (errno " + std::to_string(error) + ")";
 }
-
-}  // namespace diddy::hw
-
-#include "i2c/io_error.hpp"
-
-#include <cstdio>
-
-namespace diddy::hw {
 
 std::string hex_byte(unsigned value) {
     char text[8];
