@@ -1,5 +1,6 @@
 # Benchmarks: not tests, never in ctest. `bench/run.sh` builds and runs them (see bench/README.md).
 add_subdirectory(components)
+add_subdirectory(navigation)
 
 # diddy-bench drives real diddy-hosts; it talks to them with diddy-ctl's HostClient.
 add_executable(diddy-bench

@@ -67,6 +67,7 @@ diddy_add_logic_library(diddy_calibration
     calibration/fit_verdict.cpp
     calibration/magnetometer_calibration.cpp
     calibration/magnetometer_fit.cpp
+    calibration/motion_calibration.cpp
     calibration/turn_coverage.cpp
   LIBRARIES diddy::sdk Eigen3::Eigen
   INCLUDE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/calibration)

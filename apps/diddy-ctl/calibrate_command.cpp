@@ -2,12 +2,13 @@
 
 #include "bearing_check.hpp"
 #include "calibration_report.hpp"
+#include "calibration_setup.hpp"
+#include "drive_control.hpp"
 #include "exit_codes.hpp"
 #include "field_recorder.hpp"
 #include "instance_lookup.hpp"
 #include "magnetometer_reload.hpp"
 #include "output.hpp"
-#include "paused_component.hpp"
 #include "turn_in_place.hpp"
 
 #include "calibration_file.hpp"
@@ -16,27 +17,19 @@
 #include "magnetometer_fit.hpp"
 
 #include <diddy/channels.hpp>
-#include <diddy/component_states.hpp>
 
 #include <fmt/format.h>
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <optional>
-#include <unistd.h>
 
 namespace diddy::ctl {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-// After the turn: power 0 for this long before the robot component takes over again.
-constexpr auto kBrakeFor = std::chrono::milliseconds(500);
-
 
 // What the command acts on: the robot instance it stops, the magnetometer instance it reloads
 // (none running: the file is written, nothing reloaded), and the table it writes.
@@ -48,43 +41,15 @@ struct Targets {
 
 std::optional<Targets> find_targets(host_client::HostClient& client, runtime::Bus& bus, const CalibrateRequest& request,
                                     int& exit_code) {
-    const auto directory = client.discover(request.host, request.timeout, std::chrono::milliseconds(300));
+    const auto directory = discover_hosts(client, bus, request.host, request.timeout, exit_code);
+    if (!directory) return std::nullopt;
     exit_code = kRefused;
-    if (directory.hosts.empty()) {
-        say_no_host(std::cerr, request.host, bus.url(), request.timeout);
-        exit_code = kNoAnswer;
-        return std::nullopt;
-    }
-    const auto robots = find_instances(directory, "robot.so", request.robot);
-    if (robots.empty()) {
-        std::cerr << "diddy-ctl: "
-                  << (request.robot.empty() ? "no robot component (robot.so) runs on any host"
-                                            : "no component named '" + request.robot + "' on any host")
-                  << " (hosts: " << host_list(directory)
-                  << "); calibrate stops the robot component while it drives the motors itself, so that the two do "
-                     "not fight over DIDDY_ENGINE_POWER: load robot.so, or name the instance that drives them with "
-                     "--robot NAME (`diddy-ctl list` shows what runs where)\n";
-        return std::nullopt;
-    }
-    if (robots.size() > 1) {
-        std::cerr << "diddy-ctl: several robot components run (" << instance_list(robots)
-                  << "); say which drives the motors with --robot NAME\n";
-        return std::nullopt;
-    }
-    Targets targets{robots.front(), std::nullopt, request.magnetometer};
-    const auto magnetometers = find_instances(directory, "magnetometer.so", request.magnetometer);
-    if (magnetometers.size() > 1) {
-        std::cerr << "diddy-ctl: several magnetometer components run (" << instance_list(magnetometers)
-                  << "); say which one to calibrate with --magnetometer NAME\n";
-        return std::nullopt;
-    }
-    if (!magnetometers.empty()) {
-        targets.magnetometer = magnetometers.front();
-        targets.table = magnetometers.front().status.name;
-    } else if (targets.table.empty()) {
-        targets.table = "magnetometer";
-    }
-    return targets;
+    const auto robot = find_robot(*directory, request.robot);
+    if (!robot) return std::nullopt;
+    const auto magnetometer =
+        find_calibrated(*directory, "magnetometer.so", request.magnetometer, "--magnetometer", "one to calibrate");
+    if (!magnetometer) return std::nullopt;
+    return Targets{*robot, magnetometer->instance, magnetometer->table};
 }
 
 // The sensor to calibrate: --sensor, or the only one heard on DIDDY_RAW_MAG.
@@ -113,39 +78,6 @@ std::optional<std::string> choose_sensor(FieldRecorder& recorder, const Calibrat
     return std::nullopt;
 }
 
-// Why `path` cannot take the calibration ("" when it can): checked before the robot moves.
-std::string unwritable(const fs::path& path) {
-    std::error_code error;
-    if (fs::is_directory(path, error)) return path.string() + " is a directory";
-    const fs::path directory = path.parent_path();
-    if (!fs::is_directory(directory, error)) return "its directory " + directory.string() + " does not exist";
-    if (::access(directory.c_str(), W_OK) != 0) {
-        return "its directory " + directory.string() + " is not writable (" + std::strerror(errno) + ")";
-    }
-    if (fs::exists(path, error) && ::access(path.c_str(), W_OK) != 0) {
-        return path.string() + " is not writable (" + std::strerror(errno) + ")";
-    }
-    return "";
-}
-
-std::string signal_name(int signal) {
-    switch (signal) {
-        case SIGINT: return "SIGINT";
-        case SIGTERM: return "SIGTERM";
-        case SIGHUP: return "SIGHUP";
-    }
-    return "signal " + std::to_string(signal);
-}
-
-bool signal_pending(const sigset_t& signals) {
-    sigset_t pending;
-    sigpending(&pending);
-    for (int signal : {SIGINT, SIGTERM, SIGHUP}) {
-        if (sigismember(&signals, signal) && sigismember(&pending, signal)) return true;
-    }
-    return false;
-}
-
 }  // namespace
 
 int run_calibrate_magnetometer(runtime::Bus& bus, host_client::HostClient& client, const CalibrateRequest& request) {
@@ -166,17 +98,10 @@ int run_calibrate_magnetometer(runtime::Bus& bus, host_client::HostClient& clien
             before = calibration::magnetometer_calibration(*root, targets->table, path).value_or(before);
         }
     } catch (const calibration::CalibrationFileError& error) {
-        std::cerr << "diddy-ctl: " << error.what() << " (calibrate keeps the file's other tables, so it must be able to "
-                  << "read it; or give --file another path)\n";
+        say_unreadable(error);
         return kRefused;
     }
-    if (!request.dry_run) {
-        if (const std::string why = unwritable(path); !why.empty()) {
-            std::cerr << "diddy-ctl: cannot write the calibration to " << path.string() << ": " << why
-                      << "; give --file a path in a writable directory (nothing was moved)\n";
-            return kRefused;
-        }
-    }
+    if (!request.dry_run && !writable_or_say(path)) return kRefused;
     out << "calibrating " << targets->table << " (table [" << targets->table << "] of " << path.string()
         << ") from sensor " << *sensor << "\n";
 
@@ -185,69 +110,110 @@ int run_calibrate_magnetometer(runtime::Bus& bus, host_client::HostClient& clien
     turn.within = std::chrono::milliseconds(static_cast<int64_t>(request.seconds * 1000));
     turn.signals = request.signals;
     turn.progress = &out;
-    TurnResult turned;
-    std::vector<FieldSample> turn_samples;
+    std::vector<TurnDirection> directions{TurnDirection::counter_clockwise};
+    if (!request.one_way) directions.push_back(TurnDirection::clockwise);
+    std::vector<TurnResult> turns;         // as far as they went: the last one may have failed
+    std::vector<FieldSample> turn_samples;  // every sample while turning and braking, for the bearing check
     {
-        const auto& robot = targets->robot;
-        PausedComponent paused(client, robot.host, robot.status.name, request.timeout);
-        if (robot.status.state == component_status_t::ACTIVE) {
-            if (const std::string failed = paused.stop(); !failed.empty()) {
-                std::cerr << "diddy-ctl: " << failed << " (nothing was moved)\n";
-                return kRefused;
-            }
-            out << "stopped " << robot.status.name << " on host " << robot.host
-                << ": diddy-ctl drives the motors until it starts it again\n";
-        } else {
-            out << robot.status.name << " on host " << robot.host << " is "
-                << component_state_name(robot.status.state) << ": nothing to stop, and it stays so\n";
-        }
-        recorder.record(*sensor);
+        RobotPause paused(client, targets->robot, request.timeout);
+        if (!paused.stop(out)) return kRefused;
         bearings.clear();
-        out << "turning in place (left " << -request.power_percent << " %, right +" << request.power_percent
-            << " %):" << std::flush;
-        turned = turn_in_place(bus, recorder, turn);
-        brake(bus, recorder, turn, kBrakeFor);
-        turn_samples = recorder.samples();
-        out << fmt::format(", {:.1f} s\n", turned.seconds);
-        if (robot.status.state == component_status_t::ACTIVE) {
-            if (const std::string failed = paused.resume(); !failed.empty()) {
-                std::cerr << "diddy-ctl: " << failed << "\n";
-                restart_failed = kRefused;
-            } else {
-                out << "stopped turning; started " << robot.status.name << " on host " << robot.host << " again\n";
+        for (const TurnDirection direction : directions) {
+            if (!turns.empty()) {
+                // A signal during the brake before it: no turn starts.
+                if (const int signal = wait_for_signal(request.signals, std::chrono::milliseconds(0))) {
+                    TurnResult interrupted;
+                    interrupted.outcome = TurnResult::Outcome::interrupted;
+                    interrupted.signal = signal;
+                    turns.push_back(interrupted);
+                    break;
+                }
             }
+            recorder.record(*sensor);  // the running fit follows this turn's samples only
+            turn.direction = direction;
+            out << "turning in place " << direction_name(direction) << " (left "
+                << fmt::format("{:+d}", left_percent(direction, request.power_percent)) << " %, right "
+                << fmt::format("{:+d}", right_percent(direction, request.power_percent)) << " %):" << std::flush;
+            turns.push_back(turn_in_place(bus, recorder, turn));
+            brake(bus, recorder, turn, kBrakeFor);
+            const auto samples = recorder.samples();
+            turn_samples.insert(turn_samples.end(), samples.begin(), samples.end());
+            out << fmt::format(", {:.1f} s\n", turns.back().seconds);
+            if (turns.back().outcome != TurnResult::Outcome::full_turn) break;
         }
+        if (!paused.resume(out, "stopped turning")) restart_failed = kRefused;
     }
 
-    switch (turned.outcome) {
+    const TurnResult& last = turns.back();
+    const char* last_direction = direction_name(directions[turns.size() - 1]);
+    switch (last.outcome) {
         case TurnResult::Outcome::full_turn: break;
         case TurnResult::Outcome::interrupted:
-            std::cerr << "diddy-ctl: interrupted by " << signal_name(turned.signal) << ": stopped turning"
-                      << (restart_failed ? "" : ", the robot component runs again") << "; nothing written\n";
+            say_interrupted(last.signal, "stopped turning", !restart_failed);
             return kRefused;
         case TurnResult::Outcome::sensor_silent:
             std::cerr << "diddy-ctl: sensor " << *sensor << " went silent for " << seconds_text(turn.silent_after)
-                      << " during the turn (" << turned.points.size()
+                      << " during the " << last_direction << " turn (" << last.points.size()
                       << " samples); is its driver still running (`diddy-ctl list`)? nothing written\n";
             return kNoAnswer;
         case TurnResult::Outcome::timed_out:
-            std::cerr << fmt::format("diddy-ctl: no full turn within {:g} s: the samples swept {:.0f} deg around the "
-                                     "field's centre ({} samples, scattering {:.0f} % of the radius about it). If the "
-                                     "robot turned slowly or not at all, raise --power (now {} %); if it was turning, "
-                                     "raise --seconds; a scatter above 10 % is too noisy to follow: turn away from "
-                                     "steel, cables and magnets; nothing written\n",
-                                     request.seconds, turned.coverage.swept_deg, turned.points.size(),
-                                     turned.scatter_percent, request.power_percent);
+            std::cerr << fmt::format("diddy-ctl: no full {} turn within {:g} s: the samples swept {:.0f} deg around "
+                                     "the field's centre ({} samples, scattering {:.0f} % of the radius about it). If "
+                                     "the robot turned slowly or not at all, raise --power (now {} %); if it was "
+                                     "turning, raise --seconds (the limit of each turn); a scatter above 10 % is too "
+                                     "noisy to follow: turn away from steel, cables and magnets; nothing written\n",
+                                     last_direction, request.seconds, last.coverage.swept_deg, last.points.size(),
+                                     last.scatter_percent, request.power_percent);
             return kNoAnswer;
     }
 
-    const auto fit = calibration::fit_magnetometer(turned.points, !request.hard_iron_only);
+    // --one-way: one turn's fit as it always was; else both turns' together (each turn's first
+    // full revolution, as many samples of each), where their motors' fields cancel.
+    std::vector<std::vector<calibration::PlanePoint>> points;
+    std::size_t sample_count = 0;
+    for (const auto& turned : turns) {
+        points.push_back(turned.points);
+        sample_count += turned.points.size();
+    }
+    const auto fit = turns.size() == 1 ? calibration::fit_magnetometer(points.front(), !request.hard_iron_only)
+                                       : calibration::fit_magnetometer_turns(points, !request.hard_iron_only);
     if (!fit) {
-        std::cerr << "diddy-ctl: no circle fits the " << turned.points.size()
+        std::cerr << "diddy-ctl: no circle fits the " << sample_count
                   << " samples (all in one place, or on a line): did the robot turn? nothing written\n";
         return kRefused;
     }
-    FitReport report{*sensor, *fit, calibration::judge_fit(*fit), before, !request.hard_iron_only};
+    FitReport report;
+    report.sensor = *sensor;
+    report.fit = *fit;
+    report.verdict = calibration::judge_fit(*fit);
+    report.result = before;
+    report.soft_iron_asked = !request.hard_iron_only;
+    report.power_percent = request.power_percent;
+    bool each_fitted = true;  // every turn's own fit: else no motors' field
+    for (std::size_t i = 0; i < turns.size(); ++i) {
+        TurnFit own{direction_name(directions[i]), left_percent(directions[i], request.power_percent),
+                    right_percent(directions[i], request.power_percent), turns[i].points.size(), turns[i].seconds};
+        // Each turn's own centre, with the same model as the fit of both.
+        const auto alone =
+            turns.size() == 1 ? fit : calibration::fit_magnetometer(turns[i].points, !request.hard_iron_only);
+        if (alone) {
+            own.swept_deg = alone->coverage.swept_deg;
+            own.offset_x = alone->offset_x;
+            own.offset_y = alone->offset_y;
+            own.rms_ut = alone->rms;
+        } else {
+            own.offset_x = own.offset_y = own.rms_ut = std::nan("");  // null in the JSON
+            each_fitted = false;
+        }
+        report.turns.push_back(own);
+    }
+    if (each_fitted) add_motor_field(report);
+    if (report.turns_rms_ut) {
+        // The scatter judged is the turns' own: the motors' field's is measured, and not in the offset.
+        calibration::MagnetometerFit judged = *fit;
+        judged.rms = *report.turns_rms_ut;
+        report.verdict = calibration::judge_fit(judged);
+    }
     report.result.offset_ut = {fit->offset_x, fit->offset_y, before.offset_ut[2]};
     report.result.scale = {fit->scale_x, fit->scale_y, before.scale[2]};
     report.result.sensor = *sensor;
@@ -266,14 +232,7 @@ int run_calibrate_magnetometer(runtime::Bus& bus, host_client::HostClient& clien
                      "calibrate again, or write it anyway with --force\n";
         return finish(kRefused);
     }
-    if (request.dry_run) {
-        out << "dry run: nothing written, nothing reloaded\n";
-        return finish(0);
-    }
-    if (signal_pending(request.signals)) {
-        std::cerr << "diddy-ctl: interrupted: nothing written\n";
-        return finish(kRefused);
-    }
+    if (const auto stopped = stop_before_writing(request.dry_run, request.signals, out)) return finish(*stopped);
     calibration::MagnetometerCalibration written;
     try {
         calibration::write_calibration_table(

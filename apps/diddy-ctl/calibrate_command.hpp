@@ -1,8 +1,11 @@
 #pragma once
-// diddy-ctl calibrate magnetometer: turns the robot in place for a full turn, fits the
-// magnetometer's hard-iron offset (and soft-iron scale) to the horizontal field, shows how
-// good the fit is, writes it into the calibration file and reloads the magnetometer so that
-// it takes effect (docs/calibration.md).
+// diddy-ctl calibrate magnetometer: turns the robot in place a full turn counter-clockwise,
+// brakes, and a full turn clockwise at the same power; fits the magnetometer's hard-iron
+// offset (and soft-iron scale) to the horizontal field of both turns' samples together, in
+// which the motors' field (opposite in the two turns) cancels; shows how good the fit is, each
+// turn's own centre and the motors' field they differ by; writes the fit into the calibration
+// file and reloads the magnetometer so that it takes effect (docs/calibration.md). --one-way
+// turns counter-clockwise only, as before: its offset holds that turn's motors' field.
 //
 // While it turns the robot it stops the robot component (which would otherwise publish
 // DIDDY_ENGINE_POWER for every physical state and fight it) and publishes the engine power
@@ -24,7 +27,8 @@ struct CalibrateRequest {
     std::string host;                    // --host: look only there
     std::string file = "calibration.toml";
     int power_percent = 30;
-    double seconds = 120.0;              // to make the full turn
+    double seconds = 120.0;              // to make each full turn
+    bool one_way = false;                // one turn, counter-clockwise: the motors' field stays in the offset
     bool dry_run = false;                // fit and show, write nothing, reload nothing
     bool force = false;                  // write a poor fit too
     bool hard_iron_only = false;         // no soft-iron scale
@@ -36,7 +40,7 @@ struct CalibrateRequest {
 
 // Exit codes as in main.cpp: 0 written (or shown, with --dry-run), 1 refused or failed (no
 // robot, wrong sensor, a poor fit, the file, a host's refusal, interrupted), 3 no answer in
-// time (no host, no samples, no full turn within --seconds).
+// time (no host, no samples, a turn not full within --seconds, the sensor silent).
 int run_calibrate_magnetometer(runtime::Bus& bus, host_client::HostClient& client, const CalibrateRequest& request);
 
 }  // namespace diddy::ctl

@@ -1,10 +1,10 @@
 #include "calibration_report.hpp"
 
+#include "calibration_setup.hpp"
+
 #include <fmt/format.h>
 
-#include <chrono>
 #include <cmath>
-#include <ctime>
 
 namespace diddy::ctl {
 
@@ -20,28 +20,75 @@ std::string soft_iron_text(const FitReport& report) {
                        fit.ellipse->semi_axis_x, fit.ellipse->semi_axis_y);
 }
 
-double rounded(double value, double step) { return std::round(value / step) * step + 0.0; }
+std::string turns_text(const FitReport& report) {
+    if (report.turns.size() == 2) return "a full turn each way, each swept at least";
+    if (report.turns.size() == 1) return report.turns.front().direction + " only (--one-way), swept";
+    return "swept";
+}
 
-toml::date_time utc_now() {
-    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-    std::tm parts{};
-    gmtime_r(&now, &parts);
-    return toml::date_time{toml::date{parts.tm_year + 1900, parts.tm_mon + 1, parts.tm_mday},
-                           toml::time{parts.tm_hour, parts.tm_min, parts.tm_sec}, toml::time_offset{}};
+nlohmann::json turn_json(const TurnFit& turn) {
+    return {{"direction", turn.direction},
+            {"left_percent", turn.left_percent},
+            {"right_percent", turn.right_percent},
+            {"samples", turn.samples},
+            {"seconds", turn.seconds},
+            {"swept_deg", turn.swept_deg},
+            {"offset_ut", {turn.offset_x, turn.offset_y}},
+            {"rms_ut", turn.rms_ut}};
 }
 
 }  // namespace
 
+void add_motor_field(FitReport& report) {
+    report.motor_field_ut.reset();
+    report.turns_rms_ut.reset();
+    if (report.turns.size() != 2) return;
+    const auto& counter_clockwise = report.turns[0];
+    const auto& clockwise = report.turns[1];
+    report.motor_field_ut = std::array<double, 2>{(counter_clockwise.offset_x - clockwise.offset_x) / 2.0,
+                                                  (counter_clockwise.offset_y - clockwise.offset_y) / 2.0};
+    double squares = 0.0;
+    std::size_t samples = 0;
+    for (const auto& turn : report.turns) {
+        squares += turn.rms_ut * turn.rms_ut * static_cast<double>(turn.samples);
+        samples += turn.samples;
+    }
+    if (samples > 0) report.turns_rms_ut = std::sqrt(squares / static_cast<double>(samples));
+}
+
 void print_fit(std::ostream& out, const FitReport& report) {
     const auto& fit = report.fit;
     const auto& result = report.result;
-    out << fmt::format("fit of {}: {} samples, swept {:.0f} deg around the centre, largest gap {:.1f} deg\n",
-                       report.sensor, fit.samples, fit.coverage.swept_deg, fit.coverage.largest_gap_deg)
+    out << fmt::format("fit of {}: {} samples, {} {:.0f} deg around the centre, largest gap {:.1f} deg\n",
+                       report.sensor, fit.samples, turns_text(report), fit.coverage.swept_deg,
+                       fit.coverage.largest_gap_deg)
         << fmt::format("  hard-iron offset  x {:+.3f} uT, y {:+.3f} uT; z stays {:+.3f} uT ({})\n", result.offset_ut[0],
                        result.offset_ut[1], result.offset_ut[2], kZNote)
         << fmt::format("  soft-iron scale   {}\n", soft_iron_text(report))
         << fmt::format("  field radius      {:.2f} uT (the horizontal field)\n", fit.radius)
-        << fmt::format("  RMS residual      {:.3f} uT, {:.1f} % of the radius\n", fit.rms, fit.rms_percent());
+        << fmt::format("  RMS residual      {:.3f} uT, {:.1f} % of the radius", fit.rms, fit.rms_percent());
+    if (report.turns_rms_ut && fit.radius > 0.0) {
+        out << fmt::format("; about each turn's own centre {:.3f} uT, {:.1f} % (the rest is the motors' field)",
+                           *report.turns_rms_ut, 100.0 * *report.turns_rms_ut / fit.radius);
+    }
+    out << "\n";
+    if (report.motor_field_ut) {
+        const auto& counter_clockwise = report.turns[0];
+        const auto& clockwise = report.turns[1];
+        const auto& field = *report.motor_field_ut;
+        out << fmt::format("  turns' centres    {} x {:+.3f}, y {:+.3f} uT; {} x {:+.3f}, y {:+.3f} uT\n",
+                           counter_clockwise.direction, counter_clockwise.offset_x, counter_clockwise.offset_y,
+                           clockwise.direction, clockwise.offset_x, clockwise.offset_y)
+            << fmt::format("  their difference  x {:+.3f}, y {:+.3f} uT: twice the motors' field, which the offset "
+                           "above holds none of\n",
+                           2.0 * field[0], 2.0 * field[1])
+            << fmt::format("  the motors' field at {} %: ({:+.3f}, {:+.3f}) uT turning {}, the opposite {}\n",
+                           report.power_percent, field[0], field[1], counter_clockwise.direction, clockwise.direction);
+    } else if (report.turns.size() == 1) {
+        out << fmt::format("  motors' field     not measured (--one-way): the offset holds the field the motors "
+                           "make turning {} at {} %\n",
+                           report.turns.front().direction, report.power_percent);
+    }
     if (report.verdict.good) {
         out << "  verdict           good\n";
         return;
@@ -69,7 +116,14 @@ nlohmann::json fit_json(const FitReport& report) {
                     {"rms_ut", fit.circle.rms}}},
         {"z", kZNote},
         {"verdict", report.verdict.good ? "good" : "poor"},
-        {"problems", report.verdict.problems}};
+        {"problems", report.verdict.problems},
+        {"power_percent", report.power_percent},
+        {"one_way", report.turns.size() == 1},
+        {"turns", nlohmann::json::array()},
+        {"motor_field_ut", nullptr}};
+    for (const auto& turn : report.turns) out["turns"].push_back(turn_json(turn));
+    if (report.motor_field_ut) out["motor_field_ut"] = {(*report.motor_field_ut)[0], (*report.motor_field_ut)[1]};
+    out["turns_rms_ut"] = report.turns_rms_ut ? nlohmann::json(*report.turns_rms_ut) : nlohmann::json(nullptr);
     return out;
 }
 
@@ -77,7 +131,7 @@ toml::table fit_provenance(const FitReport& report, const std::string& command, 
     const auto& fit = report.fit;
     std::string verdict = report.verdict.good ? "good" : "poor, written with --force";
     for (const auto& problem : report.verdict.problems) verdict += "; " + problem;
-    return toml::table{
+    toml::table table{
         {"made", utc_now()},
         {"by", command},
         {"sensor", report.sensor},
@@ -90,7 +144,18 @@ toml::table fit_provenance(const FitReport& report, const std::string& command, 
         {"rms_percent", rounded(fit.rms_percent(), 0.01)},
         {"verdict", forced || report.verdict.good ? verdict : "poor"},
         {"z", std::string("offset_ut[2] and scale[2] kept from before: ") + kZNote},
+        {"power_percent", static_cast<int64_t>(report.power_percent)},
     };
+    toml::array turns;
+    for (const auto& turn : report.turns) turns.push_back(turn.direction);
+    table.insert("turns", std::move(turns));
+    if (report.motor_field_ut) {
+        // The motors' field at power_percent turning counter-clockwise: the offset holds none of it.
+        table.insert("motor_field_ut", toml::array{rounded((*report.motor_field_ut)[0], 0.001),
+                                                   rounded((*report.motor_field_ut)[1], 0.001)});
+    }
+    if (report.turns_rms_ut) table.insert("turns_rms_ut", rounded(*report.turns_rms_ut, 0.001));
+    return table;
 }
 
 }  // namespace diddy::ctl

@@ -5,20 +5,13 @@
 
 namespace diddy::ctl {
 
-namespace {
-// A sensor at 100 Hz for an hour: beyond that the oldest half goes (a calibration takes minutes).
-constexpr std::size_t kMaxSamples = 360'000;
-}  // namespace
-
 FieldRecorder::FieldRecorder(runtime::Bus& bus) : bus_(bus) {
     subscription_ = bus_.subscribe<raw_magnetometer_t>(channel::raw_magnetometer, [this](const raw_magnetometer_t& raw) {
         std::lock_guard lock(mutex_);
         ++heard_[raw.sensor];
         newest_utime_[raw.sensor] = raw.utime;
         if (recording_ && raw.sensor == recorded_sensor_) {
-            if (samples_.size() >= kMaxSamples) samples_.erase(samples_.begin(), samples_.begin() + kMaxSamples / 2);
-            samples_.push_back({raw.utime, {raw.field_ut[0], raw.field_ut[1], raw.field_ut[2]}});
-            last_arrival_ = std::chrono::steady_clock::now();
+            recorded_.add({raw.utime, {raw.field_ut[0], raw.field_ut[1], raw.field_ut[2]}});
         }
         arrived_.notify_all();
     });
@@ -37,18 +30,17 @@ void FieldRecorder::record(const std::string& sensor) {
     std::lock_guard lock(mutex_);
     recorded_sensor_ = sensor;
     recording_ = true;
-    samples_.clear();
-    last_arrival_ = std::chrono::steady_clock::now();  // silence is counted from here
+    recorded_.restart();
 }
 
 std::vector<FieldSample> FieldRecorder::samples() const {
     std::lock_guard lock(mutex_);
-    return samples_;
+    return recorded_.values();
 }
 
 std::size_t FieldRecorder::count() const {
     std::lock_guard lock(mutex_);
-    return samples_.size();
+    return recorded_.values().size();
 }
 
 int64_t FieldRecorder::newest_utime() const {
@@ -59,7 +51,7 @@ int64_t FieldRecorder::newest_utime() const {
 
 std::chrono::steady_clock::time_point FieldRecorder::last_arrival() const {
     std::lock_guard lock(mutex_);
-    return last_arrival_;
+    return recorded_.last_arrival();
 }
 
 }  // namespace diddy::ctl

@@ -3,6 +3,7 @@
 // when the one asked for is not among them), and the samples of the one it calibrates.
 
 #include "bus.hpp"
+#include "recorded_values.hpp"
 
 #include <chrono>
 #include <condition_variable>
@@ -49,9 +50,8 @@ private:
     std::map<std::string, uint64_t> heard_;  // samples per sensor
     std::string recorded_sensor_;
     bool recording_ = false;
-    std::vector<FieldSample> samples_;
+    RecordedValues<FieldSample> recorded_;
     std::map<std::string, int64_t> newest_utime_;  // per sensor, recorded or not
-    std::chrono::steady_clock::time_point last_arrival_;
 };
 
 }  // namespace diddy::ctl

@@ -1,7 +1,7 @@
 #include "magnetometer_reload.hpp"
 
 #include "exit_codes.hpp"
-#include "output.hpp"
+#include "instance_reload.hpp"
 
 #include <fmt/format.h>
 
@@ -69,20 +69,7 @@ int MagnetometerReload::reload_and_check(const FoundInstance& magnetometer, cons
                                          const fs::path& path, const std::optional<BearingAgreement>& before,
                                          const calibration::MagnetometerCalibration& written, std::ostream& out,
                                          nlohmann::json& json) const {
-    const auto reply = client.request(magnetometer.host, "reload", magnetometer.status.name, "", timeout);
-    if (!reply) {
-        std::cerr << "diddy-ctl: host '" << magnetometer.host << "' did not answer the reload of "
-                  << magnetometer.status.name << " within " << seconds_text(timeout)
-                  << "; the file is written: `diddy-ctl reload " << magnetometer.status.name << "` applies it\n";
-        return kNoAnswer;
-    }
-    if (!reply->ok) {
-        std::cerr << "diddy-ctl: the reload of " << magnetometer.status.name << " on host " << magnetometer.host
-                  << " failed: " << reply->message << "\n";
-        return kRefused;
-    }
-    out << reply->message << "\n";
-    json["reloaded"] = magnetometer.status.name;
+    if (const int failed = reload_instance(client, magnetometer, timeout, "", out, json); failed != 0) return failed;
     // The old instance's last bearings may still be on their way: only what comes after counts.
     std::this_thread::sleep_for(kSettleAfterReload);
     recorder.record(sensor);

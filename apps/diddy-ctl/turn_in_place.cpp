@@ -2,13 +2,6 @@
 
 #include "circle_fit.hpp"
 
-#include <diddy/channels.hpp>
-#include <diddy/engine_power_t.hpp>
-
-#include <cerrno>
-#include <ctime>
-#include <thread>
-
 namespace diddy::ctl {
 
 namespace {
@@ -23,23 +16,6 @@ constexpr auto kJudgeEvery = std::chrono::milliseconds(250);
 // such a centre, the robot would seem to have turned before it has.
 constexpr double kMaxRunningScatter = 0.1;
 
-void publish_power(runtime::Bus& bus, const FieldRecorder& recorder, int left, int right) {
-    engine_power_t power;
-    power.utime = recorder.newest_utime();  // a causal stamp: the newest sample it follows
-    power.left = static_cast<int16_t>(left);
-    power.right = static_cast<int16_t>(right);
-    bus.publish(channel::engine_power, power);
-}
-
-// Waits one period, or less when a signal comes: the signal, else 0.
-int wait_for_signal(const sigset_t& signals, std::chrono::milliseconds period) {
-    timespec wait{};
-    wait.tv_sec = period.count() / 1000;
-    wait.tv_nsec = (period.count() % 1000) * 1'000'000;
-    const int signal = sigtimedwait(&signals, nullptr, &wait);
-    return signal > 0 ? signal : 0;
-}
-
 std::vector<calibration::PlanePoint> horizontal(const std::vector<FieldSample>& samples) {
     std::vector<calibration::PlanePoint> points;
     points.reserve(samples.size());
@@ -49,13 +25,25 @@ std::vector<calibration::PlanePoint> horizontal(const std::vector<FieldSample>& 
 
 }  // namespace
 
+const char* direction_name(TurnDirection direction) {
+    return direction == TurnDirection::counter_clockwise ? "counter-clockwise" : "clockwise";
+}
+
+int left_percent(TurnDirection direction, int power_percent) {
+    return direction == TurnDirection::counter_clockwise ? -power_percent : power_percent;
+}
+
+int right_percent(TurnDirection direction, int power_percent) { return -left_percent(direction, power_percent); }
+
 TurnResult turn_in_place(runtime::Bus& bus, const FieldRecorder& recorder, const TurnSettings& settings) {
     TurnResult result;
     const auto began = SteadyClock::now();
     auto next_judgement = began + kJudgeEvery;
     int quarters_told = 0;
+    const int left = left_percent(settings.direction, settings.power_percent);
+    const int right = right_percent(settings.direction, settings.power_percent);
     for (;;) {
-        publish_power(bus, recorder, -settings.power_percent, settings.power_percent);
+        publish_power(bus, recorder.newest_utime(), left, right);
         if (const int signal = wait_for_signal(settings.signals, settings.period)) {
             result.outcome = TurnResult::Outcome::interrupted;
             result.signal = signal;
@@ -94,11 +82,7 @@ TurnResult turn_in_place(runtime::Bus& bus, const FieldRecorder& recorder, const
 
 void brake(runtime::Bus& bus, const FieldRecorder& recorder, const TurnSettings& settings,
            std::chrono::milliseconds duration) {
-    const auto until = SteadyClock::now() + duration;
-    do {
-        publish_power(bus, recorder, 0, 0);
-        std::this_thread::sleep_for(settings.period);  // signals wait: the robot must stop first
-    } while (SteadyClock::now() < until);
+    brake(bus, [&recorder] { return recorder.newest_utime(); }, settings.period, duration);
 }
 
 }  // namespace diddy::ctl

@@ -29,6 +29,7 @@ struct BenchOptions {
     std::chrono::milliseconds pause_between_reloads{10};
     double idle_seconds = 10;     // the footprint's CPU window
     int lockstep_runs = 5;        // prototype runs in lockstep, each in a fresh host
+    std::string estimator = "fused";  // the pathfinder's in the simulation loop's scenarios
     double latency_seconds = 20;  // the real-time loop's window
     int first_port = 7690;        // each scenario takes its own port from here on
     // The whiteboard scenarios:

@@ -115,6 +115,8 @@ int main(int argc, char** argv) {
     app.add_option("--reloads", options.reloads, "reloads to time")->capture_default_str();
     app.add_option("--reload-pause-ms", pause_ms, "pause between two reloads")->capture_default_str();
     app.add_option("--idle-seconds", options.idle_seconds, "the idle window of the footprint")->capture_default_str();
+    app.add_option("--estimator", options.estimator, "the pathfinder's estimator in the simulation loop's scenarios")
+        ->check(CLI::IsMember({"fused", "dead_reckoning"}));
     app.add_option("--lockstep-runs", options.lockstep_runs, "prototype runs in lockstep, each in a fresh host")
         ->check(CLI::PositiveNumber)->capture_default_str();
     app.add_option("--latency-seconds", options.latency_seconds, "the real-time loop's window")

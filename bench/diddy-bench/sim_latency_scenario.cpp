@@ -15,9 +15,11 @@ LoopLatencyMeasurement measure_loop_latency(const BenchPaths& paths, const Bench
     const std::string url = lcm_url_for_port(port);
     const auto report = workspace.file("latency.json");
     LoopSource source;
+    source.estimator = options.estimator;
     std::unique_ptr<DbwriterProcess> writer;
     if (whiteboard) {
-        source = LoopSource{"whiteboard", workspace.file("whiteboard.db")};
+        source.source = "whiteboard";
+        source.database = workspace.file("whiteboard.db");
         writer = std::make_unique<DbwriterProcess>(paths, source.database, url, workspace.file("dbwriter.log"));
     }
     const auto config = workspace.write_config(sim_loop_config(1.0, report, source));

@@ -12,10 +12,12 @@ namespace {
 
 constexpr auto kArrivalTimeout = std::chrono::seconds(120);  // as scripts/run-prototype.sh's
 
-LockstepRun measure_one_run(const BenchPaths& paths, const std::string& url, int run) {
+LockstepRun measure_one_run(const BenchPaths& paths, const std::string& url, int run, const std::string& estimator) {
     const Workspace workspace(paths, "sim_lockstep/run" + std::to_string(run));
     const auto report = workspace.file("latency.json");
-    const auto config = workspace.write_config(sim_loop_config(0.0, report));
+    LoopSource source;
+    source.estimator = estimator;
+    const auto config = workspace.write_config(sim_loop_config(0.0, report, source));
     HostProcess host(sim_loop_launch(paths, "bench_lockstep", url, config, workspace.file("bench_lockstep.log")));
 
     LockstepRun result;
@@ -45,7 +47,7 @@ std::vector<LockstepRun> measure_lockstep_runs(const BenchPaths& paths, const Be
     const std::string url = lcm_url_for_port(port);
     std::vector<LockstepRun> runs;
     for (int run = 1; run <= options.lockstep_runs; ++run) {
-        runs.push_back(measure_one_run(paths, url, run));
+        runs.push_back(measure_one_run(paths, url, run, options.estimator));
     }
     return runs;
 }

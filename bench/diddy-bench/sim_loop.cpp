@@ -18,7 +18,8 @@ toml::table sim_loop_config(double rate, const std::filesystem::path& latency_re
         {"pathfinder", toml::table{{"start_x", kStartX},
                                    {"start_y", kStartY},
                                    {"start_bearing_deg", kStartBearingDeg},
-                                   {"source", source.source}}},
+                                   {"source", source.source},
+                                   {"estimator", source.estimator}}},
     };
     if (!source.database.empty()) config["pathfinder"].as_table()->insert("database", source.database.string());
     return config;

@@ -30,6 +30,7 @@ inline const std::vector<std::string> kLoopComponents = {"magnetometer", "accele
 struct LoopSource {
     std::string source = "direct";
     std::filesystem::path database;  // whiteboard only
+    std::string estimator = "fused";  // the pathfinder's: "fused" or "dead_reckoning"
 };
 
 // The config of the loop: [host] sim_time, [simulator] at `rate` (0 = lockstep) writing its

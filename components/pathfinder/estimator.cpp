@@ -1,47 +1,70 @@
 #include "estimator.hpp"
 
-#include "angles.hpp"
-
-#include <algorithm>
-#include <cmath>
-#include <numbers>
-
 namespace diddy::pathfinder {
+namespace {
 
-Estimator::Estimator(const EstimatorSettings& settings) {
-    estimate_.x = settings.start_x;
-    estimate_.y = settings.start_y;
-    estimate_.bearing_deg = wrap_bearing_deg(settings.start_bearing_deg);
+std::variant<DeadReckoning, FusedEstimator> make_filter(const EstimatorSettings& settings) {
+    if (settings.kind == EstimatorKind::dead_reckoning) return DeadReckoning(settings.start);
+    return FusedEstimator(settings.start, settings.fused);
 }
 
-void Estimator::apply(const Sample& group) {
-    // Groups come in utime order; a repeated utime (ungrouped mode) moves nothing.
-    double dt_s = 0.0;
-    if (last_utime_ && group.utime > *last_utime_) {
-        dt_s = static_cast<double>(group.utime - *last_utime_) / 1e6;
-    }
-    if (group.bearing_deg) {
-        estimate_.bearing_deg = wrap_bearing_deg(*group.bearing_deg);
-    }
-    if (group.acceleration_x_mps2) {
-        estimate_.acceleration_mps2 = *group.acceleration_x_mps2;
-    }
+}  // namespace
 
-    const double velocity_before = estimate_.velocity_mps;
-    const double velocity_after = std::max(0.0, velocity_before + estimate_.acceleration_mps2 * dt_s);
-    const double distance_m = (velocity_before + velocity_after) / 2.0 * dt_s;
-    const double bearing_rad = estimate_.bearing_deg * std::numbers::pi / 180.0;
-    // Compass convention: bearing 0 is +y (north), 90 is +x (east).
-    estimate_.x += distance_m * std::sin(bearing_rad);
-    estimate_.y += distance_m * std::cos(bearing_rad);
-    estimate_.velocity_mps = velocity_after;
-    last_utime_ = group.utime;
+const char* estimator_name(EstimatorKind kind) {
+    return kind == EstimatorKind::dead_reckoning ? "dead_reckoning" : "fused";
+}
+
+Estimator::Estimator(const EstimatorSettings& settings) : settings_(settings), filter_(make_filter(settings)) {
+    std::visit([this](const auto& filter) { estimate_ = filter.estimate(); }, filter_);
+}
+
+void Estimator::apply(const Sample& group, const CommandedPower& power) {
+    if (auto* fused = std::get_if<FusedEstimator>(&filter_)) {
+        fused->apply(group, power);
+        estimate_ = fused->estimate();
+    } else {
+        auto& reckoning = std::get<DeadReckoning>(filter_);
+        reckoning.apply(group);
+        estimate_ = reckoning.estimate();
+    }
+}
+
+void Estimator::stand_still() {
+    if (auto* reckoning = std::get_if<DeadReckoning>(&filter_)) {
+        reckoning->stand_still();
+        estimate_ = reckoning->estimate();
+    }
+}
+
+std::optional<int64_t> Estimator::last_utime() const {
+    return std::visit([](const auto& filter) { return filter.last_utime(); }, filter_);
 }
 
 void Estimator::restore(const Estimate& estimate, std::optional<int64_t> last_utime) {
-    estimate_ = estimate;
-    estimate_.bearing_deg = wrap_bearing_deg(estimate.bearing_deg);
-    last_utime_ = last_utime;
+    if (auto* fused = std::get_if<FusedEstimator>(&filter_)) {
+        fused->restore(estimate, last_utime);
+        estimate_ = fused->estimate();
+    } else {
+        auto& reckoning = std::get<DeadReckoning>(filter_);
+        reckoning.restore(estimate, last_utime);
+        estimate_ = reckoning.estimate();
+    }
+}
+
+void Estimator::forget_timing() {
+    if (auto* fused = std::get_if<FusedEstimator>(&filter_)) {
+        fused->forget_timing();
+    } else {
+        auto& reckoning = std::get<DeadReckoning>(filter_);
+        reckoning.restore(reckoning.estimate(), std::nullopt);
+    }
+}
+
+void Estimator::restore(const FusedEstimator::Saved& saved, std::optional<int64_t> last_utime) {
+    if (auto* fused = std::get_if<FusedEstimator>(&filter_)) {
+        fused->restore(saved, last_utime);
+        estimate_ = fused->estimate();
+    }
 }
 
 }  // namespace diddy::pathfinder

@@ -1,53 +1,58 @@
 #pragma once
-// Dead reckoning (the thesis's PhysicalStateHandler, equations 7.2-7.5): integrates the
-// measured forward acceleration along the measured bearing.
-//
-// Fixed from the thesis: the acceleration keeps its sign (the body x load itself, not
-// sqrt(x^2 + y^2)), the step is the trapezoid of the old and new velocity, time comes from
-// the samples' utime (never the wall clock), and the robot never reverses (v >= 0).
+// The pathfinder's estimator: the thesis's dead reckoning or the fused Kalman filter
+// (`estimator = "dead_reckoning"` or `"fused"`, the default), behind one face so that the
+// pathfinder, its late-sample replay and its saved state do not care which.
 
+#include "dead_reckoning.hpp"
+#include "estimate.hpp"
+#include "fused_estimator.hpp"
+#include "motor_model.hpp"
 #include "sample.hpp"
 
 #include <cstdint>
 #include <optional>
+#include <string>
+#include <variant>
 
 namespace diddy::pathfinder {
 
-struct Estimate {
-    double x = 0.0;                   // m, world frame, east
-    double y = 0.0;                   // m, world frame, north
-    double bearing_deg = 0.0;         // compass, [0, 360)
-    double velocity_mps = 0.0;        // along body x, >= 0
-    double acceleration_mps2 = 0.0;   // along body x, signed (negative while braking)
-};
+enum class EstimatorKind { dead_reckoning, fused };
+const char* estimator_name(EstimatorKind kind);
 
 struct EstimatorSettings {
-    double start_x = 1.0;
-    double start_y = 1.0;
-    double start_bearing_deg = 90.0;  // until the first bearing arrives
+    EstimatorKind kind = EstimatorKind::dead_reckoning;  // the thesis's; the component's config defaults to fused
+    StartPose start;
+    FusedSettings fused;
 };
 
 class Estimator {
 public:
     explicit Estimator(const EstimatorSettings& settings);
 
-    // Applies one group: its bearing first, then its acceleration, then moves over the time
-    // since the previous group (none for the first). A value the group lacks keeps its last value.
-    void apply(const Sample& group);
+    // One group; `power`: what the robot drove with since the group before (the fused
+    // estimator's process model; dead reckoning ignores it).
+    void apply(const Sample& group, const CommandedPower& power);
+    // The robot is known to stand (Standstill, dead reckoning only: the fused estimator
+    // decides that itself, from the commanded power and the acceleration).
+    void stand_still();
 
+    EstimatorKind kind() const { return settings_.kind; }
     const Estimate& estimate() const { return estimate_; }
-    // The utime of the last group applied; none before the first.
-    std::optional<int64_t> last_utime() const { return last_utime_; }
+    std::optional<int64_t> last_utime() const;
+    const FusedEstimator* fused() const { return std::get_if<FusedEstimator>(&filter_); }
 
-    // The robot is known to stand (Standstill): the velocity is 0, whatever was integrated.
-    void stand_still() { estimate_.velocity_mps = 0.0; }
-
-    // Continues from a saved estimate (a reload).
+    // The clock went back (a new run): keeps the estimate (and what the filter has learned) and
+    // starts the timing again with the next group.
+    void forget_timing();
+    // Continues from an estimate alone (a saved state from before the fused estimator).
     void restore(const Estimate& estimate, std::optional<int64_t> last_utime);
+    // Continues from a saved filter (fused only; a dead reckoning ignores it).
+    void restore(const FusedEstimator::Saved& saved, std::optional<int64_t> last_utime);
 
 private:
-    Estimate estimate_;
-    std::optional<int64_t> last_utime_;
+    EstimatorSettings settings_;
+    std::variant<DeadReckoning, FusedEstimator> filter_;
+    Estimate estimate_;  // the filter's, kept so that estimate() is a reference
 };
 
 }  // namespace diddy::pathfinder

@@ -12,6 +12,7 @@ GroupingOutcome MeasurementGrouper::add(const Sample& sample) {
         if (last_ready_utime_ && sample.utime < *last_ready_utime_) {
             outcome.rejection = "utime " + utime() + " is older than the last processed measurement (utime " +
                                 std::to_string(*last_ready_utime_) + ")";
+            outcome.late = true;
             return outcome;
         }
         outcome.ready.push_back(sample);
@@ -26,6 +27,7 @@ GroupingOutcome MeasurementGrouper::add(const Sample& sample) {
                                 ? "the group at utime " + utime() + " was already processed"
                                 : "utime " + utime() + " is older than the last processed group (utime " +
                                       std::to_string(*last_ready_utime_) + ")";
+        outcome.late = true;
         return outcome;
     }
     outcome.rejection = join(sample);

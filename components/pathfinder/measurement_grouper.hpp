@@ -10,7 +10,8 @@
 // others back for good). Groups are ready in utime order. The two sensors' components run
 // on threads of their own, so one may be a step or two behind the other on a busy machine:
 // its late sample still joins its group. Grouping off: every sample is a group of its own,
-// ready at once. Either way, a sample older than the last ready group is refused.
+// ready at once. Either way, a sample older than the last ready group is refused here as late:
+// the pathfinder's EstimateHistory takes it into its group and filters again from there.
 
 #include "sample.hpp"
 
@@ -26,6 +27,7 @@ namespace diddy::pathfinder {
 struct GroupingOutcome {
     std::vector<Sample> ready;  // to process now, oldest first
     std::string rejection;      // set when the sample was refused (then nothing is ready)
+    bool late = false;          // refused because its group was processed already (the pathfinder may still use it)
 };
 
 class MeasurementGrouper {

@@ -3,12 +3,35 @@
 #include "angles.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace diddy::pathfinder {
 
 bool Navigator::at(const Estimate& estimate, const Waypoint& waypoint) const {
-    return std::abs(estimate.x - waypoint.x) <= settings_.destination_margin_m &&
-           std::abs(estimate.y - waypoint.y) <= settings_.destination_margin_m;
+    if (settings_.aim_radius_m <= 0.0) {  // the thesis's: inside the margin, per axis
+        return std::abs(estimate.x - waypoint.x) <= settings_.destination_margin_m &&
+               std::abs(estimate.y - waypoint.y) <= settings_.destination_margin_m;
+    }
+    double x = estimate.x;
+    double y = estimate.y;
+    if (moving(estimate)) {
+        const double bearing = estimate.bearing_deg * std::numbers::pi / 180.0;
+        const double braking_m =
+            settings_.stop_braking_mps2 > 0.0
+                ? estimate.velocity_mps * estimate.velocity_mps / (2.0 * settings_.stop_braking_mps2)
+                : 0.0;
+        x += braking_m * std::sin(bearing);
+        y += braking_m * std::cos(bearing);
+        // Still ahead: the stop would come closer yet.
+        if ((waypoint.x - x) * std::sin(bearing) + (waypoint.y - y) * std::cos(bearing) > 0.0) return false;
+    }
+    return std::hypot(x - waypoint.x, y - waypoint.y) <= settings_.aim_radius_m;
+}
+
+bool Navigator::certain(const Estimate& estimate) const {
+    if (!estimate.uncertainty) return true;  // dead reckoning claims what it computes, as the thesis did
+    const double limit = settings_.destination_margin_m / settings_.arrival_sigmas;
+    return std::sqrt(estimate.uncertainty->xx_m2) <= limit && std::sqrt(estimate.uncertainty->yy_m2) <= limit;
 }
 
 bool Navigator::moving(const Estimate& estimate) const {
@@ -26,6 +49,7 @@ NavigationDecision Navigator::decide(const Estimate& estimate, Route& route, Mov
             break;
         }
         decision.reached.push_back(*destination);
+        decision.uncertain = decision.uncertain || !certain(estimate);
         route.pop_destination();
     }
     const std::optional<Waypoint> destination = route.destination();

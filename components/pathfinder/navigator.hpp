@@ -2,8 +2,20 @@
 // The control algorithm (the thesis's PathHandler, Figures 7.8-7.12): at the destination
 // -> next waypoint or stop; on course -> forward; off course while moving -> brake;
 // off course and still -> rotate the shorter way.
+//
+// With the fused estimator two things change at the destination (set by pathfinder_config.cpp):
+// - the robot is at a waypoint when the point where it would stop is within aim_radius_m of
+//   it (half the margin): the estimate moved on by the braking distance v^2 / (2 braking_mps2),
+//   once the waypoint is no longer ahead (the stop would come no closer). The thesis declared
+//   arrival where the robot entered the margin and braked on past it, and a robot that passes
+//   beside the waypoint would stop at the margin's edge; this one drives again, from closer.
+// - it does not claim an arrival it cannot know: when the position's standard deviation, times
+//   arrival_sigmas, is larger than the margin in x or in y, the waypoint is still taken as
+//   reached (the robot stops where it believes it is; driving on would not make it surer,
+//   nothing on this robot measures its position) but the decision says it is uncertain, and
+//   the pathfinder warns and says so in its status.
 
-#include "estimator.hpp"
+#include "estimate.hpp"
 #include "movement_state.hpp"
 #include "route.hpp"
 
@@ -22,6 +34,9 @@ struct NavigationSettings {
     // bearing_margin_deg gives the thesis's behaviour.
     double aim_margin_deg = 1.0;
     double moving_threshold_mps = 0.001;  // slower than this counts as standing still
+    double stop_braking_mps2 = 0.0;        // > 0: judge arrival where the robot would stop (fused)
+    double aim_radius_m = 0.0;             // > 0: arrival within this distance of the stop point (fused)
+    double arrival_sigmas = 2.0;           // an arrival is certain within this many standard deviations
 };
 
 struct NavigationDecision {
@@ -29,6 +44,7 @@ struct NavigationDecision {
     std::vector<Waypoint> reached;               // waypoints reached (and dropped) by this decision
     std::optional<double> optimal_bearing_deg;   // towards the destination, when there is one
     std::optional<double> bearing_error_deg;     // optimal - current in (-180, 180]
+    bool uncertain = false;                      // a waypoint reached, but the position is too uncertain to know
 };
 
 class Navigator {
@@ -41,6 +57,8 @@ public:
                               MovementState previous = MovementState::stopped) const;
 
     bool at(const Estimate& estimate, const Waypoint& waypoint) const;
+    // Whether the estimate is sure enough of its position to know an arrival.
+    bool certain(const Estimate& estimate) const;
     bool moving(const Estimate& estimate) const;
 
 private:

@@ -3,8 +3,10 @@
 #include "text.hpp"
 
 #include <diddy/clock.hpp>
+#include <diddy/movement_power.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace diddy::pathfinder {
 
@@ -15,25 +17,27 @@ Pathfinder::Pathfinder(const PathfinderSettings& settings)
       grouper_(settings.group_by_utime),
       navigator_(settings.navigation),
       route_(settings.arena, settings.max_route_waypoints),
+      powers_(settings.max_lateness_us + 1'000'000),
+      history_(settings.max_lateness_us),
       sensor_watch_(settings.stale_after_us) {}
+
+std::optional<std::string> Pathfinder::stamped_far_from_clock(int64_t utime, int64_t now_utime) const {
+    if (!utime_in_range(utime)) return std::string("beyond any clock");
+    // Before the clock's first tick (sim time) there is nothing more to compare with.
+    const int64_t ahead = utime - now_utime;  // both within 2^53 of 0: no overflow
+    if (now_utime <= 0 || (ahead <= settings_.max_ahead_us && -ahead <= settings_.max_behind_us)) return std::nullopt;
+    const bool future = ahead > 0;
+    return number_text(static_cast<double>(future ? ahead : -ahead) / 1e3) +
+           (future ? " ms ahead of the clock (max_ahead_ms = " + std::to_string(settings_.max_ahead_us / 1000)
+                   : " ms behind the clock (max_behind_ms = " + std::to_string(settings_.max_behind_us / 1000)) +
+           ")";
+}
 
 MeasurementOutcome Pathfinder::on_measurement(const Reading& reading, int64_t now_utime) {
     MeasurementOutcome outcome;
-    if (!utime_in_range(reading.utime)) {
+    if (const auto far = stamped_far_from_clock(reading.utime, now_utime)) {
         outcome.implausible = "measurement from '" + reading.sensor + "' seq " + std::to_string(reading.seq) +
-                              " is stamped utime " + std::to_string(reading.utime) + ", beyond any clock";
-        return outcome;
-    }
-    // Before the clock's first tick (sim time) there is nothing more to compare with.
-    const int64_t ahead = reading.utime - now_utime;  // both within 2^53 of 0: no overflow
-    if (now_utime > 0 && (ahead > settings_.max_ahead_us || -ahead > settings_.max_behind_us)) {
-        const bool future = ahead > 0;
-        outcome.implausible = "measurement from '" + reading.sensor + "' seq " + std::to_string(reading.seq) +
-                              " is stamped utime " + std::to_string(reading.utime) + ", " +
-                              number_text(static_cast<double>(future ? ahead : -ahead) / 1e3) +
-                              (future ? " ms ahead of the clock (max_ahead_ms = " + std::to_string(settings_.max_ahead_us / 1000)
-                                      : " ms behind the clock (max_behind_ms = " + std::to_string(settings_.max_behind_us / 1000)) +
-                              ")";
+                              " is stamped utime " + std::to_string(reading.utime) + ", " + *far;
         return outcome;
     }
     const MeasurementCheck check = check_measurement(reading, settings_.limits);
@@ -43,6 +47,20 @@ MeasurementOutcome Pathfinder::on_measurement(const Reading& reading, int64_t no
         return outcome;
     }
     GroupingOutcome grouped = grouper_.add(*check.sample);
+    if (grouped.late) {
+        const Placement placement = history_.place(*check.sample);
+        if (!placement.replay_from) {
+            ++rejected_measurements_;
+            if (placement.too_late) ++late_dropped_;
+            outcome.rejection = placement.too_late ? placement.rejection : grouped.rejection + ": " + placement.rejection;
+            return outcome;
+        }
+        ++late_used_;
+        replay_from(*placement.replay_from);
+        outcome.late_used = true;
+        sensor_watch_.observe(reading.sensor, *check.sample, now_utime);
+        return outcome;
+    }
     if (!grouped.rejection.empty()) {
         ++rejected_measurements_;
         outcome.rejection = grouped.rejection;
@@ -66,7 +84,9 @@ std::optional<std::string> Pathfinder::follow_clock(int64_t now_utime) {
         return std::nullopt;
     }
     grouper_.restore(std::nullopt, {});
-    estimator_.restore(estimator_.estimate(), std::nullopt);
+    estimator_.forget_timing();
+    history_.clear();
+    powers_.clear();
     sensor_watch_.restore({});
     standstill_.restore(std::nullopt);
     return "the clock went back from utime " + std::to_string(*newest) + " to " + std::to_string(now_utime) +
@@ -74,18 +94,54 @@ std::optional<std::string> Pathfinder::follow_clock(int64_t now_utime) {
            "estimate and its route";
 }
 
+void Pathfinder::estimate_with(const Sample& group, MovementState decided_before) {
+    // The interval since the group before was driven with the power in effect at its start.
+    estimator_.apply(group, powers_.in_effect_at(estimator_.last_utime()));
+    if (estimator_.kind() == EstimatorKind::dead_reckoning && standstill_.observe(decided_before, group)) {
+        estimator_.stand_still();
+    }
+}
+
+void Pathfinder::replay_from(std::size_t entry) {
+    auto& entries = history_.entries();
+    estimator_ = entries[entry].before;
+    standstill_ = entries[entry].standstill_before;
+    for (std::size_t i = entry; i < entries.size(); ++i) {
+        entries[i].before = estimator_;
+        entries[i].standstill_before = standstill_;
+        estimate_with(entries[i].group, entries[i].decided_before);
+    }
+}
+
 ProcessedGroup Pathfinder::process(const Sample& group) {
-    estimator_.apply(group);
-    if (standstill_.observe(last_movement_state_, group)) estimator_.stand_still();
+    history_.record({group, last_movement_state_, estimator_, standstill_});
+    estimate_with(group, last_movement_state_);
     ProcessedGroup result;
     result.previous_movement_state = last_movement_state_;
     result.decision = navigator_.decide(estimator_.estimate(), route_, last_movement_state_);
     last_movement_state_ = result.decision.movement_state;
+    if (const auto expected = movement_power(static_cast<int8_t>(last_movement_state_))) {
+        powers_.expect(group.utime, {expected->first * power_scale_, expected->second * power_scale_});
+    }
     result.state.utime = group.utime;
     result.state.estimate = estimator_.estimate();
     result.state.movement_state = result.decision.movement_state;
     result.state.destination = route_.destination();
     return result;
+}
+
+std::optional<std::string> Pathfinder::on_engine_power(int64_t utime, const CommandedPower& power, int64_t now_utime) {
+    const auto percent = [](double side) { return std::isfinite(side) && std::abs(side) <= 100.0; };
+    if (!percent(power.left_percent) || !percent(power.right_percent)) {
+        return "engine power (" + number_text(power.left_percent) + ", " + number_text(power.right_percent) +
+               ") % at utime " + std::to_string(utime) + ": a side beyond +-100 %";
+    }
+    if (const auto far = stamped_far_from_clock(utime, now_utime)) return "engine power at utime " + std::to_string(utime) + " " + *far;
+    const double magnitude = std::max(std::abs(power.left_percent), std::abs(power.right_percent));
+    if (magnitude > 0.0) power_scale_ = magnitude / 100.0;
+    if (!powers_.record(utime, power)) return std::nullopt;
+    if (const auto from = history_.first_driven_from(utime)) replay_from(*from);
+    return std::nullopt;
 }
 
 CommandAnswer Pathfinder::on_command(const RouteCommand& command) {
@@ -109,6 +165,11 @@ PhysicalState Pathfinder::stopped_state(int64_t utime) const {
 SavedState Pathfinder::save() const {
     SavedState saved;
     saved.estimate = estimator_.estimate();
+    if (const FusedEstimator* fused = estimator_.fused()) saved.filter = fused->save();
+    if (const auto last = grouper_.last_ready_utime()) saved.power_in_effect = {*last, powers_.in_effect_at(last)};
+    saved.power_scale = power_scale_;
+    saved.late_samples_used = late_used_;
+    saved.late_samples_dropped = late_dropped_;
     saved.last_group_utime = grouper_.last_ready_utime();
     saved.waiting_groups = grouper_.waiting();
     saved.route.assign(route_.waypoints().begin(), route_.waypoints().end());
@@ -120,7 +181,16 @@ SavedState Pathfinder::save() const {
 }
 
 std::vector<std::string> Pathfinder::restore(const SavedState& saved) {
-    estimator_.restore(saved.estimate, saved.last_group_utime);
+    if (saved.filter && estimator_.fused()) {
+        estimator_.restore(*saved.filter, saved.last_group_utime);
+    } else {
+        estimator_.restore(saved.estimate, saved.last_group_utime);  // from dead reckoning, or an older state
+    }
+    powers_.clear();
+    if (saved.power_in_effect) powers_.record(saved.power_in_effect->first, saved.power_in_effect->second);
+    power_scale_ = saved.power_scale;
+    late_used_ = saved.late_samples_used;
+    late_dropped_ = saved.late_samples_dropped;
     grouper_.restore(saved.last_group_utime, saved.waiting_groups);
     sensor_watch_.restore(saved.sensors);
     rejected_measurements_ = saved.rejected_measurements;

@@ -4,15 +4,19 @@
 //
 //   Reading -> check_measurement -> MeasurementGrouper -> Estimator -> Navigator -> PhysicalState
 //   RouteCommand -> Route                                                ^ reads and pops the route
+//   EnginePower -> PowerLog -> the fused estimator's motor model
+//   a late sample -> EstimateHistory: into its group, and the estimator filters again from there
 //   SensorWatch: is every input of the estimate still coming?
 //   Standstill: engines off and nothing measured for a while: the robot stands (velocity 0).
 
 #include "answered_commands.hpp"
+#include "estimate_history.hpp"
 #include "estimator.hpp"
 #include "measurement.hpp"
 #include "measurement_grouper.hpp"
 #include "movement_state.hpp"
 #include "navigator.hpp"
+#include "power_log.hpp"
 #include "reading.hpp"
 #include "route.hpp"
 #include "saved_state.hpp"
@@ -42,6 +46,9 @@ struct PathfinderSettings {
     // integrates over the gap between it and the real ones.
     int64_t max_ahead_us = 1'000'000;
     int64_t max_behind_us = 10'000'000;
+    // A sample up to this much older than the newest processed group is still used (the
+    // estimator filters again from its group); 0 refuses every late one, as the thesis did.
+    int64_t max_lateness_us = 250'000;
 };
 
 // What DIDDY_PHYSICAL_STATE carries.
@@ -63,6 +70,7 @@ struct MeasurementOutcome {
     std::string implausible;                // set when it was refused as impossible (stamped far from the clock)
     std::vector<ProcessedGroup> processed;  // oldest first; often none (waiting for the other half)
     bool sensors_back = false;              // this measurement ended a silence
+    bool late_used = false;                 // it came late, and the estimate was filtered again with it
 };
 
 struct CommandAnswer {
@@ -78,6 +86,14 @@ public:
     // uses sample time.
     MeasurementOutcome on_measurement(const Reading& reading, int64_t now_utime);
     CommandAnswer on_command(const RouteCommand& command);
+    // What the robot drives with from `utime` (that of the physical state it answered) on.
+    // Until it arrives, the pathfinder expects the power of the state it decided, at the scale
+    // the robot last drove with (power_percent, a power limit): in lockstep the simulator may
+    // step before this message reaches the pathfinder, and the estimate must not depend on
+    // which came first. A power other than the expected one filters again from there.
+    // Returns why it was refused when it cannot be the robot's: a side beyond +-100 %, or stamped
+    // further from the clock than max_ahead_us / max_behind_us (as a measurement would be).
+    std::optional<std::string> on_engine_power(int64_t utime, const CommandedPower& power, int64_t now_utime);
 
     // The periodic silence check.
     SensorWatch::Change check_sensors(int64_t now_utime) { return sensor_watch_.check(now_utime); }
@@ -93,6 +109,10 @@ public:
     const Estimate& estimate() const { return estimator_.estimate(); }
     const Route& route() const { return route_; }
     int64_t rejected_measurements() const { return rejected_measurements_; }
+    int64_t late_samples_used() const { return late_used_; }
+    int64_t late_samples_dropped() const { return late_dropped_; }
+    EstimatorKind estimator_kind() const { return estimator_.kind(); }
+    const Estimator& estimator() const { return estimator_; }
     const PathfinderSettings& settings() const { return settings_; }
 
     SavedState save() const;
@@ -101,6 +121,11 @@ public:
 
 private:
     ProcessedGroup process(const Sample& group);
+    // Why `utime` cannot be of this run by the clock (beyond any clock, too far ahead or behind).
+    std::optional<std::string> stamped_far_from_clock(int64_t utime, int64_t now_utime) const;
+    // The estimator's step for one group, in time or again from a late sample.
+    void estimate_with(const Sample& group, MovementState decided_before);
+    void replay_from(std::size_t entry);
 
     PathfinderSettings settings_;
     Estimator estimator_;
@@ -108,9 +133,14 @@ private:
     MeasurementGrouper grouper_;
     Navigator navigator_;
     Route route_;
+    PowerLog powers_;
+    EstimateHistory history_;
     SensorWatch sensor_watch_;
     AnsweredCommands answered_;
     int64_t rejected_measurements_ = 0;
+    double power_scale_ = 1.0;  // the robot's last nonzero power over the movement state's
+    int64_t late_used_ = 0;
+    int64_t late_dropped_ = 0;
     MovementState last_movement_state_ = MovementState::stopped;  // what the navigator decided last
 };
 

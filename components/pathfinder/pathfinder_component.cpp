@@ -1,11 +1,12 @@
 // pathfinder: estimates where the robot is from its sensors and decides how it moves to
 // the next waypoint (the thesis's PathFinder module: PhysicalStateHandler, CommandHandler
 // and PathHandler). The logic lives in pathfinder_logic (pathfinder.hpp, whiteboard_source.hpp);
-// the settings in settings_from_config.cpp; this file only moves messages between the bus and them.
+// the settings in pathfinder_config.cpp; this file only moves messages between the bus and them.
 //
 //   DIDDY_DB_COMMIT (db_commit_t) -> rows of the whiteboard --+
 //   or DIDDY_MEASUREMENT (measurement_t) ---------------------+-> estimate + decision -> DIDDY_PHYSICAL_STATE
 //   DIDDY_COMMAND (command_t) -> route -> DIDDY_COMMAND_REPLY (command_reply_t): accepted, or why not
+//   DIDDY_ENGINE_POWER (engine_power_t) -> the fused estimator's motor model
 //
 // A physical state is published for every processed group of measurements, stamped with the
 // group's utime. While an input of the estimate (the bearing, the acceleration) has been
@@ -17,6 +18,28 @@
 // Config ([pathfinder], or the section of its instance name), defaults from the thesis:
 //   start_x = 1.0, start_y = 1.0     m, where the robot starts (world frame: x east, y north)
 //   start_bearing_deg = 90.0         compass, until the first bearing arrives
+//   estimator = "fused"              "fused": the Kalman filter of fused_estimator.hpp (motor model,
+//                                    accelerometer, compass, zero-velocity updates, uncertainty);
+//                                    "dead_reckoning": the thesis's double integration
+//   calibration_file = ""            the robot's calibration file: its [<instance>.speed] and
+//                                    [<instance>.rotation] replace top_speed_mps and rotation_dps
+//   top_speed_mps = 0.08, rotation_dps = 23.0         the motor model at 100 % until calibrated
+//   motor_acceleration_mps2 = 0.01, motor_braking_mps2 = 0.04, motor_time_constant_ms = 100
+//   accel_noise_mps2 = 0.0075, compass_noise_deg = 1.5   one sample's noise, for the filter
+//   start_position_sd_m = 0.01, accel_bias_sd_mps2 = 0.3, speed_scale_sd = 0.02, turn_rate_sd_dps = 1.0
+//                                    how wrong the start, the accelerometer's bias before the first
+//                                    standstill, the calibrated speed and the turn rate may be
+//   motor_field_sd_ut = 0.5, horizontal_field_ut = 13.5
+//                                    the motors' field at the compass per side at full power before
+//                                    it is learned, and the Earth's horizontal field it bends
+//   still_spread_mps2 = 0.05         fused: told not to drive, stopped by the model and the x load
+//                                    varying less than this for still_after_ms: a zero-velocity update
+//   arrival_sigmas = 2.0             fused: an arrival is certain when this many standard deviations
+//                                    of the position fit in destination_margin_m
+//   aim_radius_m = margin / 2        fused: arrived when the point where the robot would stop
+//                                    (motor_braking_mps2) comes no closer and is this near
+//   max_lateness_ms = 250            a sample this much older than the newest processed group is
+//                                    still used (filtered again from its group); 0 drops every late one
 //   destination_margin_m = 0.10      how close, in x and in y (per axis), counts as arrived
 //   bearing_margin_deg = 5.0         how far off the optimal bearing still counts as on course
 //   aim_margin_deg = 1.0             once rotating, how close to the optimal bearing to turn
@@ -44,7 +67,7 @@
 
 #include "pathfinder.hpp"
 #include "sensor_problem.hpp"
-#include "settings_from_config.hpp"
+#include "pathfinder_config.hpp"
 #include "text.hpp"
 #include "whiteboard_source.hpp"
 
@@ -53,6 +76,7 @@
 #include <diddy/command_t.hpp>
 #include <diddy/db_commit_t.hpp>
 #include <diddy/dbwriter_status_t.hpp>
+#include <diddy/engine_power_t.hpp>
 #include <diddy/log_throttle.hpp>
 #include <diddy/measurement_t.hpp>
 #include <diddy/physical_state_t.hpp>
@@ -60,6 +84,7 @@
 #include <diddy/register_component.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -93,6 +118,14 @@ diddy::physical_state_t message_of(const logic::PhysicalState& state) {
     // 0 rather than NaN without a destination: JSON (the panel) has no NaN.
     message.dest_x = state.destination ? state.destination->x : 0.0;
     message.dest_y = state.destination ? state.destination->y : 0.0;
+    message.has_uncertainty = state.estimate.uncertainty.has_value();
+    if (const auto& uncertainty = state.estimate.uncertainty) {
+        message.position_covariance[0] = uncertainty->xx_m2;
+        message.position_covariance[1] = uncertainty->xy_m2;
+        message.position_covariance[2] = uncertainty->yy_m2;
+        message.bearing_sd_deg = uncertainty->bearing_sd_deg;
+        message.velocity_sd_mps = uncertainty->velocity_sd_mps;
+    }
     return message;
 }
 
@@ -127,9 +160,18 @@ public:
         }
         context().subscribe<diddy::command_t>(settings_.command_channel,
                                               [this](const diddy::command_t& message) { on_command(message); });
+        context().subscribe<diddy::engine_power_t>(diddy::channel::engine_power, [this](const diddy::engine_power_t& power) {
+            const int64_t now = clock_.now_utime();
+            follow_clock(now);
+            if (auto refused = pathfinder_.on_engine_power(
+                    power.utime, {static_cast<double>(power.left), static_cast<double>(power.right)}, now)) {
+                context().report_implausible(diddy::channel::engine_power, *refused);
+            }
+        });
         context().every(std::chrono::milliseconds(settings_.stale_check_period_ms), [this] { check_sensors(); });
         update_problem();
         const logic::Estimate& estimate = pathfinder_.estimate();
+        log().info("estimator {}; motor model: {}", logic::estimator_name(pathfinder_.estimator_kind()), settings_.motor_model);
         return diddy::Result::success(
             "at (" + logic::number_text(estimate.x) + ", " + logic::number_text(estimate.y) + ") bearing " +
             logic::number_text(estimate.bearing_deg) + ", route of " +
@@ -212,6 +254,10 @@ private:
             }
             return;
         }
+        if (outcome.late_used && diddy::worth_logging(static_cast<uint64_t>(pathfinder_.late_samples_used()))) {
+            log().info("used a late measurement from '{}' seq {} utime {}: filtered again from its group ({} so far)",
+                       reading.sensor, reading.seq, reading.utime, pathfinder_.late_samples_used());
+        }
         if (outcome.sensors_back) {
             log().info("every sensor is heard again: navigating again");
             update_problem();
@@ -221,6 +267,24 @@ private:
                 log().info("reached waypoint ({}, {}) at ({}, {})", logic::number_text(waypoint.x),
                            logic::number_text(waypoint.y), logic::number_text(processed.state.estimate.x),
                            logic::number_text(processed.state.estimate.y));
+            }
+            if (processed.decision.uncertain) {
+                const auto& uncertainty = processed.state.estimate.uncertainty;
+                uncertain_arrival_ = "stopped where it believes the waypoint is, but cannot know it arrived: the position's "
+                                     "standard deviation is " +
+                                     logic::number_text(std::sqrt(uncertainty->xx_m2)) + " m in x and " +
+                                     logic::number_text(std::sqrt(uncertainty->yy_m2)) + " m in y (arrival_sigmas " +
+                                     logic::number_text(settings_.logic.navigation.arrival_sigmas) +
+                                     " of it must fit in destination_margin_m " +
+                                     logic::number_text(settings_.logic.navigation.destination_margin_m) +
+                                     "); check where it stands, calibrate (diddy-ctl calibrate speed) or widen the margin";
+                log().warn("{}", uncertain_arrival_);
+                update_problem();
+            } else if (!processed.decision.reached.empty()) {
+                if (!uncertain_arrival_.empty()) {
+                    uncertain_arrival_.clear();
+                    update_problem();
+                }
             }
             if (!processed.decision.reached.empty() && !processed.state.destination) {
                 log().info("route finished: stopping");
@@ -233,9 +297,17 @@ private:
             }
             // While an input is silent the robot is held stopped; a late group must not restart it.
             if (!pathfinder_.sensors_stale()) {
-                context().publish(settings_.physical_state_channel, message_of(processed.state));
+                publish(processed.state);
             }
         }
+    }
+
+    void publish(const logic::PhysicalState& state) {
+        diddy::physical_state_t message = message_of(state);
+        message.estimator = logic::estimator_name(pathfinder_.estimator_kind());
+        message.late_samples_used = pathfinder_.late_samples_used();
+        message.late_samples_dropped = pathfinder_.late_samples_dropped();
+        context().publish(settings_.physical_state_channel, message);
     }
 
     void on_command(const diddy::command_t& message) {
@@ -277,7 +349,7 @@ private:
         }
         // Every check while silent: one lost UDP message must not leave the robot driving.
         if (pathfinder_.sensors_stale()) {
-            context().publish(settings_.physical_state_channel, message_of(pathfinder_.stopped_state(now)));
+            publish(pathfinder_.stopped_state(now));
         }
     }
 
@@ -297,8 +369,10 @@ private:
             }
             problem = logic::silence_problem(pathfinder_.silences(clock_.now_utime()),
                                              settings_.logic.stale_after_us, source);
-        } else {
+        } else if (!whiteboard_problem_.empty()) {
             problem = whiteboard_problem_;
+        } else {
+            problem = uncertain_arrival_;
         }
         if (problem != reported_problem_) {
             reported_problem_ = problem;
@@ -312,6 +386,7 @@ private:
     std::string whiteboard_problem_;                       // why the whiteboard is not read (yet)
     std::optional<SteadyClock::time_point> writer_heard_;  // its diddy-dbwriter's last status
     std::string reported_problem_;
+    std::string uncertain_arrival_;  // the last waypoint reached was reached as far as could be known
     uint64_t whiteboard_rows_read_ = 0;  // by this instance, since it was loaded
     uint64_t unreadable_ = 0;
     uint64_t refused_commands_ = 0;

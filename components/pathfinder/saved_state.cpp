@@ -10,8 +10,9 @@ namespace diddy::pathfinder {
 namespace {
 
 constexpr const char* format_name = "diddy.pathfinder.state";
-// 1: no cursor, one freshness for all inputs; 2: no movement state, no standstill wait
-constexpr int format_version = 3;
+// 1: no cursor, one freshness for all inputs; 2: no movement state, no standstill wait;
+// 3: no filter, no late-sample counts
+constexpr int format_version = 4;
 
 using nlohmann::json;
 
@@ -35,6 +36,14 @@ double finite(const json& object, const char* key) {
     return value;
 }
 
+double finite_at(const json& array, std::size_t index, const char* key) {
+    const double value = array.at(index).get<double>();
+    if (!std::isfinite(value)) {
+        throw std::runtime_error(std::string("'") + key + "' holds a value that is not finite");
+    }
+    return value;
+}
+
 json sample_json(const Sample& sample) {
     return {{"utime", sample.utime},
             {"bearing_deg", optional_json(sample.bearing_deg)},
@@ -52,6 +61,39 @@ json freshness_json(const InputFreshness& input) {
 
 InputFreshness freshness_from(const json& object) {
     return {optional_from<int64_t>(object, "newest_utime"), object.at("sensor").get<std::string>()};
+}
+
+json filter_json(const FusedEstimator::Saved& filter) {
+    json state = json::array();
+    json covariance = json::array();
+    for (int i = 0; i < FusedEstimator::kStates; ++i) {
+        state.push_back(filter.state[i]);
+        for (int j = 0; j < FusedEstimator::kStates; ++j) covariance.push_back(filter.covariance(i, j));
+    }
+    return {{"state", state}, {"covariance", covariance}, {"bearing_known", filter.bearing_known}};
+}
+
+FusedEstimator::Saved filter_from(const json& object) {
+    FusedEstimator::Saved filter;
+    const json& state = object.at("state");
+    const json& covariance = object.at("covariance");
+    constexpr std::size_t n = FusedEstimator::kStates;
+    if (state.size() != n || covariance.size() != n * n) {
+        throw std::runtime_error("the filter has " + std::to_string(state.size()) + " states and " +
+                                 std::to_string(covariance.size()) + " covariances, not " + std::to_string(n) + " and " +
+                                 std::to_string(n * n));
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        filter.state[static_cast<int>(i)] = state.at(i).get<double>();
+        for (std::size_t j = 0; j < n; ++j) {
+            filter.covariance(static_cast<int>(i), static_cast<int>(j)) = covariance.at(i * n + j).get<double>();
+        }
+    }
+    if (!filter.state.allFinite() || !filter.covariance.allFinite()) {
+        throw std::runtime_error("the filter's state or covariance is not finite");
+    }
+    filter.bearing_known = object.at("bearing_known").get<bool>();
+    return filter;
 }
 
 }  // namespace
@@ -83,6 +125,12 @@ std::string to_json(const SavedState& state) {
         {"rejected_measurements", state.rejected_measurements},
         {"movement_state", static_cast<int>(state.movement_state)},
         {"quiet_since_utime", optional_json(state.quiet_since_utime)},
+        {"filter", state.filter ? filter_json(*state.filter) : json(nullptr)},
+        {"late_samples", {state.late_samples_used, state.late_samples_dropped}},
+        {"power_in_effect", state.power_in_effect ? json{state.power_in_effect->first, state.power_in_effect->second.left_percent,
+                                                         state.power_in_effect->second.right_percent}
+                                                  : json(nullptr)},
+        {"power_scale", state.power_scale},
         {"whiteboard", state.whiteboard ? json{{"whiteboard_id", state.whiteboard->whiteboard_id},
                                                {"last_read_id", state.whiteboard->last_read_id}}
                                         : json(nullptr)},
@@ -143,6 +191,18 @@ SavedState saved_state_from_json(const std::string& text) {
             }
             state.movement_state = static_cast<MovementState>(movement);
             state.quiet_since_utime = optional_from<int64_t>(document, "quiet_since_utime");
+        }
+        if (version >= 4) {
+            const json& filter = document.at("filter");
+            if (!filter.is_null()) state.filter = filter_from(filter);
+            state.late_samples_used = document.at("late_samples").at(0).get<int64_t>();
+            state.late_samples_dropped = document.at("late_samples").at(1).get<int64_t>();
+            const json& power = document.at("power_in_effect");
+            if (!power.is_null()) {
+                state.power_in_effect = {power.at(0).get<int64_t>(),
+                                         {finite_at(power, 1, "power_in_effect"), finite_at(power, 2, "power_in_effect")}};
+            }
+            state.power_scale = finite(document, "power_scale");
         }
         return state;
     } catch (const json::exception& error) {

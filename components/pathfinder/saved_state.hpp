@@ -3,9 +3,11 @@
 // route, the grouping position, the sensors' freshness and the whiteboard cursor, so that the
 // robot keeps its position and its route across a reload and no committed row is skipped or
 // read twice. Versions 1 (before the cursor and the per-input freshness) and 2 (before the
-// movement state and the standstill wait) are read too.
+// movement state and the standstill wait) are read too; version 3 (before the fused estimator) has no filter.
 
-#include "estimator.hpp"
+#include "estimate.hpp"
+#include "fused_estimator.hpp"
+#include "motor_model.hpp"
 #include "movement_state.hpp"
 #include "route.hpp"
 #include "sample.hpp"
@@ -15,6 +17,7 @@
 #include <deque>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace diddy::pathfinder {
@@ -35,6 +38,13 @@ struct SavedState {
     std::optional<WhiteboardCursor> whiteboard;      // in whiteboard mode, once a commit was read
     MovementState movement_state = MovementState::stopped;  // what the navigator decided last
     std::optional<int64_t> quiet_since_utime;        // Standstill's wait
+    std::optional<FusedEstimator::Saved> filter;     // the fused estimator's state and covariance
+    // The engine power in effect at last_group_utime (the next interval drives with it) and
+    // the scale the robot drove with, so that a reload predicts as the old code would have.
+    std::optional<std::pair<int64_t, CommandedPower>> power_in_effect;
+    double power_scale = 1.0;
+    int64_t late_samples_used = 0;
+    int64_t late_samples_dropped = 0;
 };
 
 std::string to_json(const SavedState& state);

@@ -9,6 +9,8 @@
 // Config ([robot]):
 //   power_percent = 100      scales every power, 0..100 (the motor drivers limit the voltage themselves)
 
+#include <diddy/movement_power.hpp>
+
 #include <diddy/channels.hpp>
 #include <diddy/engine_power_t.hpp>
 #include <diddy/log_throttle.hpp>
@@ -69,18 +71,11 @@ public:
 
 private:
     std::pair<int, int> power_for(int8_t movement_state) {
-        switch (movement_state) {
-            case physical_state_t::FORWARD: return {100, 100};
-            case physical_state_t::ROTATE_LEFT: return {-100, 100};
-            case physical_state_t::ROTATE_RIGHT: return {100, -100};
-            case physical_state_t::BREAKING:
-            case physical_state_t::STOPPED: return {0, 0};
-            default:
-                if (diddy::worth_logging(++unknown_states_)) {
-                    log().warn("unknown movement state {}: engines off; {} so far", movement_state, unknown_states_);
-                }
-                return {0, 0};
+        if (auto power = diddy::movement_power(movement_state)) return *power;
+        if (diddy::worth_logging(++unknown_states_)) {
+            log().warn("unknown movement state {}: engines off; {} so far", movement_state, unknown_states_);
         }
+        return {0, 0};
     }
 
     int16_t scaled(int percent) const {

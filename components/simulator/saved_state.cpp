@@ -20,6 +20,7 @@ std::string to_json(const SavedState& state) {
         {"step_index", state.robot.step_index},
         {"sim_utime", state.sim_utime},
         {"random_state", state.robot.random_state},
+        {"chip_random_state", state.robot.chip_random_state},
     };
     nlohmann::json readings = nlohmann::json::object();
     for (const auto& [sensor, reading] : state.robot.last_readings) {
@@ -47,6 +48,10 @@ SavedState saved_state_from_json(const std::string& text) {
         state.robot.step_index = json.at("step_index").get<int64_t>();
         state.sim_utime = json.at("sim_utime").get<int64_t>();
         state.robot.random_state = json.at("random_state").get<std::string>();
+        // Absent in the state of a simulator built before the sensor profiles: seeded afresh.
+        if (json.contains("chip_random_state")) {
+            state.robot.chip_random_state = json.at("chip_random_state").get<std::string>();
+        }
         // Absent in the state of a simulator built before the fault schedule: nothing was stuck.
         if (json.contains("last_readings")) {
             for (const auto& [sensor, reading] : json.at("last_readings").items()) {

@@ -1,6 +1,6 @@
 #pragma once
 // What the simulator hands across a reload, as JSON: the true pose, the power it drives with,
-// the step count and sim time, the random generator, and each sensor's last reading (which a
+// the step count and sim time, the random generators, and each sensor's last reading (which a
 // stuck sensor repeats), so a reloaded simulator carries on where the old one stopped.
 
 #include "simulated_robot.hpp"

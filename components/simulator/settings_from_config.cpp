@@ -1,6 +1,7 @@
 #include "settings_from_config.hpp"
 
 #include "faults_from_config.hpp"
+#include "sensor_profile_from_config.hpp"
 
 #include <diddy/refusals.hpp>
 
@@ -15,12 +16,14 @@ Eigen::Vector3d vector(const diddy::Config& config, const std::string& key, cons
     return {values[0], values[1], values[2]};
 }
 
-NoiseParameters noise(const diddy::Config& config, const std::string& prefix, const std::string& unit) {
+// `fallback`: the sensor profile's (its stddev is the profile's, the rest 0).
+NoiseParameters noise(const diddy::Config& config, const std::string& prefix, const std::string& unit,
+                      const NoiseParameters& fallback) {
     NoiseParameters noise;
-    noise.stddev = config.get<double>(prefix + "_noise_" + unit, 0.0, diddy::at_least(0.0));  // a standard deviation
-    noise.bias = vector(config, prefix + "_bias_" + unit, Eigen::Vector3d::Zero());
+    noise.stddev = config.get<double>(prefix + "_noise_" + unit, fallback.stddev, diddy::at_least(0.0));  // a standard deviation
+    noise.bias = vector(config, prefix + "_bias_" + unit, fallback.bias);
     // A probability up to, not including, 1: a sensor that never reports is not a model.
-    noise.dropout = config.get<double>(prefix + "_dropout", 0.0, diddy::Range{0.0, 1.0, true, false});
+    noise.dropout = config.get<double>(prefix + "_dropout", fallback.dropout, diddy::Range{0.0, 1.0, true, false});
     return noise;
 }
 
@@ -74,11 +77,13 @@ SimulatorSettings settings_from_config(const diddy::Config& config) {
 
     settings.step_ms = config.get<int64_t>("step_ms", settings.step_ms, diddy::duration_ms());
     settings.sensor_rate_hz = config.get<double>("sensor_rate_hz", settings.sensor_rate_hz, diddy::above(0.0));
+    // After sensor_rate_hz (accel_rate_hz defaults to it), before mag_noise_ut (the profile sets its default).
+    sensor_profile_from_config(config, settings);
 
     settings.earth_field_ut = vector(config, "earth_field_ut", settings.earth_field_ut);  // [east, north, up]
     settings.magnetometers = magnetometer_names(config, settings.magnetometers);
-    settings.magnetometer = noise(config, "mag", "ut");
-    settings.accelerometer = noise(config, "accel", "mps2");
+    settings.magnetometer = noise(config, "mag", "ut", settings.magnetometer);
+    settings.accelerometer = noise(config, "accel", "mps2", settings.accelerometer);
     settings.seed = static_cast<uint64_t>(config.get<int64_t>("seed", static_cast<int64_t>(settings.seed)));
     settings.battery_volts = config.get<double>("battery_volts", settings.battery_volts);
     settings.battery_drain_v_per_s = config.get<double>("battery_drain_v_per_s", settings.battery_drain_v_per_s);

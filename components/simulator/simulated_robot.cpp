@@ -2,9 +2,12 @@
 
 #include <diddy/bearing.hpp>
 
+#include "accelerometer_chip.hpp"
 #include "accelerometer_model.hpp"
 #include "kinematics.hpp"
+#include "magnetometer_chip.hpp"
 #include "magnetometer_model.hpp"
+#include "random_streams.hpp"
 
 #include <sstream>
 #include <stdexcept>
@@ -15,13 +18,49 @@ SimulatedRobot::SimulatedRobot(const SimulatorSettings& settings)
     : settings_(settings),
       faults_(settings.faults),
       random_(settings.seed),
+      chip_random_(chip_noise_seed(settings.seed)),
+      draws_(draw_run(settings)),
+      level_to_body_(level_to_body(draws_.tilt)),
+      accel_chip_noise_sd_mps2_(accel_noise_sd_mps2(settings.sensors.accel_noise_density_ug,
+                                                    settings.sensors.accel_output_rate_hz(settings.sensor_rate_hz))),
       pose_(settings.start) {
     pose_.bearing_deg = diddy::wrap_bearing_deg(pose_.bearing_deg);
 }
 
 void SimulatedRobot::advance() {
-    pose_ = integrate(pose_, power_, settings_.dynamics, settings_.step_s());
+    pose_ = integrate(pose_, power_, settings_.dynamics, settings_.step_s(), draws_.speed_factors);
     ++step_index_;
+}
+
+Eigen::Vector3d SimulatedRobot::field_at_magnetometers_ut() const {
+    Eigen::Vector3d field = body_field_ut(settings_.earth_field_ut, pose_.bearing_deg);
+    if (!draws_.tilt.level()) field = level_to_body_ * field;
+    if (!draws_.motor_field.none()) field += motor_field_ut(draws_.motor_field, power_);
+    return field;
+}
+
+Eigen::Vector3d SimulatedRobot::accelerometer_input_mps2() {
+    Eigen::Vector3d acceleration = body_acceleration_mps2(pose_);
+    if (!draws_.tilt.level()) acceleration = level_to_body_ * acceleration;
+    const Eigen::Vector3d offset_mg = draws_.accel_offset_mg();
+    if (!offset_mg.isZero(0.0)) acceleration += milli_g_to_mps2(offset_mg);
+    if (accel_chip_noise_sd_mps2_ > 0.0) {
+        // Drawn for every sample due, whatever the faults, from a generator of its own: the
+        // configured noise's sequence stays as it was.
+        for (int axis = 0; axis < 3; ++axis) {
+            acceleration[axis] += std::normal_distribution<double>(0.0, accel_chip_noise_sd_mps2_)(chip_random_);
+        }
+    }
+    return acceleration;
+}
+
+Eigen::Vector3d SimulatedRobot::chip_output(Chip chip, const Eigen::Vector3d& reading) const {
+    const SensorProfile& sensors = settings_.sensors;
+    if (chip == Chip::accelerometer) {
+        return sensors.accel_range_g == 0 ? reading : quantise_acceleration_mps2(reading, sensors.accel_range_g);
+    }
+    if (sensors.mag_resolution_ut == 0.0 && sensors.mag_range_ut == 0.0) return reading;
+    return quantise_field_ut(reading, sensors.mag_resolution_ut, sensors.mag_range_ut);
 }
 
 StepOutput SimulatedRobot::observe(int64_t utime) {
@@ -38,16 +77,18 @@ StepOutput SimulatedRobot::observe(int64_t utime) {
     }
     output.magnetic_fields_ut.resize(settings_.magnetometers.size());
     if (output.sample_due) {
-        const Eigen::Vector3d field = body_field_ut(settings_.earth_field_ut, pose_.bearing_deg);
+        const Eigen::Vector3d field = field_at_magnetometers_ut();
         for (std::size_t i = 0; i < settings_.magnetometers.size(); ++i) {
+            Eigen::Vector3d truth = field;
+            if (!draws_.mag_hard_iron_ut[i].isZero(0.0)) truth += draws_.mag_hard_iron_ut[i];
             bool silenced = false;
             output.magnetic_fields_ut[i] =
-                sample(settings_.magnetometers[i], settings_.magnetometer, field, elapsed, silenced);
+                sample(settings_.magnetometers[i], Chip::magnetometer, settings_.magnetometer, truth, elapsed, silenced);
             output.silenced_samples += silenced ? 1 : 0;
         }
         bool silenced = false;
-        output.acceleration_mps2 =
-            sample(accelerometer_name, settings_.accelerometer, body_acceleration_mps2(pose_), elapsed, silenced);
+        output.acceleration_mps2 = sample(accelerometer_name, Chip::accelerometer, settings_.accelerometer,
+                                          accelerometer_input_mps2(), elapsed, silenced);
         output.silenced_samples += silenced ? 1 : 0;
     }
     if (output.battery_due) {
@@ -56,8 +97,9 @@ StepOutput SimulatedRobot::observe(int64_t utime) {
     return output;
 }
 
-std::optional<Eigen::Vector3d> SimulatedRobot::sample(const std::string& sensor, const NoiseParameters& configured,
-                                                      const Eigen::Vector3d& truth, double elapsed_s, bool& silenced) {
+std::optional<Eigen::Vector3d> SimulatedRobot::sample(const std::string& sensor, Chip chip,
+                                                      const NoiseParameters& configured, const Eigen::Vector3d& truth,
+                                                      double elapsed_s, bool& silenced) {
     const SensorCondition condition = faults_.condition(sensor, elapsed_s);
     NoiseParameters noise = configured;
     if (condition.noise_stddev) noise.stddev = *condition.noise_stddev;
@@ -72,8 +114,10 @@ std::optional<Eigen::Vector3d> SimulatedRobot::sample(const std::string& sensor,
     if (condition.stuck && last != last_readings_.end()) {
         return last->second;
     }
-    last_readings_[sensor] = *reading;  // stuck with none yet: this first one is what it repeats
-    return reading;
+    // The chip's output last: what it publishes lies on its count grid, bias and noise included.
+    const Eigen::Vector3d published = chip_output(chip, *reading);
+    last_readings_[sensor] = published;  // stuck with none yet: this first one is what it repeats
+    return published;
 }
 
 std::optional<double> SimulatedRobot::battery(double elapsed_s) {
@@ -90,21 +134,33 @@ std::optional<double> SimulatedRobot::battery(double elapsed_s) {
 RobotState SimulatedRobot::state() const {
     std::ostringstream random;
     random << random_;
-    return {pose_, power_, step_index_, random.str(), last_readings_, last_battery_volts_};
+    std::ostringstream chip_random;
+    chip_random << chip_random_;
+    return {pose_, power_, step_index_, random.str(), chip_random.str(), last_readings_, last_battery_volts_};
 }
 
-void SimulatedRobot::restore(const RobotState& state) {
-    std::mt19937_64 random;
-    if (!state.random_state.empty()) {
-        std::istringstream text(state.random_state);
+namespace {
+
+// A generator as it was saved, or freshly seeded when none was.
+std::mt19937_64 generator(const std::string& saved, uint64_t seed, const char* which) {
+    std::mt19937_64 random(seed);
+    if (!saved.empty()) {
+        std::istringstream text(saved);
         text >> random;
         if (!text) {
-            throw std::invalid_argument("the saved random generator state does not parse");
+            throw std::invalid_argument(std::string("the saved ") + which + " state does not parse");
         }
-    } else {
-        random.seed(settings_.seed);
     }
+    return random;
+}
+
+}  // namespace
+
+void SimulatedRobot::restore(const RobotState& state) {
+    std::mt19937_64 random = generator(state.random_state, settings_.seed, "random generator");
+    std::mt19937_64 chip_random = generator(state.chip_random_state, chip_noise_seed(settings_.seed), "chip noise generator");
     random_ = random;
+    chip_random_ = chip_random;
     pose_ = state.pose;
     power_ = state.power;
     step_index_ = state.step_index;

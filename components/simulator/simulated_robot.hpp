@@ -2,10 +2,22 @@
 // The true robot: its pose, the power it drives with, and the sensors on it. It advances in
 // fixed steps and says what each step publishes; it knows nothing of the bus or of time
 // beyond its step count.
+//
+// A sample, from the truth to what is published (each step only when its effect is on, so a
+// clean profile publishes what it did before the profiles, bit for bit):
+//   magnetometer   the Earth's field in the level frame -> the mounting's tilt -> + the motors'
+//                  field -> + the chip's hard iron -> the configured bias, noise and dropout and
+//                  the faults (sensor_noise.hpp) -> the chip's resolution and full scale
+//   accelerometer  the body acceleration and gravity in the level frame -> the tilt -> + the
+//                  zero-g offset and its temperature drift -> + the chip's noise density ->
+//                  the configured bias, noise, dropout and faults -> the chip's 12-bit output
+// The run's offsets, tilt, hard iron, motor fields and speed factors are drawn once, at
+// construction (draws()); a side's speed factor scales its speed in advance().
 
 #include "engine_power.hpp"
 #include "fault_schedule.hpp"
 #include "pose.hpp"
+#include "run_draws.hpp"
 #include "sensor_noise.hpp"
 #include "simulator_settings.hpp"
 
@@ -53,6 +65,7 @@ struct RobotState {
     EnginePower power;
     int64_t step_index = 0;
     std::string random_state;  // the generator, as std::mt19937_64 writes itself
+    std::string chip_random_state;  // the chip noise's generator; "" when saved before it existed
     // Each sensor's last published reading, which it repeats while stuck.
     std::map<std::string, Eigen::Vector3d> last_readings;
     std::optional<double> last_battery_volts;
@@ -73,19 +86,31 @@ public:
 
     const Pose& pose() const { return pose_; }
     int64_t step_index() const { return step_index_; }
+    // What this run is: drawn from the settings' seed at construction, the same after a restore.
+    const RunDraws& draws() const { return draws_; }
 
     RobotState state() const;
-    void restore(const RobotState& state);  // throws std::invalid_argument on a bad random_state
+    void restore(const RobotState& state);  // throws std::invalid_argument on a generator state that does not parse
 
 private:
+    enum class Chip { magnetometer, accelerometer };
+
+    // What reaches each chip before its own noise, in the body frame.
+    Eigen::Vector3d field_at_magnetometers_ut() const;
+    Eigen::Vector3d accelerometer_input_mps2();  // draws the chip's noise
     // One sensor's sample, or nothing; `silenced` when a fault keeps it quiet.
-    std::optional<Eigen::Vector3d> sample(const std::string& sensor, const NoiseParameters& configured,
+    std::optional<Eigen::Vector3d> sample(const std::string& sensor, Chip chip, const NoiseParameters& configured,
                                           const Eigen::Vector3d& truth, double elapsed_s, bool& silenced);
+    Eigen::Vector3d chip_output(Chip chip, const Eigen::Vector3d& reading) const;
     std::optional<double> battery(double elapsed_s);
 
     SimulatorSettings settings_;
     FaultSchedule faults_;
-    std::mt19937_64 random_;
+    std::mt19937_64 random_;       // the configured noise and dropout (random_streams.hpp)
+    std::mt19937_64 chip_random_;  // the accelerometer chip's noise density
+    RunDraws draws_;
+    Eigen::Matrix3d level_to_body_;  // the board's tilt, draws_.tilt
+    double accel_chip_noise_sd_mps2_ = 0.0;
     Pose pose_;
     EnginePower power_;
     int64_t step_index_ = 0;

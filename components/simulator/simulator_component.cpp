@@ -20,8 +20,39 @@
 //                                noise and dropout, in this order, then the accelerometer
 //   mag_noise_ut = 0.0, mag_bias_ut = [0, 0, 0], mag_dropout = 0.0      each magnetometer's
 //   accel_noise_mps2 = 0.0, accel_bias_mps2 = [0, 0, 0], accel_dropout = 0.0
-//   seed = 1                     the one generator behind every noise and dropout
-//   battery_volts = 12.0, temperature_c = 20.0                 DIDDY_BATTERY, DIDDY_RAW_MAG's temperature
+//   seed = 1                     every random number of the run: the noise and dropout, the
+//                                per-run draws and the chip noise, each from its own generator
+//   battery_volts = 12.0         DIDDY_BATTERY
+//   temperature_c = 20.0         DIDDY_RAW_MAG's temperature; the accelerometer offset drifts from 25 °C
+//
+// The sensor profile (sensor_profile.hpp, docs/simulator-sensors.md): `sensors` sets the defaults
+// of the keys below (clean: as given here, the simulator as before, bit for bit; "xloborg": the
+// XLoBorg's chips from their datasheets); each key given overrides the profile's value:
+//   sensors = "clean"            or "xloborg"
+//   accel_range_g = 0            2, 4 or 8: the MMA8452Q's 12-bit output, 2048 / range counts per g,
+//                                clamped at the range; 0 none (xloborg 2)
+//   accel_noise_density_ug = 0.0 µg/√Hz; per sample sd = density * sqrt(accel_rate_hz / 2), the
+//                                bandwidth half the output rate; on top of accel_noise_mps2 (xloborg 99)
+//   accel_rate_hz                the chip's output data rate; default sensor_rate_hz
+//   accel_zero_g_offset_sd_mg = [0, 0, 0]   per axis, the zero-g offset drawn per run (xloborg 17 each)
+//   accel_offset_tempco_mg_per_c = 0.0      the offset drifts by this * (temperature_c - 25), a sign
+//                                drawn per axis and run (xloborg 0.15)
+//   tilt_sd_deg = 0.0            0 to 10: the board's roll and pitch, each drawn N(0, sd) per run
+//                                (xloborg 1); pitch > 0 nose up reads x = +g sin(pitch), roll > 0
+//                                left side up reads y = +g cos(pitch) sin(roll); both sensors see it
+//   tilt_deg = [roll, pitch]     -45 to 45 each: instead of the draw
+//   mag_resolution_ut = 0.0      µT per count; 0 none (xloborg 0.1)
+//   mag_range_ut = 0.0           each axis clamped at ±; 0 none (xloborg 1000)
+//   (mag_noise_ut: xloborg 0.25, the MAG3110's rms noise)
+//   mag_hard_iron_sd_ut = 0.0    per axis, each magnetometer's offset drawn per run (xloborg 50),
+//                                on top of mag_bias_ut
+//   mag_hard_iron_ut = [x, y, z] instead of the draw, for every magnetometer
+//   motor_field_ut = 0.0         each side's field at full power, in a direction drawn per run, in
+//                                proportion to its power and with its sign (xloborg 0.5, an assumption)
+//   motor_speed_sd = 0.0         0 to 0.2: each side's speed factor drawn N(1, sd) per run (xloborg 0.02)
+//   motor_speed_factors = [left, right]     above 0, at most 2: instead of the draw
+// What was drawn is logged once at the start ("this run: accelerometer zero-g offset (...) mg, tilt
+// roll ... pitch ... deg, hard iron sim_mag (...) µT, ..., motor speed factors left ... right ...").
 //   battery_drain_v_per_s = 0.0  the battery's voltage falls at this rate from the first step
 //                                (negative: rises), never below 0
 //   start_utime = 1000000        sim time of the first step (sim time on)
@@ -104,6 +135,9 @@ public:
         }
         if (started_before_) {
             stepper_.restore(stepper_.state());  // started again after a stop: go on from the last step
+        } else {
+            // Once: so that a user can set it beside what the estimator learned.
+            log().info("{}", diddy::simulator::describe(stepper_.robot().draws(), settings_.magnetometers));
         }
         started_before_ = true;
         stepper_.start(context().clock().now_utime());

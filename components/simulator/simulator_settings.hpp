@@ -6,6 +6,7 @@
 #include "kinematics.hpp"
 #include "pose.hpp"
 #include "sensor_noise.hpp"
+#include "sensor_profile.hpp"
 
 #include <Eigen/Core>
 
@@ -24,11 +25,12 @@ struct SimulatorSettings {
     std::vector<std::string> magnetometers{"sim_mag"};  // their names, DIDDY_RAW_MAG's `sensor`
     NoiseParameters magnetometer;             // mag_noise_ut, mag_bias_ut, mag_dropout: each magnetometer's
     NoiseParameters accelerometer;            // accel_noise_mps2, accel_bias_mps2, accel_dropout
+    SensorProfile sensors;                    // sensors = "clean" and the keys it sets the defaults of
     uint64_t seed = 1;
     double battery_volts = 12.0;
     double battery_drain_v_per_s = 0.0;       // from the first step on; negative charges
     std::vector<Fault> faults;                // [[simulator.fault]], in the file's order
-    double temperature_c = 20.0;             // the magnetometer chip's, in DIDDY_RAW_MAG
+    double temperature_c = 20.0;             // the chips': DIDDY_RAW_MAG's, and the accelerometer offset's drift
     int64_t start_utime = 1000000;            // sim time of the first step
     double rate = 1.0;                        // sim seconds per wall second; 0 = lockstep
     int64_t lockstep_timeout_ms = 100;

@@ -91,8 +91,9 @@ void write_calibration_table(const fs::path& path, const std::string& name, toml
     }
     root.insert_or_assign(name, std::move(table));
     std::ostringstream text;
-    // 15 digits, not the 17 that round-trip every double: the values are rounded already, and
-    // 0.46 reads better than 0.46000000000000002. Sub-tables unindented, as people write them.
+    // toml++'s relaxed precision: 6 significant digits, not the 17 that round-trip every double.
+    // A part in a hundred thousand is finer than any calibration here can tell, and 0.46 reads
+    // better than 0.46000000000000002. Sub-tables unindented, as people write them.
     constexpr auto flags = (toml::toml_formatter::default_flags & ~toml::format_flags::indentation) |
                            toml::format_flags::relaxed_float_precision;
     text << kHeader << toml::toml_formatter{root, flags} << "\n";

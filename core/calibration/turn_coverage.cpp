@@ -28,4 +28,17 @@ TurnCoverage turn_coverage(std::span<const PlanePoint> points, PlanePoint centre
     return coverage;
 }
 
+std::size_t samples_to_sweep(std::span<const PlanePoint> points, PlanePoint centre, double degrees) {
+    constexpr double to_degrees = 180.0 / std::numbers::pi;
+    double swept = 0.0;
+    double previous = 0.0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const double angle = std::atan2(points[i].y - centre.y, points[i].x - centre.x) * to_degrees;
+        if (i > 0) swept += std::remainder(angle - previous, 360.0);
+        previous = angle;
+        if (std::abs(swept) >= degrees) return i + 1;
+    }
+    return points.size();
+}
+
 }  // namespace diddy::calibration

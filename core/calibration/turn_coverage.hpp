@@ -4,6 +4,7 @@
 
 #include "plane_point.hpp"
 
+#include <cstddef>
 #include <span>
 
 namespace diddy::calibration {
@@ -17,5 +18,9 @@ struct TurnCoverage {
 };
 
 TurnCoverage turn_coverage(std::span<const PlanePoint> points, PlanePoint centre);
+
+// How many of the points, from the first, it takes to sweep `degrees` around the centre
+// (net, whichever way, as swept_deg counts): all of them when they never do.
+std::size_t samples_to_sweep(std::span<const PlanePoint> points, PlanePoint centre, double degrees);
 
 }  // namespace diddy::calibration

@@ -43,6 +43,8 @@ diddy_e2e_test(sdk_out_of_tree)
 
 # The simulation loop over the bus.
 diddy_e2e_test(sim_prototype_run SIMULATION_LOOP)
+diddy_e2e_test(sim_realistic_run SIMULATION_LOOP)
+diddy_e2e_test(late_samples SIMULATION_LOOP)
 diddy_e2e_test(sim_route SIMULATION_LOOP)
 diddy_e2e_test(sim_bad_input SIMULATION_LOOP)
 diddy_e2e_test(sim_noise SIMULATION_LOOP)
@@ -77,3 +79,9 @@ diddy_e2e_test(robot_deadman)
 # diddy-ctl calibrate magnetometer: the turn, the fit, the file and the reload; and its mistakes.
 diddy_e2e_test(calibrate_magnetometer SIMULATION_LOOP)
 diddy_e2e_test(calibrate_mistakes SIMULATION_LOOP)
+
+# diddy-ctl calibrate rotation and speed: the pathfinder's motor model measured in the
+# simulator, written, merged and reloaded; and their mistakes.
+diddy_e2e_test(calibrate_rotation SIMULATION_LOOP)
+diddy_e2e_test(calibrate_speed SIMULATION_LOOP)
+diddy_e2e_test(calibrate_motion_mistakes SIMULATION_LOOP)

@@ -2,15 +2,36 @@
 # offset, and the check of its bearing against the simulator's truth.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
-# calibrate_config FILE [MAGNETOMETER_KEYS] [ROBOT_LOADED]: the simulation loop at 5x real time
-# (diddy-ctl publishes the engine power on the wall clock, and lockstep would wait for the
-# robot's answer to every step), the magnetometer offset by [12, -7, 0] uT in the body frame.
+# calibrate_config FILE [MAGNETOMETER_KEYS] [SIMULATOR_KEYS]: the simulation loop at 5x real
+# time (diddy-ctl publishes the engine power on the wall clock, and lockstep would wait for the
+# robot's answer to every step), the magnetometer offset by [12, -7, 0] uT in the body frame;
+# SIMULATOR_KEYS are more lines for [simulator] (motor_field_ut = 2.0).
 calibrate_config() {
-  local file=$1 magnetometer_keys=${2:-calibration_file = \"calibration.toml\"}
+  local file=$1 magnetometer_keys=${2:-calibration_file = \"calibration.toml\"} simulator_keys=${3:-}
   sim_config "$file" 5.0 "mag_bias_ut = [12.0, -7.0, 0.0]
 mag_noise_ut = 0.1
-seed = 3"
+seed = 3
+$simulator_keys"
   printf '[magnetometer]\n%s\n' "$magnetometer_keys" >>"$file"
+}
+
+# motor_field LOG POWER: the simulator's motors' field at the compass while the robot turns
+# counter-clockwise at POWER % (left -P, right +P; clockwise the opposite), from the draws it
+# logs at the start ("motor field at full power left (x, y, z) right (x, y, z) uT"): "X Y",
+# uT in the body frame.
+motor_field() {
+  python3 - "$1" "$2" <<'PY'
+import re, sys
+text = open(sys.argv[1], encoding="utf-8").read()
+vector = r"\((-?[0-9.]+), (-?[0-9.]+), (-?[0-9.]+)\)"
+match = re.search(f"motor field at full power left {vector} right {vector}", text)
+if not match:
+    sys.exit(f"no motor field logged in {sys.argv[1]}")
+left = [float(v) for v in match.groups()[0:3]]
+right = [float(v) for v in match.groups()[3:6]]
+power = float(sys.argv[2]) / 100.0
+print(f"{(right[0] - left[0]) * power:.4f} {(right[1] - left[1]) * power:.4f}")
+PY
 }
 
 # bearing_errors TRACE: the magnetometer's bearing (the pathfinder's estimate takes it as it

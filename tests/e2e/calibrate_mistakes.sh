@@ -2,8 +2,8 @@
 # The mistakes around diddy-ctl calibrate magnetometer, each with a message that names the
 # value and the fix: no host, no robot component, a sensor that is not there, a file that
 # cannot be written or read, a magnetometer config with both offset_ut and calibration_file,
-# a turn cut short by the time limit or a signal. Whatever happens, the robot component runs
-# again afterwards, and nothing is written.
+# a turn cut short by the time limit or a signal (in the first turn or the second). Whatever
+# happens, the robot component runs again afterwards, and nothing is written.
 source "$(dirname "$0")/calibrate_lib.sh"
 cd "$WORK"
 
@@ -35,25 +35,32 @@ expect_refusal "a file that is a directory" 1 "cannot write the calibration to $
 expect_state sim robot ACTIVE
 [ -e calibration.toml ] && fail "a refused calibration wrote calibration.toml"
 
-# The turn cut short: by the time limit, by SIGINT, by SIGTERM. The robot runs again each time.
+# The turn cut short: by the time limit, by SIGINT, by SIGTERM, by SIGINT in the second
+# (clockwise) turn. The robot runs again each time.
 expect_refusal "no full turn in time" 3 \
-  "no full turn within 0.5 s: the samples swept [0-9]+ deg around the field's centre \([0-9]+ samples, scattering [0-9]+ % of the radius about it\)\. If the robot turned slowly or not at all, raise --power \(now 30 %\)" \
+  "no full counter-clockwise turn within 0.5 s: the samples swept [0-9]+ deg around the field's centre \([0-9]+ samples, scattering [0-9]+ % of the radius about it\)\. If the robot turned slowly or not at all, raise --power \(now 30 %\); if it was turning, raise --seconds \(the limit of each turn\)" \
   ctl calibrate magnetometer --seconds 0.5
 expect_state sim robot ACTIVE
-for signal in INT TERM; do
-  "$DIDDY_BIN/diddy-ctl" calibrate magnetometer >"signal-$signal.txt" 2>&1 &  # not ctl: the signal must reach diddy-ctl itself
+for case in "INT counter-clockwise" "TERM counter-clockwise" "INT clockwise"; do
+  read -r signal turn <<<"$case"
+  output="signal-$signal-$turn.txt"
+  "$DIDDY_BIN/diddy-ctl" calibrate magnetometer >"$output" 2>&1 &  # not ctl: the signal must reach diddy-ctl itself
   calibrating=$!
-  for _ in $(seq 50); do grep -q "turning in place" "signal-$signal.txt" && break; sleep 0.1; done
+  for _ in $(seq 300); do grep -q "turning in place $turn" "$output" && break; sleep 0.1; done
+  grep -q "turning in place $turn" "$output" || fail "no $turn turn began: $(cat "$output")"
   sleep 0.5
   kill -"$signal" "$calibrating"
   status=0
   wait "$calibrating" || status=$?
-  [ "$status" -eq 1 ] || fail "SIG$signal: calibrate exited $status: $(cat "signal-$signal.txt")"
-  grep -q "interrupted by SIG$signal: stopped turning, the robot component runs again; nothing written" "signal-$signal.txt" &&
-    grep -q "started robot on host sim again" "signal-$signal.txt" || fail "SIG$signal: $(cat "signal-$signal.txt")"
+  [ "$status" -eq 1 ] || fail "SIG$signal: calibrate exited $status: $(cat "$output")"
+  grep -q "interrupted by SIG$signal: stopped turning, the robot component runs again; nothing written" "$output" &&
+    grep -q "started robot on host sim again" "$output" || fail "SIG$signal: $(cat "$output")"
+  if [ "$turn" = counter-clockwise ] && grep -q "turning in place clockwise" "$output"; then
+    fail "SIG$signal in the first turn, and the second began: $(cat "$output")"
+  fi
   expect_state sim robot ACTIVE
   [ -e calibration.toml ] && fail "an interrupted calibration wrote calibration.toml"
-  echo "ok - SIG$signal stops the turn, starts the robot component again and writes nothing"
+  echo "ok - SIG$signal in the $turn turn stops it, starts the robot component again and writes nothing"
 done
 
 # A malformed calibration file: the magnetometer fails with the path and the line, and

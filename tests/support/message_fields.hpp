@@ -283,6 +283,13 @@ void visit_fields(diddy::physical_state_t& m, V& v) {
     v.flag("has_destination", m.has_destination);
     v.real("dest_x", m.dest_x);
     v.real("dest_y", m.dest_y);
+    v.text("estimator", m.estimator);
+    v.flag("has_uncertainty", m.has_uncertainty);
+    v.reals("position_covariance", m.position_covariance);
+    v.real("bearing_sd_deg", m.bearing_sd_deg);
+    v.real("velocity_sd_mps", m.velocity_sd_mps);
+    v.integer("late_samples_used", m.late_samples_used);
+    v.integer("late_samples_dropped", m.late_samples_dropped);
 }
 
 template <class V>

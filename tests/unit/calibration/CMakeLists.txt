@@ -1,5 +1,6 @@
 # Unit tests of the calibrations (core/calibration): the fits against synthetic circles and
-# ellipses, the verdict, and the calibration file.
+# ellipses, the verdict, the calibration file, and the motion calibration (its tables, the
+# rotation-rate fit and the speed from a distance).
 include(Catch)
 add_executable(calibration_tests
   main.cpp
@@ -8,6 +9,7 @@ add_executable(calibration_tests
   test_turn_coverage.cpp
   test_magnetometer_fit.cpp
   test_calibration_file.cpp
-  test_magnetometer_calibration.cpp)
+  test_magnetometer_calibration.cpp
+  test_motion_calibration.cpp)
 target_link_libraries(calibration_tests PRIVATE diddy::calibration Catch2::Catch2)
 catch_discover_tests(calibration_tests TEST_PREFIX "calibration: ")

@@ -49,3 +49,23 @@ TEST_CASE("fewer than two samples cover nothing") {
     CHECK(turn_coverage(std::vector<PlanePoint>{}, {0.0, 0.0}).largest_gap_deg == 360.0);
     CHECK(turn_coverage(std::vector<PlanePoint>{{1.0, 0.0}}, {0.0, 0.0}).swept_deg == 0.0);
 }
+
+TEST_CASE("the samples it takes to sweep a full turn: either way, net of jitter, all when they never do") {
+    Turn turn;  // every degree from 0
+    turn.to_deg = 400.0;
+    turn.samples = 400;
+    CHECK(samples_to_sweep(testing::samples_of(turn), {12.0, -7.0}, 360.0) == 361);  // 0 to 360 inclusive
+    Turn back;
+    back.from_deg = 400.0;
+    back.to_deg = 0.0;
+    back.samples = 400;
+    CHECK(samples_to_sweep(testing::samples_of(back), {12.0, -7.0}, 360.0) == 361);
+    CHECK(samples_to_sweep(testing::samples_of(Turn{}), {12.0, -7.0}, 360.0) == 360);  // 359 deg: all
+    std::vector<PlanePoint> points;
+    for (double degrees : {0.0, 20.0, 10.0, 30.0, 20.0, 40.0}) {
+        const double angle = degrees * std::numbers::pi / 180.0;
+        points.push_back({std::cos(angle), std::sin(angle)});
+    }
+    CHECK(samples_to_sweep(points, {0.0, 0.0}, 25.0) == 4);  // 20 at the second, 10 at the third
+    CHECK(samples_to_sweep(std::vector<PlanePoint>{}, {0.0, 0.0}, 360.0) == 0);
+}

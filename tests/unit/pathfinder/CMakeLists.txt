@@ -13,7 +13,20 @@ add_executable(pathfinder_tests
   test_prototype_run.cpp
   test_whiteboard_source.cpp
   test_plausibility.cpp
-  test_standstill.cpp)
+  test_standstill.cpp
+  test_fused_estimator.cpp
+  test_motor_model.cpp
+  test_power_log.cpp
+  test_late_samples.cpp
+  test_navigator_arrival.cpp
+  test_saved_state_filter.cpp)
 # The whiteboard source is tested against files written by diddy-dbwriter's own writer.
 target_link_libraries(pathfinder_tests PRIVATE pathfinder_logic diddy_dbwriter_logic Catch2::Catch2)
 catch_discover_tests(pathfinder_tests TEST_PREFIX "pathfinder: ")
+
+# The fused estimator against the truth: seeded closed-loop runs of the simulator's and the
+# pathfinder's logic in lockstep (bench/navigation's diddy_navigation_trial), in an executable of
+# their own so that the unit tests above stay quick and free of the simulator.
+add_executable(pathfinder_trial_tests main.cpp test_filter_consistency.cpp)
+target_link_libraries(pathfinder_trial_tests PRIVATE diddy_navigation_trial Catch2::Catch2)
+catch_discover_tests(pathfinder_trial_tests TEST_PREFIX "pathfinder trial: ")

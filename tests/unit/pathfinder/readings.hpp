@@ -1,6 +1,7 @@
 #pragma once
 // Measurements as the magnetometer and accelerometer components publish them.
 
+#include "estimate.hpp"
 #include "measurement.hpp"
 
 #include <bit>
@@ -23,6 +24,16 @@ inline diddy::pathfinder::Sample bearing_sample(int64_t utime, double bearing_de
 
 inline diddy::pathfinder::Sample acceleration_sample(int64_t utime, double x) {
     return {utime, std::nullopt, x};
+}
+
+// An estimate at (x, y) facing bearing_deg, at velocity_mps: what the navigator decides from.
+inline diddy::pathfinder::Estimate estimate_at(double x, double y, double bearing_deg, double velocity_mps = 0.0) {
+    diddy::pathfinder::Estimate estimate;
+    estimate.x = x;
+    estimate.y = y;
+    estimate.bearing_deg = bearing_deg;
+    estimate.velocity_mps = velocity_mps;
+    return estimate;
 }
 
 // Bit for bit, so that -0.0 != 0.0 and the last ulp counts.

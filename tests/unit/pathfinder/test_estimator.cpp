@@ -1,4 +1,4 @@
-#include "estimator.hpp"
+#include "dead_reckoning.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -10,11 +10,11 @@ namespace {
 
 constexpr int64_t second = 1'000'000;
 
-EstimatorSettings at_origin_facing(double bearing_deg) {
-    EstimatorSettings settings;
-    settings.start_x = 0.0;
-    settings.start_y = 0.0;
-    settings.start_bearing_deg = bearing_deg;
+StartPose at_origin_facing(double bearing_deg) {
+    StartPose settings;
+    settings.x = 0.0;
+    settings.y = 0.0;
+    settings.bearing_deg = bearing_deg;
     return settings;
 }
 
@@ -25,7 +25,7 @@ Sample group(int64_t utime, std::optional<double> bearing, std::optional<double>
 }  // namespace
 
 TEST_CASE("estimator starts at start_x start_y facing start_bearing_deg", "[estimator]") {
-    Estimator estimator(EstimatorSettings{});
+    DeadReckoning estimator(StartPose{});
     CHECK(estimator.estimate().x == 1.0);
     CHECK(estimator.estimate().y == 1.0);
     CHECK(estimator.estimate().bearing_deg == 90.0);
@@ -34,7 +34,7 @@ TEST_CASE("estimator starts at start_x start_y facing start_bearing_deg", "[esti
 }
 
 TEST_CASE("estimator: the first group sets the bearing and does not move", "[estimator]") {
-    Estimator estimator(EstimatorSettings{});
+    DeadReckoning estimator(StartPose{});
     estimator.apply(group(5 * second, 30.0, 0.5));
     CHECK(estimator.estimate().bearing_deg == 30.0);
     CHECK(estimator.estimate().acceleration_mps2 == 0.5);
@@ -45,7 +45,7 @@ TEST_CASE("estimator: the first group sets the bearing and does not move", "[est
 }
 
 TEST_CASE("estimator: constant acceleration gives v = a t and s = a t^2 / 2", "[estimator]") {
-    Estimator estimator(at_origin_facing(90.0));
+    DeadReckoning estimator(at_origin_facing(90.0));
     const double acceleration = 0.01;
     for (int step = 0; step <= 100; ++step) {  // 10 s in steps of 0.1 s
         estimator.apply(group(step * 100'000, 90.0, acceleration));
@@ -57,7 +57,7 @@ TEST_CASE("estimator: constant acceleration gives v = a t and s = a t^2 / 2", "[
 }
 
 TEST_CASE("estimator: braking lowers the velocity and never below 0", "[estimator]") {
-    Estimator estimator(at_origin_facing(0.0));
+    DeadReckoning estimator(at_origin_facing(0.0));
     estimator.apply(group(0, 0.0, 0.02));
     estimator.apply(group(4 * second, 0.0, 0.02));  // 0.08 m/s
     REQUIRE(estimator.estimate().velocity_mps == Approx(0.08));
@@ -81,7 +81,7 @@ TEST_CASE("estimator: braking lowers the velocity and never below 0", "[estimato
 }
 
 TEST_CASE("estimator: rotating in place changes the bearing and not the position", "[estimator]") {
-    Estimator estimator(EstimatorSettings{});
+    DeadReckoning estimator(StartPose{});
     int64_t utime = 0;
     for (double bearing = 90.0; bearing >= 30.0; bearing -= 2.3) {
         estimator.apply(group(utime, bearing, 0.0));
@@ -102,7 +102,7 @@ TEST_CASE("estimator: position moves along the compass bearing", "[estimator]") 
     const Case cases[] = {{0.0, 0.0, 0.5}, {90.0, 0.5, 0.0}, {180.0, 0.0, -0.5}, {270.0, -0.5, 0.0}};
     for (const Case& c : cases) {
         CAPTURE(c.bearing);
-        Estimator estimator(at_origin_facing(c.bearing));
+        DeadReckoning estimator(at_origin_facing(c.bearing));
         estimator.apply(group(0, c.bearing, 1.0));
         estimator.apply(group(second, c.bearing, 1.0));
         CHECK(estimator.estimate().x == Approx(c.dx).margin(1e-12));
@@ -112,7 +112,7 @@ TEST_CASE("estimator: position moves along the compass bearing", "[estimator]") 
 }
 
 TEST_CASE("estimator: a group without a value keeps the last one", "[estimator]") {
-    Estimator estimator(at_origin_facing(0.0));
+    DeadReckoning estimator(at_origin_facing(0.0));
     estimator.apply(group(0, 45.0, 0.5));
     estimator.apply(group(second, std::nullopt, std::nullopt));  // keeps bearing 45, acceleration 0.5
     CHECK(estimator.estimate().bearing_deg == 45.0);
@@ -124,7 +124,7 @@ TEST_CASE("estimator: a group without a value keeps the last one", "[estimator]"
 }
 
 TEST_CASE("estimator: bearings are wrapped into 0 up to 360", "[estimator]") {
-    Estimator estimator(EstimatorSettings{});
+    DeadReckoning estimator(StartPose{});
     estimator.apply(group(0, 370.0, std::nullopt));
     CHECK(estimator.estimate().bearing_deg == Approx(10.0));
     estimator.apply(group(1, -10.0, std::nullopt));
@@ -134,7 +134,7 @@ TEST_CASE("estimator: bearings are wrapped into 0 up to 360", "[estimator]") {
 }
 
 TEST_CASE("estimator: a repeated utime does not move the robot", "[estimator]") {
-    Estimator estimator(at_origin_facing(0.0));
+    DeadReckoning estimator(at_origin_facing(0.0));
     estimator.apply(group(0, 0.0, 1.0));
     estimator.apply(group(second, 0.0, 1.0));
     const Estimate before = estimator.estimate();

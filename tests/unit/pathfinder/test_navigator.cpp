@@ -1,4 +1,5 @@
 #include "navigator.hpp"
+#include "readings.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -10,13 +11,9 @@ namespace {
 
 const Arena arena{0.0, 0.0, 10.0, 10.0};
 
+using test::estimate_at;
 Estimate at(double x, double y, double bearing_deg, double velocity_mps = 0.0) {
-    Estimate estimate;
-    estimate.x = x;
-    estimate.y = y;
-    estimate.bearing_deg = bearing_deg;
-    estimate.velocity_mps = velocity_mps;
-    return estimate;
+    return estimate_at(x, y, bearing_deg, velocity_mps);
 }
 
 Route route_to(std::initializer_list<Waypoint> waypoints) {

@@ -1,4 +1,5 @@
-# The simulator's logic, tested without a bus: kinematics, sensor models, noise, faults, the stepper.
+# The simulator's logic, tested without a bus: kinematics, sensor models, the sensor profiles and
+# their chips, noise, faults, the stepper.
 include(Catch)
 add_executable(simulator_tests
   main.cpp
@@ -13,8 +14,10 @@ add_executable(simulator_tests
   test_fault_schedule.cpp
   test_faults_from_config.cpp
   test_simulated_faults.cpp
-  # The config readers are compiled into the component; the tests build them too.
-  ${PROJECT_SOURCE_DIR}/components/simulator/settings_from_config.cpp
-  ${PROJECT_SOURCE_DIR}/components/simulator/faults_from_config.cpp)
+  test_sensor_chips.cpp
+  test_sensor_profile.cpp
+  test_run_draws.cpp
+  test_realistic_robot.cpp
+  test_speed_factors.cpp)
 target_link_libraries(simulator_tests PRIVATE simulator_logic diddy::sdk nlohmann_json::nlohmann_json Catch2::Catch2)
 catch_discover_tests(simulator_tests TEST_PREFIX "simulator: ")

@@ -22,6 +22,7 @@ struct ComponentSettings {
     std::string commit_channel;
     bool whiteboard = true;  // source = "whiteboard"; else "direct"
     std::string database;
+    std::string motor_model;  // where the fused estimator's motor model comes from, for the log
 };
 
 ComponentSettings settings_from_config(const diddy::Config& config);

@@ -1,0 +1,173 @@
+// diddy-nav-bench: how often the navigation arrives on realistic sensors. Runs the thesis's
+// prototype run ((1, 1) facing east to (2.5, 3.5)) and a longer route (four waypoints around
+// the arena) in lockstep, in-process (navigation_trial.hpp), once per seed, for each estimator,
+// and reports the share of runs whose true final position is within the destination margin
+// (0.10 m in x and in y), the median and p95 of the true final error, the median time to
+// arrive and how many runs never declared arrival. It writes the figures as JSON and the
+// trajectories of a typical run (the median error) and of the worst as CSV, for
+// scripts/plot-navigation.py. A benchmark, not a test: it never fails on a missed goal.
+//
+//   build/bin/diddy-nav-bench [--runs 100] [--sensors xloborg] [--output bench-results/navigation]
+
+#include "navigation_trial.hpp"
+#include "pathfinder_config.hpp"
+#include "settings_from_config.hpp"  // the simulator's
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using diddy::navigation::TrialResult;
+using diddy::pathfinder::Waypoint;
+
+namespace {
+
+struct Route {
+    std::string name;
+    std::vector<Waypoint> waypoints;
+};
+
+const std::vector<Route> kRoutes = {
+    {"prototype", {{2.5, 3.5}}},
+    {"square", {{3.0, 1.0}, {3.0, 3.0}, {1.0, 3.0}, {1.0, 1.0}}},
+};
+
+diddy::Config config_of(const std::string& section, const std::string& text) {
+    return diddy::Config(section, toml::parse(text));
+}
+
+double percentile(std::vector<double> values, double share) {
+    if (values.empty()) return NAN;
+    std::sort(values.begin(), values.end());
+    const auto index = static_cast<std::size_t>(std::ceil(share * static_cast<double>(values.size()))) - 1;
+    return values[std::min(index, values.size() - 1)];
+}
+
+std::string fixed_text(double value, int decimals) {
+    std::ostringstream text;
+    text << std::fixed << std::setprecision(decimals) << value;
+    return text.str();
+}
+
+void write_trajectory(const fs::path& path, const TrialResult& result) {
+    std::ofstream file(path);
+    file << "t_s,true_x,true_y,x,y,xx,xy,yy\n" << std::setprecision(9);
+    for (const auto& p : result.trajectory) {
+        file << p.t_s << ',' << p.true_x << ',' << p.true_y << ',' << p.x << ',' << p.y << ',' << p.xx << ',' << p.xy
+             << ',' << p.yy << '\n';
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"diddy-nav-bench: the navigation's success rate on realistic sensors, in-process in lockstep"};
+    int runs = 100;
+    uint64_t first_seed = 1;
+    std::string sensors = "xloborg";
+    std::string output = "bench-results/navigation";
+    std::vector<std::string> estimators = {"fused", "dead_reckoning"};
+    std::vector<std::string> simulator_keys, pathfinder_keys;
+    app.add_option("--runs", runs, "seeds per route and estimator")->check(CLI::Range(1, 100000));
+    app.add_option("--first-seed", first_seed, "the seeds are first-seed, first-seed + 1, ...");
+    app.add_option("--sensors", sensors, "the simulator's sensor profile ([simulator] sensors)");
+    app.add_option("--estimators", estimators, "which estimators to run")->delimiter(',');
+    app.add_option("--output", output, "where the JSON and the trajectories go");
+    app.add_option("--simulator-key", simulator_keys, "a [simulator] line to add, e.g. 'motor_speed_sd = 0.0' (repeatable)");
+    app.add_option("--pathfinder-key", pathfinder_keys, "a [pathfinder] line to add, e.g. 'speed_scale_sd = 0.01' (repeatable)");
+    CLI11_PARSE(app, argc, argv);
+
+    fs::create_directories(output);
+    nlohmann::json report = {{"sensors", sensors}, {"runs", runs}, {"first_seed", first_seed}, {"results", nlohmann::json::array()}};
+    const auto started = std::chrono::steady_clock::now();
+    for (const Route& route : kRoutes) {
+        for (const std::string& estimator : estimators) {
+            std::vector<TrialResult> results;
+            std::vector<uint64_t> seeds;
+            for (int run = 0; run < runs; ++run) {
+                const uint64_t seed = first_seed + static_cast<uint64_t>(run);
+                diddy::navigation::TrialSettings trial;
+                try {
+                    std::string simulator = "sensors = \"" + sensors + "\"\nseed = " + std::to_string(seed) + "\n";
+                    for (const std::string& key : simulator_keys) simulator += key + "\n";
+                    std::string pathfinder = "estimator = \"" + estimator + "\"\n";
+                    for (const std::string& key : pathfinder_keys) pathfinder += key + "\n";
+                    // As a host would: a key the component does not read is refused, not ignored.
+                    const diddy::Config simulator_table = config_of("simulator", simulator);
+                    trial.simulator = diddy::simulator::settings_from_config(simulator_table);
+                    const diddy::Config pathfinder_table = config_of("pathfinder", pathfinder);
+                    trial.pathfinder = diddy::pathfinder::settings_from_config(pathfinder_table).logic;
+                    for (const diddy::Config* table : {&simulator_table, &pathfinder_table}) {
+                        if (const std::string problem = table->unknown_keys_problem(); !problem.empty()) {
+                            throw diddy::ConfigError(problem);
+                        }
+                    }
+                } catch (const std::exception& error) {
+                    std::cerr << "diddy-nav-bench: " << error.what()
+                              << " (here: the --sensors, --estimators, --simulator-key or --pathfinder-key option that set it)\n";
+                    return 2;
+                }
+                trial.route = route.waypoints;
+                results.push_back(diddy::navigation::run_trial(trial));
+                seeds.push_back(seed);
+                if ((run + 1) % 25 == 0) {
+                    std::cerr << route.name << " / " << estimator << ": " << run + 1 << " of " << runs << " runs\n";
+                }
+            }
+            std::vector<double> errors, arrivals;
+            int within = 0, undeclared = 0;
+            for (const TrialResult& r : results) {
+                errors.push_back(r.error_m);
+                if (r.finished) arrivals.push_back(r.arrive_s);
+                within += r.within_margin ? 1 : 0;
+                undeclared += r.declared ? 0 : 1;
+            }
+            // Typical: the run of median error; worst: the largest.
+            std::vector<std::size_t> order(results.size());
+            for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+            std::sort(order.begin(), order.end(), [&](auto a, auto b) { return results[a].error_m < results[b].error_m; });
+            const std::size_t typical = order[order.size() / 2];
+            const std::size_t worst = order.back();
+            const std::string stem = route.name + "-" + estimator;
+            write_trajectory(fs::path(output) / (stem + "-typical.csv"), results[typical]);
+            write_trajectory(fs::path(output) / (stem + "-worst.csv"), results[worst]);
+            const nlohmann::json line = {
+                {"route", route.name},
+                {"estimator", estimator},
+                {"within_margin", within},
+                {"runs", runs},
+                {"error_median_m", percentile(errors, 0.5)},
+                {"error_p95_m", percentile(errors, 0.95)},
+                {"arrive_median_s", arrivals.empty() ? nlohmann::json(nullptr) : nlohmann::json(percentile(arrivals, 0.5))},
+                {"finished", arrivals.size()},
+                {"never_declared", undeclared},
+                {"typical_seed", seeds[typical]},
+                {"worst_seed", seeds[worst]},
+                {"worst_error_m", results[worst].error_m},
+            };
+            report["results"].push_back(line);
+            std::cout << std::left << std::setw(10) << route.name << std::setw(15) << estimator << std::right
+                      << " within 0.10 m: " << std::setw(3) << within << "/" << runs << std::fixed << std::setprecision(3)
+                      << "  error p50 " << percentile(errors, 0.5) << " m  p95 " << percentile(errors, 0.95)
+                      << " m  arrive p50 " << std::setprecision(1)
+                      << (arrivals.empty() ? std::string("-") : fixed_text(percentile(arrivals, 0.5), 1) + " s") << " ("
+                      << arrivals.size() << " finished)  never declared "
+                      << undeclared << "  (worst: seed " << seeds[worst] << ", " << std::setprecision(3)
+                      << results[worst].error_m << " m)\n";
+        }
+    }
+    report["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    std::ofstream(fs::path(output) / "navigation.json") << report.dump(2) << "\n";
+    std::cout << "wrote " << (fs::path(output) / "navigation.json").string() << " and the trajectories; plot them with "
+              << "scripts/plot-navigation.py " << output << "\n";
+    return 0;
+}

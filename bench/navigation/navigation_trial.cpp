@@ -1,0 +1,132 @@
+#include "navigation_trial.hpp"
+
+#include <diddy/movement_power.hpp>
+#include "simulated_robot.hpp"
+
+#include "circle_fit.hpp"
+#include "magnetometer_calibration.hpp"
+
+#include <diddy/bearing.hpp>
+#include <diddy/load_names.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace diddy::navigation {
+namespace {
+
+using pathfinder::Reading;
+
+double bearing_of(const calibration::MagnetometerCalibration& calibration, const Eigen::Vector3d& field) {
+    const auto [x, y] = calibration::calibrated_horizontal(calibration, field.x(), field.y());
+    return diddy::wrap_bearing_deg(std::atan2(y, x) * 180.0 / std::numbers::pi);
+}
+
+// diddy-ctl calibrate magnetometer, hard iron only: a full turn in place each way (so that the
+// motors' field, opposite in the two turns, leaves no offset in it), a circle fit.
+calibration::MagnetometerCalibration calibrate(const simulator::SimulatorSettings& settings) {
+    simulator::SimulatedRobot robot(settings);
+    std::vector<calibration::PlanePoint> points;
+    const int64_t steps = static_cast<int64_t>(std::ceil(370.0 / settings.dynamics.rotation_dps / settings.step_s()));
+    for (const simulator::EnginePower power : {simulator::EnginePower{-100, 100}, simulator::EnginePower{100, -100}}) {
+        robot.set_power(power);
+        for (int64_t step = 0; step < steps; ++step) {
+            robot.advance();
+            const simulator::StepOutput output = robot.observe(0);
+            if (!output.magnetic_fields_ut.empty() && output.magnetic_fields_ut[0]) {
+                points.push_back({output.magnetic_fields_ut[0]->x(), output.magnetic_fields_ut[0]->y()});
+            }
+        }
+    }
+    const auto fit = calibration::fit_circle(points);
+    if (!fit) throw std::runtime_error("the magnetometer calibration's circle fit failed");
+    calibration::MagnetometerCalibration result;
+    result.offset_ut = {fit->centre_x, fit->centre_y, 0.0};
+    return result;
+}
+
+}  // namespace
+
+TrialResult run_trial(const TrialSettings& settings) {
+    if (settings.route.empty()) throw std::invalid_argument("a trial needs a route");
+    TrialResult result;
+    const calibration::MagnetometerCalibration magnetometer =
+        settings.calibrate_magnetometer ? calibrate(settings.simulator) : calibration::MagnetometerCalibration{};
+    result.calibration_offset_x = magnetometer.offset_ut[0];
+    result.calibration_offset_y = magnetometer.offset_ut[1];
+
+    simulator::SimulatedRobot robot(settings.simulator);
+    pathfinder::Pathfinder pathfinder(settings.pathfinder);
+    for (std::size_t i = 0; i < settings.route.size(); ++i) {
+        const int action = i == 0 ? pathfinder::route_action::go_to : pathfinder::route_action::append;
+        pathfinder.on_command({action, settings.route[i].x, settings.route[i].y, static_cast<int64_t>(i + 1)});
+    }
+    const int64_t step_us = settings.simulator.step_us();
+    const int64_t max_steps = static_cast<int64_t>(settings.max_seconds / settings.simulator.step_s());
+    int64_t utime = settings.simulator.start_utime;
+    bool route_done = false;
+    bool uncertain = false;
+    int64_t seq = 0;
+    for (int64_t step = 0; step <= max_steps; ++step) {
+        const simulator::StepOutput output = robot.observe(utime);
+        std::vector<pathfinder::ProcessedGroup> processed;
+        const auto feed = [&](const Reading& reading) {
+            auto outcome = pathfinder.on_measurement(reading, utime);
+            for (auto& group : outcome.processed) processed.push_back(std::move(group));
+        };
+        if (!output.magnetic_fields_ut.empty() && output.magnetic_fields_ut[0]) {
+            feed({utime, "magnetometer", ++seq, {{load::bearing, bearing_of(magnetometer, *output.magnetic_fields_ut[0])}}});
+        }
+        if (output.acceleration_mps2) {
+            feed({utime, "accelerometer", ++seq, {{load::x, output.acceleration_mps2->x()}}});
+        }
+        for (const pathfinder::ProcessedGroup& group : processed) {
+            const auto power = diddy::movement_power(static_cast<int8_t>(group.state.movement_state)).value();
+            pathfinder.on_engine_power(group.state.utime, {static_cast<double>(power.first), static_cast<double>(power.second)},
+                                       group.state.utime);
+            robot.set_power({power.first, power.second});
+            uncertain = uncertain || group.decision.uncertain;
+            if (!group.decision.reached.empty() && !group.state.destination && !route_done) {
+                route_done = true;
+                result.arrive_s = static_cast<double>(utime - settings.simulator.start_utime) / 1e6;
+            }
+        }
+        if (settings.trajectory_every > 0 && step % settings.trajectory_every == 0) {
+            const pathfinder::Estimate& estimate = pathfinder.estimate();
+            TrajectoryPoint point;
+            point.t_s = static_cast<double>(utime - settings.simulator.start_utime) / 1e6;
+            point.true_x = output.pose.x_m;
+            point.true_y = output.pose.y_m;
+            point.x = estimate.x;
+            point.y = estimate.y;
+            if (estimate.uncertainty) {
+                point.xx = estimate.uncertainty->xx_m2;
+                point.xy = estimate.uncertainty->xy_m2;
+                point.yy = estimate.uncertainty->yy_m2;
+            }
+            result.trajectory.push_back(point);
+        }
+        if (route_done && output.pose.velocity_mps == 0.0) {
+            result.finished = true;
+            break;
+        }
+        robot.advance();
+        utime += step_us;
+    }
+    const simulator::Pose& pose = robot.pose();
+    const pathfinder::Waypoint& last = settings.route.back();
+    result.declared = result.finished && !uncertain;
+    result.true_x = pose.x_m;
+    result.true_y = pose.y_m;
+    result.estimate_x = pathfinder.estimate().x;
+    result.estimate_y = pathfinder.estimate().y;
+    result.error_x = pose.x_m - last.x;
+    result.error_y = pose.y_m - last.y;
+    result.error_m = std::hypot(result.error_x, result.error_y);
+    const double margin = settings.pathfinder.navigation.destination_margin_m;
+    result.within_margin = result.finished && std::abs(result.error_x) <= margin && std::abs(result.error_y) <= margin;
+    return result;
+}
+
+}  // namespace diddy::navigation

@@ -1,0 +1,52 @@
+#pragma once
+// One seeded run of the navigation, in-process and in lockstep: the simulator's true robot
+// (simulator_logic), what the magnetometer and accelerometer components make of its raw
+// samples, the pathfinder (pathfinder_logic) and the robot component's engine powers, each
+// step waiting for the answer to the last as a lockstep host does, without the bus. The same
+// code the components run, so a hundred seeds take seconds instead of an hour of hosts.
+//
+// Before the run the magnetometer is calibrated as a user does it (diddy-ctl calibrate
+// magnetometer): the same robot (the same seed, so the same chip offsets and hard iron) turns
+// in place a full turn and a circle fit of the horizontal field gives the offset.
+
+#include "pathfinder.hpp"
+#include "simulator_settings.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace diddy::navigation {
+
+struct TrialSettings {
+    simulator::SimulatorSettings simulator;
+    pathfinder::PathfinderSettings pathfinder;
+    std::vector<pathfinder::Waypoint> route;
+    double max_seconds = 400.0;      // of sim time: a run that has not finished by then never arrived
+    bool calibrate_magnetometer = true;
+    int trajectory_every = 10;       // record every n-th step (0: none)
+};
+
+struct TrajectoryPoint {
+    double t_s = 0.0;
+    double true_x = 0.0, true_y = 0.0;
+    double x = 0.0, y = 0.0;         // the estimate
+    double xx = 0.0, xy = 0.0, yy = 0.0;  // its covariance, m^2 (0 for dead reckoning)
+};
+
+struct TrialResult {
+    bool finished = false;           // the route was finished (every waypoint reached) and the robot stands
+    bool declared = false;           // finished, and no arrival was uncertain
+    double arrive_s = 0.0;           // sim time when the last waypoint was reached
+    double true_x = 0.0, true_y = 0.0;      // where the robot stands at the end
+    double estimate_x = 0.0, estimate_y = 0.0;
+    double error_x = 0.0, error_y = 0.0;    // true final position - the last waypoint
+    double error_m = 0.0;                   // its length
+    bool within_margin = false;             // |error_x| and |error_y| within the destination margin
+    std::vector<TrajectoryPoint> trajectory;
+    double calibration_offset_x = 0.0, calibration_offset_y = 0.0;  // uT, what the calibration found
+};
+
+TrialResult run_trial(const TrialSettings& settings);
+
+}  // namespace diddy::navigation

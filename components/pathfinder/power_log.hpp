@@ -1,0 +1,36 @@
+#pragma once
+// The engine powers the robot published (DIDDY_ENGINE_POWER), by the utime of the physical
+// state each answered: the robot drives with a power from that utime until the next one. The
+// fused estimator predicts each interval between groups with the power in effect at its start,
+// also when it filters again from a late sample, so the powers of the last moments are kept.
+
+#include "motor_model.hpp"
+
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <utility>
+
+namespace diddy::pathfinder {
+
+class PowerLog {
+public:
+    // Powers older than the newest by more than this are forgotten (all but the one in effect then).
+    explicit PowerLog(int64_t keep_us) : keep_us_(keep_us) {}
+
+    // A power out of utime order (a late message) is put in its place; one for the same utime
+    // replaces it. True when that changed what was known for `utime`.
+    bool record(int64_t utime, const CommandedPower& power);
+    // The power expected for `utime` until the robot's arrives: never replaces one that has.
+    void expect(int64_t utime, const CommandedPower& power);
+    // The power in effect at `utime`: the newest at or before it; none known yet (or no utime) = off.
+    CommandedPower in_effect_at(std::optional<int64_t> utime) const;
+    std::optional<std::pair<int64_t, CommandedPower>> newest() const;
+    void clear() { powers_.clear(); }
+
+private:
+    int64_t keep_us_;
+    std::deque<std::pair<int64_t, CommandedPower>> powers_;  // by utime
+};
+
+}  // namespace diddy::pathfinder
