@@ -17,7 +17,6 @@ Pathfinder::Pathfinder(const PathfinderSettings& settings)
       grouper_(settings.group_by_utime),
       navigator_(settings.navigation),
       route_(settings.arena, settings.max_route_waypoints),
-      powers_(settings.max_lateness_us + 1'000'000),
       history_(settings.max_lateness_us),
       sensor_watch_(settings.stale_after_us) {}
 
@@ -116,6 +115,9 @@ void Pathfinder::replay_from(std::size_t entry) {
 ProcessedGroup Pathfinder::process(const Sample& group) {
     history_.record({group, last_movement_state_, estimator_, standstill_});
     estimate_with(group, last_movement_state_);
+    // The history filters again from its oldest entry at most, with the power in effect where
+    // that entry's interval starts: older powers are of no interval still to predict.
+    if (const auto from = history_.entries().front().before.last_utime()) powers_.forget_before(*from);
     ProcessedGroup result;
     result.previous_movement_state = last_movement_state_;
     result.decision = navigator_.decide(estimator_.estimate(), route_, last_movement_state_);

@@ -13,10 +13,13 @@ bool PowerLog::record(int64_t utime, const CommandedPower& power) {
     } else {
         powers_.insert(at, {utime, power});
     }
-    // Keep the one in effect at the horizon: the intervals that start just after it need it.
-    const int64_t horizon = powers_.back().first - keep_us_;
-    while (powers_.size() > 1 && powers_[1].first <= horizon) powers_.pop_front();
+    while (powers_.size() > max_powers) powers_.pop_front();
     return changed;
+}
+
+void PowerLog::forget_before(int64_t utime) {
+    // Keep the one in effect at `utime`: the intervals that start just after it need it.
+    while (powers_.size() > 1 && powers_[1].first <= utime) powers_.pop_front();
 }
 
 void PowerLog::expect(int64_t utime, const CommandedPower& power) {

@@ -31,8 +31,12 @@ start_host live --config "$WORK/live.toml"
 live_trace=$!
 HOST_PIDS+=($live_trace)
 
-# 3. Replay the sensors' measurements, the command and the clock into a writer and a
-# pathfinder, on the replay's own bus (the README's recipe).
+# 3. Replay the sensors' measurements, the robot's engine powers, the command and the clock
+# into a writer and a pathfinder, on the replay's own bus (the README's recipe). The powers
+# are the fused estimator's process input: without them the replayed pathfinder predicts with
+# the power it decided itself, and it may decide a step earlier than the recorded one did (its
+# GOTO comes straight off the bus, its measurements through the whiteboard), which moved every
+# estimate after it (CI saw bearings 0.2 degrees apart).
 live_port=${live_url##*:}
 live_port=${live_port%%\?*}
 export LCM_DEFAULT_URL="udpm://239.255.76.67:$((live_port + 1000))?ttl=0"
@@ -48,40 +52,56 @@ start_y = 1.0
 source = "whiteboard"
 database = "$database"
 # The replayed clock runs at the recording's pace, 10x real time: 500 ms of it pass in 50 ms
-# of wall time. Staleness is not what this test is about.
+# of wall time, and on a busy machine the whiteboard falls seconds behind it. Staleness is
+# not what this test is about.
 stale_after_ms = 60000
+max_behind_ms = 60000
 TOML
 start_host replay --config "$WORK/replay.toml"
 trace_start "$WORK/replayed.csv"
-lcm-logplayer -e '^(DIDDY_MEASUREMENT|DIDDY_COMMAND|DIDDY_CLOCK)$' "$WORK/run.lcmlog" >"$WORK/player.log" 2>&1 ||
+lcm-logplayer -e '^(DIDDY_MEASUREMENT|DIDDY_ENGINE_POWER|DIDDY_COMMAND|DIDDY_CLOCK)$' "$WORK/run.lcmlog" >"$WORK/player.log" 2>&1 ||
   fail "lcm-logplayer failed: $(cat "$WORK/player.log")"
 sleep 1
 trace_stop
 kill -TERM "$live_trace"; wait "$live_trace" || true
 
-python3 - "$WORK/recorded.csv" "$WORK/replayed.csv" <<'PY' || fail "the replay did not reproduce the recorded estimates"
-import csv, sys
+python3 - "$WORK/recorded.csv" "$WORK/replayed.csv" "$database" <<'PY' || fail "the replay did not reproduce the recorded estimates"
+import csv, sqlite3, sys
 def estimates(path):
     return {int(r["utime"]): r for r in csv.DictReader(open(path)) if r["channel"] == "DIDDY_PHYSICAL_STATE"}
 recorded, replayed = estimates(sys.argv[1]), estimates(sys.argv[2])
 moving = {t for t, e in recorded.items() if e["movement_state"] != "STOPPED"}
 both = recorded.keys() & replayed.keys()
 assert moving and len(moving & both) >= 0.95 * len(moving), f"{len(moving & both)} of {len(moving)} moving estimates replayed"
-# Bit for bit as long as every measurement made it into the log and through the replay; a
-# sample lost on the way (UDP, under load) makes the pathfinder integrate over a longer
-# step from there on, which moves the estimate by ~1e-16 m. So: equal decisions, and
-# positions within a micrometre.
-far = [t for t in both if any(abs(float(recorded[t][k]) - float(replayed[t][k])) > 1e-6 for k in ("x", "y", "bearing_deg", "velocity"))]
+
+# A measurement lost on the way (UDP, in the recording or the replay, on a busy machine) is one
+# the replayed pathfinder never had: the fused estimator's estimates move from there on. The
+# replay's writer sees the loss as a gap in the sensor's seq: the estimates are compared bit for
+# bit up to the last measurement before the first gap, and closely after it.
+rows = sqlite3.connect(sys.argv[3]).execute(
+    "SELECT sensor_id, session, seq, utime FROM measurement ORDER BY sensor_id, session, seq").fetchall()
+gaps = [before[3] for before, after in zip(rows, rows[1:]) if before[:2] == after[:2] and after[2] != before[2] + 1]
+lost = sum(after[2] - before[2] - 1 for before, after in zip(rows, rows[1:]) if before[:2] == after[:2])
+assert lost <= 0.01 * len(rows), f"{lost} of {len(rows)} measurements lost on the way: too many to compare"
+exact_until = min(gaps, default=max(both))
+exact = [t for t in both if t <= exact_until]
+# Before it: equal decisions, and positions within a micrometre.
+far = [t for t in exact if any(abs(float(recorded[t][k]) - float(replayed[t][k])) > 1e-6 for k in ("x", "y", "bearing_deg", "velocity"))]
 assert not far, f"{len(far)} estimates differ, the first at {min(far)}: {recorded[min(far)]} vs {replayed[min(far)]}"
+after_loss = [t for t in both if t > exact_until]
+drifted = [t for t in after_loss if any(abs(float(recorded[t][k]) - float(replayed[t][k])) > 0.01 for k in ("x", "y"))]
+assert not drifted, f"after the first lost measurement (utime {exact_until}) {len(drifted)} positions are more than 1 cm apart, the first at {min(drifted)}"
 # The replayed GOTO comes straight off the bus while the measurements take the whiteboard's
 # way, so around the command the two runs may disagree on whether there is a destination
-# for a step or two; with one, they must decide the same.
+# for a step or two; with one, they must decide the same (before a loss; a few steps apart after it).
 without_route = [t for t in both if recorded[t]["has_destination"] != replayed[t]["has_destination"]]
 assert len(without_route) <= 5, f"{len(without_route)} estimates disagree on the destination"
 decided = [t for t in both if t not in without_route and recorded[t]["movement_state"] != replayed[t]["movement_state"]]
-assert not decided, f"{len(decided)} decisions differ, the first at {min(decided)}"
-identical = sum(1 for t in both if recorded[t] == replayed[t])
-print(f"ok - the replay reproduces the {len(both)} recorded estimates it has ({identical} bit for bit, the rest within 1e-6)")
+assert not [t for t in decided if t <= exact_until], f"{len(decided)} decisions differ, the first at {min(decided)}"
+assert len(decided) <= 10, f"{len(decided)} decisions differ after the first lost measurement"
+identical = sum(1 for t in exact if recorded[t] == replayed[t])
+print(f"ok - the replay reproduces the {len(exact)} recorded estimates before any loss ({identical} bit for bit, "
+      f"the rest within 1e-6); {lost} measurements lost on the way, the {len(after_loss)} estimates after the first within 1 cm")
 PY
 
 python3 - "$WORK/live.csv" <<'PY' || fail "the live robot heard the replay"
