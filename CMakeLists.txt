@@ -18,6 +18,8 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Catch2 REQUIRED)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+find_package(CppHttplib REQUIRED)    # the control panel's HTTP server (cmake/FindCppHttplib.cmake)
 # Debian's LCM ships a pkg-config file that needs glib's development files; LCM itself does not.
 find_library(LCM_LIBRARY lcm REQUIRED)
 find_program(LCM_GEN lcm-gen REQUIRED)

@@ -11,8 +11,11 @@ packages=(
   libjchart2d-java default-jdk-headless     # what lcm-spy needs beside lcm.jar, and javac for the type jar
   libeigen3-dev libsqlite3-dev sqlite3      # kinematics, the whiteboard (and its command line)
   libcli11-dev libtomlplusplus-dev libspdlog-dev nlohmann-json3-dev   # command lines, config, logs, JSON
+  libcpp-httplib-dev                        # the control panel's HTTP server
   catch2                                    # unit tests
   iproute2 util-linux xvfb                  # tests: private network namespaces, a display for lcm-spy
+  chromium python3-venv                     # the control panel's browser test: Debian's chromium, driven
+                                            # headless by Playwright from a venv (scripts/browser-test-env.sh)
 )
 if [ $# -gt 0 ]; then
   packages=("$@")

@@ -68,6 +68,7 @@ fi
 with_dependencies=(
   liblcm1 libglib2.0-0                        # LCM and what liblcm.so needs
   libsqlite3-dev libspdlog-dev libfmt-dev libtomlplusplus-dev catch2
+  libcpp-httplib-dev                          # the control panel (and OpenSSL, zlib, Brotli, which it links)
   libc6-dev linux-libc-dev libstdc++6 libgcc-s1
 )
 # liblcm-dev alone: it depends on liblcm-bin, the arm64 lcm-gen, which cannot run here (the

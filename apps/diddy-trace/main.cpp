@@ -22,6 +22,7 @@
 #include <diddy/channels.hpp>
 #include <diddy/engine_power_t.hpp>
 #include <diddy/ground_truth_t.hpp>
+#include <diddy/movement_state_name.hpp>
 #include <diddy/physical_state_t.hpp>
 
 #include <CLI/CLI.hpp>
@@ -32,21 +33,6 @@
 #include <mutex>
 
 using namespace diddy;
-
-namespace {
-
-const char* movement_state_name(int8_t state) {
-    switch (state) {
-        case physical_state_t::STOPPED: return "STOPPED";
-        case physical_state_t::FORWARD: return "FORWARD";
-        case physical_state_t::BREAKING: return "BREAKING";
-        case physical_state_t::ROTATE_LEFT: return "ROTATE_LEFT";
-        case physical_state_t::ROTATE_RIGHT: return "ROTATE_RIGHT";
-    }
-    return "UNKNOWN";
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"diddy-trace: prints the robot's estimate, true pose and engine power as CSV, one line per "

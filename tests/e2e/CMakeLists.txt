@@ -85,3 +85,12 @@ diddy_e2e_test(calibrate_mistakes SIMULATION_LOOP)
 diddy_e2e_test(calibrate_rotation SIMULATION_LOOP)
 diddy_e2e_test(calibrate_speed SIMULATION_LOOP)
 diddy_e2e_test(calibrate_motion_mistakes SIMULATION_LOOP)
+
+# The control panel in a browser: Debian's chromium, headless, driven by Playwright from the
+# venv scripts/browser-test-env.sh makes (scripts/run-tests.sh runs it before ctest), against
+# the simulated robot in about 5x real time.
+diddy_e2e_test(control_panel SIMULATION_LOOP)
+set_property(TEST "e2e: control_panel" APPEND PROPERTY ENVIRONMENT
+  DIDDY_BROWSER_VENV=${CMAKE_BINARY_DIR}/browser-venv)
+set_tests_properties("e2e: control_panel" PROPERTIES TIMEOUT 240)
+diddy_e2e_test(control_panel_mistakes)

@@ -126,11 +126,13 @@ expect_state() {
   echo "ok - $2 on $1 is $3"
 }
 
-# sim_config FILE RATE [SIMULATOR_KEYS] [PATHFINDER_KEYS]: a host config with the whole
+# sim_config FILE RATE [SIMULATOR_KEYS] [PATHFINDER_KEYS] [MORE_LOADS]: a host config with the whole
 # simulation loop, sim time on, the simulator at RATE (0 = lockstep), starting at the
-# thesis's (1, 1) facing east. The KEYS are more lines for the [simulator] and [pathfinder] tables.
+# thesis's (1, 1) facing east. The KEYS are more lines for the [simulator] and [pathfinder] tables;
+# MORE_LOADS (paths, separated by spaces) are loaded too, before the simulator.
 sim_config() {
-  local file=$1 rate=$2 simulator_keys=${3:-} pathfinder_keys=${4:-}
+  local file=$1 rate=$2 simulator_keys=${3:-} pathfinder_keys=${4:-} more_loads=${5:-} extra_loads="" path
+  for path in $more_loads; do extra_loads+="\"$path\", "; done
   # Direct mode unless the test says otherwise: most tests are about the loop, not the whiteboard.
   grep -q '^source' <<<"$pathfinder_keys" || pathfinder_keys="source = \"direct\"
 $pathfinder_keys"
@@ -140,7 +142,7 @@ sim_time = true
 # The simulator last: its first step goes out when the others already listen.
 load = ["$DIDDY_COMPONENTS/magnetometer.so", "$DIDDY_COMPONENTS/accelerometer.so",
         "$DIDDY_COMPONENTS/pathfinder.so", "$DIDDY_COMPONENTS/robot.so",
-        "$DIDDY_COMPONENTS/simulator.so"]
+        $extra_loads"$DIDDY_COMPONENTS/simulator.so"]
 [simulator]
 rate = $rate
 start_x = 1.0

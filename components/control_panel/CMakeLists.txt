@@ -1,0 +1,34 @@
+# The control panel (docs/control-panel.md). Its logic (the model of what the page shows, the
+# checks of what the page asks, the token) is free of the bus and of HTTP, so the unit tests
+# use it directly (tests/unit/control_panel); the component wires it to the bus and to the
+# HTTP server, and carries the page's files (web/) built in.
+diddy_add_logic_library(control_panel_logic
+  SOURCES
+    access_token.cpp
+    library_list.cpp
+    message_json.cpp
+    panel_model.cpp
+    panel_requests.cpp
+    panel_settings.cpp
+    route_mirror.cpp
+    sample_history.cpp
+  LIBRARIES diddy::sdk nlohmann_json::nlohmann_json)
+
+set(web_files index.html panel.css panel.js util.js dom.js token.js messages.js stream.js samples.js
+  freshness.js arena.js trails.js arena-click.js route.js destination-form.js plots.js properties.js
+  hosts.js install.js sections.js panel-info.js)
+list(TRANSFORM web_files PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/web/ OUTPUT_VARIABLE web_paths)
+set(web_assets ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
+list(JOIN web_files "," web_file_list)  # a ; would end the command in the shell
+add_custom_command(
+  OUTPUT ${web_assets}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${web_assets} -DDIRECTORY=${CMAKE_CURRENT_SOURCE_DIR}/web
+          -DFILES=${web_file_list} -P ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
+  DEPENDS ${web_paths} ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
+  COMMENT "Embedding the control panel's page"
+  VERBATIM)
+
+diddy_add_component(control_panel
+  SOURCES control_panel_component.cpp panel_server.cpp ${web_assets}
+  LIBRARIES control_panel_logic CppHttplib::CppHttplib)
+target_include_directories(control_panel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

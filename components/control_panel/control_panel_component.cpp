@@ -1,0 +1,245 @@
+// control_panel: a web page to watch the robot and run its modules, from any browser
+// (docs/control-panel.md). This file is the wiring: it keeps the newest of every message
+// the page shows (PanelModel), serves it (PanelServer), and turns the page's checked
+// requests (panel_requests.hpp) into route commands on DIDDY_COMMAND and host requests on
+// DIDDY_HOST_REQUEST, as diddy-ctl sends them, waiting for their replies.
+//
+// Config ([control_panel]): panel_settings.hpp; every key is in docs/control-panel.md.
+
+#include "access_token.hpp"
+#include "library_list.hpp"
+#include "panel_model.hpp"
+#include "panel_requests.hpp"
+#include "panel_server.hpp"
+#include "panel_settings.hpp"
+#include "pending_replies.hpp"
+
+#include <diddy/channels.hpp>
+#include <diddy/random_id.hpp>
+#include <diddy/register_component.hpp>
+
+#include <diddy/host_reply_t.hpp>
+#include <diddy/host_request_t.hpp>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <mutex>
+
+namespace {
+
+using namespace diddy::panel;
+using nlohmann::json;
+
+int64_t wall_ms() {
+    return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch())
+        .count();
+}
+
+std::string json_text(const json& value) {
+    // Strings from the bus may hold any bytes: replaced, never a throw in an HTTP thread.
+    return value.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+AccessToken access_token(const PanelSettings& settings) {
+    if (is_loopback(settings.bind)) return AccessToken();
+    if (!settings.token_file.empty()) return AccessToken::from_file(settings.token_file);
+    return AccessToken::random();
+}
+
+class ControlPanel final : public diddy::Component {
+public:
+    explicit ControlPanel(diddy::Context& context)
+        : Component(context), settings_(settings_from_config(config())), token_(access_token(settings_)) {}
+
+    diddy::Result on_start() override {
+        model_.emplace(settings_, context().name(), static_cast<int>(getpid()), token_.required());
+        replies_.emplace();
+        command_replies_.emplace();
+        subscribe_to_what_the_page_shows();
+        context().every_wall_clock(std::chrono::milliseconds(SampleHistory::kPeriodMs), [this] {
+            std::lock_guard lock(mutex_);
+            model_->take_sample(wall_ms());
+        });
+        send_host_request("", "list", "", "");  // every host answers with its status: the page has them at once
+
+        server_.emplace(settings_, token_, handlers());
+        if (const auto error = server_->start()) {
+            server_.reset();
+            return diddy::Result::failure(*error);
+        }
+        const std::string address = "http://" + settings_.bind + ":" + std::to_string(settings_.port) + "/";
+        char machine[256] = "THIS-MACHINE";
+        gethostname(machine, sizeof machine - 1);
+        if (token_.required()) {
+            log().info("control panel on {}?token={} (bound beyond this machine: control needs the token; from "
+                       "another machine open http://{}:{}/?token={}, or the same with this machine's address)",
+                       address, token_.text(), machine, settings_.port, token_.text());
+        } else {
+            log().info("control panel on {} (loopback: no token needed; from another machine: "
+                       "ssh -L {}:{}:{} USER@{}, then open http://127.0.0.1:{}/ there)",
+                       address, settings_.port, settings_.bind, settings_.port, machine, settings_.port);
+        }
+        return diddy::Result::success("serving " + address);
+    }
+
+    diddy::Result on_stop() override {
+        // Buttons waiting for a reply return now (no handler delivers one any more), then the
+        // streams end and the server's threads are joined.
+        replies_->abandon_all();
+        command_replies_->abandon_all();
+        server_.reset();
+        return diddy::Result::success();
+    }
+
+    // A reload keeps the token, so that a page opened with it goes on working.
+    std::optional<std::string> save_state() override {
+        return token_.required() ? std::optional<std::string>(token_.text()) : std::nullopt;
+    }
+    diddy::Result restore_state(const std::string& saved) override {
+        if (token_.required() && settings_.token_file.empty() && saved.size() >= 16) token_ = AccessToken::of(saved);
+        return diddy::Result::success();
+    }
+
+private:
+    template <class Message, class Update>
+    void watch(const char* channel, Update update) {
+        context().subscribe<Message>(channel, [this, update](const Message& message) {
+            std::lock_guard lock(mutex_);
+            (model_.operator->()->*update)(message, wall_ms());
+        });
+    }
+
+    void subscribe_to_what_the_page_shows() {
+        using namespace diddy;
+        watch<physical_state_t>(channel::physical_state, &PanelModel::on_physical_state);
+        watch<ground_truth_t>(channel::ground_truth, &PanelModel::on_ground_truth);
+        watch<engine_power_t>(channel::engine_power, &PanelModel::on_engine_power);
+        watch<battery_t>(channel::battery, &PanelModel::on_battery);
+        watch<host_status_t>(channel::host_status, &PanelModel::on_host_status);
+        watch<dbwriter_status_t>(channel::dbwriter_status, &PanelModel::on_dbwriter_status);
+        watch<adaptation_status_t>(channel::adaptation_status, &PanelModel::on_adaptation_status);
+        watch<hw_status_t>(channel::hw_status, &PanelModel::on_hw_status);
+        context().subscribe<command_t>(channel::command, [this](const command_t& command) {
+            std::lock_guard lock(mutex_);
+            model_->on_command(command);
+        });
+        context().subscribe<command_reply_t>(channel::command_reply, [this](const command_reply_t& reply) {
+            command_replies_->deliver(reply.request_id, reply);
+            std::lock_guard lock(mutex_);
+            model_->on_command_reply(reply, wall_ms());
+        });
+        context().subscribe<host_reply_t>(channel::host_reply, [this](const host_reply_t& reply) {
+            replies_->deliver(reply.request_id, reply);
+        });
+    }
+
+    PanelHandlers handlers() {
+        PanelHandlers handlers;
+        handlers.state = [this] { return state_text(); };
+        handlers.version = [this] {
+            std::lock_guard lock(mutex_);
+            return model_->version();
+        };
+        handlers.history = [this] {
+            std::lock_guard lock(mutex_);
+            return json_text(model_->history());
+        };
+        handlers.libraries = [this] {
+            const auto directories = library_directories();
+            return json_text({{"directories", directories}, {"libraries", component_libraries(directories)}});
+        };
+        handlers.route = [this](const std::string& body) { return route(body); };
+        handlers.host = [this](const std::string& body) { return host(body); };
+        return handlers;
+    }
+
+    // Every stream of one moment shares one text: twenty browsers cost one serialisation.
+    std::string state_text() {
+        std::lock_guard lock(mutex_);
+        const int64_t now = wall_ms();
+        if (cached_version_ != model_->version() || now - cached_ms_ >= 20 || cached_state_.empty()) {
+            cached_state_ = json_text(model_->state(now));
+            cached_version_ = model_->version();
+            cached_ms_ = now;
+        }
+        return cached_state_;
+    }
+
+    std::set<std::string> library_directories() {
+        std::set<std::string> directories(settings_.component_dirs.begin(), settings_.component_dirs.end());
+        std::lock_guard lock(mutex_);
+        directories.merge(model_->component_directories());
+        return directories;
+    }
+
+    ActionAnswer route(const std::string& body) {
+        const Checked<RouteRequest> checked = check_route_request(body, settings_.arena);
+        if (!checked.request) return action_answer(400, false, checked.refusal);
+        diddy::command_t command{};
+        command.utime = context().clock().now_utime();
+        command.action = checked.request->action;
+        command.x = checked.request->x;
+        command.y = checked.request->y;
+        command.request_id = diddy::random_id();
+        command_replies_->expect(command.request_id);
+        context().publish(diddy::channel::command, command);
+        const auto reply = command_replies_->wait(command.request_id, settings_.request_timeout);
+        if (!reply) {
+            return action_answer(504, false,
+                                 "no pathfinder answered within " + std::to_string(settings_.request_timeout.count()) +
+                                     " ms: is one running? (diddy-ctl list)");
+        }
+        return action_answer(200, reply->accepted, reply->pathfinder + ": " + reply->message);
+    }
+
+    ActionAnswer host(const std::string& body) {
+        BusView view;
+        {
+            const auto libraries = component_libraries(library_directories());
+            std::lock_guard lock(mutex_);
+            view = model_->bus_view(libraries);
+        }
+        const Checked<HostRequest> checked = check_host_request(body, view);
+        if (!checked.request) return action_answer(400, false, checked.refusal);
+        const HostRequest& request = *checked.request;
+        const int64_t id = send_host_request(request.host, request.verb, request.component, request.path);
+        const auto reply = replies_->wait(id, settings_.request_timeout);
+        if (!reply) {
+            return action_answer(504, false,
+                                 "host " + request.host + " did not answer within " +
+                                     std::to_string(settings_.request_timeout.count()) +
+                                     " ms: is it still running? (diddy-ctl list)");
+        }
+        return action_answer(200, reply->ok, reply->host + ": " + reply->message);
+    }
+
+    int64_t send_host_request(const std::string& host, const std::string& verb, const std::string& component,
+                              const std::string& path) {
+        diddy::host_request_t request;
+        request.utime = context().clock().now_utime();
+        request.request_id = diddy::random_id();
+        request.host = host;
+        request.verb = verb;
+        request.component = component;
+        request.path = path;
+        if (verb != "list") replies_->expect(request.request_id);
+        context().publish(diddy::channel::host_request, request);
+        return request.request_id;
+    }
+
+    const PanelSettings settings_;
+    AccessToken token_;
+    std::mutex mutex_;  // the model and the cached state: bus handlers write, HTTP threads read
+    std::optional<PanelModel> model_;
+    std::string cached_state_;
+    uint64_t cached_version_ = 0;
+    int64_t cached_ms_ = 0;
+    std::optional<PendingReplies<diddy::host_reply_t>> replies_;
+    std::optional<PendingReplies<diddy::command_reply_t>> command_replies_;
+    std::optional<PanelServer> server_;
+};
+
+}  // namespace
+
+DIDDY_REGISTER_COMPONENT(ControlPanel, "control_panel", "1.0.0")

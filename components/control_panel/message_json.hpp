@@ -1,0 +1,28 @@
+#pragma once
+// The bus's messages as the page reads them (docs/control-panel.md, "The state"): names of
+// states instead of numbers, null for what is not there.
+
+#include <diddy/adaptation_status_t.hpp>
+#include <diddy/battery_t.hpp>
+#include <diddy/dbwriter_status_t.hpp>
+#include <diddy/engine_power_t.hpp>
+#include <diddy/ground_truth_t.hpp>
+#include <diddy/host_status_t.hpp>
+#include <diddy/hw_status_t.hpp>
+#include <diddy/physical_state_t.hpp>
+
+#include <nlohmann/json.hpp>
+
+namespace diddy::panel {
+
+nlohmann::json estimate_json(const physical_state_t& state);
+nlohmann::json truth_json(const ground_truth_t& truth);
+nlohmann::json power_json(const engine_power_t& power);
+nlohmann::json battery_json(const battery_t& battery);
+// Without the freshness: the model adds it.
+nlohmann::json host_json(const host_status_t& status);
+nlohmann::json dbwriter_json(const dbwriter_status_t& status);
+nlohmann::json adaptation_json(const adaptation_status_t& status);
+nlohmann::json hardware_json(const hw_status_t& status);
+
+}  // namespace diddy::panel

@@ -1,0 +1,101 @@
+#pragma once
+// Everything the page shows, from the newest message of each kind on the bus, and the state
+// object the page is sent (docs/control-panel.md). Not thread-safe: the component locks it,
+// since the bus handlers write it and the HTTP threads read it.
+
+#include "freshness.hpp"
+#include "panel_requests.hpp"
+#include "panel_settings.hpp"
+#include "route_mirror.hpp"
+#include "sample_history.hpp"
+
+#include <diddy/adaptation_status_t.hpp>
+#include <diddy/battery_t.hpp>
+#include <diddy/command_reply_t.hpp>
+#include <diddy/command_t.hpp>
+#include <diddy/dbwriter_status_t.hpp>
+#include <diddy/engine_power_t.hpp>
+#include <diddy/ground_truth_t.hpp>
+#include <diddy/host_status_t.hpp>
+#include <diddy/hw_status_t.hpp>
+#include <diddy/physical_state_t.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+
+namespace diddy::panel {
+
+class PanelModel {
+public:
+    // At most this many hosts, writers, adaptations and drivers each: the ones heard longest ago go.
+    static constexpr std::size_t kMaxEntries = 64;
+
+    PanelModel(const PanelSettings& settings, std::string instance, int own_pid, bool token_required);
+
+    void on_physical_state(const physical_state_t& state, int64_t now_ms);
+    void on_ground_truth(const ground_truth_t& truth, int64_t now_ms);
+    void on_engine_power(const engine_power_t& power, int64_t now_ms);
+    void on_battery(const battery_t& battery, int64_t now_ms);
+    void on_host_status(const host_status_t& status, int64_t now_ms);
+    void on_dbwriter_status(const dbwriter_status_t& status, int64_t now_ms);
+    void on_adaptation_status(const adaptation_status_t& status, int64_t now_ms);
+    void on_hw_status(const hw_status_t& status, int64_t now_ms);
+    void on_command(const command_t& command);
+    void on_command_reply(const command_reply_t& reply, int64_t now_ms);
+    // Ten times a second: a sample of the trails and plots, when an estimate came since the last.
+    void take_sample(int64_t now_ms);
+
+    nlohmann::json state(int64_t now_ms) const;
+    nlohmann::json history() const;
+    // Changes with every message: a stream sends a state only when it changed (or its ages did).
+    uint64_t version() const { return version_; }
+
+    // The hosts and their instances, the panel's own host, and the install list.
+    BusView bus_view(const std::set<std::string>& libraries) const;
+    // The directories the running components were loaded from.
+    std::set<std::string> component_directories() const;
+    const std::string& own_host() const { return own_host_; }
+
+private:
+    template <class Message>
+    struct Entry {
+        Message message;
+        Heard heard;
+    };
+    template <class Message>
+    void remember(std::map<std::string, Entry<Message>>& entries, const std::string& key, const Message& message,
+                  int64_t now_ms);
+    template <class Message, class ToJson>
+    nlohmann::json entries_json(const std::map<std::string, Entry<Message>>& entries, ToJson to_json,
+                                int64_t now_ms) const;
+    nlohmann::json source(const Heard& heard, int64_t now_ms, bool reports_once_a_second = false) const;
+
+    PanelSettings settings_;
+    std::string instance_;
+    int own_pid_;
+    bool token_required_;
+    std::string own_host_;
+
+    std::optional<physical_state_t> estimate_;
+    std::optional<ground_truth_t> truth_;
+    std::optional<engine_power_t> power_;
+    std::optional<battery_t> battery_;
+    Heard estimate_heard_, truth_heard_, power_heard_, battery_heard_;
+    int64_t sampled_estimate_ms_ = 0;  // the estimate's heard time at the last sample
+
+    std::map<std::string, Entry<host_status_t>> hosts_;
+    std::map<std::string, Entry<dbwriter_status_t>> dbwriters_;
+    std::map<std::string, Entry<adaptation_status_t>> adaptations_;
+    std::map<std::string, Entry<hw_status_t>> hardware_;
+
+    RouteMirror route_;
+    SampleHistory history_;
+    uint64_t version_ = 0;
+};
+
+}  // namespace diddy::panel

@@ -1,0 +1,163 @@
+#include "panel_requests.hpp"
+
+#include <diddy/command_t.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+namespace diddy::panel {
+namespace {
+
+using nlohmann::json;
+
+constexpr std::size_t kMaxText = 256;  // longer than any host name, instance name or path we list
+
+std::string number_text(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value);
+    return text;
+}
+
+std::string listed(const std::set<std::string>& names) {
+    std::string text;
+    for (const auto& name : names) text += (text.empty() ? "" : ", ") + name;
+    return text.empty() ? "none" : text;
+}
+
+std::optional<json> object_of(const std::string& body, const char* example, std::string& refusal) {
+    std::string why;
+    try {
+        json document = json::parse(body);
+        if (document.is_object()) return document;
+        why = "a JSON " + std::string(document.type_name());
+    } catch (const json::exception& error) {
+        why = error.what();  // "[json.exception.parse_error.101] parse error at line 1, ...": the part after "] "
+        if (const auto end = why.find("] "); end != std::string::npos) why = why.substr(end + 2);
+    }
+    refusal = "the request is not a JSON object (" + why + "): send one like " + example;
+    return std::nullopt;
+}
+
+// A string field, or a refusal: absent counts as "".
+std::optional<std::string> text_field(const json& document, const char* key, std::string& refusal) {
+    if (!document.contains(key) || document.at(key).is_null()) return std::string();
+    const json& value = document.at(key);
+    if (!value.is_string()) {
+        refusal = std::string(key) + " must be a string, got " + value.dump();
+        return std::nullopt;
+    }
+    std::string text = value.get<std::string>();
+    if (text.size() > kMaxText) {
+        refusal = std::string(key) + " is " + std::to_string(text.size()) + " characters long: at most " +
+                  std::to_string(kMaxText);
+        return std::nullopt;
+    }
+    return text;
+}
+
+std::string arena_text(const ArenaBounds& arena) {
+    return "x from " + number_text(arena.min_x) + " to " + number_text(arena.max_x) + " m and y from " +
+           number_text(arena.min_y) + " to " + number_text(arena.max_y) + " m";
+}
+
+}  // namespace
+
+Checked<RouteRequest> check_route_request(const std::string& body, const ArenaBounds& arena) {
+    Checked<RouteRequest> checked;
+    const auto document = object_of(body, R"({"action": "goto", "x": 2.5, "y": 3.5})", checked.refusal);
+    if (!document) return checked;
+    const auto action = text_field(*document, "action", checked.refusal);
+    if (!action) return checked;
+    RouteRequest request;
+    if (*action == "goto") {
+        request.action = command_t::GOTO;
+    } else if (*action == "append") {
+        request.action = command_t::APPEND;
+    } else if (*action == "cancel") {
+        request.action = command_t::CANCEL;
+        checked.request = request;
+        return checked;
+    } else {
+        checked.refusal = "action \"" + *action + "\" is not one of goto, append, cancel";
+        return checked;
+    }
+    for (const char* key : {"x", "y"}) {
+        if (!document->contains(key) || !document->at(key).is_number()) {
+            checked.refusal = std::string(key) + " must be a number of metres (" + arena_text(arena) + "), got " +
+                              (document->contains(key) ? document->at(key).dump() : std::string("nothing"));
+            return checked;
+        }
+    }
+    request.x = document->at("x").get<double>();
+    request.y = document->at("y").get<double>();
+    if (!std::isfinite(request.x) || !std::isfinite(request.y)) {
+        checked.refusal = "(" + number_text(request.x) + ", " + number_text(request.y) +
+                          ") is not a finite point: send numbers of metres (" + arena_text(arena) + ")";
+        return checked;
+    }
+    if (!arena.contains(request.x, request.y)) {
+        checked.refusal = "(" + number_text(request.x) + ", " + number_text(request.y) +
+                          ") is outside the arena, " + arena_text(arena) +
+                          ": pick a point inside it (the arena_* keys of [control_panel] set it)";
+        return checked;
+    }
+    checked.request = request;
+    return checked;
+}
+
+Checked<HostRequest> check_host_request(const std::string& body, const BusView& bus) {
+    Checked<HostRequest> checked;
+    const auto document = object_of(body, R"({"host": "sim", "verb": "stop", "component": "robot"})", checked.refusal);
+    if (!document) return checked;
+    HostRequest request;
+    for (auto [key, field] : {std::pair{"host", &request.host}, std::pair{"verb", &request.verb},
+                              std::pair{"component", &request.component}, std::pair{"path", &request.path}}) {
+        const auto text = text_field(*document, key, checked.refusal);
+        if (!text) return checked;
+        *field = *text;
+    }
+    static const std::set<std::string> verbs{"start", "stop", "reload", "uninstall", "install"};
+    if (verbs.count(request.verb) == 0) {
+        checked.refusal = "verb \"" + request.verb + "\" is not one the host knows: start, stop, reload, uninstall or install";
+        return checked;
+    }
+    std::set<std::string> hosts;
+    for (const auto& [name, components] : bus.components_by_host) hosts.insert(name);
+    const auto host = bus.components_by_host.find(request.host);
+    if (host == bus.components_by_host.end()) {
+        checked.refusal = request.host.empty() ? "no host given: name one of " + listed(hosts)
+                                               : "host \"" + request.host + "\" is not on the bus: the hosts heard are " +
+                                                     listed(hosts) + " (diddy-ctl list)";
+        return checked;
+    }
+    if (request.verb == "install") {
+        if (bus.libraries.count(request.path) == 0) {
+            checked.refusal = (request.path.empty() ? std::string("no library given")
+                                                    : "\"" + request.path + "\" is not in the install list") +
+                              ": pick one of the list (the .so files of the directories the components were loaded from "
+                              "and of component_dirs in [control_panel])";
+            return checked;
+        }
+        checked.request = request;
+        return checked;
+    }
+    if (host->second.count(request.component) == 0) {
+        checked.refusal = request.component.empty()
+                              ? "no component given: host " + request.host + " has " + listed(host->second)
+                              : "host " + request.host + " has no component \"" + request.component + "\": it has " +
+                                    listed(host->second);
+        return checked;
+    }
+    if (request.host == bus.own_host && request.component == bus.own_instance) {
+        checked.refusal = "the panel cannot " + request.verb + " itself (" + request.component + " in host " +
+                          request.host + "): its page would go with it; use diddy-ctl " + request.verb + " " +
+                          request.component;
+        return checked;
+    }
+    checked.request = request;
+    return checked;
+}
+
+}  // namespace diddy::panel

@@ -1,0 +1,13 @@
+# Unit tests of the control panel's logic (components/control_panel): the checks of what the
+# page asks, the route it shows, the token, the state it is sent; without the bus or HTTP.
+include(Catch)
+add_executable(control_panel_tests
+  main.cpp
+  test_panel_requests.cpp
+  test_route_mirror.cpp
+  test_access_token.cpp
+  test_panel_model.cpp
+  test_pending_replies.cpp
+  test_library_list.cpp)
+target_link_libraries(control_panel_tests PRIVATE control_panel_logic Catch2::Catch2)
+catch_discover_tests(control_panel_tests TEST_PREFIX "control panel: ")

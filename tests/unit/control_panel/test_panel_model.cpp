@@ -1,0 +1,166 @@
+// The state the page is sent, from the newest message of each kind.
+
+#include "panel_model.hpp"
+
+#include <diddy/component_states.hpp>
+
+#include <catch2/catch.hpp>
+
+using namespace diddy::panel;
+using nlohmann::json;
+
+namespace {
+
+PanelSettings settings() {
+    PanelSettings settings;
+    settings.quiet_after = std::chrono::milliseconds(1000);
+    return settings;
+}
+
+diddy::physical_state_t estimate(double x, double y, double bearing_deg) {
+    diddy::physical_state_t state{};
+    state.utime = 5'000'000;
+    state.x = x;
+    state.y = y;
+    state.bearing_deg = bearing_deg;
+    state.velocity = 0.08;
+    state.movement_state = diddy::physical_state_t::FORWARD;
+    state.estimator = "fused";
+    return state;
+}
+
+diddy::host_status_t host(const std::string& name, int pid) {
+    diddy::host_status_t status{};
+    status.host = name;
+    status.pid = pid;
+    diddy::component_status_t robot{};
+    robot.name = "robot";
+    robot.path = "/build/components/robot.so";
+    robot.version = "1.0.0";
+    robot.state = diddy::component_status_t::ACTIVE;
+    status.components.push_back(robot);
+    status.n_components = 1;
+    return status;
+}
+
+}  // namespace
+
+TEST_CASE("panel model: nothing heard yet is null and quiet", "[model]") {
+    PanelModel model(settings(), "control_panel", 42, false);
+    const json state = model.state(1'000'000);
+    CHECK(state["estimate"].is_null());
+    CHECK(state["truth"].is_null());
+    CHECK(state["sample"].is_null());
+    CHECK(state["route"].empty());
+    CHECK(state["sources"]["estimate"]["quiet"] == true);
+    CHECK(state["sources"]["estimate"]["heard_ms"].is_null());
+    CHECK(state["arena"]["max_x"] == 10.0);
+    CHECK(state["panel"]["instance"] == "control_panel");
+    CHECK(state["panel"]["token_required"] == false);
+    CHECK(state["hosts"].empty());
+}
+
+TEST_CASE("panel model: the estimate with its destination and uncertainty, quiet after quiet_after_ms", "[model]") {
+    PanelModel model(settings(), "control_panel", 42, true);
+    diddy::physical_state_t state = estimate(1.0, 2.0, 90.0);
+    state.has_destination = true;
+    state.dest_x = 2.5;
+    state.dest_y = 3.5;
+    state.has_uncertainty = true;
+    state.position_covariance[0] = 4e-4;
+    state.position_covariance[1] = 1e-5;
+    state.position_covariance[2] = 9e-4;
+    state.bearing_sd_deg = 0.5;
+    const uint64_t before = model.version();
+    model.on_physical_state(state, 10'000);
+    CHECK(model.version() != before);
+    json now = model.state(10'500);
+    CHECK(now["estimate"]["x"] == 1.0);
+    CHECK(now["estimate"]["movement_state"] == "FORWARD");
+    CHECK(now["estimate"]["destination"]["x"] == 2.5);
+    CHECK(now["estimate"]["uncertainty"]["yy"] == 9e-4);
+    CHECK(now["estimate"]["uncertainty"]["bearing_sd_deg"] == 0.5);
+    CHECK(now["sources"]["estimate"] == json{{"heard_ms", 10'000}, {"age_ms", 500}, {"quiet", false}});
+    CHECK(now["panel"]["token_required"] == true);
+    CHECK(model.state(11'001)["sources"]["estimate"]["quiet"] == true);
+
+    state.has_uncertainty = false;
+    state.has_destination = false;
+    model.on_physical_state(state, 12'000);
+    CHECK(model.state(12'000)["estimate"]["uncertainty"].is_null());
+    CHECK(model.state(12'000)["estimate"]["destination"].is_null());
+}
+
+TEST_CASE("panel model: hosts with their components; the panel's own host by its pid", "[model]") {
+    PanelModel model(settings(), "control_panel", 42, false);
+    model.on_host_status(host("lab", 7), 1'000);
+    CHECK(model.own_host().empty());
+    model.on_host_status(host("sim", 42), 1'000);
+    CHECK(model.own_host() == "sim");
+    const json state = model.state(2'000);
+    REQUIRE(state["hosts"].size() == 2);
+    const json& sim = state["hosts"][1];
+    CHECK(sim["name"] == "sim");
+    CHECK(sim["components"][0]["state"] == "ACTIVE");
+    CHECK(sim["components"][0]["version"] == "1.0.0");
+    CHECK(sim["quiet"] == false);
+    // A host reports once a second: quiet only after three seconds of silence.
+    CHECK(model.state(3'900)["hosts"][1]["quiet"] == false);
+    CHECK(model.state(4'001)["hosts"][1]["quiet"] == true);
+    const BusView view = model.bus_view({"/x.so"});
+    CHECK(view.components_by_host.at("sim") == std::set<std::string>{"robot"});
+    CHECK(view.own_host == "sim");
+    CHECK(view.own_instance == "control_panel");
+    CHECK(model.component_directories() == std::set<std::string>{"/build/components"});
+}
+
+TEST_CASE("panel model: samples of the trails ten a second, only with a new estimate", "[model]") {
+    PanelModel model(settings(), "control_panel", 42, false);
+    model.take_sample(100);
+    CHECK(model.history()["samples"].empty());  // no estimate yet
+    diddy::physical_state_t state = estimate(1.0, 1.0, 0.0);  // facing north
+    state.has_destination = true;
+    state.dest_x = 2.0;  // north-east of it: 45 degrees to the right
+    state.dest_y = 2.0;
+    model.on_physical_state(state, 150);
+    diddy::ground_truth_t truth{};
+    truth.x = 1.01;
+    truth.y = 0.99;
+    model.on_ground_truth(truth, 150);
+    model.take_sample(200);
+    model.take_sample(300);  // nothing new since: no flat line
+    const json history = model.history();
+    CHECK(history["period_ms"] == 100);
+    REQUIRE(history["samples"].size() == 1);
+    const json& sample = history["samples"][0];
+    CHECK(sample["t_ms"] == 200);
+    CHECK(sample["truth_x"] == 1.01);
+    CHECK(sample["bearing_error_deg"].get<double>() == Approx(45.0));
+    CHECK(sample["distance_m"].get<double>() == Approx(std::sqrt(2.0)));
+    CHECK(model.state(300)["sample"] == sample);
+    for (int i = 0; i < 700; ++i) {
+        model.on_physical_state(state, 400 + i * 100);
+        model.take_sample(400 + i * 100);
+    }
+    CHECK(model.history()["samples"].size() == SampleHistory::kCapacity);
+}
+
+TEST_CASE("panel model: the route from commands and answers, and many hosts keep the newest", "[model]") {
+    PanelModel model(settings(), "control_panel", 42, false);
+    diddy::command_t command{};
+    command.request_id = 5;
+    command.action = diddy::command_t::GOTO;
+    command.x = 3.0;
+    command.y = 4.0;
+    model.on_command(command);
+    diddy::command_reply_t reply{};
+    reply.request_id = 5;
+    reply.accepted = true;
+    model.on_command_reply(reply, 1'000);
+    CHECK(model.state(1'000)["route"] == json::array({{{"x", 3.0}, {"y", 4.0}}}));
+
+    for (int i = 0; i < 70; ++i) model.on_host_status(host("h" + std::to_string(i), 100 + i), 1'000 + i);
+    const json hosts = model.state(2'000)["hosts"];
+    CHECK(hosts.size() == PanelModel::kMaxEntries);
+    for (const json& entry : hosts) CHECK(entry["name"] != "h0");  // the one heard longest ago went
+}

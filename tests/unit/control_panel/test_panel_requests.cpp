@@ -1,0 +1,126 @@
+// What the page may ask, checked before anything goes on the bus.
+
+#include "panel_requests.hpp"
+
+#include <diddy/command_t.hpp>
+
+#include <catch2/catch.hpp>
+
+using namespace diddy::panel;
+using Catch::Matchers::Contains;
+
+namespace {
+
+const ArenaBounds arena{0.0, 0.0, 10.0, 8.0};
+
+BusView bus() {
+    BusView view;
+    view.components_by_host["sim"] = {"robot", "pathfinder", "control_panel"};
+    view.components_by_host["robot"] = {"thunderborg"};
+    view.libraries = {"/build/components/robot.so", "/build/components/hw/xloborg.so"};
+    view.own_host = "sim";
+    view.own_instance = "control_panel";
+    return view;
+}
+
+std::string route_refusal(const std::string& body) {
+    const auto checked = check_route_request(body, arena);
+    CHECK_FALSE(checked.request.has_value());
+    return checked.refusal;
+}
+
+std::string host_refusal(const std::string& body) {
+    const auto checked = check_host_request(body, bus());
+    CHECK_FALSE(checked.request.has_value());
+    return checked.refusal;
+}
+
+}  // namespace
+
+TEST_CASE("route request: goto, append and cancel inside the arena are accepted", "[requests]") {
+    const auto go = check_route_request(R"({"action": "goto", "x": 2.5, "y": 3.5})", arena);
+    REQUIRE(go.request.has_value());
+    CHECK(int(go.request->action) == int(diddy::command_t::GOTO));
+    CHECK(go.request->x == 2.5);
+    CHECK(go.request->y == 3.5);
+    const auto append = check_route_request(R"({"action": "append", "x": 10, "y": 0})", arena);  // the edges count
+    REQUIRE(append.request.has_value());
+    CHECK(int(append.request->action) == int(diddy::command_t::APPEND));
+    const auto cancel = check_route_request(R"({"action": "cancel"})", arena);
+    REQUIRE(cancel.request.has_value());
+    CHECK(int(cancel.request->action) == int(diddy::command_t::CANCEL));
+}
+
+TEST_CASE("route request: a point outside the arena is refused with the arena's bounds", "[requests]") {
+    CHECK_THAT(route_refusal(R"({"action": "goto", "x": 12, "y": 3})"),
+               Contains("(12, 3) is outside the arena") && Contains("x from 0 to 10 m and y from 0 to 8 m"));
+    CHECK_THAT(route_refusal(R"({"action": "append", "x": 1, "y": -0.01})"), Contains("outside the arena"));
+    CHECK_THAT(route_refusal(R"({"action": "goto", "x": 1, "y": 8.5})"), Contains("arena_* keys"));
+}
+
+TEST_CASE("route request: numbers that are not finite numbers of metres are refused", "[requests]") {
+    CHECK_THAT(route_refusal(R"({"action": "goto", "x": "2", "y": 3})"), Contains("x must be a number of metres") && Contains("\"2\""));
+    CHECK_THAT(route_refusal(R"({"action": "goto", "x": 2})"), Contains("y must be a number") && Contains("got nothing"));
+    CHECK_THAT(route_refusal(R"({"action": "goto", "x": 1e999, "y": 3})"), Contains("number overflow parsing '1e999'"));
+    CHECK_THAT(route_refusal(R"({"action": "goto", "x": null, "y": 3})"), Contains("x must be a number"));
+    // JSON has no NaN: the text is no JSON at all.
+    CHECK_THAT(route_refusal(R"({"action": "goto", "x": NaN, "y": 3})"), Contains("not a JSON object"));
+}
+
+TEST_CASE("route request: what is not a JSON object with a known action is refused", "[requests]") {
+    CHECK_THAT(route_refusal("goto 2 3"), Contains("not a JSON object") && Contains(R"({"action": "goto")"));
+    CHECK_THAT(route_refusal("[1, 2]"), Contains("not a JSON object (a JSON array)"));
+    CHECK_THAT(route_refusal(""), Contains("not a JSON object"));
+    CHECK_THAT(route_refusal(R"({"action": "fly", "x": 1, "y": 1})"), Contains("\"fly\" is not one of goto, append, cancel"));
+    CHECK_THAT(route_refusal(R"({"action": 1, "x": 1, "y": 1})"), Contains("action must be a string"));
+    CHECK_THAT(route_refusal(R"({"x": 1, "y": 1})"), Contains("\"\" is not one of"));
+}
+
+TEST_CASE("host request: a verb on a component that exists is accepted", "[requests]") {
+    for (const char* verb : {"start", "stop", "reload", "uninstall"}) {
+        const auto checked = check_host_request(std::string(R"({"host": "sim", "verb": ")") + verb +
+                                                    R"(", "component": "robot"})",
+                                                bus());
+        REQUIRE(checked.request.has_value());
+        CHECK(checked.request->host == "sim");
+        CHECK(checked.request->verb == verb);
+        CHECK(checked.request->component == "robot");
+    }
+    const auto install =
+        check_host_request(R"({"host": "robot", "verb": "install", "path": "/build/components/hw/xloborg.so"})", bus());
+    REQUIRE(install.request.has_value());
+    CHECK(install.request->path == "/build/components/hw/xloborg.so");
+    CHECK(install.request->component.empty());
+}
+
+TEST_CASE("host request: unknown verbs, hosts and components are refused with what exists", "[requests]") {
+    CHECK_THAT(host_refusal(R"({"host": "sim", "verb": "explode", "component": "robot"})"),
+               Contains("verb \"explode\" is not one the host knows") && Contains("start, stop, reload, uninstall or install"));
+    CHECK_THAT(host_refusal(R"({"host": "sim", "verb": "list"})"), Contains("verb \"list\""));
+    CHECK_THAT(host_refusal(R"({"host": "lab", "verb": "stop", "component": "robot"})"),
+               Contains("host \"lab\" is not on the bus") && Contains("robot, sim"));
+    CHECK_THAT(host_refusal(R"({"verb": "stop", "component": "robot"})"), Contains("no host given"));
+    CHECK_THAT(host_refusal(R"({"host": "sim", "verb": "stop", "component": "robott"})"),
+               Contains("host sim has no component \"robott\"") && Contains("control_panel, pathfinder, robot"));
+    CHECK_THAT(host_refusal(R"({"host": "sim", "verb": "stop"})"), Contains("no component given"));
+    CHECK_THAT(host_refusal(R"({"host": "sim", "verb": "stop", "component": 7})"), Contains("component must be a string"));
+    CHECK_THAT(host_refusal(R"({"host": ")" + std::string(300, 'h') + R"(", "verb": "stop", "component": "robot"})"),
+               Contains("host is 300 characters long: at most 256"));
+}
+
+TEST_CASE("host request: install takes only a library of the list", "[requests]") {
+    CHECK_THAT(host_refusal(R"({"host": "sim", "verb": "install", "path": "/tmp/evil.so"})"),
+               Contains("\"/tmp/evil.so\" is not in the install list"));
+    CHECK_THAT(host_refusal(R"({"host": "sim", "verb": "install"})"), Contains("no library given"));
+}
+
+TEST_CASE("host request: the panel does not stop, reload or uninstall itself", "[requests]") {
+    CHECK_THAT(host_refusal(R"({"host": "sim", "verb": "stop", "component": "control_panel"})"),
+               Contains("the panel cannot stop itself") && Contains("use diddy-ctl stop control_panel"));
+    CHECK_THAT(host_refusal(R"({"host": "sim", "verb": "reload", "component": "control_panel"})"),
+               Contains("cannot reload itself"));
+    // Another host's panel is another component.
+    BusView view = bus();
+    view.components_by_host["robot"].insert("control_panel");
+    CHECK(check_host_request(R"({"host": "robot", "verb": "stop", "component": "control_panel"})", view).request);
+}
