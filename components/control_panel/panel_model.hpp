@@ -59,7 +59,6 @@ public:
     BusView bus_view(const std::set<std::string>& libraries) const;
     // The directories the running components were loaded from.
     std::set<std::string> component_directories() const;
-    const std::string& own_host() const { return own_host_; }
 
 private:
     template <class Message>

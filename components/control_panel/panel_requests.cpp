@@ -4,7 +4,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cmath>
 #include <cstdio>
 
 namespace diddy::panel {
@@ -90,13 +89,9 @@ Checked<RouteRequest> check_route_request(const std::string& body, const ArenaBo
             return checked;
         }
     }
+    // JSON has no NaN and the parser refuses what overflows a double (above): these are finite.
     request.x = document->at("x").get<double>();
     request.y = document->at("y").get<double>();
-    if (!std::isfinite(request.x) || !std::isfinite(request.y)) {
-        checked.refusal = "(" + number_text(request.x) + ", " + number_text(request.y) +
-                          ") is not a finite point: send numbers of metres (" + arena_text(arena) + ")";
-        return checked;
-    }
     if (!arena.contains(request.x, request.y)) {
         checked.refusal = "(" + number_text(request.x) + ", " + number_text(request.y) +
                           ") is outside the arena, " + arena_text(arena) +

@@ -49,7 +49,6 @@ public:
     std::optional<std::string> start();
     // Ends every stream and request and joins the server's threads.
     void stop();
-    int streams() const { return streams_; }
 
 private:
     void routes();

@@ -94,9 +94,9 @@ TEST_CASE("panel model: the estimate with its destination and uncertainty, quiet
 TEST_CASE("panel model: hosts with their components; the panel's own host by its pid", "[model]") {
     PanelModel model(settings(), "control_panel", 42, false);
     model.on_host_status(host("lab", 7), 1'000);
-    CHECK(model.own_host().empty());
+    CHECK(model.bus_view({}).own_host.empty());
     model.on_host_status(host("sim", 42), 1'000);
-    CHECK(model.own_host() == "sim");
+    CHECK(model.bus_view({}).own_host == "sim");
     const json state = model.state(2'000);
     REQUIRE(state["hosts"].size() == 2);
     const json& sim = state["hosts"][1];
