@@ -1,5 +1,9 @@
 add_executable(diddy-host diddy-host/main.cpp)
 target_link_libraries(diddy-host PRIVATE diddy::host_core diddy::host_client CLI11::CLI11)
+# The host starts it for every isolated instance; it lives beside diddy-host.
+add_executable(diddy-child-host diddy-child-host/main.cpp)
+target_link_libraries(diddy-child-host PRIVATE diddy::host_core CLI11::CLI11)
+add_dependencies(diddy-host diddy-child-host)
 
 add_executable(diddy-ctl diddy-ctl/main.cpp diddy-ctl/hardware_status.cpp diddy-ctl/adaptation_command.cpp diddy-ctl/output.cpp diddy-ctl/route_commands.cpp diddy-ctl/route_session.cpp)
 target_link_libraries(diddy-ctl PRIVATE diddy::host_client CLI11::CLI11 nlohmann_json::nlohmann_json)
@@ -45,4 +49,4 @@ target_link_libraries(diddy_dbwriter_logic PUBLIC diddy::whiteboard diddy::runti
 add_executable(diddy-dbwriter diddy-dbwriter/main.cpp)
 target_link_libraries(diddy-dbwriter PRIVATE diddy_dbwriter_logic CLI11::CLI11)
 
-install(TARGETS diddy-host diddy-ctl diddy-dbwriter diddy-trace RUNTIME DESTINATION bin)
+install(TARGETS diddy-host diddy-child-host diddy-ctl diddy-dbwriter diddy-trace RUNTIME DESTINATION bin)

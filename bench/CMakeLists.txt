@@ -14,6 +14,7 @@ add_executable(diddy-bench
   diddy-bench/host_control.cpp
   diddy-bench/host_process.cpp
   diddy-bench/hw_io_scenario.cpp
+  diddy-bench/isolation_scenario.cpp
   diddy-bench/process_usage.cpp
   diddy-bench/raw_lcm_hop.cpp
   diddy-bench/reload_scenario.cpp
@@ -36,5 +37,6 @@ target_include_directories(diddy-bench PRIVATE common)
 target_link_libraries(diddy-bench PRIVATE diddy_host_client diddy_dbwriter_logic diddy_hardware diddy::hw_fakes
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Building diddy-bench builds everything it runs, the simulation loop's components included.
-add_dependencies(diddy-bench diddy-host diddy-dbwriter command_log bench_sender bench_receiver
-  magnetometer accelerometer pathfinder robot simulator adaptation thunderborg fake_world)
+# (diddy-host brings diddy-child-host, which runs its isolated instances.)
+add_dependencies(diddy-bench diddy-host diddy-child-host diddy-dbwriter command_log bench_sender bench_receiver
+  bench_crasher magnetometer accelerometer pathfinder robot simulator adaptation thunderborg fake_world)

@@ -6,10 +6,11 @@
 #                             5 lockstep prototype runs, a 20 s real-time loop (twice more for
 #                             the whiteboard), 300,000 whiteboard measurements, 3 s ingest steps,
 #                             200 adaptation triggers per check period, 5 real-time fallbacks,
-#                             60 s of simulated drivers' I2C (hw_io), 100 deadman trials
+#                             60 s of simulated drivers' I2C (hw_io), 100 deadman trials,
+#                             50 crashes of an isolated component (isolation)
 #   bench/run.sh --quick      a quick look: 1,000 messages, 10 reloads, 3 s idle, 2 runs, 5 s,
 #                             50,000 measurements, 1 s steps, 2 s commit windows, 30 triggers, 2 fallbacks,
-#                             20 deadman trials
+#                             20 deadman trials, 10 crashes
 #   bench/run.sh [--quick] [diddy-bench options]     e.g. --scenarios raw,one_host --rate 2000
 #
 # Results: build-bench/bench/results.md (Markdown, to paste in the README). Builds in
@@ -25,7 +26,7 @@ if [ "${1:-}" = "--quick" ]; then
   shift
   arguments=(--messages 1000 --reloads 10 --idle-seconds 3 --lockstep-runs 2 --latency-seconds 5
              --wb-measurements 50000 --wb-step-seconds 1 --wb-commit-seconds 2 --adaptation-triggers 30
-             --fallback-runs 2 --deadman-trials 20)
+             --fallback-runs 2 --deadman-trials 20 --crashes 10)
 fi
 
 lock=/tmp/diddy-build.lock

@@ -20,8 +20,8 @@ target_include_directories(diddy_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/runt
 target_link_libraries(diddy_runtime PUBLIC diddy::sdk lcm::lcm Threads::Threads)
 add_library(diddy::runtime ALIAS diddy_runtime)
 
-# The host's machinery: loader, life-cycle, executors, host protocol. Only diddy-host and
-# its tests use it.
+# The host's machinery: loader, life-cycle, executors, host protocol, and (isolation/) the
+# child hosts of isolated instances. Only diddy-host, diddy-child-host and their tests use it.
 add_library(diddy_host_core STATIC
   host/component_directories.cpp
   host/component_host.cpp
@@ -31,6 +31,13 @@ add_library(diddy_host_core STATIC
   host/host_config.cpp
   host/host_service.cpp
   host/instance_name.cpp
+  host/isolation/child_connection.cpp
+  host/isolation/child_host.cpp
+  host/isolation/child_process.cpp
+  host/isolation/child_protocol.cpp
+  host/isolation/isolated_instance.cpp
+  host/isolation/isolation_settings.cpp
+  host/isolation/restart_policy.cpp
   host/lifecycle.cpp
   host/load_list.cpp
   host/load_spec.cpp

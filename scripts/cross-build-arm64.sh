@@ -169,5 +169,6 @@ if [ -z "$qemu" ]; then
 fi
 say "running the unit tests under $qemu -L $sysroot (not the end-to-end tests)"
 cd "$build"
-# e2e: real processes in network namespaces; docs: and *.py: Python checks, not arm64 code.
-ctest --output-on-failure -j "$(nproc)" -E '^(e2e|docs): |\.py$'
+# e2e: real processes in network namespaces; docs: and *.py: Python checks, not arm64 code;
+# isolated instances: it execs diddy-child-host (not under qemu-user) in a network namespace.
+ctest --output-on-failure -j "$(nproc)" -E '^(e2e|docs): |\.py$|^unit: isolated instances '

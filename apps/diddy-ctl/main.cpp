@@ -1,9 +1,11 @@
 // diddy-ctl: the command line for a running robot.
 //
-//   diddy-ctl list                 every host and every component, with its state
+//   diddy-ctl list                 every host and every component, with its state (and child host, when isolated)
 //   diddy-ctl status [NAME]        every field of every component, or of one
-//   diddy-ctl install PATH [--name NAME]
+//   diddy-ctl install PATH [--name NAME] [--isolated]
+//                                  --isolated: in a child host the host supervises
 //   diddy-ctl start|stop|reload|uninstall NAME
+//   diddy-ctl isolate NAME         reload an in-process component into a child host
 //   diddy-ctl goto X Y [--append] [--wait [--within SECONDS]] [--no-wait]
 //   diddy-ctl cancel [--no-wait]
 //   diddy-ctl adaptation           the adaptation components: mode, rules, last decisions
@@ -62,6 +64,7 @@ struct Options {
     std::string component;
     std::string path;
     std::string name;
+    bool isolated = false;  // install: in a child host
 };
 
 std::chrono::milliseconds timeout_of(const Options& options) {
@@ -147,7 +150,7 @@ int send_verb(host_client::HostClient& client, const runtime::Bus& bus, const Op
         return exit_code;
     }
     auto reply = client.request(*host, verb, verb == "install" ? options.name : options.component, options.path,
-                                timeout_of(options));
+                                timeout_of(options), verb == "install" && options.isolated);
     if (!reply) {
         std::cerr << "diddy-ctl: host '" << *host << "' did not answer " << verb << " within " << options.timeout_s
                   << " s; raise --timeout, or check `diddy-ctl list`\n";
@@ -178,9 +181,18 @@ int main(int argc, char** argv) {
     auto* install = app.add_subcommand("install", "install a component library and start it");
     install->add_option("path", options.path, "the component's .so")->required();
     install->add_option("--name", options.name, "instance name (default: the component's own name)");
+    install->add_flag("--isolated", options.isolated,
+                      "run it in a child host the host supervises: its crash then kills only the child, and the "
+                      "host restarts it");
     std::map<std::string, CLI::App*> verbs;
-    for (const char* verb : {"start", "stop", "reload", "uninstall"}) {
-        auto* command = app.add_subcommand(verb, std::string(verb) + " a component");
+    for (const auto& [verb, help] :
+         {std::pair<std::string, std::string>{"start", "start a component"},
+          {"stop", "stop a component"},
+          {"reload", "reload a component"},
+          {"isolate", "reload an in-process component into a child host the host supervises (its crash then "
+                      "kills only the child)"},
+          {"uninstall", "uninstall a component"}}) {
+        auto* command = app.add_subcommand(verb, help);
         command->add_option("name", options.component, "the component's instance name")->required();
         verbs[verb] = command;
     }

@@ -62,7 +62,27 @@ nlohmann::json component_json(const component_status_t& component) {
             {"problem", component.problem},
             {"warning", component.warning},
             {"since_wall_utime", component.since_utime},
-            {"refused", refusals_json(component.refused)}};
+            {"refused", refusals_json(component.refused)},
+            {"isolated", component.isolated != 0},
+            {"child_pid", component.child_pid},
+            {"restarts", component.restarts}};
+}
+
+// The ISOLATED column: "-" in the host's process; "pid 4431", or "no child" between a crash
+// and its restart; ", restarts 2" after crashes, so that a component that keeps crashing shows.
+std::string isolation_cell(const component_status_t& component) {
+    if (!component.isolated) return "-";
+    std::string text = component.child_pid > 0 ? "pid " + std::to_string(component.child_pid) : "no child";
+    if (component.restarts > 0) text += ", restarts " + std::to_string(component.restarts);
+    return text;
+}
+
+// status: "yes (child host pid 4431), restarts 2" or "no".
+std::string isolation_text(const component_status_t& component) {
+    if (!component.isolated) return "no";
+    const std::string child = component.child_pid > 0 ? "child host pid " + std::to_string(component.child_pid)
+                                                      : "no child host runs now";
+    return "yes (" + child + "), restarts: " + std::to_string(component.restarts);
 }
 
 nlohmann::json dbwriter_json(const dbwriter_status_t& writer) {
@@ -169,28 +189,31 @@ void say_no_host(std::ostream& out, const std::string& host, const std::string& 
 }
 
 void print_list(std::ostream& out, const host_client::BusDirectory& directory, const HardwareStatuses& hardware) {
-    std::size_t host_width = 4, name_width = 9, version_width = 7;
+    std::size_t host_width = 4, name_width = 9, version_width = 7, isolated_width = 8;
     for (const auto& [name, host] : directory.hosts) {
         host_width = std::max(host_width, name.size());
         for (const auto& component : host.components) {
             name_width = std::max(name_width, component.name.size());
             version_width = std::max(version_width, component.version.size());
+            isolated_width = std::max(isolated_width, isolation_cell(component).size());
         }
     }
+    // The path last: it is the longest, and the columns before it stay aligned.
     auto row = [&](const std::string& host, const std::string& name, const std::string& state,
-                   const std::string& version, const std::string& since, const std::string& path) {
+                   const std::string& version, const std::string& since, const std::string& isolated,
+                   const std::string& path) {
         out << std::left << std::setw(static_cast<int>(host_width) + 2) << host << std::setw(static_cast<int>(name_width) + 2)
             << name << std::setw(13) << state << std::setw(static_cast<int>(version_width) + 2) << version
-            << std::setw(8) << since << path << "\n";
+            << std::setw(8) << since << std::setw(static_cast<int>(isolated_width) + 2) << isolated << path << "\n";
     };
-    if (!directory.hosts.empty()) row("HOST", "COMPONENT", "STATE", "VERSION", "SINCE", "PATH");
+    if (!directory.hosts.empty()) row("HOST", "COMPONENT", "STATE", "VERSION", "SINCE", "ISOLATED", "PATH");
     for (const auto& [name, host] : directory.hosts) {
         if (host.components.empty()) {
-            row(name, "-", "-", "-", "-", "(no components)");
+            row(name, "-", "-", "-", "-", "-", "(no components)");
         }
         for (const auto& component : host.components) {
             row(name, component.name, component_state_name(component.state), component.version,
-                age(component.since_utime), component.path);
+                age(component.since_utime), isolation_cell(component), component.path);
             if (auto driver = hardware.find(component.name); driver != hardware.end()) {
                 out << "    " << component.name << ": " << hardware_line(driver->second) << "\n";
             }
@@ -228,6 +251,7 @@ void print_status(std::ostream& out, const host_client::BusDirectory& directory,
                 << local_time(component.since_utime) << " (" << age(component.since_utime) << ", wall clock)\n"
                 << indent << "version: " << component.version << "\n"
                 << indent << "path:    " << component.path << "\n"
+                << indent << "isolated: " << isolation_text(component) << "\n"
                 << indent << "error:   " << or_none(component.error) << "\n"
                 << indent << "problem: " << or_none(component.problem) << "\n"
                 << indent << "warning: " << or_none(component.warning) << "\n";

@@ -2,6 +2,7 @@
 //
 //   diddy-host --load build/components/*.so
 //   diddy-host --config robot.toml --name bars --load mag_b=build/components/magnetometer.so
+//   diddy-host --load build/components/*.so --isolate control_panel   # the panel in a child host
 
 #include "bus.hpp"
 #include "bus_name.hpp"
@@ -64,6 +65,10 @@ int main(int argc, char** argv) {
                    "the components/ beside this program's bin/ and the installed lib/diddy/components/)");
     bool sim_time = false;
     app.add_flag("--sim-time", sim_time, "components take their time from the simulator (DIDDY_CLOCK)");
+    std::vector<std::string> isolate;
+    app.add_option("--isolate", isolate,
+                   "run this instance in a child host the host supervises, so that its crash kills only the child "
+                   "(repeatable; also `isolated = true` in its config table)");
     if (auto exit_code = runtime::parse_command_line(app, argc, argv)) return *exit_code;
 
     HostConfig host_config;
@@ -114,6 +119,10 @@ int main(int argc, char** argv) {
     if (directories.empty()) directories = ComponentDirectories::defaults_for(fs::read_symlink("/proc/self/exe"));
     settings.components.directories = ComponentDirectories(directories);
     settings.components.instance.hook_timeout = host_config.hook_timeout;
+    // Isolated instances run in diddy-child-host, which is installed and built beside this program.
+    settings.components.child_launch.program = fs::read_symlink("/proc/self/exe").parent_path() / "diddy-child-host";
+    settings.components.child_launch.log_level = spdlog::level::to_string_view(spdlog::get_level()).data();
+    settings.components.isolate.insert(isolate.begin(), isolate.end());
     settings.sim_time = sim_time || host_config.sim_time;
     std::optional<fs::path> config_file;
     if (config_path) config_file = fs::absolute(*config_path);

@@ -44,6 +44,8 @@ struct BenchOptions {
     // The Raspberry Pi's drivers on the fakes:
     double hw_io_seconds = 60;         // simulated control loop of hw_io
     int deadman_trials = 100;          // deadman reactions timed
+    // Crash containment:
+    int crashes = 50;                  // segfaults of the isolated crasher, each restarted
 
     int64_t messages_per_round() const { return (messages + rounds - 1) / rounds; }
 };

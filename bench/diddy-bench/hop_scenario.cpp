@@ -11,13 +11,16 @@ namespace diddy::bench {
 HopMeasurement measure_diddy_hop(const BenchPaths& paths, const BenchOptions& options, HopLayout layout, int port,
                                 int round) {
     const bool two_hosts = layout == HopLayout::TwoHosts;
-    const Workspace workspace(paths, std::string(two_hosts ? "hop_two_hosts" : "hop_one_host") + "/round" +
-                                         std::to_string(round));
+    const bool isolated = layout == HopLayout::Isolated;
+    const char* folder = two_hosts ? "hop_two_hosts" : isolated ? "hop_isolated" : "hop_one_host";
+    const Workspace workspace(paths, std::string(folder) + "/round" + std::to_string(round));
     const std::string url = lcm_url_for_port(port);
     const int64_t total = options.warmup + options.messages_per_round();
 
+    toml::table receiver{{"channel", "BENCH_HOP"}, {"output", workspace.file("receiver.txt").string()}};
+    if (isolated) receiver.insert("isolated", true);  // the host takes it out before the component sees its table
     const auto config = workspace.write_config(toml::table{
-        {"receiver", toml::table{{"channel", "BENCH_HOP"}, {"output", workspace.file("receiver.txt").string()}}},
+        {"receiver", std::move(receiver)},
         {"sender", toml::table{{"channel", "BENCH_HOP"},
                                {"rate_hz", options.rate_hz},
                                {"count", total},

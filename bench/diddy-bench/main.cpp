@@ -4,7 +4,9 @@
 // latency in real time; and the whiteboard: diddy-dbwriter's ingest rate (over LCM, and its
 // logic in-process) beside raw SQLite's, its commit latency, and what whiteboard mode adds
 // to the loop's latency; and the Raspberry Pi's drivers on the fakes: their I2C traffic per
-// control step (in-process) and the motor deadman's reaction time (in a real host).
+// control step (in-process) and the motor deadman's reaction time (in a real host); and crash
+// containment: the hop to an isolated receiver, an isolated component's crash-to-ACTIVE
+// restart, and what its child host costs in memory.
 // It reports figures and never fails on a missed goal: it is not a test.
 //
 //   bench/run.sh [--quick] [diddy-bench options]     builds, then runs this in a private network
@@ -14,6 +16,7 @@
 #include "footprint_scenario.hpp"
 #include "hop_scenario.hpp"
 #include "hw_io_scenario.hpp"
+#include "isolation_scenario.hpp"
 #include "raw_lcm_hop.hpp"
 #include "reload_scenario.hpp"
 #include "results_report.hpp"
@@ -41,10 +44,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::vector<std::string> kScenarios = {"raw",         "one_host",      "two_hosts",      "reload",
-                                               "footprint",   "sim_lockstep",  "sim_latency",    "sqlite_raw",
-                                               "wb_ingest",   "wb_ingest_lcm", "wb_commit_latency", "sim_whiteboard",
-                                               "adaptation",  "hw_io",         "deadman"};
+const std::vector<std::string> kScenarios = {"raw",         "one_host",      "two_hosts",      "isolated_hop",
+                                               "reload",      "footprint",     "sim_lockstep",   "sim_latency",
+                                               "sqlite_raw",  "wb_ingest",     "wb_ingest_lcm",  "wb_commit_latency",
+                                               "sim_whiteboard", "adaptation", "hw_io",          "deadman",
+                                               "isolation"};
 
 // The benchmark's multicast must never reach a real network: run.sh gives it a network
 // namespace whose only interface is lo. Anything else there means it runs outside one.
@@ -95,7 +99,8 @@ void run_scenario(BenchResults& results, const std::string& name, const std::str
 
 int main(int argc, char** argv) {
     CLI::App app{"diddy-bench: bus hop latency, reload time and idle footprint of diddy, with a raw LCM hop as "
-                 "the baseline, and the simulation loop's lockstep speed-up and real-time latency. Run it through "
+                 "the baseline, the simulation loop's lockstep speed-up and real-time latency, and an isolated "
+                 "component's hop, restart and memory. Run it through "
                  "bench/run.sh, which keeps its traffic in a private network."};
     BenchOptions options;
     std::vector<std::string> scenarios = kScenarios;
@@ -142,6 +147,8 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber)->capture_default_str();
     app.add_option("--deadman-trials", options.deadman_trials, "deadman reactions timed")
         ->check(CLI::PositiveNumber)->capture_default_str();
+    app.add_option("--crashes", options.crashes, "segfaults of the isolated crasher, each restarted and timed")
+        ->check(CLI::PositiveNumber)->capture_default_str();
     app.add_option("--port", options.first_port, "UDP port of the first scenario; each takes the next")
         ->capture_default_str();
     app.add_option("--scenarios", scenarios, "which to run, e.g. raw,one_host")->check(CLI::IsMember(kScenarios))
@@ -174,9 +181,12 @@ int main(int argc, char** argv) {
     fs::remove_all(paths.work);  // no report of an earlier run can be read by mistake
 
     // The hops take turns, round after round, so that a busy spell of this shared machine
-    // weighs on all three alike and the ratios stay fair.
+    // weighs on all of them alike and the ratios stay fair.
     const int raw_port = options.first_port, one_host_port = raw_port + 1, two_hosts_port = raw_port + 2;
-    std::vector<HopMeasurement> raw_rounds, one_host_rounds, two_hosts_rounds;
+    // Crash containment's ports come after every other scenario's (deadman's is raw_port + 12),
+    // so that adding them moved none of the others.
+    const int isolated_hop_port = raw_port + 13, isolation_port = raw_port + 14;
+    std::vector<HopMeasurement> raw_rounds, one_host_rounds, two_hosts_rounds, isolated_rounds;
     for (int round = 1; round <= options.rounds; ++round) {
         const std::string of_round = " (round " + std::to_string(round) + " of " + std::to_string(options.rounds) + ")";
         if (wanted("raw") && !results.failed.count("raw LCM hop")) {
@@ -197,10 +207,17 @@ int main(int argc, char** argv) {
                     measure_diddy_hop(paths, options, HopLayout::TwoHosts, two_hosts_port, round));
             });
         }
+        if (wanted("isolated_hop") && !results.failed.count("isolated hop")) {
+            run_scenario(results, "isolated hop", of_round, [&] {
+                isolated_rounds.push_back(
+                    measure_diddy_hop(paths, options, HopLayout::Isolated, isolated_hop_port, round));
+            });
+        }
     }
     if (!raw_rounds.empty()) results.raw_lcm = summarize(raw_rounds, options.warmup);
     if (!one_host_rounds.empty()) results.one_host = summarize(one_host_rounds, options.warmup);
     if (!two_hosts_rounds.empty()) results.two_hosts = summarize(two_hosts_rounds, options.warmup);
+    if (!isolated_rounds.empty()) results.isolated_hop = summarize(isolated_rounds, options.warmup);
 
     int port = two_hosts_port + 1;  // one per scenario, so that none hears another's leftovers
     if (wanted("reload")) {
@@ -264,6 +281,10 @@ int main(int argc, char** argv) {
     if (wanted("deadman")) {
         run_scenario(results, "deadman", " (" + std::to_string(options.deadman_trials) + " trials)",
                      [&] { results.deadman = measure_deadman(paths, options, port + 3); });
+    }
+    if (wanted("isolation")) {
+        run_scenario(results, "isolation", " (" + std::to_string(options.crashes) + " crashes of an isolated component)",
+                     [&] { results.isolation = measure_isolation(paths, options, isolation_port); });
     }
     results.load_after = first_line_of("/proc/loadavg");
 

@@ -61,6 +61,30 @@ MemoryUsage memory_usage(pid_t pid) {
     return usage;
 }
 
+SharedMemoryUsage shared_memory_usage(pid_t pid) {
+    std::ifstream rollup = open_proc_file(pid, "smaps_rollup");
+    SharedMemoryUsage usage;
+    bool any = false;
+    std::string key;
+    while (rollup >> key) {
+        int64_t kib = 0;
+        if (key == "Rss:" && rollup >> kib) {
+            usage.rss_kib = kib;
+            any = true;
+        } else if (key == "Pss:" && rollup >> kib) {
+            usage.pss_kib = kib;
+        } else if ((key == "Private_Clean:" || key == "Private_Dirty:") && rollup >> kib) {
+            usage.private_kib += kib;
+        }
+        rollup.clear();
+        rollup.ignore(1 << 20, '\n');
+    }
+    if (!any) {
+        throw BenchError("/proc/" + std::to_string(pid) + "/smaps_rollup holds no Rss: line (gone, or not readable)");
+    }
+    return usage;
+}
+
 CpuTime cpu_time(pid_t pid) { return {stat_cpu_seconds(pid), clock_cpu_seconds(pid)}; }
 
 }  // namespace diddy::bench

@@ -31,18 +31,32 @@ void hop_row(std::ostream& out, const std::string& hop, const std::optional<HopS
 }
 
 void hop_section(std::ostream& out, const BenchResults& results) {
-    if (!results.raw_lcm && !results.one_host && !results.two_hosts) return;
+    if (!results.raw_lcm && !results.one_host && !results.two_hosts && !results.isolated_hop) return;
     out << "### Bus hop, one way (µs)\n\n"
         << "Publish call to handler entry, `measurement_t` stamped with CLOCK_MONOTONIC, "
         << results.options.messages << " messages measured per hop at " << fixed(results.options.rate_hz, 0)
-        << " Hz, in " << results.options.rounds << " rounds in which the three hops take turns (each round "
+        << " Hz, in " << results.options.rounds << " rounds in which the hops take turns (each round "
         << results.options.warmup << " unmeasured first). Ratios are against the raw LCM hop of this run.\n\n"
         << "| hop | measured | lost | p50 | p99 | max | p50 vs raw | p99 vs raw |\n"
         << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
     hop_row(out, "raw LCM: two `lcm_t`, no host (baseline)", results.raw_lcm, results.raw_lcm);
     hop_row(out, "two components in one host", results.one_host, results.raw_lcm);
     hop_row(out, "two hosts (two processes)", results.two_hosts, results.raw_lcm);
+    hop_row(out, "receiver isolated in a child host", results.isolated_hop, results.raw_lcm);
     out << "\n";
+    if (results.isolated_hop) {
+        out << "Isolated: both components in one host, the receiver with `isolated = true`, so it runs in a "
+               "diddy-child-host process of its own (with its own LCM socket) that the host supervises";
+        if (results.one_host) {
+            out << "; against the one-host hop: p50 " << ratio(results.isolated_hop->p50_us, results.one_host->p50_us)
+                << ", p99 " << ratio(results.isolated_hop->p99_us, results.one_host->p99_us);
+        }
+        if (results.two_hosts) {
+            out << "; against two hosts: p50 " << ratio(results.isolated_hop->p50_us, results.two_hosts->p50_us)
+                << ", p99 " << ratio(results.isolated_hop->p99_us, results.two_hosts->p99_us);
+        }
+        out << ".\n\n";
+    }
 }
 
 void reload_section(std::ostream& out, const BenchResults& results) {
@@ -427,6 +441,92 @@ void deadman_section(std::ostream& out, const BenchResults& results) {
         << deadman.failsafe_trips << " times during the trials (the driver refreshes it every 100 ms: 0 expected).\n\n";
 }
 
+double mib(int64_t kib) { return static_cast<double>(kib) / 1024.0; }
+
+void memory_row(std::ostream& out, const std::string& what, int64_t rss_kib, int64_t pss_kib, int64_t private_kib,
+                const std::string& threads) {
+    out << "| " << what << " | " << fixed(mib(rss_kib), 2) << " | " << fixed(mib(pss_kib), 2) << " | "
+        << fixed(mib(private_kib), 2) << " | " << threads << " |\n";
+}
+
+void memory_row(std::ostream& out, const std::string& what, const ProcessMemory& memory) {
+    memory_row(out, what, memory.status.rss_kib, memory.shared.pss_kib, memory.shared.private_kib,
+               std::to_string(memory.status.threads));
+}
+
+void isolation_section(std::ostream& out, const BenchResults& results) {
+    if (!results.isolation) return;
+    const IsolationMeasurement& isolation = *results.isolation;
+    const double goal_ms = 500.0;
+    std::vector<double> total, to_failed, delay, load, start, beyond_delay;
+    for (const auto& crash : isolation.crashes) {
+        total.push_back(crash.to_active_ms);
+        if (!crash.split()) continue;
+        to_failed.push_back(crash.to_failed_ms);
+        delay.push_back(crash.delay_ms);
+        load.push_back(crash.load_ms);
+        start.push_back(crash.start_ms);
+        beyond_delay.push_back(crash.to_active_ms - crash.delay_ms);
+    }
+    auto row = [&](const std::string& what, const std::vector<double>& values) {
+        if (values.empty()) return;
+        out << "| " << what << " | " << values.size() << " | " << fixed(percentile(values, 50), 1) << " | "
+            << fixed(percentile(values, 99), 1) << " | " << fixed(percentile(values, 100), 1) << " |\n";
+    };
+    out << "### Crash containment: an isolated component's restart\n\n"
+        << "One diddy-host with crasher.so (the tests' crash component) isolated: `[crasher] isolated = true`, "
+        << "`[crasher.isolation] restart_limit = " << isolation.restart_limit
+        << ", restart_delay_ms = " << isolation.restart_delay_ms << ", stable_after_ms = " << isolation.stable_after_ms
+        << "`, so that every crash counts as the first of its row and waits only the " << isolation.restart_delay_ms
+        << " ms delay (no doubling, no limit reached). " << isolation.crashes.size()
+        << " crashes, each about 300 ms after the last ACTIVE: diddy-bench publishes a command_t with x = 1 on "
+           "TEST_CRASH (the crasher writes through a null pointer: SIGSEGV in its child host) and waits for the "
+           "host's DIDDY_HOST_STATUS to show crasher ACTIVE with a new child_pid. Crash to ACTIVE = that entry's "
+           "since_utime (the host's wall clock) minus the publish time (diddy-bench's wall clock, same machine). "
+           "The parts are the host's own since_utime stamps of the states in between (it publishes a status on "
+           "every change); their medians need not add up to the total's.\n\n"
+        << "| crash → ACTIVE again (ms) | crashes | median | p99 | max |\n|---|---:|---:|---:|---:|\n";
+    row("**crash command published → ACTIVE in a new child host**", total);
+    row("published → FAILED (the command's trip, the segfault, the host noticing its child's end)", to_failed);
+    row("FAILED → restart begins, INSTALLED (restart_delay_ms = " + std::to_string(isolation.restart_delay_ms) +
+            " and its timer)",
+        delay);
+    row("INSTALLED → RESOLVED (spawn diddy-child-host, dlopen in it, construct)", load);
+    row("RESOLVED → ACTIVE (restore the saved state, on_start)", start);
+    row("everything but the restart delay (total − FAILED → INSTALLED)", beyond_delay);
+    const bool met = !total.empty() && percentile(total, 100) < goal_ms;
+    out << "\nGoal: ACTIVE again within " << fixed(goal_ms, 0) << " ms of the crash, every time: " << goal(met)
+        << " (p99 " << fixed(percentile(total, 99), 1) << " ms, max " << fixed(percentile(total, 100), 1)
+        << " ms). For context only: Nav2's bond timeout, after which a lifecycle manager counts a node as gone, "
+           "is 4 s. The host reported " << isolation.restarts_reported << " restarts";
+    if (!isolation.last_failure.empty()) out << "; the last failure: \"" << isolation.last_failure << "\"";
+    out << ".\n\n";
+
+    const IsolationMemory& memory = isolation.memory;
+    const int64_t growth_rss = memory.in_process.status.rss_kib - memory.empty_host.status.rss_kib;
+    const int64_t growth_pss = memory.in_process.shared.pss_kib - memory.empty_host.shared.pss_kib;
+    const int64_t growth_private = memory.in_process.shared.private_kib - memory.empty_host.shared.private_kib;
+    out << "Memory (MiB), each process read a second after its last change: VmRSS and threads from /proc/PID/status; "
+           "Pss (a page shared by n processes counts 1/n in each: the libraries the child shares with its host and "
+           "any other process split fairly) and private (Private_Clean + Private_Dirty: what would go with the "
+           "process) from /proc/PID/smaps_rollup. The in-process figures are of a second diddy-host, started once "
+           "the first had ended, before and after installing the same crasher.so in it (not isolated).\n\n"
+        << "| process | VmRSS | Pss | private | threads |\n|---|---:|---:|---:|---:|\n";
+    memory_row(out, "crasher's child host (diddy-child-host, after " + std::to_string(isolation.crashes.size()) +
+                        " restarts)",
+               memory.child);
+    memory_row(out, "the diddy-host supervising it (no other component)", memory.supervisor);
+    memory_row(out, "a second diddy-host, no component", memory.empty_host);
+    memory_row(out, "the same with crasher.so installed in-process, ACTIVE", memory.in_process);
+    memory_row(out, "**growth from installing it in-process**", growth_rss, growth_pss, growth_private,
+               std::to_string(memory.in_process.status.threads - memory.empty_host.status.threads));
+    out << "\nIsolated, the crasher costs its child host: " << fixed(mib(memory.child.shared.pss_kib), 2)
+        << " MiB Pss (" << fixed(mib(memory.child.shared.private_kib), 2) << " MiB private, "
+        << fixed(mib(memory.child.status.rss_kib), 2) << " MiB VmRSS); in-process it adds "
+        << fixed(mib(growth_rss), 2) << " MiB of VmRSS (" << fixed(mib(growth_pss), 2)
+        << " MiB Pss) to its host.\n\n";
+}
+
 std::string render_markdown(const BenchResults& results) {
     std::ostringstream out;
     out << "## diddy benchmark, " << results.started_at << "\n\n"
@@ -443,6 +543,7 @@ std::string render_markdown(const BenchResults& results) {
     adaptation_section(out, results);
     hw_io_section(out, results);
     deadman_section(out, results);
+    isolation_section(out, results);
     for (const auto& [scenario, why] : results.failed) {
         out << "**" << scenario << " could not run:** " << why << "\n\n";
     }

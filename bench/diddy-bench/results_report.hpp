@@ -7,6 +7,7 @@
 #include "footprint_scenario.hpp"
 #include "hop_samples.hpp"
 #include "hw_io_scenario.hpp"
+#include "isolation_scenario.hpp"
 #include "reload_scenario.hpp"
 #include "sim_latency_scenario.hpp"
 #include "sim_lockstep_scenario.hpp"
@@ -28,7 +29,7 @@ struct BenchResults {
     BenchOptions options;
     std::string started_at;                  // local time
     std::string load_before, load_after;     // /proc/loadavg: was the machine quiet?
-    std::optional<HopSummary> raw_lcm, one_host, two_hosts;
+    std::optional<HopSummary> raw_lcm, one_host, two_hosts, isolated_hop;
     std::optional<ReloadMeasurement> reload;
     std::vector<HostFootprint> footprint;
     std::vector<LockstepRun> lockstep;
@@ -41,6 +42,7 @@ struct BenchResults {
     std::optional<AdaptationMeasurement> adaptation;
     std::optional<HwIoMeasurement> hw_io;
     std::optional<DeadmanMeasurement> deadman;
+    std::optional<IsolationMeasurement> isolation;
     std::map<std::string, std::string> failed;  // scenario -> why it could not run
 };
 

@@ -141,7 +141,7 @@ private:
 
     int64_t send_request(const std::string& host, const std::string& verb, const std::string& component,
                          const std::string& path) {
-        diddy::host_request_t request;
+        diddy::host_request_t request{};
         request.utime = clock_.now_utime();
         request.request_id = diddy::random_id();
         request.host = host;

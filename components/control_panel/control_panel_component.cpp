@@ -216,7 +216,7 @@ private:
 
     int64_t send_host_request(const std::string& host, const std::string& verb, const std::string& component,
                               const std::string& path) {
-        diddy::host_request_t request;
+        diddy::host_request_t request{};  // isolated false: the host's config says where an install runs
         request.utime = context().clock().now_utime();
         request.request_id = diddy::random_id();
         request.host = host;

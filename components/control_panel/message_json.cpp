@@ -53,7 +53,10 @@ json host_json(const host_status_t& status) {
                               {"state", component_state_name(component.state)},
                               {"error", component.error},
                               {"problem", component.problem},
-                              {"warning", component.warning}});
+                              {"warning", component.warning},
+                              {"isolated", component.isolated != 0},
+                              {"child_pid", component.child_pid},
+                              {"restarts", component.restarts}});
     }
     return {{"name", status.host},   {"pid", status.pid},           {"sim_time", status.sim_time},
             {"problem", status.problem}, {"components", components}};

@@ -113,9 +113,10 @@ Checked<HostRequest> check_host_request(const std::string& body, const BusView& 
         if (!text) return checked;
         *field = *text;
     }
-    static const std::set<std::string> verbs{"start", "stop", "reload", "uninstall", "install"};
+    static const std::set<std::string> verbs{"start", "stop", "reload", "isolate", "uninstall", "install"};
     if (verbs.count(request.verb) == 0) {
-        checked.refusal = "verb \"" + request.verb + "\" is not one the host knows: start, stop, reload, uninstall or install";
+        checked.refusal = "verb \"" + request.verb +
+                          "\" is not one the host knows: start, stop, reload, isolate, uninstall or install";
         return checked;
     }
     std::set<std::string> hosts;

@@ -22,7 +22,7 @@ struct RouteRequest {
 
 struct HostRequest {
     std::string host;
-    std::string verb;       // start, stop, reload, uninstall, install
+    std::string verb;       // start, stop, reload, isolate, uninstall, install
     std::string component;  // install: the instance name, may be ""
     std::string path;       // install: the .so
 };

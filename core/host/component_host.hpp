@@ -6,6 +6,8 @@
 #include "bus.hpp"
 #include "component_directories.hpp"
 #include "component_instance.hpp"
+#include "isolation/child_connection.hpp"
+#include "isolation/restart_policy.hpp"
 #include "lifecycle.hpp"
 #include "sim_clock.hpp"
 #include "wall_clock.hpp"
@@ -20,6 +22,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -35,6 +38,9 @@ struct ComponentStatus {
     std::string warning;  // the host's, e.g. its old library stayed mapped after a reload
     int64_t since_utime;  // wall clock, also with sim time on
     std::vector<ChannelRefusals> refused;
+    bool isolated = false;  // its code runs in a child host
+    int child_pid = 0;      // that child's pid, 0 when none runs
+    int restarts = 0;       // restarts after crashes, in its life
 };
 
 struct ComponentHostSettings {
@@ -45,6 +51,13 @@ struct ComponentHostSettings {
     // The config section of an instance; read anew at every load, so a reload picks up edits.
     // Throws ConfigError when the config file cannot be read.
     std::function<Config(const std::string& instance_name)> config_for;
+    // How the child hosts of isolated instances start.
+    isolation::ChildLaunch child_launch;
+    // Instances that run isolated whatever their table says (diddy-host --isolate NAME).
+    std::set<std::string> isolate;
+    // Runs `task` on the control thread `delay` from now: the restarts after a crash. Without
+    // it a crashed isolated instance stays FAILED.
+    std::function<void(std::chrono::milliseconds delay, std::function<void()> task)> schedule;
 };
 
 class ComponentHost {
@@ -59,33 +72,45 @@ public:
                   FailureReporter report_failure, ProblemReporter report_problem = nullptr);
     ~ComponentHost();
 
-    // name "" = the component's own name. start: go on to ACTIVE after RESOLVED.
-    Result install(const std::string& name, const std::filesystem::path& path, bool start = true);
+    // name "" = the component's own name. start: go on to ACTIVE after RESOLVED. isolated: run
+    // it in a child host (also when --isolate names it or its table says isolated = true).
+    Result install(const std::string& name, const std::filesystem::path& path, bool start = true,
+                   bool isolated = false);
     Result start(const std::string& name);
     Result stop(const std::string& name);
     Result reload(const std::string& name);
+    // Reloads an in-process instance into a child host: what to do when its old library
+    // cannot be unmapped (the reload says so).
+    Result isolate(const std::string& name);
     Result uninstall(const std::string& name);
-    // A handler of load `load` of `name` threw: stop it and mark it FAILED with the reason.
+    // Load `load` of `name` failed on its own (a handler threw, its child host died): stop it
+    // and mark it FAILED with the reason; an isolated one is then restarted, with backoff.
     void fail(const std::string& name, uint64_t load, const std::string& why);
     // An ACTIVE component reports a problem it is handling (or "" when it is over).
     void note_problem(const std::string& name, uint64_t load, const std::string& problem);
-    // Stops every active component, the last started first.
+    // Stops every active component, the last started first (at shutdown: no restarts after it).
     void stop_all();
 
     std::vector<ComponentStatus> status() const;
     bool has(const std::string& name) const { return records_.count(name) > 0; }
+    // The names --isolate gave: each should be one of the loaded instances.
+    const std::set<std::string>& isolate_requested() const { return settings_.isolate; }
     // Called after every change of a state or of what the status shows.
     void on_change(std::function<void()> listener) { on_change_ = std::move(listener); }
 
 private:
     struct Record {
-        std::unique_ptr<ComponentInstance> instance;
+        std::unique_ptr<Instance> instance;
         State state = State::Installed;
         std::string error;
         std::string problem;
         std::string warning;
         int64_t since_utime = 0;
         uint64_t start_order = 0;
+        bool isolated = false;
+        bool meant_to_run = false;          // started, and not stopped since by a request
+        isolation::RestartPolicy restarts;  // isolated only
+        uint64_t restart_ticket = 0;        // the restart scheduled last; any request voids it
     };
 
     Record* find(const std::string& name);
@@ -106,7 +131,15 @@ private:
     // ACTIVE -> STOPPING -> RESOLVED (FAILED when on_stop fails, or when `failure` is given:
     // the reason it is being stopped). Nothing when it is not ACTIVE.
     Result stop_if_active(Record& record, const std::optional<std::string>& failure = std::nullopt);
-    std::unique_ptr<ComponentInstance> make_instance(const std::string& name, const std::filesystem::path& path);
+    std::unique_ptr<Instance> make_instance(const std::string& name, const std::filesystem::path& path, bool isolated);
+    // Whether `name` runs isolated by --isolate or by its table. Throws ConfigError when the
+    // config file cannot be read.
+    bool wants_isolation(const std::string& name) const;
+    // Stops, saves, unloads and loads it anew (isolated from now on when `into_child`).
+    Result reload_record(Record& record, bool into_child);
+    // After a crash of an isolated instance: its next restart, or FAILED for good past the limit.
+    void schedule_restart(Record& record, const std::string& why);
+    void restart(const std::string& name, uint64_t ticket);
     void changed();
 
     runtime::Bus& bus_;
@@ -118,6 +151,8 @@ private:
     ProblemReporter report_problem_;
     std::map<std::string, Record> records_;
     uint64_t starts_ = 0;
+    uint64_t tickets_ = 0;
+    bool stopped_all_ = false;
     std::function<void()> on_change_;
 };
 

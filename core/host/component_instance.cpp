@@ -26,7 +26,8 @@ Result guarded(const char* hook_name, Hook&& hook) {
 
 ComponentInstance::ComponentInstance(std::string name, std::filesystem::path path, runtime::Bus& bus,
                                      const Clock& clock, SimClock* sim_clock, std::shared_ptr<spdlog::logger> logger,
-                                     InstanceSettings settings, FailureReporter on_failure, ProblemReporter on_problem)
+                                     InstanceSettings settings, FailureReporter on_failure, ProblemReporter on_problem,
+                                     std::filesystem::path private_directory)
     : name_(std::move(name)),
       path_(std::move(path)),
       bus_(bus),
@@ -35,7 +36,8 @@ ComponentInstance::ComponentInstance(std::string name, std::filesystem::path pat
       logger_(std::move(logger)),
       settings_(settings),
       on_failure_(std::move(on_failure)),
-      on_problem_(std::move(on_problem)) {}
+      on_problem_(std::move(on_problem)),
+      private_directory_(std::move(private_directory)) {}
 
 ComponentInstance::~ComponentInstance() {
     if (!wedged_) {
@@ -51,6 +53,13 @@ ComponentInstance::~ComponentInstance() {
 }
 
 Result ComponentInstance::construct(std::unique_ptr<ComponentLibrary> library, Config config) {
+    if (!library) {
+        try {
+            library = ComponentLibrary::open(path_, private_directory_);
+        } catch (const LoadError& error) {
+            return Result::failure(error.what());
+        }
+    }
     library_ = std::move(library);
     config_ = std::move(config);
     const auto& descriptor = library_->descriptor();
@@ -180,6 +189,12 @@ ComponentLibrary::Unload ComponentInstance::unload() {
     auto result = library_->close();
     library_.reset();
     return result;
+}
+
+bool ComponentInstance::run_on_thread(Executor::Task task) {
+    if (!executor_ || !executor_->running()) return false;
+    executor_->post(std::move(task));
+    return true;
 }
 
 void ComponentInstance::require_running(const char* what) const {

@@ -1,11 +1,12 @@
 #pragma once
-// One component instance: its library, its object, its context and its thread.
-// This is mechanism only: ComponentHost decides when each step runs and which state
-// follows. Every step catches what the component throws and returns it as a Result.
+// One component instance in this process: its library, its object, its context and its
+// thread. Every step catches what the component throws and returns it as a Result. A child
+// host runs its isolated component in one of these too.
 
 #include "bus.hpp"
 #include "component_library.hpp"
 #include "executor.hpp"
+#include "instance.hpp"
 #include "sim_clock.hpp"
 
 #include "diddy/component.hpp"
@@ -31,43 +32,34 @@ struct InstanceSettings {
     std::size_t queue_byte_limit = 16 * 1024 * 1024;  // and their bytes
 };
 
-class ComponentInstance final : private Context {
+class ComponentInstance final : public Instance, private Context {
 public:
-    // Both are called from the component's own thread; the receiver hands them to the host's
-    // control thread. `load` is the load they come from (see load()): a report of the code
-    // before a reload must not touch the code after it.
-    using FailureReporter = std::function<void(const std::string& name, uint64_t load, const std::string& why)>;
-    using ProblemReporter = std::function<void(const std::string& name, uint64_t load, const std::string& problem)>;
-
+    // private_directory: where the private copy of its library goes when construct() opens it.
     // sim_clock: the host's SimClock when sim time is on (then `clock` is it), else null.
     ComponentInstance(std::string name, std::filesystem::path path, runtime::Bus& bus, const Clock& clock,
                       SimClock* sim_clock, std::shared_ptr<spdlog::logger> logger, InstanceSettings settings,
-                      FailureReporter on_failure, ProblemReporter on_problem);
+                      FailureReporter on_failure, ProblemReporter on_problem,
+                      std::filesystem::path private_directory = {});
     ~ComponentInstance() override;
 
     const std::string& name() const override { return name_; }
-    const std::filesystem::path& path() const { return path_; }
-    const std::string& version() const { return version_; }
-    bool loaded() const { return object_ != nullptr; }
-    // Counts the component objects constructed: 1 for the first, +1 at every reload or restart.
-    uint64_t load() const { return load_.load(std::memory_order_acquire); }
-    // A handler or hook that never returned: the code is still running, so it can never be unloaded.
-    bool wedged() const { return wedged_; }
+    const std::filesystem::path& path() const override { return path_; }
+    const std::string& version() const override { return version_; }
+    bool loaded() const override { return object_ != nullptr; }
+    uint64_t load() const override { return load_.load(std::memory_order_acquire); }
+    bool wedged() const override { return wedged_; }
 
-    // Takes an opened library and constructs the component from it with this config. Fails
-    // (and destroys it again) when the config holds a key the component never asked for.
-    Result construct(std::unique_ptr<ComponentLibrary> library, Config config);
-    // Starts the component's thread and runs on_start() there.
-    Result start();
-    // Drops subscriptions and timers, waits for the running handler, then runs on_stop().
-    Result stop();
-    std::optional<std::string> save_state(std::string& error);
-    Result restore_state(const std::string& saved);
-    // Destroys the component and closes its library; says whether the code left memory.
-    ComponentLibrary::Unload unload();
+    Result construct(std::unique_ptr<ComponentLibrary> library, Config config) override;
+    Result start() override;
+    Result stop() override;
+    std::optional<std::string> save_state(std::string& error) override;
+    Result restore_state(const std::string& saved) override;
+    ComponentLibrary::Unload unload() override;
+    std::vector<ChannelRefusals> refusals() const override { return refusals_.snapshot(); }
 
-    // What it refused on its subscriptions, per channel.
-    std::vector<ChannelRefusals> refusals() const { return refusals_.snapshot(); }
+    // Runs `task` on the component's own thread, after what waits there; false when it does
+    // not run (not ACTIVE). A child host answers its host's watchdog this way.
+    bool run_on_thread(Executor::Task task);
 
 private:
     // diddy::Context, as the component sees it.
@@ -95,6 +87,7 @@ private:
     const InstanceSettings settings_;
     FailureReporter on_failure_;
     ProblemReporter on_problem_;
+    const std::filesystem::path private_directory_;
 
     std::unique_ptr<ComponentLibrary> library_;
     Component* object_ = nullptr;

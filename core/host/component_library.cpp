@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstring>
 #include <fstream>
+#include <unistd.h>
 #include <system_error>
 
 namespace diddy::host {
@@ -40,7 +41,10 @@ void check_is_loadable_file(const fs::path& path) {
 fs::path private_copy_of(const fs::path& path, const fs::path& private_directory) {
     static std::atomic<unsigned> loads{0};
     fs::create_directories(private_directory);
-    const fs::path copy = private_directory / (path.stem().string() + "." + std::to_string(++loads) + ".so");
+    // The pid too: the child hosts of isolated instances copy into the host's directory, and
+    // overwriting a copy another process has mapped would change its code under it.
+    const fs::path copy = private_directory / (path.stem().string() + "." + std::to_string(getpid()) + "." +
+                                               std::to_string(++loads) + ".so");
     std::error_code error;
     fs::copy_file(path, copy, fs::copy_options::overwrite_existing, error);
     if (error) {

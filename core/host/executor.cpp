@@ -63,6 +63,17 @@ void Executor::every(std::chrono::microseconds period, Task tick) {
     wake_.notify_one();
 }
 
+void Executor::after(std::chrono::microseconds delay, Task task) {
+    {
+        std::lock_guard lock(mutex_);
+        if (!running_) {
+            return;
+        }
+        timers_.push_back({std::chrono::steady_clock::now() + delay, std::chrono::microseconds(0), std::move(task)});
+    }
+    wake_.notify_one();
+}
+
 void Executor::every_simulated(std::chrono::microseconds period, int64_t now_utime, Task tick) {
     std::lock_guard lock(mutex_);
     if (!running_) {
@@ -153,12 +164,17 @@ void Executor::run() {
                                     [](const Timer& a, const Timer& b) { return a.next < b.next; });
         if (due != timers_.end() && due->next <= now) {
             // A due timer goes before queued messages, so a busy queue never starves it.
-            // Keep the phase; after a long stall skip the missed ticks instead of bursting.
-            due->next += due->period;
-            if (due->next < now) {
-                due->next = now + due->period;
+            if (due->period.count() == 0) {  // once
+                task = std::move(due->tick);
+                timers_.erase(due);
+            } else {
+                // Keep the phase; after a long stall skip the missed ticks instead of bursting.
+                due->next += due->period;
+                if (due->next < now) {
+                    due->next = now + due->period;
+                }
+                task = due->tick;
             }
-            task = due->tick;
         } else if (!tasks_.empty()) {
             task = std::move(tasks_.front());
             tasks_.pop_front();

@@ -49,6 +49,9 @@ public:
     void post(Task task);
     // Runs tick every period, first one period from now. Dropped by stop().
     void every(std::chrono::microseconds period, Task tick);
+    // Runs task once, `delay` from now (a timer, so it goes before queued tasks when due).
+    // Dropped by stop().
+    void after(std::chrono::microseconds delay, Task task);
     // Runs tick every period of the outside clock, first one period after the clock's time
     // when it is set (its time now, or its first advance_to()). Dropped by stop().
     void every_simulated(std::chrono::microseconds period, int64_t now_utime, Task tick);
@@ -71,7 +74,7 @@ public:
 private:
     struct Timer {
         std::chrono::steady_clock::time_point next;
-        std::chrono::microseconds period;
+        std::chrono::microseconds period;  // 0: runs once (after())
         Task tick;
     };
     struct SimulatedTimer {

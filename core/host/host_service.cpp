@@ -19,12 +19,25 @@ namespace diddy::host {
 
 namespace {
 
-const char* const kVerbs = "list, install, start, stop, reload, uninstall";
+const char* const kVerbs = "list, install, start, stop, reload, isolate, uninstall";
 
 }  // namespace
 
 HostService::HostService(runtime::Bus& bus, HostServiceSettings settings) : bus_(bus), settings_(std::move(settings)) {
     settings_.components.host_name = settings_.name;
+    settings_.components.child_launch.host_name = settings_.name;
+    settings_.components.child_launch.lcm_url = bus_.url();
+    settings_.components.child_launch.sim_time = settings_.sim_time;
+    settings_.components.child_launch.instance = settings_.components.instance;
+    if (settings_.components.child_launch.private_directory.empty()) {
+        settings_.components.child_launch.private_directory = settings_.components.private_directory;
+    }
+    // A crashed isolated instance is restarted from the control thread, like every other step.
+    settings_.components.schedule = [this](std::chrono::milliseconds delay, std::function<void()> task) {
+        control_.after(delay, [this, task = std::move(task)] {
+            if (!shut_down_) task();
+        });
+    };
     if (settings_.sim_time) {
         sim_clock_ = std::make_unique<SimClock>(bus_);
         clock_ = sim_clock_.get();
@@ -36,10 +49,14 @@ HostService::HostService(runtime::Bus& bus, HostServiceSettings settings) : bus_
     components_ = std::make_unique<ComponentHost>(
         bus_, *clock_, sim_clock_.get(), settings_.components,
         [this](const std::string& component, uint64_t load, const std::string& why) {
-            control_.post([this, component, load, why] { components_->fail(component, load, why); });
+            control_.post([this, component, load, why] {
+                if (components_) components_->fail(component, load, why);
+            });
         },
         [this](const std::string& component, uint64_t load, const std::string& problem) {
-            control_.post([this, component, load, problem] { components_->note_problem(component, load, problem); });
+            control_.post([this, component, load, problem] {
+                if (components_) components_->note_problem(component, load, problem);
+            });
         });
     components_->on_change([this] { publish_status(); });
 
@@ -84,6 +101,9 @@ HostService::~HostService() {
     shut_down();
     bus_.unsubscribe(request_subscription_);
     bus_.unsubscribe(status_subscription_);
+    // On the control thread: the child hosts were started from it, and PR_SET_PDEATHSIG follows
+    // that thread, so they are told to exit before it ends.
+    run_on_control_thread([this] { components_.reset(); });
     control_.stop();
 }
 
@@ -184,17 +204,18 @@ Result HostService::perform(const diddy::host_request_t& request) {
         if (request.path.empty()) {
             return Result::failure("install needs the path of a component's .so");
         }
-        Result installed = components_->install(request.component, request.path);
+        Result installed = components_->install(request.component, request.path, true, request.isolated);
         update_config_problem();
         return installed;
     }
-    if (verb == "start" || verb == "stop" || verb == "reload" || verb == "uninstall") {
+    if (verb == "start" || verb == "stop" || verb == "reload" || verb == "isolate" || verb == "uninstall") {
         if (request.component.empty()) {
             return Result::failure(verb + " needs a component name");
         }
         if (verb == "start") return components_->start(request.component);
         if (verb == "stop") return components_->stop(request.component);
         if (verb == "reload") return components_->reload(request.component);
+        if (verb == "isolate") return components_->isolate(request.component);
         Result uninstalled = components_->uninstall(request.component);
         update_config_problem();
         return uninstalled;
@@ -203,6 +224,7 @@ Result HostService::perform(const diddy::host_request_t& request) {
 }
 
 void HostService::publish_status() {
+    if (!components_) return;  // the host is going: its components are gone
     diddy::host_status_t status{};
     status.utime = clock_->now_utime();
     status.host = settings_.name;
@@ -218,6 +240,9 @@ void HostService::publish_status() {
         entry.problem = component.problem;
         entry.warning = component.warning;
         entry.refused = runtime::refusals_message(component.refused);
+        entry.isolated = component.isolated;
+        entry.child_pid = component.child_pid;
+        entry.restarts = component.restarts;
         entry.n_refused = static_cast<int32_t>(entry.refused.size());
         status.components.push_back(entry);
     }

@@ -53,6 +53,13 @@ void load_all(ComponentHost& host, const std::vector<LoadSpec>& loads, const std
         if (installed.ok) resolved.push_back(name);
     }
     check_not_started(not_started, loaded);
+    for (const auto& name : host.isolate_requested()) {
+        if (listed(loaded, name)) continue;
+        std::string names;
+        for (const auto& known : loaded) names += (names.empty() ? "" : ", ") + known;
+        throw ConfigError("--isolate names \"" + name + "\", which is not one of the loaded instances (" +
+                          (names.empty() ? std::string("none") : names) + "); name one of them");
+    }
     for (const auto& name : resolved) {
         if (listed(not_started, name)) {
             spdlog::info("{} stays RESOLVED ([host] not_started): diddy-ctl start {} starts it", name, name);

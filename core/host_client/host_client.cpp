@@ -40,19 +40,20 @@ HostClient::~HostClient() {
 }
 
 int64_t HostClient::send(const std::string& host, const std::string& verb, const std::string& component,
-                         const std::string& path) {
-    return resend(random_id(), host, verb, component, path);
+                         const std::string& path, bool isolated) {
+    return resend(random_id(), host, verb, component, path, isolated);
 }
 
 int64_t HostClient::resend(int64_t request_id, const std::string& host, const std::string& verb,
-                           const std::string& component, const std::string& path) {
-    host_request_t request;
+                           const std::string& component, const std::string& path, bool isolated) {
+    host_request_t request{};  // every field set, also those added later
     request.utime = runtime::wall_utime();
     request.request_id = request_id;
     request.host = host;
     request.verb = verb;
     request.component = component;
     request.path = path;
+    request.isolated = isolated;
     {
         std::lock_guard lock(mutex_);
         replies_[request.request_id];  // from now on its replies are kept
@@ -69,7 +70,7 @@ BusDirectory HostClient::discover(const std::string& host, std::chrono::millisec
         dbwriters_.clear();
     }
     const auto deadline = SteadyClock::now() + timeout;
-    const int64_t id = send(host, "list", "", "");
+    const int64_t id = send(host, "list", "", "", false);
     std::unique_lock lock(mutex_);
     // A host publishes its status before it replies, so a reply means its status is here.
     // A dbwriter only publishes its status: that counts as an answer too.
@@ -102,9 +103,9 @@ BusDirectory HostClient::discover(const std::string& host, std::chrono::millisec
 
 std::optional<host_reply_t> HostClient::request(const std::string& host, const std::string& verb,
                                                 const std::string& component, const std::string& path,
-                                                std::chrono::milliseconds timeout) {
+                                                std::chrono::milliseconds timeout, bool isolated) {
     const auto deadline = SteadyClock::now() + timeout;
-    const int64_t id = send(host, verb, component, path);
+    const int64_t id = send(host, verb, component, path, isolated);
     std::unique_lock lock(mutex_);
     const bool answered = changed_.wait_until(lock, deadline, [&] { return replies_[id].count(host) > 0; });
     std::optional<host_reply_t> reply;

@@ -42,15 +42,18 @@ public:
                           std::chrono::milliseconds gather);
 
     // Sends one request to `host` and waits for its reply; nullopt when none came in time.
+    // isolated: an install runs the component in a child host the host supervises (the
+    // host ignores it for every other verb).
     std::optional<host_reply_t> request(const std::string& host, const std::string& verb, const std::string& component,
-                                        const std::string& path, std::chrono::milliseconds timeout);
+                                        const std::string& path, std::chrono::milliseconds timeout,
+                                        bool isolated = false);
 
 private:
     int64_t send(const std::string& host, const std::string& verb, const std::string& component,
-                 const std::string& path);
+                 const std::string& path, bool isolated);
     // The same request again (a list is safe to repeat; the replies keep its id).
     int64_t resend(int64_t request_id, const std::string& host, const std::string& verb,
-                   const std::string& component = "", const std::string& path = "");
+                   const std::string& component = "", const std::string& path = "", bool isolated = false);
 
     runtime::Bus& bus_;
     std::vector<runtime::Bus::SubscriptionId> subscriptions_;

@@ -30,6 +30,12 @@ endfunction()
 
 diddy_e2e_test(host_and_ctl)
 diddy_e2e_test(two_hosts)
+diddy_e2e_test(isolation_crash)
+diddy_e2e_test(isolation_watchdog_and_limit)
+diddy_e2e_test(isolation_host_killed)
+diddy_e2e_test(isolation_invisible)
+diddy_e2e_test(isolation_mistakes)
+diddy_e2e_test(isolation_robot_profile)
 diddy_e2e_test(no_host)
 diddy_e2e_test(no_multicast_route NO_MULTICAST_ROUTE)
 if(DIDDY_WITH_SPY)  # cmake/LcmSpySupport.cmake

@@ -176,3 +176,33 @@ for key in sys.argv[2:]:
     value = value[int(key)] if isinstance(value, list) else value[key]
 print(value)' "$@"
 }
+
+# component_field HOST COMPONENT FIELD: one field of a component as diddy-ctl --json list
+# reports it (ABSENT when there is no such component).
+component_field() {
+  ctl --host "$1" --json list | python3 -c '
+import json, sys
+hosts = json.load(sys.stdin)
+found = [c for h in hosts for c in h["components"] if c["name"] == sys.argv[1]]
+print(found[0][sys.argv[2]] if found else "ABSENT")' "$2" "$3"
+}
+
+# wait_for_state HOST COMPONENT STATE SECONDS: until the component is in STATE; fails after SECONDS.
+wait_for_state() {
+  local deadline=$((SECONDS + $4))
+  while [ "$(state_of "$1" "$2")" != "$3" ]; do
+    [ $SECONDS -lt $deadline ] || fail "$2 on $1 is $(state_of "$1" "$2"), not $3, after $4 s"
+    sleep 0.05
+  done
+}
+
+probe() { "$DIDDY_BIN/isolation-probe" "$@"; }
+
+# running PID: the process exists and is no zombie (a killed child that its new parent has
+# not reaped yet still answers kill -0).
+running() {
+  [ -r "/proc/$1/stat" ] || return 1
+  local state
+  state=$(sed -e 's/^.*) //' "/proc/$1/stat" 2>/dev/null | cut -d' ' -f1) || return 1
+  [ -n "$state" ] && [ "$state" != Z ] && [ "$state" != X ]
+}

@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # The thesis's prototype run in lockstep: from (1, 1) facing east to (2.5, 3.5). The robot
 # turns left first, arrives within the 0.10 m margin (true position), and a second run from
-# the same config gives the same trajectory, bit for bit. (In lockstep sim time runs as fast
+# the same config, with the pathfinder and the robot isolated in child hosts of their own,
+# gives the same trajectory, bit for bit: isolation is invisible to the loop. (In lockstep sim time runs as fast
 # as the loop goes until the goto arrives, so the runs are compared from the robot's first
 # move on, in time since that move.)
 source "$(dirname "$0")/lib.sh"
 
 sim_config "$WORK/lockstep.toml" 0.0
 
-run_once() {  # run_once NAME: one whole run, traced into $WORK/NAME.csv, result in $WORK/NAME.json
-  start_host "$1" --config "$WORK/lockstep.toml"
+run_once() {  # run_once NAME [HOST ARGS]: one whole run, traced into $WORK/NAME.csv, result in $WORK/NAME.json
+  start_host "$1" --config "$WORK/lockstep.toml" "${@:2}"
   trace_start "$WORK/$1.csv"
   ctl --json goto 2.5 3.5 --wait --within 60 >"$WORK/$1.json" || fail "$1: the robot did not arrive: $(cat "$WORK/$1.json")"
   sleep 0.5  # the trace goes on past the stop
@@ -39,7 +40,11 @@ bearing_later=$(truth "$WORK/first.csv" | awk -F, 'NR == 100 { print $4 }')
 python3 -c "import sys; sys.exit(0 if $bearing_later < 90.0 else 1)" || fail "the true bearing went from 90 to $bearing_later: not left"
 echo "ok - the robot turns left first (ROTATE_LEFT, and the true bearing 90 -> $bearing_later after 1 s)"
 grep -q "^DIDDY_ENGINE_POWER" "$WORK/first.csv" || fail "no engine power in the trace"
-run_once second
+run_once second --isolate pathfinder --isolate robot
+for isolated in pathfinder robot; do
+  grep -q "installed $isolated from .* in a child host (pid [0-9]*)" "$WORK/second.log" ||
+    fail "the second run's $isolated was not isolated"
+done
 # Compare the poses both traces hold, by time since the first move: every one must be equal
 # to the last bit. (A trace can miss a pose: diddy-trace hears the bus over UDP like anyone,
 # and a busy machine can overflow its socket. So most, not all, poses must be in both; the

@@ -176,6 +176,9 @@ void visit_fields(diddy::component_status_t& m, V& v) {
     v.text("problem", m.problem);
     v.text("warning", m.warning);
     v.array("refused", m.n_refused, m.refused);
+    v.flag("isolated", m.isolated);
+    v.integer("child_pid", m.child_pid);
+    v.integer("restarts", m.restarts);
 }
 
 template <class V>
@@ -248,6 +251,7 @@ void visit_fields(diddy::host_request_t& m, V& v) {
     v.text("verb", m.verb);
     v.text("component", m.component);
     v.text("path", m.path);
+    v.flag("isolated", m.isolated);
 }
 
 template <class V>

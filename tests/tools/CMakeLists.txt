@@ -10,3 +10,9 @@ set_target_properties(bus-fuzzer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BIN
 add_executable(fake-motors-watch fake_motors_watch.cpp)
 target_link_libraries(fake-motors-watch PRIVATE diddy::runtime diddy::lcmtypes CLI11::CLI11)
 set_target_properties(fake-motors-watch PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# isolation-probe: crashes the crasher, reads the sequence counter, pings the echo component
+# (the isolation's end-to-end tests and bench/isolation).
+add_executable(isolation-probe isolation_probe.cpp)
+target_link_libraries(isolation-probe PRIVATE diddy::runtime diddy::lcmtypes CLI11::CLI11)
+set_target_properties(isolation-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -14,7 +14,10 @@ add_executable(unit_tests
   test_component_host.cpp
   test_host_service.cpp
   test_sensor_components.cpp
-  test_queue_clock.cpp)
+  test_queue_clock.cpp
+  isolation/test_child_protocol.cpp
+  isolation/test_restart_policy.cpp
+  isolation/test_isolation_settings.cpp)
 target_link_libraries(unit_tests PRIVATE diddy::host_core Catch2::Catch2)
 target_compile_definitions(unit_tests PRIVATE
   TEST_COMPONENT_DIR="${TEST_COMPONENT_DIR}"
@@ -22,6 +25,9 @@ target_compile_definitions(unit_tests PRIVATE
   LIBM_PATH="/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libm.so.6")
 add_dependencies(unit_tests ${test_components} magnetometer accelerometer robot)
 catch_discover_tests(unit_tests TEST_PREFIX "unit: ")
+
+# Isolated instances for real: child host processes on a multicast bus, in a network namespace.
+add_subdirectory(isolation)
 
 # The logic of the simulation-loop components, each tested on its own.
 add_subdirectory(pathfinder)

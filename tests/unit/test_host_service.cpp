@@ -97,7 +97,7 @@ TEST_CASE_METHOD(ServiceFixture, "an unknown verb or component is refused with w
     REQUIRE(verb);
     CHECK_FALSE(verb->ok);
     CHECK_THAT(verb->message, Catch::Contains("unknown verb 'frobnicate'") &&
-                                  Catch::Contains("list, install, start, stop, reload, uninstall"));
+                                  Catch::Contains("list, install, start, stop, reload, isolate, uninstall"));
     auto component = request("stop", "ghost");
     REQUIRE(component);
     CHECK_FALSE(component->ok);

@@ -1,6 +1,8 @@
 // Hosts and components (#hosts): one section per host (pid, clock, problem), with a table of
-// its components (state, version, error, problem, warning) and their Start, Stop, Reload and
-// Uninstall buttons, which send the host request and show the host's reply in #message.
+// its components (state, version, isolation, error, problem, warning) and their Start, Stop,
+// Reload, Isolate and Uninstall buttons, which send the host request and show the host's
+// reply in #message. Isolate is shown only for an in-process component: an isolated one is
+// in its child host already (its Reload loads new code in a new child).
 //
 // Sections and rows are made once and updated in place, so that the buttons stay put (and
 // clickable) while the states stream in; and nothing is visited when no host changed.
@@ -9,7 +11,10 @@ import { byId, setAttrs, setText, setHidden, placeChild } from './dom.js';
 import { isNumber, escapeHtml, componentStateName, changeKey } from './util.js';
 import { postControl } from './messages.js';
 
-const VERBS = ['start', 'stop', 'reload', 'uninstall'];
+const VERBS = ['start', 'stop', 'reload', 'isolate', 'uninstall'];
+const VERB_TITLES = {   // what a button does where its name does not say it all (diddy-ctl's help)
+  isolate: 'reload it into a child host the host supervises (its crash then kills only the child)',
+};
 const NOT_SHOWN = new Set(['age_ms', 'heard_ms']);   // the freshness markers' (freshness.js)
 
 const hostViews = new Map();   // host name -> {section, tbody, rows: Map component name -> tr}
@@ -35,6 +40,11 @@ function createHostView(name) {
   return { section, tbody: section.querySelector('tbody'), rows: new Map() };
 }
 
+function verbButton(verb) {
+  const title = VERB_TITLES[verb] ? ` title="${escapeHtml(VERB_TITLES[verb])}"` : '';
+  return `<button type="button" data-verb="${verb}"${title}>${verb[0].toUpperCase()}${verb.slice(1)}</button>`;
+}
+
 function createComponentRow(hostName, componentName) {
   const tr = document.createElement('tr');
   tr.className = 'component';
@@ -42,10 +52,18 @@ function createComponentRow(hostName, componentName) {
   tr.dataset.component = componentName;
   tr.innerHTML = `
     <td class="name"></td><td class="state"></td><td class="version"></td>
-    <td class="notes"><span class="error"></span><span class="problem"></span><span class="warning"></span></td>
-    <td class="actions">${VERBS.map((v) => `<button type="button" data-verb="${v}">${v[0].toUpperCase()}${v.slice(1)}</button>`).join('')}</td>`;
+    <td class="notes"><span class="isolation"></span><span class="error"></span><span class="problem"></span><span class="warning"></span></td>
+    <td class="actions">${VERBS.map(verbButton).join('')}</td>`;
   tr.querySelector('.name').textContent = componentName;
   return tr;
+}
+
+// "isolated (pid 4431) · restarts 2"; "" for a component in the host's own process.
+function isolationText(component) {
+  if (!component.isolated) return '';
+  const child = isNumber(component.child_pid) && component.child_pid > 0
+    ? `isolated (pid ${component.child_pid})` : 'isolated (no child host runs now)';
+  return isNumber(component.restarts) && component.restarts > 0 ? `${child} · restarts ${component.restarts}` : child;
 }
 
 function updateComponentRow(tr, component) {
@@ -55,6 +73,9 @@ function updateComponentRow(tr, component) {
   setAttrs(stateCell, { 'data-state': state });
   setAttrs(tr.querySelector('.name'), { title: component.path || '' });
   setText(tr.querySelector('.version'), component.version || '');
+  setText(tr.querySelector('.isolation'), isolationText(component));
+  // Invisible but in its place: Uninstall must not slide under a second click on Isolate.
+  tr.querySelector('button[data-verb="isolate"]').classList.toggle('unneeded', !!component.isolated);
   setText(tr.querySelector('.error'), component.error ? `error: ${component.error}` : '');
   setText(tr.querySelector('.problem'), component.problem ? `problem: ${component.problem}` : '');
   setText(tr.querySelector('.warning'), component.warning ? `warning: ${component.warning}` : '');

@@ -12,7 +12,7 @@ needed for control). This script drives Debian's chromium, headless, with Playwr
   3. a destination set by clicking the arena, where the page's own drawing puts that point:
      the same;
   4. a component stopped and started with its buttons: its .state cell reads RESOLVED, then
-     ACTIVE, and diddy-ctl agrees;
+     ACTIVE, and diddy-ctl agrees; an in-process component has an Isolate button;
   5. the remote panel refuses control without the token (403; the page says so in
      #message) and accepts it with the token it logged;
   6. the simulator stopped (diddy-ctl stop simulator): the true pose is marked "no data
@@ -347,8 +347,12 @@ def run(browser, args, base, remote, console, pages):
        f"#message reads {shown!r}")
     travel_and_arrive(page, base, (clicked["x"], clicked["y"]), margin, "clicked destination", 90)
 
-    # 4. A component's Stop and Start buttons.
+    # 4. A component's Stop and Start buttons; the robot runs in-process, so it can be isolated.
     row = page.locator(f'tr.component[data-host="{host}"][data-component="robot"]')
+    isolation = (row.locator(".isolation").text_content() or "").strip()
+    check(row.locator("button[data-verb=isolate]").is_visible() and not isolation,
+          f"the in-process robot's row should show an Isolate button and no isolation note, not {isolation!r}")
+    ok("the in-process robot's row has an Isolate button")
     for verb, expected in (("stop", "RESOLVED"), ("start", "ACTIVE")):
         before = text(page, "#message")
         row.locator(f"button[data-verb={verb}]").click()

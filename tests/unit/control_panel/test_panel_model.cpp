@@ -114,6 +114,30 @@ TEST_CASE("panel model: hosts with their components; the panel's own host by its
     CHECK(model.component_directories() == std::set<std::string>{"/build/components"});
 }
 
+TEST_CASE("panel model: a component's isolation, its child's pid and its restarts", "[model]") {
+    PanelModel model(settings(), "control_panel", 42, false);
+    diddy::host_status_t status = host("sim", 42);
+    diddy::component_status_t crasher{};
+    crasher.name = "crasher";
+    crasher.state = diddy::component_status_t::ACTIVE;
+    crasher.isolated = true;
+    crasher.child_pid = 4431;
+    crasher.restarts = 2;
+    status.components.push_back(crasher);
+    status.n_components = 2;
+    model.on_host_status(status, 1'000);
+    const json components = model.state(1'000)["hosts"][0]["components"];
+    REQUIRE(components.size() == 2);
+    // In-process: false and 0, not absent, so that the page need not guess.
+    CHECK(components[0]["isolated"] == false);
+    CHECK(components[0]["child_pid"] == 0);
+    CHECK(components[0]["restarts"] == 0);
+    CHECK(components[1]["isolated"].is_boolean());  // not the wire's int8
+    CHECK(components[1]["isolated"] == true);
+    CHECK(components[1]["child_pid"] == 4431);
+    CHECK(components[1]["restarts"] == 2);
+}
+
 TEST_CASE("panel model: samples of the trails ten a second, only with a new estimate", "[model]") {
     PanelModel model(settings(), "control_panel", 42, false);
     model.take_sample(100);

@@ -77,7 +77,7 @@ TEST_CASE("route request: what is not a JSON object with a known action is refus
 }
 
 TEST_CASE("host request: a verb on a component that exists is accepted", "[requests]") {
-    for (const char* verb : {"start", "stop", "reload", "uninstall"}) {
+    for (const char* verb : {"start", "stop", "reload", "isolate", "uninstall"}) {
         const auto checked = check_host_request(std::string(R"({"host": "sim", "verb": ")") + verb +
                                                     R"(", "component": "robot"})",
                                                 bus());
@@ -95,7 +95,7 @@ TEST_CASE("host request: a verb on a component that exists is accepted", "[reque
 
 TEST_CASE("host request: unknown verbs, hosts and components are refused with what exists", "[requests]") {
     CHECK_THAT(host_refusal(R"({"host": "sim", "verb": "explode", "component": "robot"})"),
-               Contains("verb \"explode\" is not one the host knows") && Contains("start, stop, reload, uninstall or install"));
+               Contains("verb \"explode\" is not one the host knows") && Contains("start, stop, reload, isolate, uninstall or install"));
     CHECK_THAT(host_refusal(R"({"host": "sim", "verb": "list"})"), Contains("verb \"list\""));
     CHECK_THAT(host_refusal(R"({"host": "lab", "verb": "stop", "component": "robot"})"),
                Contains("host \"lab\" is not on the bus") && Contains("robot, sim"));
@@ -119,6 +119,9 @@ TEST_CASE("host request: the panel does not stop, reload or uninstall itself", "
                Contains("the panel cannot stop itself") && Contains("use diddy-ctl stop control_panel"));
     CHECK_THAT(host_refusal(R"({"host": "sim", "verb": "reload", "component": "control_panel"})"),
                Contains("cannot reload itself"));
+    // Isolating is a reload into a child host: the page would go with it as well.
+    CHECK_THAT(host_refusal(R"({"host": "sim", "verb": "isolate", "component": "control_panel"})"),
+               Contains("the panel cannot isolate itself") && Contains("use diddy-ctl isolate control_panel"));
     // Another host's panel is another component.
     BusView view = bus();
     view.components_by_host["robot"].insert("control_panel");

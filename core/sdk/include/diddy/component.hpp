@@ -31,6 +31,9 @@ public:
 
     // Reload hands state across: save_state() on the old code before unload, restore_state()
     // on the new code before on_start(). A component that keeps nothing starts fresh.
+    // Isolated (docs/isolation.md), save_state() is also called while it runs, every
+    // save_state_ms, on its own thread between two handlers: a restart after a crash gets
+    // the state saved last.
     virtual std::optional<std::string> save_state() { return std::nullopt; }
     virtual Result restore_state(const std::string& /*saved*/) { return Result::success(); }
 
