@@ -8,8 +8,12 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <csignal>
+#include <fcntl.h>
 #include <iostream>
+#include <sys/prctl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 using namespace diddy::host;
 
@@ -19,7 +23,9 @@ int main(int argc, char** argv) {
     isolation::ChildHostOptions options;
     std::string host_name = "host", log_level = "info", library;
     int64_t hook_timeout_ms = kDefaultHookTimeout.count();
+    pid_t parent_pid = 0;
     app.add_option("--socket-fd", options.socket_fd, "the host's socket")->required();
+    app.add_option("--parent-pid", parent_pid, "the host's pid");
     app.add_option("--library", library, "the component's .so")->required();
     app.add_option("--private-dir", options.private_directory, "where the private copy of the library goes")->required();
     app.add_option("--lcm-url", options.lcm_url, "the host's LCM URL");
@@ -41,6 +47,19 @@ int main(int argc, char** argv) {
                      "--isolate NAME); it is not for running by hand\n";
         return 2;
     }
+    // The host set PR_SET_PDEATHSIG before exec; exec clears it when this program is setuid or
+    // has file capabilities (which someone might give it for /dev/i2c-1): set it again, and
+    // check the host did not die in between.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (parent_pid != 0 && ::getppid() != parent_pid) return 3;
+    // Its host decides when it ends: a SIGTERM or SIGINT to the whole process group or cgroup
+    // (systemd stopping the service) must not end it before the host has stopped it in order.
+    std::signal(SIGTERM, SIG_IGN);
+    std::signal(SIGINT, SIG_IGN);
+    // Not inherited by a program the component runs (exec): it must not hold the host's socket
+    // open after this process ended. (A fork without exec still does: the host also watches
+    // the process itself.)
+    ::fcntl(options.socket_fd, F_SETFD, FD_CLOEXEC);
     options.library = library;
     options.instance.hook_timeout = std::chrono::milliseconds(hook_timeout_ms);
     // Its lines look like the host's own, so a component reads the same isolated or not.

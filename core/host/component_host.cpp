@@ -108,11 +108,11 @@ void ComponentHost::set_warning(Record& record, std::string warning) {
     changed();
 }
 
-std::unique_ptr<Instance> ComponentHost::make_instance(const std::string& name, const fs::path& path, bool isolated) {
+std::unique_ptr<Instance> ComponentHost::make_instance(const std::string& name, const fs::path& path, bool isolated,
+                                                       uint64_t loads_before) {
     if (isolated) {
-        return std::make_unique<isolation::IsolatedInstance>(name, path, settings_.child_launch,
-                                                             isolation::IsolationSettings{}, report_failure_,
-                                                             report_problem_);
+        return std::make_unique<isolation::IsolatedInstance>(name, path, settings_.child_launch, report_failure_,
+                                                             report_problem_, loads_before);
     }
     auto logger = spdlog::default_logger()->clone(name);
     return std::make_unique<ComponentInstance>(name, path, bus_, clock_, sim_clock_, std::move(logger),
@@ -138,7 +138,7 @@ Result ComponentHost::resolve(Record& record, std::unique_ptr<ComponentLibrary> 
         config = isolation::split_instance_config(settings_.config_for(instance.name()));
         const fs::path admitted = settings_.directories.admit(instance.path());
         if (auto* isolated = dynamic_cast<isolation::IsolatedInstance*>(&instance)) {
-            isolated->set_isolation(config.isolation);
+            isolated->prepare(config.isolation, admitted);
             record.restarts.set_settings(config.isolation.restart);
         } else if (!library) {
             library = ComponentLibrary::open(admitted, settings_.private_directory);
@@ -272,7 +272,7 @@ Result ComponentHost::start(const std::string& name) {
         return Result::failure(name + " is wedged: a handler or hook never returned; restart the host");
     }
     record->restarts.reset();  // a user's start: the row of crashes is over
-    record->restart_ticket = ++tickets_;
+    cancel_restart(*record);
     if (!record->instance->loaded()) {
         // An isolated one whose child died: a new child, with the state saved last (in-process,
         // a FAILED component keeps its object, and so its state).
@@ -300,7 +300,7 @@ Result ComponentHost::stop(const std::string& name) {
                                      record->isolated) {
         // FAILED with a restart due: stopping it means calling the restart off.
         record->meant_to_run = false;
-        record->restart_ticket = ++tickets_;
+        cancel_restart(*record);
         return Result::success("stopped " + name + ": its restart is called off; it stays FAILED (diddy-ctl start " +
                                name + " starts it)");
     }
@@ -310,7 +310,7 @@ Result ComponentHost::stop(const std::string& name) {
         return refused;
     }
     record->meant_to_run = false;
-    record->restart_ticket = ++tickets_;
+    cancel_restart(*record);
     Result stopped = stop_if_active(*record);
     if (!stopped.ok) {
         return Result::failure("stopped " + name + ", but " + stopped.message);
@@ -351,7 +351,7 @@ Result ComponentHost::reload_record(Record& record, bool into_child) {
     // A RESOLVED component stays RESOLVED; an ACTIVE or FAILED one is meant to run.
     const bool run_after = record.state != State::Resolved && record.state != State::Installed;
     record.restarts.reset();
-    record.restart_ticket = ++tickets_;
+    cancel_restart(record);
 
     Result stopped = stop_if_active(record);
     if (!stopped.ok) {
@@ -378,7 +378,8 @@ Result ComponentHost::reload_record(Record& record, bool into_child) {
     set_warning(record, warning);
     enter(record, State::Installed);
     if (into_child) {
-        record.instance = make_instance(name, record.instance->path(), true);
+        // Its loads count on: a late report of the in-process code must not hit the child's.
+        record.instance = make_instance(name, record.instance->path(), true, record.instance->load());
         record.isolated = true;
     }
 
@@ -463,10 +464,19 @@ void ComponentHost::fail(const std::string& name, uint64_t load, const std::stri
     }
 }
 
+void ComponentHost::cancel_restart(Record& record) {
+    record.restart_ticket = ++tickets_;
+    record.restart_pending_for.reset();
+}
+
 void ComponentHost::schedule_restart(Record& record, const std::string& why) {
     const std::string& name = record.instance->name();
+    // One failure may be reported twice (a handler threw, then its child died): one restart,
+    // and one count in the row, per load.
+    if (record.restart_pending_for == record.instance->load()) return;
     const auto delay = record.restarts.crashed(std::chrono::steady_clock::now());
     const auto& policy = record.restarts.settings();
+    record.restart_pending_for = record.instance->load();
     if (!delay) {
         record.meant_to_run = false;
         enter(record, State::Failed,
@@ -492,6 +502,7 @@ void ComponentHost::restart(const std::string& name, uint64_t ticket) {
         !record->meant_to_run || stopped_all_) {
         return;
     }
+    record->restart_pending_for.reset();  // this is it
     const std::string crash = record->error;
     const auto saved = record->instance->last_saved_state();
     record->instance->unload();

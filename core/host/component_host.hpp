@@ -111,6 +111,7 @@ private:
         bool meant_to_run = false;          // started, and not stopped since by a request
         isolation::RestartPolicy restarts;  // isolated only
         uint64_t restart_ticket = 0;        // the restart scheduled last; any request voids it
+        std::optional<uint64_t> restart_pending_for;  // the load whose failure was dealt with (restart due, or given up)
     };
 
     Record* find(const std::string& name);
@@ -131,7 +132,8 @@ private:
     // ACTIVE -> STOPPING -> RESOLVED (FAILED when on_stop fails, or when `failure` is given:
     // the reason it is being stopped). Nothing when it is not ACTIVE.
     Result stop_if_active(Record& record, const std::optional<std::string>& failure = std::nullopt);
-    std::unique_ptr<Instance> make_instance(const std::string& name, const std::filesystem::path& path, bool isolated);
+    std::unique_ptr<Instance> make_instance(const std::string& name, const std::filesystem::path& path, bool isolated,
+                                            uint64_t loads_before = 0);
     // Whether `name` runs isolated by --isolate or by its table. Throws ConfigError when the
     // config file cannot be read.
     bool wants_isolation(const std::string& name) const;
@@ -139,6 +141,8 @@ private:
     Result reload_record(Record& record, bool into_child);
     // After a crash of an isolated instance: its next restart, or FAILED for good past the limit.
     void schedule_restart(Record& record, const std::string& why);
+    // A request takes over: the restart that is due, if any, does not happen.
+    void cancel_restart(Record& record);
     void restart(const std::string& name, uint64_t ticket);
     void changed();
 

@@ -26,7 +26,7 @@ start_host bars --config "$WORK/typo.toml" --load "echo=$DIDDY_TEST_COMPONENTS/e
 expect_output "a typo in the isolation table fails the instance, naming the key" \
   "unknown key 'watchdog_msec' \(did you mean watchdog_ms\?\)" component_field bars echo error
 
-for bad in 'watchdog_ms = 5:shorter than the host.s ping .*use 0 \(no watchdog\) or at least 20' \
+for bad in 'watchdog_ms = 5:busy machine.s scheduling delays for hangs; use 0 \(no watchdog\) or at least 20' \
   'memory_limit_mb = 10:too little to start .*use 0 \(no limit\) or at least 64' \
   'restart_delay_ms = 500\nrestart_delay_max_ms = 100:restart_delay_max_ms \(100\) is below restart_delay_ms \(500\)'; do
   printf '[echo]\nisolated = true\n[echo.isolation]\n%b\n' "${bad%%:*}" >"$WORK/typo.toml"

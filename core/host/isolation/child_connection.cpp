@@ -3,6 +3,7 @@
 #include <diddy/channel_refusals_t.hpp>
 
 #include <algorithm>
+#include <unistd.h>
 
 namespace diddy::host::isolation {
 namespace {
@@ -25,6 +26,7 @@ SpawnSettings spawn_settings(const ChildLaunch& launch, const std::filesystem::p
     spawn.program = launch.program;
     spawn.memory_limit_bytes = memory_limit_bytes;
     spawn.arguments = {"--socket-fd", std::to_string(kChildSocketFd),
+                       "--parent-pid", std::to_string(::getpid()),
                        "--library", library.string(),
                        "--private-dir", launch.private_directory.string(),
                        "--lcm-url", launch.lcm_url,
@@ -79,6 +81,8 @@ ChildConnection::ChildConnection(const ChildLaunch& launch, const std::filesyste
     }
     if (outcome == MessageReader::Outcome::Timeout) {
         process_.kill_now();
+        process_.wait_for_exit(-1ms);
+        remove_private_copies(private_directory_, process_.pid());
         throw LoadError("the child host for " + library.string() + " (pid " + std::to_string(process_.pid()) +
                         ") did not say hello within 15 s; the host killed it");
     }
@@ -122,18 +126,27 @@ bool ChildConnection::send(const Message& message) {
     return send_message(process_.socket(), message);
 }
 
+std::string ChildConnection::killed_text() const {
+    return kill_reason_ + ", so the host killed its child host (pid " + std::to_string(process_.pid()) + ")";
+}
+
 Result ChildConnection::call(Message command, std::chrono::milliseconds timeout, std::vector<std::string>* more) {
     std::lock_guard one_at_a_time(call_mutex_);
     {
         std::lock_guard lock(mutex_);
+        if (killed_) return Result::failure(killed_text());
         if (!alive_) return Result::failure(end_);  // "its child host (pid N) was killed by ..."
         reply_.reset();
         waiting_ = true;
     }
     send(command);  // a child that is gone shows below
     std::unique_lock lock(mutex_);
-    answered_.wait_for(lock, timeout, [this] { return reply_.has_value() || !alive_; });
+    answered_.wait_for(lock, timeout, [this] { return reply_.has_value() || !alive_ || killed_; });
     waiting_ = false;
+    if (killed_) {
+        reply_.reset();
+        return Result::failure(killed_text());
+    }
     if (reply_) {
         Message reply = std::move(*reply_);
         reply_.reset();
@@ -160,14 +173,14 @@ void ChildConnection::unwatch() {
     watchdog_ = save_every_ = std::chrono::milliseconds(0);
 }
 
-std::optional<std::string> ChildConnection::last_saved() const {
+SavedState ChildConnection::last_saved() const {
     std::lock_guard lock(mutex_);
     return saved_;
 }
 
-void ChildConnection::remember_saved(std::string state) {
+void ChildConnection::remember_saved(std::optional<std::string> state) {
     std::lock_guard lock(mutex_);
-    saved_ = std::move(state);
+    saved_ = {true, std::move(state)};
 }
 
 std::vector<ChannelRefusals> ChildConnection::refusals() const {
@@ -194,7 +207,9 @@ void ChildConnection::kill(const std::string& reason) {
     {
         std::lock_guard lock(mutex_);
         if (kill_reason_.empty()) kill_reason_ = reason;
+        killed_ = true;
     }
+    answered_.notify_all();  // a command waiting for its answer gets none now
     process_.kill_now();
 }
 
@@ -204,7 +219,7 @@ void ChildConnection::on_message(const Message& message) {
         std::lock_guard lock(mutex_);
         switch (message.kind) {
         case Kind::Done:
-            if (waiting_) {
+            if (waiting_ && !killed_) {
                 reply_ = message;
                 answered_.notify_all();
             }
@@ -214,7 +229,7 @@ void ChildConnection::on_message(const Message& message) {
             refusals_ = decode_refusals(message);
             return;
         case Kind::Saved:
-            if (message.field(0) == "1") saved_ = message.field(1);
+            saved_ = {true, message.field(0) == "1" ? std::optional<std::string>(message.field(1)) : std::nullopt};
             return;
         case Kind::LastWords:
             last_words_ = message.field(0);
@@ -226,11 +241,15 @@ void ChildConnection::on_message(const Message& message) {
     if (listener.on_event) listener.on_event(message);
 }
 
-void ChildConnection::on_tick(std::chrono::steady_clock::time_point now) {
-    bool ping = false, save = false;
+bool ChildConnection::on_tick(std::chrono::steady_clock::time_point now) {
+    bool ping = false, save = false, check_process = false;
     std::optional<std::chrono::milliseconds> hung;
     {
         std::lock_guard lock(mutex_);
+        if (now - last_reap_check_ >= 100ms) {
+            last_reap_check_ = now;
+            check_process = true;
+        }
         if (watchdog_.count() > 0) {
             if (now - last_pong_ > watchdog_) {
                 hung = watchdog_;
@@ -245,12 +264,14 @@ void ChildConnection::on_tick(std::chrono::steady_clock::time_point now) {
             save = true;
         }
     }
+    if (check_process && process_.wait_for_exit(0ms)) return false;
     if (hung) {
         kill("hung: its thread did not answer the watchdog within " + ms(*hung) + " (watchdog_ms)");
-        return;
+        return true;
     }
     if (ping) send(Message{Kind::Ping, {}});
     if (save) send(Message{Kind::SaveNow, {}});
+    return true;
 }
 
 void ChildConnection::watch_loop() {
@@ -258,8 +279,18 @@ void ChildConnection::watch_loop() {
     for (;;) {
         const auto outcome = reader_.next(message, kWatchTick);
         if (outcome == MessageReader::Outcome::Closed) break;
+        if (outcome == MessageReader::Outcome::Broken) {
+            kill("it sent the host a message the host cannot read (malformed, or longer than 256 MiB: a saved "
+                 "state that big?)");
+            break;
+        }
         if (outcome == MessageReader::Outcome::Message) on_message(message);
-        on_tick(std::chrono::steady_clock::now());
+        if (!on_tick(std::chrono::steady_clock::now())) {
+            // It ended, but its socket is open still (a process it forked holds it): read
+            // what it said before its end (its last words), then no more.
+            while (reader_.next(message, 0ms) == MessageReader::Outcome::Message) on_message(message);
+            break;
+        }
     }
     auto how = process_.wait_for_exit(1s);  // its socket closed: it is ending
     if (!how) {
@@ -272,8 +303,8 @@ void ChildConnection::watch_loop() {
     {
         std::lock_guard lock(mutex_);
         const std::string child = "its child host (pid " + std::to_string(process_.pid()) + ")";
-        if (!kill_reason_.empty()) {
-            end_ = kill_reason_ + ", so the host killed " + child;
+        if (killed_) {
+            end_ = killed_text();
         } else {
             end_ = child + " " + *how + (last_words_.empty() ? "" : " after " + last_words_);
         }

@@ -35,6 +35,13 @@ struct ChildLaunch {
     InstanceSettings instance;
 };
 
+// The state a component saved last, as far as the host knows: `known` once it saved at all
+// (then `state` may be none: it keeps nothing).
+struct SavedState {
+    bool known = false;
+    std::optional<std::string> state;
+};
+
 class ChildConnection {
 public:
     struct Listener {  // both called on the connection's thread
@@ -53,7 +60,9 @@ public:
     const std::string& component_name() const { return component_name_; }
     const std::string& version() const { return version_; }
     int pid() const { return process_.pid(); }
-    bool alive() const { return alive_.load(); }
+    // Running and not being killed: a child the host killed is not used any more, even in the
+    // moment before it is reaped.
+    bool alive() const { return alive_.load() && !killed_.load(); }
     // How it ended (once it has).
     std::string end() const;
 
@@ -66,8 +75,10 @@ public:
     void watch(std::chrono::milliseconds watchdog, std::chrono::milliseconds save_every);
     void unwatch();
     // The newest state saved: by the periodic save, or as remembered after a stop.
-    std::optional<std::string> last_saved() const;
-    void remember_saved(std::string state);
+    SavedState last_saved() const;
+    void remember_saved(std::optional<std::string> state);
+    // Kills it (SIGKILL); `reason` is how its end is told ("..., so the host killed ...").
+    void kill(const std::string& reason);
     std::vector<ChannelRefusals> refusals() const;
     // Asks it to exit; kills it when it has not within `timeout`. True when it exited as asked.
     bool exit(std::chrono::milliseconds timeout);
@@ -75,8 +86,10 @@ public:
 private:
     void watch_loop();
     void on_message(const Message& message);
-    void on_tick(std::chrono::steady_clock::time_point now);
-    void kill(const std::string& reason);
+    // False once the process has ended, even if its socket stays open (a process it forked
+    // may hold it).
+    bool on_tick(std::chrono::steady_clock::time_point now);
+    std::string killed_text() const;  // with mutex_ held
     bool send(const Message& message);
 
     ChildProcess process_;
@@ -85,8 +98,8 @@ private:
     std::string component_name_;
     std::string version_;
     std::atomic<bool> alive_{true};
+    std::atomic<bool> killed_{false};
     std::atomic<bool> exiting_{false};
-    std::atomic<bool> stop_watching_{false};
 
     std::mutex send_mutex_;
     std::mutex call_mutex_;  // one command at a time
@@ -104,7 +117,8 @@ private:
     std::chrono::steady_clock::time_point last_pong_{};
     std::chrono::steady_clock::time_point last_ping_{};
     std::chrono::steady_clock::time_point last_save_{};
-    std::optional<std::string> saved_;
+    std::chrono::steady_clock::time_point last_reap_check_{};
+    SavedState saved_;
     std::vector<ChannelRefusals> refusals_;
 
     std::thread watcher_;

@@ -46,6 +46,9 @@ ChildProcess::ChildProcess(const SpawnSettings& settings) {
     const pid_t parent = ::getpid();
     sigset_t none;
     sigemptyset(&none);
+    rlimit files{};
+    ::getrlimit(RLIMIT_NOFILE, &files);
+    const int max_fd = files.rlim_cur == RLIM_INFINITY || files.rlim_cur > 65536 ? 65536 : static_cast<int>(files.rlim_cur);
 
     const pid_t pid = ::fork();
     if (pid < 0) {
@@ -68,7 +71,10 @@ ChildProcess::ChildProcess(const SpawnSettings& settings) {
         } else {
             ::dup2(pair[1], kChildSocketFd);  // the copy is not close-on-exec
         }
-        ::close_range(kChildSocketFd + 1, ~0u, 0);  // nothing else of the host: its LCM sockets, its files
+        // Nothing else of the host: its LCM sockets, its files. (close_range needs Linux 5.9.)
+        if (::close_range(kChildSocketFd + 1, ~0u, 0) != 0) {
+            for (int fd = kChildSocketFd + 1; fd < max_fd; ++fd) ::close(fd);
+        }
         ::execv(argv[0], argv.data());
         ::_exit(127);
     }
@@ -78,33 +84,37 @@ ChildProcess::ChildProcess(const SpawnSettings& settings) {
 }
 
 ChildProcess::~ChildProcess() {
-    if (!exit_) {
-        kill_now();
-        wait_for_exit(std::chrono::milliseconds(-1));
-    }
+    kill_now();
+    wait_for_exit(std::chrono::milliseconds(-1));
     if (socket_ >= 0) ::close(socket_);
 }
 
 void ChildProcess::kill_now() {
+    std::lock_guard lock(mutex_);
     if (!exit_) ::kill(pid_, SIGKILL);
 }
 
 std::optional<std::string> ChildProcess::wait_for_exit(std::chrono::milliseconds timeout) {
-    if (exit_) return exit_;
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     for (;;) {
-        int status = 0;
-        const pid_t done = ::waitpid(pid_, &status, timeout.count() < 0 ? 0 : WNOHANG);
-        if (done == pid_) {
-            exit_ = describe_exit(status);
-            return exit_;
-        }
-        if (done < 0 && errno != EINTR) {
-            exit_ = std::string("gone (waitpid: ") + std::strerror(errno) + ")";
-            return exit_;
+        {
+            // Never blocks with the lock held: a kill_now() from another thread waits at most
+            // for one waitpid(WNOHANG).
+            std::lock_guard lock(mutex_);
+            if (exit_) return exit_;
+            int status = 0;
+            const pid_t done = ::waitpid(pid_, &status, WNOHANG);
+            if (done == pid_) {
+                exit_ = describe_exit(status);
+                return exit_;
+            }
+            if (done < 0 && errno != EINTR) {
+                exit_ = std::string("gone (waitpid: ") + std::strerror(errno) + ")";
+                return exit_;
+            }
         }
         if (timeout.count() >= 0 && std::chrono::steady_clock::now() >= deadline) return std::nullopt;
-        if (done == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
 }
 

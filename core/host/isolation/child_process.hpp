@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstddef>
 #include <filesystem>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,14 +48,16 @@ public:
     pid_t pid() const { return pid_; }
     int socket() const { return socket_; }  // the host's end
 
+    // SIGKILL, unless it has been reaped (then the pid may be another process's already).
     void kill_now();
-    // Waits up to `timeout` for it to end; the description of how it ended, once it has.
+    // Waits up to `timeout` (negative: for ever) for it to end; how it ended, once it has.
+    // Any thread may call these: reaping and killing never race.
     std::optional<std::string> wait_for_exit(std::chrono::milliseconds timeout);
-    bool reaped() const { return exit_.has_value(); }
 
 private:
     pid_t pid_ = -1;
     int socket_ = -1;
+    std::mutex mutex_;  // guards the reaping and exit_
     std::optional<std::string> exit_;
 };
 

@@ -79,7 +79,7 @@ MessageReader::Outcome MessageReader::next(Message& message, std::chrono::millis
     for (;;) {
         bool broken = false;
         if (take(message, broken)) return Outcome::Message;
-        if (broken) return Outcome::Closed;
+        if (broken) return Outcome::Broken;
         int wait_ms = -1;
         if (timeout.count() >= 0) {
             const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());

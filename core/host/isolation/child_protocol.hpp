@@ -50,10 +50,10 @@ bool send_message(int fd, const Message& message);
 class MessageReader {
 public:
     explicit MessageReader(int fd) : fd_(fd) {}
-    enum class Outcome { Message, Timeout, Closed };
-    // Waits up to `timeout` (negative: for ever) for the next whole message. A frame that
-    // cannot be one (longer than kMaxMessageBytes, or fields past its end) counts as Closed:
-    // the other side is not a child host of ours.
+    enum class Outcome { Message, Timeout, Closed, Broken };
+    // Waits up to `timeout` (negative: for ever) for the next whole message. Broken: a frame
+    // that cannot be one (longer than kMaxMessageBytes, or fields past its end); nothing can
+    // be read after it.
     Outcome next(Message& message, std::chrono::milliseconds timeout);
 
     static constexpr std::size_t kMaxMessageBytes = 256u * 1024 * 1024;

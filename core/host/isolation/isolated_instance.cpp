@@ -16,15 +16,14 @@ std::string toml_text(const toml::table& table) {
 }  // namespace
 
 IsolatedInstance::IsolatedInstance(std::string name, std::filesystem::path path, ChildLaunch launch,
-                                   IsolationSettings settings, FailureReporter on_failure, ProblemReporter on_problem,
-                                   std::unique_ptr<ChildConnection> launched)
+                                   FailureReporter on_failure, ProblemReporter on_problem, uint64_t loads_before)
     : name_(std::move(name)),
       path_(std::move(path)),
       launch_(std::move(launch)),
-      settings_(settings),
+      admitted_library_(path_),
       on_failure_(std::move(on_failure)),
       on_problem_(std::move(on_problem)),
-      child_(std::move(launched)) {}
+      load_(loads_before) {}
 
 IsolatedInstance::~IsolatedInstance() { unload(); }
 
@@ -44,7 +43,7 @@ Result IsolatedInstance::construct(std::unique_ptr<ComponentLibrary> /*library: 
     }
     if (!child_) {
         try {
-            child_ = std::make_unique<ChildConnection>(launch_, path_, settings_.memory_limit_mb * 1024 * 1024);
+            child_ = std::make_unique<ChildConnection>(launch_, admitted_library_, settings_.memory_limit_mb * 1024 * 1024);
         } catch (const std::exception& error) {
             return Result::failure(error.what());
         }
@@ -81,7 +80,13 @@ Result IsolatedInstance::stop() {
         return Result::failure(child_ ? child_->end() : std::string("it has no child host"));
     }
     child_->unwatch();
-    return child_->call(Message{Kind::Stop, {}}, hook_wait());
+    Result stopped = child_->call(Message{Kind::Stop, {}}, hook_wait());
+    if (!stopped.ok && child_->alive()) {
+        // A child that did not stop cleanly (a handler still running, on_stop failed) is not
+        // started again: the next start or reload gets a new one, with the state saved last.
+        child_->kill("it did not stop cleanly (" + stopped.message + ")");
+    }
+    return stopped;
 }
 
 std::optional<std::string> IsolatedInstance::save_state(std::string& error) {
@@ -95,7 +100,10 @@ std::optional<std::string> IsolatedInstance::save_state(std::string& error) {
         error = saved.message;
         return std::nullopt;
     }
-    if (more.size() < 2 || more[0] != "1") return std::nullopt;
+    if (more.size() < 2 || more[0] != "1") {
+        child_->remember_saved(std::nullopt);  // it keeps nothing now: no older state may come back
+        return std::nullopt;
+    }
     child_->remember_saved(more[1]);
     return more[1];
 }
@@ -107,7 +115,7 @@ Result IsolatedInstance::restore_state(const std::string& saved) {
 
 ComponentLibrary::Unload IsolatedInstance::unload() {
     if (!child_) return {true, {}};
-    if (auto periodic = child_->last_saved()) saved_ = periodic;
+    if (const SavedState newest = child_->last_saved(); newest.known) saved_ = newest;
     const auto refused = child_->refusals();
     if (!refused.empty()) refusals_ = refused;
     if (child_->alive()) child_->exit(hook_wait());
@@ -127,9 +135,9 @@ std::vector<ChannelRefusals> IsolatedInstance::refusals() const {
 
 std::optional<std::string> IsolatedInstance::last_saved_state() const {
     if (child_) {
-        if (auto periodic = child_->last_saved()) return periodic;
+        if (const SavedState newest = child_->last_saved(); newest.known) return newest.state;
     }
-    return saved_;
+    return saved_.state;
 }
 
 }  // namespace diddy::host::isolation

@@ -18,15 +18,19 @@ namespace diddy::host::isolation {
 
 class IsolatedInstance final : public Instance {
 public:
-    // launched: a child host already started on `path` (the host asked it for the
-    // component's name), or null to start one at construct().
-    IsolatedInstance(std::string name, std::filesystem::path path, ChildLaunch launch, IsolationSettings settings,
-                     FailureReporter on_failure, ProblemReporter on_problem,
-                     std::unique_ptr<ChildConnection> launched = nullptr);
+    // loads_before: the loads the instance had before (an in-process one moved into a child
+    // host), so that a late report of those is never taken for one of this code's.
+    IsolatedInstance(std::string name, std::filesystem::path path, ChildLaunch launch, FailureReporter on_failure,
+                     ProblemReporter on_problem, uint64_t loads_before = 0);
     ~IsolatedInstance() override;
 
-    // Read anew at every load, like the component's own config.
-    void set_isolation(IsolationSettings settings) { settings_ = settings; }
+    // Before every load: its isolation settings, read anew like the component's own config,
+    // and the library as the component directories admitted it (symlinks resolved), which
+    // the child host opens.
+    void prepare(IsolationSettings settings, std::filesystem::path admitted_library) {
+        settings_ = settings;
+        admitted_library_ = std::move(admitted_library);
+    }
 
     const std::string& name() const override { return name_; }
     const std::filesystem::path& path() const override { return path_; }
@@ -56,13 +60,14 @@ private:
     const std::filesystem::path path_;
     const ChildLaunch launch_;
     IsolationSettings settings_;
+    std::filesystem::path admitted_library_;
     FailureReporter on_failure_;
     ProblemReporter on_problem_;
     std::unique_ptr<ChildConnection> child_;
     bool constructed_ = false;
     std::string version_;
     std::atomic<uint64_t> load_{0};
-    std::optional<std::string> saved_;          // the newest state of the children before this one
+    SavedState saved_;                          // the newest state of the children before this one
     std::vector<ChannelRefusals> refusals_;     // of the children before this one
 };
 

@@ -33,7 +33,8 @@ InstanceConfig split_instance_config(const Config& whole) {
         if (settings.watchdog.count() > 0 && settings.watchdog.count() < 20) {
             throw ConfigError("config [" + section + ".isolation]: watchdog_ms = " +
                               std::to_string(settings.watchdog.count()) +
-                              " is shorter than the host's ping (20 ms); use 0 (no watchdog) or at least 20");
+                              " would take a busy machine's scheduling delays for hangs; use 0 (no watchdog) or at "
+                              "least 20");
         }
         const auto limit_mb = keys.get<int64_t>("memory_limit_mb", 0, at_least(0));
         if (limit_mb > 0 && limit_mb < 64) {

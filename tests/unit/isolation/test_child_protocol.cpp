@@ -148,29 +148,29 @@ TEST_CASE("child protocol: two messages in one write come out one at a time") {
     CHECK(received.field(0) == "why");
 }
 
-TEST_CASE("child protocol: a frame longer than kMaxMessageBytes is Closed: the peer is no child host of ours") {
+TEST_CASE("child protocol: a frame longer than kMaxMessageBytes is Broken") {
     SocketPair pair;
     write_all(pair.child, u32(static_cast<uint32_t>(MessageReader::kMaxMessageBytes + 1)) + "x");
     MessageReader reader(pair.host);
     Message received;
-    CHECK(reader.next(received, 1000ms) == MessageReader::Outcome::Closed);
+    CHECK(reader.next(received, 1000ms) == MessageReader::Outcome::Broken);
 }
 
-TEST_CASE("child protocol: malformed frames are Closed") {
+TEST_CASE("child protocol: malformed frames are Broken") {
     SocketPair pair;
     MessageReader reader(pair.host);
     Message received;
     SECTION("a length of 0: not even a kind") {
         write_all(pair.child, u32(0));
-        CHECK(reader.next(received, 1000ms) == MessageReader::Outcome::Closed);
+        CHECK(reader.next(received, 1000ms) == MessageReader::Outcome::Broken);
     }
     SECTION("a field that runs past the end of its frame") {
         write_all(pair.child, u32(1 + 4 + 2) + std::string(1, static_cast<char>(Kind::Done)) + u32(100) + "ab");
-        CHECK(reader.next(received, 1000ms) == MessageReader::Outcome::Closed);
+        CHECK(reader.next(received, 1000ms) == MessageReader::Outcome::Broken);
     }
     SECTION("a field length cut short") {
         write_all(pair.child, u32(1 + 2) + std::string(1, static_cast<char>(Kind::Done)) + "ab");
-        CHECK(reader.next(received, 1000ms) == MessageReader::Outcome::Closed);
+        CHECK(reader.next(received, 1000ms) == MessageReader::Outcome::Broken);
     }
 }
 

@@ -736,7 +736,7 @@ TEST_CASE_METHOD(IsolationFixture, "isolated: stop during the delay before a res
     CHECK(after.restarts == 0);
 }
 
-TEST_CASE_METHOD(IsolationFixture, "isolated: a hung handler without a watchdog fails its stop but a reload replaces its child host") {
+TEST_CASE_METHOD(IsolationFixture, "isolated: a hung handler without a watchdog fails its stop and its child host is not reused") {
     configure("crasher", "[isolation]\nwatchdog_ms = 0");
     const auto running = install_crasher();
     crash(3);
@@ -751,8 +751,8 @@ TEST_CASE_METHOD(IsolationFixture, "isolated: a hung handler without a watchdog 
     CHECK_THAT(stopped.message, Contains("still running"));
     auto failed = status("crasher").value();
     CHECK(failed.state == State::Failed);
-    CHECK(failed.child_pid == running.child_pid);  // its thread is stuck in there still
-    CHECK(process_exists(running.child_pid));
+    CHECK(failed.child_pid == 0);  // killed: its thread is stuck in there, it cannot be started again
+    CHECK(process_gone(running.child_pid));
 
     const Result reloaded = reload("crasher");  // unlike an in-process instance: it is not wedged for good
     INFO(reloaded.message);

@@ -83,7 +83,7 @@ TEST_CASE("isolation settings: the defaults") {
     CHECK(split("").component.table().empty());
 }
 
-TEST_CASE("isolation settings: a watchdog shorter than the host's ping is refused with the fix") {
+TEST_CASE("isolation settings: a watchdog shorter than 20 ms is refused with the fix") {
     const std::string why = refusal("[isolation]\nwatchdog_ms = 5");
     CHECK_THAT(why, Contains("[crasher.isolation]") && Contains("watchdog_ms = 5") &&
                         Contains("use 0 (no watchdog) or at least 20"));
