@@ -111,13 +111,8 @@ expect_refusal() {
   echo "ok - $what"
 }
 
-# state_of HOST COMPONENT: the component's state as diddy-ctl --json reports it.
-state_of() {
-  ctl --host "$1" --json list | python3 -c '
-import json, sys
-hosts = json.load(sys.stdin)
-print(next((c["state"] for h in hosts for c in h["components"] if c["name"] == sys.argv[1]), "ABSENT"))' "$2"
-}
+# state_of HOST COMPONENT: the component's state as diddy-ctl --json reports it (ABSENT: none).
+state_of() { component_field "$1" "$2" state; }
 
 expect_state() {
   local actual
