@@ -48,7 +48,7 @@ for line in "calibrating the rotation of pathfinder \(table \[pathfinder.rotatio
   "stopped robot on host sim: diddy-ctl drives the motors" "turning left at 100 % \(-100 %, \+100 %\) for 4 s, deg so far: [0-9]+ [0-9]+" \
   "turning right at 100 % \(\+100 %, -100 %\)" "stopped turning; started robot on host sim again" \
   "rotation at 100 %: (19\.9|20\.0)[0-9]* deg/s, the mean of left -[0-9.]+ and right \+[0-9.]+ deg/s \(they differ by [0-9.]+ deg/s" \
-  "fit: left [0-9]+ bearings over [0-9.]+ s, residual 0\.[0-9]+ deg" "the file had" "wrote \[pathfinder.rotation\] to $WORK/calibration.toml: 100 % 2?[019]\.[0-9]+ deg/s" \
+  "fit: left [0-9]+ bearings over [0-9.]+ s, residual 0\.[0-9]+ deg" "the file had" "wrote \[pathfinder.rotation\] to $WORK/calibration.toml: 100 % (19\.9|20\.0)[0-9]* deg/s" \
   "reloaded pathfinder" "pathfinder reads \[pathfinder.rotation\] from $WORK/calibration.toml as it starts"; do
   if [ "$line" = "the file had" ]; then
     grep -q "$line" rotation.txt && fail "the file had no rotation part, yet calibrate says it had: $(cat rotation.txt)"
