@@ -3,8 +3,10 @@
 # (only lo, with a multicast route), so the benchmark's multicast never reaches a network.
 #
 #   bench/run.sh              the full run: 10,000 messages per hop, 100 reloads, 10 s idle,
-#                             5 lockstep prototype runs, a 20 s real-time loop (twice more for
-#                             the whiteboard), 300,000 whiteboard measurements, 3 s ingest steps,
+#                             5 lockstep prototype runs per lockstep scenario (direct and through
+#                             the whiteboard, in-host delivery on and off), a 20 s real-time loop
+#                             (with in-host delivery on and off, and twice more for the whiteboard),
+#                             300,000 whiteboard measurements, 3 s ingest steps,
 #                             200 adaptation triggers per check period, 5 real-time fallbacks,
 #                             60 s of simulated drivers' I2C (hw_io), 100 deadman trials,
 #                             50 crashes of an isolated component (isolation)

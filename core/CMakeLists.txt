@@ -14,8 +14,11 @@ add_library(diddy::sdk ALIAS diddy_sdk)
 # clock, the signal wait, and the follower that refuses implausible times.
 add_library(diddy_runtime STATIC
   runtime/bus.cpp
+  runtime/echo_filter.cpp
   runtime/lcm_url.cpp
-  runtime/time_follower.cpp)
+  runtime/time_follower.cpp
+  runtime/wire_sender.cpp
+  runtime/work_in_flight.cpp)
 target_include_directories(diddy_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/runtime)
 target_link_libraries(diddy_runtime PUBLIC diddy::sdk lcm::lcm Threads::Threads)
 add_library(diddy::runtime ALIAS diddy_runtime)

@@ -11,11 +11,12 @@ diddy_add_component(throws_in_start SOURCES components/throws_in_start.cpp OUTPU
 diddy_add_component(slow SOURCES components/slow_component.cpp OUTPUT_DIRECTORY ${TEST_COMPONENT_DIR})
 diddy_add_component(crasher SOURCES components/crash_component.cpp OUTPUT_DIRECTORY ${TEST_COMPONENT_DIR})
 diddy_add_component(sequence_counter SOURCES components/sequence_counter.cpp OUTPUT_DIRECTORY ${TEST_COMPONENT_DIR})
+diddy_add_component(burst_sender SOURCES components/burst_sender.cpp OUTPUT_DIRECTORY ${TEST_COMPONENT_DIR})
 diddy_add_component(wrong_abi SOURCES components/wrong_abi.cpp OUTPUT_DIRECTORY ${TEST_COMPONENT_DIR})
 add_library(not_a_component MODULE components/not_a_component.cpp)
 set_target_properties(not_a_component PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${TEST_COMPONENT_DIR})
 set(test_components echo_v1 echo_v2 echo_pinned slow throws_in_start wrong_abi not_a_component crasher
-  sequence_counter)
+  sequence_counter burst_sender)
 
 add_subdirectory(tools)
 add_subdirectory(unit)

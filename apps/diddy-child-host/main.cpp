@@ -35,6 +35,8 @@ int main(int argc, char** argv) {
     app.add_option("--queue-limit", options.instance.queue_limit, "messages waiting for the component");
     app.add_option("--queue-bytes", options.instance.queue_byte_limit, "their bytes");
     app.add_flag("--sim-time", options.sim_time, "the component takes its time from DIDDY_CLOCK");
+    app.add_flag("--no-in-host-delivery", [&options](std::int64_t) { options.in_host_delivery = false; },
+                 "the host's [host] in_host_delivery = false");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {

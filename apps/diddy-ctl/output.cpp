@@ -65,7 +65,8 @@ nlohmann::json component_json(const component_status_t& component) {
             {"refused", refusals_json(component.refused)},
             {"isolated", component.isolated != 0},
             {"child_pid", component.child_pid},
-            {"restarts", component.restarts}};
+            {"restarts", component.restarts},
+            {"dropped", component.dropped}};
 }
 
 // The ISOLATED column: "-" in the host's process; "pid 4431", or "no child" between a crash
@@ -255,6 +256,10 @@ void print_status(std::ostream& out, const host_client::BusDirectory& directory,
                 << indent << "error:   " << or_none(component.error) << "\n"
                 << indent << "problem: " << or_none(component.problem) << "\n"
                 << indent << "warning: " << or_none(component.warning) << "\n";
+            if (component.dropped > 0) {
+                out << indent << "dropped: " << component.dropped
+                    << " messages: its queue was full (the component is slower than its input)\n";
+            }
             if (auto driver = hardware.find(component.name); driver != hardware.end()) {
                 print_hardware(out, driver->second, indent);
             }

@@ -65,6 +65,10 @@ int main(int argc, char** argv) {
                    "the components/ beside this program's bin/ and the installed lib/diddy/components/)");
     bool sim_time = false;
     app.add_flag("--sim-time", sim_time, "components take their time from the simulator (DIDDY_CLOCK)");
+    bool no_in_host_delivery = false;
+    app.add_flag("--no-in-host-delivery", no_in_host_delivery,
+                 "every message between this host's components goes through LCM, as between processes "
+                 "(for comparison; also [host] in_host_delivery = false)");
     std::vector<std::string> isolate;
     app.add_option("--isolate", isolate,
                    "run this instance in a child host the host supervises, so that its crash kills only the child "
@@ -92,6 +96,7 @@ int main(int argc, char** argv) {
         std::cerr << "diddy-host: " << error.what() << "\n";
         return 1;
     }
+    bus->set_in_host_delivery(host_config.in_host_delivery && !no_in_host_delivery);
     bus->start();
 
     HostServiceSettings settings;
@@ -134,8 +139,8 @@ int main(int argc, char** argv) {
     int exit_code = 0;
     {
         HostService host(*bus, settings);
-        spdlog::info("host {} on {} (pid {}); components from {}", settings.name, bus->url(), getpid(),
-                     settings.components.directories.describe());
+        spdlog::info("host {} on {} (pid {}); components from {}; in-host delivery {}", settings.name, bus->url(),
+                     getpid(), settings.components.directories.describe(), bus->in_host_delivery() ? "on" : "off");
 
         std::vector<LoadSpec> all_loads;
         for (const auto& text : host_config.load) all_loads.push_back(parse_load_spec(text));

@@ -12,7 +12,11 @@ HopMeasurement measure_diddy_hop(const BenchPaths& paths, const BenchOptions& op
                                 int round) {
     const bool two_hosts = layout == HopLayout::TwoHosts;
     const bool isolated = layout == HopLayout::Isolated;
-    const char* folder = two_hosts ? "hop_two_hosts" : isolated ? "hop_isolated" : "hop_one_host";
+    const bool in_host_delivery = layout != HopLayout::OneHostLcm;
+    const char* folder = two_hosts          ? "hop_two_hosts"
+                         : isolated         ? "hop_isolated"
+                         : in_host_delivery ? "hop_one_host"
+                                            : "hop_one_host_lcm";
     const Workspace workspace(paths, std::string(folder) + "/round" + std::to_string(round));
     const std::string url = lcm_url_for_port(port);
     const int64_t total = options.warmup + options.messages_per_round();
@@ -20,6 +24,7 @@ HopMeasurement measure_diddy_hop(const BenchPaths& paths, const BenchOptions& op
     toml::table receiver{{"channel", "BENCH_HOP"}, {"output", workspace.file("receiver.txt").string()}};
     if (isolated) receiver.insert("isolated", true);  // the host takes it out before the component sees its table
     const auto config = workspace.write_config(toml::table{
+        {"host", toml::table{{"in_host_delivery", in_host_delivery}}},  // written out, not left to the default
         {"receiver", std::move(receiver)},
         {"sender", toml::table{{"channel", "BENCH_HOP"},
                                {"rate_hz", options.rate_hz},

@@ -1,12 +1,13 @@
-// diddy-bench: measures diddy's bus hop latency (one host, two hosts, against a raw LCM
-// hop), its reload time and the losses around a reload, the footprint of an idle host, and
-// the simulation loop: the prototype run's speed-up in lockstep, its sensor-to-actuator
-// latency in real time; and the whiteboard: diddy-dbwriter's ingest rate (over LCM, and its
-// logic in-process) beside raw SQLite's, its commit latency, and what whiteboard mode adds
-// to the loop's latency; and the Raspberry Pi's drivers on the fakes: their I2C traffic per
-// control step (in-process) and the motor deadman's reaction time (in a real host); and crash
-// containment: the hop to an isolated receiver, an isolated component's crash-to-ACTIVE
-// restart, and what its child host costs in memory.
+// diddy-bench: measures diddy's bus hop latency (one host, with in-host delivery and without,
+// two hosts, against a raw LCM hop), its reload time and the losses around a reload, the
+// footprint of an idle host, and the simulation loop: the prototype run's speed-up in
+// lockstep (direct and through the whiteboard, in-host delivery on and off), its
+// sensor-to-actuator latency in real time (on and off); and the whiteboard: diddy-dbwriter's
+// ingest rate (over LCM, and its logic in-process) beside raw SQLite's, its commit latency,
+// and what whiteboard mode adds to the loop's latency; and the Raspberry Pi's drivers on the
+// fakes: their I2C traffic per control step (in-process) and the motor deadman's reaction
+// time (in a real host); and crash containment: the hop to an isolated receiver, an isolated
+// component's crash-to-ACTIVE restart, and what its child host costs in memory.
 // It reports figures and never fails on a missed goal: it is not a test.
 //
 //   bench/run.sh [--quick] [diddy-bench options]     builds, then runs this in a private network
@@ -44,11 +45,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::vector<std::string> kScenarios = {"raw",         "one_host",      "two_hosts",      "isolated_hop",
-                                               "reload",      "footprint",     "sim_lockstep",   "sim_latency",
-                                               "sqlite_raw",  "wb_ingest",     "wb_ingest_lcm",  "wb_commit_latency",
-                                               "sim_whiteboard", "adaptation", "hw_io",          "deadman",
-                                               "isolation"};
+const std::vector<std::string> kScenarios = {
+    "raw", "one_host", "one_host_lcm", "two_hosts", "isolated_hop", "reload", "footprint",
+    "sim_lockstep", "sim_lockstep_lcm", "sim_lockstep_whiteboard", "sim_lockstep_whiteboard_lcm",
+    "sim_latency", "sim_latency_lcm",
+    "sqlite_raw", "wb_ingest", "wb_ingest_lcm", "wb_commit_latency", "sim_whiteboard",
+    "adaptation", "hw_io", "deadman", "isolation"};
+
+// The lockstep scenarios: the prototype run direct and through the whiteboard, each with
+// in-host delivery on (the default) and off. They take turns run by run, as the hops do.
+struct LockstepScenario {
+    std::string name;
+    LoopVariant variant;
+    int port;
+};
 
 // The benchmark's multicast must never reach a real network: run.sh gives it a network
 // namespace whose only interface is lo. Anything else there means it runs outside one.
@@ -122,7 +132,8 @@ int main(int argc, char** argv) {
     app.add_option("--idle-seconds", options.idle_seconds, "the idle window of the footprint")->capture_default_str();
     app.add_option("--estimator", options.estimator, "the pathfinder's estimator in the simulation loop's scenarios")
         ->check(CLI::IsMember({"fused", "dead_reckoning"}));
-    app.add_option("--lockstep-runs", options.lockstep_runs, "prototype runs in lockstep, each in a fresh host")
+    app.add_option("--lockstep-runs", options.lockstep_runs,
+                   "prototype runs in lockstep per sim_lockstep* scenario, each in a fresh host")
         ->check(CLI::PositiveNumber)->capture_default_str();
     app.add_option("--latency-seconds", options.latency_seconds, "the real-time loop's window")
         ->check(CLI::PositiveNumber)->capture_default_str();
@@ -186,7 +197,11 @@ int main(int argc, char** argv) {
     // Crash containment's ports come after every other scenario's (deadman's is raw_port + 12),
     // so that adding them moved none of the others.
     const int isolated_hop_port = raw_port + 13, isolation_port = raw_port + 14;
-    std::vector<HopMeasurement> raw_rounds, one_host_rounds, two_hosts_rounds, isolated_rounds;
+    // In-host delivery off, beside the same scenarios with it on: after isolation's, likewise.
+    const int one_host_lcm_port = raw_port + 15, lockstep_lcm_port = raw_port + 16,
+              lockstep_whiteboard_port = raw_port + 17, lockstep_whiteboard_lcm_port = raw_port + 18,
+              latency_lcm_port = raw_port + 19;
+    std::vector<HopMeasurement> raw_rounds, one_host_rounds, one_host_lcm_rounds, two_hosts_rounds, isolated_rounds;
     for (int round = 1; round <= options.rounds; ++round) {
         const std::string of_round = " (round " + std::to_string(round) + " of " + std::to_string(options.rounds) + ")";
         if (wanted("raw") && !results.failed.count("raw LCM hop")) {
@@ -199,6 +214,12 @@ int main(int argc, char** argv) {
         if (wanted("one_host") && !results.failed.count("one-host hop")) {
             run_scenario(results, "one-host hop", of_round, [&] {
                 one_host_rounds.push_back(measure_diddy_hop(paths, options, HopLayout::OneHost, one_host_port, round));
+            });
+        }
+        if (wanted("one_host_lcm") && !results.failed.count("one-host hop, in-host delivery off")) {
+            run_scenario(results, "one-host hop, in-host delivery off", of_round, [&] {
+                one_host_lcm_rounds.push_back(
+                    measure_diddy_hop(paths, options, HopLayout::OneHostLcm, one_host_lcm_port, round));
             });
         }
         if (wanted("two_hosts") && !results.failed.count("two-host hop")) {
@@ -216,6 +237,7 @@ int main(int argc, char** argv) {
     }
     if (!raw_rounds.empty()) results.raw_lcm = summarize(raw_rounds, options.warmup);
     if (!one_host_rounds.empty()) results.one_host = summarize(one_host_rounds, options.warmup);
+    if (!one_host_lcm_rounds.empty()) results.one_host_lcm = summarize(one_host_lcm_rounds, options.warmup);
     if (!two_hosts_rounds.empty()) results.two_hosts = summarize(two_hosts_rounds, options.warmup);
     if (!isolated_rounds.empty()) results.isolated_hop = summarize(isolated_rounds, options.warmup);
 
@@ -228,16 +250,41 @@ int main(int argc, char** argv) {
         run_scenario(results, "footprint", "", [&] { results.footprint = measure_footprint(paths, options, port); });
     }
     ++port;
-    if (wanted("sim_lockstep")) {
-        run_scenario(results, "sim_lockstep", " (" + std::to_string(options.lockstep_runs) + " runs)",
-                     [&] { results.lockstep = measure_lockstep_runs(paths, options, port); });
+    const std::vector<LockstepScenario> lockstep_scenarios = {
+        {"sim_lockstep", {.whiteboard = false, .in_host_delivery = true}, port},
+        {"sim_lockstep_lcm", {.whiteboard = false, .in_host_delivery = false}, lockstep_lcm_port},
+        {"sim_lockstep_whiteboard", {.whiteboard = true, .in_host_delivery = true}, lockstep_whiteboard_port},
+        {"sim_lockstep_whiteboard_lcm", {.whiteboard = true, .in_host_delivery = false}, lockstep_whiteboard_lcm_port},
+    };
+    std::vector<LockstepScenario> lockstep_wanted;
+    for (const auto& scenario : lockstep_scenarios) {
+        if (!wanted(scenario.name)) continue;
+        lockstep_wanted.push_back(scenario);
+        results.lockstep.push_back({scenario.name, scenario.variant, {}});
+    }
+    for (int run = 1; run <= options.lockstep_runs; ++run) {
+        const std::string of_run = " (run " + std::to_string(run) + " of " + std::to_string(options.lockstep_runs);
+        for (std::size_t i = 0; i < lockstep_wanted.size(); ++i) {
+            const LockstepScenario& scenario = lockstep_wanted[i];
+            if (results.failed.count(scenario.name)) continue;
+            run_scenario(results, scenario.name, of_run + ", " + scenario.variant.describe() + ")", [&] {
+                results.lockstep[i].runs.push_back(
+                    measure_lockstep_run(paths, options, scenario.port, scenario.variant, scenario.name, run));
+            });
+        }
     }
     ++port;
+    std::ostringstream latency_window;
+    latency_window << " (" << options.latency_seconds << " s)";
     if (wanted("sim_latency")) {
-        std::ostringstream window;
-        window << " (" << options.latency_seconds << " s)";
-        run_scenario(results, "sim_latency", window.str(),
+        run_scenario(results, "sim_latency", latency_window.str(),
                      [&] { results.loop_latency = measure_loop_latency(paths, options, port); });
+    }
+    if (wanted("sim_latency_lcm")) {
+        run_scenario(results, "sim_latency_lcm", latency_window.str() + ", in-host delivery off", [&] {
+            results.loop_latency_lcm = measure_loop_latency(paths, options, latency_lcm_port, "sim_latency_lcm",
+                                                            {.whiteboard = false, .in_host_delivery = false});
+        });
     }
     ++port;
     // The whiteboard. Raw SQLite first: the in-process and LCM figures are set beside it.

@@ -31,7 +31,9 @@ void hop_row(std::ostream& out, const std::string& hop, const std::optional<HopS
 }
 
 void hop_section(std::ostream& out, const BenchResults& results) {
-    if (!results.raw_lcm && !results.one_host && !results.two_hosts && !results.isolated_hop) return;
+    if (!results.raw_lcm && !results.one_host && !results.one_host_lcm && !results.two_hosts && !results.isolated_hop) {
+        return;
+    }
     out << "### Bus hop, one way (µs)\n\n"
         << "Publish call to handler entry, `measurement_t` stamped with CLOCK_MONOTONIC, "
         << results.options.messages << " messages measured per hop at " << fixed(results.options.rate_hz, 0)
@@ -40,10 +42,31 @@ void hop_section(std::ostream& out, const BenchResults& results) {
         << "| hop | measured | lost | p50 | p99 | max | p50 vs raw | p99 vs raw |\n"
         << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
     hop_row(out, "raw LCM: two `lcm_t`, no host (baseline)", results.raw_lcm, results.raw_lcm);
-    hop_row(out, "two components in one host", results.one_host, results.raw_lcm);
+    hop_row(out, "two components in one host (in-host delivery on, the default)", results.one_host, results.raw_lcm);
+    hop_row(out, "two components in one host, in-host delivery off (out on LCM and back)", results.one_host_lcm,
+            results.raw_lcm);
     hop_row(out, "two hosts (two processes)", results.two_hosts, results.raw_lcm);
     hop_row(out, "receiver isolated in a child host", results.isolated_hop, results.raw_lcm);
     out << "\n";
+    if (results.one_host) {
+        const HopSummary& on = *results.one_host;
+        out << "In-host delivery: the sender's publish hands the message to the receiver's queue in the same process "
+               "(and sends it once on LCM for any other); off (`[host] in_host_delivery = false`, nothing else "
+               "changed) it goes out on LCM and back. Goal: the in-host hop's p50 at most ¼ of the raw hop's and "
+               "under 10 µs: ";
+        if (results.raw_lcm) {
+            out << "p50 " << fixed(on.p50_us) << " µs, " << ratio(on.p50_us, results.raw_lcm->p50_us)
+                << " of raw's " << fixed(results.raw_lcm->p50_us) << " µs, "
+                << goal(on.measured > 0 && on.p50_us <= results.raw_lcm->p50_us / 4 && on.p50_us < 10.0);
+        } else {
+            out << "n/a (run `raw` too)";
+        }
+        if (results.one_host_lcm) {
+            out << "; on against off: p50 " << ratio(on.p50_us, results.one_host_lcm->p50_us) << ", p99 "
+                << ratio(on.p99_us, results.one_host_lcm->p99_us);
+        }
+        out << ".\n\n";
+    }
     if (results.isolated_hop) {
         out << "Isolated: both components in one host, the receiver with `isolated = true`, so it runs in a "
                "diddy-child-host process of its own (with its own LCM socket) that the host supervises";
@@ -108,63 +131,137 @@ void footprint_section(std::ostream& out, const BenchResults& results) {
     out << "\n";
 }
 
+// The goal of a lockstep variant's median speed-up (issue 13); none for in-host delivery off,
+// which is run only to compare.
+std::optional<double> lockstep_goal(const LoopVariant& variant) {
+    if (!variant.in_host_delivery) return std::nullopt;
+    return variant.whiteboard ? 60.0 : 200.0;
+}
+
+std::vector<double> speed_ups_of(const LockstepSeries& series) {
+    std::vector<double> speed_ups;
+    for (const auto& run : series.runs) speed_ups.push_back(run.speed_up());
+    return speed_ups;
+}
+
 void lockstep_section(std::ostream& out, const BenchResults& results) {
-    if (results.lockstep.empty()) return;
+    bool any = false;
+    for (const auto& series : results.lockstep) any = any || !series.runs.empty();
+    if (!any) return;
     out << "### The prototype run in lockstep\n\n"
         << "A fresh diddy-host per run with the loop (magnetometer, accelerometer, pathfinder, robot, simulator; "
         << "sim time on, [simulator] rate = 0, " << kStepMs << " ms steps), the robot sent from (1, 1) facing 90 to "
         << "(2.5, 3.5) by a GOTO on DIDDY_COMMAND. Wall: GOTO sent to the physical state that shows the route over "
         << "(no destination, STOPPED, velocity ~0), as `diddy-ctl goto --wait` sees it, diddy-bench's socket on the "
         << "bus throughout; sim: that state's utime minus the first one's after the GOTO. Distances at arrival, from "
-        << "(2.5, 3.5); the loop's latency is the simulator's, in lockstep.\n\n"
-        << "| run | wall (s) | sim (s) | speed-up | sim steps per wall s | true distance (m) | estimate distance (m) | "
-        << "lockstep timeouts | loop p50 / p99 (µs) |\n"
-        << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-    std::vector<double> speed_ups;
-    for (std::size_t run = 0; run < results.lockstep.size(); ++run) {
-        const LockstepRun& r = results.lockstep[run];
-        speed_ups.push_back(r.speed_up());
-        out << "| " << run + 1 << " | " << fixed(r.wall_s, 3) << " | " << fixed(r.sim_s, 2) << " | "
-            << fixed(r.speed_up()) << "× | " << fixed(r.steps_per_wall_second(), 0) << " | "
-            << (r.truth_distance_m < 0 ? "unknown" : fixed(r.truth_distance_m, 3)) << " | "
-            << fixed(r.estimate_distance_m, 3) << " | " << r.loop.lockstep_timeouts << " | " << fixed(r.loop.p50_us, 0)
-            << " / " << fixed(r.loop.p99_us, 0) << " |\n";
+        << "(2.5, 3.5); the loop's latency is the simulator's, in lockstep. Direct: [pathfinder] source = "
+        << "\"direct\"; whiteboard: source = \"whiteboard\", with a diddy-dbwriter on a fresh file in the run's "
+        << "folder, started before the host. In-host delivery off: `[host] in_host_delivery = false`, nothing else "
+        << "changed. The variants take turns run by run.\n\n"
+        << "| variant | run | wall (s) | sim (s) | speed-up | sim steps per wall s | true distance (m) | "
+        << "estimate distance (m) | lockstep timeouts | loop p50 / p99 (µs) |\n"
+        << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const auto& series : results.lockstep) {
+        for (std::size_t run = 0; run < series.runs.size(); ++run) {
+            const LockstepRun& r = series.runs[run];
+            out << "| " << series.variant.describe() << " | " << run + 1 << " | " << fixed(r.wall_s, 3) << " | "
+                << fixed(r.sim_s, 2) << " | " << fixed(r.speed_up()) << "× | " << fixed(r.steps_per_wall_second(), 0)
+                << " | " << (r.truth_distance_m < 0 ? "unknown" : fixed(r.truth_distance_m, 3)) << " | "
+                << fixed(r.estimate_distance_m, 3) << " | " << r.loop.lockstep_timeouts << " | "
+                << fixed(r.loop.p50_us, 0) << " / " << fixed(r.loop.p99_us, 0) << " |\n";
+        }
     }
-    const double median = percentile(speed_ups, 50);
-    const auto [slowest, fastest] = std::minmax_element(speed_ups.begin(), speed_ups.end());
-    out << "\nSpeed-up over " << speed_ups.size() << " runs: median **" << fixed(median) << "×** (min "
-        << fixed(*slowest) << "×, max " << fixed(*fastest)
-        << "×); goal: at least 50×, " << goal(median >= 50.0) << ".\n\n";
+    auto median_of = [&](bool whiteboard, bool in_host_delivery) -> std::optional<double> {
+        for (const auto& series : results.lockstep) {
+            if (series.variant.whiteboard == whiteboard && series.variant.in_host_delivery == in_host_delivery &&
+                !series.runs.empty()) {
+                return percentile(speed_ups_of(series), 50);
+            }
+        }
+        return std::nullopt;
+    };
+    out << "\n| pathfinder source | in-host delivery | runs | speed-up median | min - max | on vs off (medians) | "
+        << "lockstep timeouts per run | goal |\n"
+        << "|---|---|---:|---:|---:|---:|---|---|\n";
+    int64_t writer_gaps = 0;
+    bool any_writer = false;
+    for (const auto& series : results.lockstep) {
+        if (series.runs.empty()) continue;
+        const std::vector<double> speed_ups = speed_ups_of(series);
+        const double median = percentile(speed_ups, 50);
+        const auto [slowest, fastest] = std::minmax_element(speed_ups.begin(), speed_ups.end());
+        const auto off = median_of(series.variant.whiteboard, false);
+        std::string timeouts;
+        for (const auto& run : series.runs) {
+            timeouts += (timeouts.empty() ? "" : ", ") + std::to_string(run.loop.lockstep_timeouts);
+            if (run.writer) {
+                any_writer = true;
+                writer_gaps += run.writer->seq_gaps;
+            }
+        }
+        const auto wanted = lockstep_goal(series.variant);
+        out << "| " << (series.variant.whiteboard ? "whiteboard, through diddy-dbwriter" : "direct") << " | "
+            << (series.variant.in_host_delivery ? "on" : "off") << " | " << series.runs.size() << " | **"
+            << fixed(median) << "×** | " << fixed(*slowest) << "× - " << fixed(*fastest) << "× | "
+            << (series.variant.in_host_delivery && off ? ratio(median, *off) : "") << " | " << timeouts << " | "
+            << (wanted ? "at least " + fixed(*wanted, 0) + "×: " + goal(median >= *wanted) : "none (the comparison)")
+            << " |\n";
+    }
+    out << "\n";
+    if (any_writer) {
+        out << "The whiteboard runs' dbwriters lost " << writer_gaps << " measurements in all (seq gaps).\n\n";
+    }
 }
 
 void loop_latency_section(std::ostream& out, const BenchResults& results) {
-    if (!results.loop_latency) return;
-    const LoopLatencyMeasurement& latency = *results.loop_latency;
-    const LoopLatencyReport& loop = latency.loop;
+    if (!results.loop_latency && !results.loop_latency_lcm) return;
+    const auto& on = results.loop_latency;
+    const auto& off = results.loop_latency_lcm;
     out << "### Sensor-to-actuator latency at 100 Hz, in real time (µs)\n\n"
         << "The same loop with sim time on and [simulator] rate = 1.0 (a " << kStepMs
         << " ms step of wall time, both sensors sampled every step), the robot driving to (2.5, 3.5): from the "
         << "simulator publishing a step's raw samples to the first engine power carrying their utime, through "
         << kLoopHops << " bus hops (raw sample → magnetometer / accelerometer → pathfinder → robot → simulator). "
-        << "The simulator measures from its start to its stop; diddy-bench is off the bus for the "
-        << fixed(latency.window_s, 1) << " s after the GOTO was taken.\n\n"
-        << "| path | samples | p50 | p99 | max |\n|---|---:|---:|---:|---:|\n"
-        << "| the loop (the simulator's report) | " << loop.count << " | " << fixed(loop.p50_us) << " | "
-        << fixed(loop.p99_us) << " | " << fixed(loop.max_us) << " |\n";
+        << "The simulator measures from its start to its stop; diddy-bench is off the bus for the window after the "
+        << "GOTO was taken. Run twice back to back, each in a fresh host: in-host delivery on (the default), then "
+        << "`[host] in_host_delivery = false`, nothing else changed.\n\n"
+        << "| path | window (s) | samples | p50 | p99 | max | lockstep timeouts | clamped powers | "
+        << "robot driving at the end |\n|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
+    auto row = [&](const std::string& what, const std::optional<LoopLatencyMeasurement>& m) {
+        if (!m) return;
+        out << "| " << what << " | " << fixed(m->window_s, 1) << " | " << m->loop.count << " | "
+            << fixed(m->loop.p50_us) << " | " << fixed(m->loop.p99_us) << " | " << fixed(m->loop.max_us) << " | "
+            << m->loop.lockstep_timeouts << " | " << m->loop.clamped_powers << " | "
+            << (m->driving_at_end ? "yes" : "**no**") << " |\n";
+    };
+    row("the loop, in-host delivery on (the simulator's report)", on);
+    row("the loop, in-host delivery off (every hop through LCM)", off);
     if (results.raw_lcm) {
         const HopSummary& raw = *results.raw_lcm;
-        out << "| raw LCM hop, this run's baseline (" << fixed(results.options.rate_hz, 0) << " Hz) | "
+        out << "| raw LCM hop, this run's baseline (" << fixed(results.options.rate_hz, 0) << " Hz) | | "
             << raw.measured << " | " << fixed(raw.p50_us) << " | " << fixed(raw.p99_us) << " | " << fixed(raw.max_us)
-            << " |\n"
-            << "| " << kLoopHops << " × the raw hop (a sum, for scale) | | " << fixed(kLoopHops * raw.p50_us) << " | "
-            << fixed(kLoopHops * raw.p99_us) << " | |\n";
+            << " | | | |\n"
+            << "| " << kLoopHops << " × the raw hop (a sum, for scale) | | | " << fixed(kLoopHops * raw.p50_us)
+            << " | " << fixed(kLoopHops * raw.p99_us) << " | | | | |\n";
     }
-    out << "\nLoop p50 vs " << kLoopHops << " × raw hop p50: "
-        << (results.raw_lcm ? ratio(loop.p50_us, kLoopHops * results.raw_lcm->p50_us) : "n/a (run `raw` too)")
-        << ". Goal: p99 under 1 ms, " << goal(loop.count > 0 && loop.p99_us < 1000.0)
-        << ". Lockstep timeouts " << loop.lockstep_timeouts << ", clamped powers " << loop.clamped_powers
-        << "; robot still driving at the end of the window: " << (latency.driving_at_end ? "yes" : "**no**")
-        << ".\n\n";
+    out << "\n";
+    auto against_raw = [&](const LoopLatencyMeasurement& m) {
+        return results.raw_lcm ? ratio(m.loop.p50_us, kLoopHops * results.raw_lcm->p50_us)
+                               : std::string("n/a (run `raw` too)");
+    };
+    if (on) {
+        out << "Goal: p99 under 500 µs with in-host delivery on, "
+            << goal(on->loop.count > 0 && on->loop.p99_us < 500.0) << " (p99 " << fixed(on->loop.p99_us) << " µs)";
+        if (off) {
+            out << "; on against off: p50 " << ratio(on->loop.p50_us, off->loop.p50_us) << ", p99 "
+                << ratio(on->loop.p99_us, off->loop.p99_us);
+        }
+        out << ". ";
+    }
+    out << "Loop p50 vs " << kLoopHops << " × raw hop p50:";
+    if (on) out << " in-host delivery on " << against_raw(*on);
+    if (off) out << (on ? "," : "") << " off " << against_raw(*off);
+    out << ".\n\n";
 }
 
 std::string count_text(int64_t value) {

@@ -25,15 +25,24 @@
 
 namespace diddy::bench {
 
+// The runs of one lockstep scenario (sim_lockstep, sim_lockstep_lcm, sim_lockstep_whiteboard,
+// sim_lockstep_whiteboard_lcm), which take turns run by run.
+struct LockstepSeries {
+    std::string scenario;
+    LoopVariant variant;
+    std::vector<LockstepRun> runs;
+};
+
 struct BenchResults {
     BenchOptions options;
     std::string started_at;                  // local time
     std::string load_before, load_after;     // /proc/loadavg: was the machine quiet?
-    std::optional<HopSummary> raw_lcm, one_host, two_hosts, isolated_hop;
+    // one_host with in-host delivery on (the default), one_host_lcm the same with it off
+    std::optional<HopSummary> raw_lcm, one_host, one_host_lcm, two_hosts, isolated_hop;
     std::optional<ReloadMeasurement> reload;
     std::vector<HostFootprint> footprint;
-    std::vector<LockstepRun> lockstep;
-    std::optional<LoopLatencyMeasurement> loop_latency;
+    std::vector<LockstepSeries> lockstep;  // those that ran: direct on, off, whiteboard on, off
+    std::optional<LoopLatencyMeasurement> loop_latency, loop_latency_lcm;  // in-host delivery on, off
     std::optional<IngestRate> raw_sqlite;
     std::optional<InProcessIngest> in_process_ingest;
     std::vector<LcmIngestStep> lcm_ingest;

@@ -10,19 +10,12 @@
 namespace diddy::bench {
 
 LoopLatencyMeasurement measure_loop_latency(const BenchPaths& paths, const BenchOptions& options, int port,
-                                            const std::string& folder, bool whiteboard) {
+                                            const std::string& folder, const LoopVariant& variant) {
     const Workspace workspace(paths, folder);
     const std::string url = lcm_url_for_port(port);
     const auto report = workspace.file("latency.json");
-    LoopSource source;
-    source.estimator = options.estimator;
-    std::unique_ptr<DbwriterProcess> writer;
-    if (whiteboard) {
-        source.source = "whiteboard";
-        source.database = workspace.file("whiteboard.db");
-        writer = std::make_unique<DbwriterProcess>(paths, source.database, url, workspace.file("dbwriter.log"));
-    }
-    const auto config = workspace.write_config(sim_loop_config(1.0, report, source));
+    auto [source, writer] = prepare_loop_source(paths, workspace, url, variant.whiteboard, options.estimator);
+    const auto config = workspace.write_config(sim_loop_config(1.0, report, source, variant.in_host_delivery));
     HostProcess host(sim_loop_launch(paths, "bench_latency", url, config, workspace.file("bench_latency.log")));
 
     LoopLatencyMeasurement measurement;

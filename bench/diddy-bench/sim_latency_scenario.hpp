@@ -21,10 +21,10 @@ struct LoopLatencyMeasurement {
     std::optional<DbwriterTotals> writer;  // whiteboard mode: the dbwriter's count at exit
 };
 
-// `folder` under the runs; with `whiteboard` the pathfinder reads source = "whiteboard" from
-// BUILD/bench/runs/FOLDER/whiteboard.db, written by a diddy-dbwriter started before the host
-// and stopped after it; else source = "direct".
+// `folder` under the runs; with variant.whiteboard the pathfinder reads source = "whiteboard"
+// from BUILD/bench/runs/FOLDER/whiteboard.db, written by a diddy-dbwriter started before the
+// host and stopped after it; else source = "direct". variant.in_host_delivery goes into [host].
 LoopLatencyMeasurement measure_loop_latency(const BenchPaths& paths, const BenchOptions& options, int port,
-                                            const std::string& folder = "sim_latency", bool whiteboard = false);
+                                            const std::string& folder = "sim_latency", const LoopVariant& variant = {});
 
 }  // namespace diddy::bench

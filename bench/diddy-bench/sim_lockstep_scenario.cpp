@@ -12,12 +12,15 @@ namespace {
 
 constexpr auto kArrivalTimeout = std::chrono::seconds(120);  // as scripts/run-prototype.sh's
 
-LockstepRun measure_one_run(const BenchPaths& paths, const std::string& url, int run, const std::string& estimator) {
-    const Workspace workspace(paths, "sim_lockstep/run" + std::to_string(run));
+}  // namespace
+
+LockstepRun measure_lockstep_run(const BenchPaths& paths, const BenchOptions& options, int port,
+                                 const LoopVariant& variant, const std::string& folder, int run) {
+    const Workspace workspace(paths, folder + "/run" + std::to_string(run));
+    const std::string url = lcm_url_for_port(port);
     const auto report = workspace.file("latency.json");
-    LoopSource source;
-    source.estimator = estimator;
-    const auto config = workspace.write_config(sim_loop_config(0.0, report, source));
+    auto [source, writer] = prepare_loop_source(paths, workspace, url, variant.whiteboard, options.estimator);
+    const auto config = workspace.write_config(sim_loop_config(0.0, report, source, variant.in_host_delivery));
     HostProcess host(sim_loop_launch(paths, "bench_lockstep", url, config, workspace.file("bench_lockstep.log")));
 
     LockstepRun result;
@@ -37,19 +40,9 @@ LockstepRun measure_one_run(const BenchPaths& paths, const std::string& url, int
         }
     }
     host.terminate();  // the simulator writes its report in on_stop
+    if (writer) result.writer = writer->stop();
     result.loop = read_loop_latency_report(report);
     return result;
-}
-
-}  // namespace
-
-std::vector<LockstepRun> measure_lockstep_runs(const BenchPaths& paths, const BenchOptions& options, int port) {
-    const std::string url = lcm_url_for_port(port);
-    std::vector<LockstepRun> runs;
-    for (int run = 1; run <= options.lockstep_runs; ++run) {
-        runs.push_back(measure_one_run(paths, url, run, options.estimator));
-    }
-    return runs;
 }
 
 }  // namespace diddy::bench

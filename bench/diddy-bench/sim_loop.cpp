@@ -6,9 +6,14 @@
 
 namespace diddy::bench {
 
-toml::table sim_loop_config(double rate, const std::filesystem::path& latency_report, const LoopSource& source) {
+std::string LoopVariant::describe() const {
+    return std::string(whiteboard ? "whiteboard" : "direct") + ", in-host delivery " + (in_host_delivery ? "on" : "off");
+}
+
+toml::table sim_loop_config(double rate, const std::filesystem::path& latency_report, const LoopSource& source,
+                            bool in_host_delivery) {
     toml::table config{
-        {"host", toml::table{{"sim_time", true}}},
+        {"host", toml::table{{"sim_time", true}, {"in_host_delivery", in_host_delivery}}},
         {"simulator", toml::table{{"rate", rate},
                                   {"step_ms", kStepMs},
                                   {"start_x", kStartX},
@@ -23,6 +28,19 @@ toml::table sim_loop_config(double rate, const std::filesystem::path& latency_re
     };
     if (!source.database.empty()) config["pathfinder"].as_table()->insert("database", source.database.string());
     return config;
+}
+
+LoopSourceSetup prepare_loop_source(const BenchPaths& paths, const Workspace& workspace, const std::string& lcm_url,
+                                    bool whiteboard, const std::string& estimator) {
+    LoopSourceSetup setup;
+    setup.source.estimator = estimator;
+    if (whiteboard) {
+        setup.source.source = "whiteboard";
+        setup.source.database = workspace.file("whiteboard.db");
+        setup.writer =
+            std::make_unique<DbwriterProcess>(paths, setup.source.database, lcm_url, workspace.file("dbwriter.log"));
+    }
+    return setup;
 }
 
 HostLaunch sim_loop_launch(const BenchPaths& paths, const std::string& name, const std::string& lcm_url,

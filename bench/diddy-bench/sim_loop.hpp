@@ -8,10 +8,12 @@
 //   raw sample -> magnetometer / accelerometer -> pathfinder -> robot -> simulator: 4 hops
 
 #include "bench_setup.hpp"
+#include "dbwriter_process.hpp"
 #include "host_process.hpp"
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,9 +35,29 @@ struct LoopSource {
     std::string estimator = "fused";  // the pathfinder's: "fused" or "dead_reckoning"
 };
 
-// The config of the loop: [host] sim_time, [simulator] at `rate` (0 = lockstep) writing its
-// latency report to `latency_report`, [pathfinder] at the same start, reading `source`.
-toml::table sim_loop_config(double rate, const std::filesystem::path& latency_report, const LoopSource& source = {});
+// What the sim scenarios vary besides the rate: where the pathfinder reads, and whether the
+// host hands its components' messages to each other directly.
+struct LoopVariant {
+    bool whiteboard = false;       // [pathfinder] source = "whiteboard", a diddy-dbwriter beside the host
+    bool in_host_delivery = true;  // [host] in_host_delivery; false: every hop out on LCM and back
+    std::string describe() const;  // e.g. "whiteboard, in-host delivery off"
+};
+
+// The config of the loop: [host] sim_time and in_host_delivery (always written, as source is),
+// [simulator] at `rate` (0 = lockstep) writing its latency report to `latency_report`,
+// [pathfinder] at the same start, reading `source`.
+toml::table sim_loop_config(double rate, const std::filesystem::path& latency_report, const LoopSource& source = {},
+                            bool in_host_delivery = true);
+
+// The pathfinder's source of a run in `workspace`: direct, or for `whiteboard` a fresh
+// WORKSPACE/whiteboard.db and a diddy-dbwriter on it, started here, before the host, and
+// subscribed when this returns. Stop the writer (writer->stop()) after the host.
+struct LoopSourceSetup {
+    LoopSource source;
+    std::unique_ptr<DbwriterProcess> writer;  // whiteboard only
+};
+LoopSourceSetup prepare_loop_source(const BenchPaths& paths, const Workspace& workspace, const std::string& lcm_url,
+                                    bool whiteboard, const std::string& estimator);
 
 // The host, its components loaded in kLoopComponents' order from BUILD/components/.
 HostLaunch sim_loop_launch(const BenchPaths& paths, const std::string& name, const std::string& lcm_url,

@@ -56,7 +56,8 @@ json host_json(const host_status_t& status) {
                               {"warning", component.warning},
                               {"isolated", component.isolated != 0},
                               {"child_pid", component.child_pid},
-                              {"restarts", component.restarts}});
+                              {"restarts", component.restarts},
+                              {"dropped", component.dropped}});
     }
     return {{"name", status.host},   {"pid", status.pid},           {"sim_time", status.sim_time},
             {"problem", status.problem}, {"components", components}};

@@ -2,25 +2,33 @@
 
 namespace diddy::simulator {
 
-void LockstepGate::await(int64_t utime, SteadyTime since) {
-    awaited_utime_ = utime;
+void LockstepGate::await(int64_t utime, bool power_due, bool settle, SteadyTime since) {
+    awaited_power_.reset();
+    settling_for_.reset();
+    if (power_due) awaited_power_ = utime;
+    if (settle) settling_for_ = utime;
     since_ = since;
 }
 
 bool LockstepGate::offer(int64_t power_utime) {
-    if (awaited_utime_ && *awaited_utime_ == power_utime) {
-        awaited_utime_.reset();
+    if (awaited_power_ && *awaited_power_ == power_utime) {
+        awaited_power_.reset();
         return true;
     }
     ++ignored_powers_;
     return false;
 }
 
+void LockstepGate::settled(int64_t utime) {
+    if (settling_for_ && *settling_for_ == utime) settling_for_.reset();
+}
+
 bool LockstepGate::expire(SteadyTime now) {
-    if (!awaited_utime_ || now - since_ < timeout_) {
+    if (!waiting() || now - since_ < timeout_) {
         return false;
     }
-    awaited_utime_.reset();
+    awaited_power_.reset();
+    settling_for_.reset();
     ++timeouts_;
     return true;
 }

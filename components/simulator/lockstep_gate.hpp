@@ -1,8 +1,11 @@
 #pragma once
-// Lockstep: after publishing the samples of a step, the simulator waits for the engine power
-// computed from them, which carries their utime (a causal timestamp). Powers with any other
-// utime are ignored, so the trajectory does not depend on how late an answer comes; a wait
-// that lasts the timeout ends anyway and is counted.
+// Lockstep: after publishing a step, the simulator waits before the next. For the engine power
+// computed from the step's samples, which carries their utime (a causal timestamp), when they
+// were all published; and, when the host can tell (Context::when_settled), for everything the
+// step set off in the host to be handled, so that the next step never races the last, also
+// when a sample was dropped and no power answers it. Powers with any other utime are ignored,
+// so the trajectory does not depend on how late an answer comes; a wait that lasts the
+// timeout ends anyway and is counted.
 
 #include <chrono>
 #include <cstdint>
@@ -16,13 +19,18 @@ public:
 
     explicit LockstepGate(std::chrono::microseconds timeout) : timeout_(timeout) {}
 
-    // Start waiting for the power stamped utime.
-    void await(int64_t utime, SteadyTime since);
-    bool waiting() const { return awaited_utime_.has_value(); }
-    std::optional<int64_t> awaited_utime() const { return awaited_utime_; }
+    // Start waiting after the step stamped utime: for its power when `power_due`, and for the
+    // host to settle when `settle`.
+    void await(int64_t utime, bool power_due, bool settle, SteadyTime since);
+    bool waiting() const { return awaited_power_.has_value() || settling_for_.has_value(); }
+    std::optional<int64_t> awaited_utime() const { return awaited_power_ ? awaited_power_ : settling_for_; }
+    bool awaiting_power() const { return awaited_power_.has_value(); }
 
-    // True when power_utime is the awaited one: the wait is over. Otherwise the power is ignored.
+    // True when power_utime is the awaited one (that part of the wait is over). Otherwise the
+    // power is ignored.
     bool offer(int64_t power_utime);
+    // The host settled after the step stamped utime; a late call for an older step is ignored.
+    void settled(int64_t utime);
     // True when the wait has lasted the timeout by now: the wait is over and counted.
     bool expire(SteadyTime now);
 
@@ -31,7 +39,8 @@ public:
 
 private:
     std::chrono::microseconds timeout_;
-    std::optional<int64_t> awaited_utime_;
+    std::optional<int64_t> awaited_power_;
+    std::optional<int64_t> settling_for_;
     SteadyTime since_{};
     uint64_t timeouts_ = 0;
     uint64_t ignored_powers_ = 0;

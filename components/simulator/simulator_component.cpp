@@ -73,7 +73,8 @@
 //                                second from then on (recover: battery_drain_v_per_s again).
 //                                The battery takes silent, stuck, drain and recover.
 // A silent or stuck sensor still draws its noise, so the others' samples stay as they were.
-// In lockstep the simulator waits for the engine power after a step when every sample due
+// In lockstep the simulator waits after every step until the host's components have handled
+// what it set off (Context::when_settled), and for the engine power when every sample due
 // was published, but those a silent fault keeps back.
 
 #include "settings_from_config.hpp"
@@ -113,7 +114,15 @@ public:
         : Component(context),
           settings_(diddy::simulator::settings_from_config(config())),
           stepper_(settings_, diddy::simulator::time_mode(context.clock().simulated(), settings_.rate),
-                   [this](const StepOutput& step) { publish(step); }) {}
+                   [this](const StepOutput& step) { publish(step); }) {
+        if (stepper_.mode() == TimeMode::lockstep) {
+            // Each step waits until the host has handled all it set off (in-host delivery), so
+            // a step with a dropped sample cannot race the next.
+            stepper_.set_settle([this](int64_t utime) {
+                this->context().when_settled([this, utime] { stepper_.on_settled(utime); });
+            });
+        }
+    }
 
     diddy::Result on_start() override {
         context().subscribe<diddy::engine_power_t>(
@@ -231,6 +240,7 @@ private:
 
     void poll() {
         const auto awaited = stepper_.awaited_utime();
+        const bool awaiting_power = stepper_.awaiting_power();
         const uint64_t timeouts_before = stepper_.lockstep_timeouts();
         stepper_.poll();
         const uint64_t timeouts = stepper_.lockstep_timeouts();
@@ -238,9 +248,14 @@ private:
             return;
         }
         const std::string problem =
-            fmt::format("lockstep: no DIDDY_ENGINE_POWER with utime {} within {} ms; stepped with the previous power "
-                        "({} timeouts so far): is the robot component running?",
-                        awaited.value_or(0), settings_.lockstep_timeout_ms, timeouts);
+            awaiting_power
+                ? fmt::format("lockstep: no DIDDY_ENGINE_POWER with utime {} within {} ms; stepped with the previous "
+                              "power ({} timeouts so far): is the robot component running?",
+                              awaited.value_or(0), settings_.lockstep_timeout_ms, timeouts)
+                : fmt::format("lockstep: the host's components were still handling the step at utime {} after {} ms; "
+                              "stepped on ({} timeouts so far): a handler that slow makes the run depend on timing; "
+                              "raise lockstep_timeout_ms in [{}] if it must be",
+                              awaited.value_or(0), settings_.lockstep_timeout_ms, timeouts, config().section());
         log().warn("{}", problem);
         context().report_problem(problem);
         problem_shown_ = true;

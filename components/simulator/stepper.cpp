@@ -80,6 +80,12 @@ PowerOutcome Stepper::on_engine_power(int64_t utime, int left_percent, int right
     return {clamped.clamped, true};
 }
 
+void Stepper::on_settled(int64_t utime) {
+    if (mode_ != TimeMode::lockstep || !gate_.waiting()) return;
+    gate_.settled(utime);
+    run_until_wait();
+}
+
 void Stepper::advance() {
     robot_.advance();
     sim_utime_ += settings_.step_us();
@@ -90,17 +96,17 @@ void Stepper::publish_current(int64_t wall_utime) {
     const StepOutput output = robot_.observe(utime);
     const SteadyTime published_at = steady_now_();
     publish_(output);
-    if (!output.has_samples()) {
-        return;
-    }
-    latency_.sample_published(utime, published_at);
+    if (output.has_samples()) latency_.sample_published(utime, published_at);
+    if (mode_ != TimeMode::lockstep) return;
     // The pathfinder answers a step at once only when it has both sensors' samples of it;
-    // with one dropped it answers when the next step's samples arrive, so waiting here
+    // with one dropped it answers when the next step's samples arrive, so waiting for a power
     // would only cost a timeout. The late answer is ignored: the trajectory stays the same.
     // A sensor a silent fault keeps quiet sends nothing to wait for: the others' samples are all.
-    if (mode_ == TimeMode::lockstep && output.has_all_samples()) {
-        gate_.await(utime, steady_now_());
-    }
+    const bool power_due = output.has_samples() && output.has_all_samples();
+    const bool settle = static_cast<bool>(request_settle_);
+    if (!power_due && !settle) return;
+    gate_.await(utime, power_due, settle, steady_now_());
+    if (settle) request_settle_(utime);  // may answer at once: on_settled() then comes as a task
 }
 
 void Stepper::run_until_wait() {

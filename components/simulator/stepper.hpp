@@ -6,7 +6,10 @@
 //   lockstep    sim time on, rate 0: after a step whose samples were published (every one due
 //               but those a silent fault keeps back), wait for the engine power stamped with
 //               their utime, then step at once; a wait that lasts the timeout steps with the
-//               previous power. Steps with no sample, or with one dropped, do not wait.
+//               previous power. With a settle request (set_settle: the host can tell when
+//               what a step set off in it is all handled), every step also waits for the
+//               host to settle, so a step with no sample, or with one dropped, no longer races
+//               the next; without one those steps do not wait.
 //
 // Outside lockstep the newest engine power is adopted whenever it arrives. Every step is
 // handed to the publish callback; integration always uses the fixed step, never a clock.
@@ -39,12 +42,17 @@ public:
     using SteadyTime = std::chrono::steady_clock::time_point;
     using SteadyNow = std::function<SteadyTime()>;
     using Publish = std::function<void(const StepOutput&)>;
+    // Asks to be told (on_settled(utime)) when the host has handled what the step stamped utime set off.
+    using RequestSettle = std::function<void(int64_t utime)>;
 
     // In lockstep, at most this many steps without samples run in one call; poll() goes on.
     static constexpr int max_steps_per_call = 1000;
 
     Stepper(const SimulatorSettings& settings, TimeMode mode, Publish publish,
             SteadyNow steady_now = [] { return std::chrono::steady_clock::now(); });
+
+    // Lockstep only, before start(): wait for the host to settle after every step.
+    void set_settle(RequestSettle request) { request_settle_ = std::move(request); }
 
     // The first step, from on_start: the current state, or one step on after restore().
     void start(int64_t wall_utime = 0);
@@ -53,10 +61,13 @@ public:
     // lockstep: the poll timer fired; ends a timed-out wait, or goes on with a long run of steps.
     void poll();
     PowerOutcome on_engine_power(int64_t utime, int left_percent, int right_percent);
+    // lockstep: the host settled after the step stamped utime (set_settle).
+    void on_settled(int64_t utime);
 
     TimeMode mode() const { return mode_; }
     bool waiting() const { return gate_.waiting(); }
     std::optional<int64_t> awaited_utime() const { return gate_.awaited_utime(); }
+    bool awaiting_power() const { return gate_.awaiting_power(); }
     int64_t sim_utime() const { return sim_utime_; }
     const SimulatedRobot& robot() const { return robot_; }
     uint64_t clamped_powers() const { return clamped_powers_; }
@@ -77,6 +88,7 @@ private:
     TimeMode mode_;
     Publish publish_;
     SteadyNow steady_now_;
+    RequestSettle request_settle_;
     SimulatedRobot robot_;
     LockstepGate gate_;
     LatencyRecorder latency_;

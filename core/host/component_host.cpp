@@ -564,7 +564,7 @@ std::vector<ComponentStatus> ComponentHost::status() const {
         statuses.push_back({name, record.instance->path().string(), record.instance->version(), record.state,
                             record.error, record.problem, record.warning, record.since_utime,
                             record.instance->refusals(), record.isolated, record.instance->child_pid(),
-                            record.restarts.restarts()});
+                            record.restarts.restarts(), record.instance->dropped()});
     }
     return statuses;
 }

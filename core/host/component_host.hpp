@@ -41,6 +41,7 @@ struct ComponentStatus {
     bool isolated = false;  // its code runs in a child host
     int child_pid = 0;      // that child's pid, 0 when none runs
     int restarts = 0;       // restarts after crashes, in its life
+    uint64_t dropped = 0;   // messages dropped for it: its queue was full
 };
 
 struct ComponentHostSettings {

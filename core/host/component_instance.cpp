@@ -91,7 +91,8 @@ Result ComponentInstance::start() {
         // The host stops a component whose handler threw; it decides on its own thread.
         on_failure_(name_, load, "a handler threw: " + what);
     });
-    executor_->set_drop_handler([this](uint64_t dropped) {
+    executor_->set_drop_handler([this, total = dropped_for_queue_](uint64_t dropped) {
+        total->fetch_add(1, std::memory_order_relaxed);
         if (worth_logging(dropped)) {
             logger_->warn("its queue is full ({} messages waiting): dropped the oldest message, {} so far; the "
                           "component is slower than its input", settings_.queue_limit, dropped);
@@ -102,10 +103,13 @@ Result ComponentInstance::start() {
         Executor* executor = executor_.get();
         // On the bus's thread only. Every due time, and every step back (a restarted
         // simulator), which the executor needs to count its timers from there.
-        clock_listener_ = sim_clock_->add_listener([executor, last = sim_clock_->now_utime()](int64_t utime) mutable {
-            if (utime >= executor->next_simulated_due() || utime < last) executor->advance_to(utime);
-            last = utime;
-        });
+        runtime::WorkInFlight* work = &bus_.work_in_flight();
+        clock_listener_ = sim_clock_->add_listener(
+            [executor, work, last = sim_clock_->now_utime()](int64_t utime) mutable {
+                // The timers' run is work in flight: a lockstep step waits for what they publish.
+                if (utime >= executor->next_simulated_due() || utime < last) executor->advance_to(utime, work->begin());
+                last = utime;
+            });
     }
     // on_start runs on the component's own thread, so no handler runs beside it.
     auto done = std::make_shared<std::promise<Result>>();
@@ -141,6 +145,7 @@ void ComponentInstance::deactivate(std::chrono::milliseconds wait_for_handler) {
         sim_clock_->remove_listener(*clock_listener_);  // returns once no call to it runs
         clock_listener_.reset();
     }
+    bus_.work_in_flight().forget(settle_waiter_);  // returns once no call back to it runs
     std::vector<runtime::Bus::SubscriptionId> subscriptions;
     {
         std::lock_guard lock(subscriptions_mutex_);
@@ -218,9 +223,11 @@ void ComponentInstance::subscribe_raw(const std::string& channel, RawHandler han
     auto shared_handler = std::make_shared<RawHandler>(std::move(handler));
     Executor* executor = executor_.get();
     std::shared_ptr<std::atomic<std::size_t>> queued = queued_bytes_;
+    runtime::WorkInFlight* work = &bus_.work_in_flight();
     std::lock_guard lock(subscriptions_mutex_);
     subscriptions_.push_back(bus_.subscribe(
-        channel, [this, executor, shared_handler, queued](const std::string& from, const void* data, std::size_t size) {
+        channel, [this, executor, shared_handler, queued, work](const std::string& from, const void* data,
+                                                                std::size_t size) {
             // A component slower than its input holds its messages: in count (the executor's
             // limit) and in bytes, so that large ones cannot pile up gigabytes.
             if (queued->load(std::memory_order_relaxed) + size > settings_.queue_byte_limit) {
@@ -239,7 +246,10 @@ void ComponentInstance::subscribe_raw(const std::string& channel, RawHandler han
                                                           queued->fetch_sub(copy->size(), std::memory_order_relaxed);
                                                           delete copy;
                                                       });
-            executor->post([shared_handler, bytes, from] { (*shared_handler)(RawMessage{from, bytes->data(), bytes->size()}); });
+            // The token goes with the message until its handler has run, or it is dropped.
+            executor->post([shared_handler, bytes, from, token = work->begin()] {
+                (*shared_handler)(RawMessage{from, bytes->data(), bytes->size()});
+            });
         }));
 }
 
@@ -255,6 +265,13 @@ void ComponentInstance::every(std::chrono::microseconds period, std::function<vo
 void ComponentInstance::every_wall_clock(std::chrono::microseconds period, std::function<void()> tick) {
     require_running("every_wall_clock()");
     executor_->every(period, std::move(tick));
+}
+
+void ComponentInstance::when_settled(std::function<void()> then) {
+    require_running("when_settled()");
+    Executor* executor = executor_.get();
+    // Queued, never run inline: the caller's own handler is still running.
+    bus_.work_in_flight().when_idle(settle_waiter_, [executor, then = std::move(then)] { executor->post(then); });
 }
 
 void ComponentInstance::report_malformed(const std::string& channel, std::size_t size, const std::string& why) {

@@ -56,6 +56,7 @@ public:
     Result restore_state(const std::string& saved) override;
     ComponentLibrary::Unload unload() override;
     std::vector<ChannelRefusals> refusals() const override { return refusals_.snapshot(); }
+    uint64_t dropped() const override { return dropped_for_queue_->load() + dropped_for_bytes_.load(); }
 
     // Runs `task` on the component's own thread, after what waits there; false when it does
     // not run (not ACTIVE). A child host answers its host's watchdog this way.
@@ -70,6 +71,7 @@ private:
     void subscribe_raw(const std::string& channel, RawHandler handler) override;
     void every(std::chrono::microseconds period, std::function<void()> tick) override;
     void every_wall_clock(std::chrono::microseconds period, std::function<void()> tick) override;
+    void when_settled(std::function<void()> then) override;
     void report_malformed(const std::string& channel, std::size_t size, const std::string& why) override;
     void report_implausible(const std::string& channel, const std::string& why) override;
     void report_problem(const std::string& problem) override { on_problem_(name_, load(), problem); }
@@ -96,12 +98,16 @@ private:
     std::mutex subscriptions_mutex_;
     std::vector<runtime::Bus::SubscriptionId> subscriptions_;
     std::optional<SimClock::ListenerId> clock_listener_;  // feeds the simulated timers while it runs
+    const runtime::WorkInFlight::WaiterId settle_waiter_ = bus_.work_in_flight().new_waiter();
     bool wedged_ = false;
     std::atomic<uint64_t> load_{0};
     Refusals refusals_;
     std::atomic<uint64_t> publish_failures_{0};
     std::shared_ptr<std::atomic<std::size_t>> queued_bytes_ = std::make_shared<std::atomic<std::size_t>>(0);
     std::atomic<uint64_t> dropped_for_bytes_{0};
+    // Its executors' drops, over every start (an executor is made at each): shared with the
+    // drop handler, which may run on a publishing thread.
+    std::shared_ptr<std::atomic<uint64_t>> dropped_for_queue_ = std::make_shared<std::atomic<uint64_t>>(0);
 };
 
 }  // namespace diddy::host

@@ -33,12 +33,14 @@ void Executor::start() {
 void Executor::post(Task task) {
     uint64_t dropped_now = 0;
     DropHandler on_drop;
+    Task oldest;  // destroyed after the lock: what it holds may call back (a token's end)
     {
         std::lock_guard lock(mutex_);
         if (!running_) {
             return;
         }
         if (tasks_.size() >= queue_limit_) {
+            oldest = std::move(tasks_.front());
             tasks_.pop_front();
             dropped_now = ++dropped_;
             on_drop = on_drop_;
@@ -86,8 +88,8 @@ void Executor::every_simulated(std::chrono::microseconds period, int64_t now_uti
     update_next_simulated_due();
 }
 
-void Executor::advance_to(int64_t utime) {
-    post([this, utime] { run_simulated_timers(utime); });
+void Executor::advance_to(int64_t utime, std::shared_ptr<void> hold) {
+    post([this, utime, hold = std::move(hold)] { run_simulated_timers(utime); });
 }
 
 void Executor::update_next_simulated_due() {

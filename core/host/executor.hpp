@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -56,8 +57,9 @@ public:
     // when it is set (its time now, or its first advance_to()). Dropped by stop().
     void every_simulated(std::chrono::microseconds period, int64_t now_utime, Task tick);
     // The outside clock reached utime: queues a task that runs the simulated timers due by then
-    // (each at most once: after a jump a timer does not burst, it keeps its phase).
-    void advance_to(int64_t utime);
+    // (each at most once: after a jump a timer does not burst, it keeps its phase). `hold`
+    // goes with the task until it has run or is dropped (a WorkInFlight token).
+    void advance_to(int64_t utime, std::shared_ptr<void> hold = nullptr);
     // The earliest utime at which a simulated timer is due (INT64_MAX: none), so that the
     // clock need not queue a task for every tick.
     int64_t next_simulated_due() const { return next_simulated_due_.load(std::memory_order_acquire); }

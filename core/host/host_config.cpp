@@ -62,6 +62,7 @@ HostConfig read_host_config(const std::filesystem::path& file) {
     config.hook_timeout = std::chrono::milliseconds(
         host.get<int64_t>("hook_timeout_ms", kDefaultHookTimeout.count(), duration_ms()));
     config.sim_time = host.get<bool>("sim_time", false);
+    config.in_host_delivery = host.get<bool>("in_host_delivery", true);
     host.contains("load");  // read below as a list: marks them as known keys
     host.contains("component_dirs");
     host.contains("not_started");

@@ -10,6 +10,8 @@
 //                                         # it (diddy-ctl start mag_b, a self-adaptation mode);
 //                                         # a name that is no loaded instance stops the host
 //     sim_time = true                     # components take their time from DIDDY_CLOCK
+//     in_host_delivery = true             # (the default) messages between this host's components
+//                                         # go straight to them, and once on LCM for the rest
 //     component_dirs = ["build/components", "/opt/robot/components"]   # where libraries may come from
 //
 //     [mag_b]                             # what mag_b reads through context.config()
@@ -35,6 +37,7 @@ struct HostConfig {
     std::chrono::milliseconds hook_timeout = kDefaultHookTimeout;
     std::optional<std::string> log_level;
     bool sim_time = false;
+    bool in_host_delivery = true;  // components of this host hand messages to each other directly
     std::vector<std::filesystem::path> component_dirs;  // empty: the host's defaults
 };
 

@@ -28,6 +28,7 @@ HostService::HostService(runtime::Bus& bus, HostServiceSettings settings) : bus_
     settings_.components.child_launch.host_name = settings_.name;
     settings_.components.child_launch.lcm_url = bus_.url();
     settings_.components.child_launch.sim_time = settings_.sim_time;
+    settings_.components.child_launch.in_host_delivery = bus_.in_host_delivery();
     settings_.components.child_launch.instance = settings_.components.instance;
     if (settings_.components.child_launch.private_directory.empty()) {
         settings_.components.child_launch.private_directory = settings_.components.private_directory;
@@ -243,6 +244,7 @@ void HostService::publish_status() {
         entry.isolated = component.isolated;
         entry.child_pid = component.child_pid;
         entry.restarts = component.restarts;
+        entry.dropped = static_cast<int64_t>(component.dropped);
         entry.n_refused = static_cast<int32_t>(entry.refused.size());
         status.components.push_back(entry);
     }

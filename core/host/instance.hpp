@@ -59,6 +59,8 @@ public:
     virtual bool isolated() const { return false; }
     // The pid of its child host, 0 when none runs.
     virtual int child_pid() const { return 0; }
+    // Messages dropped for it because its queue was full, in count or bytes (in this process).
+    virtual uint64_t dropped() const { return 0; }
     // Its code is gone with its process: there is nothing to stop, only to restart.
     virtual bool gone() const { return false; }
     // The state it saved last while it ran, for a restart after a crash.

@@ -63,11 +63,42 @@ Bus::Bus(const std::string& url, int queue_capacity)
 
 Bus::~Bus() {
     stop();
+    wire_.reset();  // sends what is still queued
     lcm_destroy(lcm_);
 }
 
+void Bus::set_in_host_delivery(bool on) {
+    if (on && !wire_) {
+        wire_ = std::make_unique<WireSender>(lcm_, [this](const std::string& channel, uint64_t failures) {
+            wire_failures_.fetch_add(1, std::memory_order_relaxed);
+            if (worth_logging(failures)) {
+                spdlog::warn("publishing on {} failed ({} failures so far)", channel, failures);
+            }
+        });
+    }
+    in_host_delivery_.store(on && wire_ != nullptr, std::memory_order_release);
+}
+
 int Bus::publish(const std::string& channel, const void* data, std::size_t size) {
-    return lcm_publish(lcm_, channel.c_str(), data, static_cast<unsigned>(size));
+    if (!in_host_delivery()) {
+        return lcm_publish(lcm_, channel.c_str(), data, static_cast<unsigned>(size));
+    }
+    // Noted before it is sent, so that its copy cannot come back first. Only a channel that
+    // LCM delivers to us comes back at all.
+    if (lcm_delivers(channel)) echoes_.sent(channel, data, size);
+    // Its place on the wire is taken before any subscriber here sees it: what a handler
+    // publishes in reaction (at once, or from another thread) then goes out after its cause.
+    // The sender's thread is woken only after the subscribers here: on 2 cores, waking it
+    // first made the in-host hop wait behind its sendto.
+    const bool wake = wire_->queue(channel, data, size);
+    dispatch(channel, data, size);
+    if (wake) wire_->wake();
+    return 0;
+}
+
+bool Bus::lcm_delivers(const std::string& channel) {
+    std::lock_guard lock(lcm_channels_mutex_);
+    return lcm_channels_.count(channel) != 0;
 }
 
 Bus::SubscriptionId Bus::subscribe(const std::string& channel, Handler handler) {
@@ -78,9 +109,14 @@ Bus::SubscriptionId Bus::subscribe(const std::string& channel, Handler handler) 
         subscriptions_.emplace(id, Subscription{channel, std::move(handler)});
     }
     // One LCM subscription per channel, kept for the host's life: dispatch() finds the handlers.
-    // Not under dispatch_mutex_: LCM holds its own lock while it calls dispatch().
-    std::lock_guard lock(lcm_channels_mutex_);
-    if (lcm_channels_.insert(channel).second) {
+    // Under neither of our locks: LCM holds its own while it calls dispatch(), whose handlers
+    // may publish, and publish() asks lcm_delivers().
+    bool first = false;
+    {
+        std::lock_guard lock(lcm_channels_mutex_);
+        first = lcm_channels_.insert(channel).second;
+    }
+    if (first) {
         lcm_subscription_t* subscription =
             lcm_subscribe(lcm_, exact_channel_pattern(channel).c_str(), &Bus::on_lcm_message, this);
         lcm_subscription_set_queue_capacity(subscription, queue_capacity_);
@@ -102,7 +138,12 @@ void Bus::count_implausible(const std::string& channel, const std::string& why) 
 }
 
 void Bus::on_lcm_message(const lcm_recv_buf_t* buffer, const char* channel, void* self) {
-    static_cast<Bus*>(self)->dispatch(channel, buffer->data, buffer->data_size);
+    Bus& bus = *static_cast<Bus*>(self);
+    const std::string name(channel);
+    if (bus.in_host_delivery() && bus.echoes_.is_echo(name, buffer->data, buffer->data_size)) {
+        return;  // delivered in this process when it was published
+    }
+    bus.dispatch(name, buffer->data, buffer->data_size);
 }
 
 void Bus::dispatch(const std::string& channel, const void* data, std::size_t size) {

@@ -6,6 +6,11 @@
 // Handlers run on the receive thread and must be quick: the host's only queue the bytes
 // onto a component's executor. subscribe<Message>() checks every message before LCM
 // decodes it (diddy/wire_check.hpp) and counts what it refuses, per channel.
+//
+// In-host delivery (a host turns it on; [host] in_host_delivery): publish() hands the
+// message to the wire sender (wire_sender.hpp: LCM, for every other process, in order) and
+// then to this Bus's own subscribers at once, on the publishing thread; the copy LCM loops
+// back is recognised (echo_filter.hpp) and not delivered again. Handlers then also run on publishing threads, one at a time as before.
 
 #include <lcm/lcm.h>
 
@@ -13,6 +18,10 @@
 #include <diddy/log_throttle.hpp>
 #include <diddy/refusals.hpp>
 #include <diddy/wire_check.hpp>
+
+#include "echo_filter.hpp"
+#include "wire_sender.hpp"
+#include "work_in_flight.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -57,7 +66,21 @@ public:
 
     const std::string& url() const { return url_; }
 
-    // Returns 0 on success, like lcm_publish.
+    // Before the first publish(), once: deliver in this process without LCM's round trip
+    // (see above). Off by default: diddy-ctl, diddy-dbwriter and the tools need not.
+    void set_in_host_delivery(bool on);
+    bool in_host_delivery() const { return in_host_delivery_.load(std::memory_order_acquire); }
+    // Copies of our own messages that LCM never looped back (lost on the way): with in-host
+    // delivery on, a sign that other processes lose messages too.
+    uint64_t unheard_echoes() const { return echoes_.unheard(); }
+    // What the host's components' queued messages count in (lockstep waits for it to drain).
+    WorkInFlight& work_in_flight() { return work_in_flight_; }
+    uint64_t wire_failures() const { return wire_failures_.load(std::memory_order_relaxed); }
+
+    // Returns 0 on success, like lcm_publish. With in-host delivery on, this process's
+    // subscribers have the message (queued) when it returns, and it is on its way to LCM,
+    // after every message published before it (a refusal of LCM's is then logged, counted
+    // in wire_failures(), and not returned).
     int publish(const std::string& channel, const void* data, std::size_t size);
 
     // Encodes an LCM-generated message (diddy/encoded.hpp) and publishes it; -1 when it
@@ -102,6 +125,7 @@ public:
 private:
     static void on_lcm_message(const lcm_recv_buf_t* buffer, const char* channel, void* self);
     void dispatch(const std::string& channel, const void* data, std::size_t size);
+    bool lcm_delivers(const std::string& channel);
     void receive_loop();
 
     std::string url_;
@@ -112,12 +136,19 @@ private:
         std::string channel;
         Handler handler;
     };
-    std::mutex dispatch_mutex_;  // held while handlers run, so unsubscribe() waits for them
+    // Held while handlers run, so unsubscribe() waits for them; recursive, because with
+    // in-host delivery a handler that publishes dispatches again on its own thread.
+    std::recursive_mutex dispatch_mutex_;
     std::map<SubscriptionId, Subscription> subscriptions_;
     SubscriptionId next_id_ = 1;
     std::mutex lcm_channels_mutex_;
     std::set<std::string> lcm_channels_;  // channels LCM already delivers to us
     Refusals refusals_;
+    std::atomic<bool> in_host_delivery_{false};
+    EchoFilter echoes_;
+    WorkInFlight work_in_flight_;
+    std::unique_ptr<WireSender> wire_;  // made by set_in_host_delivery(true), before the flag
+    std::atomic<uint64_t> wire_failures_{0};
 
     std::atomic<bool> receiving_{false};
     std::thread receive_thread_;

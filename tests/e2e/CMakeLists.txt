@@ -30,6 +30,7 @@ endfunction()
 
 diddy_e2e_test(host_and_ctl)
 diddy_e2e_test(two_hosts)
+diddy_e2e_test(in_host_burst)
 diddy_e2e_test(isolation_crash)
 diddy_e2e_test(isolation_watchdog_and_limit)
 diddy_e2e_test(isolation_host_killed)
@@ -49,6 +50,7 @@ diddy_e2e_test(sdk_out_of_tree)
 
 # The simulation loop over the bus.
 diddy_e2e_test(sim_prototype_run SIMULATION_LOOP)
+diddy_e2e_test(sim_lockstep_dropout SIMULATION_LOOP)
 diddy_e2e_test(sim_realistic_run SIMULATION_LOOP)
 diddy_e2e_test(late_samples SIMULATION_LOOP)
 diddy_e2e_test(sim_route SIMULATION_LOOP)

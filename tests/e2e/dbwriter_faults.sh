@@ -9,7 +9,9 @@ start_listener
 # Three times: a high-rate feed, the writer SIGKILLed in the middle of it, a restart.
 for round in 1 2 3; do
   start_dbwriter "round$round" --database "$db"
-  feeder --sensor "fast$round" --count 200000 --rate 0 >/dev/null &
+  # The program itself in the background, not the feeder function: killing the function's
+  # subshell would leave the feeder running into the next writer.
+  "$DIDDY_BIN/measurement-feeder" --sensor "fast$round" --count 200000 --rate 0 >/dev/null &
   feeder_pid=$!
   HOST_PIDS+=($feeder_pid)
   sleep 0.4

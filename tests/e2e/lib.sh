@@ -153,7 +153,9 @@ TOML
 
 # trace_start FILE / trace_stop: record the run with diddy-trace.
 trace_start() {
-  "$DIDDY_BIN/diddy-trace" --output "$1" &
+  # A larger socket buffer than LCM's default: a lockstep run sends in bursts (the kernel caps
+  # it at net.core.rmem_max).
+  "$DIDDY_BIN/diddy-trace" --lcm-url "${LCM_DEFAULT_URL}&recv_buf_size=4194304" --output "$1" &
   TRACE_PID=$!
   HOST_PIDS+=($TRACE_PID)
   sleep 0.3  # subscribed before the run begins

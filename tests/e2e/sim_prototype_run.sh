@@ -6,6 +6,7 @@
 # as the loop goes until the goto arrives, so the runs are compared from the robot's first
 # move on, in time since that move.)
 source "$(dirname "$0")/lib.sh"
+source "$(dirname "$0")/lockstep_lib.sh"
 
 sim_config "$WORK/lockstep.toml" 0.0
 
@@ -29,11 +30,6 @@ for axis in 0 1; do
 done
 echo "ok - the true robot stopped within 0.10 m of (2.5, 3.5): $(json_field "$result" truth_distance_m) m away"
 
-# The true poses from the first move on: utime since the move, x, y, bearing, velocity.
-truth() {
-  grep '^DIDDY_GROUND_TRUTH' "$1" | sort -t, -k2,2n -u |
-    awk -F, '!start && ($5 != 90 || $6 != 0) { start = $2 } start { print $2 - start "," $3 "," $4 "," $5 "," $6 }'
-}
 first_move=$(awk -F, '$1 == "DIDDY_PHYSICAL_STATE" && $7 != "STOPPED" { print $7; exit }' "$WORK/first.csv")
 [ "$first_move" = ROTATE_LEFT ] || fail "the first movement state was $first_move, expected ROTATE_LEFT"
 bearing_later=$(truth "$WORK/first.csv" | awk -F, 'NR == 100 { print $4 }')
@@ -46,23 +42,8 @@ for isolated in pathfinder robot; do
     fail "the second run's $isolated was not isolated"
 done
 # Compare the poses both traces hold, by time since the first move: every one must be equal
-# to the last bit. (A trace can miss a pose: diddy-trace hears the bus over UDP like anyone,
-# and a busy machine can overflow its socket. So most, not all, poses must be in both; the
-# traces go on past the stop.)
+# to the last bit.
 truth "$WORK/first.csv" >"$WORK/first.truth"
 truth "$WORK/second.csv" >"$WORK/second.truth"
-common=$(python3 - "$WORK/first.truth" "$WORK/second.truth" <<'PY') || fail "two lockstep runs gave different trajectories"
-import sys
-def poses(path):
-    return {int(line.split(",", 1)[0]): line.strip() for line in open(path)}
-first, second = poses(sys.argv[1]), poses(sys.argv[2])
-stopped_at = max(t for t, line in first.items() if float(line.split(",")[4]) != 0.0) + 10000
-run = lambda trace: {t for t in trace if t <= stopped_at}  # from the first move to the stop
-assert max(first) > stopped_at and max(second) > stopped_at, "a trace ends before the robot stopped"
-both = run(first) & run(second)
-different = sorted(t for t in both if first[t] != second[t])
-assert not different, f"{len(different)} poses differ, the first at {different[0]} us: {first[different[0]]} vs {second[different[0]]}"
-assert len(both) >= 0.95 * max(len(run(first)), len(run(second))), f"only {len(both)} poses in both traces"
-print(len(both))
-PY
+common=$(same_trajectory "$WORK/first.truth" "$WORK/second.truth") || exit 1
 echo "ok - two lockstep runs give the same true trajectory, bit for bit ($common poses in both traces)"

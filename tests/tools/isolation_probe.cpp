@@ -2,6 +2,7 @@
 // sequence_counter.cpp, echo_component.cpp), for the end-to-end tests and the benchmark.
 //   isolation-probe crash WAY         asks the crasher to crash that way (1 segfault ... 6 throw)
 //   isolation-probe counted           the sequence counter's next report: "heard N missed M"
+//                                     (--channel: its report_channel)
 //   isolation-probe alive             the crasher's next tick: "heard N pid P"
 //   isolation-probe pings N           N pings to the echo component, 20 ms apart; prints each
 //                                     pong as "utime left right", in the order they came
@@ -56,6 +57,8 @@ int main(int argc, char** argv) {
     crash->add_option("way", way, "1 segfault, 2 abort, 3 hang, 4 escaped exception, 5 out of memory, 6 throw")
         ->required();
     auto* counted = app.add_subcommand("counted", "the sequence counter's next report");
+    std::string counted_channel = "TEST_COUNTED";
+    counted->add_option("--channel", counted_channel, "its report_channel");
     auto* alive = app.add_subcommand("alive", "the crasher's next tick");
     auto* ping = app.add_subcommand("pings", "ping the echo component");
     ping->add_option("count", pings, "how many")->required();
@@ -68,7 +71,7 @@ int main(int argc, char** argv) {
         return bus.publish("TEST_CRASH", command) == 0 ? 0 : 1;
     }
     if (counted->parsed()) {
-        return print_next<diddy::command_t>(bus, "TEST_COUNTED", timeout_s, [](const diddy::command_t& report) {
+        return print_next<diddy::command_t>(bus, counted_channel, timeout_s, [](const diddy::command_t& report) {
             std::cout << "heard " << static_cast<int64_t>(report.x) << " missed " << static_cast<int64_t>(report.y)
                       << "\n";
         });

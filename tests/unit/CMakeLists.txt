@@ -15,6 +15,8 @@ add_executable(unit_tests
   test_host_service.cpp
   test_sensor_components.cpp
   test_queue_clock.cpp
+  test_echo_filter.cpp
+  test_work_in_flight.cpp
   isolation/test_child_protocol.cpp
   isolation/test_restart_policy.cpp
   isolation/test_isolation_settings.cpp)
@@ -28,6 +30,9 @@ catch_discover_tests(unit_tests TEST_PREFIX "unit: ")
 
 # Isolated instances for real: child host processes on a multicast bus, in a network namespace.
 add_subdirectory(isolation)
+
+# In-host delivery on a real multicast bus (echoes, large messages, bursts), in a network namespace.
+add_subdirectory(in_host_delivery)
 
 # The logic of the simulation-loop components, each tested on its own.
 add_subdirectory(pathfinder)

@@ -227,6 +227,19 @@ TEST_CASE_METHOD(HostFixture, "a reload that cannot unmap the old code says so i
     CHECK(status("echo")->error.empty());  // it runs: a warning, not a failure
 }
 
+TEST_CASE_METHOD(HostFixture, "messages dropped for a component whose queue is full are counted in its status") {
+    bus.set_in_host_delivery(true);  // no UDP in between: every message reaches the component's queue
+    config_text["slow"] = "sleep_ms = 300";
+    REQUIRE(host->install("", test_component("slow")).ok);
+    CHECK(status("slow")->dropped == 0);
+    diddy::command_t command{};
+    for (int i = 0; i < 10100; ++i) bus.publish("TEST_SLOW", command);
+    // Its handler holds the first for 300 ms and 10,000 wait (queue_limit): the rest are dropped.
+    const uint64_t dropped = status("slow")->dropped;
+    CHECK(dropped >= 99);
+    CHECK(dropped <= 100);
+}
+
 TEST_CASE_METHOD(HostFixture, "a RESOLVED component stays RESOLVED through a reload") {
     REQUIRE(host->install("", test_component("echo_v1"), false).ok);
     CHECK(state("echo") == State::Resolved);

@@ -35,6 +35,7 @@ public:
     void subscribe_raw(const std::string& channel, RawHandler handler) override { handlers_[channel] = handler; }
     void every(std::chrono::microseconds, std::function<void()>) override {}
     void every_wall_clock(std::chrono::microseconds, std::function<void()>) override {}
+    void when_settled(std::function<void()> then) override { then(); }
     void report_problem(const std::string&) override {}
     void report_malformed(const std::string&, std::size_t, const std::string&) override {}
     void report_implausible(const std::string&, const std::string&) override {}

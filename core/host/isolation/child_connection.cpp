@@ -36,6 +36,7 @@ SpawnSettings spawn_settings(const ChildLaunch& launch, const std::filesystem::p
                        "--queue-limit", std::to_string(launch.instance.queue_limit),
                        "--queue-bytes", std::to_string(launch.instance.queue_byte_limit)};
     if (launch.sim_time) spawn.arguments.emplace_back("--sim-time");
+    if (!launch.in_host_delivery) spawn.arguments.emplace_back("--no-in-host-delivery");
     return spawn;
 }
 

@@ -31,6 +31,7 @@ struct ChildLaunch {
     std::string lcm_url;
     std::filesystem::path private_directory;
     bool sim_time = false;
+    bool in_host_delivery = true;  // within the child: its component and its own clock
     std::string log_level = "info";
     InstanceSettings instance;
 };

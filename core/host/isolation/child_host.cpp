@@ -74,6 +74,7 @@ public:
         std::unique_ptr<ComponentLibrary> library;
         try {
             bus_ = std::make_unique<runtime::Bus>(options_.lcm_url);
+            bus_->set_in_host_delivery(options_.in_host_delivery);
             bus_->start();
             library = ComponentLibrary::open(options_.library, options_.private_directory);
         } catch (const std::exception& error) {

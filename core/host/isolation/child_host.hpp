@@ -18,6 +18,7 @@ struct ChildHostOptions {
     std::filesystem::path private_directory;  // where its private copy goes
     std::string lcm_url;
     bool sim_time = false;
+    bool in_host_delivery = true;
     InstanceSettings instance;
 };
 

@@ -122,6 +122,55 @@ TEST_CASE("lockstep waits only at steps that published both sensors' samples") {
     CHECK(harness.stepper.lockstep_timeouts() == 0);
 }
 
+TEST_CASE("with a settle request lockstep waits after every step until the host settled and for the power") {
+    SimulatorSettings settings;
+    settings.magnetometer.dropout = 0.6;
+    settings.accelerometer.dropout = 0.6;
+    settings.seed = 3;
+    Harness harness(settings);
+    std::vector<int64_t> requests;  // the host would answer each later, as a task
+    harness.stepper.set_settle([&](int64_t utime) { requests.push_back(utime); });
+    harness.stepper.start();
+    int dropped_steps = 0;
+    for (int round = 0; round < 200; ++round) {
+        REQUIRE(harness.published.size() == static_cast<std::size_t>(round) + 1);  // one step at a time
+        REQUIRE(requests.back() == harness.last().utime);
+        REQUIRE(harness.stepper.waiting());
+        const bool power_due = harness.last().has_all_samples();
+        if (power_due) {
+            // The power alone does not end the wait: what else the step set off is still running.
+            REQUIRE(harness.answer(100, 100).adopted);
+            REQUIRE(harness.published.size() == static_cast<std::size_t>(round) + 1);
+        } else {
+            ++dropped_steps;
+        }
+        harness.stepper.on_settled(harness.last().utime - 10000);  // a late answer for the step before: ignored
+        REQUIRE(harness.published.size() == static_cast<std::size_t>(round) + 1);
+        harness.stepper.on_settled(harness.last().utime);
+    }
+    CHECK(dropped_steps > 20);  // steps with a dropped sample waited too
+    CHECK(harness.stepper.lockstep_timeouts() == 0);
+}
+
+TEST_CASE("with a settle request a step whose power comes after the host settled waits for it") {
+    Harness harness;
+    std::vector<int64_t> requests;
+    harness.stepper.set_settle([&](int64_t utime) { requests.push_back(utime); });
+    harness.stepper.start();
+    harness.stepper.on_settled(1000000);  // the robot runs in another process: the host is idle at once
+    CHECK(harness.published.size() == 1);
+    CHECK(harness.stepper.awaiting_power());
+    CHECK(harness.answer(100, 100).adopted);
+    REQUIRE(harness.published.size() == 2);
+
+    // A host that never settles (a handler stuck) ends in the timeout, counted.
+    harness.answer(100, 100);
+    harness.now += 100ms;
+    harness.stepper.poll();
+    CHECK(harness.stepper.lockstep_timeouts() == 1);
+    CHECK(harness.published.size() == 3);
+}
+
 TEST_CASE("sim time advances by step_ms per step from start_utime") {
     for (TimeMode mode : {TimeMode::lockstep, TimeMode::sim_time}) {
         INFO(to_string(mode));

@@ -53,6 +53,13 @@ public:
     // The same by the wall clock, whatever the host's clock: for what must happen in real
     // time even when simulated time stands still (the simulator's own stepping, a watchdog).
     virtual void every_wall_clock(std::chrono::microseconds period, std::function<void()> tick) = 0;
+    // Runs `then` on the component's thread once the host's components have handled every
+    // message delivered to them so far, and everything those handlers published in turn: what
+    // a lockstep simulator waits for after a step, so that the next step never races the last.
+    // Only this process's work counts: a message on its way to or from another process (an
+    // isolated instance, another host, diddy-dbwriter) is not waited for, nor is any with
+    // [host] in_host_delivery = false until LCM has handed it over.
+    virtual void when_settled(std::function<void()> then) = 0;
     // Shows a problem in the component's status (diddy-ctl list) while it keeps running,
     // e.g. "no measurement for 612 ms: robot stopped"; "" clears it. Any thread.
     virtual void report_problem(const std::string& problem) = 0;
