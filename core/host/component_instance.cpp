@@ -101,7 +101,8 @@ Result ComponentInstance::start() {
     executor_->start();
     if (sim_clock_ != nullptr) {
         Executor* executor = executor_.get();
-        // On the bus's thread only. Every due time, and every step back (a restarted
+        // On the thread that delivers the tick (the bus's, or with in-host delivery the
+        // simulator's), one call at a time. Every due time, and every step back (a restarted
         // simulator), which the executor needs to count its timers from there.
         runtime::WorkInFlight* work = &bus_.work_in_flight();
         clock_listener_ = sim_clock_->add_listener(

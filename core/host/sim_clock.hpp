@@ -6,7 +6,8 @@
 // three ticks in a row agree, so one forged packet before the simulator starts cannot set
 // it; later a forged tick of 2^63-1 is refused and counted on the bus's refusals, not
 // obeyed for good. Listeners
-// hear every advance, on the bus's thread: the components' simulated timers run from it.
+// hear every advance, one call at a time, on the thread that delivers the tick (the bus's, or
+// with in-host delivery the simulator's): the components' simulated timers run from it.
 
 #include "bus.hpp"
 #include "time_follower.hpp"
