@@ -26,11 +26,6 @@ bool WireSender::queue(const std::string& channel, const void* data, std::size_t
 
 void WireSender::wake() { changed_.notify_all(); }
 
-void WireSender::flush() {
-    std::unique_lock lock(mutex_);
-    changed_.wait(lock, [&] { return queue_.empty() && !sending_; });
-}
-
 void WireSender::run() {
     std::unique_lock lock(mutex_);
     while (true) {
@@ -52,7 +47,6 @@ void WireSender::run() {
             if (on_failure_) on_failure_(message.channel, failures);
             lock.lock();
         }
-        if (queue_.empty()) changed_.notify_all();  // flush() may wait
     }
 }
 

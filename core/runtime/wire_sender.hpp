@@ -39,8 +39,6 @@ public:
     // because the place is taken already.
     [[nodiscard]] bool queue(const std::string& channel, const void* data, std::size_t size);
     void wake();
-    // Returns once everything handed over so far is on the wire (or refused).
-    void flush();
 
 private:
     struct Outgoing {
@@ -52,7 +50,7 @@ private:
     lcm_t* const lcm_;
     const FailureHandler on_failure_;
     std::mutex mutex_;
-    std::condition_variable changed_;  // something queued, room made, or everything sent
+    std::condition_variable changed_;  // something queued, room made, or stopping
     std::deque<Outgoing> queue_;
     std::size_t queued_bytes_ = 0;
     bool sending_ = false;  // the thread holds a message it took from the queue

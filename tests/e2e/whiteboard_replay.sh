@@ -6,10 +6,14 @@
 # its own, beside a live robot that never hears it.
 source "$(dirname "$0")/lib.sh"
 
-# 1. Record a run at 10x real time: slow enough that lcm-logger keeps every message even on
-# a busy machine (lockstep would be some 26,000 messages a second).
-sim_config "$WORK/record.toml" 10.0
-lcm-logger -f "$WORK/run.lcmlog" >"$WORK/logger.log" 2>&1 &
+# 1. Record a run at 5x real time, some 3,300 messages a second (lockstep would be some 26,000).
+# LCM drops what a subscriber has not taken yet beyond its queue (30 messages unless the
+# program sets more, and lcm-logger does not), in user space, where no kernel counter sees it:
+# at 10x, on a machine busy with a build, a quarter of the runs lost 1-1.7 % of the
+# measurements (the recorded pathfinder, in the sensors' host, had them; the replay did not).
+# A larger socket buffer than LCM's default too, for the bursts.
+sim_config "$WORK/record.toml" 5.0
+lcm-logger --lcm-url="${LCM_DEFAULT_URL}&recv_buf_size=4194304" -f "$WORK/run.lcmlog" >"$WORK/logger.log" 2>&1 &
 logger=$!
 HOST_PIDS+=($logger)
 start_host recorded --config "$WORK/record.toml"
@@ -51,13 +55,15 @@ start_x = 1.0
 start_y = 1.0
 source = "whiteboard"
 database = "$database"
-# The replayed clock runs at the recording's pace, 10x real time: 500 ms of it pass in 50 ms
+# The replayed clock runs at the recording's pace, 5x real time: 500 ms of it pass in 100 ms
 # of wall time, and on a busy machine the whiteboard falls seconds behind it. Staleness is
 # not what this test is about.
 stale_after_ms = 60000
 max_behind_ms = 60000
 TOML
-start_host replay --config "$WORK/replay.toml"
+# Its engine powers and clock come over LCM too: a larger buffer here as well (a lost power
+# would move the estimates with no gap in any seq to show it).
+start_host replay --config "$WORK/replay.toml" --lcm-url "${LCM_DEFAULT_URL}&recv_buf_size=4194304"
 trace_start "$WORK/replayed.csv"
 lcm-logplayer -e '^(DIDDY_MEASUREMENT|DIDDY_ENGINE_POWER|DIDDY_COMMAND|DIDDY_CLOCK)$' "$WORK/run.lcmlog" >"$WORK/player.log" 2>&1 ||
   fail "lcm-logplayer failed: $(cat "$WORK/player.log")"
@@ -92,16 +98,35 @@ after_loss = [t for t in both if t > exact_until]
 drifted = [t for t in after_loss if any(abs(float(recorded[t][k]) - float(replayed[t][k])) > 0.01 for k in ("x", "y"))]
 assert not drifted, f"after the first lost measurement (utime {exact_until}) {len(drifted)} positions are more than 1 cm apart, the first at {min(drifted)}"
 # The replayed GOTO comes straight off the bus while the measurements take the whiteboard's
-# way, so around the command the two runs may disagree on whether there is a destination
-# for a step or two; with one, they must decide the same (before a loss; a few steps apart after it).
-without_route = [t for t in both if recorded[t]["has_destination"] != replayed[t]["has_destination"]]
-assert len(without_route) <= 5, f"{len(without_route)} estimates disagree on the destination"
+# way: the replayed pathfinder takes the command while it is still working through the
+# measurements of earlier steps, as many as the whiteboard is behind (on a busy machine a dozen
+# at 10x: CI saw 6 and 12). So the runs may disagree on whether there is a destination, but only
+# in one unbroken run of steps where the recorded route begins (at most a second of sim time);
+# elsewhere only after a lost measurement (its arrival a few steps apart). With a destination
+# in both, they must decide the same (before a loss; a few steps apart after it).
+order = sorted(both)
+without_route = {t for t in both if recorded[t]["has_destination"] != replayed[t]["has_destination"]}
+route_begins = next((i for i, t in enumerate(order) if recorded[t]["has_destination"] == "1"), None)
+assert route_begins is not None, "the recorded run never had a destination"
+disagree = {i for i, t in enumerate(order) if t in without_route}
+at_command = set()
+for step in (-1, 1):  # the run that ends just before the route begins, or that begins with it
+    i = route_begins if step == 1 else route_begins - 1
+    while i in disagree:
+        at_command.add(i)
+        i += step
+assert len(at_command) <= 100, f"{len(at_command)} estimates disagree on the destination where the route begins (utime {order[route_begins]})"
+elsewhere = sorted(order[i] for i in disagree - at_command)
+assert not [t for t in elsewhere if t <= exact_until], \
+    f"{len(elsewhere)} estimates away from the command disagree on the destination before any loss, the first at {elsewhere[0] if elsewhere else None}"
+assert len(elsewhere) <= 5, f"{len(elsewhere)} estimates away from the command disagree on the destination after the first lost measurement"
 decided = [t for t in both if t not in without_route and recorded[t]["movement_state"] != replayed[t]["movement_state"]]
 assert not [t for t in decided if t <= exact_until], f"{len(decided)} decisions differ, the first at {min(decided)}"
 assert len(decided) <= 10, f"{len(decided)} decisions differ after the first lost measurement"
 identical = sum(1 for t in exact if recorded[t] == replayed[t])
 print(f"ok - the replay reproduces the {len(exact)} recorded estimates before any loss ({identical} bit for bit, "
-      f"the rest within 1e-6); {lost} measurements lost on the way, the {len(after_loss)} estimates after the first within 1 cm")
+      f"the rest within 1e-6); {lost} measurements lost on the way, the {len(after_loss)} estimates after the first within 1 cm; "
+      f"{len(at_command)} steps took the command at another measurement")
 PY
 
 python3 - "$WORK/live.csv" <<'PY' || fail "the live robot heard the replay"
