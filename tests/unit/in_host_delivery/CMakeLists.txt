@@ -6,6 +6,9 @@
 # (EchoFilter and WorkInFlight on their own are in unit_tests.)
 add_executable(in_host_delivery_tests ../main.cpp test_in_host_delivery.cpp)
 target_link_libraries(in_host_delivery_tests PRIVATE diddy::host_core Catch2::Catch2)
+# The wrapper runs first, so ctest does not put the cross-build's emulator (qemu-user) before
+# the program: the command names it itself (empty in a native build).
 add_test(NAME "unit: in-host delivery (own network)"
-  COMMAND ${PROJECT_SOURCE_DIR}/tests/e2e/in_private_network.sh $<TARGET_FILE:in_host_delivery_tests>)
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/e2e/in_private_network.sh ${CMAKE_CROSSCOMPILING_EMULATOR}
+          $<TARGET_FILE:in_host_delivery_tests>)
 set_tests_properties("unit: in-host delivery (own network)" PROPERTIES TIMEOUT 120)
