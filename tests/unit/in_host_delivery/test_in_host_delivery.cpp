@@ -159,6 +159,16 @@ bool barrier(RawLcm& raw, const std::vector<Node*>& nodes, std::chrono::millisec
     return false;
 }
 
+// The set-up most cases share: an in-host Bus, a plain Bus that hears it as another process
+// would, and a raw publisher for the barriers.
+struct HostAndWitness {
+    RawLcm raw;
+    Node host{true};
+    Node witness{false};
+    // Both have heard everything sent before (barrier()).
+    bool both_heard_all() { return barrier(raw, {&host, &witness}); }
+};
+
 std::string message(const std::string& what, int i, std::size_t padding = 40) {
     return what + " " + std::to_string(i) + " " + std::string(padding, static_cast<char>('a' + i % 26));
 }
@@ -201,15 +211,13 @@ void run_or_die(const char* what, std::chrono::milliseconds timeout, std::functi
 
 }  // namespace
 
-TEST_CASE("in-host delivery: own subscriber gets each message once in order before publish returns and a plain "
-          "Bus gets each once",
-          "[bus][in_host]") {
-    RawLcm raw;
-    Node host(true);
-    Node plain(false);
+TEST_CASE_METHOD(HostAndWitness,
+                 "in-host delivery: own subscriber gets each message once in order before publish returns and a plain "
+                 "Bus gets each once",
+                 "[bus][in_host]") {
     Recorder own(host.bus, "TEST_IHD_BASIC");
-    Recorder seen(plain.bus, "TEST_IHD_BASIC");
-    REQUIRE(barrier(raw, {&host, &plain}));
+    Recorder seen(witness.bus, "TEST_IHD_BASIC");
+    REQUIRE(both_heard_all());
 
     constexpr int N = 200;
     std::vector<std::string> sent;
@@ -224,7 +232,7 @@ TEST_CASE("in-host delivery: own subscriber gets each message once in order befo
     for (const auto& r : own.received()) CHECK(r.thread == std::this_thread::get_id());
 
     REQUIRE(seen.wait_for_count(N));
-    REQUIRE(barrier(raw, {&host, &plain}));
+    REQUIRE(both_heard_all());
     CHECK(own.bytes() == sent);   // the echoes were dropped
     CHECK(seen.bytes() == sent);  // the other process: each once, identical bytes, in order
     for (const auto& r : seen.received()) CHECK(r.thread != std::this_thread::get_id());
@@ -234,7 +242,7 @@ TEST_CASE("in-host delivery: own subscriber gets each message once in order befo
     for (const auto& bytes : sent) REQUIRE(raw.publish("TEST_IHD_BASIC", bytes) == 0);
     REQUIRE(own.wait_for_count(2 * N));
     REQUIRE(seen.wait_for_count(2 * N));
-    REQUIRE(barrier(raw, {&host, &plain}));
+    REQUIRE(both_heard_all());
     CHECK(own.count() == 2 * N);
     CHECK(seen.count() == 2 * N);
 }
@@ -277,16 +285,14 @@ TEST_CASE("in-host delivery: two in-host Buses publishing the same bytes each ge
     for (const auto& bytes : second_got.bytes()) CHECK(bytes == same);
 }
 
-TEST_CASE("in-host delivery: a raw lcm_t publishing identical bytes is still heard for every copy",
-          "[bus][in_host]") {
-    RawLcm raw;
+TEST_CASE_METHOD(HostAndWitness,
+                 "in-host delivery: a raw lcm_t publishing identical bytes is still heard for every copy",
+                 "[bus][in_host]") {
     RawLcm other_process;
-    Node host(true);
-    Node witness(false);
     const std::string channel = "TEST_IHD_RAW";
     Recorder own(host.bus, channel);
     Recorder witness_got(witness.bus, channel);
-    REQUIRE(barrier(raw, {&host, &witness}));
+    REQUIRE(both_heard_all());
 
     constexpr int N = 300;
     std::vector<std::string> sent;
@@ -303,7 +309,7 @@ TEST_CASE("in-host delivery: a raw lcm_t publishing identical bytes is still hea
     }
     REQUIRE(witness_got.wait_for_count(2 * N));
     REQUIRE(own.wait_for_count(2 * N));
-    REQUIRE(barrier(raw, {&host, &witness}));
+    REQUIRE(both_heard_all());
     CHECK(witness_got.count() == 2 * N);
     CHECK(own.count() == 2 * N);  // N from itself (in host) + N from the raw publisher
     const auto got = own.bytes();
@@ -313,22 +319,20 @@ TEST_CASE("in-host delivery: a raw lcm_t publishing identical bytes is still hea
     CHECK(host.bus.unheard_echoes() == 0);
 }
 
-TEST_CASE("in-host delivery: a 200 KB message that LCM fragments is delivered once to each and leaves no note",
-          "[bus][in_host]") {
-    RawLcm raw;
-    Node host(true);
-    Node plain(false);
+TEST_CASE_METHOD(HostAndWitness,
+                 "in-host delivery: a 200 KB message that LCM fragments is delivered once to each and leaves no note",
+                 "[bus][in_host]") {
     const std::string channel = "TEST_IHD_LARGE";
     Recorder own(host.bus, channel);
-    Recorder seen(plain.bus, channel);
-    REQUIRE(barrier(raw, {&host, &plain}));
+    Recorder seen(witness.bus, channel);
+    REQUIRE(both_heard_all());
 
     const std::string large = random_bytes(200 * 1024, 42);
     REQUIRE(large.size() < Bus::kMaxMessageBytes);
     REQUIRE(host.bus.publish(channel, large.data(), large.size()) == 0);
     CHECK(own.count() == 1);
     REQUIRE(seen.wait_for_count(1));
-    REQUIRE(barrier(raw, {&host, &plain}));
+    REQUIRE(both_heard_all());
     REQUIRE(own.count() == 1);
     CHECK(own.bytes().front() == large);
     REQUIRE(seen.count() == 1);
@@ -340,45 +344,41 @@ TEST_CASE("in-host delivery: a 200 KB message that LCM fragments is delivered on
     REQUIRE(raw.publish(channel, large) == 0);
     REQUIRE(own.wait_for_count(2));
     REQUIRE(seen.wait_for_count(2));
-    REQUIRE(barrier(raw, {&host, &plain}));
+    REQUIRE(both_heard_all());
     CHECK(own.count() == 2);
     CHECK(seen.count() == 2);
     CHECK(own.bytes().back() == large);
     CHECK(host.bus.unheard_echoes() == 0);
 }
 
-TEST_CASE("in-host delivery: a message larger than kMaxMessageBytes is refused once and its echo is not counted "
-          "again",
-          "[bus][in_host]") {
-    RawLcm raw;
-    Node host(true);
-    Node plain(false);
+TEST_CASE_METHOD(HostAndWitness,
+                 "in-host delivery: a message larger than kMaxMessageBytes is refused once and its echo is not counted "
+                 "again",
+                 "[bus][in_host]") {
     const std::string channel = "TEST_IHD_HUGE";
     Recorder own(host.bus, channel);
-    Recorder seen(plain.bus, channel);
-    REQUIRE(barrier(raw, {&host, &plain}));
+    Recorder seen(witness.bus, channel);
+    REQUIRE(both_heard_all());
 
     const std::string huge = random_bytes(Bus::kMaxMessageBytes + 1, 7);
     REQUIRE(host.bus.publish(channel, huge.data(), huge.size()) == 0);
     CHECK(own.count() == 0);
     CHECK(malformed_on(host.bus, channel) == 1);
-    // The plain Bus refuses it too, when it comes.
+    // The witness Bus refuses it too, when it comes.
     const auto deadline = SteadyClock::now() + 5s;
-    while (malformed_on(plain.bus, channel) == 0 && SteadyClock::now() < deadline) std::this_thread::sleep_for(5ms);
-    REQUIRE(malformed_on(plain.bus, channel) == 1);
-    REQUIRE(barrier(raw, {&host, &plain}));
+    while (malformed_on(witness.bus, channel) == 0 && SteadyClock::now() < deadline) std::this_thread::sleep_for(5ms);
+    REQUIRE(malformed_on(witness.bus, channel) == 1);
+    REQUIRE(both_heard_all());
     CHECK(malformed_on(host.bus, channel) == 1);  // the echo was dropped, not refused a second time
     CHECK(own.count() == 0);
     CHECK(seen.count() == 0);
 }
 
-TEST_CASE("in-host delivery: a handler that publishes from inside a handler does not deadlock and the nested "
-          "message arrives",
-          "[bus][in_host]") {
-    RawLcm raw;
+TEST_CASE_METHOD(HostAndWitness,
+                 "in-host delivery: a handler that publishes from inside a handler does not deadlock and the nested "
+                 "message arrives",
+                 "[bus][in_host]") {
     RawLcm other_process;
-    Node host(true);
-    Node witness(false);
     const std::string outer_channel = "TEST_IHD_OUTER";
     const std::string inner_channel = "TEST_IHD_INNER";
 
@@ -402,7 +402,7 @@ TEST_CASE("in-host delivery: a handler that publishes from inside a handler does
             note(std::string(static_cast<const char*>(data), size));
         });
     Recorder wire(witness.bus, std::vector<std::string>{outer_channel, inner_channel});
-    REQUIRE(barrier(raw, {&host, &witness}));
+    REQUIRE(both_heard_all());
 
     SECTION("published by the host itself: the nested message is there when publish() returns") {
         const std::string first = "request 1";
@@ -417,7 +417,7 @@ TEST_CASE("in-host delivery: a handler that publishes from inside a handler does
             CHECK(log == std::vector<std::string>{"outer request 1", "inner of request 1", "outer done request 1"});
         }
         REQUIRE(wire.wait_for_count(2));
-        REQUIRE(barrier(raw, {&host, &witness}));
+        REQUIRE(both_heard_all());
         CHECK(inner.count() == 1);  // its echo was dropped
         CHECK(wire.count_on(outer_channel) == 1);
         CHECK(wire.count_on(inner_channel) == 1);
@@ -437,7 +437,7 @@ TEST_CASE("in-host delivery: a handler that publishes from inside a handler does
         });
         REQUIRE(inner.wait_for_count(2 * N));
         REQUIRE(wire.wait_for_count(4 * N));
-        REQUIRE(barrier(raw, {&host, &witness}));
+        REQUIRE(both_heard_all());
         CHECK(inner.count() == 2 * N);
         CHECK(wire.count_on(outer_channel) == 2 * N);
         CHECK(wire.count_on(inner_channel) == 2 * N);
@@ -454,11 +454,9 @@ TEST_CASE("in-host delivery: a handler that publishes from inside a handler does
 // message a handler publishes in reaction never reaches another process (lcm-logger,
 // diddy-dbwriter, an isolated instance's child host) before the message it reacts to. (Found by
 // this test: dispatching first sent every reaction ahead of its cause.)
-TEST_CASE("in-host delivery: another process sees a message before the message a handler published in reaction",
-          "[bus][in_host]") {
-    RawLcm raw;
-    Node host(true);
-    Node witness(false);
+TEST_CASE_METHOD(HostAndWitness,
+                 "in-host delivery: another process sees a message before the message a handler published in reaction",
+                 "[bus][in_host]") {
     const std::string outer_channel = "TEST_IHD_CAUSE";
     const std::string inner_channel = "TEST_IHD_EFFECT";
     const Bus::SubscriptionId outer = host.bus.subscribe(
@@ -468,7 +466,7 @@ TEST_CASE("in-host delivery: another process sees a message before the message a
         });
     Recorder inner(host.bus, inner_channel);
     Recorder wire(witness.bus, std::vector<std::string>{outer_channel, inner_channel});
-    REQUIRE(barrier(raw, {&host, &witness}));
+    REQUIRE(both_heard_all());
 
     constexpr int N = 20;
     for (int i = 0; i < N; ++i) {
@@ -476,7 +474,7 @@ TEST_CASE("in-host delivery: another process sees a message before the message a
         REQUIRE(host.bus.publish(outer_channel, cause.data(), cause.size()) == 0);
     }
     REQUIRE(wire.wait_for_count(2 * N));
-    REQUIRE(barrier(raw, {&host, &witness}));
+    REQUIRE(both_heard_all());
     const auto on_wire = wire.received();
     REQUIRE(on_wire.size() == 2 * N);
     std::vector<std::string> expected;
@@ -495,11 +493,9 @@ TEST_CASE("in-host delivery: another process sees a message before the message a
 // does) and another thread (the component's executor) publishes the reaction. With the dispatch
 // first, some 5% of the reactions went out ahead of their cause; now the other thread cannot see
 // a message before it was sent.
-TEST_CASE("in-host delivery: another process sees a message before the reaction another thread published to it",
-          "[bus][in_host]") {
-    RawLcm raw;
-    Node host(true);
-    Node witness(false);
+TEST_CASE_METHOD(HostAndWitness,
+                 "in-host delivery: another process sees a message before the reaction another thread published to it",
+                 "[bus][in_host]") {
     const std::string cause_channel = "TEST_IHD_QUEUED_CAUSE";
     const std::string effect_channel = "TEST_IHD_QUEUED_EFFECT";
     std::mutex mutex;
@@ -514,7 +510,7 @@ TEST_CASE("in-host delivery: another process sees a message before the reaction 
         });
     Recorder effects(host.bus, effect_channel);
     Recorder wire(witness.bus, std::vector<std::string>{cause_channel, effect_channel});
-    REQUIRE(barrier(raw, {&host, &witness}));
+    REQUIRE(both_heard_all());
     std::thread executor([&] {
         std::unique_lock lock(mutex);
         while (true) {
@@ -544,7 +540,7 @@ TEST_CASE("in-host delivery: another process sees a message before the reaction 
     }
     executor.join();
     REQUIRE(wire.wait_for_count(2 * N));
-    REQUIRE(barrier(raw, {&host, &witness}));
+    REQUIRE(both_heard_all());
     std::vector<std::string> seen;
     for (const auto& r : wire.received()) seen.push_back(r.bytes);
     int effect_first = 0;  // effects another process saw before their cause
@@ -561,15 +557,13 @@ TEST_CASE("in-host delivery: another process sees a message before the reaction 
     host.bus.unsubscribe(cause);
 }
 
-TEST_CASE("in-host delivery: a burst of 10000 messages from one thread reaches the own subscriber all in order",
-          "[bus][in_host]") {
-    RawLcm raw;
-    Node host(true);
-    Node witness(false);
+TEST_CASE_METHOD(HostAndWitness,
+                 "in-host delivery: a burst of 10000 messages from one thread reaches the own subscriber all in order",
+                 "[bus][in_host]") {
     const std::string channel = "TEST_IHD_BURST";
     Recorder own(host.bus, channel);
     Recorder witness_got(witness.bus, channel);
-    REQUIRE(barrier(raw, {&host, &witness}));
+    REQUIRE(both_heard_all());
 
     constexpr int N = 10000;
     std::vector<std::string> sent;
@@ -585,7 +579,7 @@ TEST_CASE("in-host delivery: a burst of 10000 messages from one thread reaches t
     // Then every echo that LCM does loop back must be dropped. The witness may lose some of a
     // burst this fast (its socket's buffer), so it is waited for, not required.
     const bool witness_heard_all = witness_got.wait_for_count(N, 3000ms);
-    REQUIRE(barrier(raw, {&host, &witness}));
+    REQUIRE(both_heard_all());
     CHECK(own.bytes() == sent);
     UNSCOPED_INFO("published " << N << " in " << std::chrono::duration_cast<std::chrono::milliseconds>(took).count()
                                << " ms; the witness heard " << witness_got.count() << " ("
@@ -615,23 +609,22 @@ TEST_CASE("in-host delivery off: the own subscriber still gets its messages thro
     CHECK(plain.bus.unheard_echoes() == 0);
 }
 
-TEST_CASE("in-host delivery: a message on a channel the Bus did not subscribe to leaves no note", "[bus][in_host]") {
-    RawLcm raw;
-    Node host(true);
-    Node witness(false);
+TEST_CASE_METHOD(HostAndWitness,
+                 "in-host delivery: a message on a channel the Bus did not subscribe to leaves no note",
+                 "[bus][in_host]") {
     const std::string channel = "TEST_IHD_LATE";
     Recorder witness_got(witness.bus, channel);
-    REQUIRE(barrier(raw, {&host, &witness}));
+    REQUIRE(both_heard_all());
 
     const std::string bytes = message("before anyone in the host listened", 1);
     REQUIRE(host.bus.publish(channel, bytes.data(), bytes.size()) == 0);
     REQUIRE(witness_got.wait_for_count(1));
-    REQUIRE(barrier(raw, {&host, &witness}));  // its copy has come back and found no subscription
+    REQUIRE(both_heard_all());  // its copy has come back and found no subscription
 
     Recorder own(host.bus, channel);
     REQUIRE(raw.publish(channel, bytes) == 0);  // the same bytes from a process that is not a host
     REQUIRE(own.wait_for_count(1));
-    REQUIRE(barrier(raw, {&host, &witness}));
+    REQUIRE(both_heard_all());
     CHECK(own.count() == 1);
     CHECK(own.bytes().front() == bytes);
     CHECK(witness_got.count() == 2);
