@@ -9,6 +9,15 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 add_compile_options(-Wall -Wextra)
 
+# What a build makes beside the robot's programs, components and unit tests. The cross-build
+# for the Pi (scripts/cross-build-arm64.sh) leaves both out: neither runs on the robot or
+# under qemu (docs/ci.md).
+option(DIDDY_BUILD_BENCHMARKS "Build the benchmarks in bench/ (bench/run.sh runs them)" ON)
+option(DIDDY_BUILD_E2E_TESTS "Build the end-to-end tests' tools and register the end-to-end tests" ON)
+# Compiles go through ccache when it is installed (docs/ci.md): its cache is outside the
+# build folder, so a fresh clone on the same machine, as CI's, reuses what was compiled before.
+include(cmake/CompilerCache.cmake)
+
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # Everything comes from Debian's packages (scripts/bootstrap.sh installs them).

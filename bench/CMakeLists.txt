@@ -1,6 +1,11 @@
 # Benchmarks: not tests, never in ctest. `bench/run.sh` builds and runs them (see bench/README.md).
-add_subdirectory(components)
+# navigation/'s trial library is also the pathfinder trial tests', so it is there without the
+# benchmarks too (-DDIDDY_BUILD_BENCHMARKS=OFF, as the cross-build for the Pi has it).
 add_subdirectory(navigation)
+if(NOT DIDDY_BUILD_BENCHMARKS)
+  return()
+endif()
+add_subdirectory(components)
 
 # diddy-bench drives real diddy-hosts; it talks to them with diddy-ctl's HostClient.
 add_executable(diddy-bench

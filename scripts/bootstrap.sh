@@ -7,6 +7,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build python3 # the toolchain: g++ 12, CMake 3.25; python3 for test scripts
+  ccache                                    # a compiler cache outside the build folder (docs/ci.md)
   liblcm-dev liblcm-bin liblcm-java         # LCM: library, lcm-gen, lcm-logger, lcm.jar with lcm-spy
   libjchart2d-java default-jdk-headless     # what lcm-spy needs beside lcm.jar, and javac for the type jar
   libeigen3-dev libsqlite3-dev sqlite3      # kinematics, the whiteboard (and its command line)

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Installs what is missing, then configures and builds diddy into build/ (or $DIDDY_BUILD_DIR).
+# Each stage prints how long it took (scripts/stage-lib.sh).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${DIDDY_BUILD_DIR:-$root/build}
+source "$root/scripts/stage-lib.sh"
 
-"$root/scripts/bootstrap.sh"
+stage "native: bootstrap" "$root/scripts/bootstrap.sh"
 if [ ! -f "$build/CMakeCache.txt" ]; then
-  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  stage "native: configure" cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
 fi
-cmake --build "$build" -j "$(nproc)"
+stage "native: build" cmake --build "$build" -j "$(nproc)"

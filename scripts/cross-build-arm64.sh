@@ -14,13 +14,16 @@
 #    They are never installed: Debian's liblcm-dev and liblcm1 cannot be installed for two
 #    architectures at once, and the native ones must stay. The sysroot is made again only when
 #    Debian's versions change.
-# 3. Configures with cmake/toolchain-arm64.cmake and builds everything (lcm-gen and the Python
-#    generators run natively).
-# 4. Runs every test but the end-to-end ones (and the two Python checks, which the native run
-#    has done) with ctest; each arm64 test program runs under qemu-aarch64-static -L sysroot.
+# 3. Configures with cmake/toolchain-arm64.cmake and builds what runs on the robot (programs,
+#    components, drivers) and the unit tests; not the benchmarks nor the end-to-end tests'
+#    tools, which run on neither the Pi nor qemu (lcm-gen and the Python generators run natively).
+# 4. Runs every unit test (not the end-to-end ones, nor the two Python checks, which the native
+#    run has done) with ctest; each arm64 test program runs under qemu-aarch64-static -L sysroot.
 #    Without qemu the tests are not built, and the script says so; in CI (CI set) that is an error.
+# Each stage prints how long it took (scripts/stage-lib.sh).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+source "$root/scripts/stage-lib.sh"
 build=${DIDDY_ARM64_BUILD_DIR:-$root/build-arm64}
 sysroot=$build/sysroot
 debs=$build/debs
@@ -41,6 +44,7 @@ if [ "$(id -u)" -ne 0 ]; then
 fi
 
 # --- 1. The host's tools -------------------------------------------------------------------
+install_tools() {
 host_packages=(crossbuild-essential-arm64 cmake ninja-build python3 liblcm-bin)
 if [ "$run_tests" = yes ] && ! command -v qemu-aarch64-static >/dev/null && ! command -v qemu-aarch64 >/dev/null; then
   host_packages+=(qemu-user-static)
@@ -50,6 +54,8 @@ if ! "$root/scripts/bootstrap.sh" "${host_packages[@]}"; then
   # Only qemu may be missing from a registry without it: build anyway, and say so below.
   "$root/scripts/bootstrap.sh" crossbuild-essential-arm64 cmake ninja-build python3 liblcm-bin
 fi
+}
+stage_begin "arm64: tools"; install_tools; stage_end
 
 qemu=""
 if [ "$run_tests" = yes ]; then
@@ -77,6 +83,7 @@ with_dependencies=(
 alone=(liblcm-dev)
 architecture_all=(libeigen3-dev nlohmann-json3-dev libcli11-dev)
 
+make_sysroot() {
 if ! dpkg --print-foreign-architectures | grep -qx arm64; then
   say "adding the arm64 architecture to dpkg (for apt-get download; nothing arm64 is installed)"
   $sudo dpkg --add-architecture arm64
@@ -144,31 +151,35 @@ else
     if ! printf '%s\n' "${files[@]}" | grep -qxF "$(basename "$file")"; then rm -f "$file"; fi
   done
 fi
+}
+stage_begin "arm64: sysroot"; make_sysroot; stage_end
 
 # --- 3. Configure and build ----------------------------------------------------------------
 testing=OFF
 if [ -n "$qemu" ]; then testing=ON; fi
 generator=(-G Ninja)
 if [ -f "$build/CMakeCache.txt" ]; then generator=(); fi
-cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+stage "arm64: configure" cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchain-arm64.cmake" -DDIDDY_ARM64_SYSROOT="$sysroot" \
-  -DBUILD_TESTING=$testing
-cmake --build "$build" -j "$(nproc)"
+  -DBUILD_TESTING=$testing -DDIDDY_BUILD_BENCHMARKS=OFF -DDIDDY_BUILD_E2E_TESTS=OFF
+stage "arm64: build" cmake --build "$build" -j "$(nproc)"
 say "built for arm64 in $((SECONDS - started)) s: $build/bin, $build/components" \
   "(cmake --install $build --prefix DIR stages it for the Pi)"
 
 # --- 4. The unit tests under qemu ----------------------------------------------------------
 if [ "$run_tests" = no ]; then
-  say "tests not run (--no-tests)"
+  stage_not_run "arm64: tests" "--no-tests"
   exit 0
 fi
 if [ -z "$qemu" ]; then
+  stage_not_run "arm64: tests" "no qemu-aarch64-static (Debian: qemu-user-static)"
   say "WARNING: no qemu-aarch64-static (Debian: qemu-user-static): the arm64 build is done, but" \
     "the tests were NOT built and NOT run"
   exit 0
 fi
 say "running the unit tests under $qemu -L $sysroot (not the end-to-end tests)"
 cd "$build"
-# e2e: real processes in network namespaces; docs: and *.py: Python checks, not arm64 code;
-# isolated instances: it execs diddy-child-host (not under qemu-user) in a network namespace.
-ctest --output-on-failure -j "$(nproc)" -E '^(e2e|docs): |\.py$|^unit: isolated instances '
+# The end-to-end tests are not built here (real processes in network namespaces, and the
+# isolated instances' test, which execs diddy-child-host: qemu-user cannot); docs: and *.py
+# are Python checks, not arm64 code.
+stage "arm64: tests" ctest --output-on-failure -j "$(nproc)" -E '^(e2e|docs): |\.py$'

@@ -18,9 +18,14 @@ set_target_properties(not_a_component PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECT
 set(test_components echo_v1 echo_v2 echo_pinned slow throws_in_start wrong_abi not_a_component crasher
   sequence_counter burst_sender)
 
-add_subdirectory(tools)
 add_subdirectory(unit)
-add_subdirectory(e2e)
+# The end-to-end tests and their tools run real processes in network namespaces of their own:
+# the cross-build for the Pi leaves them out (-DDIDDY_BUILD_E2E_TESTS=OFF), qemu-user runs
+# only the unit tests (docs/cross-build.md).
+if(DIDDY_BUILD_E2E_TESTS)
+  add_subdirectory(tools)
+  add_subdirectory(e2e)
+endif()
 
 # The documents point only at what the repository holds (no shared/, no missing files).
 find_package(Python3 COMPONENTS Interpreter REQUIRED)

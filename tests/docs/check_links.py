@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 """The repository's documents point only at what the repository holds.
 
-Every path into the repository that README.md, docs/, bench/README.md, fuzz/README.md and the
-config files mention must exist (a glob must match something); nothing may send a reader to
-shared/, which is not part of the repository; and every "docs/X.md" or README section a file
-names must be there. A path is looked for from the repository's top and from the document's
+Every path into the repository that README.md, CONTRIBUTING.md, docs/, bench/README.md,
+fuzz/README.md and the config files mention must exist (a glob must match something); nothing
+may send a reader to shared/, which is not part of the repository; and every "docs/X.md" or
+README section a file names must be there. A path is looked for from the repository's top and from the document's
 own folder; a path with a placeholder in it (a part in capitals, NAME, or one beginning with
 my_, as in components/my_sensor/) is an example of what a reader makes, not a pointer; so is
 a path under a prefix the document declares in a comment <!-- made by the reader: PREFIX -->.
@@ -20,7 +20,7 @@ PATH = re.compile(r"(?<![\w./-])((?:%s)/[\w.*/{}-]*[\w*}])" % "|".join(TOP))
 
 
 def documents():
-    names = ["README.md", "bench/README.md", "fuzz/README.md"]
+    names = ["README.md", "CONTRIBUTING.md", "bench/README.md", "fuzz/README.md"]
     names += sorted(glob.glob("docs/*.md", root_dir=ROOT)) + sorted(glob.glob("config/*.toml", root_dir=ROOT))
     return [name for name in names if os.path.exists(os.path.join(ROOT, name))]
 

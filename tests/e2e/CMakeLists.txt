@@ -9,8 +9,11 @@ set(e2e_environment
   DIDDY_BUILD_DIR=${CMAKE_BINARY_DIR}
   DIDDY_SOURCE_DIR=${CMAKE_SOURCE_DIR})
 set(port 17701)
+# diddy_e2e_test(NAME [NO_MULTICAST_ROUTE] [SIMULATION_LOOP] [COST SECONDS])
+#   COST: about how many seconds it takes on 2 cores; ctest -j starts the costliest tests
+#   first, so that no long test is left to run alone at the end of a run.
 function(diddy_e2e_test name)
-  cmake_parse_arguments(ARG "NO_MULTICAST_ROUTE;SIMULATION_LOOP" "" "" ${ARGN})
+  cmake_parse_arguments(ARG "NO_MULTICAST_ROUTE;SIMULATION_LOOP" "COST" "" ${ARGN})
   set(wrapper ${CMAKE_CURRENT_SOURCE_DIR}/in_private_network.sh)
   if(ARG_NO_MULTICAST_ROUTE)
     set(wrapper ${wrapper} --no-multicast-route)
@@ -18,26 +21,31 @@ function(diddy_e2e_test name)
   add_test(NAME "e2e: ${name}" COMMAND ${wrapper} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh)
   set_tests_properties("e2e: ${name}" PROPERTIES
     ENVIRONMENT "${e2e_environment};LCM_DEFAULT_URL=udpm://239.255.76.67:${port}?ttl=0"
-    TIMEOUT 120)
+    TIMEOUT 300)  # only a hang's bound: a test waits for events, never for a time (docs/ci.md)
+  if(ARG_COST)
+    set_tests_properties("e2e: ${name}" PROPERTIES COST ${ARG_COST})
+  endif()
   if(ARG_SIMULATION_LOOP)
-    # A lockstep loop takes a whole core or more; two at once on a 2-core machine starve each
-    # other's 100 ms lockstep timeouts. One at a time (ctest -j still runs the others beside).
+    # A lockstep loop takes a whole core or more: two at once on a 2-core machine would each
+    # run at half speed, and the tests that count on the 100 ms lockstep timeout (adaptation,
+    # whiteboard_reload) would see it fire where it should not. One at a time (ctest -j still
+    # runs the others beside).
     set_tests_properties("e2e: ${name}" PROPERTIES RESOURCE_LOCK simulation_loop)
   endif()
   math(EXPR next "${port} + 1")
   set(port ${next} PARENT_SCOPE)
 endfunction()
 
-diddy_e2e_test(host_and_ctl)
+diddy_e2e_test(host_and_ctl COST 8)
 diddy_e2e_test(two_hosts)
 diddy_e2e_test(in_host_burst)
-diddy_e2e_test(isolation_crash)
+diddy_e2e_test(isolation_crash COST 8)
 diddy_e2e_test(isolation_watchdog_and_limit)
 diddy_e2e_test(isolation_host_killed)
-diddy_e2e_test(isolation_invisible)
-diddy_e2e_test(isolation_mistakes)
+diddy_e2e_test(isolation_invisible COST 6)
+diddy_e2e_test(isolation_mistakes COST 5)
 diddy_e2e_test(isolation_robot_profile)
-diddy_e2e_test(no_host)
+diddy_e2e_test(no_host COST 7)
 diddy_e2e_test(no_multicast_route NO_MULTICAST_ROUTE)
 if(DIDDY_WITH_SPY)  # cmake/LcmSpySupport.cmake
   diddy_e2e_test(lcm_spy)
@@ -46,59 +54,59 @@ diddy_e2e_test(components_unloadable)
 diddy_e2e_test(python_types)
 diddy_e2e_test(config_typos)
 # The installed SDK, used the way docs/writing-a-component.md tells a user to.
-diddy_e2e_test(sdk_out_of_tree)
+diddy_e2e_test(sdk_out_of_tree COST 9)
 
 # The simulation loop over the bus.
-diddy_e2e_test(sim_prototype_run SIMULATION_LOOP)
-diddy_e2e_test(sim_lockstep_dropout SIMULATION_LOOP)
-diddy_e2e_test(sim_realistic_run SIMULATION_LOOP)
-diddy_e2e_test(late_samples SIMULATION_LOOP)
-diddy_e2e_test(sim_route SIMULATION_LOOP)
-diddy_e2e_test(sim_bad_input SIMULATION_LOOP)
+diddy_e2e_test(sim_prototype_run SIMULATION_LOOP COST 8)
+diddy_e2e_test(sim_lockstep_dropout SIMULATION_LOOP COST 6)
+diddy_e2e_test(sim_realistic_run SIMULATION_LOOP COST 5)
+diddy_e2e_test(late_samples SIMULATION_LOOP COST 52)
+diddy_e2e_test(sim_route SIMULATION_LOOP COST 6)
+diddy_e2e_test(sim_bad_input SIMULATION_LOOP COST 5)
 diddy_e2e_test(sim_noise SIMULATION_LOOP)
 diddy_e2e_test(ctl_route_answers SIMULATION_LOOP)
-diddy_e2e_test(sim_silent_sensor SIMULATION_LOOP)
-diddy_e2e_test(first_host_example SIMULATION_LOOP)
-diddy_e2e_test(run_simulation_signals SIMULATION_LOOP)
+diddy_e2e_test(sim_silent_sensor SIMULATION_LOOP COST 14)
+diddy_e2e_test(first_host_example SIMULATION_LOOP COST 9)
+diddy_e2e_test(run_simulation_signals SIMULATION_LOOP COST 17)
 
 # diddy-dbwriter: the whiteboard's one writer, fed by measurement-feeder (tests/unit/dbwriter).
 diddy_e2e_test(dbwriter_ingest)
 diddy_e2e_test(dbwriter_refusals)
 diddy_e2e_test(dbwriter_faults)
-diddy_e2e_test(dbwriter_status)
+diddy_e2e_test(dbwriter_status COST 7)
 
 # The whiteboard: the simulation loop through diddy-dbwriter, and a replay from a log.
 diddy_e2e_test(whiteboard_prototype_run SIMULATION_LOOP)
-diddy_e2e_test(whiteboard_replay SIMULATION_LOOP)
+diddy_e2e_test(whiteboard_replay SIMULATION_LOOP COST 54)
 diddy_e2e_test(whiteboard_reload SIMULATION_LOOP)
 
 # Hostile packets of every kind on every channel, against a live host and diddy-dbwriter.
-diddy_e2e_test(fuzz_bus SIMULATION_LOOP)
-diddy_e2e_test(adaptation_fallback SIMULATION_LOOP)
+diddy_e2e_test(fuzz_bus SIMULATION_LOOP COST 16)
+diddy_e2e_test(adaptation_fallback SIMULATION_LOOP COST 26)
 diddy_e2e_test(adaptation_low_battery SIMULATION_LOOP)
-diddy_e2e_test(adaptation_restart_failed)
-diddy_e2e_test(adaptation_flapping SIMULATION_LOOP)
+diddy_e2e_test(adaptation_restart_failed COST 7)
+diddy_e2e_test(adaptation_flapping SIMULATION_LOOP COST 7)
 diddy_e2e_test(adaptation_mistakes SIMULATION_LOOP)
 
 # The robot profile on the fakes (components/fakes/fake_world) with the real drivers.
-diddy_e2e_test(robot_fakes_route)
+diddy_e2e_test(robot_fakes_route COST 41)
 diddy_e2e_test(robot_deadman)
 
 # diddy-ctl calibrate magnetometer: the turn, the fit, the file and the reload; and its mistakes.
-diddy_e2e_test(calibrate_magnetometer SIMULATION_LOOP)
-diddy_e2e_test(calibrate_mistakes SIMULATION_LOOP)
+diddy_e2e_test(calibrate_magnetometer SIMULATION_LOOP COST 41)
+diddy_e2e_test(calibrate_mistakes SIMULATION_LOOP COST 46)
 
 # diddy-ctl calibrate rotation and speed: the pathfinder's motor model measured in the
 # simulator, written, merged and reloaded; and their mistakes.
-diddy_e2e_test(calibrate_rotation SIMULATION_LOOP)
-diddy_e2e_test(calibrate_speed SIMULATION_LOOP)
-diddy_e2e_test(calibrate_motion_mistakes SIMULATION_LOOP)
+diddy_e2e_test(calibrate_rotation SIMULATION_LOOP COST 20)
+diddy_e2e_test(calibrate_speed SIMULATION_LOOP COST 15)
+diddy_e2e_test(calibrate_motion_mistakes SIMULATION_LOOP COST 20)
 
 # The control panel in a browser: Debian's chromium, headless, driven by Playwright from the
 # venv scripts/browser-test-env.sh makes (scripts/run-tests.sh runs it before ctest), against
 # the simulated robot in about 5x real time.
-diddy_e2e_test(control_panel SIMULATION_LOOP)
+diddy_e2e_test(control_panel SIMULATION_LOOP COST 24)
 set_property(TEST "e2e: control_panel" APPEND PROPERTY ENVIRONMENT
   DIDDY_BROWSER_VENV=${CMAKE_BINARY_DIR}/browser-venv)
-set_tests_properties("e2e: control_panel" PROPERTIES TIMEOUT 240)
-diddy_e2e_test(control_panel_mistakes)
+set_tests_properties("e2e: control_panel" PROPERTIES TIMEOUT 400)
+diddy_e2e_test(control_panel_mistakes COST 11)

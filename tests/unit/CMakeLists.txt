@@ -1,6 +1,10 @@
 include(Catch)
+# Every test program's main(), compiled once: Catch2 v2 builds its whole runner into the file
+# that defines CATCH_CONFIG_MAIN, half a minute of a core on these machines.
+add_library(catch_main STATIC catch_main.cpp)
+target_link_libraries(catch_main PUBLIC Catch2::Catch2)
+
 add_executable(unit_tests
-  main.cpp
   bus_probe.cpp
   test_lifecycle.cpp
   test_load_spec.cpp
@@ -20,7 +24,7 @@ add_executable(unit_tests
   isolation/test_child_protocol.cpp
   isolation/test_restart_policy.cpp
   isolation/test_isolation_settings.cpp)
-target_link_libraries(unit_tests PRIVATE diddy::host_core Catch2::Catch2)
+target_link_libraries(unit_tests PRIVATE diddy::host_core catch_main)
 target_compile_definitions(unit_tests PRIVATE
   TEST_COMPONENT_DIR="${TEST_COMPONENT_DIR}"
   COMPONENT_DIR="${CMAKE_BINARY_DIR}/components"
@@ -28,8 +32,11 @@ target_compile_definitions(unit_tests PRIVATE
 add_dependencies(unit_tests ${test_components} magnetometer accelerometer robot)
 catch_discover_tests(unit_tests TEST_PREFIX "unit: ")
 
-# Isolated instances for real: child host processes on a multicast bus, in a network namespace.
-add_subdirectory(isolation)
+# Isolated instances for real: child host processes on a multicast bus, in a network namespace
+# (not under qemu-user, which cannot exec the arm64 child program: with the end-to-end tests).
+if(DIDDY_BUILD_E2E_TESTS)
+  add_subdirectory(isolation)
+endif()
 
 # In-host delivery on a real multicast bus (echoes, large messages, bursts), in a network namespace.
 add_subdirectory(in_host_delivery)

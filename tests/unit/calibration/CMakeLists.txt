@@ -3,7 +3,6 @@
 # rotation-rate fit and the speed from a distance).
 include(Catch)
 add_executable(calibration_tests
-  main.cpp
   test_circle_fit.cpp
   test_ellipse_fit.cpp
   test_turn_coverage.cpp
@@ -11,5 +10,5 @@ add_executable(calibration_tests
   test_calibration_file.cpp
   test_magnetometer_calibration.cpp
   test_motion_calibration.cpp)
-target_link_libraries(calibration_tests PRIVATE diddy::calibration Catch2::Catch2)
+target_link_libraries(calibration_tests PRIVATE diddy::calibration catch_main)
 catch_discover_tests(calibration_tests TEST_PREFIX "calibration: ")

@@ -2,12 +2,11 @@
 # page asks, the route it shows, the token, the state it is sent; without the bus or HTTP.
 include(Catch)
 add_executable(control_panel_tests
-  main.cpp
   test_panel_requests.cpp
   test_route_mirror.cpp
   test_access_token.cpp
   test_panel_model.cpp
   test_pending_replies.cpp
   test_library_list.cpp)
-target_link_libraries(control_panel_tests PRIVATE control_panel_logic Catch2::Catch2)
+target_link_libraries(control_panel_tests PRIVATE control_panel_logic catch_main)
 catch_discover_tests(control_panel_tests TEST_PREFIX "control panel: ")

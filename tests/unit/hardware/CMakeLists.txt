@@ -3,11 +3,10 @@ add_subdirectory(fakes)
 
 include(Catch)
 add_executable(hardware_tests
-  main.cpp
   test_motor_commands.cpp
   test_motor_safety.cpp
   test_xloborg.cpp
   test_fake_world.cpp)
 target_include_directories(hardware_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hardware_tests PRIVATE diddy_hardware fake_world_logic Catch2::Catch2)
+target_link_libraries(hardware_tests PRIVATE diddy_hardware fake_world_logic catch_main)
 catch_discover_tests(hardware_tests TEST_PREFIX "unit: hardware: ")

@@ -4,8 +4,8 @@
 # echo to filter, so the program runs as ONE ctest in a network namespace of its own (a loopback
 # that carries multicast), where its bus hears nobody else.
 # (EchoFilter and WorkInFlight on their own are in unit_tests.)
-add_executable(in_host_delivery_tests ../main.cpp test_in_host_delivery.cpp)
-target_link_libraries(in_host_delivery_tests PRIVATE diddy::host_core Catch2::Catch2)
+add_executable(in_host_delivery_tests test_in_host_delivery.cpp)
+target_link_libraries(in_host_delivery_tests PRIVATE diddy::host_core catch_main)
 # The wrapper runs first, so ctest does not put the cross-build's emulator (qemu-user) before
 # the program: the command names it itself (empty in a native build).
 add_test(NAME "unit: in-host delivery (own network)"

@@ -1,7 +1,6 @@
 # Unit tests of the pathfinder's logic (components/pathfinder), without the bus.
 include(Catch)
 add_executable(pathfinder_tests
-  main.cpp
   test_angles.cpp
   test_estimator.cpp
   test_navigator.cpp
@@ -21,12 +20,12 @@ add_executable(pathfinder_tests
   test_navigator_arrival.cpp
   test_saved_state_filter.cpp)
 # The whiteboard source is tested against files written by diddy-dbwriter's own writer.
-target_link_libraries(pathfinder_tests PRIVATE pathfinder_logic diddy_dbwriter_logic Catch2::Catch2)
+target_link_libraries(pathfinder_tests PRIVATE pathfinder_logic diddy_dbwriter_logic catch_main)
 catch_discover_tests(pathfinder_tests TEST_PREFIX "pathfinder: ")
 
 # The fused estimator against the truth: seeded closed-loop runs of the simulator's and the
 # pathfinder's logic in lockstep (bench/navigation's diddy_navigation_trial), in an executable of
 # their own so that the unit tests above stay quick and free of the simulator.
-add_executable(pathfinder_trial_tests main.cpp test_filter_consistency.cpp)
-target_link_libraries(pathfinder_trial_tests PRIVATE diddy_navigation_trial Catch2::Catch2)
+add_executable(pathfinder_trial_tests test_filter_consistency.cpp)
+target_link_libraries(pathfinder_trial_tests PRIVATE diddy_navigation_trial catch_main)
 catch_discover_tests(pathfinder_trial_tests TEST_PREFIX "pathfinder trial: ")

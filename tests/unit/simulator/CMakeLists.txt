@@ -2,7 +2,6 @@
 # their chips, noise, faults, the stepper.
 include(Catch)
 add_executable(simulator_tests
-  main.cpp
   test_kinematics.cpp
   test_magnetometer_model.cpp
   test_accelerometer_model.cpp
@@ -19,5 +18,5 @@ add_executable(simulator_tests
   test_run_draws.cpp
   test_realistic_robot.cpp
   test_speed_factors.cpp)
-target_link_libraries(simulator_tests PRIVATE simulator_logic diddy::sdk nlohmann_json::nlohmann_json Catch2::Catch2)
+target_link_libraries(simulator_tests PRIVATE simulator_logic diddy::sdk nlohmann_json::nlohmann_json catch_main)
 catch_discover_tests(simulator_tests TEST_PREFIX "simulator: ")

@@ -2,7 +2,6 @@
 # decode throw or allocate without bound is refused before decode runs, for every type.
 include(Catch)
 add_executable(wire_tests
-  main.cpp
   allocation_counter.cpp
   test_valid_messages.cpp
   test_truncated_and_trailing.cpp
@@ -14,7 +13,7 @@ add_executable(wire_tests
 # tests/support: the types' fields written out by hand, and samples built from them;
 # tests/tools: bus-fuzzer's packet makers (header-only), checked here without a bus.
 target_include_directories(wire_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/tests/tools)
-target_link_libraries(wire_tests PRIVATE diddy::lcmtypes Catch2::Catch2)
+target_link_libraries(wire_tests PRIVATE diddy::lcmtypes catch_main)
 target_compile_definitions(wire_tests PRIVATE LCMTYPES_DIR="${PROJECT_SOURCE_DIR}/lcmtypes")
 catch_discover_tests(wire_tests TEST_PREFIX "wire: ")
 

@@ -2,12 +2,11 @@
 # its registry (hardware/fakes), tested on their own through the bus as a driver uses them.
 include(Catch)
 add_executable(hardware_fake_tests
-  main.cpp
   test_fake_i2c_bus.cpp
   test_fake_bus_registry.cpp
   test_fake_mma8452q.cpp
   test_fake_mag3110.cpp
   test_fake_thunderborg.cpp
   test_fake_picoborg_rev.cpp)
-target_link_libraries(hardware_fake_tests PRIVATE diddy::hw_fakes Catch2::Catch2)
+target_link_libraries(hardware_fake_tests PRIVATE diddy::hw_fakes catch_main)
 catch_discover_tests(hardware_fake_tests TEST_PREFIX "unit: hardware fakes: ")
