@@ -133,17 +133,20 @@ bool Executor::stop(std::chrono::milliseconds timeout) {
     }
     running_ = false;
     wake_.notify_all();
+    // A second stop() (the destructor's, after one that gave up or ran on this thread) finds
+    // the thread detached already: it waits for finished_ as the first did, and must neither
+    // join nor detach it again (std::system_error, which in the destructor terminates).
     if (on_executor_thread()) {
         // Stopping from inside a task: the thread leaves run() after this task.
-        thread_.detach();
+        if (thread_.joinable()) thread_.detach();
         return true;
     }
     if (!finished_changed_.wait_for(lock, timeout, [this] { return finished_; })) {
-        thread_.detach();
+        if (thread_.joinable()) thread_.detach();
         return false;
     }
     lock.unlock();
-    thread_.join();
+    if (thread_.joinable()) thread_.join();
     return true;
 }
 

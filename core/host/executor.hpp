@@ -67,6 +67,7 @@ public:
     // Stops taking tasks, waits up to `timeout` for the running task to finish, then drops
     // every pending task and timer. Returns false when the running task did not finish in
     // time: the thread is then left to finish on its own and nothing it uses may be freed.
+    // Called again (the destructor does), it waits up to `timeout` once more for that thread.
     bool stop(std::chrono::milliseconds timeout = kDefaultHookTimeout);
 
     bool running() const;

@@ -69,12 +69,21 @@ Bus::~Bus() {
 
 void Bus::set_in_host_delivery(bool on) {
     if (on && !wire_) {
-        wire_ = std::make_unique<WireSender>(lcm_, [this](const std::string& channel, uint64_t failures) {
-            wire_failures_.fetch_add(1, std::memory_order_relaxed);
-            if (worth_logging(failures)) {
-                spdlog::warn("publishing on {} failed ({} failures so far)", channel, failures);
-            }
-        });
+        wire_ = std::make_unique<WireSender>(
+            lcm_,
+            [this](const std::string& channel, uint64_t failures) {
+                wire_failures_.fetch_add(1, std::memory_order_relaxed);
+                if (worth_logging(failures)) {
+                    spdlog::warn("publishing on {} failed ({} failures so far)", channel, failures);
+                }
+            },
+            [this](const std::string& channel, const std::string& bytes) {
+                // Noted just before it is sent, on the sender's thread: its copy cannot come
+                // back first, and the echo window counts from the send, not from publish();
+                // behind a burst of 10,000 queued messages on a slow machine the two are
+                // seconds apart. Only a channel that LCM delivers to us comes back at all.
+                if (lcm_delivers(channel)) echoes_.sent(channel, bytes.data(), bytes.size());
+            });
     }
     in_host_delivery_.store(on && wire_ != nullptr, std::memory_order_release);
 }
@@ -83,9 +92,7 @@ int Bus::publish(const std::string& channel, const void* data, std::size_t size)
     if (!in_host_delivery()) {
         return lcm_publish(lcm_, channel.c_str(), data, static_cast<unsigned>(size));
     }
-    // Noted before it is sent, so that its copy cannot come back first. Only a channel that
-    // LCM delivers to us comes back at all.
-    if (lcm_delivers(channel)) echoes_.sent(channel, data, size);
+    // Its echo is noted by the wire sender, just before it sends it (set_in_host_delivery).
     // Its place on the wire is taken before any subscriber here sees it: what a handler
     // publishes in reaction (at once, or from another thread) then goes out after its cause.
     // The sender's thread is woken only after the subscribers here: on 2 cores, waking it

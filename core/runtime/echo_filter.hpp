@@ -5,9 +5,10 @@
 // and publishes it on LCM for everyone else. LCM loops every datagram back to its sender too
 // (the multicast loopback every other process on the machine relies on), so that copy must
 // not be delivered a second time. LCM's receive callback carries no sender address, so a copy
-// is recognised by what it is: before publishing, the Bus notes the channel, the size and a
-// 64-bit hash of the bytes; a received message matching a noted one consumes that note and is
-// dropped. Why this is safe:
+// is recognised by what it is: just before its wire sender hands a message to LCM, the Bus
+// notes the channel, the size and a 64-bit hash of the bytes (at the send, not at publish(), so
+// that a message queued behind a burst has the whole window); a received message matching a
+// noted one consumes that note and is dropped. Why this is safe:
 //
 //   - Two hosts publishing the same bytes on one channel: each host notes only what it sent,
 //     so it drops one copy per message it sent and delivers the other host's. If the other
@@ -41,7 +42,7 @@ public:
     using TimePoint = std::chrono::steady_clock::time_point;
     using Now = std::function<TimePoint()>;
 
-    // Far longer than LCM ever takes to loop a datagram back, even behind a burst.
+    // Far longer than LCM ever takes to loop a datagram back once it is sent, even behind a burst.
     static constexpr std::chrono::milliseconds kDefaultWindow{2000};
     // Notes kept per channel at most (a burst faster than LCM can loop back): the oldest goes.
     static constexpr std::size_t kMaxPendingPerChannel = 65536;
@@ -49,7 +50,7 @@ public:
     explicit EchoFilter(std::chrono::milliseconds window = kDefaultWindow,
                         Now now = [] { return std::chrono::steady_clock::now(); });
 
-    // Called before the message goes to LCM.
+    // Called just before the message goes to LCM (on the Bus's wire sender thread).
     void sent(const std::string& channel, const void* data, std::size_t size);
     // True when the message is the copy of one sent here, whose note it consumes.
     bool is_echo(const std::string& channel, const void* data, std::size_t size);

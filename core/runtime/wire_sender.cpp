@@ -2,8 +2,8 @@
 
 namespace diddy::runtime {
 
-WireSender::WireSender(lcm_t* lcm, FailureHandler on_failure)
-    : lcm_(lcm), on_failure_(std::move(on_failure)), thread_([this] { run(); }) {}
+WireSender::WireSender(lcm_t* lcm, FailureHandler on_failure, SendingHandler on_sending)
+    : lcm_(lcm), on_failure_(std::move(on_failure)), on_sending_(std::move(on_sending)), thread_([this] { run(); }) {}
 
 WireSender::~WireSender() {
     {
@@ -37,6 +37,7 @@ void WireSender::run() {
         sending_ = true;
         lock.unlock();
         changed_.notify_all();  // room for a waiting send()
+        if (on_sending_) on_sending_(message.channel, message.bytes);
         const int result =
             lcm_publish(lcm_, message.channel.c_str(), message.bytes.data(), static_cast<unsigned>(message.bytes.size()));
         lock.lock();

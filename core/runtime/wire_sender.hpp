@@ -7,7 +7,9 @@
 // message a handler publishes in reaction is handed over after the message it reacts to, so
 // no other process ever sees an effect before its cause. At most kMaxQueued messages (or
 // kMaxQueuedBytes) wait; beyond that send() waits for room, so nothing is dropped. The
-// destructor sends what is still queued.
+// destructor sends what is still queued. Just before each lcm_publish it calls the sending
+// handler (the Bus notes its echo there: the copy cannot come back before it is sent, and a
+// message that waited long in the queue is still noted when it leaves).
 
 #include <lcm/lcm.h>
 
@@ -28,8 +30,10 @@ public:
     static constexpr std::size_t kMaxQueuedBytes = 64 * 1024 * 1024;
     // Called on the sender's thread when LCM refuses a message, with its channel and the count so far.
     using FailureHandler = std::function<void(const std::string& channel, uint64_t failures)>;
+    // Called on the sender's thread just before a message goes to LCM, in the order of queue().
+    using SendingHandler = std::function<void(const std::string& channel, const std::string& bytes)>;
 
-    WireSender(lcm_t* lcm, FailureHandler on_failure);
+    WireSender(lcm_t* lcm, FailureHandler on_failure, SendingHandler on_sending = nullptr);
     ~WireSender();
     WireSender(const WireSender&) = delete;
     WireSender& operator=(const WireSender&) = delete;
@@ -49,6 +53,7 @@ private:
 
     lcm_t* const lcm_;
     const FailureHandler on_failure_;
+    const SendingHandler on_sending_;
     std::mutex mutex_;
     std::condition_variable changed_;  // something queued, room made, or stopping
     std::deque<Outgoing> queue_;

@@ -2,13 +2,18 @@
 // TEST_CRASH whose x names a way makes it go that way. Isolated, only its child host dies.
 //   x = 1  segfault (writes through a null pointer)
 //   x = 2  abort()
-//   x = 3  hang: its handler never returns
+//   x = 3  hang: its handler never returns (it first publishes a command_t on TEST_CRASH_HANGING,
+//          x = the count: from then on its thread is stuck)
 //   x = 4  an exception escapes a thread of its own (std::terminate)
 //   x = 5  allocate until memory runs out (std::bad_alloc in the handler)
 //   x = 6  its handler throws (the executor catches it: FAILED, the process lives)
 // It also counts the commands it has heard in its life, restarts included: it saves the
 // count (save_state) and publishes it on TEST_CRASH_ALIVE with every tick (`tick_ms`,
-// default 20): engine_power_t, utime = the count, left = its pid's low 15 bits.
+// default 20): engine_power_t, utime = the count, left = its pid's low 15 bits. Each save
+// publishes a command_t on TEST_CRASH_SAVED from save_state(), x = the count saved
+// (isolation-probe counted --channel TEST_CRASH_SAVED prints it as "heard N"). A child host
+// hands the saved state to the host before its thread runs anything else, so a crash asked
+// for after that message is heard comes after the save: tests wait for it, not for a period.
 
 #include <diddy/command_t.hpp>
 #include <diddy/engine_power_t.hpp>
@@ -46,7 +51,12 @@ public:
         return diddy::Result::success();
     }
 
-    std::optional<std::string> save_state() override { return std::to_string(heard_); }
+    std::optional<std::string> save_state() override {
+        diddy::command_t saved{};
+        saved.x = static_cast<double>(heard_);
+        context().publish("TEST_CRASH_SAVED", saved);
+        return std::to_string(heard_);
+    }
     diddy::Result restore_state(const std::string& saved) override {
         heard_ = std::stoll(saved);
         return diddy::Result::success();
@@ -57,8 +67,12 @@ private:
         switch (way) {
         case 1: write_through(nullptr); break;
         case 2: std::abort();
-        case 3:
+        case 3: {
+            diddy::command_t hanging{};
+            hanging.x = static_cast<double>(heard_);
+            context().publish("TEST_CRASH_HANGING", hanging);
             for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+        }
         case 4: {
             std::thread([] { throw std::runtime_error("thrown in the crasher's own thread"); }).detach();
             std::this_thread::sleep_for(std::chrono::seconds(1));

@@ -50,7 +50,7 @@ echo "ok - a second run makes the same decisions at the same simulated steps"
 lcm-logger --quiet --channel=DIDDY_HOST_REQUEST "$WORK/requests.lcmlog" &
 LISTENER=$!
 HOST_PIDS+=($LISTENER)
-sleep 0.3
+wait_until_listening "$LISTENER" lcm-logger
 adaptation_example sensor-fallback "$WORK/dry.toml" "dry_run = true"
 start_host dry --config "$WORK/dry.toml"
 wait_for_decision "compass-fallback: mode degraded ok"

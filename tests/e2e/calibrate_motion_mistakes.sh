@@ -57,7 +57,8 @@ expect_state sim robot ACTIVE
 for signal in INT TERM; do
   "$DIDDY_BIN/diddy-ctl" calibrate rotation >"signal-$signal.txt" 2>&1 &  # not ctl: the signal must reach diddy-ctl itself
   calibrating=$!
-  for _ in $(seq 50); do grep -q "turning left" "signal-$signal.txt" && break; sleep 0.1; done
+  for _ in $(seq 300); do grep -q "turning left" "signal-$signal.txt" && break; sleep 0.1; done
+  grep -q "turning left" "signal-$signal.txt" || fail "SIG$signal: no turn began: $(cat "signal-$signal.txt")"
   sleep 0.5
   kill -"$signal" "$calibrating"
   status=0

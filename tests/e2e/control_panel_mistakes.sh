@@ -47,9 +47,11 @@ expect_http() {  # expect_http "WHAT" STATUS PATTERN METHOD PATH [BODY] [HEADER.
 }
 
 # --- In the config ---------------------------------------------------------------------------
+# request_timeout_ms bounds the wait for a pathfinder that is not there, and also for the host's
+# answer to a request that works: long enough for a busy machine's host to answer.
 panel_host one "port = 8090
 max_clients = 1
-request_timeout_ms = 500"
+request_timeout_ms = 2000"
 expect_state one control_panel ACTIVE
 panel_host two "port = 8090"
 expect_state two control_panel FAILED
@@ -86,7 +88,7 @@ expect_http "a point outside the arena" 400 "\(12, 3\) is outside the arena, x f
   POST /api/route '{"action": "goto", "x": 12, "y": 3}'
 expect_http "an action the pathfinder does not know" 400 "\"fly\" is not one of goto, append, cancel" \
   POST /api/route '{"action": "fly", "x": 1, "y": 1}'
-expect_http "no pathfinder to answer" 504 "no pathfinder answered within 500 ms: is one running\?" \
+expect_http "no pathfinder to answer" 504 "no pathfinder answered within 2000 ms: is one running\?" \
   POST /api/route '{"action": "goto", "x": 2, "y": 3}'
 expect_http "a component that is not there" 400 "host one has no component \"comand_log\": it has command_log, control_panel" \
   POST /api/host '{"host": "one", "verb": "stop", "component": "comand_log"}'

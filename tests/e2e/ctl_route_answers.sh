@@ -4,6 +4,11 @@
 source "$(dirname "$0")/lib.sh"
 
 sim_config "$WORK/loop.toml" 10.0
+# The simulator held back until the route's answers are checked: a robot standing at (1, 1)
+# cannot reach (2, 2) before the waypoint is queued and the route cancelled, however slow the
+# commands come.
+sed -i 's/^sim_time = true$/&\nnot_started = ["simulator"]/' "$WORK/loop.toml"
+grep -q '^not_started = \["simulator"\]' "$WORK/loop.toml" || fail "the config does not hold the simulator back"
 start_host answers --config "$WORK/loop.toml"
 
 expect_refusal "a destination outside the arena is refused, with the reason" 1 \
@@ -16,6 +21,7 @@ expect_output "cancel says what it dropped" "CANCEL accepted: dropped the route 
 json=$(ctl --json goto 12 3 || true)
 [ "$(json_field "$json" answers 0 accepted)" = False ] || fail "--json does not say the goto was refused: $json"
 echo "ok - --json gives the answers"
+ctl start simulator >/dev/null || fail "the simulator did not start"
 
 ctl stop pathfinder >/dev/null
 expect_refusal "with no pathfinder running, nobody answers" 3 "no pathfinder answered destination" \

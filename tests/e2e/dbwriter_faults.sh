@@ -7,6 +7,7 @@ db="$WORK/wb.db"
 start_listener
 
 # Three times: a high-rate feed, the writer SIGKILLed in the middle of it, a restart.
+announced=0
 for round in 1 2 3; do
   start_dbwriter "round$round" --database "$db"
   # The program itself in the background, not the feeder function: killing the function's
@@ -14,7 +15,8 @@ for round in 1 2 3; do
   "$DIDDY_BIN/measurement-feeder" --sensor "fast$round" --count 200000 --rate 0 >/dev/null &
   feeder_pid=$!
   HOST_PIDS+=($feeder_pid)
-  sleep 0.4
+  # In the middle of the feed: once this writer has announced a commit, with more coming.
+  wait_for_commit $((announced + 1))
   pid=$(eval echo "\$PID_round$round")
   kill -KILL "$pid"
   wait "$pid" 2>/dev/null || true
@@ -39,10 +41,10 @@ rm -f "$db" "$db"-wal "$db"-shm
 : >"$WORK/commits.txt"
 start_dbwriter pulsed --database "$db" --pulse-ms 10000
 feeder --count 3000 --rate 5000 >/dev/null
-sleep 0.3
+wait_until_read "$PID_pulsed"  # every measurement taken off the socket: queued for the commit
 [ ! -s "$WORK/commits.txt" ] || fail "committed before the pulse: $(cat "$WORK/commits.txt")"
 stop_dbwriter pulsed
-sleep 0.2
+wait_for_commit 3000  # its announcement, on its way to the listener
 rows=$(sql "$db" 'SELECT COUNT(DISTINCT seq) FROM measurement')
 [ "$rows" -eq 3000 ] || fail "after SIGTERM $rows of 3000 measurements are there"
 [ "$(wc -l <"$WORK/commits.txt")" -eq 1 ] || fail "expected one db_commit, got: $(cat "$WORK/commits.txt")"

@@ -44,9 +44,13 @@ wait_for_commit 3106
 grep -q "sensor gappy started again: seq went from 100 back to 1" "$WORK/writer.log" || fail "the restart is not logged"
 echo "ok - a sensor whose seq goes back is logged as a restart, not counted as loss"
 
+malformed_lines() { grep -c "malformed message on DIDDY_MEASUREMENT" "$WORK/writer.log" || true; }
 feeder --malformed 2500 --count 0 --rate 0 >/dev/null
+# Until the writer has got through them (the third line comes at the 2000th), then a moment
+# for any line too many.
+for _ in $(seq 100); do [ "$(malformed_lines)" -ge 3 ] && break; sleep 0.1; done
 sleep 0.5
-warnings=$(grep -c "malformed message on DIDDY_MEASUREMENT" "$WORK/writer.log" || true)
+warnings=$(malformed_lines)
 [ "$warnings" -eq 3 ] || fail "$warnings log lines for 2500 malformed packets"
 echo "ok - 2500 malformed packets: $warnings log lines (the first, then every thousandth)"
 

@@ -34,7 +34,7 @@ start_listener() {
   : >"$WORK/commits.txt"
   "$DIDDY_BIN/db-commit-listener" --output "$WORK/commits.txt" &
   HOST_PIDS+=($!)
-  sleep 0.2
+  wait_until_listening $! db-commit-listener
 }
 last_commit_field() {  # FIELD (1 = last_measurement_id, 2 = n, 3 = lost_total)
   tail -n 1 "$WORK/commits.txt" | cut -d' ' -f"$1"

@@ -54,7 +54,7 @@ echo "ok - the refused file is unchanged"
 # A corrupt whiteboard: a good one with its pages overwritten in the middle.
 start_dbwriter corrupt_maker --database "$WORK/corrupt.db"
 feeder --count 2000 --rate 5000 >/dev/null
-sleep 0.3
+wait_until_read "$PID_corrupt_maker"  # all taken off the socket: SIGTERM commits what is queued
 stop_dbwriter corrupt_maker
 size=$(stat -c %s "$WORK/corrupt.db")
 [ "$size" -gt 16384 ] || fail "the whiteboard to corrupt is only $size bytes"
@@ -70,7 +70,7 @@ set -u
 mount -t tmpfs -o size=1m tmpfs '$full_dir'
 '$DIDDY_BIN/db-commit-listener' --output '$WORK/commits.txt' & listener=\$!
 '$DIDDY_BIN/diddy-dbwriter' --database '$full_dir/wb.db' >'$WORK/full.log' 2>&1 & writer=\$!
-sleep 0.5
+for _ in \$(seq 100); do grep -q "measurements from DIDDY_MEASUREMENT" '$WORK/full.log' && break; sleep 0.1; done
 '$DIDDY_BIN/measurement-feeder' --count 100000 --rate 20000 >/dev/null &
 feeder=\$!
 status=0

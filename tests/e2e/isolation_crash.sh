@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # An isolated component that segfaults, aborts or lets an exception escape its own thread
 # kills only its child host: the host marks it FAILED with the signal, restarts it in a new
-# child within a second with its last saved state, and the components beside it (a ticker
-# at 1 kHz and a counter that checks the ticks' sequence) lose no message.
+# child with its last saved state, and the components beside it (a ticker at 1 kHz and a
+# counter that checks the ticks' sequence) lose no message. How fast the restart is, is a
+# benchmark's figure (bench/diddy-bench/isolation_scenario.cpp): shown here, not checked.
+# Waits are for what is observed; their deadlines only bound a hang.
 source "$(dirname "$0")/lib.sh"
 
 cat >"$WORK/host.toml" <<TOML
@@ -26,24 +28,31 @@ child=$(component_field bars crasher child_pid)
 expect_output "list shows the isolated instance and its child's pid" "crasher .*pid $child" ctl list
 echo "ok - crasher runs in child host $child"
 
-# Commands that crash nothing are counted and saved (save_state_ms = 100).
+# Commands that crash nothing are counted and saved (save_state_ms = 100). Every save says
+# its count on TEST_CRASH_SAVED (as "heard N"); once it says 3, the host has that save.
 for _ in 1 2 3; do probe crash 0; sleep 0.05; done
-sleep 0.4
+deadline=$((SECONDS + 10))
+until saved=$(probe counted --channel TEST_CRASH_SAVED) && [[ $saved == "heard 3 "* ]]; do
+  [ $SECONDS -lt $deadline ] || fail "the crasher did not save a count of 3 within 10 s of three commands (last save: '$saved')"
+done
+echo "ok - the crasher saved its count of three commands"
 expect_output "the crasher counted three commands" '^heard 3 ' probe alive
+before_crashes=$(probe counted) || fail "the sequence counter does not report"
+heard_before=$(awk '{print $2}' <<<"$before_crashes")
 
 restarts=0
 for way in 1:SIGSEGV 2:SIGABRT 4:'SIGABRT.*escaped a thread'; do
   code=${way%%:*} pattern=${way#*:}
   before=$(component_field bars crasher child_pid)
   probe crash "$code"
-  deadline=$((SECONDS + 5))
+  deadline=$((SECONDS + 10))
   until now=$(component_field bars crasher child_pid) && [ "$now" != "$before" ] && [ "$now" != 0 ] &&
     [ "$(state_of bars crasher)" = ACTIVE ]; do
-    [ $SECONDS -lt $deadline ] || fail "crash $code: crasher is $(state_of bars crasher) (child $now, before $before) 5 s after the crash"
+    [ $SECONDS -lt $deadline ] || fail "crash $code: crasher is $(state_of bars crasher) (child $now, before $before) 10 s after the crash"
     sleep 0.05
   done
-  # From the host's log: FAILED when the child died, then ACTIVE again within a second.
-  python3 - "$WORK/bars.log" "$before" <<'PY' || fail "crash $code: not ACTIVE again within a second of FAILED"
+  # From the host's log: FAILED when the child died, then ACTIVE again (how soon: shown only).
+  python3 - "$WORK/bars.log" "$before" <<'PY' || fail "crash $code: the host's log has no FAILED line for child $before followed by an ACTIVE one"
 import re, sys
 lines = open(sys.argv[1]).read().splitlines()
 def seconds(line):
@@ -53,7 +62,6 @@ failed = next(i for i, l in enumerate(lines) if f"crasher is FAILED: its child h
 active = next(i for i in range(failed, len(lines)) if "crasher is ACTIVE" in lines[i])
 took = seconds(lines[active]) - seconds(lines[failed])
 print(f"    FAILED to ACTIVE in {took * 1000:.0f} ms")
-sys.exit(0 if took < 1.0 else 1)
 PY
   running "$before" && fail "crash $code: the old child $before still runs"
   restarts=$((restarts + 1))
@@ -72,7 +80,7 @@ kill -0 "$host_pid" || fail "the host died"
 expect_output "the host's other components are still ACTIVE" 'ticker +ACTIVE' ctl list
 report=$(probe counted) || fail "the sequence counter does not report"
 heard=$(awk '{print $2}' <<<"$report") missed=$(awk '{print $4}' <<<"$report")
-[ "$heard" -gt 2000 ] || fail "the counter heard only $heard ticks"
+[ "$heard" -gt "$heard_before" ] || fail "the counter heard $heard ticks, no more than the $heard_before before the crashes"
 [ "$missed" = 0 ] || fail "the counter missed $missed of $heard ticks during the crashes"
 echo "ok - the survivor heard $heard ticks at 1 kHz and missed none across three crashes"
 

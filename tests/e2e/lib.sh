@@ -79,15 +79,55 @@ start_whiteboard_writer() {
   fail "diddy-dbwriter on $file did not start listening within 10 s: $(tail -n 5 "$WORK/dbwriter.log")"
 }
 
-# wait_for_list PATTERN / wait_until_gone PATTERN: until `diddy-ctl list` shows (no longer
-# shows) PATTERN (grep -E), for at most 6 s; the caller then checks.
-wait_for_list() {
-  for _ in $(seq 30); do ctl list 2>/dev/null | grep -Eq -- "$1" && return 0; sleep 0.2; done
-  return 0
+# wait_for_output PATTERN COMMAND...: until COMMAND prints PATTERN (grep -E), for at most 10 s;
+# the caller then checks (expect_output says what was printed instead).
+wait_for_output() {
+  local pattern=$1 deadline=$((SECONDS + 10))
+  shift
+  until grep -Eq -- "$pattern" <<<"$("$@" 2>/dev/null)"; do
+    [ $SECONDS -lt $deadline ] || return 0
+    sleep 0.2
+  done
 }
+
+# wait_for_list PATTERN / wait_until_gone PATTERN: until `diddy-ctl list` shows (no longer
+# shows) PATTERN (grep -E), for at most 10 s; the caller then checks.
+wait_for_list() { wait_for_output "$1" ctl list; }
 wait_until_gone() {
-  for _ in $(seq 30); do ctl list 2>/dev/null | grep -Eq -- "$1" || return 0; sleep 0.2; done
-  return 0
+  local deadline=$((SECONDS + 10))
+  while grep -Eq -- "$1" <<<"$(ctl list 2>/dev/null)"; do
+    [ $SECONDS -lt $deadline ] || return 0
+    sleep 0.2
+  done
+}
+
+# bus_sockets PID: the unread bytes (Recv-Q) of each UDP socket PID has bound on the bus's port
+# (LCM_DEFAULT_URL's), one a line; none before it subscribes to anything (LCM binds then).
+bus_sockets() {
+  local port=${LCM_DEFAULT_URL##*:}
+  port=${port%%\?*}
+  ss -Hunap "sport = :$port" | awk -v pid="pid=$1," 'index($0, pid) { print $2 }'
+}
+
+# wait_until_listening PID WHAT: until PID has a socket on the bus (10 s): from then on the
+# kernel keeps for it every message sent, whenever it gets round to reading them.
+wait_until_listening() {
+  local deadline=$((SECONDS + 10))
+  until [ -n "$(bus_sockets "$1")" ]; do
+    kill -0 "$1" 2>/dev/null || fail "$2 exited before it listened on the bus"
+    [ $SECONDS -lt $deadline ] || fail "$2 did not listen on the bus within 10 s"
+    sleep 0.05
+  done
+}
+
+# wait_until_read PID: until PID has read every datagram waiting on its bus sockets (10 s; the
+# caller then checks what it made of them).
+wait_until_read() {
+  local deadline=$((SECONDS + 10))
+  while grep -q '[1-9]' <<<"$(bus_sockets "$1")"; do
+    [ $SECONDS -lt $deadline ] || return 0
+    sleep 0.05
+  done
 }
 
 # expect_output "DESCRIPTION" PATTERN COMMAND...: runs COMMAND, which must succeed and print PATTERN (grep -E).
@@ -128,6 +168,14 @@ expect_state() {
 sim_config() {
   local file=$1 rate=$2 simulator_keys=${3:-} pathfinder_keys=${4:-} more_loads=${5:-} extra_loads="" path
   for path in $more_loads; do extra_loads+="\"$path\", "; done
+  # In lockstep every step waits for the loop's answer; a wait that times out steps on without
+  # it, and the run is another. A busy machine may take far longer than the simulator's 100 ms
+  # to answer, so here the timeout only bounds a hang. A test whose run needs it to fire (a
+  # component that never answers) gives its own lockstep_timeout_ms.
+  if awk -v rate="$rate" 'BEGIN { exit !(rate == 0) }' && ! grep -q '^lockstep_timeout_ms' <<<"$simulator_keys"; then
+    simulator_keys="lockstep_timeout_ms = 10000
+$simulator_keys"
+  fi
   # Direct mode unless the test says otherwise: most tests are about the loop, not the whiteboard.
   grep -q '^source' <<<"$pathfinder_keys" || pathfinder_keys="source = \"direct\"
 $pathfinder_keys"
@@ -158,7 +206,7 @@ trace_start() {
   "$DIDDY_BIN/diddy-trace" --lcm-url "${LCM_DEFAULT_URL}&recv_buf_size=4194304" --output "$1" &
   TRACE_PID=$!
   HOST_PIDS+=($TRACE_PID)
-  sleep 0.3  # subscribed before the run begins
+  wait_until_listening "$TRACE_PID" diddy-trace  # it hears the run from here on
 }
 trace_stop() {
   kill -TERM "$TRACE_PID"
@@ -182,6 +230,22 @@ import json, sys
 hosts = json.load(sys.stdin)
 found = [c for h in hosts for c in h["components"] if c["name"] == sys.argv[1]]
 print(found[0][sys.argv[2]] if found else "ABSENT")' "$2" "$3"
+}
+
+# host_utime HOST: the host's clock (the simulator's with sim time on) as diddy-ctl --json list reports it.
+host_utime() {
+  ctl --host "$1" --json list | python3 -c 'import json, sys
+print(next(h["utime"] for h in json.load(sys.stdin) if h["kind"] == "host"))'
+}
+
+# wait_for_sim_time HOST UTIME: until the host's clock has reached UTIME (30 s at most): a span of
+# the robot's time, however slowly a busy machine runs it.
+wait_for_sim_time() {
+  local deadline=$((SECONDS + 30))
+  until [ "$(host_utime "$1")" -ge "$2" ]; do
+    [ $SECONDS -lt $deadline ] || fail "the clock of $1 did not reach $2 within 30 s (at $(host_utime "$1"))"
+    sleep 0.05
+  done
 }
 
 # wait_for_state HOST COMPONENT STATE SECONDS: until the component is in STATE; fails after SECONDS.

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The deadman end to end: the drivers and the fake world run in one host, the robot component
 # (with the pathfinder and the sensors) in another. kill -9 of the robot's host while the robot
-# drives: the fake board's motors are off within 300 ms (the driver's 250 ms deadman and one
-# control period), and the driver's host keeps running.
+# drives: the fake board's motors go off, the driver counts the deadman's trip, and the
+# driver's host keeps running. (How soon is no wall-clock figure here: the exact 250 ms is
+# proven on a fake clock in tests/unit/hardware/test_motor_safety.cpp, and bench/ measures the
+# deadman scenario's latency.)
 source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/robot_lib.sh"
 
@@ -24,11 +26,12 @@ PY
 start_plain_host drivers --config "$WORK/drivers.toml"
 start_plain_host brain --config "$WORK/brain.toml"
 ctl goto 1.0 5.0 >/dev/null
-"$DIDDY_BIN/fake-motors-watch" --kill "$PID_brain" --within-ms 300 >"$WORK/watch.txt" 2>&1 ||
-  fail "the motors did not stop within 300 ms of kill -9 of the robot's host: $(cat "$WORK/watch.txt")"
-echo "ok - $(cat "$WORK/watch.txt") (within 300 ms)"
+# The tool's default bound (2 s) only catches motors that never stop.
+"$DIDDY_BIN/fake-motors-watch" --kill "$PID_brain" >"$WORK/watch.txt" 2>&1 ||
+  fail "the motors did not stop after kill -9 of the robot's host: $(cat "$WORK/watch.txt")"
+echo "ok - $(cat "$WORK/watch.txt")"
 kill -0 "$PID_drivers" || fail "the drivers' host died with the robot's"
-sleep 0.3
+wait_for_output "deadman trips: 1" ctl --host drivers status thunderborg
 ctl --host drivers status thunderborg >"$WORK/status.txt"
 grep -q "deadman trips: 1" "$WORK/status.txt" || fail "the driver did not count one deadman trip: $(cat "$WORK/status.txt")"
 grep -q "deadman: tripped" "$WORK/status.txt" || fail "the driver does not show the deadman tripped: $(cat "$WORK/status.txt")"

@@ -6,15 +6,17 @@ source "$(dirname "$0")/lib.sh"
 sim_config "$WORK/fast.toml" 10.0
 start_host bad --config "$WORK/fast.toml"
 expect_refusal "a NaN destination is refused by diddy-ctl" 2 "give finite coordinates" ctl goto nan 1.0
-ctl goto 3.0 3.0 >/dev/null
+# A route long enough to outlast what follows however slowly it runs: 11 m, some 140 s of the
+# robot's time (14 s here).
+ctl goto 9.0 9.0 >/dev/null
 expect_refusal "a destination outside the arena is not taken" 1 "outside the arena" ctl goto 50 50 --wait --within 5
 grep -q "50" "$WORK/bad.log" || fail "the pathfinder logged no reason for refusing (50, 50)"
 trace_start "$WORK/kept.csv"
 sleep 0.5
 trace_stop
 awk -F, '$1 == "DIDDY_PHYSICAL_STATE" { last = $0 } END { split(last, f, ","); exit !(f[8] == 1) }' "$WORK/kept.csv" ||
-  fail "the robot lost its route to (3, 3)"
-echo "ok - the robot keeps its route to (3, 3)"
+  fail "the robot lost its route to (9, 9)"
+echo "ok - the robot keeps its route to (9, 9)"
 
 ctl stop magnetometer >/dev/null
 ctl stop accelerometer >/dev/null

@@ -30,9 +30,12 @@ sim_config "$WORK/fast.toml" 20.0
 start_host cancel --config "$WORK/fast.toml"
 trace_start "$WORK/cancel.csv"
 ctl goto 8.0 8.0 >/dev/null
-sleep 2
+# Spans of the robot's time, not of the wall clock: 20 s to turn and drive some 1.4 m of the
+# 9.9 m, then 10 s to brake (2 s) and stand.
+wait_for_sim_time cancel $(($(host_utime cancel) + 20000000))
 expect_output "cancel" "CANCEL accepted" ctl cancel
-sleep 1
+wait_for_sim_time cancel $(($(host_utime cancel) + 10000000))
+wait_until_read "$TRACE_PID"  # the trace has what was sent until now
 trace_stop
 python3 - "$WORK/cancel.csv" <<'PY' || fail "cancel did not stop the robot"
 import csv, sys

@@ -18,7 +18,7 @@ echo "ok - the prototype run arrives in whiteboard mode ($distance m from the de
 grep -q "reading the whiteboard $database" "$WORK/board.log" || fail "the pathfinder did not read the whiteboard"
 
 kill -TERM "$PID_board"; wait "$PID_board" || fail "the host did not exit 0"
-sleep 0.5
+wait_until_read "$writer"  # the run's last measurements taken off its socket: SIGTERM commits them
 kill -TERM "$writer"; wait "$writer" || fail "diddy-dbwriter did not exit 0 after SIGTERM"
 
 python3 - "$database" <<'PY' || fail "the whiteboard does not hold the run"

@@ -6,7 +6,10 @@ source "$(dirname "$0")/lib.sh"
 
 database="$WORK/whiteboard.db"
 start_whiteboard_writer "$database"
-sim_config "$WORK/reload.toml" 0.0 "" "source = \"whiteboard\"
+# The simulator's own lockstep timeout, not sim_config's long one: the commit that comes while
+# the pathfinder is swapped goes unread until the next, and in lockstep no next comes before the
+# step that waits for an answer to it times out.
+sim_config "$WORK/reload.toml" 0.0 "lockstep_timeout_ms = 100" "source = \"whiteboard\"
 database = \"$database\""
 start_host reload --config "$WORK/reload.toml"
 

@@ -6,16 +6,19 @@
 # its own, beside a live robot that never hears it.
 source "$(dirname "$0")/lib.sh"
 
-# 1. Record a run at 5x real time, some 3,300 messages a second (lockstep would be some 26,000).
+# 1. Record a run at 2x real time, some 1,300 messages a second (lockstep would be some 26,000).
 # LCM drops what a subscriber has not taken yet beyond its queue (30 messages unless the
 # program sets more, and lcm-logger does not), in user space, where no kernel counter sees it:
 # at 10x, on a machine busy with a build, a quarter of the runs lost 1-1.7 % of the
-# measurements (the recorded pathfinder, in the sensors' host, had them; the replay did not).
-# A larger socket buffer than LCM's default too, for the bursts.
-sim_config "$WORK/record.toml" 5.0
+# measurements (the recorded pathfinder, in the sensors' host, had them; the replay did not),
+# and 5x still left too little room on a contended 2-core machine. At 2x a logger or writer
+# that the machine keeps off its core for a while still catches up. A larger socket buffer
+# than LCM's default too, for the bursts.
+sim_config "$WORK/record.toml" 2.0
 lcm-logger --lcm-url="${LCM_DEFAULT_URL}&recv_buf_size=4194304" -f "$WORK/run.lcmlog" >"$WORK/logger.log" 2>&1 &
 logger=$!
 HOST_PIDS+=($logger)
+wait_until_listening "$logger" lcm-logger
 start_host recorded --config "$WORK/record.toml"
 trace_start "$WORK/recorded.csv"
 ctl goto 2.5 3.5 --wait --within 60 >/dev/null || fail "the recorded run did not arrive"
@@ -55,7 +58,7 @@ start_x = 1.0
 start_y = 1.0
 source = "whiteboard"
 database = "$database"
-# The replayed clock runs at the recording's pace, 5x real time: 500 ms of it pass in 100 ms
+# The replayed clock runs at the recording's pace, 2x real time: 500 ms of it pass in 250 ms
 # of wall time, and on a busy machine the whiteboard falls seconds behind it. Staleness is
 # not what this test is about.
 stale_after_ms = 60000
@@ -65,9 +68,39 @@ TOML
 # would move the estimates with no gap in any seq to show it).
 start_host replay --config "$WORK/replay.toml" --lcm-url "${LCM_DEFAULT_URL}&recv_buf_size=4194304"
 trace_start "$WORK/replayed.csv"
+# The replayed states logged too (lcm-logger writes them out every 100 ms, diddy-trace only at
+# its end), to see when the replay is through.
+lcm-logger --lcm-url="${LCM_DEFAULT_URL}&recv_buf_size=4194304" -c '^DIDDY_PHYSICAL_STATE$' -q \
+  -f "$WORK/replayed-states.lcmlog" >"$WORK/states-logger.log" 2>&1 &
+states_logger=$!
+HOST_PIDS+=($states_logger)
+wait_until_listening "$states_logger" lcm-logger
 lcm-logplayer -e '^(DIDDY_MEASUREMENT|DIDDY_ENGINE_POWER|DIDDY_COMMAND|DIDDY_CLOCK)$' "$WORK/run.lcmlog" >"$WORK/player.log" 2>&1 ||
   fail "lcm-logplayer failed: $(cat "$WORK/player.log")"
-sleep 1
+# The whiteboard may be seconds behind the player: until the replayed pathfinder has published
+# its estimate of the recorded run's last moving step (at most 30 s).
+last_moving=$(awk -F, '$1 == "DIDDY_PHYSICAL_STATE" && $7 != "STOPPED" { last = $2 } END { print last + 0 }' "$WORK/recorded.csv")
+replayed_up_to() {  # the newest utime of the replayed states logged so far
+  PYTHONPATH=$DIDDY_LCMTYPES_PYTHON python3 - "$WORK/replayed-states.lcmlog" <<'PY' || echo 0
+import struct, sys
+from diddy.physical_state_t import physical_state_t
+data, at, newest = open(sys.argv[1], "rb").read(), 0, 0
+while at + 28 <= len(data):  # each event: sync word, number, time, channel and data lengths, channel, data
+    sync, number, utime, channel_length, data_length = struct.unpack(">IqqII", data[at:at + 28])
+    end = at + 28 + channel_length + data_length
+    if sync != 0xEDA1DA01 or end > len(data):
+        break  # one being written
+    newest = max(newest, physical_state_t.decode(data[end - data_length:end]).utime)
+    at = end
+print(newest)
+PY
+}
+deadline=$((SECONDS + 30))
+until [ "$(replayed_up_to)" -ge "$last_moving" ]; do
+  [ $SECONDS -lt $deadline ] || fail "the replayed pathfinder got no further than utime $(replayed_up_to) in 30 s, short of $last_moving"
+  sleep 0.2
+done
+wait_until_read "$TRACE_PID"  # diddy-trace has taken them off its socket too
 trace_stop
 kill -TERM "$live_trace"; wait "$live_trace" || true
 

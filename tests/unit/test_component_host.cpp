@@ -8,6 +8,7 @@
 #include <diddy/command_t.hpp>
 
 #include <condition_variable>
+#include <fstream>
 #include <thread>
 #include <mutex>
 
@@ -68,6 +69,42 @@ struct HostFixture {
         return reported.wait_for(lock, timeout, [&] { return !failures.empty(); });
     }
 };
+
+// Waits for the file a component touches (the slow one's entered_path, marker_path); the
+// timeout only bounds a hang.
+bool wait_for_file(const fs::path& path, std::chrono::milliseconds timeout = std::chrono::milliseconds(10000)) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (!fs::exists(path)) {
+        if (std::chrono::steady_clock::now() > deadline) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return true;
+}
+
+// The slow component's gate_path: its handlers wait until the test opens it. Opened at the
+// latest when the test ends (also on a failed REQUIRE), so no handler is left waiting.
+class Gate {
+public:
+    explicit Gate(fs::path path) : path_(std::move(path)) {}
+    ~Gate() { open(); }
+    Gate(const Gate&) = delete;
+    Gate& operator=(const Gate&) = delete;
+    void open() {
+        if (!fs::exists(path_)) std::ofstream(path_) << "open\n";
+    }
+    const fs::path& path() const { return path_; }
+
+private:
+    fs::path path_;
+};
+
+// The slow component's config: entered, gated, then sleep_ms, then the marker (if any).
+std::string slow_config(const fs::path& entered, const Gate& gate, int sleep_ms, const fs::path& marker = {}) {
+    std::string text = "sleep_ms = " + std::to_string(sleep_ms) + "\nentered_path = '" + entered.string() +
+                       "'\ngate_path = '" + gate.path().string() + "'";
+    if (!marker.empty()) text += "\nmarker_path = '" + marker.string() + "'";
+    return text;
+}
 
 }  // namespace
 
@@ -229,15 +266,20 @@ TEST_CASE_METHOD(HostFixture, "a reload that cannot unmap the old code says so i
 
 TEST_CASE_METHOD(HostFixture, "messages dropped for a component whose queue is full are counted in its status") {
     bus.set_in_host_delivery(true);  // no UDP in between: every message reaches the component's queue
-    config_text["slow"] = "sleep_ms = 300";
+    const fs::path entered = scratch.path() / "entered";
+    Gate gate(scratch.path() / "gate");
+    config_text["slow"] = slow_config(entered, gate, 0);
     REQUIRE(host->install("", test_component("slow")).ok);
     CHECK(status("slow")->dropped == 0);
     diddy::command_t command{};
-    for (int i = 0; i < 10100; ++i) bus.publish("TEST_SLOW", command);
-    // Its handler holds the first for 300 ms and 10,000 wait (queue_limit): the rest are dropped.
-    const uint64_t dropped = status("slow")->dropped;
-    CHECK(dropped >= 99);
-    CHECK(dropped <= 100);
+    bus.publish("TEST_SLOW", command);
+    REQUIRE(wait_for_file(entered));  // its handler holds the first message until the gate opens
+    // In-host delivery queues each message on the publishing thread, and a full queue drops
+    // and counts there too: so once publish() returns, the count is final. Of the next 10,099,
+    // 10,000 wait (queue_limit) and the 99 oldest are dropped.
+    for (int i = 0; i < 10099; ++i) bus.publish("TEST_SLOW", command);
+    CHECK(status("slow")->dropped == 99);
+    gate.open();
 }
 
 TEST_CASE_METHOD(HostFixture, "a RESOLVED component stays RESOLVED through a reload") {
@@ -316,45 +358,53 @@ void send_slow_request(Bus& bus) {
 }  // namespace
 
 TEST_CASE_METHOD(HostFixture, "a slow component delays no other component") {
-    config_text["slow"] = "sleep_ms = 2000";
+    const fs::path entered = scratch.path() / "entered";
+    Gate gate(scratch.path() / "gate");
+    config_text["slow"] = slow_config(entered, gate, 0);
     REQUIRE(host->install("", test_component("slow")).ok);
     REQUIRE(host->install("", test_component("echo_v1")).ok);
     send_slow_request(bus);
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));  // slow is inside its handler now
+    REQUIRE(wait_for_file(entered));
+    // slow stays inside its handler until the gate opens: had echo shared its thread, it
+    // could not answer at all. The timeout only bounds a hang.
     EchoProbe probe(bus);
-    const auto began = std::chrono::steady_clock::now();
-    for (int i = 0; i < 3; ++i) REQUIRE(probe.ping(0.0, std::chrono::milliseconds(1500)));
-    // Sharing a thread with slow would have cost echo the rest of its 2 s sleep.
-    CHECK(std::chrono::steady_clock::now() - began < std::chrono::milliseconds(1500));
+    for (int i = 0; i < 3; ++i) REQUIRE(probe.ping(0.0, std::chrono::milliseconds(10000)));
+    CHECK(state("slow") == State::Active);
+    gate.open();
 }
 
 TEST_CASE_METHOD(HostFixture, "stop returns only after the running handler has finished") {
-    const auto marker = scratch.path() / "handler-finished";
-    config_text["slow"] = "sleep_ms = 300\nmarker_path = '" + marker.string() + "'";
+    const fs::path entered = scratch.path() / "entered";
+    const fs::path marker = scratch.path() / "handler-finished";
+    Gate gate(scratch.path() / "gate");
+    config_text["slow"] = slow_config(entered, gate, 300, marker);
     REQUIRE(host->install("", test_component("slow")).ok);
     send_slow_request(bus);
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    REQUIRE(wait_for_file(entered));
     REQUIRE_FALSE(fs::exists(marker));
-    REQUIRE(host->stop("slow").ok);
+    // The handler may go on only once stop() has begun (slow is STOPPING), and then takes
+    // 300 ms more: a stop() that did not wait for it would return before the marker is there.
+    host->on_change([&] {
+        if (status("slow") && state("slow") == State::Stopping) gate.open();
+    });
+    const Result stopped = host->stop("slow");
+    host->on_change(nullptr);  // it uses the gate, which goes with this test
+    REQUIRE(stopped.ok);
     CHECK(fs::exists(marker));
     CHECK(state("slow") == State::Resolved);
 }
 
 TEST_CASE_METHOD(HostFixture, "a handler that never returns in time leaves its component FAILED and the host working") {
-    host.reset();  // a host whose components may take 200 ms at most
-    ComponentHostSettings settings;
-    settings.private_directory = scratch.path() / "private";
-    settings.instance.hook_timeout = std::chrono::milliseconds(200);
-    settings.directories = ComponentDirectories({TEST_COMPONENT_DIR});
-    settings.config_for = [](const std::string& name) {
-        return diddy::Config(name, toml::parse(name == "slow" ? "sleep_ms = 1500" : ""));
-    };
-    host = std::make_unique<ComponentHost>(bus, clock, nullptr, settings, [](const std::string&, uint64_t, const std::string&) {});
-
+    // The fixture's hook_timeout (2 s) bounds how long stop() waits; the gate holds the
+    // handler past it, however slow the machine.
+    const fs::path entered = scratch.path() / "entered";
+    const fs::path marker = scratch.path() / "handler-finished";
+    Gate gate(scratch.path() / "gate");
+    config_text["slow"] = slow_config(entered, gate, 0, marker);
     REQUIRE(host->install("", test_component("slow")).ok);
     REQUIRE(host->install("", test_component("echo_v1")).ok);
     send_slow_request(bus);
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    REQUIRE(wait_for_file(entered));
     Result stopped = host->stop("slow");
     CHECK_FALSE(stopped.ok);
     CHECK_THAT(stopped.message, Catch::Contains("still running") && Catch::Contains("stays loaded"));
@@ -364,7 +414,8 @@ TEST_CASE_METHOD(HostFixture, "a handler that never returns in time leaves its c
     CHECK_THAT(reload.message, Catch::Contains("wedged"));
     EchoProbe probe(bus);
     CHECK(probe.ping());
-    std::this_thread::sleep_for(std::chrono::milliseconds(1600));  // let the sleeping handler end before the test does
+    gate.open();
+    CHECK(wait_for_file(marker));  // the handler ends before the test does
 }
 
 TEST_CASE_METHOD(HostFixture, "a library outside the component directories is never opened") {

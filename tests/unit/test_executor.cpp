@@ -34,12 +34,15 @@ TEST_CASE("stop() waits for the running task and drops the pending ones") {
     std::promise<void> first_started;
     executor.post([&] {
         first_started.set_value();
+        // Runs until stop() has begun, so the later tasks are still pending when it does;
+        // then takes a while more, which a stop() that did not wait would not see out.
+        while (executor.running()) std::this_thread::sleep_for(1ms);
         std::this_thread::sleep_for(100ms);
         first_finished = true;
     });
     for (int i = 0; i < 10; ++i) executor.post([&] { ++later_ran; });
     first_started.get_future().wait();
-    REQUIRE(executor.stop());
+    REQUIRE(executor.stop(10s));
     CHECK(first_finished);
     CHECK(later_ran == 0);
     executor.post([&] { ++later_ran; });  // ignored once stopped
@@ -55,24 +58,43 @@ TEST_CASE("stop() gives up on a task that does not finish in time and and says s
     executor->post([released, &started] {
         started.set_value();
         released.wait();
+        std::this_thread::sleep_for(50ms);  // most likely still here when the destructor stops again
     });
     started.get_future().wait();
     CHECK_FALSE(executor->stop(50ms));
     release->set_value();
-    std::this_thread::sleep_for(50ms);  // let the detached thread leave before the executor goes
+    // The destructor stops again: it waits for the detached thread to leave, and neither
+    // joins nor detaches it a second time (which would terminate).
     executor.reset();
+}
+
+TEST_CASE("an executor stopped from its own task can be destroyed from another thread") {
+    auto executor = std::make_unique<Executor>();
+    executor->start();
+    std::promise<bool> stopped;
+    executor->post([&] {
+        stopped.set_value(executor->stop());
+        std::this_thread::sleep_for(50ms);  // most likely still here when the destructor stops again
+    });
+    CHECK(stopped.get_future().get());
+    executor.reset();  // its thread was detached by the first stop(); this one waits for it
 }
 
 TEST_CASE("a timer ticks periodically and stops with the executor") {
     Executor executor;
     executor.start();
     std::atomic<int> ticks{0};
+    const auto began = std::chrono::steady_clock::now();
     executor.every(10ms, [&] { ++ticks; });
-    std::this_thread::sleep_for(200ms);
+    // Waits for the ticks, however slow the machine; the deadline only bounds a hang.
+    const auto deadline = began + 10s;
+    while (ticks < 5 && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(1ms);
     REQUIRE(executor.stop());
+    const auto elapsed = std::chrono::steady_clock::now() - began;
     const int seen = ticks;
     CHECK(seen >= 5);
-    CHECK(seen <= 21);
+    // Tick k runs no earlier than k periods after every(): never more ticks than periods passed.
+    CHECK(seen <= elapsed / 10ms);
     std::this_thread::sleep_for(50ms);
     CHECK(ticks == seen);
 }
@@ -123,7 +145,10 @@ TEST_CASE("a due timer runs even while tasks keep arriving") {
     };
     executor.post(busy);
     executor.post(busy);
-    std::this_thread::sleep_for(200ms);
+    // The two keep a task queued at all times: starved, the timer would never tick. The
+    // deadline only bounds a hang.
+    const auto deadline = std::chrono::steady_clock::now() + 10s;
+    while (ticks < 5 && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(1ms);
     flooding = false;
     REQUIRE(executor.stop());
     CHECK(ticks >= 5);

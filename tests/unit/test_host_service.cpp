@@ -144,7 +144,8 @@ TEST_CASE_METHOD(ServiceFixture, "the status is published on every change and as
     REQUIRE(request("install", "", test_component("echo_v1").string())->ok);
     std::unique_lock lock(mutex);
     const auto seen = statuses.size();
-    CHECK(changed.wait_for(lock, std::chrono::seconds(1), [&] { return statuses.size() >= seen + 2; }));
+    // Two more with a heartbeat of 100 ms; the 10 s only bound a hang.
+    CHECK(changed.wait_for(lock, std::chrono::seconds(10), [&] { return statuses.size() >= seen + 2; }));
     const auto& last = statuses.back();
     CHECK(last.host == "svc");
     REQUIRE(last.n_components == 1);
@@ -156,10 +157,10 @@ TEST_CASE_METHOD(ServiceFixture, "the status is published on every change and as
 TEST_CASE_METHOD(ServiceFixture, "a problem a component reports shows in its status until it clears it") {
     REQUIRE(request("install", "", test_component("echo_v1").string())->ok);
     EchoProbe probe(bus);
-    // Whether a status with this error arrives within a second.
+    // Whether a status with this error arrives (one comes every 100 ms; the 10 s only bound a hang).
     auto status_shows = [&](const std::string& error) {
         std::unique_lock lock(mutex);
-        return changed.wait_for(lock, std::chrono::seconds(1),
+        return changed.wait_for(lock, std::chrono::seconds(10),
                                 [&] { return statuses.back().components.at(0).problem == error; });
     };
     REQUIRE(probe.ping(0.0, std::chrono::milliseconds(2000), diddy::command_t::CANCEL));

@@ -30,10 +30,10 @@ std::filesystem::path component(const std::string& name) {
     return std::filesystem::path(COMPONENT_DIR) / (name + ".so");
 }
 
-// The hosts of these tests run on the wall clock, so their sensors stamp samples with it: a
-// sample is `offset` microseconds after the test began. Taken when the test begins, not when the
-// program did: a sample stamped further back than max_behind_ms (10 s) would be refused.
-int64_t test_began_utime = 0;
+// The hosts of these tests run on the wall clock, and their sensors refuse a sample stamped
+// further behind it than max_behind_ms (10 s): a sample is stamped `offset` microseconds after
+// the wall clock's time when it is made, just before it is sent, however slow the test runs.
+int64_t wall_utime_plus(int64_t offset) { return diddy::runtime::wall_utime() + offset; }
 
 // A host with components from build/components, and the messages they publish on one channel.
 template <class Message>
@@ -48,7 +48,6 @@ struct LoopFixture {
     std::deque<Message> received;
 
     explicit LoopFixture(const char* output_channel) {
-        test_began_utime = diddy::runtime::wall_utime();
         ComponentHostSettings settings;
         settings.private_directory = scratch.path();
         settings.directories = ComponentDirectories({COMPONENT_DIR});
@@ -88,7 +87,7 @@ double load(const diddy::measurement_t& measurement, const std::string& descript
 
 diddy::raw_magnetometer_t field(int64_t offset, double x, double y) {
     diddy::raw_magnetometer_t raw{};
-    raw.utime = test_began_utime + offset;
+    raw.utime = wall_utime_plus(offset);
     raw.sensor = "test";
     raw.field_ut[0] = x;
     raw.field_ut[1] = y;
@@ -103,8 +102,9 @@ TEST_CASE("the magnetometer gives the compass bearing with its offsets and numbe
     loop.config_text = "offset_ut = [1.0, -2.0, 0.0]";
     REQUIRE(loop.host->install("", component("magnetometer")).ok);
     // Body frame x forward, y left: the field pointing left means north is to the left: facing east.
-    auto east = loop.answer_to(channel::raw_magnetometer, field(100, 1.0, 13.5 - 2.0));
-    CHECK(east.utime == test_began_utime + 100);
+    const auto facing_east = field(100, 1.0, 13.5 - 2.0);
+    auto east = loop.answer_to(channel::raw_magnetometer, facing_east);
+    CHECK(east.utime == facing_east.utime);
     CHECK(east.sensor == "magnetometer");
     CHECK(east.seq == 1);
     REQUIRE(east.n_loads == 1);
@@ -133,8 +133,9 @@ TEST_CASE("a raw sample stamped far ahead of the clock is refused and counted, a
     forged.utime = INT64_MIN;
     loop.bus.publish(channel::raw_magnetometer, forged);
     loop.bus.publish(channel::raw_magnetometer, field(-60'000'000, 1.0, 13.5));  // a minute behind: not of this run
-    auto real = loop.answer_to(channel::raw_magnetometer, field(0, 1.0, 13.5));
-    CHECK(real.utime == test_began_utime);
+    const auto sample = field(0, 1.0, 13.5);
+    auto real = loop.answer_to(channel::raw_magnetometer, sample);
+    CHECK(real.utime == sample.utime);
     CHECK(real.seq == 1);  // the refused ones were never numbered
     const auto refused = loop.host->status().front().refused;
     REQUIRE(refused.size() == 1);
@@ -175,10 +176,10 @@ TEST_CASE("a sensor component with input_sensor takes only that sensor's samples
     // minute ahead (which an instance taking every sensor refuses and counts).
     raw.sensor = "xloborg_mag3110";
     loop.bus.publish(channel::raw_magnetometer, field(60'000'000, 1.0, 13.5));
-    raw.utime = test_began_utime + 60'000'000;
+    raw.utime = wall_utime_plus(60'000'000);
     loop.bus.publish(channel::raw_magnetometer, raw);
     raw.sensor = "sim_mag";
-    raw.utime = test_began_utime + 200;
+    raw.utime = wall_utime_plus(200);
     const auto second = loop.answer_to(channel::raw_magnetometer, raw);
     CHECK(second.sensor == "mag_a");
     CHECK(second.seq == 2);
@@ -193,7 +194,7 @@ TEST_CASE("a sensor component with input_sensor takes only that sensor's samples
     }
 
     diddy::raw_accelerometer_t other{};
-    other.utime = test_began_utime + 300;
+    other.utime = wall_utime_plus(300);
     other.sensor = "front_accel";
     other.accel_mps2[0] = 0.5;
     loop.config_text = "input_sensor = 'sim_accel'";
@@ -212,7 +213,7 @@ TEST_CASE("the accelerometer gives x y z and breaking with its offsets") {
     loop.config_text = "offset_mps2 = [0.001, 0.0, 0.1]\nsensor = 'front_accel'";
     REQUIRE(loop.host->install("", component("accelerometer")).ok);
     diddy::raw_accelerometer_t braking{};
-    braking.utime = test_began_utime + 7;
+    braking.utime = wall_utime_plus(7);
     braking.accel_mps2[0] = -0.039;
     braking.accel_mps2[2] = 9.9;
     auto measurement = loop.answer_to(channel::raw_accelerometer, braking);

@@ -63,9 +63,12 @@ struct SimFixture {
         tick(utime);
         wait_for_clock(utime);
     }
-    // Until the clock shows utime (the bus thread has handled the tick).
+    // Until the clock shows utime (the bus thread has handled the tick); the 10 s only bound a hang.
     void wait_for_clock(int64_t utime) {
-        for (int i = 0; i < 200 && clock->now_utime() != utime; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+        while (clock->now_utime() != utime && std::chrono::steady_clock::now() < deadline) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
         REQUIRE(clock->now_utime() == utime);
     }
 };

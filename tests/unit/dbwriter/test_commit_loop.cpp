@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -109,22 +112,48 @@ TEST_CASE("with a pulse the loop commits what arrived in each pulse") {
     Fixture fixture;
     CommitLoopSettings settings;
     settings.pulse_ms = 50;
-    std::thread feeder([&] {
-        for (int64_t seq = 1; seq <= 20; ++seq) {
-            fixture.queue.push(make_measurement("mag", seq, kStart + seq));
-            std::this_thread::sleep_for(std::chrono::milliseconds(10));
-        }
-        fixture.queue.close();
-    });
-    fixture.run(settings);
-    feeder.join();
-    int64_t total = 0;
-    for (const auto& commit : fixture.announced) total += commit.n_measurements;
-    CHECK(total == 20);
-    // 200 ms of arrivals in 50 ms pulses: a handful of commits, not one per measurement.
-    CHECK(fixture.announced.size() >= 2);
-    CHECK(fixture.announced.size() <= 8);
-    CHECK(fixture.announced.back().last_measurement_id == 20);
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::vector<diddy::db_commit_t> commits;
+    std::chrono::steady_clock::time_point first_commit_at;
+    bool second_group_queued = false;
+    // The first announcement holds the loop until the test has queued the second group and
+    // closed the queue: so no pulse can fall between those pushes, whatever the machine's pace.
+    CommitLoop loop(
+        fixture.writer, fixture.queue, settings,
+        [&](const diddy::db_commit_t& commit) {
+            std::unique_lock lock(mutex);
+            if (commits.empty()) first_commit_at = std::chrono::steady_clock::now();
+            commits.push_back(commit);
+            changed.notify_all();
+            changed.wait(lock, [&] { return second_group_queued; });
+        },
+        fixture.refusals, [&] { return fixture.wall_now; });
+
+    for (int64_t seq = 1; seq <= 5; ++seq) fixture.queue.push(make_measurement("mag", seq, kStart + seq));
+    const auto began = std::chrono::steady_clock::now();
+    std::thread writer([&] { loop.run(); });
+    bool first_committed = false;
+    {
+        std::unique_lock lock(mutex);  // the timeout only bounds a hang
+        first_committed = changed.wait_for(lock, std::chrono::seconds(10), [&] { return !commits.empty(); });
+    }
+    for (int64_t seq = 6; seq <= 20; ++seq) fixture.queue.push(make_measurement("mag", seq, kStart + seq));
+    fixture.queue.close();
+    {
+        std::lock_guard lock(mutex);
+        second_group_queued = true;
+    }
+    changed.notify_all();
+    writer.join();
+
+    REQUIRE(first_committed);
+    REQUIRE(commits.size() == 2);
+    CHECK(commits[0].n_measurements == 5);  // all that arrived before the first pulse, in one
+    CHECK(first_commit_at - began >= std::chrono::milliseconds(50));  // it waited for the pulse
+    CHECK(commits[1].n_measurements == 15);  // all that arrived during the first commit, in the next
+    CHECK(commits[1].last_measurement_id == 20);
+    CHECK(fixture.count("SELECT COUNT(DISTINCT seq) FROM measurement") == 20);
 }
 
 TEST_CASE("retention keeps the newest rows while ingest goes on") {

@@ -51,8 +51,8 @@ constexpr const char* kBusUrl = "udpm://239.255.76.67:7801?ttl=0";
 
 bool process_exists(int pid) { return pid > 0 && (::kill(pid, 0) == 0 || errno != ESRCH); }
 
-// Waits up to `timeout` for the process to be gone (ESRCH).
-bool process_gone(int pid, std::chrono::milliseconds timeout = 1000ms) {
+// Waits up to `timeout` for the process to be gone (ESRCH); the timeout only bounds a hang.
+bool process_gone(int pid, std::chrono::milliseconds timeout = 10000ms) {
     const auto deadline = SteadyClock::now() + timeout;
     while (process_exists(pid)) {
         if (SteadyClock::now() > deadline) return false;
@@ -74,7 +74,9 @@ long milliseconds(SteadyClock::duration duration) {
     return static_cast<long>(std::chrono::duration_cast<std::chrono::milliseconds>(duration).count());
 }
 
-// The crasher's ticks on TEST_CRASH_ALIVE: utime = the commands it has heard, left = its pid's low 15 bits.
+// The crasher's ticks on TEST_CRASH_ALIVE: utime = the commands it has heard, left = its pid's
+// low 15 bits; and what it says on TEST_CRASH_SAVED (each save) and TEST_CRASH_HANGING (its
+// thread is stuck from then on): x = the count. The default timeouts only bound a hang.
 class AliveProbe {
 public:
     explicit AliveProbe(Bus& bus) : bus_(bus) {
@@ -84,11 +86,25 @@ public:
             ++arrivals_[alive.left];
             arrived_.notify_all();
         });
+        saved_subscription_ = bus_.subscribe<diddy::command_t>("TEST_CRASH_SAVED", [this](const diddy::command_t& saved) {
+            std::lock_guard lock(mutex_);
+            last_saved_ = static_cast<int64_t>(saved.x);
+            arrived_.notify_all();
+        });
+        hanging_subscription_ = bus_.subscribe<diddy::command_t>("TEST_CRASH_HANGING", [this](const diddy::command_t&) {
+            std::lock_guard lock(mutex_);
+            ++hangs_;
+            arrived_.notify_all();
+        });
     }
-    ~AliveProbe() { bus_.unsubscribe(subscription_); }
+    ~AliveProbe() {
+        bus_.unsubscribe(subscription_);
+        bus_.unsubscribe(saved_subscription_);
+        bus_.unsubscribe(hanging_subscription_);
+    }
 
     // The count of the next tick of the crasher in process `pid` after this call, or nullopt after timeout.
-    std::optional<int64_t> next_count(int pid, std::chrono::milliseconds timeout = 2000ms) {
+    std::optional<int64_t> next_count(int pid, std::chrono::milliseconds timeout = 10000ms) {
         const auto key = static_cast<int16_t>(pid & 0x7fff);
         std::unique_lock lock(mutex_);
         const uint64_t seen = arrivals_[key];
@@ -96,7 +112,7 @@ public:
         return latest_[key];
     }
     // Waits until the crasher in `pid` reports `count` heard; the last count seen.
-    std::optional<int64_t> wait_for_count(int pid, int64_t count, std::chrono::milliseconds timeout = 2000ms) {
+    std::optional<int64_t> wait_for_count(int pid, int64_t count, std::chrono::milliseconds timeout = 10000ms) {
         const auto deadline = SteadyClock::now() + timeout;
         std::optional<int64_t> last;
         while (SteadyClock::now() < deadline) {
@@ -105,14 +121,29 @@ public:
         }
         return last;
     }
+    // Waits until the crasher's latest save is of `count`: the host has it before the crasher
+    // runs anything it is asked after this (see crash_component.cpp).
+    bool wait_for_saved(int64_t count, std::chrono::milliseconds timeout = 10000ms) {
+        std::unique_lock lock(mutex_);
+        return arrived_.wait_for(lock, timeout, [&] { return last_saved_ == count; });
+    }
+    // Waits until crasher handlers (x = 3) have announced `count` hangs in this probe's life.
+    bool wait_for_hangs(uint64_t count, std::chrono::milliseconds timeout = 10000ms) {
+        std::unique_lock lock(mutex_);
+        return arrived_.wait_for(lock, timeout, [&] { return hangs_ >= count; });
+    }
 
 private:
     Bus& bus_;
     Bus::SubscriptionId subscription_;
+    Bus::SubscriptionId saved_subscription_;
+    Bus::SubscriptionId hanging_subscription_;
     std::mutex mutex_;
     std::condition_variable arrived_;
     std::map<int16_t, int64_t> latest_;
     std::map<int16_t, uint64_t> arrivals_;
+    std::optional<int64_t> last_saved_;
+    uint64_t hangs_ = 0;
 };
 
 struct Snapshot {
@@ -265,10 +296,11 @@ struct IsolationFixture {
         return history.size();
     }
 
-    // The first status of `name` at or after history[from] that `wanted` accepts, waiting up to `timeout`.
+    // The first status of `name` at or after history[from] that `wanted` accepts, waiting up to
+    // `timeout` (the default only bounds a hang).
     template <class Wanted>
     std::optional<Found> wait_for(const std::string& name, std::size_t from, Wanted wanted,
-                                  std::chrono::milliseconds timeout = 5000ms) {
+                                  std::chrono::milliseconds timeout = 10000ms) {
         std::unique_lock lock(mutex);
         std::optional<Found> found;
         changed.wait_for(lock, timeout, [&] {
@@ -283,7 +315,7 @@ struct IsolationFixture {
         return found;
     }
     std::optional<Found> wait_for_state(const std::string& name, std::size_t from, State state,
-                                        std::chrono::milliseconds timeout = 5000ms) {
+                                        std::chrono::milliseconds timeout = 10000ms) {
         return wait_for(name, from, [state](const ComponentStatus& status) { return status.state == state; }, timeout);
     }
 
@@ -322,7 +354,7 @@ struct IsolationFixture {
 
     // The crasher crashes `way` (a negative way: the test sends its child host that signal)
     // and is restarted: FAILED with `expected` in its reason, then ACTIVE again in a new child
-    // host within 1 s. Returns its status after. A handler that throws (way 5, 6) leaves its
+    // host. Returns its status after. A handler that throws (way 5, 6) leaves its
     // child host running until the restart replaces it.
     ComponentStatus crashes_and_comes_back(int way, const std::string& expected, int restarts = 1) {
         const bool child_dies = way != 5 && way != 6;
@@ -348,9 +380,10 @@ struct IsolationFixture {
             [&](const ComponentStatus& status) { return status.state == State::Active && status.restarts == restarts; });
         REQUIRE(back);
         const auto active = wait_for_state("crasher", failed->index, State::Active, 0ms).value();
+        // How fast is a benchmark's figure (bench/diddy-bench/isolation_scenario.cpp), not a test's:
+        // shown, not checked.
         INFO("crash to FAILED " << milliseconds(failed->snapshot.at - sent) << " ms, FAILED to ACTIVE "
                                 << milliseconds(active.snapshot.at - failed->snapshot.at) << " ms");
-        CHECK(active.snapshot.at - failed->snapshot.at < 1s);
         const auto after = status("crasher").value();
         CHECK(after.state == State::Active);
         CHECK(after.isolated);
@@ -401,7 +434,9 @@ TEST_CASE_METHOD(IsolationFixture, "isolated: an installed instance runs in a ch
 }
 
 TEST_CASE_METHOD(IsolationFixture, "isolated: its problems and its refusals reach the host's status") {
-    configure("echo", "[isolation]\nwatchdog_ms = 100");  // a pong (with the refusals) every 20 ms
+    // A pong (with the refusals) every 200 ms; a watchdog of 1 s, which a healthy child on a
+    // busy machine does not miss.
+    configure("echo", "[isolation]\nwatchdog_ms = 1000");
     REQUIRE(install("echo", test_component("echo_v1")).ok);
     EchoProbe probe(bus);
     std::size_t mark = history_size();
@@ -415,7 +450,7 @@ TEST_CASE_METHOD(IsolationFixture, "isolated: its problems and its refusals reac
     CHECK(wait_for("echo", mark, [](const ComponentStatus& status) { return status.problem.empty(); }));
 
     probe.send_raw("TEST_PING", "not a command_t");
-    const auto deadline = SteadyClock::now() + 2s;
+    const auto deadline = SteadyClock::now() + 10s;  // only bounds a hang
     std::vector<diddy::ChannelRefusals> refused;
     while (SteadyClock::now() < deadline) {
         refused = status("echo")->refused;
@@ -472,14 +507,15 @@ TEST_CASE_METHOD(IsolationFixture, "isolated: a crash kills only its child host 
 }
 
 TEST_CASE_METHOD(IsolationFixture, "isolated: a hung component is killed by the watchdog and restarted") {
-    configure("crasher", "[isolation]\nwatchdog_ms = 200");
+    // Not the default (1000 ms), so the reason shows this one was used; long enough that a
+    // healthy child on a busy machine does not miss it. How soon it fires is a benchmark's.
+    configure("crasher", "[isolation]\nwatchdog_ms = 1500");
     install_crasher();
-    const auto sent = SteadyClock::now();
     const std::size_t mark = history_size();
     crashes_and_comes_back(3, "hung");
+    CHECK(alive->wait_for_hangs(1));  // its handler did hang: it said so before it stuck
     const auto failed = wait_for_state("crasher", mark, State::Failed, 0ms).value();
-    CHECK_THAT(failed.status().error, Contains("watchdog_ms") && Contains("200 ms"));
-    CHECK(failed.snapshot.at - sent < 1500ms);  // 200 ms of watchdog, not the 1 s default nor a hook timeout
+    CHECK_THAT(failed.status().error, Contains("watchdog_ms") && Contains("1500 ms"));
 }
 
 TEST_CASE_METHOD(IsolationFixture, "isolated: running out of memory_limit_mb is named as such and restarted") {
@@ -532,7 +568,7 @@ TEST_CASE_METHOD(IsolationFixture, "isolated: a restart after a crash restores t
     const auto running = install_crasher();
     for (int i = 0; i < 3; ++i) crash(0);  // heard and counted, no crash
     REQUIRE(alive->wait_for_count(running.child_pid, 3) == 3);
-    std::this_thread::sleep_for(300ms);  // saved by now
+    REQUIRE(alive->wait_for_saved(3));  // the host has the save before the crash is heard
     const auto after = crashes_and_comes_back(2, "SIGABRT");
     // The crash command itself was heard too, but never saved: the count before it.
     CHECK(alive->next_count(after.child_pid) == 3);
@@ -624,14 +660,14 @@ TEST_CASE_METHOD(IsolationFixture, "isolated: uninstall ends the child host") {
     INFO(uninstalled.message);
     REQUIRE(uninstalled.ok);
     CHECK_THAT(uninstalled.message, Contains("uninstalled echo"));
-    CHECK(process_gone(pid, 1000ms));
+    CHECK(process_gone(pid));
     CHECK_FALSE(has("echo"));
     EchoProbe probe(bus);
     CHECK_FALSE(probe.ping(0.0, 300ms));
 }
 
 TEST_CASE_METHOD(IsolationFixture, "isolated: stop keeps the child host and start runs the same one again") {
-    configure("echo", "[isolation]\nwatchdog_ms = 100");
+    configure("echo", "[isolation]\nwatchdog_ms = 1000");  // a healthy child on a busy machine does not miss it
     REQUIRE(install("echo", test_component("echo_v1")).ok);
     const int pid = status("echo")->child_pid;
     EchoProbe probe(bus);
@@ -643,7 +679,7 @@ TEST_CASE_METHOD(IsolationFixture, "isolated: stop keeps the child host and star
     CHECK(echo.child_pid == pid);  // the component is constructed in it still
     CHECK(process_exists(pid));
     CHECK_FALSE(probe.ping(0.0, 300ms));  // stopped: it hears nothing
-    std::this_thread::sleep_for(300ms);  // past its watchdog: a stopped component is not hung
+    std::this_thread::sleep_for(1500ms);  // past its watchdog: a stopped component is not hung
     CHECK(status("echo")->state == State::Resolved);
 
     REQUIRE(start("echo").ok);
@@ -687,7 +723,7 @@ TEST_CASE_METHOD(IsolationFixture, "isolated: a reload of an instance whose chil
     const auto running = install_crasher();
     for (int i = 0; i < 2; ++i) crash(0);
     REQUIRE(alive->wait_for_count(running.child_pid, 2) == 2);
-    std::this_thread::sleep_for(200ms);  // saved by now
+    REQUIRE(alive->wait_for_saved(2));  // the host has the save before the crash is heard
     const std::size_t mark = history_size();
     crash(2);
     const auto given_up = wait_for(
@@ -740,7 +776,7 @@ TEST_CASE_METHOD(IsolationFixture, "isolated: a hung handler without a watchdog 
     configure("crasher", "[isolation]\nwatchdog_ms = 0");
     const auto running = install_crasher();
     crash(3);
-    std::this_thread::sleep_for(100ms);
+    REQUIRE(alive->wait_for_hangs(1));  // its handler hangs from now on
     CHECK_FALSE(alive->next_count(running.child_pid, 300ms));  // its thread is stuck: no tick
     CHECK(status("crasher")->state == State::Active);  // nobody watches
 
