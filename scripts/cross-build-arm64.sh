@@ -182,4 +182,4 @@ cd "$build"
 # The end-to-end tests are not built here (real processes in network namespaces, and the
 # isolated instances' test, which execs diddy-child-host: qemu-user cannot); docs: and *.py
 # are Python checks, not arm64 code.
-stage "arm64: tests" ctest --output-on-failure -j "$(nproc)" -E '^(e2e|docs): |\.py$'
+stage "arm64: tests" env -u DIDDY_STAGE_LOG ctest --output-on-failure -j "$(nproc)" -E '^(e2e|docs): |\.py$'

@@ -13,5 +13,6 @@ source "$root/scripts/stage-lib.sh"
 stage "native: browser venv" env DIDDY_BUILD_DIR="$build" "$root/scripts/browser-test-env.sh"
 cd "$build"
 # The longest tests start first: each has a COST (tests/CMakeLists.txt), and ctest keeps the
-# times of earlier runs in Testing/Temporary/CTestCostData.txt.
-stage "native: tests" ctest --output-on-failure -j "$(nproc)"
+# times of earlier runs in Testing/Temporary/CTestCostData.txt. Without DIDDY_STAGE_LOG: tests
+# that run the scripts (run-simulation.sh builds) must not add their stages to CI's table.
+stage "native: tests" env -u DIDDY_STAGE_LOG ctest --output-on-failure -j "$(nproc)"

@@ -212,11 +212,20 @@ def travel_and_arrive(page, base, destination, margin, what, timeout_s):
           f"{what}: the marker moved the wrong way on screen (x east is right, y north is up): "
           f"{start} -> {end}")
     ok(f"{what}: the marker moved {screen:.0f} px on screen, right for east and up for north")
-    # The pathfinder's own view: it has arrived (no destination) and stands still.
-    state = api_state(base)
-    estimate, truth = state["estimate"], state["truth"]
-    check(estimate["movement_state"] == "STOPPED" and estimate["destination"] is None,
-          f"{what}: /api/state says the pathfinder has not arrived: {estimate}")
+    # The pathfinder's own view: it has arrived (no destination) and comes to stand still. Just
+    # after the arrival its estimate may still carry a little speed, which it brakes away
+    # (BREAKING, with no destination): wait for the standstill, however slowly a busy machine
+    # gets there.
+    deadline = time.monotonic() + 15
+    while True:
+        state = api_state(base)
+        estimate, truth = state["estimate"], state["truth"]
+        check(estimate["destination"] is None, f"{what}: /api/state says the pathfinder has not arrived: {estimate}")
+        if estimate["movement_state"] == "STOPPED":
+            break
+        check(time.monotonic() < deadline,
+              f"{what}: /api/state: the pathfinder arrived but did not stand still within 15 s: {estimate}")
+        time.sleep(0.1)
     check(abs(truth["x"] - dx) <= 2 * margin and abs(truth["y"] - dy) <= 2 * margin,
           f"{what}: the true pose {truth} is not near the destination ({dx}, {dy})")
     ok(f"{what}: /api/state: the pathfinder dropped the destination; the true pose ({truth['x']:.3f}, {truth['y']:.3f}) "
