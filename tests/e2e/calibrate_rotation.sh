@@ -79,6 +79,8 @@ echo "ok - calibration.toml holds the rotation rate and how it was found, the sp
 
 for component in robot magnetometer simulator pathfinder; do expect_state sim $component ACTIVE; done
 expect_pathfinder_reloaded
+# The host writes the line as the new pathfinder starts, maybe a moment after the reload's answer.
+wait_for_output "motor model: .*\[pathfinder\.rotation\]: (19\.9|20\.0)[0-9]* deg/s at 100 %" cat "$WORK/sim.log"
 grep -Eq "motor model: .*\[pathfinder\.rotation\]: (19\.9|20\.0)[0-9]* deg/s at 100 %" "$WORK/sim.log" ||
   fail "the reloaded pathfinder did not say it took the rotation rate from the file: $(grep 'motor model' "$WORK/sim.log")"
 echo "ok - the pathfinder was reloaded and reads the file it was given"

@@ -60,6 +60,8 @@ echo "ok - calibration.toml holds the speed, the distance, the time and the comm
 
 for component in robot magnetometer accelerometer simulator pathfinder; do expect_state sim $component ACTIVE; done
 expect_pathfinder_reloaded
+# The host writes the line as the new pathfinder starts, maybe a moment after the reload's answer.
+wait_for_output "motor model: speed .*\[pathfinder\.speed\]: (0\.099|0\.1)[0-9]* m/s at 100 %" cat "$WORK/sim.log"
 grep -Eq "motor model: speed .*\[pathfinder\.speed\]: (0\.099|0\.1)[0-9]* m/s at 100 %" "$WORK/sim.log" ||
   fail "the reloaded pathfinder did not say it took the speed from the file: $(grep 'motor model' "$WORK/sim.log")"
 echo "ok - the pathfinder was reloaded and reads the file it was given"
