@@ -22,7 +22,8 @@ stage_begin() {
   _stage_name=$1
   _stage_started=$EPOCHREALTIME
   echo "== stage '$_stage_name': started at $(date +%H:%M:%S)"
-  trap '_stage_exit $?' EXIT
+  # A script's own EXIT trap (.ci/run's) stays: this one is only for scripts that have none.
+  if [ -z "$(trap -p EXIT)" ]; then trap '_stage_exit $?' EXIT; fi
 }
 
 stage_end() {  # [EXIT CODE]
