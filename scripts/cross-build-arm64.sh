@@ -45,15 +45,15 @@ fi
 
 # --- 1. The host's tools -------------------------------------------------------------------
 install_tools() {
-host_packages=(crossbuild-essential-arm64 cmake ninja-build python3 liblcm-bin)
-if [ "$run_tests" = yes ] && ! command -v qemu-aarch64-static >/dev/null && ! command -v qemu-aarch64 >/dev/null; then
-  host_packages+=(qemu-user-static)
-fi
-# bootstrap.sh installs only what is missing (apt-get update first), and needs root only then.
-if ! "$root/scripts/bootstrap.sh" "${host_packages[@]}"; then
-  # Only qemu may be missing from a registry without it: build anyway, and say so below.
-  "$root/scripts/bootstrap.sh" crossbuild-essential-arm64 cmake ninja-build python3 liblcm-bin
-fi
+  host_packages=(crossbuild-essential-arm64 cmake ninja-build python3 liblcm-bin)
+  if [ "$run_tests" = yes ] && ! command -v qemu-aarch64-static >/dev/null && ! command -v qemu-aarch64 >/dev/null; then
+    host_packages+=(qemu-user-static)
+  fi
+  # bootstrap.sh installs only what is missing (apt-get update first), and needs root only then.
+  if ! "$root/scripts/bootstrap.sh" "${host_packages[@]}"; then
+    # Only qemu may be missing from a registry without it: build anyway, and say so below.
+    "$root/scripts/bootstrap.sh" crossbuild-essential-arm64 cmake ninja-build python3 liblcm-bin
+  fi
 }
 stage_begin "arm64: tools"; install_tools; stage_end
 
@@ -84,73 +84,73 @@ alone=(liblcm-dev)
 architecture_all=(libeigen3-dev nlohmann-json3-dev libcli11-dev)
 
 make_sysroot() {
-if ! dpkg --print-foreign-architectures | grep -qx arm64; then
-  say "adding the arm64 architecture to dpkg (for apt-get download; nothing arm64 is installed)"
-  $sudo dpkg --add-architecture arm64
-  $sudo apt-get update -q
-elif ! apt-cache show liblcm1:arm64 >/dev/null 2>&1; then
-  $sudo apt-get update -q
-fi
-
-arm64() { local name; for name in "$@"; do echo "$name:arm64"; done; }
-mapfile -t wanted < <(
-  {
-    apt-cache depends --recurse --no-recommends --no-suggests --no-conflicts --no-breaks \
-        --no-replaces --no-enhances $(arm64 "${with_dependencies[@]}") |
-      grep -E '^[a-z0-9][a-z0-9.+-]*:arm64$'   # real arm64 packages: no <virtual> ones, no host ones
-    arm64 "${alone[@]}"
-    printf '%s\n' "${architecture_all[@]}"
-  } | sort -u)
-# apt-get download --print-uris: 'URI' FILE SIZE HASH, one line a package, for Debian's
-# current versions: the file names say which .debs the sysroot is made of.
-mapfile -t files < <(apt-get download --print-uris "${wanted[@]}" | awk '{ print $2 }' | sort)
-if [ ${#files[@]} -ne ${#wanted[@]} ]; then
-  say "apt-get found ${#files[@]} .debs for the ${#wanted[@]} packages: ${wanted[*]}" >&2
-  exit 1
-fi
-
-stamp=$sysroot/.diddy-sysroot-debs   # the .debs the sysroot was unpacked from
-if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$(printf '%s\n' "${files[@]}")" ]; then
-  say "sysroot $sysroot is up to date (${#files[@]} packages)"
-else
-  mkdir -p "$debs"
-  missing=()
-  for file in "${files[@]}"; do
-    if [ ! -s "$debs/$file" ]; then
-      name=${file%%_*}
-      architecture=${file##*_}; architecture=${architecture%.deb}
-      if [ "$architecture" = all ]; then missing+=("$name"); else missing+=("$name:$architecture"); fi
-    fi
-  done
-  if [ ${#missing[@]} -gt 0 ]; then
-    say "downloading ${#missing[@]} arm64 packages into $debs"
-    sandbox=()
-    if [ "$(id -u)" -eq 0 ]; then
-      sandbox=(-o APT::Sandbox::User=root)  # _apt may not write into the build folder
-    fi
-    (cd "$debs" && apt-get download -q "${sandbox[@]}" "${missing[@]}")
+  if ! dpkg --print-foreign-architectures | grep -qx arm64; then
+    say "adding the arm64 architecture to dpkg (for apt-get download; nothing arm64 is installed)"
+    $sudo dpkg --add-architecture arm64
+    $sudo apt-get update -q
+  elif ! apt-cache show liblcm1:arm64 >/dev/null 2>&1; then
+    $sudo apt-get update -q
   fi
 
-  say "unpacking ${#files[@]} packages into $sysroot"
-  rm -rf "$sysroot.new"
-  mkdir -p "$sysroot.new"
-  for file in "${files[@]}"; do
-    dpkg -x "$debs/$file" "$sysroot.new"
-  done
-  # Absolute symlinks (libfoo.so -> /lib/aarch64-linux-gnu/libfoo.so.1) would point into the
-  # PC's own / : make them relative, inside the sysroot, for the linker and for qemu -L.
-  while IFS= read -r -d '' link; do
-    target=$(readlink "$link")
-    ln -sfn "$(realpath -s -m --relative-to="$(dirname "$link")" "$sysroot.new$target")" "$link"
-  done < <(find "$sysroot.new" -type l -lname '/*' -print0)
-  printf '%s\n' "${files[@]}" >"$sysroot.new/.diddy-sysroot-debs"
-  rm -rf "$sysroot"
-  mv "$sysroot.new" "$sysroot"
-  # The cache keeps only the current versions.
-  for file in "$debs"/*.deb; do
-    if ! printf '%s\n' "${files[@]}" | grep -qxF "$(basename "$file")"; then rm -f "$file"; fi
-  done
-fi
+  arm64() { local name; for name in "$@"; do echo "$name:arm64"; done; }
+  mapfile -t wanted < <(
+    {
+      apt-cache depends --recurse --no-recommends --no-suggests --no-conflicts --no-breaks \
+          --no-replaces --no-enhances $(arm64 "${with_dependencies[@]}") |
+        grep -E '^[a-z0-9][a-z0-9.+-]*:arm64$'   # real arm64 packages: no <virtual> ones, no host ones
+      arm64 "${alone[@]}"
+      printf '%s\n' "${architecture_all[@]}"
+    } | sort -u)
+  # apt-get download --print-uris: 'URI' FILE SIZE HASH, one line a package, for Debian's
+  # current versions: the file names say which .debs the sysroot is made of.
+  mapfile -t files < <(apt-get download --print-uris "${wanted[@]}" | awk '{ print $2 }' | sort)
+  if [ ${#files[@]} -ne ${#wanted[@]} ]; then
+    say "apt-get found ${#files[@]} .debs for the ${#wanted[@]} packages: ${wanted[*]}" >&2
+    exit 1
+  fi
+
+  stamp=$sysroot/.diddy-sysroot-debs   # the .debs the sysroot was unpacked from
+  if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$(printf '%s\n' "${files[@]}")" ]; then
+    say "sysroot $sysroot is up to date (${#files[@]} packages)"
+  else
+    mkdir -p "$debs"
+    missing=()
+    for file in "${files[@]}"; do
+      if [ ! -s "$debs/$file" ]; then
+        name=${file%%_*}
+        architecture=${file##*_}; architecture=${architecture%.deb}
+        if [ "$architecture" = all ]; then missing+=("$name"); else missing+=("$name:$architecture"); fi
+      fi
+    done
+    if [ ${#missing[@]} -gt 0 ]; then
+      say "downloading ${#missing[@]} arm64 packages into $debs"
+      sandbox=()
+      if [ "$(id -u)" -eq 0 ]; then
+        sandbox=(-o APT::Sandbox::User=root)  # _apt may not write into the build folder
+      fi
+      (cd "$debs" && apt-get download -q "${sandbox[@]}" "${missing[@]}")
+    fi
+
+    say "unpacking ${#files[@]} packages into $sysroot"
+    rm -rf "$sysroot.new"
+    mkdir -p "$sysroot.new"
+    for file in "${files[@]}"; do
+      dpkg -x "$debs/$file" "$sysroot.new"
+    done
+    # Absolute symlinks (libfoo.so -> /lib/aarch64-linux-gnu/libfoo.so.1) would point into the
+    # PC's own / : make them relative, inside the sysroot, for the linker and for qemu -L.
+    while IFS= read -r -d '' link; do
+      target=$(readlink "$link")
+      ln -sfn "$(realpath -s -m --relative-to="$(dirname "$link")" "$sysroot.new$target")" "$link"
+    done < <(find "$sysroot.new" -type l -lname '/*' -print0)
+    printf '%s\n' "${files[@]}" >"$sysroot.new/.diddy-sysroot-debs"
+    rm -rf "$sysroot"
+    mv "$sysroot.new" "$sysroot"
+    # The cache keeps only the current versions.
+    for file in "$debs"/*.deb; do
+      if ! printf '%s\n' "${files[@]}" | grep -qxF "$(basename "$file")"; then rm -f "$file"; fi
+    done
+  fi
 }
 stage_begin "arm64: sysroot"; make_sysroot; stage_end
 
