@@ -101,6 +101,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <unistd.h>
 
 namespace {
 
@@ -190,6 +191,12 @@ private:
             diddy::sim_clock_t clock;
             clock.utime = step.utime;
             clock.rate = settings_.rate;
+            if (clock_sender_.empty()) {  // which simulator ticks: a host follows one of them
+                char machine[256] = {};
+                gethostname(machine, sizeof machine - 1);
+                clock_sender_ = fmt::format("{} (pid {} on {})", context().name(), getpid(), machine);
+            }
+            clock.sender = clock_sender_;
             context().publish(diddy::channel::clock, clock);
         }
         for (std::size_t i = 0; i < step.magnetic_fields_ut.size(); ++i) {
@@ -282,6 +289,7 @@ private:
     Stepper stepper_;
     bool started_before_ = false;
     bool problem_shown_ = false;
+    std::string clock_sender_;  // sim_clock_t.sender
 };
 
 }  // namespace

@@ -251,6 +251,9 @@ void HostService::publish_status() {
     status.n_components = static_cast<int32_t>(status.components.size());
     status.sim_time = clock_->simulated();
     status.problem = problem_;
+    if (const std::string clock_problem = sim_clock_ ? sim_clock_->problem() : ""; !clock_problem.empty()) {
+        status.problem += (status.problem.empty() ? "" : "; ") + clock_problem;
+    }
     status.refused = runtime::refusals_message(bus_.refusals().snapshot());
     status.n_refused = static_cast<int32_t>(status.refused.size());
     if (bus_.publish(channel::host_status, status) != 0) {

@@ -8,8 +8,14 @@
 // obeyed for good. Listeners
 // hear every advance, one call at a time, on the thread that delivers the tick (the bus's, or
 // with in-host delivery the simulator's): the components' simulated timers run from it.
+//
+// Ticks carry their simulator's name (sim_clock_t.sender). With two simulators on the bus
+// the clock follows one (FollowedSimulator: the first it believed, until that one falls
+// silent), ignores the other, and says so, with the fix: in its log (the first time, then
+// every 1000th tick ignored) and in problem(), which the host shows in its status.
 
 #include "bus.hpp"
+#include "followed_simulator.hpp"
 #include "time_follower.hpp"
 
 #include "diddy/clock.hpp"
@@ -19,6 +25,7 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <string>
 
 namespace diddy::host {
 
@@ -27,7 +34,8 @@ public:
     using Listener = std::function<void(int64_t utime)>;
     using ListenerId = uint64_t;
 
-    explicit SimClock(runtime::Bus& bus, runtime::TimeFollowerSettings plausibility = {});
+    explicit SimClock(runtime::Bus& bus, runtime::TimeFollowerSettings plausibility = {},
+                      FollowedSimulatorSettings simulators = {});
     ~SimClock() override;
     SimClock(const SimClock&) = delete;
     SimClock& operator=(const SimClock&) = delete;
@@ -40,11 +48,20 @@ public:
     ListenerId add_listener(Listener listener);
     void remove_listener(ListenerId id);
 
+    // "" while one simulator publishes DIDDY_CLOCK; with two, which one is followed and the fix.
+    std::string problem() const;
+
 private:
-    void on_tick(int64_t utime);
+    void on_tick(const std::string& sender, int64_t utime);
+    // Whether the tick moves the time; state_mutex_ held.
+    bool believe(const std::string& sender, int64_t utime);
 
     runtime::Bus& bus_;
-    runtime::TimeFollower follower_;  // bus thread only
+    // Ticks come on the bus's thread and, with in-host delivery, on the simulator's: both at
+    // once when two simulators publish.
+    mutable std::mutex state_mutex_;
+    runtime::TimeFollower follower_;
+    FollowedSimulator simulators_;
     std::atomic<int64_t> now_utime_{0};
     std::mutex listeners_mutex_;      // held while listeners run
     std::map<ListenerId, Listener> listeners_;

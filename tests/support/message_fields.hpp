@@ -315,6 +315,7 @@ template <class V>
 void visit_fields(diddy::sim_clock_t& m, V& v) {
     v.integer("utime", m.utime);
     v.real("rate", m.rate);
+    v.text("sender", m.sender);
 }
 
 // A visitor that passes over every field and into every array's elements: derive from it

@@ -32,7 +32,9 @@ struct SimFixture {
     std::vector<diddy::engine_power_t> ticks;
 
     SimFixture() {
-        clock = std::make_unique<SimClock>(bus);
+        // Silence by the wall clock is FollowedSimulator's (its own tests): none here, however slow the machine.
+        clock = std::make_unique<SimClock>(bus, diddy::runtime::TimeFollowerSettings{},
+                                           FollowedSimulatorSettings{std::chrono::hours(1)});
         ComponentHostSettings settings;
         settings.private_directory = scratch.path();
         settings.directories = ComponentDirectories({TEST_COMPONENT_DIR});
@@ -51,9 +53,10 @@ struct SimFixture {
         bus.stop();
     }
 
-    void tick(int64_t utime) {
+    void tick(int64_t utime, const std::string& sender = "simulator (pid 1 on box)") {
         diddy::sim_clock_t message{};
         message.utime = utime;
+        message.sender = sender;
         bus.publish(diddy::channel::clock, message);
     }
     // The clock believes its first time once three ticks agree: these end at utime.
@@ -132,4 +135,23 @@ TEST_CASE_METHOD(SimFixture, "a timer follows sim time back when a simulator sta
     REQUIRE_FALSE(ticks.empty());
     CHECK(ticks.back().utime < 2'600'000);  // ticking in the new run's time
     CHECK(ticks.back().utime > 2'000'000);
+}
+
+TEST_CASE_METHOD(SimFixture, "with two simulators on the bus the clock follows the first, and says so with the fix") {
+    start_clock_at(1'000'000);
+    // A second simulation, 2 s ahead, interleaved with the first: its ticks would pull the time
+    // forward (the first's would then be late); they are ignored.
+    for (int64_t step = 1; step <= 10; ++step) {
+        tick(3'000'000 + step * 10'000, "simulator (pid 2 on box)");
+        tick(1'000'000 + step * 10'000);
+    }
+    wait_for_clock(1'100'000);
+    const std::string problem = clock->problem();
+    CHECK_THAT(problem, Catch::Contains("two simulators publish DIDDY_CLOCK on memq://: this host follows simulator "
+                                        "(pid 1 on box) (heard first) and ignores simulator (pid 2 on box)"));
+    CHECK_THAT(problem, Catch::Contains("scripts/run-simulation.sh --name two --bus 7668 --panel-port 8081"));
+    const auto refused = bus.refusals().snapshot();
+    REQUIRE(refused.size() == 1);
+    CHECK(refused.front().implausible == 10);
+    CHECK_THAT(refused.front().last, Catch::Contains("a tick of simulator (pid 2 on box), not of simulator (pid 1 on box)"));
 }

@@ -75,7 +75,7 @@ TEST_CASE("bus-fuzzer: a fingerprint and random bytes are 9 to 80 bytes, well-fo
         CHECK(bytes.size() <= 80);
         well_formed += well_formed_for(channel, bytes);
     });
-    // A type of numbers only (engine_power_t, sim_clock_t, ...) is any bytes of its exact size.
+    // A type of numbers only (engine_power_t, ...) is any bytes of its exact size.
     CHECK(well_formed < made / 20);
 }
 
