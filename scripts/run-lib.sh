@@ -1,6 +1,6 @@
-# What the run scripts share (sourced by run-simulation.sh and run-robot.sh): SIGINT that
-# reaches them however they were started, the multicast route LCM needs, and running one host
-# beside diddy-dbwriter until Ctrl-C.
+# What the run scripts share (sourced by run-simulation.sh, run-robot.sh and run-prototype.sh):
+# SIGINT that reaches them however they were started, the multicast route LCM needs, and
+# running one host beside diddy-dbwriter until Ctrl-C, or until one of the two ends.
 #
 #   with_default_signals "$@"          first thing in a script: restarts it with SIGINT and
 #                                      SIGTERM at their defaults (once)
@@ -8,7 +8,9 @@
 #                                      says the command and exits
 #   run_host_with_dbwriter SCRIPT CONFIG WHITEBOARD KEEP_SECONDS HOST_ARGS...
 #                                      starts diddy-dbwriter on WHITEBOARD, then diddy-host with
-#                                      CONFIG; stops both cleanly on Ctrl-C, SIGINT or SIGTERM
+#                                      CONFIG; stops both cleanly on Ctrl-C, SIGINT or SIGTERM,
+#                                      and the host when diddy-dbwriter dies (exit 1, saying so)
+#   exit_text STATUS                   "status 1", or "status 137 (killed by SIGKILL)"
 
 with_default_signals() {
   # A script started in the background (`... &`) inherits SIGINT ignored, and bash cannot trap
@@ -36,6 +38,15 @@ ensure_multicast_route() {
   fi
 }
 
+exit_text() {
+  local status=$1
+  if [ "$status" -gt 128 ] && [ "$status" -lt 160 ]; then
+    echo "status $status (killed by SIG$(kill -l "$((status - 128))"))"
+  else
+    echo "status $status"
+  fi
+}
+
 run_host_with_dbwriter() {
   local script=$1 config=$2 whiteboard=$3 keep_seconds=$4
   shift 4
@@ -52,19 +63,42 @@ run_host_with_dbwriter() {
   "$build/bin/diddy-host" --config "$config" "$@" &
   host=$!
   # Ctrl-C reaches the whole process group; a SIGINT or SIGTERM to the script alone is passed on.
-  trap 'kill -TERM $host 2>/dev/null' INT TERM
-  status=0
-  wait "$host" || status=$?
-  if kill -0 "$host" 2>/dev/null; then  # the wait was cut short by a signal: let the host finish
+  stopping=""
+  trap 'stopping=1; kill -TERM $host 2>/dev/null' INT TERM
+  # Until the host ends, or diddy-dbwriter does: without it the whiteboard stands still and the
+  # pathfinder has nothing to read, so the run stops. A signal to the script cuts a wait short.
+  local ended="" status=0
+  while [ -z "${ended:-}" ]; do
+    status=0
+    wait -n -p ended "$host" "$dbwriter" || status=$?
+    kill -0 "$host" 2>/dev/null || kill -0 "$dbwriter" 2>/dev/null || [ -n "${ended:-}" ] || ended=$host
+  done
+  if [ "$ended" = "$dbwriter" ]; then
+    dbwriter=""
+    if [ -z "$stopping" ]; then
+      echo "$script: diddy-dbwriter exited with $(exit_text "$status") while the host ran (its messages are" \
+           "above): no more measurements reach the whiteboard $whiteboard; stopping the host" >&2
+      kill -TERM "$host" 2>/dev/null || true
+      wait "$host" 2>/dev/null || true
+      host=""
+      exit 1
+    fi
     status=0
     wait "$host" || status=$?
   fi
+  host=""
   exit "$status"
 }
 
+# On exit, whatever has ended already: stops what still runs and removes the script's $work.
 stop_all() {
-  [ -n "$host" ] && kill -TERM "$host" 2>/dev/null && wait "$host" 2>/dev/null
-  kill -TERM "$dbwriter" 2>/dev/null
-  wait "$dbwriter" 2>/dev/null || true
-  [ -n "${work:-}" ] && rm -rf "$work"
+  if [ -n "${host:-}" ]; then
+    kill -TERM "$host" 2>/dev/null || true
+    wait "$host" 2>/dev/null || true
+  fi
+  if [ -n "${dbwriter:-}" ]; then
+    kill -TERM "$dbwriter" 2>/dev/null || true
+    wait "$dbwriter" 2>/dev/null || true
+  fi
+  if [ -n "${work:-}" ]; then rm -rf "$work"; fi
 }

@@ -68,6 +68,7 @@ diddy_e2e_test(ctl_route_answers SIMULATION_LOOP)
 diddy_e2e_test(sim_silent_sensor SIMULATION_LOOP COST 14)
 diddy_e2e_test(first_host_example SIMULATION_LOOP COST 9)
 diddy_e2e_test(run_simulation_signals SIMULATION_LOOP COST 17)
+diddy_e2e_test(run_simulation_two_runs SIMULATION_LOOP COST 9)
 diddy_e2e_test(two_simulators COST 10)
 
 # diddy-dbwriter: the whiteboard's one writer, fed by measurement-feeder (tests/unit/dbwriter).

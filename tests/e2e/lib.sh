@@ -79,6 +79,15 @@ start_whiteboard_writer() {
   fail "diddy-dbwriter on $file did not start listening within 10 s: $(tail -n 5 "$WORK/dbwriter.log")"
 }
 
+# wait_for_exit PID WHAT: until PID (a child of the test) has exited, for at most 15 s (then the
+# test fails: WHAT still runs); its exit status is in EXIT_STATUS.
+wait_for_exit() {
+  for _ in $(seq 150); do kill -0 "$1" 2>/dev/null || break; sleep 0.1; done
+  kill -0 "$1" 2>/dev/null && fail "$2 still runs after 15 s"
+  EXIT_STATUS=0
+  wait "$1" || EXIT_STATUS=$?
+}
+
 # wait_for_output PATTERN COMMAND...: until COMMAND prints PATTERN (grep -E), for at most 10 s;
 # the caller then checks (expect_output says what was printed instead).
 wait_for_output() {

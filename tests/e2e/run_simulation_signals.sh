@@ -19,11 +19,8 @@ expect_output "the run command says how long the whiteboard keeps measurements" 
 expect_output "and its diddy-dbwriter writes the whiteboard it was given" "$WORK/wb.db" ctl list
 
 kill -INT "$script"
-for _ in $(seq 150); do kill -0 "$script" 2>/dev/null || break; sleep 0.1; done
-kill -0 "$script" 2>/dev/null && fail "scripts/run-simulation.sh still runs 15 s after SIGINT"
-status=0
-wait "$script" || status=$?
-[ "$status" -eq 0 ] || fail "scripts/run-simulation.sh exited $status after SIGINT"
+wait_for_exit "$script" "scripts/run-simulation.sh, sent SIGINT,"
+[ "$EXIT_STATUS" -eq 0 ] || fail "scripts/run-simulation.sh exited $EXIT_STATUS after SIGINT"
 expect_refusal "no host is left" 3 "no diddy host answered" ctl --timeout 0.5 list
 [ ! -e "$WORK/wb.db.writer-lock" ] || fail "diddy-dbwriter left its lock file"
 grep -q "committing what is queued" "$WORK/run.log" || fail "diddy-dbwriter was not stopped cleanly"
