@@ -2,10 +2,13 @@
 # The thesis's prototype run, headless: builds, starts diddy-dbwriter on a fresh whiteboard
 # and a lockstep host with the simulation loop, sends the robot from (1.0, 1.0) facing east
 # to (2.5, 3.5), waits for it to arrive, and prints how far the true robot stopped from the
-# destination. Exit 0 when it arrived.
+# destination. Exit 0 when it arrived; when it did not, or diddy-dbwriter or the host ended
+# before, it says so and keeps the logs. Without a multicast route it adds one as root, or
+# says the command (as scripts/run-simulation.sh does).
 #   scripts/run-prototype.sh [--json] [DEST_X DEST_Y]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+source "$root/scripts/run-lib.sh"
 build=${DIDDY_BUILD_DIR:-$root/build}
 json=()
 if [ "${1:-}" = "--json" ]; then json=(--json); shift; fi
@@ -15,10 +18,7 @@ dest_y=${2:-3.5}
 "$root/scripts/build.sh" >/dev/null
 # A port of its own, ttl=0: nothing leaves the machine and a running robot is not disturbed.
 export LCM_DEFAULT_URL="udpm://239.255.76.67:7671?ttl=0"
-if ! ip route get 239.255.76.67 >/dev/null 2>&1; then
-  echo "run-prototype: no multicast route; as root run: ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo" >&2
-  exit 1
-fi
+ensure_multicast_route run-prototype
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/diddy-prototype.XXXXXX")
 # A fresh whiteboard per run, and the config pointing the pathfinder at it.
@@ -28,16 +28,29 @@ cd "$root"
 dbwriter=$!
 "$build/bin/diddy-host" --config "$work/prototype-run.toml" --name "prototype-$$" >"$work/host.log" 2>&1 &
 host=$!
-trap 'kill -TERM $host $dbwriter 2>/dev/null; wait $host $dbwriter 2>/dev/null || true' EXIT
+stop() { kill -TERM "$@" 2>/dev/null || true; wait "$@" 2>/dev/null || true; }  # whichever still run
+trap 'stop $host $dbwriter' EXIT
 for _ in $(seq 50); do
   "$build/bin/diddy-ctl" --host "prototype-$$" --timeout 0.2 list >/dev/null 2>&1 && break
 done
+"$build/bin/diddy-ctl" "${json[@]}" goto "$dest_x" "$dest_y" --wait --within 120 &
+goto=$!
+# Until the goto has its answer, or diddy-dbwriter or the host ends before it (then it never will).
 status=0
-"$build/bin/diddy-ctl" "${json[@]}" goto "$dest_x" "$dest_y" --wait --within 120 || status=$?
+ended=""
+wait -n -p ended "$goto" "$dbwriter" "$host" || status=$?
+if [ "${ended:-}" != "$goto" ]; then
+  what=$([ "$ended" = "$dbwriter" ] && echo diddy-dbwriter || echo diddy-host)
+  log=$([ "$ended" = "$dbwriter" ] && echo dbwriter.log || echo host.log)
+  kill -TERM "$goto" 2>/dev/null || true
+  echo "run-prototype: $what exited with $(exit_text "$status") before the robot arrived; its log:" \
+       "$work/$log (the others are beside it)" >&2
+  exit 1
+fi
 if [ "$status" -ne 0 ]; then
   echo "run-prototype: the run failed; the logs are in $work" >&2
   exit "$status"
 fi
-kill -TERM $host $dbwriter 2>/dev/null; wait $host $dbwriter 2>/dev/null || true
+stop $host $dbwriter
 trap - EXIT
 rm -rf "$work"
