@@ -49,4 +49,8 @@ target_link_libraries(diddy_dbwriter_logic PUBLIC diddy::whiteboard diddy::runti
 add_executable(diddy-dbwriter diddy-dbwriter/main.cpp)
 target_link_libraries(diddy-dbwriter PRIVATE diddy_dbwriter_logic CLI11::CLI11)
 
-install(TARGETS diddy-host diddy-child-host diddy-ctl diddy-dbwriter diddy-trace RUNTIME DESTINATION bin)
+set(installed_programs diddy-host diddy-child-host diddy-ctl diddy-dbwriter diddy-trace)
+# Any library of this project they link is found in the prefix's lib/ relative to bin/, so that
+# the prefix can be moved or copied anywhere (docs/cross-build.md).
+set_target_properties(${installed_programs} PROPERTIES INSTALL_RPATH "\$ORIGIN/../lib")
+install(TARGETS ${installed_programs} RUNTIME DESTINATION bin)

@@ -18,8 +18,9 @@
 #     A component library NAME.so in the build's components/ (components/hw/ for a HARDWARE
 #     driver), linked with -z defs so that a missing symbol fails the build, not the host's dlopen.
 #     `cmake --install` puts it in PREFIX/lib/diddy/components/ (hw/), where an installed
-#     diddy-host looks by default (core/host/component_directories.cpp). A component given an
-#     OUTPUT_DIRECTORY (a test's, a benchmark's) is not installed.
+#     diddy-host looks by default (core/host/component_directories.cpp), with a RUNPATH relative
+#     to itself ($ORIGIN): the prefix can move. A component given an OUTPUT_DIRECTORY (a test's,
+#     a benchmark's) is not installed.
 
 function(diddy_make_unloadable target)
   target_compile_options(${target} PRIVATE -fno-gnu-unique)
@@ -53,14 +54,17 @@ function(diddy_add_component name)
   set(subdirectory "")
   if(ARG_HARDWARE)
     set(subdirectory /hw)
-    # A driver needs libdiddy_hw_fakes.so (the fake buses): found in the installed lib/, by an
-    # absolute path, since the host loads a private copy of the .so from elsewhere ($ORIGIN
-    # would be that copy's directory).
-    set_target_properties(${name} PROPERTIES INSTALL_RPATH ${CMAKE_INSTALL_PREFIX}/lib)
   endif()
   if(NOT ARG_OUTPUT_DIRECTORY)
     set(ARG_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/components${subdirectory})
     install(TARGETS ${name} LIBRARY DESTINATION lib/diddy/components${subdirectory})
+    # The prefix's lib/ (a driver's libdiddy_hw_fakes.so) relative to where the component is
+    # installed, so that the prefix works wherever it is moved or copied to. The host opens a
+    # private copy of the .so from elsewhere; it finds what $ORIGIN names from the original
+    # (core/host/origin_dependencies.hpp).
+    file(RELATIVE_PATH lib_from_component /lib/diddy/components${subdirectory} /lib)
+    string(REGEX REPLACE "/$" "" lib_from_component ${lib_from_component})
+    set_target_properties(${name} PROPERTIES INSTALL_RPATH "\$ORIGIN/${lib_from_component}")
   endif()
   set_target_properties(${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${ARG_OUTPUT_DIRECTORY})
 endfunction()

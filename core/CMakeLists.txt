@@ -44,6 +44,7 @@ add_library(diddy_host_core STATIC
   host/lifecycle.cpp
   host/load_list.cpp
   host/load_spec.cpp
+  host/origin_dependencies.cpp
   host/sim_clock.cpp)
 target_include_directories(diddy_host_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/host)
 target_link_libraries(diddy_host_core PUBLIC diddy::runtime ${CMAKE_DL_LIBS})

@@ -15,8 +15,16 @@ diddy_add_component(burst_sender SOURCES components/burst_sender.cpp OUTPUT_DIRE
 diddy_add_component(wrong_abi SOURCES components/wrong_abi.cpp OUTPUT_DIRECTORY ${TEST_COMPONENT_DIR})
 add_library(not_a_component MODULE components/not_a_component.cpp)
 set_target_properties(not_a_component PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${TEST_COMPONENT_DIR})
+# A component whose RUNPATH finds a library relative to itself, as an installed driver's does:
+# origin/needs_neighbour.so and origin/neighbour/libdiddy_test_neighbour.so.
+add_library(diddy_test_neighbour SHARED components/origin_neighbour.cpp)
+set_target_properties(diddy_test_neighbour PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${TEST_COMPONENT_DIR}/origin/neighbour)
+diddy_add_component(needs_neighbour SOURCES components/needs_neighbour.cpp LIBRARIES diddy_test_neighbour
+  OUTPUT_DIRECTORY ${TEST_COMPONENT_DIR}/origin)
+# Only the $ORIGIN entry (not the build tree's absolute one CMake would add): as installed.
+set_target_properties(needs_neighbour PROPERTIES BUILD_WITH_INSTALL_RPATH ON INSTALL_RPATH "\$ORIGIN/neighbour")
 set(test_components echo_v1 echo_v2 echo_pinned slow throws_in_start wrong_abi not_a_component crasher
-  sequence_counter burst_sender)
+  sequence_counter burst_sender needs_neighbour)
 
 add_subdirectory(unit)
 # The end-to-end tests and their tools run real processes in network namespaces of their own:

@@ -1,5 +1,7 @@
 #include "component_library.hpp"
 
+#include "origin_dependencies.hpp"
+
 #include <dlfcn.h>
 
 #include <atomic>
@@ -69,6 +71,7 @@ bool mapped_in_this_process(const fs::path& file) {
 
 std::unique_ptr<ComponentLibrary> ComponentLibrary::open(const fs::path& path, const fs::path& private_directory) {
     check_is_loadable_file(path);
+    const OriginDependencies dependencies(path);  // found from the original: the copy's $ORIGIN is elsewhere
     const fs::path copy = private_copy_of(path, private_directory);
     auto discard_copy = [&] { std::error_code ignored; fs::remove(copy, ignored); };
 

@@ -1,5 +1,6 @@
 #include "bus_probe.hpp"
 #include "component_library.hpp"
+#include "origin_dependencies.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -26,6 +27,27 @@ TEST_CASE("a good component opens from a private copy and leaves memory when clo
     CHECK(unload.unmapped);
     CHECK(unload.message.empty());
     CHECK(std::filesystem::is_empty(scratch.path()));  // the private copy is gone too
+}
+
+TEST_CASE("a component finds the libraries its RUNPATH names relative to itself, from its private copy too") {
+    // As an installed driver finds the prefix's libdiddy_hw_fakes.so through $ORIGIN/../../..,
+    // wherever the prefix lies, while the host opens a copy in its private directory.
+    ScratchDirectory scratch;
+    const std::filesystem::path component = std::filesystem::path(TEST_COMPONENT_DIR) / "origin" / "needs_neighbour.so";
+    const std::filesystem::path neighbour = component.parent_path() / "neighbour" / "libdiddy_test_neighbour.so";
+    auto library = ComponentLibrary::open(component, scratch.path());
+    CHECK(std::string(library->descriptor().name) == "needs_neighbour");
+    CHECK(library->close().unmapped);
+    CHECK(dlopen(neighbour.c_str(), RTLD_NOW | RTLD_NOLOAD) == nullptr);  // it left with the component
+}
+
+TEST_CASE("origin_dependencies are the needs that the RUNPATH's $ORIGIN entries find") {
+    const std::filesystem::path component = std::filesystem::path(TEST_COMPONENT_DIR) / "origin" / "needs_neighbour.so";
+    CHECK(diddy::host::origin_dependencies(component) ==
+          std::vector<std::filesystem::path>{component.parent_path() / "neighbour" / "libdiddy_test_neighbour.so"});
+    CHECK(diddy::host::origin_dependencies(test_component("echo_v1")).empty());  // no $ORIGIN in its RUNPATH
+    CHECK(diddy::host::origin_dependencies(test_component("absent")).empty());   // open() says what is wrong
+    CHECK(diddy::host::origin_dependencies(__FILE__).empty());                   // not ELF
 }
 
 TEST_CASE("a library built without -fno-gnu-unique cannot leave memory and and close() says so") {
