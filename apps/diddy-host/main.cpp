@@ -53,7 +53,9 @@ int main(int argc, char** argv) {
     std::optional<std::string> config_path, name, lcm_url, log_level;
     app.add_option("--load", loads,
                    "component libraries to install and start, as PATH or NAME=PATH (NAME: the instance name, "
-                   "also its config section; default: the component's own name)")
+                   "also its config section; default: the component's own name). A relative PATH is looked for in "
+                   "the working directory, then in the component directories ([host] load's: beside the config "
+                   "file, then there)")
         ->expected(1, -1);
     app.add_option("--config", config_path, "TOML config: a [host] table, and one table per instance");
     app.add_option("--name", name, "this host's name, unique on the bus (default: hostname-pid)");
@@ -142,9 +144,8 @@ int main(int argc, char** argv) {
         spdlog::info("host {} on {} (pid {}); components from {}; in-host delivery {}", settings.name, bus->url(),
                      getpid(), settings.components.directories.describe(), bus->in_host_delivery() ? "on" : "off");
 
-        std::vector<LoadSpec> all_loads;
-        for (const auto& text : host_config.load) all_loads.push_back(parse_load_spec(text));
-        for (const auto& text : loads) all_loads.push_back(parse_load_spec(text));
+        std::vector<LoadSpec> all_loads = host_config.load;  // relative to the config file's folder
+        for (const auto& text : loads) all_loads.push_back(parse_load_spec(text));  // to the working directory
         try {
             host.load(all_loads, host_config.not_started);
         } catch (const ConfigError& error) {

@@ -52,6 +52,27 @@ fs::path ComponentDirectories::admit(const fs::path& file) const {
                     "(or diddy-host --component-dir DIR)");
 }
 
+fs::path ComponentDirectories::locate(const fs::path& path, const fs::path& base) const {
+    if (path.is_absolute()) return path;
+    std::error_code error;
+    const fs::path working_directory = fs::current_path(error);
+    const fs::path first = base.empty() ? working_directory : base;
+    if (fs::exists(first / path, error)) return base.empty() ? path : base / path;
+    for (const fs::path& directory : directories_) {
+        if (fs::exists(directory / path, error)) return directory / path;
+    }
+    std::string message = "cannot load " + path.string() + ": no such file in " + first.string() +
+                          " nor in the component directories of this host (" +
+                          (directories_.empty() ? std::string("it has none") : describe()) + ")";
+    if (!base.empty() && resolved(base) != resolved(working_directory) && fs::exists(working_directory / path, error)) {
+        // What a config that worked only from one folder meets when started from another.
+        message += "; there is " + (working_directory / path).string() +
+                   ", but a path in a config's [host] table is relative to the config file's folder";
+    }
+    throw LoadError(message + "; give its path in a component directory (e.g. hw/thunderborg.so), one relative to " +
+                    first.string() + ", or an absolute path");
+}
+
 std::string ComponentDirectories::describe() const {
     std::string text;
     for (const fs::path& directory : directories_) text += (text.empty() ? "" : ", ") + directory.string();

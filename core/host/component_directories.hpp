@@ -4,6 +4,8 @@
 // component directories ([host] component_dirs, --component-dir), judged after symlinks and
 // `..` are resolved. The default: the components/ folder beside the host's own bin/ (the
 // build tree's build/components/) and the installed prefix's lib/diddy/components/.
+// A load list may name a component by its path in them ("hw/thunderborg.so"): then one config
+// serves a build tree and an installed prefix, wherever either lies (locate()).
 
 #include <filesystem>
 #include <string>
@@ -22,6 +24,12 @@ public:
     // The file to open: `file` with symlinks and `..` resolved. Throws LoadError naming the
     // file, the directories and the setting to change when it lies outside all of them.
     std::filesystem::path admit(const std::filesystem::path& file) const;
+
+    // Where the file of a load is. An absolute `path` as it is; a relative one in `base` (the
+    // working directory when empty) if it is there, else in the first component directory that
+    // has it. Throws LoadError naming the path, every directory looked in and the fix when
+    // none has it.
+    std::filesystem::path locate(const std::filesystem::path& path, const std::filesystem::path& base) const;
 
     // "/a/components, /b/lib/diddy/components"
     std::string describe() const;

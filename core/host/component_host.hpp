@@ -96,6 +96,7 @@ public:
     bool has(const std::string& name) const { return records_.count(name) > 0; }
     // The names --isolate gave: each should be one of the loaded instances.
     const std::set<std::string>& isolate_requested() const { return settings_.isolate; }
+    const ComponentDirectories& directories() const { return settings_.directories; }
     // Called after every change of a state or of what the status shows.
     void on_change(std::function<void()> listener) { on_change_ = std::move(listener); }
 

@@ -66,15 +66,18 @@ HostConfig read_host_config(const std::filesystem::path& file) {
     host.contains("load");  // read below as a list: marks them as known keys
     host.contains("component_dirs");
     host.contains("not_started");
-    config.load = string_list(file, *host_table, "load", "build/components/simulator.so");
+    const std::filesystem::path folder = std::filesystem::absolute(file).parent_path();
+    for (const auto& text : string_list(file, *host_table, "load", "simulator.so")) {
+        config.load.push_back(parse_load_spec(text, folder));
+    }
     // Checked against the loaded instances once they are installed (load_list.hpp).
     config.not_started = string_list(file, *host_table, "not_started", "mag_b");
-    for (const auto& directory : string_list(file, *host_table, "component_dirs", "build/components")) {
+    for (const auto& directory : string_list(file, *host_table, "component_dirs", "/opt/robot/components")) {
         if (directory.empty()) {
             throw ConfigError("config " + file.string() + ": [host] component_dirs has an empty entry; name a directory, "
-                              "e.g. component_dirs = [\"build/components\"]");
+                              "e.g. component_dirs = [\"/opt/robot/components\"]");
         }
-        config.component_dirs.emplace_back(directory);
+        config.component_dirs.push_back(folder / directory);  // an absolute one stays as it is
     }
     if (std::string problem = host.unknown_keys_problem(); !problem.empty()) {
         throw ConfigError(file.string() + ": " + problem);

@@ -5,19 +5,22 @@
 //     [host]
 //     name = "bars"                       # unique on the bus
 //     lcm_url = "udpm://239.255.76.67:7667?ttl=0"
-//     load = ["build/components/magnetometer.so", "mag_b=build/components/magnetometer.so"]
+//     load = ["magnetometer.so", "mag_b=magnetometer.so"]   # in a component directory, or
+//                                         # relative to this file's folder, or absolute
 //     not_started = ["mag_b"]             # installed and RESOLVED, not started: a request starts
 //                                         # it (diddy-ctl start mag_b, a self-adaptation mode);
 //                                         # a name that is no loaded instance stops the host
 //     sim_time = true                     # components take their time from DIDDY_CLOCK
 //     in_host_delivery = true             # (the default) messages between this host's components
 //                                         # go straight to them, and once on LCM for the rest
-//     component_dirs = ["build/components", "/opt/robot/components"]   # where libraries may come from
+//     component_dirs = ["../build/components", "/opt/robot/components"]   # where libraries may come
+//                                         # from (relative: to this file's folder)
 //
 //     [mag_b]                             # what mag_b reads through context.config()
 //     offset_ut = [1.5, -0.3, 0.0]
 
 #include "component_instance.hpp"
+#include "load_spec.hpp"
 
 #include "diddy/config.hpp"
 
@@ -32,16 +35,18 @@ namespace diddy::host {
 struct HostConfig {
     std::optional<std::string> name;
     std::optional<std::string> lcm_url;
-    std::vector<std::string> load;
+    std::vector<LoadSpec> load;            // each with the file's folder as its base
     std::vector<std::string> not_started;  // instances of the load list left RESOLVED
     std::chrono::milliseconds hook_timeout = kDefaultHookTimeout;
     std::optional<std::string> log_level;
     bool sim_time = false;
     bool in_host_delivery = true;  // components of this host hand messages to each other directly
-    std::vector<std::filesystem::path> component_dirs;  // empty: the host's defaults
+    std::vector<std::filesystem::path> component_dirs;  // absolute; empty: the host's defaults
 };
 
-// Reads and checks the [host] table. Throws ConfigError naming the file, key and fix.
+// Reads and checks the [host] table. Its relative paths are relative to the file's folder, not
+// to the working directory: the file works wherever the host is started from (the files a
+// component's table names are its own business). Throws ConfigError naming the file, key and fix.
 HostConfig read_host_config(const std::filesystem::path& file);
 
 // The table of one instance, read anew from the file (empty when there is no file or no table).

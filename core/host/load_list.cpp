@@ -36,7 +36,12 @@ void load_all(ComponentHost& host, const std::vector<LoadSpec>& loads, const std
     std::vector<std::string> resolved;  // of those, the ones ready to start
     for (const auto& spec : loads) {
         const std::set<std::string> before = instance_names(host);
-        const Result installed = host.install(spec.name, spec.path, false);
+        Result installed;
+        try {
+            installed = host.install(spec.name, host.directories().locate(spec.path, spec.base), false);
+        } catch (const LoadError& error) {
+            installed = Result::failure(error.what());
+        }
         if (installed.ok) {
             spdlog::info("{}", installed.message);
         } else {

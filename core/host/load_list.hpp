@@ -11,7 +11,8 @@
 
 namespace diddy::host {
 
-// Installs each load (RESOLVED, or FAILED with the reason: the others go on), then starts the
+// Installs each load (RESOLVED, or FAILED with the reason: the others go on; a relative path is
+// found as ComponentDirectories::locate says), then starts the
 // resolved ones but those named in not_started, and logs every outcome. Throws ConfigError,
 // before anything is started, when a name of not_started is none of the loaded instances.
 void load_all(ComponentHost& host, const std::vector<LoadSpec>& loads, const std::vector<std::string>& not_started);

@@ -32,7 +32,7 @@ echo "ok - compass A silent at 20 s: at 21.29 s of sim time the degraded mode, a
 
 # Without the rule: the robot stops at the silence (a stale compass), and the status says why.
 adaptation_example sensor-fallback "$WORK/without.toml"
-sed -i -E 's|"[^"]*/adaptation\.so",[[:space:]]*||' "$WORK/without.toml"
+sed -i -E 's|"([^"]*/)?adaptation\.so",[[:space:]]*||' "$WORK/without.toml"
 ! grep -q adaptation.so "$WORK/without.toml" || fail "the test's edit of the example did not remove adaptation.so"
 start_host without --config "$WORK/without.toml"
 ctl goto 2.5 3.5 >/dev/null

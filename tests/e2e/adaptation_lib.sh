@@ -1,11 +1,11 @@
 # Helpers for the self-adaptation end-to-end tests, on top of lib.sh.
 
-# adaptation_example NAME OUT [EXTRA_LINE]: config/adaptation/NAME.toml with this build's
-# component paths, EXTRA_LINE added to its [adaptation] table.
+# adaptation_example NAME OUT [EXTRA_LINE]: config/adaptation/NAME.toml with EXTRA_LINE added to
+# its [adaptation] table (its loads name components in the host's component directories).
 adaptation_example() {
   local source="$DIDDY_SOURCE_DIR/config/adaptation/$1.toml"
   [ -e "$source" ] || fail "$source is missing"
-  sed -e "s|build/components/|$DIDDY_COMPONENTS/|g" -e "s|^\[adaptation\]$|[adaptation]\n${3:-}|" "$source" >"$2"
+  sed -e "s|^\[adaptation\]$|[adaptation]\n${3:-}|" "$source" >"$2"
 }
 
 # decisions: every adaptation component's last decisions, "utime rule: action ok|FAILED message", one a line.

@@ -7,7 +7,7 @@ source "$(dirname "$0")/lib.sh"
 for board in thunderborg picoborg; do
   driver=$board
   [ "$board" = picoborg ] && driver=picoborg_rev
-  sed -e "s|\"build/components|\"$DIDDY_BUILD_DIR/components|g" -e 's|^source = "whiteboard"|source = "direct"|' \
+  sed -e 's|^source = "whiteboard"|source = "direct"|' \
     -e '/^database = /d' -e 's|^name = "robot"|name = "robot_'$board'"|' \
     "$DIDDY_SOURCE_DIR/config/robot-$board.toml" >"$WORK/$board.toml"
   start_plain_host "robot_$board" --config "$WORK/$board.toml"

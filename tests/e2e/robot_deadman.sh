@@ -16,7 +16,7 @@ import re, sys
 text = open(sys.argv[1]).read()
 load = re.search(r"^load = \[(.*?)\]", text, re.S | re.M)
 paths = [p.strip().strip('"') for p in load.group(1).replace("\n", " ").split(",") if p.strip()]
-drivers = [p for p in paths if "/fakes/" in p or "/hw/" in p]
+drivers = [p for p in paths if re.search(r"(^|/)(fakes|hw)/", p)]
 brain = [p for p in paths if p not in drivers and "adaptation" not in p and "command_log" not in p]
 for out, name, chosen in ((sys.argv[2], "drivers", drivers), (sys.argv[3], "brain", brain)):
     body = text[:load.start()] + "load = [" + ", ".join(f'"{p}"' for p in chosen) + "]" + text[load.end():]

@@ -8,6 +8,7 @@ add_executable(unit_tests
   bus_probe.cpp
   test_lifecycle.cpp
   test_load_spec.cpp
+  test_component_directories.cpp
   test_bearing.cpp
   test_config.cpp
   test_refusals.cpp

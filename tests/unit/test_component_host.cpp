@@ -310,6 +310,15 @@ TEST_CASE_METHOD(HostFixture, "the load list starts its instances but those of n
     CHECK(state("echo") == State::Resolved);
 }
 
+TEST_CASE_METHOD(HostFixture, "a load list may name a component by its path in a component directory") {
+    // As the shipped configs do ("hw/thunderborg.so"), so that one file serves a build tree and
+    // an installed prefix, from whatever working directory the host is started in.
+    load_all(*host, {{"", "echo_v1.so"}, {"echo_b", scratch.path() / "elsewhere" / ".." / "absent.so"}}, {});
+    CHECK(state("echo") == State::Active);
+    CHECK(fs::path(status("echo")->path) == test_component("echo_v1"));
+    CHECK_FALSE(status("echo_b"));
+}
+
 TEST_CASE_METHOD(HostFixture, "a not_started name that is no loaded instance is refused before anything starts") {
     CHECK_THROWS_WITH(load_all(*host, {{"", test_component("echo_v1")}, {"echo_b", test_component("echo_v1")}},
                                {"echo_b", "mag_b"}),

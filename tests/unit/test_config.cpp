@@ -38,7 +38,11 @@ TEST_CASE("the host config file gives the [host] table and one table per instanc
                            "[b]\ngreeting = 'hi'\n";
     const auto host = diddy::host::read_host_config(file);
     CHECK(host.name == "bars");
-    CHECK(host.load == std::vector<std::string>{"a.so", "b=a.so"});
+    REQUIRE(host.load.size() == 2);
+    CHECK(host.load[0].name.empty());
+    CHECK(host.load[0].path == "a.so");
+    CHECK(host.load[1].name == "b");
+    CHECK(host.load[1].base == scratch.path());  // relative to the file's folder, not the working directory
     CHECK(host.hook_timeout.count() == 250);
     CHECK(diddy::host::read_component_config(file, "b").get<std::string>("greeting", "") == "hi");
     CHECK(diddy::host::read_component_config(file, "a").table().empty());
