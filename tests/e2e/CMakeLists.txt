@@ -55,6 +55,8 @@ diddy_e2e_test(python_types)
 diddy_e2e_test(config_typos)
 # The installed SDK, used the way docs/writing-a-component.md tells a user to.
 diddy_e2e_test(sdk_out_of_tree COST 9)
+# An installed prefix moved elsewhere: its drivers and its robot profile (docs/cross-build.md).
+diddy_e2e_test(installed_prefix_moved COST 5)
 
 # The simulation loop over the bus.
 diddy_e2e_test(sim_prototype_run SIMULATION_LOOP COST 8)
