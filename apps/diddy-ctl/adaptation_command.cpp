@@ -43,6 +43,10 @@ void print(const adaptation_status_t& status) {
               << (status.mode.empty() ? "(none)" : status.mode) << (status.dry_run ? "  DRY RUN: sends nothing" : "")
               << (status.busy ? "  (actions under way)" : "") << "  at " << seconds(status.utime) << "\n";
     if (!status.problem.empty()) std::cout << "  problem: " << status.problem << "\n";
+    if (status.rules.empty()) {
+        std::cout << "  no rules configured (idle): add [[" << status.instance << ".rule]] tables to its host's "
+                  << "config (docs/adaptation.md)\n";
+    }
     for (const auto& rule : status.rules) {
         std::cout << "  rule " << rule.rule << ": " << rule.state;
         if (rule.state != "armed" || rule.since_utime != 0) std::cout << " since " << seconds(rule.since_utime);

@@ -91,6 +91,8 @@ public:
         context().every_wall_clock(std::chrono::seconds(1), [this] { publish_status(); });
         ask_hosts();
         engine_->start(wall_us());
+        // Once per start: the status says it at 1 Hz (no rules), diddy-ctl adaptation in words.
+        if (const std::string idle = idle_notice(settings_, config().section()); !idle.empty()) log().info("{}", idle);
         return diddy::Result::success(std::to_string(settings_.rules.size()) + " rules, " +
                                       std::to_string(settings_.modes.size()) + " modes" +
                                       (settings_.dry_run ? ", dry run: nothing is sent" : ""));

@@ -230,6 +230,12 @@ std::vector<Mode> modes_from(const Config& config, const std::string& self) {
 
 }  // namespace
 
+std::string idle_notice(const AdaptationSettings& settings, const std::string& section) {
+    if (!settings.rules.empty() || !settings.initial_mode.empty()) return "";
+    return "no rules configured: idle, it watches nothing and changes nothing; to adapt, add [[" + section +
+           ".rule]] tables (and [" + section + ".modes]) to the host's config (docs/adaptation.md)";
+}
+
 AdaptationSettings settings_from_config(const Config& config, const std::string& self) {
     AdaptationSettings settings;
     settings.dry_run = config.get<bool>("dry_run", false);
@@ -259,11 +265,7 @@ AdaptationSettings settings_from_config(const Config& config, const std::string&
             settings.rules.push_back(std::move(rule));
         }
     }
-    if (settings.rules.empty() && settings.initial_mode.empty()) {
-        throw ConfigError("config [" + config.section() + "]: no rules and no initial_mode, so the adaptation would do "
-                          "nothing; add [[" + config.section() + ".rule]] tables (docs/adaptation.md)");
-    }
-    return settings;
+    return settings;  // no rules and no initial_mode: an idle adaptation (idle_notice), not a mistake
 }
 
 }  // namespace diddy::adaptation

@@ -26,6 +26,12 @@
 namespace diddy::adaptation {
 
 // `self`: the adaptation component's own instance name, which no action may stop.
+// A table with no rules and no initial_mode is no mistake (`diddy-host --load
+// build/components/*.so` loads the adaptation without a config): it runs idle.
 AdaptationSettings settings_from_config(const diddy::Config& config, const std::string& self);
+
+// What an idle adaptation (no rules, no initial_mode) says once when it starts, with how to
+// give it rules; "" when it has something to do. `section`: its config table's name.
+std::string idle_notice(const AdaptationSettings& settings, const std::string& section);
 
 }  // namespace diddy::adaptation

@@ -87,6 +87,7 @@ diddy_e2e_test(adaptation_low_battery SIMULATION_LOOP)
 diddy_e2e_test(adaptation_restart_failed COST 7)
 diddy_e2e_test(adaptation_flapping SIMULATION_LOOP COST 7)
 diddy_e2e_test(adaptation_mistakes SIMULATION_LOOP)
+diddy_e2e_test(adaptation_idle)
 
 # The robot profile on the fakes (components/fakes/fake_world) with the real drivers.
 diddy_e2e_test(robot_fakes_route COST 41)

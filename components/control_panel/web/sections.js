@@ -32,7 +32,7 @@ function dbwriterHtml(w) {
 }
 
 function rulesHtml(rules) {
-  if (!rules.length) return '<p class="empty">no rules</p>';
+  if (!rules.length) return '<p class="empty">no rules configured: idle (docs/adaptation.md)</p>';
   const rows = rules.map((r) => `<tr><td>${escapeHtml(r.rule)}</td>
     <td class="rule-state" data-state="${escapeHtml(r.state)}">${escapeHtml(r.state)}</td>
     <td class="num">${escapeHtml(r.fired)}</td><td>${escapeHtml(r.detail)}</td></tr>`).join('');

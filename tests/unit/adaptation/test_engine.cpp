@@ -194,3 +194,19 @@ do = "stop adaptation@sim"
     CHECK_THAT(run.engine.unknown_instances("sim"),
                Catch::Matchers::Contains("rule 'oops' names adaptation@sim, the adaptation component itself"));
 }
+
+TEST_CASE("engine: with no rules it sends nothing and decides nothing, whatever it hears", "[engine]") {
+    Run run("");
+    run.status({{"robot", state::failed}}, 0);
+    run.engine.start(0);
+    for (int64_t now = 10 * kMs; now <= 1'000 * kMs; now += 10 * kMs) {
+        run.engine.observe("DIDDY_BATTERY", {now, "", {}}, now, now, 0);
+        run.engine.tick(now, 0);
+        run.engine.poll(now);
+    }
+    CHECK(run.requests.empty());
+    CHECK(run.events.empty());
+    CHECK(run.engine.rule_statuses(1'000 * kMs).empty());
+    CHECK(run.engine.mode().empty());
+    CHECK_FALSE(run.engine.busy());
+}

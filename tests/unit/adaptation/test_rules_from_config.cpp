@@ -127,10 +127,27 @@ do = "log y")", "two rules have this name"},
 normal = ["adaptation", "robot"])", "is the adaptation component itself"},
         {R"([modes]
 normal = ["* "])", "a mode names instances one by one"},
-        {R"(dry_run = true)", "no rules and no initial_mode"},
     };
     for (const auto& [text, expected] : mistakes) {
         INFO(text);
         CHECK_THROWS_WITH(settings_from(text), Contains(expected) && Contains("config [adaptation]"));
     }
+}
+
+TEST_CASE("rules from config: no rules and no initial_mode is an idle adaptation, which says how to add rules",
+          "[rules_from_config]") {
+    // What `diddy-host --load build/components/*.so` gives it: no table at all.
+    for (const std::string text : {"", "dry_run = true", "[modes]\nnormal = [\"robot\"]"}) {
+        INFO(text);
+        const AdaptationSettings settings = settings_from(text);
+        CHECK(settings.rules.empty());
+        CHECK_THAT(idle_notice(settings, "adaptation"),
+                   Contains("no rules configured: idle") && Contains("add [[adaptation.rule]] tables") &&
+                       Contains("docs/adaptation.md"));
+    }
+    CHECK(idle_notice(settings_from(kModes), "adaptation").empty());  // an initial mode to switch to
+    CHECK(idle_notice(settings_from(R"([[rule]]
+name = "r"
+when = "DIDDY_BATTERY.volts < 1"
+do = "log x")"), "adaptation").empty());
 }
