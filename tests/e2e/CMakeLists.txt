@@ -49,6 +49,7 @@ diddy_e2e_test(no_host COST 7)
 diddy_e2e_test(no_multicast_route NO_MULTICAST_ROUTE)
 if(DIDDY_WITH_SPY)  # cmake/LcmSpySupport.cmake
   diddy_e2e_test(lcm_spy)
+  diddy_e2e_test(spy_no_display)
 endif()
 diddy_e2e_test(components_unloadable)
 diddy_e2e_test(python_types)
