@@ -31,3 +31,12 @@ endif()
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME "docs: every path the documents name is in the repository"
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_links.py)
+add_test(NAME "docs: every config key is listed once in its table"
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_config_tables.py)
+
+# A program's --help shows every option's default (only the help is run, not the benchmark).
+if(DIDDY_BUILD_BENCHMARKS)
+  add_test(NAME "cli: diddy-nav-bench --help shows every option's default"
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/help_shows_defaults.py
+            $<TARGET_FILE:diddy-nav-bench> "--runs INT:INT in [1 - 100000]=100")
+endif()

@@ -77,6 +77,7 @@ int main(int argc, char** argv) {
     std::string output = "bench-results/navigation";
     std::vector<std::string> estimators = {"fused", "dead_reckoning"};
     std::vector<std::string> simulator_keys, pathfinder_keys;
+    app.option_defaults()->always_capture_default();  // --help shows each option's default
     app.add_option("--runs", runs, "seeds per route and estimator")->check(CLI::Range(1, 100000));
     app.add_option("--first-seed", first_seed, "the seeds are first-seed, first-seed + 1, ...");
     app.add_option("--sensors", sensors, "the simulator's sensor profile ([simulator] sensors)");
