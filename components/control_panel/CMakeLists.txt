@@ -5,6 +5,7 @@
 diddy_add_logic_library(control_panel_logic
   SOURCES
     access_token.cpp
+    component_actions.cpp
     library_list.cpp
     message_json.cpp
     panel_model.cpp
@@ -12,7 +13,11 @@ diddy_add_logic_library(control_panel_logic
     panel_settings.cpp
     route_mirror.cpp
     sample_history.cpp
+    # The host's life-cycle table, compiled in (the host's library is not built for a .so),
+    # so that the buttons follow the same rules as the host (component_actions.hpp).
+    ${PROJECT_SOURCE_DIR}/core/host/lifecycle.cpp
   LIBRARIES diddy::sdk nlohmann_json::nlohmann_json)
+target_include_directories(control_panel_logic PRIVATE ${PROJECT_SOURCE_DIR}/core/host)
 
 set(web_files index.html panel.css panel.js util.js dom.js token.js messages.js stream.js samples.js
   freshness.js arena.js trails.js arena-click.js route.js destination-form.js plots.js properties.js

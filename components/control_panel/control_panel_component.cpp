@@ -147,7 +147,8 @@ private:
         };
         handlers.libraries = [this] {
             const auto directories = library_directories();
-            return json_text({{"directories", directories}, {"libraries", component_libraries(directories)}});
+            const InstallList list = install_list(directories);
+            return json_text({{"directories", directories}, {"libraries", list.libraries}, {"left_out", list.left_out}});
         };
         handlers.route = [this](const std::string& body) { return route(body); };
         handlers.host = [this](const std::string& body) { return host(body); };
@@ -164,6 +165,13 @@ private:
             cached_ms_ = now;
         }
         return cached_state_;
+    }
+
+    // What may be installed in the bus's setting: no drivers or fakes in a simulation.
+    InstallList install_list(const std::set<std::string>& directories) {
+        const auto libraries = component_libraries(directories);
+        std::lock_guard lock(mutex_);
+        return diddy::panel::install_list(libraries, model_->simulation());
     }
 
     std::set<std::string> library_directories() {
@@ -196,9 +204,10 @@ private:
     ActionAnswer host(const std::string& body) {
         BusView view;
         {
-            const auto libraries = component_libraries(library_directories());
+            const InstallList installable = install_list(library_directories());
             std::lock_guard lock(mutex_);
-            view = model_->bus_view(libraries);
+            view = model_->bus_view(installable.libraries);
+            view.left_out = installable.left_out;
         }
         const Checked<HostRequest> checked = check_host_request(body, view);
         if (!checked.request) return action_answer(400, false, checked.refusal);

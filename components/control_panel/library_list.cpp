@@ -28,4 +28,27 @@ std::set<std::string> component_libraries(const std::set<std::string>& directori
     return libraries;
 }
 
+bool drives_a_robot(const std::string& path) {
+    const std::string directory = fs::path(path).parent_path().filename().string();
+    return directory == "hw" || directory == "fakes";
+}
+
+InstallList install_list(const std::set<std::string>& libraries, const std::string& simulation) {
+    if (simulation.empty()) return {libraries, ""};
+    InstallList list;
+    std::string names;
+    for (const auto& path : libraries) {
+        if (!drives_a_robot(path)) {
+            list.libraries.insert(path);
+        } else {
+            names += (names.empty() ? "" : ", ") + fs::path(path).filename().string();
+        }
+    }
+    if (!names.empty()) {
+        list.left_out = "left out: " + names + ", the hardware drivers (hw/) and the fake world (fakes/), since " +
+                        simulation + ": in a simulation the simulator plays the robot they would drive";
+    }
+    return list;
+}
+
 }  // namespace diddy::panel

@@ -1,5 +1,7 @@
 #include "message_json.hpp"
 
+#include "component_actions.hpp"
+
 #include <diddy/component_states.hpp>
 #include <diddy/movement_state_name.hpp>
 
@@ -44,9 +46,10 @@ json battery_json(const battery_t& battery) {
     return {{"utime", battery.utime}, {"volts", battery.volts}, {"source", battery.source}};
 }
 
-json host_json(const host_status_t& status) {
+json host_json(const host_status_t& status, const std::string& panel_instance) {
     json components = json::array();
     for (const component_status_t& component : status.components) {
+        const bool panel_itself = !panel_instance.empty() && component.name == panel_instance;
         components.push_back({{"name", component.name},
                               {"path", component.path},
                               {"version", component.version},
@@ -57,7 +60,9 @@ json host_json(const host_status_t& status) {
                               {"isolated", component.isolated != 0},
                               {"child_pid", component.child_pid},
                               {"restarts", component.restarts},
-                              {"dropped", component.dropped}});
+                              {"dropped", component.dropped},
+                              {"panel_itself", panel_itself},
+                              {"actions", component_actions(component.state, component.isolated != 0, panel_itself)}});
     }
     return {{"name", status.host},   {"pid", status.pid},           {"sim_time", status.sim_time},
             {"problem", status.problem}, {"components", components}};

@@ -165,7 +165,12 @@ json PanelModel::state(int64_t now_ms) const {
           {"truth", source(truth_heard_, now_ms)},
           {"power", source(power_heard_, now_ms)},
           {"battery", source(battery_heard_, now_ms, true)}}},
-        {"hosts", entries_json(hosts_, host_json, now_ms)},
+        {"hosts", entries_json(
+                      hosts_,
+                      [this](const host_status_t& status) {
+                          return host_json(status, !own_host_.empty() && status.host == own_host_ ? instance_ : "");
+                      },
+                      now_ms)},
         {"dbwriters", entries_json(dbwriters_, dbwriter_json, now_ms)},
         {"adaptation", entries_json(adaptations_, adaptation_json, now_ms)},
         {"hardware", entries_json(hardware_, hardware_json, now_ms)},
@@ -199,6 +204,20 @@ std::set<std::string> PanelModel::component_directories() const {
         }
     }
     return directories;
+}
+
+std::string PanelModel::simulation() const {
+    for (const auto& [name, entry] : hosts_) {
+        if (entry.message.sim_time) return "host " + name + " runs on simulated time";
+    }
+    for (const auto& [name, entry] : hosts_) {
+        for (const auto& component : entry.message.components) {
+            if (std::filesystem::path(component.path).filename() == "simulator.so") {
+                return "host " + name + " has the simulator loaded (" + component.name + ")";
+            }
+        }
+    }
+    return "";
 }
 
 }  // namespace diddy::panel

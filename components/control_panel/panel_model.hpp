@@ -59,6 +59,9 @@ public:
     BusView bus_view(const std::set<std::string>& libraries) const;
     // The directories the running components were loaded from.
     std::set<std::string> component_directories() const;
+    // Why the bus is a simulation, for the install list (library_list.hpp): "host sim runs on
+    // simulated time" or "host lab has the simulator loaded"; "" when no host heard does.
+    std::string simulation() const;
 
 private:
     template <class Message>

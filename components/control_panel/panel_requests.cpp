@@ -133,7 +133,8 @@ Checked<HostRequest> check_host_request(const std::string& body, const BusView& 
             checked.refusal = (request.path.empty() ? std::string("no library given")
                                                     : "\"" + request.path + "\" is not in the install list") +
                               ": pick one of the list (the .so files of the directories the components were loaded from "
-                              "and of component_dirs in [control_panel])";
+                              "and of component_dirs in [control_panel])" +
+                              (bus.left_out.empty() ? "" : "; " + bus.left_out);
             return checked;
         }
         checked.request = request;

@@ -31,6 +31,7 @@ struct HostRequest {
 struct BusView {
     std::map<std::string, std::set<std::string>> components_by_host;  // every host heard: its instances
     std::set<std::string> libraries;                                  // the install list
+    std::string left_out;  // what the install list leaves out and why (library_list.hpp), "" when nothing
     std::string own_host;                                             // the panel's host ("" until heard)
     std::string own_instance;                                         // the panel's instance name
 };

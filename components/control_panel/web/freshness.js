@@ -1,7 +1,9 @@
 // Freshness: whether a source (the estimate, the true pose, the engine power, the battery,
 // each host, writer, adaptation and driver) is heard. Every [data-source=NAME] element says
-// "live", "no data yet" or, with class quiet, "no data since HH:MM:SS", so that the last
-// values of a source gone quiet are never shown as if they were current.
+// "live" (class live), "no data yet" (classes quiet never) or, with class quiet, "no data
+// since HH:MM:SS", so that the last values of a source gone quiet are never shown as if they
+// were current. Without class live a marker is drawn neutral (panel.css), as the markup's
+// "no data yet" is before the first state.
 
 import { escapeHtml, clockTime, isNumber } from './util.js';
 import { setText } from './dom.js';
@@ -37,7 +39,7 @@ export function isQuiet(state, name) {
 // The marker as HTML, for the sections that are written as HTML text.
 export function freshnessSpan(sourceName, info) {
   const f = freshnessOf(info);
-  return `<span class="freshness${f.quiet ? ' quiet' : ''}${f.never ? ' never' : ''}" ` +
+  return `<span class="freshness${f.quiet ? ' quiet' : ' live'}${f.never ? ' never' : ''}" ` +
     `data-source="${escapeHtml(sourceName)}">${escapeHtml(f.text)}</span>`;
 }
 
@@ -67,5 +69,6 @@ export function updateFreshnessMarkers(state, domChanged) {
     setText(el, f.text);
     el.classList.toggle('quiet', f.quiet);
     el.classList.toggle('never', f.never);
+    el.classList.toggle('live', !f.quiet);
   }
 }

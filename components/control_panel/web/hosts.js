@@ -1,8 +1,9 @@
 // Hosts and components (#hosts): one section per host (pid, clock, problem), with a table of
 // its components (state, version, isolation, error, problem, warning) and their Start, Stop,
 // Reload, Isolate and Uninstall buttons, which send the host request and show the host's
-// reply in #message. Isolate is shown only for an in-process component: an isolated one is
-// in its child host already (its Reload loads new code in a new child).
+// reply in #message. A row shows only the buttons of its component's "actions", the verbs
+// the host's life-cycle allows in its state (component_actions.hpp): no Start on an ACTIVE
+// component, no Stop on a RESOLVED one, Isolate only in-process, none on the panel's own row.
 //
 // Sections and rows are made once and updated in place, so that the buttons stay put (and
 // clickable) while the states stream in; and nothing is visited when no host changed.
@@ -26,7 +27,7 @@ function createHostView(name) {
   section.dataset.host = name;
   section.innerHTML = `
     <h3><span class="host-name"></span>
-      <span class="freshness" data-source="${escapeHtml(`host:${name}`)}">no data yet</span></h3>
+      <span class="freshness quiet never" data-source="${escapeHtml(`host:${name}`)}">no data yet</span></h3>
     <p class="host-info"><span class="pid"></span><span class="clock"></span></p>
     <p class="problem host-problem" hidden></p>
     <div class="table-scroll">
@@ -53,7 +54,7 @@ function createComponentRow(hostName, componentName) {
   tr.innerHTML = `
     <td class="name"></td><td class="state"></td><td class="version"></td>
     <td class="notes"><span class="isolation"></span><span class="error"></span><span class="problem"></span><span class="warning"></span></td>
-    <td class="actions">${VERBS.map(verbButton).join('')}</td>`;
+    <td class="actions">${VERBS.map(verbButton).join('')}<span class="self"></span></td>`;
   tr.querySelector('.name').textContent = componentName;
   return tr;
 }
@@ -74,8 +75,14 @@ function updateComponentRow(tr, component) {
   setAttrs(tr.querySelector('.name'), { title: component.path || '' });
   setText(tr.querySelector('.version'), component.version || '');
   setText(tr.querySelector('.isolation'), isolationText(component));
-  // Invisible but in its place: Uninstall must not slide under a second click on Isolate.
-  tr.querySelector('button[data-verb="isolate"]').classList.toggle('unneeded', !!component.isolated);
+  // A button not offered is invisible but keeps its place: the next one must not slide under
+  // a second click when the state changes after the first.
+  const actions = new Set(Array.isArray(component.actions) ? component.actions : []);
+  for (const button of tr.querySelectorAll('button[data-verb]')) {
+    button.classList.toggle('unneeded', !actions.has(button.dataset.verb));
+  }
+  tr.classList.toggle('panel-itself', !!component.panel_itself);   // no buttons at all: its note instead
+  setText(tr.querySelector('.self'), component.panel_itself ? 'this panel: diddy-ctl stops or reloads it' : '');
   setText(tr.querySelector('.error'), component.error ? `error: ${component.error}` : '');
   setText(tr.querySelector('.problem'), component.problem ? `problem: ${component.problem}` : '');
   setText(tr.querySelector('.warning'), component.warning ? `warning: ${component.warning}` : '');

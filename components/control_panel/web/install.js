@@ -1,6 +1,8 @@
 // The install form under the hosts: a host from the state and a library (.so) from
 // /api/libraries, which the panel checks against the same list; Install sends the host
-// request. The lists are rebuilt only when they change, keeping what was chosen.
+// request. The lists are rebuilt only when they change, keeping what was chosen. The library
+// list depends on the hosts (their directories; in a simulation no drivers or fakes, and
+// #install-note says so): it is fetched again when the hosts or their clocks change.
 
 import { byId } from './dom.js';
 import { basename } from './util.js';
@@ -10,10 +12,13 @@ let installHostsKey = null;
 
 // The host list from the state's hosts; the panel's own host chosen first.
 export function updateInstallHosts(hosts, panel) {
-  const names = (Array.isArray(hosts) ? hosts : []).map((h) => String(h.name));
-  const key = names.join('\n');
+  const list = Array.isArray(hosts) ? hosts : [];
+  const names = list.map((h) => String(h.name));
+  const key = list.map((h) => `${h.name} ${!!h.sim_time}`).join('\n');
   if (key === installHostsKey) return;
+  const first = installHostsKey === null;
   installHostsKey = key;
+  if (!first) loadLibraries();
   const select = byId('install-host');
   const previous = select.value || (panel && panel.host) || '';
   select.replaceChildren(...names.map((n) => new Option(n, n)));
@@ -27,6 +32,9 @@ export async function loadLibraries() {
     if (!response.ok) return;
     const answer = await response.json();
     fillLibraries(Array.isArray(answer.libraries) ? answer.libraries : []);
+    const note = byId('install-note');
+    note.textContent = typeof answer.left_out === 'string' ? answer.left_out : '';
+    note.hidden = !note.textContent;
   } catch (e) {
     console.warn('control panel: no library list', e);
   }

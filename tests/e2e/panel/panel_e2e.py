@@ -6,13 +6,17 @@ and a panel on loopback (no token), "remote" with only a panel bound to 0.0.0.0 
 needed for control). This script drives Debian's chromium, headless, with Playwright
 (never a browser of Playwright's own), through the page's hooks of docs/control-panel.md:
 
-  1. the page loads and shows the robot where the simulator starts it;
+  1. the page loads and shows the robot where the simulator starts it; the install list
+     offers no hardware driver or fake world in this simulation and says why; the panel's
+     own row has no buttons, an ACTIVE row no Start; before any state, "no data yet" is
+     drawn unlike "live";
   2. a destination set by the form: the robot moves (#robot-estimate moves, #prop-state is
      not STOPPED on the way) and arrives (STOPPED within the pathfinder's margin);
   3. a destination set by clicking the arena, where the page's own drawing puts that point:
      the same;
   4. a component stopped and started with its buttons: its .state cell reads RESOLVED, then
-     ACTIVE, and diddy-ctl agrees; an in-process component has an Isolate button;
+     ACTIVE, and diddy-ctl agrees, and only the buttons its state allows are shown; an
+     in-process component has an Isolate button;
   5. the remote panel refuses control without the token (403; the page says so in
      #message) and accepts it with the token it logged;
   6. the simulator stopped (diddy-ctl stop simulator): the true pose is marked "no data
@@ -239,6 +243,51 @@ def travel_and_arrive(page, base, destination, margin, what, timeout_s):
     return start, end
 
 
+def visible_verbs(row):
+    return [b.get_attribute("data-verb") for b in row.locator("button[data-verb]").all() if b.is_visible()]
+
+
+def check_buttons_and_install_list(page, base, host):
+    """Only what can be done: the state's verbs, none on the panel itself, no drivers in a simulation."""
+    robot = page.locator(f'tr.component[data-host="{host}"][data-component="robot"]')
+    verbs = visible_verbs(robot)
+    check(verbs == ["stop", "reload", "isolate", "uninstall"], f"the ACTIVE robot's row shows {verbs}")
+    itself = page.locator(f'tr.component[data-host="{host}"][data-component="control_panel"]')
+    check(visible_verbs(itself) == [] and "diddy-ctl" in (itself.locator(".actions").text_content() or ""),
+          f"the panel's own row shows {visible_verbs(itself)}, {itself.locator('.actions').text_content()!r}")
+    ok(f"the ACTIVE robot's row shows {verbs}, no Start; the panel's own row no button, and says diddy-ctl")
+    status, answer = http("GET", base + "api/libraries")
+    check(status == 200 and answer["libraries"], f"GET /api/libraries answered {status}: {answer!r}")
+    drivers = [p for p in answer["libraries"] if "/hw/" in p or "/fakes/" in p]
+    check(not drivers and "simulated time" in answer["left_out"],
+          f"in a simulation /api/libraries offers {drivers}, left_out {answer['left_out']!r}")
+    wait_until("#install-note says what is left out",
+               lambda: "simulated time" in (page.locator("#install-note").text_content() or "")
+               and page.locator("#install-note").is_visible() or "no note", 20)
+    offered = page.locator("#install-path option").evaluate_all("options => options.map(o => o.value)")
+    check(offered == answer["libraries"], f"#install-path offers {offered}, /api/libraries {answer['libraries']}")
+    ok(f"the install list offers {len(offered)} libraries, no driver or fake: "
+       f"{page.locator('#install-note').text_content()!r}")
+
+
+def check_never_heard_is_not_live(context, base, page):
+    """Before any state (the stream and /api/state held back), "no data yet" is not drawn as "live"."""
+    held = context.new_page()
+    try:
+        for path in ("**/api/events", "**/api/state"):
+            held.route(path, lambda route: None)  # never answered: no state arrives
+        held.goto(base)
+        badge = held.locator('[data-source="estimate"]')
+        check((badge.text_content() or "").strip() == "no data yet", f"{badge.text_content()!r} before any state")
+        color = lambda p: p.locator('[data-source="estimate"]').evaluate("e => getComputedStyle(e).color")
+        live = page.locator('[data-source="estimate"]')
+        check((live.text_content() or "").strip() == "live", f"the estimate's marker reads {live.text_content()!r}")
+        check(color(held) != color(page), f"'no data yet' and 'live' are both drawn {color(page)}")
+        ok(f"before any state 'no data yet' is drawn {color(held)}, 'live' {color(page)}")
+    finally:
+        held.close()
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--url", required=True, help="the loopback panel, e.g. http://127.0.0.1:8080/")
@@ -311,6 +360,8 @@ def run(browser, args, base, remote, console, pages):
     for plot in ("#plot-velocity", "#plot-bearing-error", "#plot-distance"):
         check(page.locator(plot).first.is_visible(), f"{plot} is not shown")
     ok("the component rows and the three plots are shown")
+    check_buttons_and_install_list(page, base, host)
+    check_never_heard_is_not_live(context, base, page)
 
     # 2. A destination by the form.
     form_dest = (2.5, 2.5)
@@ -367,6 +418,8 @@ def run(browser, args, base, remote, console, pages):
         row.locator(f"button[data-verb={verb}]").click()
         wait_until(f"the robot's .state after {verb}",
                    lambda: text(page, row_state) == expected or f".state {text(page, row_state)!r}", 20)
+        wait_until(f"the {expected} robot's row offers no {verb} again",
+                   lambda: not row.locator(f"button[data-verb={verb}]").is_visible() or f"{verb} still shown", 20)
         shown = wait_message(page, before, "ok", r".", f"the host's reply to {verb} in #message")
         actual = ctl_state(args.ctl, host, "robot")
         check(actual == expected, f"after the page's {verb}, diddy-ctl says robot is {actual}, not {expected}")

@@ -7,6 +7,7 @@ add_executable(control_panel_tests
   test_access_token.cpp
   test_panel_model.cpp
   test_pending_replies.cpp
-  test_library_list.cpp)
+  test_library_list.cpp
+  test_component_actions.cpp)
 target_link_libraries(control_panel_tests PRIVATE control_panel_logic catch_main)
 catch_discover_tests(control_panel_tests TEST_PREFIX "control panel: ")

@@ -29,17 +29,23 @@ diddy::physical_state_t estimate(double x, double y, double bearing_deg) {
     return state;
 }
 
-diddy::host_status_t host(const std::string& name, int pid) {
+diddy::component_status_t component(const std::string& name, int8_t state, const std::string& path = "") {
+    diddy::component_status_t status{};
+    status.name = name;
+    status.path = path;
+    status.state = state;
+    return status;
+}
+
+// A host with one ACTIVE robot, and `more` after it.
+diddy::host_status_t host(const std::string& name, int pid, const std::vector<diddy::component_status_t>& more = {}) {
     diddy::host_status_t status{};
     status.host = name;
     status.pid = pid;
-    diddy::component_status_t robot{};
-    robot.name = "robot";
-    robot.path = "/build/components/robot.so";
-    robot.version = "1.0.0";
-    robot.state = diddy::component_status_t::ACTIVE;
-    status.components.push_back(robot);
-    status.n_components = 1;
+    status.components.push_back(component("robot", diddy::component_status_t::ACTIVE, "/build/components/robot.so"));
+    status.components.back().version = "1.0.0";
+    status.components.insert(status.components.end(), more.begin(), more.end());
+    status.n_components = static_cast<int32_t>(status.components.size());
     return status;
 }
 
@@ -116,16 +122,11 @@ TEST_CASE("panel model: hosts with their components; the panel's own host by its
 
 TEST_CASE("panel model: a component's isolation, its child's pid and its restarts", "[model]") {
     PanelModel model(settings(), "control_panel", 42, false);
-    diddy::host_status_t status = host("sim", 42);
-    diddy::component_status_t crasher{};
-    crasher.name = "crasher";
-    crasher.state = diddy::component_status_t::ACTIVE;
+    diddy::component_status_t crasher = component("crasher", diddy::component_status_t::ACTIVE);
     crasher.isolated = true;
     crasher.child_pid = 4431;
     crasher.restarts = 2;
-    status.components.push_back(crasher);
-    status.n_components = 2;
-    model.on_host_status(status, 1'000);
+    model.on_host_status(host("sim", 42, {crasher}), 1'000);
     const json components = model.state(1'000)["hosts"][0]["components"];
     REQUIRE(components.size() == 2);
     // In-process: false and 0, not absent, so that the page need not guess.
@@ -187,4 +188,38 @@ TEST_CASE("panel model: the route from commands and answers, and many hosts keep
     const json hosts = model.state(2'000)["hosts"];
     CHECK(hosts.size() == PanelModel::kMaxEntries);
     for (const json& entry : hosts) CHECK(entry["name"] != "h0");  // the one heard longest ago went
+}
+
+TEST_CASE("panel model: each component's actions; none on the panel's own row", "[model]") {
+    PanelModel model(settings(), "control_panel", 42, false);
+    diddy::host_status_t status = host("sim", 42, {component("control_panel", diddy::component_status_t::ACTIVE)});
+    status.components[0].state = diddy::component_status_t::RESOLVED;
+    model.on_host_status(status, 1'000);
+    diddy::host_status_t lab = host("lab", 7);
+    lab.components[0].name = "control_panel";  // another host's panel is any other component
+    model.on_host_status(lab, 1'000);
+    const json state = model.state(1'000);
+    const json& lab_row = state["hosts"][0]["components"][0];
+    CHECK(lab_row["panel_itself"] == false);
+    CHECK(lab_row["actions"] == json{"stop", "reload", "isolate", "uninstall"});
+    const json& robot = state["hosts"][1]["components"][0];
+    CHECK(robot["actions"] == json{"start", "reload", "isolate", "uninstall"});  // RESOLVED: no Stop
+    const json& itself = state["hosts"][1]["components"][1];
+    CHECK(itself["panel_itself"] == true);
+    CHECK(itself["actions"] == json::array());
+}
+
+TEST_CASE("panel model: a simulation is a host on simulated time or one with the simulator", "[model]") {
+    PanelModel model(settings(), "control_panel", 42, false);
+    CHECK(model.simulation().empty());  // nothing heard: nothing left out
+    model.on_host_status(host("robot", 7), 1'000);
+    CHECK(model.simulation().empty());
+    model.on_host_status(
+        host("lab", 8, {component("world", diddy::component_status_t::RESOLVED, "/build/components/simulator.so")}),
+        1'000);
+    CHECK(model.simulation() == "host lab has the simulator loaded (world)");
+    diddy::host_status_t sim = host("sim", 42);
+    sim.sim_time = true;
+    model.on_host_status(sim, 1'000);
+    CHECK(model.simulation() == "host sim runs on simulated time");
 }

@@ -112,6 +112,13 @@ TEST_CASE("host request: install takes only a library of the list", "[requests]"
     CHECK_THAT(host_refusal(R"({"host": "sim", "verb": "install", "path": "/tmp/evil.so"})"),
                Contains("\"/tmp/evil.so\" is not in the install list"));
     CHECK_THAT(host_refusal(R"({"host": "sim", "verb": "install"})"), Contains("no library given"));
+    // A driver left out of a simulation's list: the refusal says why.
+    BusView view = bus();
+    view.libraries.erase("/build/components/hw/xloborg.so");
+    view.left_out = "left out: xloborg.so, the hardware drivers (hw/) and the fake world (fakes/), since host sim runs";
+    const auto checked = check_host_request(R"({"host": "sim", "verb": "install", "path": "/build/components/hw/xloborg.so"})", view);
+    CHECK_FALSE(checked.request);
+    CHECK_THAT(checked.refusal, Contains("is not in the install list") && Contains("; left out: xloborg.so"));
 }
 
 TEST_CASE("host request: the panel does not stop, reload or uninstall itself", "[requests]") {
