@@ -49,6 +49,7 @@ diddy_e2e_test(no_host COST 7)
 diddy_e2e_test(no_multicast_route NO_MULTICAST_ROUTE)
 if(DIDDY_WITH_SPY)  # cmake/LcmSpySupport.cmake
   diddy_e2e_test(lcm_spy)
+  diddy_e2e_test(spy_no_display)
 endif()
 diddy_e2e_test(components_unloadable)
 diddy_e2e_test(python_types)
@@ -92,6 +93,7 @@ diddy_e2e_test(adaptation_low_battery SIMULATION_LOOP)
 diddy_e2e_test(adaptation_restart_failed COST 7)
 diddy_e2e_test(adaptation_flapping SIMULATION_LOOP COST 7)
 diddy_e2e_test(adaptation_mistakes SIMULATION_LOOP)
+diddy_e2e_test(adaptation_idle)
 
 # The robot profile on the fakes (components/fakes/fake_world) with the real drivers.
 diddy_e2e_test(robot_fakes_route COST 41)
