@@ -1,6 +1,7 @@
 #include "navigator.hpp"
 
 #include "angles.hpp"
+#include "text.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -32,6 +33,17 @@ bool Navigator::certain(const Estimate& estimate) const {
     if (!estimate.uncertainty) return true;  // dead reckoning claims what it computes, as the thesis did
     const double limit = settings_.destination_margin_m / settings_.arrival_sigmas;
     return std::sqrt(estimate.uncertainty->xx_m2) <= limit && std::sqrt(estimate.uncertainty->yy_m2) <= limit;
+}
+
+std::string Navigator::why_uncertain(const Estimate& estimate) const {
+    if (certain(estimate)) return "";
+    return "stopped where it believes the waypoint is, but cannot know it arrived: the position's standard "
+           "deviation is " +
+           number_text(std::sqrt(estimate.uncertainty->xx_m2)) + " m in x and " +
+           number_text(std::sqrt(estimate.uncertainty->yy_m2)) + " m in y (arrival_sigmas " +
+           number_text(settings_.arrival_sigmas) + " of it must fit in destination_margin_m " +
+           number_text(settings_.destination_margin_m) +
+           "); check where it stands, calibrate (diddy-ctl calibrate speed) or widen the margin";
 }
 
 bool Navigator::moving(const Estimate& estimate) const {

@@ -20,6 +20,7 @@
 #include "route.hpp"
 
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace diddy::pathfinder {
@@ -59,6 +60,8 @@ public:
     bool at(const Estimate& estimate, const Waypoint& waypoint) const;
     // Whether the estimate is sure enough of its position to know an arrival.
     bool certain(const Estimate& estimate) const;
+    // Why an arrival at this estimate cannot be known, with the fix ("" when it is certain).
+    std::string why_uncertain(const Estimate& estimate) const;
     bool moving(const Estimate& estimate) const;
 
 private:

@@ -125,10 +125,15 @@ ProcessedGroup Pathfinder::process(const Sample& group) {
     if (const auto expected = movement_power(static_cast<int8_t>(last_movement_state_))) {
         powers_.expect(group.utime, {expected->first * power_scale_, expected->second * power_scale_});
     }
+    if (!result.decision.reached.empty()) {
+        arrival_ = ArrivalClaim{result.decision.reached.back().request_id, !result.decision.uncertain,
+                                result.decision.uncertain ? navigator_.why_uncertain(estimator_.estimate()) : ""};
+    }
     result.state.utime = group.utime;
     result.state.estimate = estimator_.estimate();
     result.state.movement_state = result.decision.movement_state;
     result.state.destination = route_.destination();
+    result.state.arrival = arrival_;
     return result;
 }
 
@@ -161,6 +166,7 @@ PhysicalState Pathfinder::stopped_state(int64_t utime) const {
     state.estimate = estimator_.estimate();
     state.movement_state = MovementState::stopped;
     state.destination = route_.destination();
+    state.arrival = arrival_;
     return state;
 }
 
@@ -179,6 +185,7 @@ SavedState Pathfinder::save() const {
     saved.rejected_measurements = rejected_measurements_;
     saved.movement_state = last_movement_state_;
     saved.quiet_since_utime = standstill_.quiet_since_utime();
+    saved.arrival = arrival_;
     return saved;
 }
 
@@ -198,11 +205,12 @@ std::vector<std::string> Pathfinder::restore(const SavedState& saved) {
     rejected_measurements_ = saved.rejected_measurements;
     last_movement_state_ = saved.movement_state;
     standstill_.restore(saved.quiet_since_utime);
+    arrival_ = saved.arrival;
 
     std::vector<std::string> warnings;
     route_ = Route(settings_.arena, settings_.max_route_waypoints);
     for (const Waypoint& waypoint : saved.route) {
-        const CommandOutcome outcome = route_.apply({route_action::append, waypoint.x, waypoint.y});
+        const CommandOutcome outcome = route_.apply({route_action::append, waypoint.x, waypoint.y, waypoint.request_id});
         if (!outcome.accepted) {
             warnings.push_back("saved waypoint dropped: " + outcome.message);
         }

@@ -57,6 +57,7 @@ struct PhysicalState {
     Estimate estimate;
     MovementState movement_state = MovementState::stopped;
     std::optional<Waypoint> destination;
+    std::optional<ArrivalClaim> arrival;  // of the last waypoint reached; none reached since it started
 };
 
 struct ProcessedGroup {
@@ -108,6 +109,7 @@ public:
 
     const Estimate& estimate() const { return estimator_.estimate(); }
     const Route& route() const { return route_; }
+    const std::optional<ArrivalClaim>& arrival() const { return arrival_; }
     int64_t rejected_measurements() const { return rejected_measurements_; }
     int64_t late_samples_used() const { return late_used_; }
     int64_t late_samples_dropped() const { return late_dropped_; }
@@ -142,6 +144,7 @@ private:
     int64_t late_used_ = 0;
     int64_t late_dropped_ = 0;
     MovementState last_movement_state_ = MovementState::stopped;  // what the navigator decided last
+    std::optional<ArrivalClaim> arrival_;  // of the last waypoint reached
 };
 
 }  // namespace diddy::pathfinder

@@ -126,6 +126,11 @@ diddy::physical_state_t message_of(const logic::PhysicalState& state) {
         message.bearing_sd_deg = uncertainty->bearing_sd_deg;
         message.velocity_sd_mps = uncertainty->velocity_sd_mps;
     }
+    if (const auto& arrival = state.arrival) {
+        message.arrival_request_id = arrival->request_id;
+        message.arrival = arrival->known ? diddy::physical_state_t::ARRIVED : diddy::physical_state_t::ARRIVAL_UNKNOWN;
+        message.arrival_problem = arrival->problem;
+    }
     return message;
 }
 
@@ -269,15 +274,7 @@ private:
                            logic::number_text(processed.state.estimate.y));
             }
             if (processed.decision.uncertain) {
-                const auto& uncertainty = processed.state.estimate.uncertainty;
-                uncertain_arrival_ = "stopped where it believes the waypoint is, but cannot know it arrived: the position's "
-                                     "standard deviation is " +
-                                     logic::number_text(std::sqrt(uncertainty->xx_m2)) + " m in x and " +
-                                     logic::number_text(std::sqrt(uncertainty->yy_m2)) + " m in y (arrival_sigmas " +
-                                     logic::number_text(settings_.logic.navigation.arrival_sigmas) +
-                                     " of it must fit in destination_margin_m " +
-                                     logic::number_text(settings_.logic.navigation.destination_margin_m) +
-                                     "); check where it stands, calibrate (diddy-ctl calibrate speed) or widen the margin";
+                uncertain_arrival_ = processed.state.arrival->problem;
                 log().warn("{}", uncertain_arrival_);
                 update_problem();
             } else if (!processed.decision.reached.empty()) {

@@ -20,8 +20,21 @@ inline constexpr int cancel = 3;  // clears the route: the robot brakes and stop
 struct Waypoint {
     double x = 0.0;  // m, east
     double y = 0.0;  // m, north
+    // The command that queued it (command_t.request_id; 0 = none): the arrival is claimed
+    // for it (physical_state_t.arrival_request_id), so a sender knows it was its goal.
+    int64_t request_id = 0;
 
     bool operator==(const Waypoint&) const = default;
+};
+
+// What the pathfinder says of the last waypoint it reached (physical_state_t.arrival_*): a
+// sender waiting for its goal (diddy-ctl goto --wait) believes an arrival only from this.
+struct ArrivalClaim {
+    int64_t request_id = 0;  // the reached waypoint's command (0 = queued without one)
+    bool known = true;       // false: it stopped where it believes the waypoint is, but cannot know it arrived
+    std::string problem;     // why it cannot know, with the fix (when !known)
+
+    bool operator==(const ArrivalClaim&) const = default;
 };
 
 // Where the robot may be sent; bounds included.

@@ -101,7 +101,9 @@ FusedEstimator::Saved filter_from(const json& object) {
 std::string to_json(const SavedState& state) {
     json route = json::array();
     for (const Waypoint& waypoint : state.route) {
-        route.push_back({waypoint.x, waypoint.y});
+        // The command's id third, when it had one: older code reads the first two.
+        route.push_back(waypoint.request_id != 0 ? json{waypoint.x, waypoint.y, waypoint.request_id}
+                                                 : json{waypoint.x, waypoint.y});
     }
     json waiting = json::array();
     for (const Sample& group : state.waiting_groups) waiting.push_back(sample_json(group));
@@ -131,6 +133,10 @@ std::string to_json(const SavedState& state) {
                                                          state.power_in_effect->second.right_percent}
                                                   : json(nullptr)},
         {"power_scale", state.power_scale},
+        {"arrival", state.arrival ? json{{"request_id", state.arrival->request_id},
+                                         {"known", state.arrival->known},
+                                         {"problem", state.arrival->problem}}
+                                  : json(nullptr)},
         {"whiteboard", state.whiteboard ? json{{"whiteboard_id", state.whiteboard->whiteboard_id},
                                                {"last_read_id", state.whiteboard->last_read_id}}
                                         : json(nullptr)},
@@ -166,7 +172,8 @@ SavedState saved_state_from_json(const std::string& text) {
             for (const json& group : document.at("waiting_groups")) state.waiting_groups.push_back(sample_from(group));
         }
         for (const json& waypoint : document.at("route")) {
-            state.route.push_back({waypoint.at(0).get<double>(), waypoint.at(1).get<double>()});
+            state.route.push_back({waypoint.at(0).get<double>(), waypoint.at(1).get<double>(),
+                                   waypoint.size() > 2 ? waypoint.at(2).get<int64_t>() : 0});
         }
         if (version == 1) {
             // One freshness for every input: each input was as fresh as the newest measurement.
@@ -203,6 +210,11 @@ SavedState saved_state_from_json(const std::string& text) {
                                          {finite_at(power, 1, "power_in_effect"), finite_at(power, 2, "power_in_effect")}};
             }
             state.power_scale = finite(document, "power_scale");
+        }
+        // Added within version 4: absent from a state saved before.
+        if (const auto arrival = document.find("arrival"); arrival != document.end() && !arrival->is_null()) {
+            state.arrival = ArrivalClaim{arrival->at("request_id").get<int64_t>(), arrival->at("known").get<bool>(),
+                                         arrival->at("problem").get<std::string>()};
         }
         return state;
     } catch (const json::exception& error) {

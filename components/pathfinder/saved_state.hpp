@@ -45,6 +45,7 @@ struct SavedState {
     double power_scale = 1.0;
     int64_t late_samples_used = 0;
     int64_t late_samples_dropped = 0;
+    std::optional<ArrivalClaim> arrival;             // of the last waypoint reached
 };
 
 std::string to_json(const SavedState& state);

@@ -294,6 +294,9 @@ void visit_fields(diddy::physical_state_t& m, V& v) {
     v.real("velocity_sd_mps", m.velocity_sd_mps);
     v.integer("late_samples_used", m.late_samples_used);
     v.integer("late_samples_dropped", m.late_samples_dropped);
+    v.integer("arrival_request_id", m.arrival_request_id);
+    v.integer("arrival", m.arrival);
+    v.text("arrival_problem", m.arrival_problem);
 }
 
 template <class V>

@@ -5,6 +5,7 @@ add_executable(pathfinder_tests
   test_estimator.cpp
   test_navigator.cpp
   test_route.cpp
+  test_arrival_claim.cpp
   test_measurement.cpp
   test_grouper.cpp
   test_sensor_watch.cpp
