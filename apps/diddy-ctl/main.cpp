@@ -25,8 +25,9 @@
 //                                  drives straight, asks how far it went, writes the speed for the
 //                                  pathfinder's estimator and reloads it
 //
-// Exit codes: 0 done, 1 refused by a host or a pathfinder (its message is printed),
-// 2 bad usage, 3 nobody answered within the timeout (or the robot did not arrive in time).
+// Exit codes (kExitCodes below, in --help): 0 done, 1 refused by a host or a pathfinder (its
+// message is printed), 2 bad usage, 3 nobody answered within the timeout (or the robot did
+// not arrive in time); goto --wait: 4, 5, 6, 7 as kExitCodes says.
 // calibrate: 1 also for a poor fit, a file it cannot write, an interruption, a turn that did
 // not turn, a distance no speed explains; 3 for no samples, no bearings or no full turn in time.
 
@@ -55,6 +56,15 @@ namespace {
 
 using ctl::kNoAnswer;
 using ctl::kRefused;
+
+constexpr const char* kExitCodes =
+    "Exit codes: 0 done; 1 refused by a host or a pathfinder (the reason is printed), or goto --wait's route\n"
+    "ended without reaching the goal; 2 bad usage; 3 nobody answered within --timeout, or the robot did not\n"
+    "arrive within --within. goto --wait also: 4 the pathfinder stopped there but cannot know it arrived (the\n"
+    "reason is printed); 5 the pathfinder that took the goal stopped, was uninstalled, failed or lost its host;\n"
+    "6 no robot component is ACTIVE (nothing drives the motors); 7 the pathfinder says it arrived, but the\n"
+    "simulator's true robot is not there (its estimate is wrong). calibrate: 1 also for a poor fit, a file it\n"
+    "cannot write, an interruption; 3 for no samples in time.";
 
 struct Options {
     std::string host;
@@ -169,6 +179,7 @@ int send_verb(host_client::HostClient& client, const runtime::Bus& bus, const Op
 int main(int argc, char** argv) {
     CLI::App app{"diddy-ctl: lists and changes the components of running diddy hosts"};
     app.require_subcommand(1);
+    app.footer(kExitCodes);
     Options options;
     app.add_option("--host", options.host, "address one host by name (default: whichever host has the component)");
     app.add_option("--timeout", options.timeout_s, "seconds to wait for an answer")->capture_default_str();
@@ -204,7 +215,8 @@ int main(int argc, char** argv) {
     go->add_option("x", route.x, "east, m")->required();
     go->add_option("y", route.y, "north, m")->required();
     go->add_flag("--append", route.append, "queue X Y after the route instead");
-    go->add_flag("--wait", route.arrival, "return when the robot has arrived; print the time and the final positions");
+    go->add_flag("--wait", route.arrival, "return when the pathfinder says the robot arrived at this goal; print the time and "
+                                           "the final positions; say at once when the pathfinder or the robot component stops");
     go->add_option("--within", within_s, "seconds --wait waits before it gives up")->capture_default_str();
     go->add_flag("--no-wait", no_wait, "send it and return at once, without waiting for an answer");
     auto* cancel = app.add_subcommand("cancel", "clear the route: the robot brakes and stops");
@@ -337,7 +349,7 @@ int main(int argc, char** argv) {
         route.answer_timeout = timeout_of(options);
         route.within = std::chrono::milliseconds(static_cast<int64_t>(within_s * 1000));
         route.json = options.json;
-        return ctl::run_route_command(*bus, route);
+        return ctl::run_route_command(*bus, client, route);
     }
     if (adaptation->parsed()) return ctl::show_adaptation(*bus, timeout_of(options), options.json);
     std::string command_line;

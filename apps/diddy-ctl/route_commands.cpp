@@ -1,15 +1,19 @@
 #include "route_commands.hpp"
 
 #include "exit_codes.hpp"
+#include "instance_lookup.hpp"
 #include "output.hpp"
 #include "route_session.hpp"
 
 #include <diddy/command_t.hpp>
+#include <diddy/component_states.hpp>
+#include <diddy/physical_state_t.hpp>
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <iostream>
 #include <string>
 
@@ -19,8 +23,9 @@ namespace {
 
 // After the first answer, how long the others' (several pathfinders) may take.
 constexpr auto kGatherAnswers = std::chrono::milliseconds(100);
-// How close (per axis, m) a robot whose route is over must be to the request to count as
-// there: the pathfinder's margin (0.10 m by default) plus the braking distance after it.
+// How close (per axis, m) the simulator's true robot must be to the request for the
+// pathfinder's arrival to stand: its margin (0.10 m by default), the braking distance after
+// it, and what a noisy run's estimate may be off (sim_noise's: 0.14 m).
 constexpr double kArrivedWithinM = 0.25;
 
 std::string point_text(double x, double y) {
@@ -43,17 +48,43 @@ nlohmann::json offsets_json(double x, double y, double bearing, const RouteReque
             {"distance_m", std::hypot(x - request.x, y - request.y)}};
 }
 
-int report_arrival(const RouteSession::Arrival& arrival, const RouteRequest& request, double wall_s,
-                   const std::string& what, const nlohmann::json& answers) {
+bool near(double x, double y, const RouteRequest& request) {
+    return std::abs(x - request.x) <= kArrivedWithinM && std::abs(y - request.y) <= kArrivedWithinM;
+}
+
+// The pathfinder's claim for this goal decides: the estimate alone never says "arrived" (a
+// pathfinder installed anew believes it stands at its start). With a simulator the true pose
+// must agree too.
+int report_arrival(const RouteSession::Arrival& arrival, int64_t request_id, const RouteRequest& request,
+                   double wall_s, const std::string& what, const nlohmann::json& answers) {
     const auto& state = arrival.state;
-    if (std::abs(state.x - request.x) > kArrivedWithinM || std::abs(state.y - request.y) > kArrivedWithinM) {
-        std::cerr << "diddy-ctl: the route ended at " << where_text(state.x, state.y, state.bearing_deg, request)
-                  << ", not at " << what << ": was a waypoint refused? the pathfinder's log says why\n";
-        return kRefused;
+    const bool claimed = state.arrival_request_id == request_id && state.arrival != physical_state_t::ARRIVAL_NONE;
+    const bool known = claimed && state.arrival == physical_state_t::ARRIVED;
+    const bool truth_agrees = !arrival.truth || near(arrival.truth->x, arrival.truth->y, request);
+    std::string why;  // why it did not arrive, with the fix
+    int code = 0;
+    if (!claimed) {
+        code = kRefused;
+        why = "the route ended at " + where_text(state.x, state.y, state.bearing_deg, request) +
+              " without the pathfinder reaching " + what +
+              ": was the route replaced (another goto, a cancel), a waypoint refused, or the pathfinder started "
+              "anew? its log says why";
+    } else if (!known) {
+        code = kArrivalUnknown;
+        why = "the pathfinder stopped where it believes " + what + " is, but cannot know it arrived: " +
+              (state.arrival_problem.empty() ? std::string("(it gave no reason)") : state.arrival_problem);
+    } else if (!truth_agrees) {
+        code = kNotThere;
+        const auto& truth = *arrival.truth;
+        char distance[32];
+        std::snprintf(distance, sizeof distance, "%.3f", std::hypot(truth.x - request.x, truth.y - request.y));
+        why = "the pathfinder says it arrived at " + what + ", but the true robot (DIDDY_GROUND_TRUTH) is " +
+              distance + " m away: its estimate is wrong. A pathfinder installed anew starts at its start_x, "
+              "start_y (a reload keeps the estimate, an uninstall does not): put the robot there or set them";
     }
     const double robot_s = arrival.first ? (state.utime - arrival.first->utime) / 1e6 : 0.0;
     if (request.json) {
-        nlohmann::json out = {{"arrived", true},
+        nlohmann::json out = {{"arrived", code == 0},
                               {"destination", {request.x, request.y}},
                               {"robot_time_s", robot_s},
                               {"wall_time_s", wall_s},
@@ -61,15 +92,28 @@ int report_arrival(const RouteSession::Arrival& arrival, const RouteRequest& req
                               {"estimate", offsets_json(state.x, state.y, state.bearing_deg, request)},
                               {"estimate_distance_m", std::hypot(state.x - request.x, state.y - request.y)},
                               {"answers", answers}};
+        if (code != 0) {
+            out["exit_code"] = code;
+            out["reason"] = why;
+        }
         if (arrival.truth) {
             const auto& truth = *arrival.truth;
             out["truth"] = offsets_json(truth.x, truth.y, truth.bearing_deg, request);
             out["truth_distance_m"] = std::hypot(truth.x - request.x, truth.y - request.y);
         }
         std::cout << json_text(out) << "\n";
-        return 0;
+        return code;
     }
-    std::printf("arrived at %s in %.2f s of robot time (%.2f s wall)\n", what.c_str(), robot_s, wall_s);
+    if (code == kRefused) {
+        std::cerr << "diddy-ctl: " << why << "\n";
+        return code;
+    }
+    if (code == 0) {
+        std::printf("arrived at %s in %.2f s of robot time (%.2f s wall)\n", what.c_str(), robot_s, wall_s);
+    } else {
+        std::fflush(stdout);
+        std::cerr << "diddy-ctl: " << why << "\n";
+    }
     std::printf("  estimate: %s\n", where_text(state.x, state.y, state.bearing_deg, request).c_str());
     if (arrival.truth) {
         const auto& truth = *arrival.truth;
@@ -77,13 +121,112 @@ int report_arrival(const RouteSession::Arrival& arrival, const RouteRequest& req
     } else {
         std::printf("  true:     unknown (nothing on DIDDY_GROUND_TRUTH: no simulator)\n");
     }
-    std::printf("  (arrived: the estimate within the pathfinder's destination_margin_m in x and in y)\n");
+    if (code == 0) {
+        std::printf("  (arrived: the pathfinder says so, its estimate within its destination_margin_m in x and in y)\n");
+    }
+    return code;
+}
+
+// "RESOLVED (stopped) in host sim", "FAILED in host sim: why", "no longer on host sim".
+std::string state_text(const std::optional<component_status_t>& component, const std::string& host) {
+    if (!component) return "no longer on host " + host + " (uninstalled)";
+    std::string text = component_state_name(component->state);
+    if (component->state == component_status_t::RESOLVED || component->state == component_status_t::INSTALLED) {
+        text += " (stopped)";
+    }
+    text += " in host " + host;
+    if (!component->error.empty()) text += ": " + component->error;
+    return text;
+}
+
+std::optional<component_status_t> component_in(const host_status_t& host, const std::string& name) {
+    for (const auto& component : host.components) {
+        if (component.name == name) return component;
+    }
+    return std::nullopt;
+}
+
+bool active(const std::optional<component_status_t>& component) {
+    return component && component->state == component_status_t::ACTIVE;
+}
+
+// The robot component (robot.so) turns the pathfinder's physical state into engine power,
+// with the simulator and with a motor driver alike: without one ACTIVE nothing moves.
+std::string why_not_driven(const host_client::BusDirectory& directory) {
+    const std::vector<FoundInstance> robots = find_instances(directory, "robot.so", "");
+    if (robots.empty()) {
+        return "no robot component (robot.so) runs on any host (hosts: " + host_list(directory) +
+               "): nothing turns the pathfinder's physical state into engine power; install it: diddy-ctl "
+               "install robot.so";
+    }
+    std::string why;
+    for (const auto& robot : robots) {
+        if (robot.status.state == component_status_t::ACTIVE) return "";
+        why += (why.empty() ? "" : "; ") + std::string("the robot component '") + robot.status.name + "' is " +
+               state_text(robot.status, robot.host) + ": nothing drives the motors; start it: diddy-ctl " +
+               (robots.size() > 1 ? "--host " + robot.host + " " : "") + "start " + robot.status.name;
+    }
+    return why;
+}
+
+struct Watched {
+    std::vector<FoundInstance> pathfinders;  // that accepted
+    std::vector<FoundInstance> robots;       // ACTIVE at the start
+};
+
+// What a changed or silent host means for the route: "" when its watched components are
+// ACTIVE after all (a reload passes through other states). Asks the host itself: it answers
+// after any reload in progress, so its answer is a state that stays.
+int judge_host(host_client::HostClient& client, const std::string& host, const Watched& watched,
+               const RouteRequest& request, const std::string& what, std::string& why) {
+    const auto stable = client.discover(host, request.answer_timeout, std::chrono::milliseconds(0));
+    const auto found = stable.hosts.find(host);
+    for (const auto& pathfinder : watched.pathfinders) {
+        if (pathfinder.host != host) continue;
+        if (found == stable.hosts.end()) {
+            why = "the host " + host + " of the pathfinder '" + pathfinder.status.name +
+                  "' went away (no status for 3 s, and no answer to a list) while the robot drove to " + what +
+                  "; diddy-ctl list shows what runs";
+            return kPathfinderGone;
+        }
+        const auto now = component_in(found->second, pathfinder.status.name);
+        if (!active(now)) {
+            why = "the pathfinder '" + pathfinder.status.name + "' stopped (" + state_text(now, host) +
+                  ") while the robot drove to " + what + "; start it (diddy-ctl start " + pathfinder.status.name +
+                  ") and send the goal again";
+            return kPathfinderGone;
+        }
+    }
+    for (const auto& robot : watched.robots) {
+        if (robot.host != host) continue;
+        if (found == stable.hosts.end()) {
+            why = "the host " + host + " of the robot component '" + robot.status.name +
+                  "' went away while the robot drove to " + what + ": nothing drives the motors";
+            return kNotDriven;
+        }
+        const auto now = component_in(found->second, robot.status.name);
+        if (!active(now)) {
+            why = "the robot component '" + robot.status.name + "' stopped (" + state_text(now, host) +
+                  ") while the robot drove to " + what + ": nothing drives the motors; start it: diddy-ctl start " +
+                  robot.status.name;
+            return kNotDriven;
+        }
+    }
     return 0;
+}
+
+int say_why(const RouteRequest& request, int code, const std::string& why, const nlohmann::json& answers) {
+    if (request.json) {
+        std::cout << json_text({{"arrived", false}, {"exit_code", code}, {"reason", why}, {"answers", answers}}) << "\n";
+    } else {
+        std::cerr << "diddy-ctl: " << why << "\n";
+    }
+    return code;
 }
 
 }  // namespace
 
-int run_route_command(runtime::Bus& bus, const RouteRequest& request) {
+int run_route_command(runtime::Bus& bus, host_client::HostClient& client, const RouteRequest& request) {
     if (!request.cancel && (!std::isfinite(request.x) || !std::isfinite(request.y))) {
         std::cerr << "diddy-ctl: goto " << request.x << " " << request.y << ": give finite coordinates in metres\n";
         return 2;
@@ -93,6 +236,16 @@ int run_route_command(runtime::Bus& bus, const RouteRequest& request) {
                                             : std::string(request.append ? "waypoint " : "destination ") +
                                                   point_text(request.x, request.y);
     RouteSession session(bus, action, request.x, request.y);
+    // Who drives the route, from the hosts' own statuses, asked while the pathfinders answer:
+    // the pathfinders that take it, and the robot components that turn its states into
+    // engine power. Asked before the command goes out, so that what happens to them after
+    // their answer (a stop, a host killed) is watched.
+    std::future<host_client::BusDirectory> discovery;
+    if (request.answer && !request.cancel) {
+        discovery = std::async(std::launch::async, [&client, &request] {
+            return client.discover("", request.answer_timeout, kGatherAnswers);
+        });
+    }
     const auto sent_at = std::chrono::steady_clock::now();
     session.send();
     if (!request.answer) {
@@ -117,23 +270,65 @@ int run_route_command(runtime::Bus& bus, const RouteRequest& request) {
                 << (answer.accepted ? "" : "diddy-ctl: refused: ") << answer.pathfinder << ": " << answer.message << "\n";
         }
     }
-    if (request.json && (refused || !request.arrival)) {
-        std::cout << json_text({{"answers", answered}}) << "\n";
-    }
     if (refused) {
+        if (request.json) std::cout << json_text({{"answers", answered}}) << "\n";
         return kRefused;
     }
-    if (!request.arrival) {
+    if (request.cancel) {
+        if (request.json) std::cout << json_text({{"answers", answered}}) << "\n";
         return 0;
     }
-    const auto arrival = session.wait_until_route_over(request.within);
-    if (!arrival) {
-        std::cerr << "diddy-ctl: the robot did not arrive at " << what << " within "
-                  << std::chrono::duration<double>(request.within).count() << " s\n";
-        return kNoAnswer;
+    const host_client::BusDirectory directory = discovery.get();
+    const std::string not_driven = directory.hosts.empty() ? "" : why_not_driven(directory);
+    if (!request.arrival) {
+        if (request.json) {
+            nlohmann::json out = {{"answers", answered}};
+            if (!not_driven.empty()) out["warning"] = not_driven;
+            std::cout << json_text(out) << "\n";
+        } else if (!not_driven.empty()) {
+            std::cerr << "diddy-ctl: warning: " << not_driven << "\n";
+        }
+        return 0;
     }
-    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent_at).count();
-    return report_arrival(*arrival, request, wall_s, what, answered);
+    if (!not_driven.empty()) return say_why(request, kNotDriven, not_driven, answered);
+    Watched watched;
+    for (const auto& answer : answers) {
+        if (!answer.accepted) continue;
+        auto found = find_instances(directory, "", answer.pathfinder);
+        if (found.empty()) found = find_instances(client.discover("", request.answer_timeout, kGatherAnswers), "",
+                                                  answer.pathfinder);  // installed a moment ago?
+        if (found.empty()) {
+            return say_why(request, kPathfinderGone,
+                           "the pathfinder '" + answer.pathfinder + "' took " + what +
+                               ", but no host lists it now: it went away (or its host); diddy-ctl list shows what runs",
+                           answered);
+        }
+        watched.pathfinders.insert(watched.pathfinders.end(), found.begin(), found.end());
+    }
+    for (auto& robot : find_instances(directory, "robot.so", "")) {
+        if (robot.status.state == component_status_t::ACTIVE) watched.robots.push_back(robot);
+    }
+    session.watch(watched.pathfinders);
+    session.watch(watched.robots);
+
+    const auto deadline = std::chrono::steady_clock::now() + request.within;
+    for (;;) {
+        const RouteSession::Outcome outcome = session.wait(deadline);
+        if (outcome.kind == RouteSession::Outcome::Kind::timed_out) {
+            std::cerr << "diddy-ctl: the robot did not arrive at " << what << " within "
+                      << std::chrono::duration<double>(request.within).count() << " s\n";
+            return kNoAnswer;
+        }
+        if (outcome.kind == RouteSession::Outcome::Kind::route_over) {
+            const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent_at).count();
+            return report_arrival(*outcome.arrival, session.request_id(), request, wall_s, what, answered);
+        }
+        std::string why;
+        if (const int code = judge_host(client, outcome.host, watched, request, what, why)) {
+            return say_why(request, code, why, answered);
+        }
+        session.clear(outcome.host);
+    }
 }
 
 }  // namespace diddy::ctl

@@ -1,8 +1,11 @@
 #pragma once
 // diddy-ctl's route commands: goto, goto --append and cancel. Each waits for the
-// pathfinders' answers and says what they did; goto --wait then waits for the arrival.
+// pathfinders' answers and says what they did; goto says when no robot component is ACTIVE
+// to drive the motors; goto --wait then waits for the pathfinder's claim that it arrived, and
+// says at once when the pathfinder or the robot component stops or its host goes away.
 
 #include "bus.hpp"
+#include "host_client.hpp"
 
 #include <chrono>
 
@@ -20,8 +23,10 @@ struct RouteRequest {
     bool json = false;
 };
 
-// Exit codes as in main.cpp: 0 done (arrived), 1 refused (or the route ended elsewhere),
-// 2 bad usage, 3 no pathfinder answered, or the robot did not arrive in time.
-int run_route_command(runtime::Bus& bus, const RouteRequest& request);
+// Exit codes (exit_codes.hpp): 0 done (arrived: the pathfinder says so for this goal), 1
+// refused (or the route ended without reaching it), 2 bad usage, 3 no pathfinder answered,
+// or the robot did not arrive in time, 4 the pathfinder cannot know it arrived, 5 the
+// pathfinder went away, 6 nothing drives the motors, 7 the true robot is not there.
+int run_route_command(runtime::Bus& bus, host_client::HostClient& client, const RouteRequest& request);
 
 }  // namespace diddy::ctl

@@ -9,8 +9,10 @@ namespace diddy::ctl {
 
 namespace {
 
-using SteadyClock = std::chrono::steady_clock;
 constexpr auto kResendAfter = std::chrono::milliseconds(500);
+// Hosts publish their status every second: three missed in a row, and the host is asked.
+constexpr auto kSilentAfter = std::chrono::seconds(3);
+constexpr auto kLookEvery = std::chrono::milliseconds(250);  // for a silence, while waiting
 
 }  // namespace
 
@@ -44,6 +46,8 @@ RouteSession::RouteSession(runtime::Bus& bus, int8_t action, double x, double y)
         std::lock_guard lock(mutex_);
         truth_ = truth;
     }));
+    subscriptions_.push_back(bus_.subscribe<host_status_t>(
+        channel::host_status, [this](const host_status_t& status) { on_host_status(status); }));
 }
 
 RouteSession::~RouteSession() {
@@ -53,15 +57,14 @@ RouteSession::~RouteSession() {
 void RouteSession::send() { bus_.publish(channel::command, command_); }
 
 std::vector<command_reply_t> RouteSession::answers(std::chrono::milliseconds timeout, std::chrono::milliseconds gather) {
-    const auto sent_at = SteadyClock::now();
+    const auto deadline = SteadyClock::now() + timeout;
     std::unique_lock lock(mutex_);
     auto any = [&] { return !answers_.empty(); };
-    if (!changed_.wait_until(lock, sent_at + std::min(timeout, std::chrono::milliseconds(kResendAfter)), any) &&
-        timeout > kResendAfter) {
+    while (!changed_.wait_until(lock, std::min(deadline, SteadyClock::now() + kResendAfter), any) &&
+           SteadyClock::now() < deadline) {
         lock.unlock();
         send();
         lock.lock();
-        changed_.wait_until(lock, sent_at + timeout, any);
     }
     if (!answers_.empty()) {
         changed_.wait_until(lock, SteadyClock::now() + gather, [] { return false; });
@@ -69,12 +72,49 @@ std::vector<command_reply_t> RouteSession::answers(std::chrono::milliseconds tim
     return answers_;
 }
 
-std::optional<RouteSession::Arrival> RouteSession::wait_until_route_over(std::chrono::milliseconds within) {
-    std::unique_lock lock(mutex_);
-    if (!changed_.wait_for(lock, within, [&] { return stopped_in_a_row_ >= 2; })) {
-        return std::nullopt;
+void RouteSession::watch(const std::vector<FoundInstance>& components) {
+    std::lock_guard lock(mutex_);
+    for (const auto& component : components) {
+        watched_[component.host].insert(component.status.name);
+        heard_.emplace(component.host, SteadyClock::now());
     }
-    return Arrival{*state_, first_state_, truth_};
+}
+
+void RouteSession::on_host_status(const host_status_t& status) {
+    std::lock_guard lock(mutex_);
+    const auto watched = watched_.find(status.host);
+    if (watched == watched_.end()) return;
+    heard_[status.host] = SteadyClock::now();
+    for (const std::string& name : watched->second) {
+        bool active = false;
+        for (const auto& component : status.components) {
+            active = active || (component.name == name && component.state == component_status_t::ACTIVE);
+        }
+        if (!active) {
+            changed_hosts_.insert(status.host);
+            changed_.notify_all();
+        }
+    }
+}
+
+void RouteSession::clear(const std::string& host) {
+    std::lock_guard lock(mutex_);
+    changed_hosts_.erase(host);
+    heard_[host] = SteadyClock::now();
+}
+
+RouteSession::Outcome RouteSession::wait(SteadyClock::time_point deadline) {
+    std::unique_lock lock(mutex_);
+    for (;;) {
+        if (stopped_in_a_row_ >= 2) return {Outcome::Kind::route_over, Arrival{*state_, first_state_, truth_}, ""};
+        if (!changed_hosts_.empty()) return {Outcome::Kind::host_changed, std::nullopt, *changed_hosts_.begin()};
+        const auto now = SteadyClock::now();
+        for (const auto& [host, heard] : heard_) {
+            if (now - heard > kSilentAfter) return {Outcome::Kind::host_changed, std::nullopt, host};
+        }
+        if (now >= deadline) return {};
+        changed_.wait_until(lock, std::min(deadline, now + kLookEvery));
+    }
 }
 
 }  // namespace diddy::ctl

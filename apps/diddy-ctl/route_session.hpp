@@ -1,50 +1,74 @@
 #pragma once
 // One route command as diddy-ctl sees it through: sends it on DIDDY_COMMAND, collects every
 // pathfinder's answer on DIDDY_COMMAND_REPLY, and (for goto --wait) watches
-// DIDDY_PHYSICAL_STATE, and DIDDY_GROUND_TRUTH where a simulator publishes it, until the
-// robot has arrived. Everything is watched from before the command goes out, and states
-// count only after the answer, so an idle robot's old states never look like an arrival.
+// DIDDY_PHYSICAL_STATE, DIDDY_GROUND_TRUTH where a simulator publishes it, and the hosts'
+// statuses (DIDDY_HOST_STATUS) until the route is over or what drives it went away.
+// Everything is watched from before the command goes out, and states count only after the
+// answer, so an idle robot's old states never look like the end of this route.
 
 #include "bus.hpp"
+#include "instance_lookup.hpp"
 
 #include <diddy/command_reply_t.hpp>
 #include <diddy/command_t.hpp>
 #include <diddy/ground_truth_t.hpp>
+#include <diddy/host_status_t.hpp>
 #include <diddy/physical_state_t.hpp>
 
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <map>
 #include <mutex>
 #include <optional>
+#include <set>
+#include <string>
 #include <vector>
 
 namespace diddy::ctl {
 
 class RouteSession {
 public:
+    using SteadyClock = std::chrono::steady_clock;
+
     RouteSession(runtime::Bus& bus, int8_t action, double x, double y);
     ~RouteSession();
     RouteSession(const RouteSession&) = delete;
     RouteSession& operator=(const RouteSession&) = delete;
 
     void send();
+    int64_t request_id() const { return command_.request_id; }
 
     // Every answer that came within `timeout`: after the first, the others' for `gather`
-    // more. Sends once more after 500 ms without one (UDP may lose it; a pathfinder answers
-    // a resend of the same request_id without doing it twice).
+    // more. Sends again every 500 ms without one (UDP may lose the command or the answer,
+    // and under a fast simulation's traffic it loses more than one; a pathfinder answers a
+    // resend of the same request_id again without doing it twice).
     std::vector<command_reply_t> answers(std::chrono::milliseconds timeout, std::chrono::milliseconds gather);
 
+    // From now on, wake wait() when a status of one of these components' hosts shows one of
+    // them not ACTIVE (or gone), or when such a host has published no status for 3 s.
+    void watch(const std::vector<FoundInstance>& components);
+
     struct Arrival {
-        physical_state_t state;                     // the last estimate
+        physical_state_t state;                     // the last estimate (with the pathfinder's claim)
         std::optional<physical_state_t> first;      // the first after the answer
         std::optional<ground_truth_t> truth;        // the true pose, with a simulator
     };
-    // Waits until the route is over (STOPPED without a route in two states in a row after
-    // the answer); nullopt when `within` passed first.
-    std::optional<Arrival> wait_until_route_over(std::chrono::milliseconds within);
+    struct Outcome {
+        enum class Kind { route_over, host_changed, timed_out } kind = Kind::timed_out;
+        std::optional<Arrival> arrival;  // route_over
+        std::string host;                // host_changed: whose status to look at again
+    };
+    // Until the route is over (STOPPED without a route in two states in a row after the
+    // answer), a watched host changed or fell silent, or `deadline`.
+    Outcome wait(SteadyClock::time_point deadline);
+    // The host's components were found ACTIVE after all (a reload passes through other
+    // states): wake for it again only on its next change.
+    void clear(const std::string& host);
 
 private:
+    void on_host_status(const host_status_t& status);
+
     runtime::Bus& bus_;
     command_t command_;
     std::vector<runtime::Bus::SubscriptionId> subscriptions_;
@@ -59,6 +83,9 @@ private:
     // is below its own threshold. Two in a row is the end.
     int stopped_in_a_row_ = 0;
     std::optional<ground_truth_t> truth_;
+    std::map<std::string, std::set<std::string>> watched_;     // host -> component names
+    std::map<std::string, SteadyClock::time_point> heard_;     // host -> its last status
+    std::set<std::string> changed_hosts_;                      // a watched component not ACTIVE
 };
 
 }  // namespace diddy::ctl
