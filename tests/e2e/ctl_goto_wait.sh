@@ -16,8 +16,24 @@ start_position_sd_m = 0.5
 TOML
 start_host goals --config "$WORK/loop.toml"
 
-expect_output "the pathfinder's claim for this goal is an arrival" "^arrived at destination \(1\.50*, 1\.0+\)" \
-  ctl goto 1.5 1 --wait --within 60
+# until_accepted "GOTO (X, Y)" N: until the host log holds N lines saying the pathfinder accepted it (10 s).
+until_accepted() {
+  local deadline=$((SECONDS + 10))
+  until [ "$(grep -c "$1 accepted" "$WORK/goals.log")" -ge "$2" ]; do
+    [ $SECONDS -lt $deadline ] || fail "the pathfinder did not accept $1: $(tail -5 "$WORK/goals.log")"
+    sleep 0.05
+  done
+}
+
+# A reload under the wait is no stop: the route, its request_id and the claim are handed over.
+ctl goto 1.5 1 --wait --within 60 >"$WORK/reloaded.txt" 2>&1 &
+goto=$!
+until_accepted "GOTO (1.5, 1)" 1
+ctl reload pathfinder >/dev/null
+wait "$goto" || fail "goto --wait across a reload exited $?: $(cat "$WORK/reloaded.txt")"
+grep -Eq "^arrived at destination \(1\.50*, 1\.0+\)" "$WORK/reloaded.txt" ||
+  fail "the pathfinder's claim across a reload is no arrival: $(cat "$WORK/reloaded.txt")"
+echo "ok - the pathfinder's claim for this goal is an arrival, across a reload of the pathfinder"
 
 # An uninstalled pathfinder's estimate is gone: installed anew it believes the robot at its
 # start, (1, 1), and claims that goal at once; the simulator's true robot is 0.5 m away.
@@ -48,15 +64,12 @@ ctl start pathfinder >/dev/null
 # exit 5 and print PATTERN (grep -E).
 accepted=0
 interrupted_goto() {
-  local what=$1 pattern=$2 goto status=0 deadline=$((SECONDS + 10))
+  local what=$1 pattern=$2 goto status=0
   shift 2
   ctl --timeout 1 goto 9 9 --wait --within 60 >"$WORK/interrupted.txt" 2>&1 &
   goto=$!
   accepted=$((accepted + 1))
-  until [ "$(grep -c "GOTO (9, 9) accepted" "$WORK/goals.log")" -ge $accepted ]; do
-    [ $SECONDS -lt $deadline ] || fail "$what: the pathfinder did not accept the GOTO: $(tail -5 "$WORK/goals.log")"
-    sleep 0.05
-  done
+  until_accepted "GOTO (9, 9)" $accepted
   "$@" >/dev/null
   wait "$goto" || status=$?
   [ "$status" -eq 5 ] || fail "$what: goto --wait exited $status, expected 5, with: $(cat "$WORK/interrupted.txt")"
