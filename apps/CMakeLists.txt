@@ -5,13 +5,14 @@ add_executable(diddy-child-host diddy-child-host/main.cpp)
 target_link_libraries(diddy-child-host PRIVATE diddy::host_core CLI11::CLI11)
 add_dependencies(diddy-host diddy-child-host)
 
-add_executable(diddy-ctl diddy-ctl/main.cpp diddy-ctl/hardware_status.cpp diddy-ctl/adaptation_command.cpp diddy-ctl/output.cpp diddy-ctl/route_commands.cpp diddy-ctl/route_session.cpp)
+add_executable(diddy-ctl diddy-ctl/main.cpp diddy-ctl/hardware_status.cpp diddy-ctl/adaptation_command.cpp diddy-ctl/output.cpp diddy-ctl/route_commands.cpp diddy-ctl/route_session.cpp
+  diddy-ctl/route_watch.cpp diddy-ctl/instance_lookup.cpp)
 target_link_libraries(diddy-ctl PRIVATE diddy::host_client CLI11::CLI11 nlohmann_json::nlohmann_json)
 # diddy-ctl calibrate magnetometer: the turn, the fit's report, the file and the reload; calibrate
 # rotation and speed: the pathfinder's motor model, its file and its update; what they share:
 # the setup, the drive, the robot paused, the reload (docs/calibration.md).
 target_sources(diddy-ctl PRIVATE diddy-ctl/bearing_check.cpp diddy-ctl/calibrate_command.cpp
-  diddy-ctl/calibration_report.cpp diddy-ctl/field_recorder.cpp diddy-ctl/instance_lookup.cpp
+  diddy-ctl/calibration_report.cpp diddy-ctl/field_recorder.cpp
   diddy-ctl/magnetometer_reload.cpp diddy-ctl/paused_component.cpp diddy-ctl/turn_in_place.cpp
   diddy-ctl/calibration_setup.cpp diddy-ctl/drive_control.cpp diddy-ctl/instance_reload.cpp
   diddy-ctl/calibrate_rotation.cpp diddy-ctl/calibrate_speed.cpp diddy-ctl/measurement_recorder.cpp

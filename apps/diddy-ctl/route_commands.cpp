@@ -1,12 +1,11 @@
 #include "route_commands.hpp"
 
 #include "exit_codes.hpp"
-#include "instance_lookup.hpp"
 #include "output.hpp"
 #include "route_session.hpp"
+#include "route_watch.hpp"
 
 #include <diddy/command_t.hpp>
-#include <diddy/component_states.hpp>
 #include <diddy/physical_state_t.hpp>
 
 #include <nlohmann/json.hpp>
@@ -127,94 +126,6 @@ int report_arrival(const RouteSession::Arrival& arrival, int64_t request_id, con
     return code;
 }
 
-// "RESOLVED (stopped) in host sim", "FAILED in host sim: why", "no longer on host sim".
-std::string state_text(const std::optional<component_status_t>& component, const std::string& host) {
-    if (!component) return "no longer on host " + host + " (uninstalled)";
-    std::string text = component_state_name(component->state);
-    if (component->state == component_status_t::RESOLVED || component->state == component_status_t::INSTALLED) {
-        text += " (stopped)";
-    }
-    text += " in host " + host;
-    if (!component->error.empty()) text += ": " + component->error;
-    return text;
-}
-
-std::optional<component_status_t> component_in(const host_status_t& host, const std::string& name) {
-    for (const auto& component : host.components) {
-        if (component.name == name) return component;
-    }
-    return std::nullopt;
-}
-
-bool active(const std::optional<component_status_t>& component) {
-    return component && component->state == component_status_t::ACTIVE;
-}
-
-// The robot component (robot.so) turns the pathfinder's physical state into engine power,
-// with the simulator and with a motor driver alike: without one ACTIVE nothing moves.
-std::string why_not_driven(const host_client::BusDirectory& directory) {
-    const std::vector<FoundInstance> robots = find_instances(directory, "robot.so", "");
-    if (robots.empty()) {
-        return "no robot component (robot.so) runs on any host (hosts: " + host_list(directory) +
-               "): nothing turns the pathfinder's physical state into engine power; install it: diddy-ctl "
-               "install robot.so";
-    }
-    std::string why;
-    for (const auto& robot : robots) {
-        if (robot.status.state == component_status_t::ACTIVE) return "";
-        why += (why.empty() ? "" : "; ") + std::string("the robot component '") + robot.status.name + "' is " +
-               state_text(robot.status, robot.host) + ": nothing drives the motors; start it: diddy-ctl " +
-               (robots.size() > 1 ? "--host " + robot.host + " " : "") + "start " + robot.status.name;
-    }
-    return why;
-}
-
-struct Watched {
-    std::vector<FoundInstance> pathfinders;  // that accepted
-    std::vector<FoundInstance> robots;       // ACTIVE at the start
-};
-
-// What a changed or silent host means for the route: "" when its watched components are
-// ACTIVE after all (a reload passes through other states). Asks the host itself: it answers
-// after any reload in progress, so its answer is a state that stays.
-int judge_host(host_client::HostClient& client, const std::string& host, const Watched& watched,
-               const RouteRequest& request, const std::string& what, std::string& why) {
-    const auto stable = client.discover(host, request.answer_timeout, std::chrono::milliseconds(0));
-    const auto found = stable.hosts.find(host);
-    for (const auto& pathfinder : watched.pathfinders) {
-        if (pathfinder.host != host) continue;
-        if (found == stable.hosts.end()) {
-            why = "the host " + host + " of the pathfinder '" + pathfinder.status.name +
-                  "' went away (no status for 3 s, and no answer to a list) while the robot drove to " + what +
-                  "; diddy-ctl list shows what runs";
-            return kPathfinderGone;
-        }
-        const auto now = component_in(found->second, pathfinder.status.name);
-        if (!active(now)) {
-            why = "the pathfinder '" + pathfinder.status.name + "' stopped (" + state_text(now, host) +
-                  ") while the robot drove to " + what + "; start it (diddy-ctl start " + pathfinder.status.name +
-                  ") and send the goal again";
-            return kPathfinderGone;
-        }
-    }
-    for (const auto& robot : watched.robots) {
-        if (robot.host != host) continue;
-        if (found == stable.hosts.end()) {
-            why = "the host " + host + " of the robot component '" + robot.status.name +
-                  "' went away while the robot drove to " + what + ": nothing drives the motors";
-            return kNotDriven;
-        }
-        const auto now = component_in(found->second, robot.status.name);
-        if (!active(now)) {
-            why = "the robot component '" + robot.status.name + "' stopped (" + state_text(now, host) +
-                  ") while the robot drove to " + what + ": nothing drives the motors; start it: diddy-ctl start " +
-                  robot.status.name;
-            return kNotDriven;
-        }
-    }
-    return 0;
-}
-
 int say_why(const RouteRequest& request, int code, const std::string& why, const nlohmann::json& answers) {
     if (request.json) {
         std::cout << json_text({{"arrived", false}, {"exit_code", code}, {"reason", why}, {"answers", answers}}) << "\n";
@@ -291,7 +202,7 @@ int run_route_command(runtime::Bus& bus, host_client::HostClient& client, const 
         return 0;
     }
     if (!not_driven.empty()) return say_why(request, kNotDriven, not_driven, answered);
-    Watched watched;
+    RouteDrivers watched;
     for (const auto& answer : answers) {
         if (!answer.accepted) continue;
         auto found = find_instances(directory, "", answer.pathfinder);
@@ -323,10 +234,8 @@ int run_route_command(runtime::Bus& bus, host_client::HostClient& client, const 
             const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent_at).count();
             return report_arrival(*outcome.arrival, session.request_id(), request, wall_s, what, answered);
         }
-        std::string why;
-        if (const int code = judge_host(client, outcome.host, watched, request, what, why)) {
-            return say_why(request, code, why, answered);
-        }
+        const Verdict verdict = judge_host(client, outcome.host, watched, request.answer_timeout, what);
+        if (verdict.exit_code != 0) return say_why(request, verdict.exit_code, verdict.why, answered);
         session.clear(outcome.host);
     }
 }
