@@ -15,6 +15,8 @@ add_library(diddy_hw_fakes SHARED
   fakes/fake_thunderborg.cpp
   fakes/fake_picoborg_rev.cpp)
 target_include_directories(diddy_hw_fakes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The boards' failsafe timeout is the SDK's diddy/motor_deadman.hpp (header only).
+target_link_libraries(diddy_hw_fakes PUBLIC diddy::sdk)
 set_target_properties(diddy_hw_fakes PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(diddy_hw_fakes PRIVATE -fno-gnu-unique)
 install(TARGETS diddy_hw_fakes LIBRARY DESTINATION lib)
@@ -38,4 +40,4 @@ diddy_add_logic_library(diddy_hardware
     motor_control/motor_driver.cpp
     motor_control/thunderborg_extras.cpp
     motor_control/picoborg_rev_extras.cpp
-  LIBRARIES diddy::hw_fakes)
+  LIBRARIES diddy::hw_fakes diddy::sdk)

@@ -95,6 +95,8 @@ SimulatorSettings settings_from_config(const diddy::Config& config) {
     settings.lockstep_timeout_ms =
         config.get<int64_t>("lockstep_timeout_ms", settings.lockstep_timeout_ms, diddy::duration_ms());
     settings.lockstep_poll_ms = config.get<int64_t>("lockstep_poll_ms", settings.lockstep_poll_ms, diddy::duration_ms());
+    // The robot's motor drivers take the same key with the same default.
+    settings.deadman_ms = config.get<int64_t>("deadman_ms", settings.deadman_ms, diddy::duration_ms());
     settings.latency_report_path = config.get<std::string>("latency_report_path", settings.latency_report_path);
     settings.faults = faults_from_config(config, settings.magnetometers);
     return settings;

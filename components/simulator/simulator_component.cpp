@@ -58,6 +58,8 @@
 //   start_utime = 1000000        sim time of the first step (sim time on)
 //   rate = 1.0                   sim seconds per wall second; 0 = lockstep (sim time on)
 //   lockstep_timeout_ms = 100, lockstep_poll_ms = 2
+//   deadman_ms = 250             the motor board's deadman, as the drivers' key (diddy/motor_deadman.hpp):
+//                                no engine power for this long of sim time, motors off until the next
 //   latency_report_path = ""     where on_stop writes the latency report as JSON
 //
 // The fault schedule, any number of entries in any order, applied in at_s order (in the file's
@@ -152,17 +154,18 @@ public:
         stepper_.start(context().clock().now_utime());
         const auto& pose = stepper_.robot().pose();
         return diddy::Result::success(
-            fmt::format("{}, step {} ms, a sample every {} steps, at ({:.2f}, {:.2f}) facing {:.1f}",
+            fmt::format("{}, step {} ms, a sample every {} steps, at ({:.2f}, {:.2f}) facing {:.1f}, deadman {} ms",
                         diddy::simulator::to_string(stepper_.mode()), settings_.step_ms,
-                        settings_.steps_per_sample(), pose.x_m, pose.y_m, pose.bearing_deg));
+                        settings_.steps_per_sample(), pose.x_m, pose.y_m, pose.bearing_deg, settings_.deadman_ms));
     }
 
     diddy::Result on_stop() override {
         const auto latency = stepper_.latency();
         log().info("sensor-to-actuator latency: {} samples answered, p50 {} us, p99 {} us, max {} us", latency.count,
                    latency.p50_us, latency.p99_us, latency.max_us);
-        log().info("lockstep timeouts {}, clamped engine powers {}, ignored engine powers {}",
-                   stepper_.lockstep_timeouts(), stepper_.clamped_powers(), stepper_.ignored_powers());
+        log().info("lockstep timeouts {}, clamped engine powers {}, ignored engine powers {}, deadman trips {}",
+                   stepper_.lockstep_timeouts(), stepper_.clamped_powers(), stepper_.ignored_powers(),
+                   stepper_.deadman_trips());
         if (!settings_.latency_report_path.empty()) {
             write_latency_report(latency);
         }
@@ -183,6 +186,7 @@ public:
 
 private:
     void publish(const StepOutput& step) {
+        report_deadman();
         for (const auto& fault : step.faults_taking_effect) {
             log().info("fault at {:.2f} s: {}", fault.at_s, diddy::simulator::describe(fault));
         }
@@ -224,6 +228,21 @@ private:
             battery.volts = *step.battery_volts;
             context().publish(diddy::channel::battery, battery);
         }
+    }
+
+    // Once per trip, as the motor drivers say it (their log and problem), throttled.
+    void report_deadman() {
+        const uint64_t trips = stepper_.deadman_trips();
+        if (trips == deadman_trips_reported_) return;
+        deadman_trips_reported_ = trips;
+        const std::string problem = fmt::format("deadman: no DIDDY_ENGINE_POWER for {} ms of sim time: motors off "
+                                                "until the next, as the robot's motor board would",
+                                                settings_.deadman_ms);
+        if (diddy::worth_logging(trips)) {
+            log().warn("{} ({} so far): are the pathfinder and the robot component running?", problem, trips);
+        }
+        context().report_problem(problem);
+        problem_shown_ = true;
     }
 
     void on_engine_power(const diddy::engine_power_t& power) {
@@ -282,6 +301,7 @@ private:
     Stepper stepper_;
     bool started_before_ = false;
     bool problem_shown_ = false;
+    uint64_t deadman_trips_reported_ = 0;
 };
 
 }  // namespace

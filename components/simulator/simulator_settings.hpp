@@ -8,6 +8,8 @@
 #include "sensor_noise.hpp"
 #include "sensor_profile.hpp"
 
+#include <diddy/motor_deadman.hpp>
+
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -35,9 +37,11 @@ struct SimulatorSettings {
     double rate = 1.0;                        // sim seconds per wall second; 0 = lockstep
     int64_t lockstep_timeout_ms = 100;
     int64_t lockstep_poll_ms = 2;
+    int64_t deadman_ms = motor_deadman_ms;    // no engine power for this long of sim time: motors off
     std::string latency_report_path;          // "" = none
 
     int64_t step_us() const { return step_ms * 1000; }
+    int64_t deadman_us() const { return deadman_ms * 1000; }
     double step_s() const { return static_cast<double>(step_ms) / 1000.0; }
     // Seconds of sim time from the first step to step `step_index`: the faults' clock. Exact
     // for whole milliseconds, so a fault at 20.0 s takes effect at step 2000 of 10 ms.

@@ -25,11 +25,14 @@ Stepper::Stepper(const SimulatorSettings& settings, TimeMode mode, Publish publi
       steady_now_(std::move(steady_now)),
       robot_(settings),
       gate_(std::chrono::milliseconds(settings.lockstep_timeout_ms)),
+      deadman_(settings.deadman_us()),
       sim_utime_(settings.start_utime) {}
 
 void Stepper::restore(const SavedState& state) {
     robot_.restore(state.robot);
     sim_utime_ = state.sim_utime;
+    // When the last power came is not saved: a robot that drives counts from here.
+    if (robot_.power() != EnginePower{}) deadman_.power_arrived(sim_utime_);
     resumed_ = true;  // that step was published already: the next one comes first
 }
 
@@ -69,13 +72,13 @@ PowerOutcome Stepper::on_engine_power(int64_t utime, int left_percent, int right
     }
     latency_.power_arrived(utime, steady_now_());
     if (mode_ != TimeMode::lockstep) {
-        robot_.set_power(clamped.power);
+        adopt(clamped.power);
         return {clamped.clamped, true};
     }
     if (!gate_.offer(utime)) {
         return {clamped.clamped, false};
     }
-    robot_.set_power(clamped.power);
+    adopt(clamped.power);
     run_until_wait();
     return {clamped.clamped, true};
 }
@@ -86,7 +89,13 @@ void Stepper::on_settled(int64_t utime) {
     run_until_wait();
 }
 
+void Stepper::adopt(EnginePower power) {
+    robot_.set_power(power);
+    deadman_.power_arrived(sim_utime_);  // it drives from the next step, which begins now
+}
+
 void Stepper::advance() {
+    if (deadman_.expires(sim_utime_)) robot_.set_power({});
     robot_.advance();
     sim_utime_ += settings_.step_us();
 }

@@ -13,7 +13,14 @@
 //
 // Outside lockstep the newest engine power is adopted whenever it arrives. Every step is
 // handed to the publish callback; integration always uses the fixed step, never a clock.
+//
+// The motor board's deadman (deadman.hpp) runs on sim time in every mode: a step that begins
+// deadman_ms after the last adopted power drives with power 0, until the next. In lockstep only
+// the awaited power is adopted, so a late answer neither drives nor feeds the deadman, and a
+// wait is no sim time: with no answer at all the robot drives on for deadman_ms of timed-out
+// steps, then stops.
 
+#include "deadman.hpp"
 #include "latency_recorder.hpp"
 #include "lockstep_gate.hpp"
 #include "saved_state.hpp"
@@ -74,12 +81,15 @@ public:
     uint64_t lockstep_timeouts() const { return gate_.timeouts(); }
     uint64_t ignored_powers() const { return gate_.ignored_powers(); }
     LatencySummary latency() const { return latency_.summary(); }
+    uint64_t deadman_trips() const { return deadman_.trips(); }
+    bool deadman_tripped() const { return deadman_.tripped(); }
 
     SavedState state() const { return {robot_.state(), sim_utime_}; }
     // Before start(): carry on from a reloaded simulator's state.
     void restore(const SavedState& state);
 
 private:
+    void adopt(EnginePower power);
     void advance();
     void publish_current(int64_t wall_utime);
     void run_until_wait();
@@ -92,6 +102,7 @@ private:
     SimulatedRobot robot_;
     LockstepGate gate_;
     LatencyRecorder latency_;
+    Deadman deadman_;
     int64_t sim_utime_;
     uint64_t clamped_powers_ = 0;
     bool resumed_ = false;

@@ -11,6 +11,8 @@
 
 #include "fakes/fake_i2c_device.hpp"
 
+#include <diddy/motor_deadman.hpp>
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -24,7 +26,7 @@ namespace diddy::hw::fakes {
 // counts as one trip, whether the motors were running or not.
 class CommsFailsafe {
 public:
-    static constexpr int64_t timeout_us = 250'000;
+    static constexpr int64_t timeout_us = motor_deadman_ms * 1000;
 
     void set_enabled(bool on, int64_t now_us) {
         if (on && !enabled_) {

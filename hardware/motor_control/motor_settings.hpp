@@ -4,6 +4,8 @@
 
 #include "motor_control/wiring.hpp"
 
+#include <diddy/motor_deadman.hpp>
+
 #include <cstdint>
 #include <string>
 
@@ -15,9 +17,9 @@ struct MotorSettings {
     // The largest output, 0..1: PiBorg's scripts run the 6 V motors from the 12 V pack at 0.5.
     double power_limit = 0.5;
     double slew_per_s = 10.0;           // output change per second (a reversal 0.5 to -0.5 in 0.1 s); 0 = unlimited
-    int64_t deadman_us = 250'000;       // no DIDDY_ENGINE_POWER for this long: motors off
+    int64_t deadman_us = motor_deadman_ms * 1000;  // no DIDDY_ENGINE_POWER for this long: motors off
     int64_t control_period_us = 10'000; // the tick: deadman, ramp, refresh, checks, retries (no I/O when idle)
-    int64_t refresh_us = 100'000;       // resend the outputs at least this often (the failsafe wants 250 ms)
+    int64_t refresh_us = 100'000;       // resend the outputs at least this often (below the failsafe's motor_deadman_ms)
     int64_t check_period_us = 1'000'000;  // read back the failsafe (a reset board has it off) and the extras
     int64_t retry_first_us = 100'000;   // after an I/O error: the first retry, doubling to
     int64_t retry_max_us = 2'000'000;

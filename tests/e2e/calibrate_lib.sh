@@ -2,6 +2,11 @@
 # offset, and the check of its bearing against the simulator's truth.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
+# diddy-ctl paces its engine powers by the wall clock, 40 ms apart: 200 ms of sim time at 5x,
+# too near the simulator's 250 ms deadman for a busy machine, whose late power would stop the
+# turn for a moment. The calibrations' simulators give it room.
+CALIBRATE_DEADMAN="deadman_ms = 1000"
+
 # calibrate_config FILE [MAGNETOMETER_KEYS] [SIMULATOR_KEYS]: the simulation loop at 5x real
 # time (diddy-ctl publishes the engine power on the wall clock, and lockstep would wait for the
 # robot's answer to every step), the magnetometer offset by [12, -7, 0] uT in the body frame;
@@ -11,6 +16,7 @@ calibrate_config() {
   sim_config "$file" 5.0 "mag_bias_ut = [12.0, -7.0, 0.0]
 mag_noise_ut = 0.1
 seed = 3
+$CALIBRATE_DEADMAN
 $simulator_keys"
   printf '[magnetometer]\n%s\n' "$magnetometer_keys" >>"$file"
 }

@@ -11,6 +11,7 @@ motion_config() {
   local pathfinder_keys='calibration_file = "calibration.toml"'
   sim_config "$file" 5.0 "mag_noise_ut = 0.1
 seed = 3
+$CALIBRATE_DEADMAN
 $simulator_keys" "$pathfinder_keys"
 }
 

@@ -25,17 +25,18 @@ MotorSettings motor_settings_from_config(const Config& config) {
     }
     settings.power_limit = config.get<double>("power_limit", 0.5, between(0.0, 1.0));
     settings.slew_per_s = config.get<double>("slew_per_s", 10.0, at_least(0.0));
-    settings.deadman_us = ms_key(config, "deadman_ms", 250);
+    settings.deadman_us = ms_key(config, "deadman_ms", motor_deadman_ms);
     settings.control_period_us = ms_key(config, "control_period_ms", 10);
     settings.refresh_us = ms_key(config, "refresh_ms", 100);
     settings.check_period_us = ms_key(config, "check_period_ms", 1000);
     settings.retry_first_us = ms_key(config, "retry_first_ms", 100);
     settings.retry_max_us = ms_key(config, "retry_max_ms", 2000);
-    // The board's own failsafe stops the motors 250 ms after the last command: a refresh any
-    // slower lets it cut in while the driver still wants them running.
-    if (settings.refresh_us >= 250'000) {
+    // The board's own failsafe stops the motors motor_deadman_ms after the last command: a
+    // refresh any slower lets it cut in while the driver still wants them running.
+    if (settings.refresh_us >= motor_deadman_ms * 1000) {
         throw ConfigError("config [" + config.section() + "] refresh_ms = " + std::to_string(settings.refresh_us / 1000) +
-                          ": must be below the board's 250 ms comms failsafe; fix the value in the host's config file");
+                          ": must be below the board's " + std::to_string(motor_deadman_ms) +
+                          " ms comms failsafe; fix the value in the host's config file");
     }
     return settings;
 }

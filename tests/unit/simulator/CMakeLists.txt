@@ -7,6 +7,7 @@ add_executable(simulator_tests
   test_accelerometer_model.cpp
   test_sensor_noise.cpp
   test_stepper.cpp
+  test_deadman.cpp
   test_latency_recorder.cpp
   test_saved_state.cpp
   test_settings.cpp

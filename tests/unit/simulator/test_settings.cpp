@@ -37,6 +37,7 @@ TEST_CASE("the simulator settings default to the thesis's robot") {
     CHECK(settings.start_utime == 1000000);
     CHECK(settings.rate == 1.0);
     CHECK(settings.lockstep_timeout_ms == 100);
+    CHECK(settings.deadman_ms == diddy::motor_deadman_ms);  // the motor drivers' default: one definition
     CHECK(settings.latency_report_path.empty());
 }
 
@@ -55,7 +56,9 @@ TEST_CASE("the simulator settings read every key") {
         latency_report_path = "/tmp/latency.json"
         magnetometers = ["front", "mag b"]
         battery_drain_v_per_s = -0.5
+        deadman_ms = 400
     )"));
+    CHECK(settings.deadman_us() == 400'000);
     CHECK(settings.magnetometers == std::vector<std::string>{"front", "mag b"});
     CHECK(settings.battery_drain_v_per_s == -0.5);
     CHECK(settings.start.x_m == 2.0);

@@ -321,3 +321,101 @@ TEST_CASE("the time mode follows sim time and the rate") {
     CHECK(time_mode(true, 0.0) == TimeMode::lockstep);
     CHECK(time_mode(true, 4.0) == TimeMode::sim_time);
 }
+
+TEST_CASE("without engine power for deadman_ms of sim time the motors go off, and a new power drives again") {
+    const TimeMode mode = GENERATE(TimeMode::sim_time, TimeMode::wall_clock);
+    Harness harness({}, mode);
+    harness.stepper.start();
+    harness.stepper.on_engine_power(harness.last().utime, 100, 100);
+    // 25 steps of 10 ms begin within the 250 ms: they drive.
+    for (int step = 0; step < 25; ++step) harness.stepper.tick();
+    CHECK(harness.stepper.robot().power() == EnginePower{100, 100});
+    CHECK(harness.stepper.deadman_trips() == 0);
+    const double driven = harness.last().pose.velocity_mps;
+    CHECK(driven == Approx(0.0025));
+    // The step that begins 250 ms after the power: off, braking.
+    harness.stepper.tick();
+    CHECK(harness.stepper.robot().power() == EnginePower{0, 0});
+    CHECK(harness.stepper.deadman_tripped());
+    CHECK(harness.stepper.deadman_trips() == 1);
+    CHECK(harness.last().pose.velocity_mps < driven);
+    for (int step = 0; step < 100; ++step) harness.stepper.tick();
+    CHECK(harness.last().pose.velocity_mps == 0.0);
+    CHECK(harness.stepper.deadman_trips() == 1);  // one silence, one trip
+
+    harness.stepper.on_engine_power(harness.last().utime, 100, 100);
+    CHECK_FALSE(harness.stepper.deadman_tripped());
+    harness.stepper.tick();
+    CHECK(harness.last().pose.velocity_mps == Approx(0.0001));
+}
+
+TEST_CASE("powers that keep coming keep the deadman fed") {
+    Harness harness({}, TimeMode::sim_time);
+    harness.stepper.start();
+    for (int step = 0; step < 200; ++step) {
+        if (step % 20 == 0) harness.stepper.on_engine_power(harness.last().utime, 100, 100);  // every 200 ms
+        harness.stepper.tick();
+    }
+    CHECK(harness.stepper.deadman_trips() == 0);
+    CHECK(harness.last().pose.velocity_mps == Approx(0.02));
+}
+
+TEST_CASE("lockstep: a wait is no sim time; with no answer the timed-out steps drive deadman_ms, then stop") {
+    Harness harness;
+    harness.stepper.start();
+    harness.answer(100, 100);  // adopted at the first step; the second step drives with it, then waits
+    harness.now += 99ms;       // a wait short of the timeout: no step, so no sim time
+    harness.stepper.poll();
+    REQUIRE(harness.published.size() == 2);
+    CHECK(harness.stepper.deadman_trips() == 0);
+    // The robot component stopped: each wait times out and steps on with the previous power. The
+    // steps that begin within 250 ms of the power drive: the one after it and 24 timed out.
+    harness.now += 1ms;
+    harness.stepper.poll();
+    for (int timeout = 2; timeout <= 24; ++timeout) {
+        harness.now += 100ms;
+        harness.stepper.poll();
+    }
+    REQUIRE(harness.published.size() == 26);
+    CHECK(harness.stepper.lockstep_timeouts() == 24);
+    CHECK(harness.stepper.robot().power() == EnginePower{100, 100});
+    CHECK(harness.stepper.deadman_trips() == 0);
+    harness.now += 100ms;
+    harness.stepper.poll();
+    CHECK(harness.stepper.robot().power() == EnginePower{0, 0});
+    CHECK(harness.stepper.deadman_trips() == 1);
+    CHECK(harness.stepper.waiting());  // lockstep goes on as before: waiting for the next step's power
+
+    CHECK(harness.answer(100, 100).adopted);  // the robot answers again: it drives
+    CHECK_FALSE(harness.stepper.deadman_tripped());
+    CHECK(harness.stepper.robot().power() == EnginePower{100, 100});
+}
+
+TEST_CASE("lockstep: a late answer, ignored, does not feed the deadman") {
+    SimulatorSettings settings;
+    settings.sensor_rate_hz = 0.001;  // no sample after the first: no wait, the steps run on
+    Harness harness(settings);
+    harness.stepper.start();
+    const int64_t first = harness.last().utime;
+    harness.stepper.on_engine_power(first, 100, 100);  // adopted: up to max_steps_per_call steps run
+    REQUIRE(harness.published.size() == 1 + Stepper::max_steps_per_call);
+    CHECK(harness.stepper.deadman_trips() == 1);  // the steps from 250 ms on went without power
+    CHECK_FALSE(harness.stepper.on_engine_power(first, 100, 100).adopted);  // late: ignored
+    CHECK(harness.stepper.deadman_tripped());
+    CHECK(harness.stepper.robot().power() == EnginePower{0, 0});
+}
+
+TEST_CASE("a restored robot that drives stops deadman_ms after the restore without a power") {
+    Harness original({}, TimeMode::sim_time);
+    original.stepper.start();
+    original.stepper.on_engine_power(original.last().utime, 100, 100);
+    for (int step = 0; step < 10; ++step) original.stepper.tick();
+    Harness restored({}, TimeMode::sim_time);
+    restored.stepper.restore(saved_state_from_json(to_json(original.stepper.state())));
+    restored.stepper.start();  // the step after the saved one, the first of 25 that drive
+    for (int step = 0; step < 24; ++step) restored.stepper.tick();
+    CHECK(restored.stepper.robot().power() == EnginePower{100, 100});
+    restored.stepper.tick();
+    CHECK(restored.stepper.robot().power() == EnginePower{0, 0});
+    CHECK(restored.stepper.deadman_trips() == 1);
+}
