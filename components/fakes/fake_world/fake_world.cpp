@@ -38,6 +38,9 @@ FakeWorld::FakeWorld(std::shared_ptr<FakeI2cBus> bus, FakeWorldSettings settings
       accel_(std::make_shared<FakeMma8452q>()),
       mag_(std::make_shared<FakeMag3110>()),
       robot_(settings_.robot) {
+    // The chips sense the robot standing at its start from power-on, before the first step: a
+    // driver set up earlier reads that, as on the robot, not the fakes' zeros.
+    feed_chips(robot_.observe(settings_.robot.start_utime));
     bus_->attach(address_of(settings_.board), board_);
     bus_->attach(FakeMma8452q::default_address, accel_);
     bus_->attach(FakeMag3110::default_address, mag_);
@@ -69,19 +72,23 @@ FakeWorldStep FakeWorld::step(int64_t now_us) {
     robot_.set_power(step.power);
     robot_.advance();
     step.output = robot_.observe(now_us);
+    feed_chips(step.output);
+    return step;
+}
+
+void FakeWorld::feed_chips(const simulator::StepOutput& output) {
     bus_->with_lock([&] {
-        if (step.output.acceleration_mps2) accel_->set_acceleration_mps2(array_of(*step.output.acceleration_mps2));
-        if (!step.output.magnetic_fields_ut.empty() && step.output.magnetic_fields_ut[0]) {
-            mag_->set_field_ut(array_of(*step.output.magnetic_fields_ut[0] + settings_.hard_iron_ut));
+        if (output.acceleration_mps2) accel_->set_acceleration_mps2(array_of(*output.acceleration_mps2));
+        if (!output.magnetic_fields_ut.empty() && output.magnetic_fields_ut[0]) {
+            mag_->set_field_ut(array_of(*output.magnetic_fields_ut[0] + settings_.hard_iron_ut));
         }
         mag_->set_die_temperature_c(settings_.robot.temperature_c);
-        if (step.output.battery_volts) {
+        if (output.battery_volts) {
             if (auto* thunderborg = dynamic_cast<FakeThunderBorg*>(board_.get())) {
-                thunderborg->set_battery_volts(*step.output.battery_volts);
+                thunderborg->set_battery_volts(*output.battery_volts);
             }
         }
     });
-    return step;
 }
 
 bool FakeWorld::failsafe_enabled() const {

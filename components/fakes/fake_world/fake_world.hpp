@@ -56,6 +56,9 @@ public:
     const char* board_name() const;
 
 private:
+    // What the robot's sensors see, written into the chips (and the battery into a ThunderBorg).
+    void feed_chips(const simulator::StepOutput& output);
+
     std::shared_ptr<hw::fakes::FakeI2cBus> bus_;
     FakeWorldSettings settings_;
     std::shared_ptr<hw::fakes::FakeMotorBoard> board_;

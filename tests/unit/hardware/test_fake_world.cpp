@@ -3,6 +3,7 @@
 #include "fake_world.hpp"
 
 #include "boards/thunderborg.hpp"
+#include "boards/xloborg.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -37,4 +38,23 @@ TEST_CASE("the fake world turns in place on ROTATE_LEFT and stops with the board
     REQUIRE_FALSE(board.all_off());
     step = world.step(101 * 10'000);
     CHECK(step.power == simulator::EnginePower{0, 0});
+}
+
+TEST_CASE("the XLoBorg's first reading on the fake world is the field at the start, not zeros") {
+    // As in a host: the driver sets the chips up at the bus's time 0, before the world's first
+    // step, which comes at the wall clock's time, far past the first sample's 12.5 ms.
+    auto bus = std::make_shared<hw::fakes::FakeI2cBus>("fake:world-test3");
+    fakes::FakeWorld world(bus, {});
+    hw::Xloborg xloborg(*bus, {});
+    REQUIRE_FALSE(xloborg.setup());
+    world.step(1'700'000'000'000'000);
+    hw::XloborgSample sample;
+    REQUIRE_FALSE(xloborg.read(sample));
+    REQUIRE(sample.field_ut);
+    // Facing east at the start: the Earth's 13.5 uT north is on the body's left (y), and -50 up.
+    CHECK_THAT((*sample.field_ut)[0], WithinAbs(0.0, 0.1));
+    CHECK_THAT((*sample.field_ut)[1], WithinAbs(13.5, 0.1));
+    CHECK_THAT((*sample.field_ut)[2], WithinAbs(-50.0, 0.1));
+    REQUIRE(sample.accel_mps2);
+    CHECK_THAT((*sample.accel_mps2)[2], WithinAbs(9.80665, 0.05));  // standing: gravity
 }
