@@ -17,6 +17,10 @@
 //                                    one; `diddy-ctl calibrate magnetometer` writes it and reloads
 //   offset_ut = [0.0, 0.0, 0.0]      hard-iron calibration by hand, subtracted from the field (body
 //                                    frame); not with calibration_file (which one would count?)
+//   horizontal_field_ut = 13.5       the Earth's horizontal field where the robot drives: with neither
+//                                    calibration_file nor offset_ut, a raw field far from it (beyond
+//                                    a factor of 2) is hard iron: said once, in the log and the status
+//                                    (hard_iron_sign.hpp)
 //   declination_deg = 0.0            added to the magnetic bearing, -180..180
 //   max_ahead_ms = 1000              a raw sample stamped further ahead of the clock is refused
 //   max_behind_ms = 10000            and one stamped further behind
@@ -34,6 +38,7 @@
 #include <diddy/register_component.hpp>
 
 #include "calibration_file.hpp"
+#include "hard_iron_sign.hpp"
 #include "magnetometer_calibration.hpp"
 
 #include <fmt/format.h>
@@ -53,12 +58,22 @@ public:
         : SensorComponent(context),
           input_channel_(config().get<std::string>("input_channel", diddy::channel::raw_magnetometer)),
           calibration_(read_calibration()),
-          declination_deg_(config().get<double>("declination_deg", 0.0, diddy::between(-180.0, 180.0))) {}
+          declination_deg_(config().get<double>("declination_deg", 0.0, diddy::between(-180.0, 180.0))) {
+        expected_field_.horizontal_field_ut =
+            config().get<double>("horizontal_field_ut", expected_field_.horizontal_field_ut, diddy::above(0.0));
+    }
 
     diddy::Result on_start() override {
         context().subscribe<diddy::raw_magnetometer_t>(input_channel_, [this](const diddy::raw_magnetometer_t& raw) {
             if (!from_input_sensor(raw.sensor)) return;  // another instance's sensor
             if (!plausible(input_channel_, raw.utime)) return;
+            // Nothing configured: the first raw field that shows hard iron says so, once.
+            if (!calibration_configured_ && uncalibrated_.empty()) {
+                if (auto sign = diddy::magnetometer::hard_iron_sign(raw.field_ut[0], raw.field_ut[1], expected_field_)) {
+                    uncalibrated_ = *sign;
+                    log().warn("{}", uncalibrated_);
+                }
+            }
             // Shown from the first sample on: a problem reported before the host has it ACTIVE is lost.
             if (!uncalibrated_.empty() && !uncalibrated_shown_) {
                 context().report_problem(uncalibrated_);
@@ -87,9 +102,11 @@ private:
         const auto file = config().get<std::string>("calibration_file", "");
         MagnetometerCalibration calibration;
         if (file.empty()) {
+            calibration_configured_ = config().contains("offset_ut");
             calibration.offset_ut = config().get_array<3>("offset_ut", {0.0, 0.0, 0.0});
             return calibration;
         }
+        calibration_configured_ = true;  // a file that is missing says so itself (below)
         if (config().contains("offset_ut")) {
             throw diddy::ConfigError("config [" + context().name() + "]: set offset_ut or calibration_file, not both: "
                                      "the file's offsets take the place of offset_ut; remove offset_ut from the "
@@ -127,6 +144,8 @@ private:
 
     const std::string input_channel_;
     std::string uncalibrated_;  // the problem to show, "" when calibrated (before calibration_: it sets it)
+    bool calibration_configured_ = false;  // calibration_file or offset_ut (before calibration_: it sets it)
+    diddy::magnetometer::FieldStrength expected_field_;
     std::atomic<bool> uncalibrated_shown_ = false;  // set by the handler, cleared at stop
     const MagnetometerCalibration calibration_;
     const double declination_deg_;

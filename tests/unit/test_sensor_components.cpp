@@ -46,13 +46,19 @@ struct LoopFixture {
     std::mutex mutex;
     std::condition_variable arrived;
     std::deque<Message> received;
+    std::vector<std::string> problems;  // what the components reported (report_problem), in order
 
     explicit LoopFixture(const char* output_channel) {
         ComponentHostSettings settings;
         settings.private_directory = scratch.path();
         settings.directories = ComponentDirectories({COMPONENT_DIR});
         settings.config_for = [this](const std::string& name) { return diddy::Config(name, toml::parse(config_text)); };
-        host = std::make_unique<ComponentHost>(bus, clock, nullptr, settings, [](const std::string&, uint64_t, const std::string&) {});
+        host = std::make_unique<ComponentHost>(
+            bus, clock, nullptr, settings, [](const std::string&, uint64_t, const std::string&) {},
+            [this](const std::string&, uint64_t, const std::string& problem) {
+                std::lock_guard lock(mutex);
+                problems.push_back(problem);
+            });
         bus.subscribe(output_channel, [this](const std::string&, const void* data, std::size_t size) {
             Message message;
             if (message.decode(data, 0, static_cast<int>(size)) < 0) return;
@@ -121,6 +127,27 @@ TEST_CASE("the magnetometer gives the compass bearing with its offsets and numbe
     CHECK(after_reload.session == east.session);  // in the same session
     CHECK(east.session > 0);
     CHECK_FALSE(east.sim_time);  // this host's clock is the wall clock
+}
+
+TEST_CASE("a magnetometer with no calibration configured says so when its raw field shows hard iron") {
+    // The issue: the simulator's sensors = "xloborg" with no calibration, and nothing said why
+    // the robot then turned in circles.
+    LoopFixture<diddy::measurement_t> loop(channel::measurement);
+    REQUIRE(loop.host->install("", component("magnetometer")).ok);
+    loop.answer_to(channel::raw_magnetometer, field(100, 23.22, -53.04 - 13.5));  // the xloborg draw of seed 1
+    loop.answer_to(channel::raw_magnetometer, field(200, 23.22, -53.04 - 13.5));
+    std::lock_guard lock(loop.mutex);
+    REQUIRE(loop.problems.size() == 1);  // once
+    CHECK_THAT(loop.problems.front(), Catch::StartsWith("uncalibrated: no calibration_file and no offset_ut") &&
+                                          Catch::Contains("diddy-ctl calibrate magnetometer"));
+}
+
+TEST_CASE("a magnetometer with no calibration and the Earth's field alone (the clean simulator) says nothing") {
+    LoopFixture<diddy::measurement_t> loop(channel::measurement);
+    REQUIRE(loop.host->install("", component("magnetometer")).ok);
+    loop.answer_to(channel::raw_magnetometer, field(100, 0.0, 13.5));
+    std::lock_guard lock(loop.mutex);
+    CHECK(loop.problems.empty());
 }
 
 TEST_CASE("a raw sample stamped far ahead of the clock is refused and counted, and the next real one is taken") {
