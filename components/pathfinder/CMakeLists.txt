@@ -23,7 +23,10 @@ diddy_add_logic_library(pathfinder_logic
     pathfinder_config.cpp
     standstill.cpp
     text.cpp
+    turn_watch.cpp
     whiteboard_source.cpp
+    writer_watch.cpp
+    problem_report.cpp
   LIBRARIES diddy::whiteboard diddy::sdk diddy::calibration Eigen3::Eigen)
 target_link_libraries(pathfinder_logic PRIVATE nlohmann_json::nlohmann_json)
 

@@ -3,6 +3,7 @@
 #include "text.hpp"
 
 #include <diddy/clock.hpp>
+#include <diddy/log_throttle.hpp>
 #include <diddy/movement_power.hpp>
 
 #include <algorithm>
@@ -18,7 +19,8 @@ Pathfinder::Pathfinder(const PathfinderSettings& settings)
       navigator_(settings.navigation),
       route_(settings.arena, settings.max_route_waypoints),
       history_(settings.max_lateness_us),
-      sensor_watch_(settings.stale_after_us) {}
+      sensor_watch_(settings.stale_after_us),
+      motor_(settings.estimator.fused.motor) {}
 
 std::optional<std::string> Pathfinder::stamped_far_from_clock(int64_t utime, int64_t now_utime) const {
     if (!utime_in_range(utime)) return std::string("beyond any clock");
@@ -88,9 +90,14 @@ std::optional<std::string> Pathfinder::follow_clock(int64_t now_utime) {
     powers_.clear();
     sensor_watch_.restore({});
     standstill_.restore(std::nullopt);
+    turn_watch_.reset();
+    // Once is a new run; again and again (thousands of times) is two clocks on one bus: logged
+    // the first time and every 1000th.
+    if (!worth_logging(++clock_resets_)) return std::nullopt;
     return "the clock went back from utime " + std::to_string(*newest) + " to " + std::to_string(now_utime) +
            " (a simulator started anew, or another run): the pathfinder starts its timing again, keeping its "
-           "estimate and its route";
+           "estimate and its route (" + std::to_string(clock_resets_) + (clock_resets_ == 1 ? " time" : " times") +
+           " so far" + (clock_resets_ > 1 ? "; so often: two simulators or two clocks on one bus? diddy-ctl list" : "") + ")";
 }
 
 void Pathfinder::estimate_with(const Sample& group, MovementState decided_before) {
@@ -114,11 +121,23 @@ void Pathfinder::replay_from(std::size_t entry) {
 
 ProcessedGroup Pathfinder::process(const Sample& group) {
     history_.record({group, last_movement_state_, estimator_, standstill_});
+    const std::optional<int64_t> group_before = estimator_.last_utime();
+    const CommandedPower power_before = powers_.in_effect_at(group_before);
     estimate_with(group, last_movement_state_);
+    ProcessedGroup result;
+    // Only the pathfinder's own turns in place count: not a calibration's, which drives the
+    // motors itself with the robot component stopped.
+    const bool turning = last_movement_state_ == MovementState::rotate_left || last_movement_state_ == MovementState::rotate_right;
+    const double model_rate_dps = turning && group_before ? motor_.targets(power_before).turn_rate_dps : 0.0;
+    const double dt_s = group_before ? static_cast<double>(group.utime - *group_before) / 1e6 : 0.0;
+    if (auto given_up = turn_watch_.observe(model_rate_dps, dt_s, group.bearing_deg)) {
+        turn_problem_ = *given_up;
+        result.turn_given_up = *given_up;
+        route_ = Route(settings_.arena, settings_.max_route_waypoints);
+    }
     // The history filters again from its oldest entry at most, with the power in effect where
     // that entry's interval starts: older powers are of no interval still to predict.
     if (const auto from = history_.entries().front().before.last_utime()) powers_.forget_before(*from);
-    ProcessedGroup result;
     result.previous_movement_state = last_movement_state_;
     result.decision = navigator_.decide(estimator_.estimate(), route_, last_movement_state_);
     last_movement_state_ = result.decision.movement_state;
@@ -152,6 +171,10 @@ CommandAnswer Pathfinder::on_command(const RouteCommand& command) {
     }
     CommandOutcome outcome = route_.apply(command);
     answered_.remember(command.request_id, outcome);
+    if (outcome.accepted) {
+        turn_problem_.clear();  // a new route: its turns are judged anew
+        turn_watch_.reset();
+    }
     return {outcome, false};
 }
 

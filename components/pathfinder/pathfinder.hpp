@@ -8,6 +8,7 @@
 //   a late sample -> EstimateHistory: into its group, and the estimator filters again from there
 //   SensorWatch: is every input of the estimate still coming?
 //   Standstill: engines off and nothing measured for a while: the robot stands (velocity 0).
+//   TurnWatch: does the compass follow the turns the motor model predicts? If not, stop.
 
 #include "answered_commands.hpp"
 #include "estimate_history.hpp"
@@ -22,6 +23,7 @@
 #include "saved_state.hpp"
 #include "sensor_watch.hpp"
 #include "standstill.hpp"
+#include "turn_watch.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -63,6 +65,7 @@ struct ProcessedGroup {
     PhysicalState state;
     NavigationDecision decision;
     MovementState previous_movement_state = MovementState::stopped;  // what the group before decided
+    std::string turn_given_up;  // set on the group where the compass was found not to follow a turn
 };
 
 struct MeasurementOutcome {
@@ -99,8 +102,10 @@ public:
     SensorWatch::Change check_sensors(int64_t now_utime) { return sensor_watch_.check(now_utime); }
     // When the clock went back past the times this pathfinder has seen (a simulator started
     // anew, another run): forgets them (grouping, integration, freshness; the estimate and the
-    // route stay) and says so; otherwise nothing. Called before each measurement and check.
+    // route stay) and says so, the first time and every 1000th (diddy/log_throttle.hpp);
+    // otherwise nothing. Called before each measurement and check.
     std::optional<std::string> follow_clock(int64_t now_utime);
+    uint64_t clock_resets() const { return clock_resets_; }
     bool sensors_stale() const { return sensor_watch_.stale(); }
     std::vector<Silence> silences(int64_t now_utime) const { return sensor_watch_.silences(now_utime); }
     // The estimate, told to stop (published while a sensor is silent).
@@ -114,6 +119,8 @@ public:
     EstimatorKind estimator_kind() const { return estimator_.kind(); }
     const Estimator& estimator() const { return estimator_; }
     const PathfinderSettings& settings() const { return settings_; }
+    // Why the last turn was given up (TurnWatch), until the next accepted command; "" otherwise.
+    const std::string& turn_problem() const { return turn_problem_; }
 
     SavedState save() const;
     // Continues from a saved state; returns a warning for every waypoint the arena now refuses.
@@ -137,6 +144,10 @@ private:
     EstimateHistory history_;
     SensorWatch sensor_watch_;
     AnsweredCommands answered_;
+    MotorModel motor_;  // the turn rate the TurnWatch holds the compass to (the fused estimator's model)
+    TurnWatch turn_watch_;
+    std::string turn_problem_;
+    uint64_t clock_resets_ = 0;
     int64_t rejected_measurements_ = 0;
     double power_scale_ = 1.0;  // the robot's last nonzero power over the movement state's
     int64_t late_used_ = 0;

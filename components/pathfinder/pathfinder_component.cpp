@@ -66,10 +66,12 @@
 //   database = "diddy-whiteboard.db" the whiteboard, opened read-only (source = "whiteboard")
 
 #include "pathfinder.hpp"
+#include "problem_report.hpp"
 #include "sensor_problem.hpp"
 #include "pathfinder_config.hpp"
 #include "text.hpp"
 #include "whiteboard_source.hpp"
+#include "writer_watch.hpp"
 
 #include <diddy/channels.hpp>
 #include <diddy/command_reply_t.hpp>
@@ -105,6 +107,11 @@ static_assert(logic::route_action::cancel == diddy::command_t::CANCEL);
 
 using SteadyClock = std::chrono::steady_clock;
 
+// The writer's heartbeat is judged by the wall clock (WriterWatch).
+int64_t wall_us() {
+    return std::chrono::duration_cast<std::chrono::microseconds>(SteadyClock::now().time_since_epoch()).count();
+}
+
 diddy::physical_state_t message_of(const logic::PhysicalState& state) {
     diddy::physical_state_t message{};
     message.utime = state.utime;
@@ -135,9 +142,6 @@ public:
         : Component(context), settings_(logic::settings_from_config(config())), pathfinder_(settings_.logic) {
         if (settings_.whiteboard) {
             whiteboard_ = std::make_unique<logic::WhiteboardSource>(settings_.database);
-            whiteboard_problem_ = "no diddy-dbwriter announced " + settings_.commit_channel +
-                                  " on this bus yet: start it (diddy-dbwriter --database " +
-                                  whiteboard_->database().string() + "), or set source = \"direct\"";
         }
     }
 
@@ -149,7 +153,7 @@ public:
             context().subscribe<diddy::dbwriter_status_t>(
                 diddy::channel::dbwriter_status, [this](const diddy::dbwriter_status_t& status) {
                     if (whiteboard_->is_this_whiteboard(status.database, status.whiteboard_id)) {
-                        writer_heard_ = SteadyClock::now();
+                        writer_.on_status(status.stopping, wall_us());
                     }
                 });
         } else {
@@ -223,6 +227,9 @@ private:
         if (!outcome.implausible.empty()) {
             context().report_implausible(settings_.commit_channel, outcome.implausible);
         }
+        if (outcome.kind != logic::CommitOutcome::Kind::other_whiteboard) {
+            writer_.on_commit(!outcome.readings.empty(), wall_us());  // its writer is there
+        }
         if (outcome.kind == logic::CommitOutcome::Kind::read) {
             if (outcome.started) {
                 log().info("reading the whiteboard {} ({}): {} measurements in the first commit read",
@@ -263,6 +270,10 @@ private:
             update_problem();
         }
         for (const logic::ProcessedGroup& processed : outcome.processed) {
+            if (!processed.turn_given_up.empty()) {
+                log().warn("{}", processed.turn_given_up);  // once: the route is dropped, the next turn needs a command
+                update_problem();
+            }
             for (const logic::Waypoint& waypoint : processed.decision.reached) {
                 log().info("reached waypoint ({}, {}) at ({}, {})", logic::number_text(waypoint.x),
                            logic::number_text(waypoint.y), logic::number_text(processed.state.estimate.x),
@@ -329,24 +340,20 @@ private:
         } else if (diddy::worth_logging(++refused_commands_)) {
             log().warn("{} ({} commands refused so far)", answer.outcome.message, refused_commands_);
         }
+        update_problem();  // an accepted command ends a turn given up
     }
 
     void follow_clock(int64_t now) {
         if (auto reset = pathfinder_.follow_clock(now)) {
-            log().warn("{}", *reset);
-            update_problem();
+            log().warn("{}", *reset);  // the first time and every 1000th (Pathfinder::follow_clock)
         }
     }
 
     void check_sensors() {
         const int64_t now = clock_.now_utime();
         follow_clock(now);
-        const logic::SensorWatch::Change change = pathfinder_.check_sensors(now);
-        if (change != logic::SensorWatch::Change::none) {
-            update_problem();
-        } else if (pathfinder_.sensors_stale() && ++stale_checks_ % 20 == 0) {
-            update_problem();  // the silence grows: refresh its length now and then
-        }
+        pathfinder_.check_sensors(now);
+        update_problem();  // ProblemReport says when the status changes
         // Every check while silent: one lost UDP message must not leave the robot driving.
         if (pathfinder_.sensors_stale()) {
             publish(pathfinder_.stopped_state(now));
@@ -354,43 +361,48 @@ private:
     }
 
     // What the status shows: a silence first (the robot is stopped), else why the whiteboard
-    // is not read yet, else nothing.
+    // is not read (yet), else a turn given up, else an uncertain arrival, else nothing.
     void update_problem() {
+        const int64_t now = clock_.now_utime();
+        std::string identity;
         std::string problem;
+        if (whiteboard_) writer_.clock_seen(now);
         if (pathfinder_.sensors_stale()) {
             logic::SourceFacts source;
             source.whiteboard = whiteboard_ != nullptr;
             if (whiteboard_) {
                 source.database = whiteboard_->database().string();
-                if (writer_heard_) {
-                    source.since_writer_status_us =
-                        std::chrono::duration_cast<std::chrono::microseconds>(SteadyClock::now() - *writer_heard_).count();
-                }
+                source.writer = writer_.facts(wall_us());
             }
-            problem = logic::silence_problem(pathfinder_.silences(clock_.now_utime()),
-                                             settings_.logic.stale_after_us, source);
-        } else if (!whiteboard_problem_.empty()) {
-            problem = whiteboard_problem_;
+            const auto silences = pathfinder_.silences(now);
+            problem = logic::silence_problem(silences, settings_.logic.stale_after_us, source);
+            identity = logic::silence_identity(silences, settings_.logic.stale_after_us, source);
         } else {
-            problem = uncertain_arrival_;
+            if (!whiteboard_problem_.empty()) {
+                problem = whiteboard_problem_;
+            } else if (whiteboard_ && !whiteboard_->cursor()) {
+                problem = logic::before_first_commit_problem(writer_, now, wall_us(), whiteboard_->database().string(),
+                                                             settings_.commit_channel);
+            }
+            if (problem.empty()) problem = pathfinder_.turn_problem();
+            if (problem.empty()) problem = uncertain_arrival_;
+            identity = problem;
         }
-        if (problem != reported_problem_) {
-            reported_problem_ = problem;
-            context().report_problem(problem);
+        if (const auto changed = problem_report_.update(identity, problem, now)) {
+            context().report_problem(*changed);
         }
     }
 
     const logic::ComponentSettings settings_;
     logic::Pathfinder pathfinder_;
     std::unique_ptr<logic::WhiteboardSource> whiteboard_;  // source = "whiteboard"
-    std::string whiteboard_problem_;                       // why the whiteboard is not read (yet)
-    std::optional<SteadyClock::time_point> writer_heard_;  // its diddy-dbwriter's last status
-    std::string reported_problem_;
+    std::string whiteboard_problem_;                       // why a commit could not be read (yet)
+    logic::WriterWatch writer_;                            // its diddy-dbwriter (source = "whiteboard")
+    logic::ProblemReport problem_report_;
     std::string uncertain_arrival_;  // the last waypoint reached was reached as far as could be known
     uint64_t whiteboard_rows_read_ = 0;  // by this instance, since it was loaded
     uint64_t unreadable_ = 0;
     uint64_t refused_commands_ = 0;
-    uint64_t stale_checks_ = 0;
     diddy::QueueClock clock_{context()};  // silences are judged by it, not by the host's clock
 };
 

@@ -4,9 +4,6 @@ namespace diddy::pathfinder {
 
 namespace {
 
-// A writer's status comes every second; three missed ones mean it is gone.
-constexpr int64_t kWriterGoneAfterUs = 3'000'000;
-
 std::string milliseconds(int64_t microseconds) { return std::to_string(microseconds / 1000) + " ms"; }
 
 std::string from(const Silence& silence) {
@@ -14,13 +11,22 @@ std::string from(const Silence& silence) {
 }
 
 std::string whiteboard_verdict(const SourceFacts& source) {
-    if (source.since_writer_status_us && *source.since_writer_status_us <= kWriterGoneAfterUs) {
+    const std::string start = "diddy-dbwriter --database " + source.database;
+    switch (source.writer.state) {
+    case WriterState::alive:
         return "; diddy-dbwriter on " + source.database +
                " is running but has committed nothing new: the sensors (or what feeds them) are silent";
+    case WriterState::stopped:
+        return "; diddy-dbwriter on " + source.database + " has stopped (its last status said so, " +
+               milliseconds(source.writer.unheard_us) + " ago): start it again (" + start + ")";
+    case WriterState::gone:
+        return "; no DIDDY_DB_COMMIT and no status from diddy-dbwriter on " + source.database + " for " +
+               milliseconds(source.writer.unheard_us) + " (it sends one every second): is it running (" + start + ")?";
+    case WriterState::never_heard:
+        break;
     }
-    return "; no DIDDY_DB_COMMIT and no status from a diddy-dbwriter on " + source.database +
-           (source.since_writer_status_us ? " for " + milliseconds(*source.since_writer_status_us) : std::string()) +
-           ": is it running (diddy-dbwriter --database " + source.database + ")?";
+    return "; no DIDDY_DB_COMMIT and no status from a diddy-dbwriter on " + source.database + ": is it running (" +
+           start + ")?";
 }
 
 }  // namespace
@@ -44,6 +50,16 @@ std::string silence_problem(const std::vector<Silence>& silent, int64_t stale_af
     }
     return "no measurement for " + milliseconds(shortest) + " (" + what + ")" + limit +
            (source.whiteboard ? whiteboard_verdict(source) : "; nothing on DIDDY_MEASUREMENT: are the sensors running?");
+}
+
+}  // namespace diddy::pathfinder
+
+namespace diddy::pathfinder {
+
+std::string silence_identity(std::vector<Silence> silent, int64_t stale_after_us, SourceFacts source) {
+    for (Silence& silence : silent) silence.silent_us = 0;
+    source.writer.unheard_us = 0;
+    return silence_problem(silent, stale_after_us, source);
 }
 
 }  // namespace diddy::pathfinder

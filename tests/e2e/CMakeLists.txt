@@ -66,6 +66,7 @@ diddy_e2e_test(sim_bad_input SIMULATION_LOOP COST 5)
 diddy_e2e_test(sim_noise SIMULATION_LOOP)
 diddy_e2e_test(ctl_route_answers SIMULATION_LOOP)
 diddy_e2e_test(sim_silent_sensor SIMULATION_LOOP COST 14)
+diddy_e2e_test(sim_uncalibrated_compass SIMULATION_LOOP)
 diddy_e2e_test(first_host_example SIMULATION_LOOP COST 9)
 diddy_e2e_test(run_simulation_signals SIMULATION_LOOP COST 17)
 

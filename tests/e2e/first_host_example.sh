@@ -9,6 +9,8 @@ start_host example --load "$DIDDY_COMPONENTS"/*.so
 for component in accelerometer command_log magnetometer pathfinder robot simulator; do
   expect_state example "$component" ACTIVE
 done
+# Said once a running writer would have been heard (its status comes every second), not at once.
+wait_for_list "pathfinder: no diddy-dbwriter announced"
 expect_output "without diddy-dbwriter the pathfinder says so, and what to do" \
   "pathfinder: no diddy-dbwriter announced DIDDY_DB_COMMIT on this bus yet: start it \(diddy-dbwriter --database $WORK/diddy-whiteboard.db\), or set source = \"direct\"" \
   ctl list

@@ -44,7 +44,8 @@ expect_output "and the robot carries on to its destination" "^arrived at destina
 # All silent: the status says the sensors are missing, and that diddy-dbwriter is running.
 ctl stop magnetometer >/dev/null
 ctl stop accelerometer >/dev/null
-wait_for_list "pathfinder: no measurement for"
+# The writer is running is known once its next status comes (one a second) after its last commit.
+wait_for_list "pathfinder: no measurement for.*is running but has committed nothing new"
 expect_output "with every sensor silent the status blames them, not the running dbwriter" \
   "pathfinder: no measurement for [0-9]+ ms \(bearing from 'magnetometer', acceleration from 'accelerometer'\).*diddy-dbwriter on $WORK/wb.db is running but has committed nothing new" \
   ctl list

@@ -93,3 +93,23 @@ TEST_CASE("plausibility: a clock that went back (a simulator started anew) is fo
     CHECK(pathfinder.route().waypoints().size() == 1);  // the route stays
     CHECK(pathfinder.check_sensors(1'200'000) == SensorWatch::Change::none);  // and it is watched from there
 }
+
+TEST_CASE("plausibility: two clocks on one bus go back thousands of times and are logged a few", "[plausibility]") {
+    // The issue: "the clock went back" thousands of times in the log, with two simulators'
+    // clocks taking turns. Each time is followed; the first and every 1000th are said.
+    Pathfinder pathfinder(PathfinderSettings{});
+    int said = 0;
+    std::string last;
+    for (int turn = 0; turn < 5000; ++turn) {
+        const int64_t now = (turn % 2 ? 1'000'000 : 50'000'000) + turn * 10'000;
+        if (const auto reset = pathfinder.follow_clock(now)) {
+            ++said;
+            last = *reset;
+        }
+        pathfinder.on_measurement(test::magnetometer(now, 45.0), now);
+        pathfinder.on_measurement(test::accelerometer(now, 0.0), now);
+    }
+    CHECK(pathfinder.clock_resets() >= 2000);
+    CHECK(said == 3);  // the 1st, 1000th and 2000th of 2499
+    CHECK_THAT(last, Catch::Contains("(2000 times so far; so often: two simulators or two clocks on one bus?"));
+}

@@ -153,13 +153,17 @@ TEST_CASE("silence problem: all silent blames what is missing, not diddy-dbwrite
                Catch::StartsWith("no measurement for 700 ms (bearing from 'magnetometer', acceleration from "
                                  "'accelerometer')") &&
                    Catch::Contains("nothing on DIDDY_MEASUREMENT"));
-    SourceFacts running{true, "/tmp/run.db", 400'000};
+    SourceFacts running{true, "/tmp/run.db", {WriterState::alive, 400'000}};
     const std::string sensors_silent = silence_problem(all, kStaleAfter, running);
     CHECK_THAT(sensors_silent, Catch::Contains("diddy-dbwriter on /tmp/run.db is running"));
     CHECK_THAT(sensors_silent, Catch::Contains("the sensors (or what feeds them) are silent"));
-    SourceFacts gone{true, "/tmp/run.db", 9'000'000};
+    SourceFacts gone{true, "/tmp/run.db", {WriterState::gone, 900'000}};
     CHECK_THAT(silence_problem(all, kStaleAfter, gone),
-               Catch::Contains("no DIDDY_DB_COMMIT and no status from a diddy-dbwriter on /tmp/run.db for 9000 ms"));
-    SourceFacts never{true, "/tmp/run.db", std::nullopt};
+               Catch::Contains("no DIDDY_DB_COMMIT and no status from diddy-dbwriter on /tmp/run.db for 900 ms") &&
+                   !Catch::Contains("sensors"));
+    SourceFacts stopped{true, "/tmp/run.db", {WriterState::stopped, 100'000}};
+    CHECK_THAT(silence_problem(all, kStaleAfter, stopped),
+               Catch::Contains("diddy-dbwriter on /tmp/run.db has stopped") && Catch::Contains("start it again"));
+    SourceFacts never{true, "/tmp/run.db", {WriterState::never_heard, 0}};
     CHECK_THAT(silence_problem(all, kStaleAfter, never), Catch::Contains("is it running (diddy-dbwriter --database"));
 }
