@@ -266,7 +266,10 @@ private:
                        reading.sensor, reading.seq, reading.utime, pathfinder_.late_samples_used());
         }
         if (outcome.sensors_back) {
-            log().info("every sensor is heard again: navigating again");
+            // A sensor that drops out again and again would log this at every return.
+            if (diddy::worth_logging(++silences_ended_)) {
+                log().info("every sensor is heard again: navigating again ({} silences so far)", silences_ended_);
+            }
             update_problem();
         }
         for (const logic::ProcessedGroup& processed : outcome.processed) {
@@ -403,6 +406,7 @@ private:
     uint64_t whiteboard_rows_read_ = 0;  // by this instance, since it was loaded
     uint64_t unreadable_ = 0;
     uint64_t refused_commands_ = 0;
+    uint64_t silences_ended_ = 0;
     diddy::QueueClock clock_{context()};  // silences are judged by it, not by the host's clock
 };
 
