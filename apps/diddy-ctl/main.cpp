@@ -39,6 +39,7 @@
 #include "bus.hpp"
 #include "command_line.hpp"
 #include "host_client.hpp"
+#include "lcm_url.hpp"
 #include "instance_lookup.hpp"
 #include "output.hpp"
 #include "route_commands.hpp"
@@ -335,7 +336,8 @@ int main(int argc, char** argv) {
 
     std::unique_ptr<runtime::Bus> bus;
     try {
-        bus = std::make_unique<runtime::Bus>(options.lcm_url);
+        // Its replies share the socket with all the bus carries (a lockstep run: thousands a second).
+        bus = std::make_unique<runtime::Bus>(runtime::with_receive_buffer(options.lcm_url));
     } catch (const runtime::BusError& error) {
         std::cerr << "diddy-ctl: " << error.what() << "\n";
         return kNoAnswer;

@@ -47,15 +47,6 @@ using namespace diddy::dbwriter;
 
 namespace {
 
-// The writer is where every measurement ends: with the kernel's default receive buffer
-// (~200 KB, a few hundred small datagrams) a 50 ms scheduling hiccup at 5 kHz loses
-// packets. Asks for 4 MB unless the URL says otherwise (the kernel caps it at rmem_max).
-std::string with_receive_buffer(std::string url) {
-    if (url.empty()) url = runtime::default_lcm_url();
-    if (url.rfind("udpm://", 0) != 0 || url.find("recv_buf_size") != std::string::npos) return url;
-    return url + (url.find('?') == std::string::npos ? "?" : "&") + "recv_buf_size=4194304";
-}
-
 // Waits for a termination signal (or SIGUSR1, the writer thread's failure) for up to 50 ms.
 int wait_a_moment(const sigset_t& signals) {
     const timespec moment{0, 50'000'000};
@@ -116,7 +107,7 @@ int main(int argc, char** argv) {
         lock = std::make_unique<WriterLock>(file);
         writer = std::make_unique<WhiteboardWriter>(file, synchronous == "full" ? Synchronous::full : Synchronous::normal);
         // Deep queues: a writer that falls behind for a moment must not lose measurements.
-        bus = std::make_unique<runtime::Bus>(with_receive_buffer(lcm_url), 100000);
+        bus = std::make_unique<runtime::Bus>(runtime::with_receive_buffer(lcm_url), 100000);
     } catch (const std::exception& error) {
         std::cerr << "diddy-dbwriter: " << error.what() << std::endl;
         return 1;

@@ -17,6 +17,7 @@
 
 #include "bus.hpp"
 #include "command_line.hpp"
+#include "lcm_url.hpp"
 #include "termination_signals.hpp"
 
 #include <diddy/channels.hpp>
@@ -54,7 +55,7 @@ int main(int argc, char** argv) {
 
     std::unique_ptr<runtime::Bus> bus;
     try {
-        bus = std::make_unique<runtime::Bus>(lcm_url);
+        bus = std::make_unique<runtime::Bus>(runtime::with_receive_buffer(lcm_url));  // it records every state
     } catch (const runtime::BusError& error) {
         std::cerr << "diddy-trace: " << error.what() << "\n";
         return 1;

@@ -16,6 +16,7 @@ add_executable(unit_tests
   test_time_follower.cpp
   test_sim_time.cpp
   test_followed_simulator.cpp
+  test_lcm_url.cpp
   test_component_library.cpp
   test_component_host.cpp
   test_host_service.cpp
