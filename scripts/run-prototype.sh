@@ -52,5 +52,12 @@ if [ "$status" -ne 0 ]; then
   exit "$status"
 fi
 stop $host $dbwriter
+# Lockstep gives the same run every time, unless a step's answer came after the simulator's
+# lockstep_timeout_ms (a busy machine): then the figures above are not the usual ones.
+timeouts=$(sed -n 's/.*lockstep timeouts \([0-9]*\),.*/\1/p' "$work/host.log" | tail -n 1)
+if [ "${timeouts:-0}" != 0 ]; then
+  echo "run-prototype: $timeouts lockstep timeouts (a step's answer came after [simulator] lockstep_timeout_ms," \
+       "on a busy machine): this run is not the one the same config gives on a quiet machine" >&2
+fi
 trap - EXIT
 rm -rf "$work"

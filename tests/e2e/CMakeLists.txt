@@ -76,6 +76,7 @@ diddy_e2e_test(first_host_example SIMULATION_LOOP COST 9)
 diddy_e2e_test(run_simulation_signals SIMULATION_LOOP COST 17)
 diddy_e2e_test(run_simulation_two_runs SIMULATION_LOOP COST 9)
 diddy_e2e_test(run_prototype_no_route NO_MULTICAST_ROUTE SIMULATION_LOOP)
+diddy_e2e_test(readme_prototype_run SIMULATION_LOOP)
 diddy_e2e_test(two_simulators COST 10)
 
 # diddy-dbwriter: the whiteboard's one writer, fed by measurement-feeder (tests/unit/dbwriter).
