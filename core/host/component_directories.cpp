@@ -61,7 +61,9 @@ fs::path ComponentDirectories::locate(const fs::path& path, const fs::path& base
     for (const fs::path& directory : directories_) {
         if (fs::exists(directory / path, error)) return directory / path;
     }
-    std::string message = "cannot load " + path.string() + ": no such file in " + first.string() +
+    // With no base the path came from the command line or an install request: the host's own folder.
+    const std::string where = base.empty() ? "the host's working directory " + first.string() : first.string();
+    std::string message = "cannot load " + path.string() + ": no such file in " + where +
                           " nor in the component directories of this host (" +
                           (directories_.empty() ? std::string("it has none") : describe()) + ")";
     if (!base.empty() && resolved(base) != resolved(working_directory) && fs::exists(working_directory / path, error)) {
@@ -70,7 +72,7 @@ fs::path ComponentDirectories::locate(const fs::path& path, const fs::path& base
                    ", but a path in a config's [host] table is relative to the config file's folder";
     }
     throw LoadError(message + "; give its path in a component directory (e.g. hw/thunderborg.so), one relative to " +
-                    first.string() + ", or an absolute path");
+                    where + ", or an absolute path");
 }
 
 std::string ComponentDirectories::describe() const {

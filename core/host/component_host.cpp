@@ -191,9 +191,17 @@ Result ComponentHost::stop_if_active(Record& record, const std::optional<std::st
 Result ComponentHost::install(const std::string& requested_name, const fs::path& given_path, bool start,
                               bool isolated) {
     std::error_code ignored;
+    // A relative path (an install request's "hw/thunderborg.so") is looked for as a load
+    // list's is: in the working directory, then in the component directories.
+    fs::path located;
+    try {
+        located = settings_.directories.locate(given_path, {});
+    } catch (const LoadError& error) {
+        return Result::failure(error.what());
+    }
     // Not normalised as text: `dir/link/../x.so` is where the link leads, and the component
     // directories judge the path as the file system resolves it.
-    const fs::path path = fs::absolute(given_path, ignored);
+    const fs::path path = fs::absolute(located, ignored);
     if (!requested_name.empty()) {
         if (auto invalid = invalid_instance_name(requested_name)) {
             return Result::failure("cannot install " + path.string() + ": " + *invalid);

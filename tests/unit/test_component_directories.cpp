@@ -78,7 +78,8 @@ TEST_CASE("a load found nowhere names every directory looked in and the fix") {
                                         ")"));
     CHECK_THAT(missing, Catch::Contains("give its path in a component directory (e.g. hw/thunderborg.so), one "
                                         "relative to " + config_folder.string() + ", or an absolute path"));
-    CHECK_THAT(locate_error(directories, "x.so", {}), Catch::Contains("no such file in " + scratch.path().string()));
+    CHECK_THAT(locate_error(directories, "x.so", {}),
+               Catch::Contains("no such file in the host's working directory " + scratch.path().string()));
     CHECK_THAT(locate_error(ComponentDirectories(), "x.so", config_folder),
                Catch::Contains("component directories of this host (it has none)"));
 

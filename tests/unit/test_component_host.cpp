@@ -319,6 +319,18 @@ TEST_CASE_METHOD(HostFixture, "a load list may name a component by its path in a
     CHECK_FALSE(status("echo_b"));
 }
 
+TEST_CASE_METHOD(HostFixture, "an install request's relative path is looked for in the component directories") {
+    // diddy-ctl install hw/thunderborg.so, sent to a host started in another folder.
+    const Result installed = host->install("", "echo_v1.so", true);
+    INFO(installed.message);
+    CHECK(installed.ok);
+    CHECK(fs::path(status("echo")->path) == test_component("echo_v1"));
+    const Result missing = host->install("", "no_such_component.so", true);
+    CHECK_FALSE(missing.ok);
+    CHECK_THAT(missing.message, Catch::Contains("cannot load no_such_component.so: no such file in the host's working directory ") &&
+                                    Catch::Contains("nor in the component directories of this host"));
+}
+
 TEST_CASE_METHOD(HostFixture, "a not_started name that is no loaded instance is refused before anything starts") {
     CHECK_THROWS_WITH(load_all(*host, {{"", test_component("echo_v1")}, {"echo_b", test_component("echo_v1")}},
                                {"echo_b", "mag_b"}),
