@@ -13,6 +13,8 @@
 
 #include "bus.hpp"
 
+#include <diddy/motor_deadman.hpp>
+
 #include <chrono>
 #include <csignal>
 #include <cstdint>
@@ -22,8 +24,11 @@
 
 namespace diddy::ctl {
 
-// Between two engine powers while diddy-ctl drives: 25 Hz, ten within the deadman's 250 ms.
+// Between two engine powers while diddy-ctl drives: 25 Hz, six within the motor board's deadman.
+// In a simulation faster than real time the deadman counts sim time, the period wall time: at
+// rate 5 one period is 200 ms of the robot's (docs/simulator-sensors.md, the motors' deadman).
 inline constexpr std::chrono::milliseconds kPowerPeriod{40};
+static_assert(kPowerPeriod.count() * 6 <= motor_deadman_ms, "several engine powers within the deadman");
 // After a drive: power 0 for at least this long before the robot component takes over again.
 inline constexpr std::chrono::milliseconds kBrakeFor{500};
 
