@@ -22,10 +22,11 @@ namespace {
 
 // After the first answer, how long the others' (several pathfinders) may take.
 constexpr auto kGatherAnswers = std::chrono::milliseconds(100);
-// How close (per axis, m) the simulator's true robot must be to the request for the
-// pathfinder's arrival to stand: its margin (0.10 m by default), the braking distance after
-// it, and what a noisy run's estimate may be off (sim_noise's: 0.14 m).
-constexpr double kArrivedWithinM = 0.25;
+// How far (per axis, m) the simulator's true robot may be from the pathfinder's estimate for
+// its claimed arrival to stand: what a noisy run's estimate is off (sim_noise's: 0.16 m) and
+// more. Against the estimate, not the destination: a pathfinder with a wider
+// destination_margin_m stops farther away, and that is no wrong estimate.
+constexpr double kEstimateAgreesM = 0.25;
 
 std::string point_text(double x, double y) {
     char text[64];
@@ -47,8 +48,8 @@ nlohmann::json offsets_json(double x, double y, double bearing, const RouteReque
             {"distance_m", std::hypot(x - request.x, y - request.y)}};
 }
 
-bool near(double x, double y, const RouteRequest& request) {
-    return std::abs(x - request.x) <= kArrivedWithinM && std::abs(y - request.y) <= kArrivedWithinM;
+bool estimate_agrees(const physical_state_t& estimate, double true_x, double true_y) {
+    return std::abs(true_x - estimate.x) <= kEstimateAgreesM && std::abs(true_y - estimate.y) <= kEstimateAgreesM;
 }
 
 // The pathfinder's claim for this goal decides: the estimate alone never says "arrived" (a
@@ -59,7 +60,7 @@ int report_arrival(const RouteSession::Arrival& arrival, int64_t request_id, con
     const auto& state = arrival.state;
     const bool claimed = state.arrival_request_id == request_id && state.arrival != physical_state_t::ARRIVAL_NONE;
     const bool known = claimed && state.arrival == physical_state_t::ARRIVED;
-    const bool truth_agrees = !arrival.truth || near(arrival.truth->x, arrival.truth->y, request);
+    const bool truth_agrees = !arrival.truth || estimate_agrees(state, arrival.truth->x, arrival.truth->y);
     std::string why;  // why it did not arrive, with the fix
     int code = 0;
     if (!claimed) {
@@ -75,10 +76,11 @@ int report_arrival(const RouteSession::Arrival& arrival, int64_t request_id, con
     } else if (!truth_agrees) {
         code = kNotThere;
         const auto& truth = *arrival.truth;
-        char distance[32];
-        std::snprintf(distance, sizeof distance, "%.3f", std::hypot(truth.x - request.x, truth.y - request.y));
+        char distance[96];
+        std::snprintf(distance, sizeof distance, "%.3f m away, %.3f m from the estimate",
+                      std::hypot(truth.x - request.x, truth.y - request.y), std::hypot(truth.x - state.x, truth.y - state.y));
         why = "the pathfinder says it arrived at " + what + ", but the true robot (DIDDY_GROUND_TRUTH) is " +
-              distance + " m away: its estimate is wrong. A pathfinder installed anew starts at its start_x, "
+              distance + ": its estimate is wrong. A pathfinder installed anew starts at its start_x, "
               "start_y (a reload keeps the estimate, an uninstall does not): put the robot there or set them";
     }
     const double robot_s = arrival.first ? (state.utime - arrival.first->utime) / 1e6 : 0.0;

@@ -40,7 +40,7 @@ echo "ok - the pathfinder's claim for this goal is an arrival, across a reload o
 ctl uninstall pathfinder >/dev/null
 ctl install "$DIDDY_COMPONENTS/pathfinder.so" >/dev/null
 expect_refusal "the true robot contradicts the claim of a pathfinder installed anew" 7 \
-  "says it arrived at destination \(1\.0+, 1\.0+\), but the true robot .* is [0-9.]+ m away: its estimate is wrong" \
+  "says it arrived at destination \(1\.0+, 1\.0+\), but the true robot .* is [0-9.]+ m away, [0-9.]+ m from the estimate: its estimate is wrong" \
   ctl goto 1 1 --wait --within 60
 
 ctl stop robot >/dev/null

@@ -8,7 +8,12 @@ accel_noise_mps2 = 0.0005
 mag_dropout = 0.02
 accel_dropout = 0.02
 mag_bias_ut = [0.5, -0.5, 0.0]
-seed = 7" "moving_threshold_mps = 0.005  # the noisy accelerometer leaves ~1 mm/s in the estimate at rest"
+seed = 7" "moving_threshold_mps = 0.005  # the noisy accelerometer leaves ~1 mm/s in the estimate at rest
+# Less precisely: the pathfinder claims an arrival only when 2 sd of its position fit in the
+# margin, and with this noise the sd at the stop reached 0.083 m in one CI run (it depends on
+# the sim time the GOTO arrives at, which the wall clock decides); with 0.10 m the pathfinder
+# then says, rightly, that it cannot know it arrived (the true robot was 0.16 m off).
+destination_margin_m = 0.25"
 start_host noisy --config "$WORK/noisy.toml"
 ctl --json goto 2.5 3.5 --wait --within 60 >"$WORK/noisy.json" || fail "the noisy run did not arrive: $(cat "$WORK/noisy.json")"
 distance=$(json_field "$(cat "$WORK/noisy.json")" truth_distance_m)
