@@ -28,7 +28,14 @@ FollowedSimulator::Verdict FollowedSimulator::offer(const std::string& sender, T
         return Verdict::follow;
     }
     if (!followed_ || silent(followed_heard_, now)) {
-        return Verdict::follow;  // nobody to stay with: whoever the time follower believes next
+        // Nobody to stay with: the first sender heard (since) is the one the time follower
+        // judges, until it is believed or goes silent. Two clocks in turn would otherwise never
+        // give it the ticks in a row that agree which it needs to believe a first time.
+        if (!candidate_ || *candidate_ == sender || silent(candidate_heard_, now)) {
+            candidate_ = sender;
+            candidate_heard_ = now;
+            return Verdict::follow;
+        }
     }
     note_other(sender, now);
     if (others_[sender].ticks < settings_.heard_before_second) return Verdict::ignore;
@@ -39,6 +46,7 @@ FollowedSimulator::Verdict FollowedSimulator::offer(const std::string& sender, T
 std::optional<std::string> FollowedSimulator::believed(const std::string& sender, TimePoint now) {
     if (followed_ && sender == *followed_) return std::nullopt;
     std::optional<std::string> before = std::move(followed_);
+    candidate_.reset();
     followed_ = sender;
     followed_heard_ = now;
     others_.erase(sender);

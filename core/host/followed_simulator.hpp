@@ -3,6 +3,7 @@
 // simulations on one bus would otherwise pull sim time back and forth between them. The host
 // follows the first simulator whose tick it believed, until that one has been silent for
 // `silence` of the wall clock (stopped, or its host gone); then the next one it believes.
+// Until it believes one, only the first sender heard is offered to the time follower.
 // Ticks of any other sender are ignored; a sender heard `heard_before_second` times is a
 // second simulator, which second() names until it too has been silent for `silence` (one
 // forged packet with a sender of its own is not).
@@ -46,6 +47,8 @@ public:
     std::optional<std::string> believed(const std::string& sender, TimePoint now);
 
     const std::optional<std::string>& followed() const { return followed_; }
+    // The followed sender, else the one offered to the time follower until it believes one.
+    std::string judged() const { return followed_.value_or(candidate_.value_or("")); }
     // A second simulator heard within the last `silence`, if any.
     std::optional<SecondSimulator> second(TimePoint now) const;
 
@@ -66,6 +69,8 @@ private:
     FollowedSimulatorSettings settings_;
     std::optional<std::string> followed_;
     TimePoint followed_heard_{};
+    std::optional<std::string> candidate_;  // while none is followed: the sender offered to the time follower
+    TimePoint candidate_heard_{};
     std::map<std::string, Heard> others_;  // senders heard besides the followed one
     uint64_t ignored_ticks_ = 0;           // ticks of second simulators ignored
 };

@@ -32,7 +32,7 @@ bool SimClock::believe(const std::string& sender, int64_t utime) {
     const auto verdict = simulators_.offer(sender, wall);
     if (verdict != FollowedSimulator::Verdict::follow) {
         bus_.count_implausible(channel::clock, "a tick of " + printable(sender, 120) + ", not of " +
-                                                   printable(simulators_.followed().value_or(""), 120) +
+                                                   printable(simulators_.judged(), 120) +
                                                    ", the simulator this host follows");
         const auto second = simulators_.second(wall);
         if (verdict == FollowedSimulator::Verdict::ignore_second && second && worth_logging(second->ignored_ticks)) {

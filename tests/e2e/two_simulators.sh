@@ -17,11 +17,10 @@ start_host second --config "$WORK/sim.toml"
 port=${LCM_DEFAULT_URL##*:}
 port=${port%%\?*}
 problem="two simulators publish DIDDY_CLOCK on udpm://[^ ]*: this host follows simulator \(pid [0-9]+ on [^)]*\) \(heard first\) and ignores simulator \(pid [0-9]+ on [^)]*\).*run each on a bus of its own, e.g. scripts/run-simulation.sh --name two --bus $((port + 1)) --panel-port 8081"
-# The first host, which hears a second simulator join its bus, names it. The host started
-# second does not always: under load about 1 run in 3 its status showed no problem and counted
-# no refused tick within 10 s (cause not found yet: issue 22's note). Only the first is asserted.
-wait_for_list "host first: $problem"
-expect_output "host first names both simulators and the fix in diddy-ctl list" "host first: $problem" ctl list
+for host in first second; do
+  wait_for_list "host $host: $problem"
+  expect_output "host $host names both simulators and the fix in diddy-ctl list" "host $host: $problem" ctl list
+done
 grep -Eq "$problem" "$WORK/first.log" || fail "the first host did not log the second simulator"
 echo "ok - and the first host logs it"
 lines=$(grep -c "two simulators publish" "$WORK/first.log")

@@ -137,6 +137,20 @@ TEST_CASE_METHOD(SimFixture, "a timer follows sim time back when a simulator sta
     CHECK(ticks.back().utime > 2'000'000);
 }
 
+TEST_CASE_METHOD(SimFixture, "a host started beside two interleaved clocks follows the first it hears, and says so") {
+    // A host started on a bus where another host's simulator already ticks, just as its own
+    // starts: the two clocks come strictly in turn, 1 s apart. Three ticks in a row of one
+    // clock must agree before the first time is believed; mixed, they never did, so the host
+    // had no time at all and named no second simulator.
+    for (int64_t step = 0; step < 10; ++step) {
+        tick(2'000'000 + step * 10'000, "simulator (pid 2 on box)");
+        tick(1'000'000 + step * 10'000);
+    }
+    wait_for_clock(2'090'000);
+    CHECK_THAT(clock->problem(), Catch::Contains("this host follows simulator (pid 2 on box) (heard first) and "
+                                                 "ignores simulator (pid 1 on box)"));
+}
+
 TEST_CASE_METHOD(SimFixture, "with two simulators on the bus the clock follows the first, and says so with the fix") {
     start_clock_at(1'000'000);
     // A second simulation, 2 s ahead, interleaved with the first: its ticks would pull the time
