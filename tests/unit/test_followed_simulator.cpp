@@ -25,12 +25,18 @@ FollowedSimulator following_first() {
 
 }  // namespace
 
-TEST_CASE("followed simulator: before any tick is believed, every sender's may move the time") {
+TEST_CASE("followed simulator: before any tick is believed, only the first sender heard may move the time") {
+    // Two clocks in turn would never give the time follower three agreeing ticks in a row.
     FollowedSimulator simulators;
     CHECK(simulators.offer(first, t0) == Verdict::follow);
-    CHECK(simulators.offer(second, t0) == Verdict::follow);
+    CHECK(simulators.offer(second, t0) == Verdict::ignore);
+    CHECK(simulators.offer(first, t0 + 10ms) == Verdict::follow);
     CHECK_FALSE(simulators.followed().has_value());
+    CHECK(simulators.judged() == first);
     CHECK_FALSE(simulators.second(t0).has_value());
+    // Until the first goes silent: then the other is offered.
+    CHECK(simulators.offer(second, t0 + 10ms + 3s) == Verdict::follow);
+    CHECK(simulators.judged() == second);
 }
 
 TEST_CASE("followed simulator: a second simulator's ticks are ignored, and it is named with the fix") {
