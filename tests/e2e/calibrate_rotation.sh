@@ -47,8 +47,8 @@ PY
 for line in "calibrating the rotation of pathfinder \(table \[pathfinder.rotation\] of $WORK/calibration.toml\) from the bearings of magnetometer" \
   "stopped robot on host sim: diddy-ctl drives the motors" "turning left at 100 % \(-100 %, \+100 %\) for 4 s, deg so far: [0-9]+ [0-9]+" \
   "turning right at 100 % \(\+100 %, -100 %\)" "stopped turning; started robot on host sim again" \
-  "rotation at 100 %: (19\.9|20\.0)[0-9]* deg/s, the mean of left -[0-9.]+ and right \+[0-9.]+ deg/s \(they differ by [0-9.]+ deg/s" \
-  "fit: left [0-9]+ bearings over [0-9.]+ s, residual 0\.[0-9]+ deg" "the file had" "wrote \[pathfinder.rotation\] to $WORK/calibration.toml: 100 % (19\.9|20\.0)[0-9]* deg/s" \
+  "rotation at 100 %: (19\.9[0-9]*|20(\.0[0-9]*)?) deg/s, the mean of left -[0-9.]+ and right \+[0-9.]+ deg/s \(they differ by [0-9.]+ deg/s" \
+  "fit: left [0-9]+ bearings over [0-9.]+ s, residual 0\.[0-9]+ deg" "the file had" "wrote \[pathfinder.rotation\] to $WORK/calibration.toml: 100 % (19\.9[0-9]*|20(\.0[0-9]*)?) deg/s" \
   "reloaded pathfinder" "pathfinder reads \[pathfinder.rotation\] from $WORK/calibration.toml as it starts"; do
   if [ "$line" = "the file had" ]; then
     grep -q "$line" rotation.txt && fail "the file had no rotation part, yet calibrate says it had: $(cat rotation.txt)"
@@ -80,14 +80,14 @@ echo "ok - calibration.toml holds the rotation rate and how it was found, the sp
 for component in robot magnetometer simulator pathfinder; do expect_state sim $component ACTIVE; done
 expect_pathfinder_reloaded
 # The host writes the line as the new pathfinder starts, maybe a moment after the reload's answer.
-wait_for_output "motor model: .*\[pathfinder\.rotation\]: (19\.9|20\.0)[0-9]* deg/s at 100 %" cat "$WORK/sim.log"
-grep -Eq "motor model: .*\[pathfinder\.rotation\]: (19\.9|20\.0)[0-9]* deg/s at 100 %" "$WORK/sim.log" ||
+wait_for_output "motor model: .*\[pathfinder\.rotation\]: (19\.9[0-9]*|20(\.0[0-9]*)?) deg/s at 100 %" cat "$WORK/sim.log"
+grep -Eq "motor model: .*\[pathfinder\.rotation\]: (19\.9[0-9]*|20(\.0[0-9]*)?) deg/s at 100 %" "$WORK/sim.log" ||
   fail "the reloaded pathfinder did not say it took the rotation rate from the file: $(grep 'motor model' "$WORK/sim.log")"
 echo "ok - the pathfinder was reloaded and reads the file it was given"
 
 # Again at 50 %: the point is added beside the one at 100 %, which stays as it was.
 ctl calibrate rotation --powers 50 --seconds-per-power 2 >again.txt 2>&1 || fail "the second calibration failed: $(cat again.txt)"
-grep -Eq "the file had: 100 % (19\.9|20\.0)[0-9]* deg/s" again.txt || fail "the second calibration did not say what the file had: $(cat again.txt)"
+grep -Eq "the file had: 100 % (19\.9[0-9]*|20(\.0[0-9]*)?) deg/s" again.txt || fail "the second calibration did not say what the file had: $(cat again.txt)"
 python3 - calibration.toml <<'PY' || fail "the second calibration's file: $(cat calibration.toml)"
 import sys, tomllib
 cal = tomllib.loads(open(sys.argv[1]).read())
