@@ -10,8 +10,8 @@
 namespace diddy::adaptation {
 namespace {
 
-const std::set<std::string> kRuleKeys{"name",         "when",        "for_ms",    "clear_when", "clear_for_ms",
-                                      "cooldown_ms",  "max_fires",   "per_s",     "do",         "on_clear"};
+const KnownKeys kRuleKeys{"name",        "when",      "for_ms", "clear_when", "clear_for_ms",
+                          "cooldown_ms", "max_fires", "per_s",  "do",         "on_clear"};
 
 class RuleReader {
 public:
@@ -146,13 +146,10 @@ public:
             throw ConfigError(where(numbered) + ": every rule needs a name, e.g. name = \"compass-fallback\"" + fix());
         }
         rule.name = *name;
-        for (const auto& [key, value] : entry) {
-            if (kRuleKeys.count(std::string(key.str())) == 0) {
-                std::string known;
-                for (const auto& k : kRuleKeys) known += (known.empty() ? "" : ", ") + k;
-                throw ConfigError(where(rule.name) + ": unknown key '" + std::string(key.str()) + "'; a rule's keys: " +
-                                  known + fix());
-            }
+        const auto places = config_.places_under("rule[" + std::to_string(index + 1) + "]");
+        if (const auto unknown = kRuleKeys.unknown_in(entry, places); !unknown.empty()) {
+            throw ConfigError(where(rule.name) + ": " + KnownKeys::describe(unknown) + "; a rule's keys: " +
+                              kRuleKeys.listed() + fix());
         }
         if (!entry.contains("when")) throw ConfigError(where(rule.name) + ": no `when`: a rule needs a condition" + fix());
         rule.when = condition(*entry.get("when"), rule.name, "when");

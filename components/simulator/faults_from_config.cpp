@@ -123,13 +123,13 @@ FaultKind read_kind(const EntryReader& entry, const std::string& sensor) {
     return *kind;
 }
 
-Fault read_fault(const toml::table& table, const std::string& where, const std::vector<std::string>& magnetometers) {
+Fault read_fault(const toml::table& table, const std::string& where, const diddy::PlaceOfKey& places,
+                 const std::vector<std::string>& magnetometers) {
     const EntryReader entry(table, where);
-    for (const auto& [key, value] : table) {
-        const std::string name(key.str());
-        if (name != "at_s" && name != "sensor" && name != "kind" && name != "value") {
-            entry.refuse("unknown key '" + name + "'; an entry has at_s, sensor, kind and (for bias, noise and drain) value");
-        }
+    static const diddy::KnownKeys known{"at_s", "sensor", "kind", "value"};
+    if (const auto unknown = known.unknown_in(table, places); !unknown.empty()) {
+        entry.refuse(diddy::KnownKeys::describe(unknown) +
+                     "; an entry has at_s, sensor, kind and (for bias, noise and drain) value");
     }
     Fault fault;
     fault.at_s = entry.number("at_s", "when it takes effect, in simulated seconds after the first step, e.g. at_s = 20.0",
@@ -183,7 +183,8 @@ std::vector<Fault> faults_from_config(const diddy::Config& config, const std::ve
             throw diddy::ConfigError(where + ": expected a table, found " + text_of(node.type()) + "; write each as [[" +
                                      section + ".fault]] with at_s, sensor, kind and value");
         }
-        faults.push_back(read_fault(*node.as_table(), where, magnetometers));
+        faults.push_back(
+            read_fault(*node.as_table(), where, config.places_under("fault[" + std::to_string(i + 1) + "]"), magnetometers));
     }
     return faults;
 }

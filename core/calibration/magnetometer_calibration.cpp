@@ -2,15 +2,16 @@
 
 #include "calibration_file.hpp"
 
+#include <diddy/known_keys.hpp>
+
 #include <fmt/format.h>
 
 #include <cmath>
-#include <set>
 
 namespace diddy::calibration {
 namespace {
 
-const std::set<std::string> kKeys = {"offset_ut", "scale", "fit"};
+const KnownKeys kKeys{"offset_ut", "scale", "fit"};
 
 class TableReader {
 public:
@@ -45,10 +46,8 @@ public:
     }
 
     void only_known_keys() const {
-        for (const auto& [key, value] : table_) {
-            if (kKeys.count(std::string(key.str())) == 0) {
-                fail(value, "unknown key '" + std::string(key.str()) + "' (it reads offset_ut, scale and fit)");
-            }
+        if (const auto unknown = kKeys.unknown_in(table_); !unknown.empty()) {
+            fail(*unknown.front().value, KnownKeys::describe({unknown.front()}, false) + "; it reads " + kKeys.listed());
         }
     }
 

@@ -2,6 +2,8 @@
 
 #include "calibration_file.hpp"
 
+#include <diddy/known_keys.hpp>
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -70,11 +72,9 @@ public:
     }
 
     void only_known_keys() const {
-        for (const auto& [key, value] : table_) {
-            const std::string name(key.str());
-            if (name != "power_percent" && name != part_.value_key && name != "fit") {
-                fail(value, "unknown key '" + name + "' (it reads power_percent, " + part_.value_key + " and fit)");
-            }
+        const KnownKeys known{"power_percent", part_.value_key, "fit"};
+        if (const auto unknown = known.unknown_in(table_); !unknown.empty()) {
+            fail(*unknown.front().value, KnownKeys::describe({unknown.front()}, false) + "; it reads " + known.listed());
         }
         if (const toml::node* fit = table_.get("fit"); fit != nullptr && !fit->is_table()) {
             fail(*fit, "fit must be a table ([" + name_ + ".fit])");
@@ -164,12 +164,10 @@ std::optional<MotionCalibration> motion_calibration(const toml::table& root, con
     if (table == nullptr) {
         throw CalibrationFileError(where(path, *node) + ": " + instance + " must be a table ([" + instance + "])" + fix);
     }
-    for (const auto& [key, value] : *table) {
-        const std::string name(key.str());
-        if (name != kSpeed.name && name != kRotation.name) {
-            throw CalibrationFileError(where(path, value) + ": [" + instance + "] unknown key '" + name +
-                                       "' (it reads speed and rotation)" + fix);
-        }
+    const KnownKeys known{kSpeed.name, kRotation.name};
+    if (const auto unknown = known.unknown_in(*table); !unknown.empty()) {
+        throw CalibrationFileError(where(path, *unknown.front().value) + ": [" + instance + "] " +
+                                   KnownKeys::describe({unknown.front()}, false) + "; it reads " + known.listed() + fix);
     }
     MotionCalibration calibration;
     calibration.speed_mps = read_part(*table, instance, kSpeed, path);

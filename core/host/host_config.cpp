@@ -80,7 +80,7 @@ HostConfig read_host_config(const std::filesystem::path& file) {
         config.component_dirs.push_back(folder / directory);  // an absolute one stays as it is
     }
     if (std::string problem = host.unknown_keys_problem(); !problem.empty()) {
-        throw ConfigError(file.string() + ": " + problem);
+        throw ConfigError(problem);  // it names the file and the line
     }
     return config;
 }

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A typo in a config never passes silently: a key a component does not read makes it FAILED
-# with the key, the nearest known one and the list; a table that names no instance is the
+# with the key, its file and line, the nearest known one and the list; a table that names no instance is the
 # host's problem in diddy-ctl list.
 source "$(dirname "$0")/lib.sh"
 
@@ -18,10 +18,10 @@ TOML
 start_host typos --config "$WORK/typos.toml"
 expect_state typos pathfinder FAILED
 expect_output "a misspelt key of the pathfinder is named, with the one it meant" \
-  "pathfinder: config \[pathfinder\]: unknown key 'destinaton_margin_m' \(did you mean destination_margin_m\?\); the keys it reads: .*stale_after_ms" \
+  "pathfinder: config \[pathfinder\]: unknown key 'destinaton_margin_m' at .*typos.toml:5 \(did you mean destination_margin_m\?\); the keys it reads: .*stale_after_ms" \
   ctl list
 expect_state typos command_log FAILED
-expect_output "a misspelt key of command_log too" "command_log: config \[command_log\]: unknown key 'chanel' \(did you mean channel\?\)" \
+expect_output "a misspelt key of command_log too" "command_log: config \[command_log\]: unknown key 'chanel' at .*typos.toml:7 \(did you mean channel\?\)" \
   ctl list
 expect_state typos robot ACTIVE
 expect_output "a table that names no instance is the host's problem" \

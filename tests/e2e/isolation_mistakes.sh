@@ -24,7 +24,7 @@ watchdog_msec = 500
 TOML
 start_host bars --config "$WORK/typo.toml" --load "echo=$DIDDY_TEST_COMPONENTS/echo_v1.so"
 expect_output "a typo in the isolation table fails the instance, naming the key" \
-  "unknown key 'watchdog_msec' \(did you mean watchdog_ms\?\)" component_field bars echo error
+  "unknown key 'watchdog_msec' at .*typo.toml:4 \(did you mean watchdog_ms\?\)" component_field bars echo error
 
 for bad in 'watchdog_ms = 5:busy machine.s scheduling delays for hangs; use 0 \(no watchdog\) or at least 20' \
   'memory_limit_mb = 10:too little to start .*use 0 \(no limit\) or at least 64' \

@@ -11,6 +11,7 @@ add_executable(unit_tests
   test_component_directories.cpp
   test_bearing.cpp
   test_config.cpp
+  test_known_keys.cpp
   test_refusals.cpp
   test_executor.cpp
   test_time_follower.cpp

@@ -85,7 +85,7 @@ TEST_CASE("a broken config file is an error naming the file and the line") {
     CHECK_THROWS_WITH(diddy::host::read_host_config(scratch.path() / "absent.toml"), Catch::Contains("does not exist"));
     std::ofstream(file) << "[host]\nnmae = 'bars'\n";
     CHECK_THROWS_WITH(diddy::host::read_host_config(file),
-                      Catch::Contains("[host]: unknown key 'nmae' (did you mean name?)"));
+                      Catch::Contains("config [host]: unknown key 'nmae' at " + file.string() + ":2 (did you mean name?)"));
 }
 
 TEST_CASE("Config checks ranges and names the key, the value and what is allowed") {

@@ -12,7 +12,7 @@ std::chrono::milliseconds milliseconds(const Config& table, const char* key, std
 
 InstanceConfig split_instance_config(const Config& whole) {
     InstanceConfig split;
-    toml::table component = whole.table();
+    const toml::table& component = whole.table();
     const std::string& section = whole.section();
     if (const toml::node* flag = component.get("isolated")) {
         if (!flag->is_boolean()) {
@@ -27,7 +27,7 @@ InstanceConfig split_instance_config(const Config& whole) {
                               ".isolation]) of watchdog_ms, memory_limit_mb, restart_limit, restart_delay_ms, "
                               "restart_delay_max_ms, stable_after_ms, save_state_ms");
         }
-        const Config keys(section + ".isolation", *table);
+        const Config keys = whole.child("isolation", section + ".isolation");
         IsolationSettings& settings = split.isolation;
         settings.watchdog = milliseconds(keys, "watchdog_ms", settings.watchdog, at_least(0));
         if (settings.watchdog.count() > 0 && settings.watchdog.count() < 20) {
@@ -57,9 +57,7 @@ InstanceConfig split_instance_config(const Config& whole) {
             throw ConfigError(problem);
         }
     }
-    component.erase("isolated");
-    component.erase("isolation");
-    split.component = Config(section, std::move(component));
+    split.component = whole.without({"isolated", "isolation"});
     return split;
 }
 

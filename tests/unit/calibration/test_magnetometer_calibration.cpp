@@ -59,7 +59,9 @@ TEST_CASE("a malformed table names the file, the line, the key and the fix") {
     CHECK_THROWS_WITH(read("[magnetometer]\noffset_ut = [1, 2, 3]\nscale = [1.0, 0.0, 1.0]\n"),
                       Catch::Contains("line 3") && Catch::Contains("a scale of 0 is not a magnetometer's (from 0.2 to 5)"));
     CHECK_THROWS_WITH(read("[magnetometer]\noffset_ut = [1, 2, 3]\nofset = 2\n"),
-                      Catch::Contains("line 3") && Catch::Contains("unknown key 'ofset'"));
+                      Catch::Contains("line 3: [magnetometer] unknown key 'ofset'; it reads offset_ut, scale, fit; " + fix));
+    CHECK_THROWS_WITH(read("[magnetometer]\noffset_ut = [1, 2, 3]\nscales = [1, 1, 1]\n"),
+                      Catch::Contains("line 3: [magnetometer] unknown key 'scales' (did you mean scale?)"));
     CHECK_THROWS_WITH(read("[magnetometer]\nscale = [1, 1, 1]\n"), Catch::Contains("line 1") && Catch::Contains("has no offset_ut"));
     CHECK_THROWS_WITH(read("magnetometer = 3\n"), Catch::Contains("line 1: magnetometer must be a table"));
     CHECK_THROWS_WITH(read("[magnetometer]\noffset_ut = [1, 2, 3]\nfit = 2\n"), Catch::Contains("fit must be a table"));

@@ -107,11 +107,12 @@ TEST_CASE("a malformed motion table names the file, the line, the key and the fi
     CHECK_THROWS_WITH(read("[pathfinder.rotation]\ndps = [23.0]\n"),
                       Catch::Contains("line 1: [pathfinder.rotation] has no power_percent"));
     CHECK_THROWS_WITH(read("[pathfinder.speed]\npower_percent = [100.0]\nmps = [0.08]\nmsp = [1.0]\n"),
-                      Catch::Contains("line 4: [pathfinder.speed] unknown key 'msp' (it reads power_percent, mps and fit)"));
+                      Catch::Contains("line 4: [pathfinder.speed] unknown key 'msp' (did you mean mps?); it reads power_percent, "
+                                      "mps, fit; fix that line"));
     CHECK_THROWS_WITH(read("[pathfinder.speed]\npower_percent = [100.0]\nmps = [0.08]\nfit = 3\n"),
                       Catch::Contains("line 4") && Catch::Contains("fit must be a table ([pathfinder.speed.fit])"));
     CHECK_THROWS_WITH(read("[pathfinder]\nsped = 1\n"),
-                      Catch::Contains("line 2: [pathfinder] unknown key 'sped' (it reads speed and rotation); fix that "
+                      Catch::Contains("line 2: [pathfinder] unknown key 'sped' (did you mean speed?); it reads speed, rotation; fix that "
                                       "line, or run diddy-ctl calibrate speed and diddy-ctl calibrate rotation again"));
     CHECK_THROWS_WITH(read("[pathfinder]\nspeed = 0.08\n"),
                       Catch::Contains("line 2: [pathfinder] speed must be a table ([pathfinder.speed])" + speed_fix));

@@ -10,7 +10,10 @@
 // A value of the wrong type, out of its range, not finite, or not one of the choices throws
 // ConfigError naming the key, the value and what is allowed. The config remembers which keys
 // were asked for: after the constructor, the host makes the instance FAILED when the table
-// holds a key that was never asked for (a typo like `rat = 0` must not pass silently on a robot).
+// holds a key that was never asked for (a typo like `rat = 0` must not pass silently on a robot),
+// naming it with its file and line (diddy/known_keys.hpp, the check every table reader shares).
+
+#include <diddy/known_keys.hpp>
 
 #include <toml++/toml.h>
 
@@ -19,6 +22,8 @@
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
+#include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -74,7 +79,36 @@ inline Range duration_ms() { return between(1, 86'400'000); }
 class Config {
 public:
     Config() = default;
-    Config(std::string section, toml::table table) : section_(std::move(section)), table_(std::move(table)) {}
+    // `table` as parsed: the places of its keys are taken from it (a copy of a toml++ table
+    // has none), so that a refusal can name the file and the line.
+    Config(std::string section, const toml::table& table)
+        : section_(std::move(section)), table_(table) {
+        auto places = std::make_shared<Places>();
+        remember_places(table, "", *places);
+        places_ = std::move(places);
+    }
+
+    // This table without `keys` (what the host takes out before the component reads it),
+    // the places kept.
+    Config without(std::initializer_list<const char*> keys) const {
+        Config rest = *this;
+        for (const char* key : keys) rest.table_.erase(key);
+        rest.asked_.clear();
+        return rest;
+    }
+
+    // The table at `key` (which must be one) as a Config of its own named `section`, the
+    // places kept: `[crasher.isolation]` of `[crasher]`.
+    Config child(const std::string& key, std::string section) const {
+        Config part(std::move(section), *table_.get(key)->as_table());
+        auto places = std::make_shared<Places>();
+        const std::string prefix = key + ".";
+        for (const auto& [path, place] : *places_) {
+            if (path.compare(0, prefix.size(), prefix) == 0) (*places)[path.substr(prefix.size())] = place;
+        }
+        part.places_ = std::move(places);
+        return part;
+    }
 
     bool contains(const std::string& key) const {
         asked_.insert(key);
@@ -169,29 +203,28 @@ public:
     // Keys of the table that no getter has asked for: most likely typos.
     std::vector<std::string> unknown_keys() const {
         std::vector<std::string> unknown;
-        for (const auto& [key, value] : table_) {
-            if (asked_.count(std::string(key.str())) == 0) unknown.emplace_back(key.str());
-        }
+        for (const auto& key : KnownKeys(known_keys()).unknown_in(table_)) unknown.push_back(key.key);
         return unknown;
     }
     // The keys asked for so far, in order: what the component reads.
     std::vector<std::string> known_keys() const { return {asked_.begin(), asked_.end()}; }
 
-    // Why the table is refused, or "" when every key in it was asked for.
+    // Why the table is refused, or "" when every key in it was asked for: `config [pathfinder]:
+    // unknown key 'destinaton_margin_m' at FILE:LINE (did you mean destination_margin_m?); the keys
+    // it reads: ...; fix the key in the host's config file`.
     std::string unknown_keys_problem() const {
-        const auto unknown = unknown_keys();
-        if (unknown.empty()) return "";
-        std::string text = "config [" + section_ + "]: unknown key";
-        text += unknown.size() == 1 ? " " : "s ";
-        for (std::size_t i = 0; i < unknown.size(); ++i) {
-            text += (i == 0 ? "'" : ", '") + unknown[i] + "'";
-            if (auto near = closest_known(unknown[i])) text += " (did you mean " + *near + "?)";
-        }
-        std::string known;
-        for (const auto& key : known_keys()) known += (known.empty() ? "" : ", ") + key;
-        text += "; the keys it reads: " + (known.empty() ? std::string("none") : known) +
-                "; fix the key in the host's config file";
-        return text;
+        const std::string problem = KnownKeys(known_keys()).problem(table_, places_under(""));
+        if (problem.empty()) return "";
+        return "config [" + section_ + "]: " + problem + "; fix the key in the host's config file";
+    }
+
+    // Where the keys of the table at `path` in this one were ("fault[2]": the second
+    // [[simulator.fault]]), for KnownKeys::unknown_in: "FILE:LINE", or "" when not known.
+    PlaceOfKey places_under(const std::string& path) const {
+        return [places = places_, prefix = path.empty() ? path : path + "."](const std::string& key) {
+            const auto found = places->find(prefix + key);
+            return found == places->end() ? std::string() : found->second;
+        };
     }
 
     const toml::table& table() const { return table_; }
@@ -222,32 +255,21 @@ private:
         }
     }
 
-    // A known key at most two edits away, for "did you mean".
-    std::optional<std::string> closest_known(const std::string& key) const {
-        std::optional<std::string> best;
-        std::size_t best_distance = 3;
-        for (const auto& known : asked_) {
-            const std::size_t distance = edit_distance(key, known);
-            if (distance < best_distance) {
-                best_distance = distance;
-                best = known;
+    // Every node's place by its path in the table ("fault[2].kind"), while it still has one.
+    using Places = std::map<std::string, std::string>;
+    static void remember_places(const toml::node& node, const std::string& path, Places& places) {
+        if (!path.empty()) {
+            if (std::string place = place_of(node); !place.empty()) places[path] = std::move(place);
+        }
+        if (const toml::table* table = node.as_table()) {
+            for (const auto& [key, value] : *table) {
+                remember_places(value, path.empty() ? std::string(key.str()) : path + "." + std::string(key.str()), places);
+            }
+        } else if (const toml::array* array = node.as_array()) {
+            for (std::size_t i = 0; i < array->size(); ++i) {
+                remember_places(*array->get(i), path + "[" + std::to_string(i + 1) + "]", places);
             }
         }
-        return best;
-    }
-    static std::size_t edit_distance(const std::string& a, const std::string& b) {
-        std::vector<std::size_t> row(b.size() + 1);
-        for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-        for (std::size_t i = 1; i <= a.size(); ++i) {
-            std::size_t diagonal = row[0];
-            row[0] = i;
-            for (std::size_t j = 1; j <= b.size(); ++j) {
-                const std::size_t above = row[j];
-                row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-                diagonal = above;
-            }
-        }
-        return row[b.size()];
     }
 
     std::string where(const std::string& key) const { return "config [" + section_ + "] " + key; }
@@ -264,6 +286,7 @@ private:
 
     std::string section_;
     toml::table table_;
+    std::shared_ptr<const Places> places_ = std::make_shared<const Places>();  // shared by copies: a Config does not change after it is made
     mutable std::set<std::string> asked_;  // read in the constructor, on the host's control thread
 };
 
