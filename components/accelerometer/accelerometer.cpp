@@ -3,16 +3,7 @@
 // and "breaking" (1 while the robot decelerates, else 0). It knows nothing of where the
 // readings come from: the simulator, or the XLoBorg driver (MMA8452Q) on the robot.
 //
-// Config ([accelerometer], or the section of its instance name):
-//   input_channel = "DIDDY_RAW_ACCEL"
-//   input_sensor = ""                 the raw samples it takes, by their `sensor` ("sim_accel");
-//                                     "" takes all. Others are another instance's: ignored, not
-//                                     counted as rejected
-//   sensor = "<instance name>"
-//   offset_mps2 = [0.0, 0.0, 0.0]     calibration, subtracted from the reading
-//   breaking_below_mps2 = -0.005      "breaking" is 1 when x is below this (0 or less)
-//   max_ahead_ms = 1000               a raw sample stamped further ahead of the clock is refused
-//   max_behind_ms = 10000            and one stamped further behind
+// Config: [accelerometer] in docs/configuration.md (or the section of its instance name).
 
 #include <diddy/sensor_component.hpp>
 

@@ -4,14 +4,8 @@
 // watch, to DIDDY_HOST_STATUS and DIDDY_HOST_REPLY, sends host requests on
 // DIDDY_HOST_REQUEST as diddy-ctl does, publishes every decision on DIDDY_ADAPTATION and its
 // own state on DIDDY_ADAPTATION_STATUS (at 1 Hz and on every decision). docs/adaptation.md
-// describes the language; rules_from_config.hpp every key:
-//
-//   initial_mode = ""            the mode to switch to at start ("" = none)
-//   dry_run = false              decide and report, send nothing
-//   check_period_ms = 10         how often holds and silences are judged, on the host's clock
-//   request_timeout_ms = 2000    a host request without a reply by then has failed
-//   host_wait_ms = 5000          a host the rules name that has not reported by then is a problem
-//   [NAME.modes]  [[NAME.rule]]
+// describes the language (rules_from_config.hpp reads it).
+// Config: [adaptation] in docs/configuration.md.
 
 #include "adaptation_engine.hpp"
 #include "channel_catalog.hpp"

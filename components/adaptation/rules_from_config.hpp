@@ -1,21 +1,11 @@
 #pragma once
-// Reads the adaptation component's table:
-//
-//   [adaptation]
-//   initial_mode = "normal"          dry_run = false          check_period_ms = 10
-//   [adaptation.modes]
-//   normal = ["magnetometer", "pathfinder", "robot"]
-//   degraded = ["mag_b@sim", "pathfinder", "robot"]
-//   [[adaptation.rule]]
-//   name = "compass-fallback"
-//   when = "DIDDY_RAW_MAG[sim_mag] silent 300 ms"     # or { all = [...] } / { any = [...] }
-//   for_ms = 0    clear_when = "..."    clear_for_ms = 0    cooldown_ms = 0    max_fires = 0    per_s = 60
-//   do = ["mode degraded"]            on_clear = ["mode normal"]
+// Reads the adaptation component's table: its keys ([adaptation] in docs/configuration.md),
+// its [NAME.modes] and its [[NAME.rule]] tables (the language: docs/adaptation.md).
 //
 // Everything that can be checked without the bus is checked here, and a mistake throws
-// ConfigError naming the rule, the value and the fix: an unknown key, channel, field, mode or
-// action, a rule that would stop the adaptation component itself. Hosts and instances are
-// checked when their host reports (adaptation_component.cpp).
+// ConfigError naming the rule, the value and the fix: an unknown key (with its file and line),
+// channel, field, mode or action, a rule that would stop the adaptation component itself.
+// Hosts and instances are checked when their host reports (adaptation_component.cpp).
 
 #include "rules.hpp"
 

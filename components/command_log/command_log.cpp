@@ -2,8 +2,7 @@
 // The smallest useful component, and the one to copy when writing a new one: it reads
 // its config, subscribes in on_start(), and hands its count across a reload.
 //
-// Config ([command_log], or the section of its instance name):
-//   channel = "DIDDY_COMMAND"    the channel to listen on
+// Config: [command_log] in docs/configuration.md (or the section of its instance name).
 
 #include <diddy/command_t.hpp>
 #include <diddy/register_component.hpp>

@@ -4,7 +4,7 @@
 // requests (panel_requests.hpp) into route commands on DIDDY_COMMAND and host requests on
 // DIDDY_HOST_REQUEST, as diddy-ctl sends them, waiting for their replies.
 //
-// Config ([control_panel]): panel_settings.hpp; every key is in docs/control-panel.md.
+// Config: [control_panel] in docs/configuration.md.
 
 #include "access_token.hpp"
 #include "library_list.hpp"

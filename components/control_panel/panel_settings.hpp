@@ -1,6 +1,6 @@
 #pragma once
-// The control panel's config ([control_panel], or the section of its instance name); the
-// keys and their meaning are in docs/control-panel.md.
+// The control panel's config ([control_panel], or the section of its instance name): the
+// keys are in docs/configuration.md, the token in docs/control-panel.md.
 
 #include "arena_bounds.hpp"
 

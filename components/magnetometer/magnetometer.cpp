@@ -2,28 +2,9 @@
 // measurement on DIDDY_MEASUREMENT. It knows nothing of where the readings come from:
 // the simulator in simulation, the XLoBorg driver (MAG3110) on the robot.
 //
-// Config ([magnetometer], or the section of its instance name):
-//   input_channel = "DIDDY_RAW_MAG"
-//   input_sensor = ""                the raw samples it takes, by their `sensor` (the simulator's
-//                                    magnetometers = [...] names, "xloborg_mag3110"); "" takes all.
-//                                    Others are another instance's: ignored, not counted as rejected
-//   sensor = "<instance name>"       the name measurements carry (the whiteboard's sensor.name)
-//   calibration_file = ""            the robot's calibration file (docs/calibration.md), relative
-//                                    to the host's working directory or absolute: its table named
-//                                    after this instance gives offset_ut and scale. A missing file
-//                                    or table is no error (uncalibrated: said in the log and the
-//                                    status), a malformed one is (FAILED, with the line and the fix).
-//                                    Read at construction, so `diddy-ctl reload` picks up a new
-//                                    one; `diddy-ctl calibrate magnetometer` writes it and reloads
-//   offset_ut = [0.0, 0.0, 0.0]      hard-iron calibration by hand, subtracted from the field (body
-//                                    frame); not with calibration_file (which one would count?)
-//   horizontal_field_ut = 13.5       the Earth's horizontal field where the robot drives: with neither
-//                                    calibration_file nor offset_ut, a raw field far from it (beyond
-//                                    a factor of 2) is hard iron: said once, in the log and the status
-//                                    (hard_iron_sign.hpp)
-//   declination_deg = 0.0            added to the magnetic bearing, -180..180
-//   max_ahead_ms = 1000              a raw sample stamped further ahead of the clock is refused
-//   max_behind_ms = 10000            and one stamped further behind
+// Config: [magnetometer] in docs/configuration.md (or the section of its instance name), with
+// the calibration file it reads (docs/calibration.md). A raw field far from horizontal_field_ut
+// with no calibration is hard iron: said once (hard_iron_sign.hpp).
 //
 // Bearing: compass convention (0 north, 90 east, clockwise) from the horizontal field in the
 // body frame (x forward, y left): atan2(y, x) of (field - offset) * scale. No tilt

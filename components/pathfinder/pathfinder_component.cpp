@@ -15,55 +15,8 @@
 // STOPPED state stamped with the clock is published every check, and the status says which
 // sensor is silent until it comes back.
 //
-// Config ([pathfinder], or the section of its instance name), defaults from the thesis:
-//   start_x = 1.0, start_y = 1.0     m, where the robot starts (world frame: x east, y north)
-//   start_bearing_deg = 90.0         compass, until the first bearing arrives
-//   estimator = "fused"              "fused": the Kalman filter of fused_estimator.hpp (motor model,
-//                                    accelerometer, compass, zero-velocity updates, uncertainty);
-//                                    "dead_reckoning": the thesis's double integration
-//   calibration_file = ""            the robot's calibration file: its [<instance>.speed] and
-//                                    [<instance>.rotation] replace top_speed_mps and rotation_dps
-//   top_speed_mps = 0.08, rotation_dps = 23.0         the motor model at 100 % until calibrated
-//   motor_acceleration_mps2 = 0.01, motor_braking_mps2 = 0.04, motor_time_constant_ms = 100
-//   accel_noise_mps2 = 0.0075, compass_noise_deg = 1.5   one sample's noise, for the filter
-//   start_position_sd_m = 0.01, accel_bias_sd_mps2 = 0.3, speed_scale_sd = 0.02, turn_rate_sd_dps = 1.0
-//                                    how wrong the start, the accelerometer's bias before the first
-//                                    standstill, the calibrated speed and the turn rate may be
-//   motor_field_sd_ut = 0.5, horizontal_field_ut = 13.5
-//                                    the motors' field at the compass per side at full power before
-//                                    it is learned, and the Earth's horizontal field it bends
-//   still_spread_mps2 = 0.05         fused: told not to drive, stopped by the model and the x load
-//                                    varying less than this for still_after_ms: a zero-velocity update
-//   arrival_sigmas = 2.0             fused: an arrival is certain when this many standard deviations
-//                                    of the position fit in destination_margin_m
-//   aim_radius_m = margin / 2        fused: arrived when the point where the robot would stop
-//                                    (motor_braking_mps2) comes no closer and is this near
-//   max_lateness_ms = 250            a sample this much older than the newest processed group is
-//                                    still used (filtered again from its group); 0 drops every late one
-//   destination_margin_m = 0.10      how close, in x and in y (per axis), counts as arrived
-//   bearing_margin_deg = 5.0         how far off the optimal bearing still counts as on course
-//   aim_margin_deg = 1.0             once rotating, how close to the optimal bearing to turn
-//                                    (= bearing_margin_deg for the thesis's stop-go behaviour)
-//   moving_threshold_mps = 0.001     slower than this counts as standing still
-//   still_acceleration_mps2 = 0.01   with the engines off, an |x| load within this for
-//   still_after_ms = 500             this long means the robot stands: its velocity is set to 0
-//   arena_min_x = 0.0, arena_min_y = 0.0, arena_max_x = 10.0, arena_max_y = 10.0
-//                                    m, destinations outside are refused
-//   max_route_waypoints = 1000       APPEND beyond this is refused
-//   max_acceleration_mps2 = 100.0    an |x| load beyond this is refused as implausible
-//   group_by_utime = true            process the magnetometer's and accelerometer's samples of one
-//                                    utime together, in a fixed order (deterministic)
-//   stale_after_ms = 500             an input silent this long -> robot stopped
-//   stale_check_period_ms = 50       how often to check
-//   max_ahead_ms = 1000              a measurement stamped further ahead of the clock is refused,
-//   max_behind_ms = 10000            and one stamped further behind
-//   measurement_channel = "DIDDY_MEASUREMENT", command_channel = "DIDDY_COMMAND",
-//   physical_state_channel = "DIDDY_PHYSICAL_STATE", commit_channel = "DIDDY_DB_COMMIT"
-//   source = "whiteboard"            where measurements come from: "whiteboard" (the thesis's design:
-//                                    after every DIDDY_DB_COMMIT of its whiteboard, the rows newer
-//                                    than those read, from the database diddy-dbwriter writes) or
-//                                    "direct" (DIDDY_MEASUREMENT itself, the alternative of thesis 9.2.3)
-//   database = "diddy-whiteboard.db" the whiteboard, opened read-only (source = "whiteboard")
+// Config: [pathfinder] in docs/configuration.md (or the section of its instance name; defaults
+// from the thesis). The estimators are in docs/estimator.md.
 
 #include "pathfinder.hpp"
 #include "problem_report.hpp"

@@ -6,8 +6,7 @@
 // A limit on DIDDY_POWER_LIMIT (power_limit_t, e.g. from an adaptation rule when the battery
 // runs low) caps the scale further until another limit lifts it (percent = 100).
 //
-// Config ([robot]):
-//   power_percent = 100      scales every power, 0..100 (the motor drivers limit the voltage themselves)
+// Config: [robot] in docs/configuration.md.
 
 #include <diddy/movement_power.hpp>
 

@@ -1,15 +1,10 @@
 #pragma once
-// Reads the simulator's fault schedule: the array of tables `fault` in its config table,
-//
-//     [[simulator.fault]]
-//     at_s = 20.0          # simulated seconds after the first step
-//     sensor = "sim_mag"   # a magnetometer's name, "sim_accel" or "battery"
-//     kind = "bias"        # silent | stuck | bias | noise | recover | drain
-//     value = [2.0, 0.0, 0.0]
+// Reads the simulator's fault schedule, the array of tables `fault` in its config table
+// ([[simulator.fault]]: the fault schedule of [simulator] in docs/configuration.md).
 //
 // Every entry is checked: a mistake throws diddy::ConfigError naming the entry
-// ("[simulator] fault #2 (at_s = 20)"), the key, the value and what is allowed. Marks `fault`
-// as asked for, so the host does not refuse the table for it.
+// ("[simulator] fault #2 (at_s = 20)"), the key, the value and what is allowed; an unknown key
+// also its file and line. Marks `fault` as asked for, so the host does not refuse the table for it.
 
 #include "fault_schedule.hpp"
 

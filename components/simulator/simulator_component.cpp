@@ -8,76 +8,11 @@
 // The logic lives in simulator_logic (stepper.hpp says when it steps, fault_schedule.hpp what
 // a fault does); this file is the bus.
 //
-// Config ([simulator]), every key optional:
-//   start_x = 1.0, start_y = 1.0, start_bearing_deg = 90.0     the start pose (m, compass degrees)
-//   acceleration_mps2 = 0.01, braking_mps2 = 0.04, top_speed_mps = 0.08, rotation_dps = 23.0
-//   track_width_m = 0.2          differential drive, for powers other than the thesis's four
-//   step_ms = 10                 the fixed integration step
-//   sensor_rate_hz = 100.0       a sample every round(1000 / rate / step_ms) steps
-//   earth_field_ut = [0.0, 13.5, -50.0]                         [east, north, up]
-//   magnetometers = ["sim_mag"]  their names: unique, 1 to 64 printable characters, not
-//                                "sim_accel" or "battery"; [] simulates none. Each draws its own
-//                                noise and dropout, in this order, then the accelerometer
-//   mag_noise_ut = 0.0, mag_bias_ut = [0, 0, 0], mag_dropout = 0.0      each magnetometer's
-//   accel_noise_mps2 = 0.0, accel_bias_mps2 = [0, 0, 0], accel_dropout = 0.0
-//   seed = 1                     every random number of the run: the noise and dropout, the
-//                                per-run draws and the chip noise, each from its own generator
-//   battery_volts = 12.0         DIDDY_BATTERY
-//   temperature_c = 20.0         DIDDY_RAW_MAG's temperature; the accelerometer offset drifts from 25 °C
-//
-// The sensor profile (sensor_profile.hpp, docs/simulator-sensors.md): `sensors` sets the defaults
-// of the keys below (clean: as given here, the simulator as before, bit for bit; "xloborg": the
-// XLoBorg's chips from their datasheets); each key given overrides the profile's value:
-//   sensors = "clean"            or "xloborg"
-//   accel_range_g = 0            2, 4 or 8: the MMA8452Q's 12-bit output, 2048 / range counts per g,
-//                                clamped at the range; 0 none (xloborg 2)
-//   accel_noise_density_ug = 0.0 µg/√Hz; per sample sd = density * sqrt(accel_rate_hz / 2), the
-//                                bandwidth half the output rate; on top of accel_noise_mps2 (xloborg 99)
-//   accel_rate_hz                the chip's output data rate; default sensor_rate_hz
-//   accel_zero_g_offset_sd_mg = [0, 0, 0]   per axis, the zero-g offset drawn per run (xloborg 17 each)
-//   accel_offset_tempco_mg_per_c = 0.0      the offset drifts by this * (temperature_c - 25), a sign
-//                                drawn per axis and run (xloborg 0.15)
-//   tilt_sd_deg = 0.0            0 to 10: the board's roll and pitch, each drawn N(0, sd) per run
-//                                (xloborg 1); pitch > 0 nose up reads x = +g sin(pitch), roll > 0
-//                                left side up reads y = +g cos(pitch) sin(roll); both sensors see it
-//   tilt_deg = [roll, pitch]     -45 to 45 each: instead of the draw
-//   mag_resolution_ut = 0.0      µT per count; 0 none (xloborg 0.1)
-//   mag_range_ut = 0.0           each axis clamped at ±; 0 none (xloborg 1000)
-//   (mag_noise_ut: xloborg 0.25, the MAG3110's rms noise)
-//   mag_hard_iron_sd_ut = 0.0    per axis, each magnetometer's offset drawn per run (xloborg 50),
-//                                on top of mag_bias_ut
-//   mag_hard_iron_ut = [x, y, z] instead of the draw, for every magnetometer
-//   motor_field_ut = 0.0         each side's field at full power, in a direction drawn per run, in
-//                                proportion to its power and with its sign (xloborg 0.5, an assumption)
-//   motor_speed_sd = 0.0         0 to 0.2: each side's speed factor drawn N(1, sd) per run (xloborg 0.02)
-//   motor_speed_factors = [left, right]     above 0, at most 2: instead of the draw
-// What was drawn is logged once at the start ("this run: accelerometer zero-g offset (...) mg, tilt
-// roll ... pitch ... deg, hard iron sim_mag (...) µT, ..., motor speed factors left ... right ...").
-//   battery_drain_v_per_s = 0.0  the battery's voltage falls at this rate from the first step
-//                                (negative: rises), never below 0
-//   start_utime = 1000000        sim time of the first step (sim time on)
-//   rate = 1.0                   sim seconds per wall second; 0 = lockstep (sim time on)
-//   lockstep_timeout_ms = 100, lockstep_poll_ms = 2
-//   deadman_ms = 250             the motor board's deadman, as the drivers' key (diddy/motor_deadman.hpp):
-//                                no engine power for this long of sim time, motors off until the next
-//   latency_report_path = ""     where on_stop writes the latency report as JSON
-//
-// The fault schedule, any number of entries in any order, applied in at_s order (in the file's
-// order for equal times), each from the first step at or after at_s:
-//   [[simulator.fault]]
-//   at_s = 20.0                  simulated seconds after the first step, at least 0
-//   sensor = "sim_mag"           a magnetometer's name, "sim_accel" or "battery"
-//   kind = "silent"              silent: publishes nothing; stuck: repeats its last reading
-//                                (new utime, same values); bias: value = [x, y, z] added to its
-//                                readings (replaces an earlier bias fault's); noise: value = the
-//                                standard deviation instead of the configured one; recover: as
-//                                configured again; drain (battery only): value = volts per
-//                                second from then on (recover: battery_drain_v_per_s again).
-//                                The battery takes silent, stuck, drain and recover.
-// A silent or stuck sensor still draws its noise, so the others' samples stay as they were.
-// In lockstep the simulator waits after every step until the host's components have handled
-// what it set off (Context::when_settled), and for the engine power when every sample due
-// was published, but those a silent fault keeps back.
+// Config: [simulator] in docs/configuration.md (every key optional; the sensor profile and the
+// fault schedule there too, the models in docs/simulator-sensors.md). In lockstep the simulator
+// waits after every step until the host's components have handled what it set off
+// (Context::when_settled), and for the engine power when every sample due was published, but
+// those a silent fault keeps back.
 
 #include "settings_from_config.hpp"
 #include "stepper.hpp"

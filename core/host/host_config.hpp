@@ -1,23 +1,7 @@
 #pragma once
 // The host's TOML config file: a [host] table for the host itself, and one table per
-// component instance, named after the instance:
-//
-//     [host]
-//     name = "bars"                       # unique on the bus
-//     lcm_url = "udpm://239.255.76.67:7667?ttl=0"
-//     load = ["magnetometer.so", "mag_b=magnetometer.so"]   # in a component directory, or
-//                                         # relative to this file's folder, or absolute
-//     not_started = ["mag_b"]             # installed and RESOLVED, not started: a request starts
-//                                         # it (diddy-ctl start mag_b, a self-adaptation mode);
-//                                         # a name that is no loaded instance stops the host
-//     sim_time = true                     # components take their time from DIDDY_CLOCK
-//     in_host_delivery = true             # (the default) messages between this host's components
-//                                         # go straight to them, and once on LCM for the rest
-//     component_dirs = ["../build/components", "/opt/robot/components"]   # where libraries may come
-//                                         # from (relative: to this file's folder)
-//
-//     [mag_b]                             # what mag_b reads through context.config()
-//     offset_ut = [1.5, -0.3, 0.0]
+// component instance, named after the instance. Every key, and how paths in the file are
+// resolved: docs/configuration.md ([host] and Paths).
 
 #include "component_instance.hpp"
 #include "load_spec.hpp"

@@ -13,6 +13,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from check_links import ROOT, documents  # noqa: E402  the same documents
+import config_keys  # noqa: E402
 
 CODE = re.compile(r"`([^`]+)`")
 
@@ -62,9 +63,10 @@ def main():
     for name in names:
         with open(os.path.join(ROOT, name), encoding="utf-8") as file:
             found += problems(name, file.read())
+    found += config_keys.problems(names)  # every key the code reads has its one home, docs/configuration.md
     for problem in found:
         print(problem)
-    print(f"{len(names)} documents, {'every key once' if not found else f'{len(found)} tables with a key twice'}")
+    print(f"{len(names)} documents, {'every key once, in its home' if not found else f'{len(found)} problems'}")
     return 1 if found else 0
 
 

@@ -5,18 +5,7 @@
 // into the chips. Load it into the same host as the drivers, whose bus = "fake:robot".
 // It publishes the true pose (DIDDY_GROUND_TRUTH) and the board's outputs (DIDDY_FAKE_MOTORS).
 //
-// Config ([fake_world]), every key optional:
-//   bus = "fake:robot"               the fake bus it makes ("fake:" and a name)
-//   board = "thunderborg"            or "picoborg_rev": the motor board on the bus
-//   motor1 = "right", motor2 = "-left"   how the board's outputs drive the sides (the DiddyBorg's)
-//   pwm_at_top_speed = 0.5           the output at which the robot reaches top_speed_mps
-//   start_x = 1.0, start_y = 1.0, start_bearing_deg = 90.0
-//   acceleration_mps2 = 0.01, braking_mps2 = 0.04, top_speed_mps = 0.08, rotation_dps = 23.0
-//   track_width_m = 0.2, step_ms = 10
-//   earth_field_ut = [0.0, 13.5, -50.0]      [east, north, up]
-//   hard_iron_ut = [0.0, 0.0, 0.0]           the robot's own field at the compass (body frame)
-//   accel_noise_mps2 = 0.0, mag_noise_ut = 0.0, seed = 1
-//   battery_volts = 12.0, battery_drain_v_per_s = 0.0, temperature_c = 20.0
+// Config: [fake_world] in docs/configuration.md (every key optional).
 
 #include "fake_world.hpp"
 

@@ -1,7 +1,6 @@
 #pragma once
-// The keys every I2C driver has, read the same way:
-//   bus = "/dev/i2c-1"       or "fake:NAME", a fake world's bus in the same host
-//   address = 0x15           7-bit, 0x03..0x77 (TOML takes hex: 0x15)
+// The keys every I2C driver has, read the same way: `bus` (or "fake:NAME", a fake world's bus
+// in the same host) and a 7-bit address (docs/configuration.md, the hardware drivers).
 
 #include <diddy/config.hpp>
 

@@ -1,8 +1,6 @@
 // picoborg_rev: drives an original DiddyBorg's motors through PiBorg's PicoBorg Reverse. It
 // resets the board's EPO when it sets the board up and reports a tripped EPO in its status.
-// The keys are the motor driver's (components/hw/motor_driver/motor_settings_from_config.hpp) and:
-//   bus = "/dev/i2c-1", address = 0x44
-//   epo_ignore = false     true when no EPO jumper or switch is fitted (the open loop would trip it)
+// Config: [picoborg_rev] in docs/configuration.md (the motor driver's keys, and epo_ignore).
 
 #include "motor_driver_component.hpp"
 

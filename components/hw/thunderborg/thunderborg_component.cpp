@@ -1,8 +1,6 @@
 // thunderborg: drives a DiddyBorg v2's motors through PiBorg's ThunderBorg and publishes its
-// battery voltage on DIDDY_BATTERY. The keys are the motor driver's
-// (components/hw/motor_driver/motor_settings_from_config.hpp) and:
-//   bus = "/dev/i2c-1", address = 0x15
-//   battery_source = "thunderborg"     battery_t's source
+// battery voltage on DIDDY_BATTERY.
+// Config: [thunderborg] in docs/configuration.md (the motor driver's keys, and battery_source).
 
 #include "motor_driver_component.hpp"
 

@@ -2,8 +2,8 @@
 // 12-bit resolution and the MAG3110 compass, and publishes what each has new as
 // DIDDY_RAW_ACCEL and DIDDY_RAW_MAG (with the die temperature) in the body frame: what the
 // simulator publishes in simulation, so the accelerometer and magnetometer components and
-// everything after them run unchanged (the thesis's Figure 8.2). Keys:
-// xloborg_settings_from_config.hpp.
+// everything after them run unchanged (the thesis's Figure 8.2).
+// Config: [xloborg] in docs/configuration.md.
 //
 // A chip that does not answer, or answers with another WHO_AM_I, makes it FAILED with the
 // address, the bus and the fix. An I/O error while running is reported in its problem and its

@@ -1,21 +1,8 @@
 #pragma once
-// Which instances run isolated, and how their child hosts are watched and restarted.
-// In the host's config file, beside what the component itself reads:
-//
-//     [motor_driver]
-//     isolated = true              # run it in a child host the host supervises
-//     pwm_hz = 100                 # the component's own keys, as before
-//
-//     [motor_driver.isolation]     # all optional; these are the defaults
-//     watchdog_ms = 1000           # its thread must answer within this, else it is hung (0: no watchdog)
-//     memory_limit_mb = 0          # address space of its child host (0: no limit)
-//     restart_limit = 5            # crashes in a row it is restarted after; then it stays FAILED
-//     restart_delay_ms = 50        # before the first restart; doubles with every crash in a row
-//     restart_delay_max_ms = 5000
-//     stable_after_ms = 10000      # ACTIVE this long, and a crash counts as the first in a row
-//     save_state_ms = 1000         # how often its state is saved for a restart (0: never while it runs)
-//
-// The host takes `isolated` and the isolation table out before the component sees its table.
+// Which instances run isolated, and how their child hosts are watched and restarted: the
+// instance's `isolated` and its [NAME.isolation] table (docs/configuration.md, "Any instance";
+// docs/isolation.md says what happens at a crash). The host takes `isolated` and the isolation
+// table out before the component sees its table.
 
 #include "diddy/config.hpp"
 
