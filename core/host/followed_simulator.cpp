@@ -3,24 +3,11 @@
 #include <diddy/channels.hpp>
 #include <diddy/refusals.hpp>
 
+#include "lcm_url.hpp"
+
 #include <algorithm>
 
 namespace diddy::host {
-
-namespace {
-
-// The port of a udpm:// URL, or none.
-std::optional<int> port_of(const std::string& url) {
-    const std::size_t colon = url.rfind(':');
-    if (url.rfind("udpm://", 0) != 0 || colon == std::string::npos) return std::nullopt;
-    const std::string digits = url.substr(colon + 1, url.find('?', colon) - colon - 1);
-    if (digits.empty() || digits.size() > 5 || !std::all_of(digits.begin(), digits.end(), ::isdigit)) {
-        return std::nullopt;
-    }
-    return std::stoi(digits);
-}
-
-}  // namespace
 
 FollowedSimulator::Verdict FollowedSimulator::offer(const std::string& sender, TimePoint now) {
     if (followed_ && sender == *followed_) {
@@ -84,7 +71,7 @@ std::string FollowedSimulator::problem(const SecondSimulator& second, const std:
     const auto named = [](const std::string& sender) {
         return sender.empty() ? std::string("a simulator that does not say its name") : printable(sender, 120);
     };
-    const int port = port_of(url).value_or(7667);
+    const int port = runtime::udpm_port(url).value_or(7667);
     const std::string other_port = std::to_string(port == 65535 ? 7668 : port + 1);
     const std::string other_url = "udpm://239.255.76.67:" + other_port + "?ttl=0";
     return std::string("two simulators publish ") + channel::clock + " on " + url + ": this host follows " +

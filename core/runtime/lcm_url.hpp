@@ -1,6 +1,7 @@
 #pragma once
 // Which LCM bus a program joins when it is given no URL.
 
+#include <optional>
 #include <string>
 
 namespace diddy::runtime {
@@ -17,5 +18,9 @@ std::string default_lcm_url();
 // loses what it waits for in a scheduling hiccup: the writer its measurements, diddy-ctl a
 // reply. The kernel caps it at net.core.rmem_max. Other transports are returned unchanged.
 std::string with_receive_buffer(std::string url);
+
+// The port of a udpm:// URL ("udpm://239.255.76.67:7701?ttl=0" is 7701), or none for another
+// transport or a URL without one.
+std::optional<int> udpm_port(const std::string& url);
 
 }  // namespace diddy::runtime

@@ -210,9 +210,8 @@ TOML
 
 # trace_start FILE / trace_stop: record the run with diddy-trace.
 trace_start() {
-  # A larger socket buffer than LCM's default: a lockstep run sends in bursts (the kernel caps
-  # it at net.core.rmem_max).
-  "$DIDDY_BIN/diddy-trace" --lcm-url "${LCM_DEFAULT_URL}&recv_buf_size=4194304" --output "$1" &
+  # diddy-trace asks for a 4 MB socket buffer itself: a lockstep run sends in bursts.
+  "$DIDDY_BIN/diddy-trace" --output "$1" &
   TRACE_PID=$!
   HOST_PIDS+=($TRACE_PID)
   wait_until_listening "$TRACE_PID" diddy-trace  # it hears the run from here on

@@ -8,7 +8,7 @@ source "$(dirname "$0")/lib.sh"
 sim_config "$WORK/sim.toml" 20.0
 start_host sim --config "$WORK/sim.toml"
 # The trace on stdout, line-buffered: the test waits for what it shows.
-stdbuf -oL "$DIDDY_BIN/diddy-trace" --lcm-url "${LCM_DEFAULT_URL}&recv_buf_size=4194304" >"$WORK/run.csv" &
+stdbuf -oL "$DIDDY_BIN/diddy-trace" >"$WORK/run.csv" &
 TRACE_PID=$!
 HOST_PIDS+=($TRACE_PID)
 wait_until_listening "$TRACE_PID" diddy-trace

@@ -26,3 +26,12 @@ TEST_CASE("lcm url: no URL means $LCM_DEFAULT_URL's, with the buffer", "[lcm_url
     if (before != nullptr) ::setenv("LCM_DEFAULT_URL", kept.c_str(), 1); else ::unsetenv("LCM_DEFAULT_URL");
     CHECK(url == "udpm://239.255.76.67:7702?ttl=0&recv_buf_size=4194304");
 }
+
+TEST_CASE("lcm url: the port of a multicast URL, none of another transport", "[lcm_url]") {
+    CHECK(diddy::runtime::udpm_port("udpm://239.255.76.67:7701?ttl=0") == 7701);
+    CHECK(diddy::runtime::udpm_port("udpm://239.255.76.67:7667") == 7667);
+    CHECK_FALSE(diddy::runtime::udpm_port("udpm://239.255.76.67?ttl=0").has_value());
+    CHECK_FALSE(diddy::runtime::udpm_port("udpm://239.255.76.67:77x1").has_value());
+    CHECK_FALSE(diddy::runtime::udpm_port("udpm://239.255.76.67:123456").has_value());
+    CHECK_FALSE(diddy::runtime::udpm_port("memq://").has_value());
+}
