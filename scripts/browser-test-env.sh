@@ -45,13 +45,13 @@ say "installing $(grep -Ev '^\s*(#|$)' "$requirements" | tr '\n' ' ')from PyPI"
   die "pip could not install $requirements into $venv (is PyPI reachable?)"
 
 # The pinned Playwright must drive this chromium: launch it once, headless, on a blank page.
-browser=$("$venv/bin/python" - "$chromium" <<'PY'
+browser=$("$venv/bin/python" - "$root/tests/e2e/panel" <<'PY'
 import sys
+sys.path.insert(0, sys.argv[1])
+from panel_browser import launch_chromium  # the browser test's own launch
 from playwright.sync_api import sync_playwright
 with sync_playwright() as p:
-    b = p.chromium.launch(executable_path=sys.argv[1], headless=True, args=[
-        "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-        "--disable-component-update", "--no-first-run"])
+    b = launch_chromium(p)
     page = b.new_page()
     page.set_content("<p id=p>ok</p>")
     assert page.locator("#p").text_content() == "ok"

@@ -39,9 +39,8 @@ import urllib.request
 from playwright.sync_api import Error as PlaywrightError
 from playwright.sync_api import sync_playwright
 
-CHROMIUM = "/usr/bin/chromium"
-CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking",
-                 "--disable-component-update", "--no-first-run"]
+from panel_browser import launch_chromium, new_panel_context, screenshot
+
 MOVING_STATES = {"FORWARD", "BREAKING", "ROTATE_LEFT", "ROTATE_RIGHT"}
 
 
@@ -306,8 +305,7 @@ def main():
     t_begin = time.monotonic()
 
     with sync_playwright() as playwright:
-        # Debian's chromium, never one of Playwright's own.
-        browser = playwright.chromium.launch(executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS)
+        browser = launch_chromium(playwright)
         print(f"# chromium {browser.version}, Playwright driving it headless", flush=True)
         try:
             run(browser, args, base, remote, console, pages)
@@ -315,8 +313,7 @@ def main():
             print(f"FAIL: {failure}", file=sys.stderr)
             for name, page in pages.items():
                 try:
-                    path = f"{args.work}/control-panel-e2e-failure-{name}.png"
-                    page.screenshot(path=path, full_page=True)
+                    path = screenshot(page, f"{args.work}/control-panel-e2e-failure-{name}.png")
                     print(f"# the {name} page at the failure: {path}", file=sys.stderr)
                 except PlaywrightError as error:
                     print(f"# no screenshot of the {name} page: {error.message}", file=sys.stderr)
@@ -330,7 +327,7 @@ def main():
 
 def run(browser, args, base, remote, console, pages):
     host, margin = args.host, args.margin
-    context = browser.new_context(viewport={"width": 1280, "height": 1000})
+    context = new_panel_context(browser)
     page = context.new_page()
     page.set_default_timeout(30000)
     pages["loopback"] = page
@@ -385,7 +382,7 @@ def run(browser, args, base, remote, console, pages):
           f"the arena is not drawn x east to the right and y north up: {scale_x:.1f} px/m in x, {scale_y:.1f} in y")
     ok(f"the arena is drawn x to the right ({scale_x:.1f} px/m) and y up ({-scale_y:.1f} px/m)")
     travel_and_arrive(page, base, form_dest, margin, "form destination", 90)
-    page.screenshot(path=f"{args.work}/control-panel-e2e-arrived.png", full_page=True)
+    screenshot(page, f"{args.work}/control-panel-e2e-arrived.png")
 
     # 3. A destination by clicking the arena where the page draws (1.5, 3.2).
     aim = (1.5, 3.2)
@@ -498,7 +495,7 @@ def run(browser, args, base, remote, console, pages):
     wait_until("the simulator's row reads RESOLVED", lambda: text(page, sim_state) == "RESOLVED" or text(page, sim_state), 20)
     ok("the simulator's row reads RESOLVED")
     time.sleep(1.0)  # the page goes on updating with the simulator (and its clock) gone
-    page.screenshot(path=f"{args.work}/control-panel-e2e.png", full_page=True)
+    screenshot(page, f"{args.work}/control-panel-e2e.png")
     ok(f"screenshots: {args.work}/control-panel-e2e.png, {args.work}/control-panel-e2e-arrived.png")
 
     # 7. The console: no JavaScript error. The browser's own "Failed to load resource" lines
