@@ -15,7 +15,7 @@
 #                             20 deadman trials, 10 crashes
 #   bench/run.sh [--quick] [diddy-bench options]     e.g. --scenarios raw,one_host --rate 2000
 #
-# Results: build-bench/bench/results.md (Markdown, to paste in the README). Builds in
+# Results: build-bench/bench/results.md (Markdown, to paste into bench/README.md). Builds in
 # $DIDDY_BENCH_BUILD (default build-bench/), under the shared build lock, and keeps holding
 # that lock while it measures: on a 2-core machine a compile running beside the benchmark
 # shows up in every p99. DIDDY_BENCH_SHARE_CPU=1 measures without taking the lock.

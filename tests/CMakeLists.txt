@@ -37,8 +37,10 @@ endif()
 
 # The documents point only at what the repository holds (no shared/, no missing files).
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
-add_test(NAME "docs: every path the documents name is in the repository"
+add_test(NAME "docs: every path and link of the documents leads into the repository"
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_links.py)
+add_test(NAME "docs: the front door is short and indexed"
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_links.py --front-door)
 add_test(NAME "docs: every config key is listed once in its table"
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_config_tables.py)
 

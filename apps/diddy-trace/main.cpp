@@ -38,7 +38,7 @@ using namespace diddy;
 int main(int argc, char** argv) {
     CLI::App app{"diddy-trace: prints the robot's estimate, true pose and engine power as CSV, one line per "
                  "message; columns: channel,utime,x,y,bearing_deg,velocity,movement_state,has_destination,"
-                 "dest_x,dest_y,left_power,right_power (the README's diddy-trace section explains them)"};
+                 "dest_x,dest_y,left_power,right_power (docs/running-a-host.md explains them)"};
     double duration_s = 0.0;
     std::string output_path, lcm_url;
     app.add_option("--duration", duration_s, "seconds to record (default: until SIGINT or SIGTERM)");

@@ -1,5 +1,5 @@
 #pragma once
-// The figures of one run, and the Markdown table they are printed as (to paste in the README).
+// The figures of one run, and the Markdown table they are printed as (to paste into bench/README.md).
 
 #include "adaptation_scenario.hpp"
 #include "bench_setup.hpp"

@@ -1077,7 +1077,7 @@ def parse_args(argv):
     parser.add_argument("--no-final-baseline", action="store_true", help="skip the closing phase with the panel uninstalled")
     parser.add_argument("--baseline-only", action="store_true", help="the loop alone (no control_panel.so needed)")
     parser.add_argument("--whiteboard", action="store_true",
-                        help="the README's setup: source = \"whiteboard\" and a diddy-dbwriter (default: source = \"direct\")")
+                        help="the run command's setup: source = \"whiteboard\" and a diddy-dbwriter (default: source = \"direct\")")
     parser.add_argument("--build-dir", default=os.environ.get("DIDDY_BUILD_DIR", os.path.join(ROOT, "build")),
                         help="the build tree (default $DIDDY_BUILD_DIR, else build/)")
     parser.add_argument("--output", default=os.path.join(ROOT, "bench-results", "panel"),

@@ -3,7 +3,7 @@
 
 The tables of keys are those of the documents (check_links.py's) whose first header cell is "key"
 (one row per key or per few keys: docs/configuration.md's, docs/control-panel.md's, ...) and
-README.md's "| table | keys |" summary (one row per table, its keys in the second cell).
+any "| table | keys |" summary (one row per table, its keys in the second cell).
 Two sections may each have a key of the same name (`start_x`, `seed`): each has its own table
 or row. What is in parentheses (values, notes, links) is not a key.
 """

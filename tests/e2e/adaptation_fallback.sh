@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Self-adaptation, the README's first example (config/adaptation/sensor-fallback.toml), in
+# Self-adaptation, docs/adaptation.md's first example (config/adaptation/sensor-fallback.toml), in
 # lockstep: compass A falls silent at 20 s; 300 ms later the rule switches to the degraded
 # mode (A's instance stopped, B's started) and the robot still arrives. Two runs make the same
 # decisions at the same simulated steps. A dry run decides the same and sends no host request.

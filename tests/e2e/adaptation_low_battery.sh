@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Self-adaptation, the README's second example (config/adaptation/low-battery.toml), in
+# Self-adaptation, docs/adaptation.md's second example (config/adaptation/low-battery.toml), in
 # lockstep: the simulated battery drains below 10.8 V at 18 s; held 2 s, the rule caps the
 # power at 50 % and stops command_log; above 11.2 V at 48 s (hysteresis: not at 10.8) both
 # come back. The robot drives meanwhile, and its engine power shows the cap.

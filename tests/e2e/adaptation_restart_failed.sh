@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Self-adaptation, the README's third example (config/adaptation/restart-failed.toml): any
+# Self-adaptation, docs/adaptation.md's third example (config/adaptation/restart-failed.toml): any
 # FAILED instance is started again, at most 3 times a minute each, a second apart; then the
 # rule says the limit is reached and leaves it FAILED with its reason. The others are untouched.
 source "$(dirname "$0")/lib.sh"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's first host example, as a new user runs it from the repository: every
+# docs/running-a-host.md's first host example, as a new user runs it from the repository: every
 # component, no config, no diddy-dbwriter yet. The pathfinder says from the start that no
 # writer announced a commit and what to do; once diddy-dbwriter runs the robot drives.
 source "$(dirname "$0")/lib.sh"
@@ -17,7 +17,7 @@ expect_output "without diddy-dbwriter the pathfinder says so, and what to do" \
 expect_output "a destination is still accepted (the route waits for measurements)" "GOTO \(1.2, 1\) accepted" \
   ctl goto 1.2 1.0
 
-"$DIDDY_BIN/diddy-dbwriter" >"$WORK/dbwriter.log" 2>&1 &  # as the README says: no options
+"$DIDDY_BIN/diddy-dbwriter" >"$WORK/dbwriter.log" 2>&1 &  # as docs/running-a-host.md says: no options
 HOST_PIDS+=($!)
 wait_until_gone "pathfinder: no diddy-dbwriter"
 ! ctl list | grep -q "pathfinder: no diddy-dbwriter" || fail "the pathfinder's problem stayed with diddy-dbwriter running"

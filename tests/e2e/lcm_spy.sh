@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# diddy-spy (the README's lcm-spy command) starts under Xvfb on Java 17, finds every diddy
+# diddy-spy (docs/running-a-host.md's lcm-spy command) starts under Xvfb on Java 17, finds every diddy
 # type in the generated jar, and keeps running.
 source "$(dirname "$0")/lib.sh"
 : "${DIDDY_LCM_TYPE_COUNT:?set by CMake}"

@@ -6,7 +6,7 @@
 # at the same place, to the last bit. The hard iron is given rather than drawn, and the
 # magnetometer is told the same offset: the calibration a user makes first
 # (diddy-ctl calibrate magnetometer). The seed is one whose run arrives; across seeds the
-# success rate is what diddy-nav-bench measures (README).
+# success rate is what diddy-nav-bench measures (bench/README.md).
 #
 # The route is given before the simulator's first step (the host leaves it RESOLVED,
 # `not_started`, and it is started after the goto): in lockstep sim time runs as fast as the

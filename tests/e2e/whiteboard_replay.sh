@@ -2,7 +2,7 @@
 # Replay: a run recorded with Debian's lcm-logger, played back with lcm-logplayer into
 # diddy-dbwriter and a pathfinder in whiteboard mode, with no simulator, reproduces the
 # recorded estimates. (The recording is made in direct mode: the two modes give the same
-# estimates from the same measurements.) As the README's recipe runs it: on an LCM URL of
+# estimates from the same measurements.) As docs/whiteboard.md's recipe runs it: on an LCM URL of
 # its own, beside a live robot that never hears it.
 source "$(dirname "$0")/lib.sh"
 
@@ -39,7 +39,7 @@ live_trace=$!
 HOST_PIDS+=($live_trace)
 
 # 3. Replay the sensors' measurements, the robot's engine powers, the command and the clock
-# into a writer and a pathfinder, on the replay's own bus (the README's recipe). The powers
+# into a writer and a pathfinder, on the replay's own bus (docs/whiteboard.md's recipe). The powers
 # are the fused estimator's process input: without them the replayed pathfinder predicts with
 # the power it decided itself, and it may decide a step earlier than the recorded one did (its
 # GOTO comes straight off the bus, its measurements through the whiteboard), which moved every
