@@ -13,16 +13,6 @@ constexpr double kPi = std::numbers::pi;
 constexpr double radians(double degrees) { return degrees * kPi / 180.0; }
 constexpr double degrees(double radians) { return radians * 180.0 / kPi; }
 
-// A bearing in [0, 2 pi); a difference of bearings in (-pi, pi].
-double wrap_bearing(double rad) {
-    const double wrapped = std::fmod(rad, 2.0 * kPi);
-    return wrapped < 0.0 ? wrapped + 2.0 * kPi : wrapped;
-}
-double wrap_turn(double rad) {
-    double turn = wrap_bearing(rad);
-    return turn > kPi ? turn - 2.0 * kPi : turn;
-}
-
 // The longest step the prediction integrates in one go: the simulator's and the sensors' 10 ms.
 constexpr double kMaxStepS = 0.01;
 // After a gap longer than this (a silence, a stalled host) the prediction is not worth more
@@ -37,7 +27,7 @@ FusedEstimator::FusedEstimator(const StartPose& start, const FusedSettings& sett
     : settings_(settings), motor_(settings.motor) {
     x_[px] = start.x;
     x_[py] = start.y;
-    x_[bearing] = wrap_bearing(radians(start.bearing_deg));
+    x_[bearing] = wrap_bearing_rad(radians(start.bearing_deg));
     x_[scale] = 1.0;
     reset_covariance();
 }
@@ -104,7 +94,7 @@ void FusedEstimator::predict(double dt_s, const CommandedPower& power) {
 
         x_[px] += distance * sin_b;
         x_[py] += distance * cos_b;
-        x_[bearing] = wrap_bearing(x_[bearing] + turn_rate * h);
+        x_[bearing] = wrap_bearing_rad(x_[bearing] + turn_rate * h);
         x_[speed] = v + a * h;
         x_[accel] = model.mps2;
         accel_comparable_ = !model.near_target || (targets.speed_mps == 0.0 && std::abs(x_[speed]) <= settings_.still_speed_mps);
@@ -126,14 +116,14 @@ void FusedEstimator::update(const Eigen::Matrix<double, 1, kStates>& h, double i
     const double s = (h * p_ * h.transpose())(0, 0) + variance;
     const Vector k = p_ * h.transpose() / s;
     x_ += k * innovation;
-    x_[bearing] = wrap_bearing(x_[bearing]);
+    x_[bearing] = wrap_bearing_rad(x_[bearing]);
     // Joseph's form: the covariance stays symmetric and positive over a long run.
     const Matrix i_kh = Matrix::Identity() - k * h;
     p_ = i_kh * p_ * i_kh.transpose() + k * variance * k.transpose();
 }
 
 void FusedEstimator::update_bearing(double bearing_deg) {
-    const double measured = wrap_bearing(radians(bearing_deg));
+    const double measured = wrap_bearing_rad(radians(bearing_deg));
     const double variance = radians(settings_.compass_noise_deg) * radians(settings_.compass_noise_deg);
     if (!bearing_known_) {
         // The start bearing was a guess: the first measurement is the bearing.
@@ -158,7 +148,7 @@ void FusedEstimator::update_bearing(double bearing_deg) {
     h(left_field_y) = cos_b * left;
     h(right_field_x) = -sin_b * right;
     h(right_field_y) = cos_b * right;
-    update(h, wrap_turn(measured - expected), variance);
+    update(h, wrap_turn_rad(measured - expected), variance);
 }
 
 void FusedEstimator::update_acceleration(double measured_mps2) {
@@ -218,7 +208,7 @@ Estimate FusedEstimator::estimate() const {
 
 void FusedEstimator::restore(const Saved& saved, std::optional<int64_t> last_utime) {
     x_ = saved.state;
-    x_[bearing] = wrap_bearing(x_[bearing]);
+    x_[bearing] = wrap_bearing_rad(x_[bearing]);
     p_ = saved.covariance;
     bearing_known_ = saved.bearing_known;
     last_utime_ = last_utime;
@@ -229,7 +219,7 @@ void FusedEstimator::restore(const Estimate& estimate, std::optional<int64_t> la
     x_.setZero();
     x_[px] = estimate.x;
     x_[py] = estimate.y;
-    x_[bearing] = wrap_bearing(radians(estimate.bearing_deg));
+    x_[bearing] = wrap_bearing_rad(radians(estimate.bearing_deg));
     x_[speed] = estimate.velocity_mps;
     x_[accel] = estimate.acceleration_mps2;
     x_[scale] = 1.0;

@@ -2,6 +2,7 @@
 
 #include "calibration_file.hpp"
 
+#include <diddy/bearing.hpp>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -209,11 +210,8 @@ std::optional<RotationFit> fit_rotation_rate(std::vector<TimedBearing> bearings)
     // Unwrapped: each step the short way round, so 359 -> 1 is +2, not -358.
     std::vector<double> unwrapped;
     unwrapped.reserve(bearings.size());
-    unwrapped.push_back(bearings.front().bearing_deg);
-    for (std::size_t i = 1; i < bearings.size(); ++i) {
-        const double step = std::remainder(bearings[i].bearing_deg - bearings[i - 1].bearing_deg, 360.0);
-        unwrapped.push_back(unwrapped.back() + step);
-    }
+    TurnedAngle turned;
+    for (const auto& bearing : bearings) unwrapped.push_back(turned.add(bearing.bearing_deg));
     // Least squares about the means (times from the first utime, so the sums stay small).
     const int64_t origin = bearings.front().utime;
     const double n = static_cast<double>(bearings.size());

@@ -1,5 +1,7 @@
 #include "turn_coverage.hpp"
 
+#include <diddy/bearing.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -15,11 +17,9 @@ TurnCoverage turn_coverage(std::span<const PlanePoint> points, PlanePoint centre
         angles.push_back(std::atan2(point.y - centre.y, point.x - centre.x) * degrees);
     }
     TurnCoverage coverage;
-    double swept = 0.0;
-    for (std::size_t i = 1; i < angles.size(); ++i) {
-        swept += std::remainder(angles[i] - angles[i - 1], 360.0);  // each step the short way round
-    }
-    coverage.swept_deg = std::abs(swept);
+    TurnedAngle swept;
+    for (const double angle : angles) swept.add(angle);
+    coverage.swept_deg = std::abs(swept.turned_deg());
     if (angles.size() < 2) return coverage;
     std::sort(angles.begin(), angles.end());
     double gap = angles.front() + 360.0 - angles.back();  // across -180/180
@@ -30,13 +30,10 @@ TurnCoverage turn_coverage(std::span<const PlanePoint> points, PlanePoint centre
 
 std::size_t samples_to_sweep(std::span<const PlanePoint> points, PlanePoint centre, double degrees) {
     constexpr double to_degrees = 180.0 / std::numbers::pi;
-    double swept = 0.0;
-    double previous = 0.0;
+    TurnedAngle swept;
     for (std::size_t i = 0; i < points.size(); ++i) {
-        const double angle = std::atan2(points[i].y - centre.y, points[i].x - centre.x) * to_degrees;
-        if (i > 0) swept += std::remainder(angle - previous, 360.0);
-        previous = angle;
-        if (std::abs(swept) >= degrees) return i + 1;
+        swept.add(std::atan2(points[i].y - centre.y, points[i].x - centre.x) * to_degrees);
+        if (std::abs(swept.turned_deg()) >= degrees) return i + 1;
     }
     return points.size();
 }

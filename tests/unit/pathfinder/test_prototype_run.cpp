@@ -5,6 +5,7 @@
 #include "readings.hpp"
 
 #include <catch2/catch.hpp>
+#include <diddy/bearing.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -36,7 +37,7 @@ struct TrueRobot {
         }
         if (state == MovementState::rotate_left) bearing_deg -= rotation_dps * dt_s;
         if (state == MovementState::rotate_right) bearing_deg += rotation_dps * dt_s;
-        bearing_deg = std::fmod(bearing_deg + 360.0, 360.0);
+        bearing_deg = diddy::wrap_bearing_deg(bearing_deg);
         const double distance = (velocity_mps + velocity_after) / 2.0 * dt_s;
         const double rad = bearing_deg * std::numbers::pi / 180.0;
         x += distance * std::sin(rad);

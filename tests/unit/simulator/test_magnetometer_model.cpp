@@ -1,6 +1,7 @@
 #include "magnetometer_model.hpp"
 
 #include <Eigen/LU>
+#include <diddy/bearing.hpp>
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -14,13 +15,11 @@ const Eigen::Vector3d earth_field(0.0, 13.5, -50.0);  // the default [east, nort
 
 // What the magnetometer component computes from a raw sample.
 double bearing_from(const Eigen::Vector3d& body_field) {
-    const double degrees = std::atan2(body_field.y(), body_field.x()) * 180.0 / std::numbers::pi;
-    return degrees < 0.0 ? degrees + 360.0 : degrees;
+    return diddy::wrap_bearing_deg(std::atan2(body_field.y(), body_field.x()) * 180.0 / std::numbers::pi);
 }
 
 double circular_difference_deg(double a, double b) {
-    const double difference = std::fmod(a - b + 540.0, 360.0) - 180.0;
-    return std::abs(difference);
+    return std::abs(diddy::turn_between_deg(b, a));
 }
 
 }  // namespace
@@ -57,7 +56,7 @@ TEST_CASE("an east component of the field shifts the reading by the declination"
     const Eigen::Vector3d declined(5.0, 13.5, -50.0);
     const double declination = std::atan2(5.0, 13.5) * 180.0 / std::numbers::pi;
     for (double bearing : {0.0, 45.0, 200.0}) {
-        const double expected = std::fmod(bearing - declination + 360.0, 360.0);
+        const double expected = diddy::wrap_bearing_deg(bearing - declination);
         CHECK(circular_difference_deg(bearing_from(body_field_ut(declined, bearing)), expected) < 1e-9);
     }
 }
