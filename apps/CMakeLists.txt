@@ -5,19 +5,43 @@ add_executable(diddy-child-host diddy-child-host/main.cpp)
 target_link_libraries(diddy-child-host PRIVATE diddy::host_core CLI11::CLI11)
 add_dependencies(diddy-host diddy-child-host)
 
-add_executable(diddy-ctl diddy-ctl/main.cpp diddy-ctl/hardware_status.cpp diddy-ctl/adaptation_command.cpp diddy-ctl/output.cpp diddy-ctl/route_commands.cpp diddy-ctl/route_session.cpp
-  diddy-ctl/route_watch.cpp diddy-ctl/instance_lookup.cpp)
-target_link_libraries(diddy-ctl PRIVATE diddy::host_client CLI11::CLI11 nlohmann_json::nlohmann_json)
-# diddy-ctl calibrate magnetometer: the turn, the fit's report, the file and the reload; calibrate
-# rotation and speed: the pathfinder's motor model, its file and its update; what they share:
-# the setup, the drive, the robot paused, the reload (docs/calibration.md).
-target_sources(diddy-ctl PRIVATE diddy-ctl/bearing_check.cpp diddy-ctl/calibrate_command.cpp
-  diddy-ctl/calibration_report.cpp diddy-ctl/field_recorder.cpp
-  diddy-ctl/magnetometer_reload.cpp diddy-ctl/paused_component.cpp diddy-ctl/turn_in_place.cpp
-  diddy-ctl/calibration_setup.cpp diddy-ctl/drive_control.cpp diddy-ctl/instance_reload.cpp
-  diddy-ctl/calibrate_rotation.cpp diddy-ctl/calibrate_speed.cpp diddy-ctl/measurement_recorder.cpp
-  diddy-ctl/motion_file.cpp diddy-ctl/pathfinder_update.cpp)
-target_link_libraries(diddy-ctl PRIVATE diddy::calibration)
+# What diddy-ctl's commands and the calibrations share: the options before a command, how
+# hosts and their components are shown, which instance is which, the exit codes.
+add_library(diddy_ctl_common STATIC diddy-ctl/global_options.cpp diddy-ctl/hardware_status.cpp diddy-ctl/output.cpp
+  diddy-ctl/instance_lookup.cpp)
+target_include_directories(diddy_ctl_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/diddy-ctl)
+target_link_libraries(diddy_ctl_common PUBLIC diddy::host_client CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# The calibrations (docs/calibration.md): calibrate magnetometer (the turn, the fit's report, the
+# file and the reload), calibrate rotation and speed (the pathfinder's motor model, its file and
+# its update), and what they share: the setup, the drive, the robot paused, the recorder, the
+# reload. A library of their own, with their command line, so that diddy-calibrate runs them and
+# `diddy-ctl calibrate` too, and tests/unit/calibration can link them.
+add_library(diddy_calibrate STATIC
+  diddy-calibrate/bearing_check.cpp
+  diddy-calibrate/calibrate_cli.cpp
+  diddy-calibrate/calibrate_magnetometer.cpp
+  diddy-calibrate/calibrate_rotation.cpp
+  diddy-calibrate/calibrate_speed.cpp
+  diddy-calibrate/calibration_report.cpp
+  diddy-calibrate/calibration_setup.cpp
+  diddy-calibrate/channel_recorders.cpp
+  diddy-calibrate/drive_control.cpp
+  diddy-calibrate/instance_reload.cpp
+  diddy-calibrate/magnetometer_reload.cpp
+  diddy-calibrate/motion_file.cpp
+  diddy-calibrate/pathfinder_update.cpp
+  diddy-calibrate/paused_component.cpp
+  diddy-calibrate/program_name.cpp
+  diddy-calibrate/turn_in_place.cpp)
+target_include_directories(diddy_calibrate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/diddy-calibrate)
+target_link_libraries(diddy_calibrate PUBLIC diddy_ctl_common diddy::calibration)
+add_executable(diddy-calibrate diddy-calibrate/main.cpp)
+target_link_libraries(diddy-calibrate PRIVATE diddy_calibrate)
+
+add_executable(diddy-ctl diddy-ctl/main.cpp diddy-ctl/adaptation_command.cpp diddy-ctl/route_commands.cpp
+  diddy-ctl/route_session.cpp diddy-ctl/route_watch.cpp)
+target_link_libraries(diddy-ctl PRIVATE diddy_ctl_common diddy_calibrate)
 
 # diddy-spy: lcm-spy with the diddy types, started the way that works on Debian 12's Java 17.
 # Only with the type jar (cmake/LcmSpySupport.cmake).
@@ -50,7 +74,7 @@ target_link_libraries(diddy_dbwriter_logic PUBLIC diddy::whiteboard diddy::runti
 add_executable(diddy-dbwriter diddy-dbwriter/main.cpp)
 target_link_libraries(diddy-dbwriter PRIVATE diddy_dbwriter_logic CLI11::CLI11)
 
-set(installed_programs diddy-host diddy-child-host diddy-ctl diddy-dbwriter diddy-trace)
+set(installed_programs diddy-host diddy-child-host diddy-ctl diddy-calibrate diddy-dbwriter diddy-trace)
 # Any library of this project they link is found in the prefix's lib/ relative to bin/, so that
 # the prefix can be moved or copied anywhere (docs/cross-build.md).
 set_target_properties(${installed_programs} PROPERTIES INSTALL_RPATH "\$ORIGIN/../lib")

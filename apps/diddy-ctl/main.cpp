@@ -9,21 +9,11 @@
 //   diddy-ctl goto X Y [--append] [--wait [--within SECONDS]] [--no-wait]
 //   diddy-ctl cancel [--no-wait]
 //   diddy-ctl adaptation           the adaptation components: mode, rules, last decisions
-//   diddy-ctl calibrate magnetometer [--sensor NAME] [--power P] [--seconds S] [--file PATH]
-//                                  [--robot NAME] [--magnetometer NAME] [--dry-run] [--force] [--hard-iron-only]
-//                                  [--one-way]
-//                                  turns the robot in place a full turn each way, fits the magnetometer's
-//                                  offsets, writes them into the calibration file and reloads it
-//                                  (docs/calibration.md)
-//   diddy-ctl calibrate rotation [--powers 50,100] [--seconds-per-power S] [--settle-seconds S]
-//                                  [--magnetometer NAME] [--pathfinder NAME] [--robot NAME] [--file PATH] [--dry-run]
-//                                  turns in place left and right at each power, fits the rotation rate to
-//                                  the bearings, writes it for the pathfinder's estimator and reloads it
-//   diddy-ctl calibrate speed [--power P] [--seconds S] [--distance M] [--acceleration-mps2 A]
-//                                  [--braking-mps2 B] [--accelerometer NAME] [--pathfinder NAME] [--robot NAME]
-//                                  [--file PATH] [--dry-run]
-//                                  drives straight, asks how far it went, writes the speed for the
-//                                  pathfinder's estimator and reloads it
+//   diddy-ctl calibrate magnetometer|rotation|speed [OPTIONS]
+//                                  turns or drives the robot, fits the magnetometer's offsets, or the
+//                                  pathfinder's rotation rate or speed, writes them into the calibration file
+//                                  and reloads what reads it: the same commands as diddy-calibrate's, from
+//                                  the same library (apps/diddy-calibrate, docs/calibration.md)
 //
 // Exit codes (kExitCodes below, in --help): 0 done, 1 refused by a host or a pathfinder (its
 // message is printed), 2 bad usage, 3 nobody answered within the timeout (or the robot did
@@ -32,18 +22,16 @@
 // not turn, a distance no speed explains; 3 for no samples, no bearings or no full turn in time.
 
 #include "adaptation_command.hpp"
+#include "calibrate_cli.hpp"
 #include "exit_codes.hpp"
-#include "calibrate_command.hpp"
-#include "calibrate_rotation.hpp"
-#include "calibrate_speed.hpp"
-#include "bus.hpp"
-#include "command_line.hpp"
-#include "host_client.hpp"
-#include "lcm_url.hpp"
+#include "global_options.hpp"
 #include "instance_lookup.hpp"
 #include "output.hpp"
 #include "route_commands.hpp"
-#include "termination_signals.hpp"
+
+#include "bus.hpp"
+#include "command_line.hpp"
+#include "host_client.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -57,6 +45,7 @@ namespace {
 
 using ctl::kNoAnswer;
 using ctl::kRefused;
+using ctl::timeout_of;
 
 constexpr const char* kExitCodes =
     "Exit codes: 0 done; 1 refused by a host or a pathfinder (the reason is printed), or goto --wait's route\n"
@@ -67,20 +56,12 @@ constexpr const char* kExitCodes =
     "simulator's true robot is not there (its estimate is wrong). calibrate: 1 also for a poor fit, a file it\n"
     "cannot write, an interruption; 3 for no samples in time.";
 
-struct Options {
-    std::string host;
-    double timeout_s = 3.0;
-    bool json = false;
-    std::string lcm_url;
+struct Options : ctl::GlobalOptions {
     std::string component;
     std::string path;
     std::string name;
     bool isolated = false;  // install: in a child host
 };
-
-std::chrono::milliseconds timeout_of(const Options& options) {
-    return std::chrono::milliseconds(static_cast<int64_t>(options.timeout_s * 1000));
-}
 
 int no_host(const Options& options, const runtime::Bus& bus) {
     ctl::say_no_host(std::cerr, options.host, bus.url(), timeout_of(options));
@@ -182,10 +163,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     app.footer(kExitCodes);
     Options options;
-    app.add_option("--host", options.host, "address one host by name (default: whichever host has the component)");
-    app.add_option("--timeout", options.timeout_s, "seconds to wait for an answer")->capture_default_str();
-    app.add_flag("--json", options.json, "print JSON, for scripts");
-    app.add_option("--lcm-url", options.lcm_url, "LCM URL (default: $LCM_DEFAULT_URL, else LCM's default)");
+    ctl::add_global_options(app, options);
 
     auto* list = app.add_subcommand("list", "every host and every component, with its state");
     auto* status = app.add_subcommand("status", "every field of every component, or of one");
@@ -224,124 +202,19 @@ int main(int argc, char** argv) {
     cancel->add_flag("--no-wait", no_wait, "send it and return at once, without waiting for an answer");
     auto* adaptation = app.add_subcommand("adaptation", "the adaptation components: mode, each rule's state, the "
                                                         "last decisions");
-    ctl::CalibrateRequest calibrate_request;
     auto* calibrate = app.add_subcommand("calibrate", "calibrate a sensor by moving the robot (docs/calibration.md)");
     calibrate->require_subcommand(1);
-    auto* calibrate_magnetometer = calibrate->add_subcommand(
-        "magnetometer", "turn the robot slowly in place a full turn counter-clockwise and one clockwise, fit the "
-                        "magnetometer's hard-iron offsets (and soft-iron scale) to both turns together, so that the "
-                        "motors' field cancels, show the fit, write it into the calibration file and reload the "
-                        "magnetometer");
-    calibrate_magnetometer->add_option("--sensor", calibrate_request.sensor,
-                                       "the raw sensor on DIDDY_RAW_MAG (default: the only one publishing)");
-    calibrate_magnetometer->add_option("--power", calibrate_request.power_percent,
-                                       "percent per side while turning: left -P, right +P, then left +P, right -P")
-        ->check(CLI::Range(1, 100))
-        ->capture_default_str();
-    calibrate_magnetometer->add_option("--seconds", calibrate_request.seconds,
-                                       "how long each full turn may take")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    calibrate_magnetometer->add_option("--file", calibrate_request.file,
-                                       "the calibration file: the magnetometer's calibration_file, as diddy-host "
-                                       "resolves it (relative to its working directory)")
-        ->capture_default_str();
-    calibrate_magnetometer->add_option("--robot", calibrate_request.robot,
-                                       "the robot instance to stop while turning (default: the one loaded from robot.so)");
-    calibrate_magnetometer->add_option("--magnetometer", calibrate_request.magnetometer,
-                                       "the magnetometer instance: its table in the file, and what is reloaded "
-                                       "(default: the one loaded from magnetometer.so)");
-    calibrate_magnetometer->add_flag("--dry-run", calibrate_request.dry_run,
-                                     "turn and show the fit; write nothing, reload nothing");
-    calibrate_magnetometer->add_flag("--force", calibrate_request.force, "write the fit even when it is poor");
-    calibrate_magnetometer->add_flag("--hard-iron-only", calibrate_request.hard_iron_only,
-                                     "fit offsets only: the soft-iron scale stays 1");
-    calibrate_magnetometer->add_flag("--one-way", calibrate_request.one_way,
-                                     "turn counter-clockwise only: half the time, but the offset then holds the field "
-                                     "the motors make in that turn, and the compass is off by it when the robot stands "
-                                     "or drives");
-    ctl::RotationRequest rotation_request;
-    auto* calibrate_rotation = calibrate->add_subcommand(
-        "rotation", "turn the robot in place left and right at each power, fit the rotation rate to the "
-                    "magnetometer's bearings, write it into the calibration file for the pathfinder's estimator and "
-                    "reload the pathfinder");
-    calibrate_rotation->add_option("--powers", rotation_request.powers, "percent per side, comma-separated: 50,100")
-        ->delimiter(',')
-        ->check(CLI::Range(1, 100))
-        ->capture_default_str();
-    calibrate_rotation->add_option("--seconds-per-power", rotation_request.seconds_per_power,
-                                   "how long each turn lasts: left, then right, at every power")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    calibrate_rotation->add_option("--settle-seconds", rotation_request.settle_seconds,
-                                   "left out of the fit at the start of each turn (the motors' ramp), by the "
-                                   "measurements' clock")
-        ->check(CLI::NonNegativeNumber)
-        ->capture_default_str();
-    calibrate_rotation->add_option("--magnetometer", rotation_request.magnetometer,
-                                   "the magnetometer instance whose bearings measure the turn (default: the one loaded "
-                                   "from magnetometer.so)");
-
-    ctl::SpeedRequest speed_request;
-    auto* calibrate_speed = calibrate->add_subcommand(
-        "speed", "drive the robot straight at one power, ask how far it drove, find the speed through the "
-                 "estimator's model, write it into the calibration file and reload the pathfinder");
-    calibrate_speed->add_option("--power", speed_request.power_percent, "percent on both sides")
-        ->check(CLI::Range(1, 100))
-        ->capture_default_str();
-    calibrate_speed->add_option("--seconds", speed_request.seconds, "how long the power is on")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    calibrate_speed->add_option("--distance", speed_request.distance,
-                                "metres it drove, measured after the drive; without it, asked on standard input");
-    calibrate_speed->add_option("--acceleration-mps2", speed_request.acceleration_mps2,
-                                "the estimator's acceleration up to the speed")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    calibrate_speed->add_option("--braking-mps2", speed_request.braking_mps2,
-                                "the estimator's braking, a magnitude")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    calibrate_speed->add_option("--accelerometer", speed_request.accelerometer,
-                                "the accelerometer instance that tells when the robot stands (default: the one loaded "
-                                "from accelerometer.so; none: a fixed wait)");
-
-    // What both motion calibrations share.
-    for (auto [command, request] : {std::pair<CLI::App*, ctl::MotionRequest*>{calibrate_rotation, &rotation_request},
-                                    std::pair<CLI::App*, ctl::MotionRequest*>{calibrate_speed, &speed_request}}) {
-        command->add_option("--file", request->file,
-                            "the calibration file: the pathfinder's calibration_file, as diddy-host resolves it "
-                            "(relative to its working directory)")
-            ->capture_default_str();
-        command->add_option("--pathfinder", request->pathfinder,
-                            "the pathfinder instance: its table in the file, and what is reloaded (default: the one "
-                            "loaded from pathfinder.so)");
-        command->add_option("--robot", request->robot,
-                            "the robot instance to stop while driving (default: the one loaded from robot.so)");
-        command->add_flag("--dry-run", request->dry_run, "measure and show; write nothing, reload nothing");
-    }
+    ctl::CalibrateCommands calibrations(*calibrate);  // diddy-calibrate's too (apps/diddy-calibrate)
 
     if (auto exit_code = runtime::parse_command_line(app, argc, argv)) return *exit_code;
-    // Before the bus's threads start, so that every thread has them blocked: the drive waits
-    // for them itself and starts the robot again, however it is stopped.
-    const bool motion = calibrate_rotation->parsed() || calibrate_speed->parsed();
-    if (calibrate_magnetometer->parsed() || motion) {
-        calibrate_request.signals = runtime::block_termination_signals(SIGHUP);
-        rotation_request.signals = speed_request.signals = calibrate_request.signals;
-    }
+    if (calibrations.parsed()) calibrations.block_termination_signals();  // before the bus's threads start
     if (no_wait && route.arrival) {
         std::cerr << "diddy-ctl: goto --wait waits for the arrival, --no-wait for nothing: give one of them\n";
         return 2;
     }
 
-    std::unique_ptr<runtime::Bus> bus;
-    try {
-        // Its replies share the socket with all the bus carries (a lockstep run: thousands a second).
-        bus = std::make_unique<runtime::Bus>(runtime::with_receive_buffer(options.lcm_url));
-    } catch (const runtime::BusError& error) {
-        std::cerr << "diddy-ctl: " << error.what() << "\n";
-        return kNoAnswer;
-    }
+    const auto bus = ctl::open_bus(options, "diddy-ctl");
+    if (!bus) return kNoAnswer;
     host_client::HostClient client(*bus);
     bus->start();
 
@@ -354,25 +227,9 @@ int main(int argc, char** argv) {
         return ctl::run_route_command(*bus, client, route);
     }
     if (adaptation->parsed()) return ctl::show_adaptation(*bus, timeout_of(options), options.json);
-    std::string command_line;
-    for (int i = 0; i < argc; ++i) command_line += (i == 0 ? "diddy-ctl" : std::string(" ") + argv[i]);
-    if (calibrate_magnetometer->parsed()) {
-        calibrate_request.host = options.host;
-        calibrate_request.json = options.json;
-        calibrate_request.timeout = timeout_of(options);
-        calibrate_request.command_line = command_line;
-        return ctl::run_calibrate_magnetometer(*bus, client, calibrate_request);
-    }
-    if (motion) {
-        for (ctl::MotionRequest* request : {static_cast<ctl::MotionRequest*>(&rotation_request),
-                                            static_cast<ctl::MotionRequest*>(&speed_request)}) {
-            request->host = options.host;
-            request->json = options.json;
-            request->timeout = timeout_of(options);
-            request->command_line = command_line;
-        }
-        return calibrate_rotation->parsed() ? ctl::run_calibrate_rotation(*bus, client, rotation_request)
-                                            : ctl::run_calibrate_speed(*bus, client, speed_request);
+    if (calibrations.parsed()) {
+        return calibrations.run(*bus, client, {"diddy-ctl", options.host, options.json, timeout_of(options),
+                                               ctl::command_line_of("diddy-ctl", argc, argv)});
     }
     if (list->parsed()) return show_hosts(client, *bus, options, false);
     if (status->parsed()) return show_hosts(client, *bus, options, true);

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# The mistakes around diddy-ctl calibrate magnetometer, each with a message that names the
-# value and the fix: no host, no robot component, a sensor that is not there, a file that
-# cannot be written or read, a magnetometer config with both offset_ut and calibration_file,
-# a turn cut short by the time limit or a signal (in the first turn or the second). Whatever
-# happens, the robot component runs again afterwards, and nothing is written.
+# The mistakes around diddy-ctl calibrate magnetometer (and one of diddy-calibrate's, which
+# runs the same procedures), each with a message that names the value and the fix: no host, no
+# robot component, a sensor that is not there, a file that cannot be written or read, a
+# magnetometer config with both offset_ut and calibration_file, a turn cut short by the time
+# limit or a signal (in the first turn or the second). Whatever happens, the robot component
+# runs again afterwards, and nothing is written.
 source "$(dirname "$0")/calibrate_lib.sh"
 cd "$WORK"
 
@@ -20,6 +21,14 @@ expect_refusal "no robot component" 1 \
   ctl calibrate magnetometer
 expect_refusal "a --robot that is not there" 1 "no component named 'drive' on any host \(hosts: norobot\)" \
   ctl calibrate magnetometer --robot drive
+# diddy-calibrate is the same command under a name of its own: the same arguments, the same
+# refusal and exit code, in its own name; its --help lists the three calibrations.
+expect_refusal "diddy-calibrate refuses the same mistake in its own name" 1 \
+  "^diddy-calibrate: no component named 'drive' on any host \(hosts: norobot\)" \
+  "$DIDDY_BIN/diddy-calibrate" magnetometer --robot drive
+expect_output "diddy-calibrate --help lists the calibrations and their exit codes" \
+  "magnetometer .*rotation .*speed .*Exit codes: 0 done" \
+  bash -c '"$0" --help | tr "\n" " "' "$DIDDY_BIN/diddy-calibrate"
 kill -TERM "$PID_norobot"; wait "$PID_norobot" || true
 
 calibrate_config "$WORK/sim.toml"

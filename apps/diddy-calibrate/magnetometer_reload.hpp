@@ -4,7 +4,7 @@
 // checks that its bearings then follow the calibration written (bearing_check.hpp).
 
 #include "bearing_check.hpp"
-#include "field_recorder.hpp"
+#include "channel_recorders.hpp"
 #include "host_client.hpp"
 #include "instance_lookup.hpp"
 

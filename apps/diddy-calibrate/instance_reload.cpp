@@ -2,6 +2,7 @@
 
 #include "exit_codes.hpp"
 #include "output.hpp"
+#include "program_name.hpp"
 
 #include <iostream>
 
@@ -12,12 +13,12 @@ int reload_instance(host_client::HostClient& client, const FoundInstance& instan
     const std::string& name = instance.status.name;
     const auto reply = client.request(instance.host, "reload", name, "", timeout);
     if (!reply) {
-        std::cerr << "diddy-ctl: host '" << instance.host << "' did not answer the reload of " << name << " within "
+        std::cerr << program_name() << ": host '" << instance.host << "' did not answer the reload of " << name << " within "
                   << seconds_text(timeout) << "; the file is written: `diddy-ctl reload " << name << "` applies it\n";
         return kNoAnswer;
     }
     if (!reply->ok) {
-        std::cerr << "diddy-ctl: the reload of " << name << " on host " << instance.host << " failed: "
+        std::cerr << program_name() << ": the reload of " << name << " on host " << instance.host << " failed: "
                   << reply->message << refused_note << "\n";
         return kRefused;
     }

@@ -9,7 +9,7 @@
 // difference after the reload, or one that changes along the turn.
 
 #include "bus.hpp"
-#include "field_recorder.hpp"
+#include "channel_recorders.hpp"
 
 #include "magnetometer_calibration.hpp"
 

@@ -1,14 +1,16 @@
 #include "calibrate_rotation.hpp"
 
 #include "calibration_setup.hpp"
+#include "channel_recorders.hpp"
 #include "drive_control.hpp"
 #include "exit_codes.hpp"
-#include "measurement_recorder.hpp"
 #include "output.hpp"
 #include "pathfinder_update.hpp"
+#include "program_name.hpp"
 
 #include "motion_calibration.hpp"
 
+#include <diddy/bearing.hpp>
 #include <diddy/channels.hpp>
 #include <diddy/component_states.hpp>
 #include <diddy/load_names.hpp>
@@ -73,9 +75,9 @@ std::vector<TimedBearing> settled(const std::vector<TimedBearing>& bearings, dou
 
 // How far the bearings have turned so far, unwrapped.
 double turned_so_far(const std::vector<TimedValue>& values) {
-    double turned = 0.0;
-    for (std::size_t i = 1; i < values.size(); ++i) turned += std::remainder(values[i].value - values[i - 1].value, 360.0);
-    return turned;
+    TurnedAngle turned;
+    for (const auto& bearing : values) turned.add(bearing.value);
+    return turned.turned_deg();
 }
 
 // The rate at one power, from its two turns.
@@ -181,7 +183,7 @@ int run_calibrate_rotation(runtime::Bus& bus, host_client::HostClient& client, c
         return kRefused;
     }
     if (!magnetometer) {
-        std::cerr << "diddy-ctl: "
+        std::cerr << program_name() << ": "
                   << (request.magnetometer.empty() ? "no magnetometer component (magnetometer.so) runs on any host"
                                                    : "no component named '" + request.magnetometer + "' on any host")
                   << " (hosts: " << host_list(*directory)
@@ -204,14 +206,14 @@ int run_calibrate_rotation(runtime::Bus& bus, host_client::HostClient& client, c
         std::string listed;
         for (const auto& [name, count] : heard) listed += fmt::format("{}{} ({})", listed.empty() ? "" : ", ", name, count);
         if (heard.empty()) {
-            std::cerr << "diddy-ctl: no bearings from " << magnetometer_name << " on " << channel::measurement
+            std::cerr << program_name() << ": no bearings from " << magnetometer_name << " on " << channel::measurement
                       << " within " << seconds_text(request.timeout) << " (it is "
                       << component_state_name(magnetometer->status.state)
                       << "): does its sensor publish (the simulator, or the XLoBorg driver: `diddy-ctl list`)? "
                          "--timeout waits longer\n";
             return kNoAnswer;
         }
-        std::cerr << "diddy-ctl: several sensors publish bearings on " << channel::measurement << " (" << listed
+        std::cerr << program_name() << ": several sensors publish bearings on " << channel::measurement << " (" << listed
                   << "), none named " << magnetometer_name << ": say which magnetometer with --magnetometer NAME\n";
         return kRefused;
     }
@@ -249,7 +251,7 @@ int run_calibrate_rotation(runtime::Bus& bus, host_client::HostClient& client, c
                     << std::flush;
                 ended = drive(bus, settings);
                 turn.bearings = bearings_of(measurements.values());
-                measurements.record("", "");  // what comes while it brakes is no part of the turn
+                measurements.stop();  // what comes while it brakes is no part of the turn
                 brake(bus, stamp, kPowerPeriod, kBetweenTurns);
                 out << fmt::format(", {:.1f} s\n", ended.seconds);
                 turns.push_back(std::move(turn));
@@ -268,7 +270,7 @@ int run_calibrate_rotation(runtime::Bus& bus, host_client::HostClient& client, c
             say_interrupted(ended.signal, "stopped turning", !restart_failed);
             return kRefused;
         case DriveResult::Outcome::sensor_silent:
-            std::cerr << "diddy-ctl: " << magnetometer_name << " published no bearing for " << seconds_text(kSilentAfter)
+            std::cerr << program_name() << ": " << magnetometer_name << " published no bearing for " << seconds_text(kSilentAfter)
                       << " during the turn: is it and its sensor still running (`diddy-ctl list`)? nothing written\n";
             return kNoAnswer;
     }
@@ -279,7 +281,7 @@ int run_calibrate_rotation(runtime::Bus& bus, host_client::HostClient& client, c
         turn.fitted = kept.size();
         turn.fit = calibration::fit_rotation_rate(kept);
         if (const std::string problem = turn_problem(turn, request); !problem.empty()) {
-            std::cerr << "diddy-ctl: " << problem << "; nothing written\n";
+            std::cerr << program_name() << ": " << problem << "; nothing written\n";
             return std::max(kRefused, restart_failed);
         }
         if (turn.left) {

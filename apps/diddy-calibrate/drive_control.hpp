@@ -1,5 +1,5 @@
 #pragma once
-// What the calibrations that drive the robot share (diddy-ctl calibrate magnetometer, rotation
+// What the calibrations that drive the robot share (calibrate magnetometer, rotation
 // and speed): the engine power diddy-ctl publishes itself, often enough for the motor drivers'
 // deadman (250 ms); the brake; the signals that end a drive (SIGINT, SIGTERM, SIGHUP: blocked in
 // every thread before the bus started, waited for between two engine powers); and the robot

@@ -1,5 +1,5 @@
 #pragma once
-// The end of diddy-ctl calibrate rotation and speed once they have measured: the new points
+// The end of calibrate rotation and speed once they have measured: the new points
 // written into the pathfinder's table of the calibration file (motion_file.hpp), and the
 // pathfinder reloaded so that its estimator reads them; or nothing written, with --dry-run or
 // after a signal.

@@ -3,6 +3,7 @@
 #include "drive_control.hpp"
 #include "exit_codes.hpp"
 #include "output.hpp"
+#include "program_name.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -30,7 +31,7 @@ std::optional<host_client::BusDirectory> discover_hosts(host_client::HostClient&
 std::optional<FoundInstance> find_robot(const host_client::BusDirectory& directory, const std::string& name) {
     const auto robots = find_instances(directory, "robot.so", name);
     if (robots.empty()) {
-        std::cerr << "diddy-ctl: "
+        std::cerr << program_name() << ": "
                   << (name.empty() ? "no robot component (robot.so) runs on any host"
                                    : "no component named '" + name + "' on any host")
                   << " (hosts: " << host_list(directory)
@@ -40,7 +41,7 @@ std::optional<FoundInstance> find_robot(const host_client::BusDirectory& directo
         return std::nullopt;
     }
     if (robots.size() > 1) {
-        std::cerr << "diddy-ctl: several robot components run (" << instance_list(robots)
+        std::cerr << program_name() << ": several robot components run (" << instance_list(robots)
                   << "); say which drives the motors with --robot NAME\n";
         return std::nullopt;
     }
@@ -52,7 +53,7 @@ bool find_at_most_one(const host_client::BusDirectory& directory, const std::str
     const auto instances = find_instances(directory, library, name);
     if (instances.size() > 1) {
         const std::string kind = fs::path(library).stem().string();
-        std::cerr << "diddy-ctl: several " << kind << " components run (" << instance_list(instances)
+        std::cerr << program_name() << ": several " << kind << " components run (" << instance_list(instances)
                   << "); say which " << purpose << " with " << option << " NAME\n";
         return false;
     }
@@ -74,7 +75,7 @@ std::optional<CalibratedInstance> find_calibrated(const host_client::BusDirector
 }
 
 void say_unreadable(const calibration::CalibrationFileError& error) {
-    std::cerr << "diddy-ctl: " << error.what() << " (calibrate keeps the file's other tables, so it must be able to "
+    std::cerr << program_name() << ": " << error.what() << " (calibrate keeps the file's other tables, so it must be able to "
               << "read it; or give --file another path)\n";
 }
 
@@ -95,7 +96,7 @@ std::string unwritable(const fs::path& path) {
 bool writable_or_say(const fs::path& path) {
     const std::string why = unwritable(path);
     if (why.empty()) return true;
-    std::cerr << "diddy-ctl: cannot write the calibration to " << path.string() << ": " << why
+    std::cerr << program_name() << ": cannot write the calibration to " << path.string() << ": " << why
               << "; give --file a path in a writable directory (nothing was moved)\n";
     return false;
 }
@@ -106,7 +107,7 @@ std::optional<int> stop_before_writing(bool dry_run, const sigset_t& signals, st
         return 0;
     }
     if (signal_pending(signals)) {
-        std::cerr << "diddy-ctl: interrupted: nothing written\n";
+        std::cerr << program_name() << ": interrupted: nothing written\n";
         return kRefused;
     }
     return std::nullopt;

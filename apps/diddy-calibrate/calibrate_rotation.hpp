@@ -1,5 +1,5 @@
 #pragma once
-// diddy-ctl calibrate rotation: turns the robot in place at each power, left (-P, +P) and then
+// calibrate rotation: turns the robot in place at each power, left (-P, +P) and then
 // right (+P, -P), fits the rotation rate to the magnetometer's bearings (unwrapped, the
 // least-squares slope over their utime, after a settle time at the start of each turn), and
 // writes the mean of both directions into the pathfinder's [<pathfinder>.rotation] table of the

@@ -1,6 +1,7 @@
 #include "motion_file.hpp"
 
 #include "calibration_setup.hpp"
+#include "program_name.hpp"
 
 #include "calibration_file.hpp"
 
@@ -78,7 +79,7 @@ std::optional<calibration::PowerCurve> write_motion_points(const MotionFile& fil
         // Read back: the values as the pathfinder will read them (rounded), and proof they are there.
         return (held_in(file.path, file.table).*part.held).value();
     } catch (const std::exception& error) {
-        std::cerr << "diddy-ctl: cannot write the calibration to " << file.path.string() << ": " << error.what()
+        std::cerr << program_name() << ": cannot write the calibration to " << file.path.string() << ": " << error.what()
                   << "; give --file a path in a writable directory\n";
         return std::nullopt;
     }

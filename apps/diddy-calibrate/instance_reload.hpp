@@ -1,5 +1,5 @@
 #pragma once
-// The reload that ends a calibration (diddy-ctl calibrate magnetometer, rotation and speed):
+// The reload that ends a calibration (calibrate magnetometer, rotation and speed):
 // the host constructs the calibrated component instance anew from its config, and so it reads
 // the calibration file just written.
 

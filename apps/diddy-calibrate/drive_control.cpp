@@ -1,5 +1,7 @@
 #include "drive_control.hpp"
 
+#include "program_name.hpp"
+
 #include <diddy/channels.hpp>
 #include <diddy/component_states.hpp>
 #include <diddy/engine_power_t.hpp>
@@ -45,7 +47,7 @@ std::string signal_name(int signal) {
 }
 
 void say_interrupted(int signal, const std::string& done, bool robot_runs) {
-    std::cerr << "diddy-ctl: interrupted by " << signal_name(signal) << ": " << done
+    std::cerr << program_name() << ": interrupted by " << signal_name(signal) << ": " << done
               << (robot_runs ? ", the robot component runs again" : "") << "; nothing written\n";
 }
 
@@ -93,12 +95,12 @@ bool RobotPause::stop(std::ostream& out) {
         return true;
     }
     if (const std::string failed = paused_.stop(); !failed.empty()) {
-        std::cerr << "diddy-ctl: " << failed << " (nothing was moved)\n";
+        std::cerr << program_name() << ": " << failed << " (nothing was moved)\n";
         return false;
     }
     stopped_ = true;
     out << "stopped " << robot_.status.name << " on host " << robot_.host
-        << ": diddy-ctl drives the motors until it starts it again\n";
+        << ": " << program_name() << " drives the motors until it starts it again\n";
     return true;
 }
 
@@ -106,7 +108,7 @@ bool RobotPause::resume(std::ostream& out, const std::string& done) {
     if (!stopped_) return true;
     stopped_ = false;
     if (const std::string failed = paused_.resume(); !failed.empty()) {
-        std::cerr << "diddy-ctl: " << failed << "\n";
+        std::cerr << program_name() << ": " << failed << "\n";
         return false;
     }
     out << done << "; started " << robot_.status.name << " on host " << robot_.host << " again\n";

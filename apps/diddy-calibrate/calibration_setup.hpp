@@ -1,6 +1,6 @@
 #pragma once
 // What the calibrations check before anything moves, and what each says the same way
-// (diddy-ctl calibrate magnetometer, rotation and speed): the hosts, the robot component that
+// (calibrate magnetometer, rotation and speed): the hosts, the robot component that
 // diddy-ctl stops while it drives, the component instances it reads or reloads, the
 // calibration file (readable, so that its other tables are kept; writable); whether it may
 // write once it has measured; and when a calibration was made, for its `fit` table.

@@ -1,5 +1,5 @@
 #pragma once
-// What diddy-ctl calibrate rotation and speed share around the pathfinder's motion tables
+// What calibrate rotation and speed share around the pathfinder's motion tables
 // (motion_calibration.hpp): the robot and pathfinder instances they act on, the calibration
 // file read before the drive, and the write of the new points merged with those already there
 // (the other part and every other table kept). What ends both, the write and the reload, is

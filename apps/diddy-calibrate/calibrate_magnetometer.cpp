@@ -1,14 +1,15 @@
-#include "calibrate_command.hpp"
+#include "calibrate_magnetometer.hpp"
 
 #include "bearing_check.hpp"
 #include "calibration_report.hpp"
 #include "calibration_setup.hpp"
+#include "channel_recorders.hpp"
 #include "drive_control.hpp"
 #include "exit_codes.hpp"
-#include "field_recorder.hpp"
 #include "instance_lookup.hpp"
 #include "magnetometer_reload.hpp"
 #include "output.hpp"
+#include "program_name.hpp"
 #include "turn_in_place.hpp"
 
 #include "calibration_file.hpp"
@@ -54,11 +55,11 @@ std::optional<Targets> find_targets(host_client::HostClient& client, runtime::Bu
 
 // The sensor to calibrate: --sensor, or the only one heard on DIDDY_RAW_MAG.
 std::optional<std::string> choose_sensor(FieldRecorder& recorder, const CalibrateRequest& request, int& exit_code) {
-    const auto heard = recorder.wait_for_sensor(request.sensor, request.timeout);
+    const auto heard = recorder.wait_for_sensor(FieldRecorder::kFieldLoad, request.sensor, request.timeout);
     std::string listed;
     for (const auto& [name, count] : heard) listed += fmt::format("{}{} ({} samples)", listed.empty() ? "" : ", ", name, count);
     if (heard.empty()) {
-        std::cerr << "diddy-ctl: no samples on " << channel::raw_magnetometer << " within "
+        std::cerr << program_name() << ": no samples on " << channel::raw_magnetometer << " within "
                   << seconds_text(request.timeout)
                   << ": is the simulator or the XLoBorg driver running (`diddy-ctl list`)? --timeout waits longer\n";
         exit_code = kNoAnswer;
@@ -67,13 +68,13 @@ std::optional<std::string> choose_sensor(FieldRecorder& recorder, const Calibrat
     exit_code = kRefused;
     if (!request.sensor.empty()) {
         if (heard.count(request.sensor) > 0) return request.sensor;
-        std::cerr << "diddy-ctl: no samples from sensor '" << request.sensor << "' on " << channel::raw_magnetometer
+        std::cerr << program_name() << ": no samples from sensor '" << request.sensor << "' on " << channel::raw_magnetometer
                   << " within " << seconds_text(request.timeout) << "; heard: " << listed
                   << "; give --sensor one of them\n";
         return std::nullopt;
     }
     if (heard.size() == 1) return heard.begin()->first;
-    std::cerr << "diddy-ctl: several sensors publish on " << channel::raw_magnetometer << ": " << listed
+    std::cerr << program_name() << ": several sensors publish on " << channel::raw_magnetometer << ": " << listed
               << "; say which to calibrate with --sensor NAME\n";
     return std::nullopt;
 }
@@ -129,14 +130,14 @@ int run_calibrate_magnetometer(runtime::Bus& bus, host_client::HostClient& clien
                     break;
                 }
             }
-            recorder.record(*sensor);  // the running fit follows this turn's samples only
+            recorder.record(*sensor, FieldRecorder::kFieldLoad);  // the running fit follows this turn's samples only
             turn.direction = direction;
             out << "turning in place " << direction_name(direction) << " (left "
                 << fmt::format("{:+d}", left_percent(direction, request.power_percent)) << " %, right "
                 << fmt::format("{:+d}", right_percent(direction, request.power_percent)) << " %):" << std::flush;
             turns.push_back(turn_in_place(bus, recorder, turn));
             brake(bus, recorder, turn, kBrakeFor);
-            const auto samples = recorder.samples();
+            const auto samples = recorder.values();
             turn_samples.insert(turn_samples.end(), samples.begin(), samples.end());
             out << fmt::format(", {:.1f} s\n", turns.back().seconds);
             if (turns.back().outcome != TurnResult::Outcome::full_turn) break;
@@ -152,17 +153,17 @@ int run_calibrate_magnetometer(runtime::Bus& bus, host_client::HostClient& clien
             say_interrupted(last.signal, "stopped turning", !restart_failed);
             return kRefused;
         case TurnResult::Outcome::sensor_silent:
-            std::cerr << "diddy-ctl: sensor " << *sensor << " went silent for " << seconds_text(turn.silent_after)
+            std::cerr << program_name() << ": sensor " << *sensor << " went silent for " << seconds_text(turn.silent_after)
                       << " during the " << last_direction << " turn (" << last.points.size()
                       << " samples); is its driver still running (`diddy-ctl list`)? nothing written\n";
             return kNoAnswer;
         case TurnResult::Outcome::timed_out:
-            std::cerr << fmt::format("diddy-ctl: no full {} turn within {:g} s: the samples swept {:.0f} deg around "
+            std::cerr << fmt::format("{}: no full {} turn within {:g} s: the samples swept {:.0f} deg around "
                                      "the field's centre ({} samples, scattering {:.0f} % of the radius about it). If "
                                      "the robot turned slowly or not at all, raise --power (now {} %); if it was "
                                      "turning, raise --seconds (the limit of each turn); a scatter above 10 % is too "
                                      "noisy to follow: turn away from steel, cables and magnets; nothing written\n",
-                                     last_direction, request.seconds, last.coverage.swept_deg, last.points.size(),
+                                     program_name(), last_direction, request.seconds, last.coverage.swept_deg, last.points.size(),
                                      last.scatter_percent, request.power_percent);
             return kNoAnswer;
     }
@@ -178,7 +179,7 @@ int run_calibrate_magnetometer(runtime::Bus& bus, host_client::HostClient& clien
     const auto fit = turns.size() == 1 ? calibration::fit_magnetometer(points.front(), !request.hard_iron_only)
                                        : calibration::fit_magnetometer_turns(points, !request.hard_iron_only);
     if (!fit) {
-        std::cerr << "diddy-ctl: no circle fits the " << sample_count
+        std::cerr << program_name() << ": no circle fits the " << sample_count
                   << " samples (all in one place, or on a line): did the robot turn? nothing written\n";
         return kRefused;
     }
@@ -228,7 +229,7 @@ int run_calibrate_magnetometer(runtime::Bus& bus, host_client::HostClient& clien
     };
 
     if (!report.verdict.good && !request.force) {
-        std::cerr << "diddy-ctl: a poor fit: not written (the file keeps what it had); fix what the verdict says and "
+        std::cerr << program_name() << ": a poor fit: not written (the file keeps what it had); fix what the verdict says and "
                      "calibrate again, or write it anyway with --force\n";
         return finish(kRefused);
     }
@@ -243,7 +244,7 @@ int run_calibrate_magnetometer(runtime::Bus& bus, host_client::HostClient& clien
         written = calibration::magnetometer_calibration(*calibration::read_calibration_file(path), targets->table, path)
                       .value();
     } catch (const std::exception& error) {
-        std::cerr << "diddy-ctl: cannot write the calibration to " << path.string() << ": " << error.what()
+        std::cerr << program_name() << ": cannot write the calibration to " << path.string() << ": " << error.what()
                   << "; give --file a path in a writable directory\n";
         return finish(kRefused);
     }

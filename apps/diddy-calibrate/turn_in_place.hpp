@@ -9,7 +9,7 @@
 
 #include "bus.hpp"
 #include "drive_control.hpp"
-#include "field_recorder.hpp"
+#include "channel_recorders.hpp"
 
 #include "plane_point.hpp"
 #include "turn_coverage.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// diddy-ctl calibrate speed: drives the robot straight at one power for a while, brakes, waits
+// calibrate speed: drives the robot straight at one power for a while, brakes, waits
 // until it stands, asks how far it drove (or takes --distance), and finds the speed at that
 // power through the estimator's motor model (it accelerates at A to the speed v, holds it, and
 // brakes at B: d = v*T - v^2/(2A) + v^2/(2B), T the time the power was on). Writes it into the

@@ -1,11 +1,12 @@
 #include "calibrate_speed.hpp"
 
 #include "calibration_setup.hpp"
+#include "channel_recorders.hpp"
 #include "drive_control.hpp"
 #include "exit_codes.hpp"
-#include "measurement_recorder.hpp"
 #include "output.hpp"
 #include "pathfinder_update.hpp"
+#include "program_name.hpp"
 
 #include "motion_calibration.hpp"
 
@@ -147,7 +148,7 @@ std::string trimmed(const std::string& text) {
 
 // `then`: what happens now ("nothing was moved", "nothing written", "" to ask again).
 void say_not_a_distance(const std::string& text, bool asked, const std::string& then) {
-    std::cerr << "diddy-ctl: '" << text << "' is not a distance: give the metres the robot drove as a positive "
+    std::cerr << program_name() << ": '" << text << "' is not a distance: give the metres the robot drove as a positive "
               << "number, e.g. 1.25" << (asked ? " (or give it with --distance M)" : "")
               << (then.empty() ? "" : "; " + then) << "\n";
 }
@@ -197,7 +198,7 @@ int run_calibrate_speed(runtime::Bus& bus, host_client::HostClient& client, cons
         return kRefused;
     }
     if (!accelerometer && !request.accelerometer.empty()) {
-        std::cerr << "diddy-ctl: no component named '" << request.accelerometer << "' on any host (hosts: "
+        std::cerr << program_name() << ": no component named '" << request.accelerometer << "' on any host (hosts: "
                   << host_list(*directory) << "); `diddy-ctl list` shows what runs where\n";
         return kRefused;
     }
@@ -219,7 +220,7 @@ int run_calibrate_speed(runtime::Bus& bus, host_client::HostClient& client, cons
     const bool robot_clock = measurements.wait_for_any(still_sensor ? std::chrono::milliseconds(0) : request.timeout);
     if (!robot_clock) {
         out << "note: no measurements on " << channel::measurement << " within " << seconds_text(request.timeout)
-            << ": the time the power was on comes from diddy-ctl's clock (in simulation at another rate than real "
+            << ": the time the power was on comes from " << program_name() << "'s clock (in simulation at another rate than real "
                "time, that is not the robot's)\n";
     }
     out << "calibrating the speed of " << targets->table << " at " << request.power_percent << " % (table ["
@@ -300,11 +301,11 @@ int run_calibrate_speed(runtime::Bus& bus, host_client::HostClient& client, cons
             int signal = 0;
             const Answer answer = read_line(request.signals, line, signal);
             if (answer == Answer::interrupted) {
-                std::cerr << "\ndiddy-ctl: interrupted by " << signal_name(signal) << ": nothing written\n";
+                std::cerr << "\n" << program_name() << ": interrupted by " << signal_name(signal) << ": nothing written\n";
                 return finish(kRefused);
             }
             if (answer == Answer::closed) {
-                std::cerr << "\ndiddy-ctl: no distance: standard input ended before a line; give it with --distance M, "
+                std::cerr << "\n" << program_name() << ": no distance: standard input ended before a line; give it with --distance M, "
                              "or type it when asked; nothing written\n";
                 return finish(kRefused);
             }
@@ -322,18 +323,19 @@ int run_calibrate_speed(runtime::Bus& bus, host_client::HostClient& client, cons
     if (!speed) {
         const double longest = calibration::longest_explained_distance(seconds_on, model);
         std::cerr << fmt::format(
-            "diddy-ctl: no speed explains {:g} m in {:.2f} s: if {}, it drives at most {:.4f} m in that time (still "
+            "{}: no speed explains {:g} m in {:.2f} s: if {}, it drives at most {:.4f} m in that time (still "
             "accelerating when the power goes off, at {:.4f} m/s). If it did drive {:g} m, it accelerates faster: "
             "give its acceleration with --acceleration-mps2 (and its braking with --braking-mps2), the same as the "
             "estimator's; otherwise measure again; nothing written\n",
-            distance, seconds_on, model_text(model), longest, model.acceleration_mps2 * seconds_on, distance);
+            program_name(), distance, seconds_on, model_text(model), longest, model.acceleration_mps2 * seconds_on,
+            distance);
         return finish(kRefused);
     }
     const double accelerating_s = *speed / model.acceleration_mps2;
     const double braking_s = *speed / model.braking_mps2;
     out << fmt::format("speed at {} %: {:.4f} m/s\n", request.power_percent, *speed)
-        << fmt::format("  from {:g} m with the power on for {:.2f} s of {} ({:.1f} s of diddy-ctl's)\n", distance,
-                       seconds_on, on_robot_clock ? "the robot's clock" : "diddy-ctl's clock", driven.seconds)
+        << fmt::format("  from {:g} m with the power on for {:.2f} s of {} ({:.1f} s of {}'s)\n", distance, seconds_on,
+                       on_robot_clock ? "the robot's clock" : program_name() + "'s clock", driven.seconds, program_name())
         << fmt::format("  assuming the estimator's model: {}: d = v*T - v^2/(2A) + v^2/(2B); so {:.1f} s and {:.3f} m "
                        "speeding up, {:.1f} s and {:.3f} m braking\n",
                        model_text(model), accelerating_s, *speed * *speed / (2.0 * model.acceleration_mps2), braking_s,

@@ -1,5 +1,7 @@
 #include "paused_component.hpp"
 
+#include "program_name.hpp"
+
 #include <diddy/component_status_t.hpp>
 
 #include <fmt/format.h>
@@ -13,7 +15,7 @@ PausedComponent::PausedComponent(host_client::HostClient& client, std::string ho
     : client_(client), host_(std::move(host)), name_(std::move(name)), timeout_(timeout) {}
 
 PausedComponent::~PausedComponent() {
-    if (const std::string failed = resume(); !failed.empty()) std::cerr << "diddy-ctl: " << failed << "\n";
+    if (const std::string failed = resume(); !failed.empty()) std::cerr << program_name() << ": " << failed << "\n";
 }
 
 std::string PausedComponent::stop() {

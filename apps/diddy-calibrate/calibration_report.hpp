@@ -1,5 +1,5 @@
 #pragma once
-// How diddy-ctl calibrate shows a magnetometer's fit: aligned text for people, JSON for
+// How calibrate shows a magnetometer's fit: aligned text for people, JSON for
 // scripts, and the `fit` table of the calibration file (when, how, how good).
 
 #include "fit_verdict.hpp"

@@ -1,5 +1,6 @@
 #include "bearing_check.hpp"
 
+#include <diddy/bearing.hpp>
 #include <diddy/channels.hpp>
 #include <diddy/load_names.hpp>
 #include <diddy/measurement_t.hpp>
@@ -16,8 +17,6 @@ namespace {
 constexpr double kDegrees = 180.0 / std::numbers::pi;
 constexpr std::size_t kMaxBearings = 360'000;  // per sensor: an hour at 100 Hz
 
-double turn_deg(double angle) { return std::remainder(angle, 360.0); }  // -180..180
-
 std::optional<BearingAgreement> agreement(const std::string& sensor, const std::map<int64_t, double>& bearings,
                                           const std::vector<FieldSample>& samples,
                                           const calibration::MagnetometerCalibration& calibration) {
@@ -27,7 +26,7 @@ std::optional<BearingAgreement> agreement(const std::string& sensor, const std::
         if (bearing == bearings.end()) continue;
         const auto [x, y] = calibration::calibrated_horizontal(calibration, sample.field_ut[0], sample.field_ut[1]);
         if (x == 0.0 && y == 0.0) continue;
-        differences.push_back(turn_deg(bearing->second - std::atan2(y, x) * kDegrees));
+        differences.push_back(turn_between_deg(std::atan2(y, x) * kDegrees, bearing->second));
     }
     if (differences.empty()) return std::nullopt;
     std::complex<double> sum;
@@ -37,7 +36,7 @@ std::optional<BearingAgreement> agreement(const std::string& sensor, const std::
     found.pairs = differences.size();
     found.difference_deg = std::arg(sum) * kDegrees;
     for (double difference : differences) {
-        found.spread_deg = std::max(found.spread_deg, std::abs(turn_deg(difference - found.difference_deg)));
+        found.spread_deg = std::max(found.spread_deg, std::abs(turn_between_deg(found.difference_deg, difference)));
     }
     return found;
 }

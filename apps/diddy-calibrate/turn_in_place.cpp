@@ -56,7 +56,7 @@ TurnResult turn_in_place(runtime::Bus& bus, const FieldRecorder& recorder, const
         }
         if (now < next_judgement) continue;
         next_judgement = now + kJudgeEvery;
-        result.points = horizontal(recorder.samples());
+        result.points = horizontal(recorder.values());
         const auto circle = calibration::fit_circle(result.points);
         if (circle) result.scatter_percent = 100.0 * circle->rms / circle->radius;
         if (circle && circle->rms <= kMaxRunningScatter * circle->radius) {
@@ -75,7 +75,7 @@ TurnResult turn_in_place(runtime::Bus& bus, const FieldRecorder& recorder, const
             break;
         }
     }
-    result.points = horizontal(recorder.samples());
+    result.points = horizontal(recorder.values());
     result.seconds = std::chrono::duration<double>(SteadyClock::now() - began).count();
     return result;
 }

@@ -2,6 +2,9 @@
 
 #include "exit_codes.hpp"
 #include "instance_reload.hpp"
+#include "program_name.hpp"
+
+#include <diddy/bearing.hpp>
 
 #include <fmt/format.h>
 
@@ -38,7 +41,7 @@ bool check_bearings(std::ostream& out, const std::optional<BearingAgreement>& be
     json["check"] = {{"pairs", after->pairs}, {"difference_deg", after->difference_deg}, {"spread_deg", after->spread_deg}};
     const bool known_declination = before && before->spread_deg <= kAgreeDeg;
     const double declination = known_declination ? before->difference_deg : 0.0;
-    const double off = std::abs(std::remainder(after->difference_deg - declination, 360.0));
+    const double off = std::abs(turn_between_deg(declination, after->difference_deg));
     if (off <= kAgreeDeg && after->spread_deg <= kAgreeDeg) {
         out << fmt::format("the magnetometer applies the new calibration: {} of its bearings agree with it within "
                            "{:.2f} deg{}\n",
@@ -55,11 +58,11 @@ bool check_bearings(std::ostream& out, const std::optional<BearingAgreement>& be
                            after->difference_deg, path.string());
         return true;
     }
-    std::cerr << fmt::format("diddy-ctl: the magnetometer's bearings do not follow the new calibration (off by {:.1f} "
+    std::cerr << fmt::format("{}: the magnetometer's bearings do not follow the new calibration (off by {:.1f} "
                              "deg): it does not read {}. Its calibration_file is relative to diddy-host's working "
                              "directory (its log names the file at start): give --file that path, or set "
                              "calibration_file = \"{}\" in its config\n",
-                             off, path.string(), path.string());
+                             program_name(), off, path.string(), path.string());
     return false;
 }
 
@@ -72,13 +75,13 @@ int MagnetometerReload::reload_and_check(const FoundInstance& magnetometer, cons
     if (const int failed = reload_instance(client, magnetometer, timeout, "", out, json); failed != 0) return failed;
     // The old instance's last bearings may still be on their way: only what comes after counts.
     std::this_thread::sleep_for(kSettleAfterReload);
-    recorder.record(sensor);
+    recorder.record(sensor, FieldRecorder::kFieldLoad);
     bearings.clear();
     std::optional<BearingAgreement> after;
     const auto check_until = std::chrono::steady_clock::now() + kCheckFor;
     while (std::chrono::steady_clock::now() < check_until) {
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
-        after = bearings.compare(recorder.samples(), written, magnetometer.status.name);
+        after = bearings.compare(recorder.values(), written, magnetometer.status.name);
         if (after && after->pairs >= kCheckPairs) break;
     }
     return check_bearings(out, before, after, path, json) ? 0 : kRefused;

@@ -1,5 +1,5 @@
 #pragma once
-// diddy-ctl calibrate magnetometer: turns the robot in place a full turn counter-clockwise,
+// calibrate magnetometer: turns the robot in place a full turn counter-clockwise,
 // brakes, and a full turn clockwise at the same power; fits the magnetometer's hard-iron
 // offset (and soft-iron scale) to the horizontal field of both turns' samples together, in
 // which the motors' field (opposite in the two turns) cancels; shows how good the fit is, each

@@ -1,0 +1,36 @@
+#include "global_options.hpp"
+
+#include "lcm_url.hpp"
+
+#include <iostream>
+
+namespace diddy::ctl {
+
+void add_global_options(CLI::App& app, GlobalOptions& options) {
+    app.add_option("--host", options.host, "address one host by name (default: whichever host has the component)");
+    app.add_option("--timeout", options.timeout_s, "seconds to wait for an answer")->capture_default_str();
+    app.add_flag("--json", options.json, "print JSON, for scripts");
+    app.add_option("--lcm-url", options.lcm_url, "LCM URL (default: $LCM_DEFAULT_URL, else LCM's default)");
+}
+
+std::chrono::milliseconds timeout_of(const GlobalOptions& options) {
+    return std::chrono::milliseconds(static_cast<int64_t>(options.timeout_s * 1000));
+}
+
+std::unique_ptr<runtime::Bus> open_bus(const GlobalOptions& options, const std::string& program) {
+    try {
+        // Its replies share the socket with all the bus carries (a lockstep run: thousands a second).
+        return std::make_unique<runtime::Bus>(runtime::with_receive_buffer(options.lcm_url));
+    } catch (const runtime::BusError& error) {
+        std::cerr << program << ": " << error.what() << "\n";
+        return nullptr;
+    }
+}
+
+std::string command_line_of(const std::string& program, int argc, char** argv) {
+    std::string line = program;
+    for (int i = 1; i < argc; ++i) line += std::string(" ") + argv[i];
+    return line;
+}
+
+}  // namespace diddy::ctl
