@@ -51,12 +51,20 @@ target_include_directories(diddy_host_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ho
 target_link_libraries(diddy_host_core PUBLIC diddy::runtime ${CMAKE_DL_LIBS})
 add_library(diddy::host_core ALIAS diddy_host_core)
 
-# The other side of the host protocol: finds hosts, sends them requests, collects their
-# replies and statuses (and diddy-dbwriter's). diddy-ctl and the benchmarks use it; the
-# control panel and the adaptation component will too.
+# The host protocol's client side free of the bus, for programs and components alike (hence
+# built unloadable): one way to build a request and match its replies (HostRequester), and a
+# component's status as JSON. The control panel and the adaptation component link it.
+diddy_add_logic_library(diddy_host_protocol
+  SOURCES host_client/component_json.cpp host_client/host_request.cpp
+  LIBRARIES diddy::sdk nlohmann_json::nlohmann_json Threads::Threads
+  INCLUDE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/host_client)
+add_library(diddy::host_protocol ALIAS diddy_host_protocol)
+
+# The other side of the host protocol on a runtime::Bus: finds hosts, sends them requests,
+# collects their replies and statuses (and diddy-dbwriter's). diddy-ctl and the benchmarks use it.
 add_library(diddy_host_client STATIC host_client/host_client.cpp)
 target_include_directories(diddy_host_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/host_client)
-target_link_libraries(diddy_host_client PUBLIC diddy::runtime)
+target_link_libraries(diddy_host_client PUBLIC diddy::host_protocol diddy::runtime)
 add_library(diddy::host_client ALIAS diddy_host_client)
 
 # The whiteboard's schema and its reader: diddy-dbwriter writes it, the pathfinder reads it

@@ -1,7 +1,9 @@
 #include "output.hpp"
 
-#include <diddy/component_states.hpp>
+#include "component_json.hpp"
 #include "wall_clock.hpp"
+
+#include <diddy/component_states.hpp>
 
 #include <fmt/format.h>
 
@@ -16,6 +18,8 @@ namespace diddy::ctl {
 namespace {
 
 using diddy::component_state_name;
+using host_client::component_json;
+using host_client::refusals_json;
 
 // "3 s", "4 min", "2 h": how long ago a wall-clock utime was.
 std::string age(int64_t since_utime) {
@@ -40,33 +44,6 @@ std::string refusal_text(const channel_refusals_t& refused) {
     if (refused.malformed > 0 && refused.implausible > 0) text += ", ";
     if (refused.implausible > 0) text += std::to_string(refused.implausible) + " implausible";
     return text + "; last: " + refused.last;
-}
-
-nlohmann::json refusals_json(const std::vector<channel_refusals_t>& refusals) {
-    nlohmann::json all = nlohmann::json::array();
-    for (const auto& refused : refusals) {
-        all.push_back({{"channel", refused.channel},
-                       {"malformed", refused.malformed},
-                       {"implausible", refused.implausible},
-                       {"last", refused.last}});
-    }
-    return all;
-}
-
-nlohmann::json component_json(const component_status_t& component) {
-    return {{"name", component.name},
-            {"path", component.path},
-            {"version", component.version},
-            {"state", component_state_name(component.state)},
-            {"error", component.error},
-            {"problem", component.problem},
-            {"warning", component.warning},
-            {"since_wall_utime", component.since_utime},
-            {"refused", refusals_json(component.refused)},
-            {"isolated", component.isolated != 0},
-            {"child_pid", component.child_pid},
-            {"restarts", component.restarts},
-            {"dropped", component.dropped}};
 }
 
 // The ISOLATED column: "-" in the host's process; "pid 4431", or "no child" between a crash

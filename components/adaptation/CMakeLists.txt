@@ -13,4 +13,4 @@ diddy_add_logic_library(adaptation_logic
     world.cpp
   LIBRARIES diddy::sdk)
 
-diddy_add_component(adaptation SOURCES adaptation_component.cpp LIBRARIES adaptation_logic)
+diddy_add_component(adaptation SOURCES adaptation_component.cpp LIBRARIES adaptation_logic diddy::host_protocol)

@@ -2,7 +2,7 @@
 // (thesis 3.4: the adaptation concern in a module of its own). The logic is adaptation_logic
 // (adaptation_engine.hpp); this file is the bus: it subscribes to the channels the rules
 // watch, to DIDDY_HOST_STATUS and DIDDY_HOST_REPLY, sends host requests on
-// DIDDY_HOST_REQUEST as diddy-ctl does, publishes every decision on DIDDY_ADAPTATION and its
+// DIDDY_HOST_REQUEST with diddy-ctl's HostRequester, publishes every decision on DIDDY_ADAPTATION and its
 // own state on DIDDY_ADAPTATION_STATUS (at 1 Hz and on every decision). docs/adaptation.md
 // describes the language; rules_from_config.hpp every key:
 //
@@ -15,6 +15,7 @@
 
 #include "adaptation_engine.hpp"
 #include "channel_catalog.hpp"
+#include "host_request.hpp"
 #include "rules_from_config.hpp"
 
 #include <diddy/adaptation_event_t.hpp>
@@ -22,7 +23,6 @@
 #include <diddy/channels.hpp>
 #include <diddy/command_t.hpp>
 #include <diddy/host_reply_t.hpp>
-#include <diddy/host_request_t.hpp>
 #include <diddy/host_status_t.hpp>
 #include <diddy/power_limit_t.hpp>
 #include <diddy/random_id.hpp>
@@ -141,17 +141,10 @@ private:
         return out;
     }
 
+    // Unawaited: the ActionRunner matches the replies (id and host) and times them out itself.
     int64_t send_request(const std::string& host, const std::string& verb, const std::string& component,
                          const std::string& path) {
-        diddy::host_request_t request{};
-        request.utime = clock_.now_utime();
-        request.request_id = diddy::random_id();
-        request.host = host;
-        request.verb = verb;
-        request.component = component;
-        request.path = path;
-        context().publish(diddy::channel::host_request, request);
-        return request.request_id;
+        return host_requests_.send_unawaited({host, verb, component, path, false});
     }
 
     // Every host answers a list request with its status, so the rules know the instances at once.
@@ -238,6 +231,9 @@ private:
     std::optional<AdaptationEngine> engine_;
     int64_t started_wall_us_ = 0;
     diddy::QueueClock clock_{context()};
+    diddy::host_client::HostRequester host_requests_{
+        [this](const diddy::host_request_t& request) { context().publish(diddy::channel::host_request, request); },
+        [this] { return clock_.now_utime(); }};
     std::string problem_;
     std::set<std::string> checked_hosts_;  // whose first report was checked for unknown names
 };

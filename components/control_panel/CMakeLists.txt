@@ -16,7 +16,7 @@ diddy_add_logic_library(control_panel_logic
     # The host's life-cycle table, compiled in (the host's library is not built for a .so),
     # so that the buttons follow the same rules as the host (component_actions.hpp).
     ${PROJECT_SOURCE_DIR}/core/host/lifecycle.cpp
-  LIBRARIES diddy::sdk nlohmann_json::nlohmann_json)
+  LIBRARIES diddy::sdk diddy::host_protocol nlohmann_json::nlohmann_json)
 target_include_directories(control_panel_logic PRIVATE ${PROJECT_SOURCE_DIR}/core/host)
 
 set(web_files index.html panel.css panel.js util.js dom.js token.js messages.js stream.js samples.js

@@ -2,7 +2,7 @@
 // (docs/control-panel.md). This file is the wiring: it keeps the newest of every message
 // the page shows (PanelModel), serves it (PanelServer), and turns the page's checked
 // requests (panel_requests.hpp) into route commands on DIDDY_COMMAND and host requests on
-// DIDDY_HOST_REQUEST, as diddy-ctl sends them, waiting for their replies.
+// DIDDY_HOST_REQUEST through diddy-ctl's HostRequester, waiting for their replies.
 //
 // Config ([control_panel]): panel_settings.hpp; every key is in docs/control-panel.md.
 
@@ -18,8 +18,8 @@
 #include <diddy/random_id.hpp>
 #include <diddy/register_component.hpp>
 
+#include <diddy/command_reply_t.hpp>
 #include <diddy/host_reply_t.hpp>
-#include <diddy/host_request_t.hpp>
 
 #include <unistd.h>
 
@@ -54,14 +54,16 @@ public:
 
     diddy::Result on_start() override {
         model_.emplace(settings_, context().name(), static_cast<int>(getpid()), token_.required());
-        replies_.emplace();
+        host_requests_.emplace(
+            [this](const diddy::host_request_t& request) { context().publish(diddy::channel::host_request, request); },
+            [this] { return context().clock().now_utime(); });
         command_replies_.emplace();
         subscribe_to_what_the_page_shows();
         context().every_wall_clock(std::chrono::milliseconds(SampleHistory::kPeriodMs), [this] {
             std::lock_guard lock(mutex_);
             model_->take_sample(wall_ms());
         });
-        send_host_request("", "list", "", "");  // every host answers with its status: the page has them at once
+        host_requests_->send_unawaited(diddy::host_client::list_request());  // every host answers with its status: the page has them at once
 
         server_.emplace(settings_, token_, handlers());
         if (const auto error = server_->start()) {
@@ -86,7 +88,7 @@ public:
     diddy::Result on_stop() override {
         // Buttons waiting for a reply return now (no handler delivers one any more), then the
         // streams end and the server's threads are joined.
-        replies_->abandon_all();
+        host_requests_->abandon_all();
         command_replies_->abandon_all();
         server_.reset();
         return diddy::Result::success();
@@ -130,7 +132,7 @@ private:
             model_->on_command_reply(reply, wall_ms());
         });
         context().subscribe<host_reply_t>(channel::host_reply, [this](const host_reply_t& reply) {
-            replies_->deliver(reply.request_id, reply);
+            host_requests_->on_reply(reply);
         });
     }
 
@@ -212,8 +214,9 @@ private:
         const Checked<HostRequest> checked = check_host_request(body, view);
         if (!checked.request) return action_answer(400, false, checked.refusal);
         const HostRequest& request = *checked.request;
-        const int64_t id = send_host_request(request.host, request.verb, request.component, request.path);
-        const auto reply = replies_->wait(id, settings_.request_timeout);
+        const int64_t id = host_requests_->send(request);
+        const auto reply =
+            host_requests_->wait(id, request.host, std::chrono::steady_clock::now() + settings_.request_timeout);
         if (!reply) {
             return action_answer(504, false,
                                  "host " + request.host + " did not answer within " +
@@ -223,20 +226,6 @@ private:
         return action_answer(200, reply->ok, reply->host + ": " + reply->message);
     }
 
-    int64_t send_host_request(const std::string& host, const std::string& verb, const std::string& component,
-                              const std::string& path) {
-        diddy::host_request_t request{};  // isolated false: the host's config says where an install runs
-        request.utime = context().clock().now_utime();
-        request.request_id = diddy::random_id();
-        request.host = host;
-        request.verb = verb;
-        request.component = component;
-        request.path = path;
-        if (verb != "list") replies_->expect(request.request_id);
-        context().publish(diddy::channel::host_request, request);
-        return request.request_id;
-    }
-
     const PanelSettings settings_;
     AccessToken token_;
     std::mutex mutex_;  // the model and the cached state: bus handlers write, HTTP threads read
@@ -244,7 +233,7 @@ private:
     std::string cached_state_;
     uint64_t cached_version_ = 0;
     int64_t cached_ms_ = 0;
-    std::optional<PendingReplies<diddy::host_reply_t>> replies_;
+    std::optional<diddy::host_client::HostRequester> host_requests_;
     std::optional<PendingReplies<diddy::command_reply_t>> command_replies_;
     std::optional<PanelServer> server_;
 };

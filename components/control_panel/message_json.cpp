@@ -1,6 +1,7 @@
 #include "message_json.hpp"
 
 #include "component_actions.hpp"
+#include "component_json.hpp"
 
 #include <diddy/component_states.hpp>
 #include <diddy/movement_state_name.hpp>
@@ -50,19 +51,10 @@ json host_json(const host_status_t& status, const std::string& panel_instance) {
     json components = json::array();
     for (const component_status_t& component : status.components) {
         const bool panel_itself = !panel_instance.empty() && component.name == panel_instance;
-        components.push_back({{"name", component.name},
-                              {"path", component.path},
-                              {"version", component.version},
-                              {"state", component_state_name(component.state)},
-                              {"error", component.error},
-                              {"problem", component.problem},
-                              {"warning", component.warning},
-                              {"isolated", component.isolated != 0},
-                              {"child_pid", component.child_pid},
-                              {"restarts", component.restarts},
-                              {"dropped", component.dropped},
-                              {"panel_itself", panel_itself},
-                              {"actions", component_actions(component.state, component.isolated != 0, panel_itself)}});
+        json row = host_client::component_json(component);
+        row["panel_itself"] = panel_itself;
+        row["actions"] = component_actions(component.state, component.isolated != 0, panel_itself);
+        components.push_back(std::move(row));
     }
     return {{"name", status.host},   {"pid", status.pid},           {"sim_time", status.sim_time},
             {"problem", status.problem}, {"components", components}};

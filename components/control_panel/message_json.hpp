@@ -20,8 +20,9 @@ nlohmann::json truth_json(const ground_truth_t& truth);
 nlohmann::json power_json(const engine_power_t& power);
 nlohmann::json battery_json(const battery_t& battery);
 // Without the freshness: the model adds it.
-// panel_instance: the panel's own instance name when this is its host, else "" (its row
-// offers no buttons; each component's "actions" are the verbs its state allows).
+// Each component as diddy-ctl list --json shows it (host_client::component_json), with
+// "panel_itself" and "actions", the verbs its state allows. panel_instance: the panel's own
+// instance name when this is its host, else "" (its row offers no buttons).
 nlohmann::json host_json(const host_status_t& status, const std::string& panel_instance);
 nlohmann::json dbwriter_json(const dbwriter_status_t& status);
 nlohmann::json adaptation_json(const adaptation_status_t& status);

@@ -5,6 +5,7 @@
 // what was wrong and what to send instead; the page shows it.
 
 #include "arena_bounds.hpp"
+#include "host_request.hpp"
 
 #include <cstdint>
 #include <map>
@@ -20,12 +21,9 @@ struct RouteRequest {
     double y = 0.0;
 };
 
-struct HostRequest {
-    std::string host;
-    std::string verb;       // start, stop, reload, isolate, uninstall, install
-    std::string component;  // install: the instance name, may be ""
-    std::string path;       // install: the .so
-};
+// start, stop, reload, isolate, uninstall or install; never isolated (the host's config
+// says where an install runs).
+using HostRequest = host_client::HostRequest;
 
 // What the panel knows of the bus when it checks a host request.
 struct BusView {

@@ -5,13 +5,13 @@
 // program's own, never from a bus handler.
 
 #include "bus.hpp"
+#include "host_request.hpp"
 
 #include <diddy/dbwriter_status_t.hpp>
 #include <diddy/host_reply_t.hpp>
 #include <diddy/host_status_t.hpp>
 
 #include <chrono>
-#include <condition_variable>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -49,19 +49,12 @@ public:
                                         bool isolated = false);
 
 private:
-    int64_t send(const std::string& host, const std::string& verb, const std::string& component,
-                 const std::string& path, bool isolated);
-    // The same request again (a list is safe to repeat; the replies keep its id).
-    int64_t resend(int64_t request_id, const std::string& host, const std::string& verb,
-                   const std::string& component = "", const std::string& path = "", bool isolated = false);
-
     runtime::Bus& bus_;
+    HostRequester requester_;  // the requests and their replies
     std::vector<runtime::Bus::SubscriptionId> subscriptions_;
     std::mutex mutex_;
-    std::condition_variable changed_;
-    std::map<int64_t, std::map<std::string, host_reply_t>> replies_;  // of our requests: by id, then host
-    std::map<std::string, host_status_t> statuses_;                    // newest of each host
-    std::map<std::string, dbwriter_status_t> dbwriters_;               // newest of each writer
+    std::map<std::string, host_status_t> statuses_;       // newest of each host
+    std::map<std::string, dbwriter_status_t> dbwriters_;  // newest of each writer
 };
 
 }  // namespace diddy::host_client

@@ -1,5 +1,6 @@
 // The state the page is sent, from the newest message of each kind.
 
+#include "component_json.hpp"
 #include "panel_model.hpp"
 
 #include <diddy/component_states.hpp>
@@ -207,6 +208,17 @@ TEST_CASE("panel model: each component's actions; none on the panel's own row", 
     const json& itself = state["hosts"][1]["components"][1];
     CHECK(itself["panel_itself"] == true);
     CHECK(itself["actions"] == json::array());
+}
+
+TEST_CASE("panel model: a component row is diddy-ctl list --json's, with the panel's two fields", "[model]") {
+    PanelModel model(settings(), "control_panel", 42, false);
+    const diddy::host_status_t status = host("sim", 42);
+    model.on_host_status(status, 1'000);
+    json row = model.state(1'000)["hosts"][0]["components"][0];
+    CHECK(row.at("panel_itself") == false);
+    row.erase("panel_itself");
+    row.erase("actions");
+    CHECK(row == diddy::host_client::component_json(status.components[0]));
 }
 
 TEST_CASE("panel model: a simulation is a host on simulated time or one with the simulator", "[model]") {

@@ -1,0 +1,6 @@
+# Unit tests of the host protocol's bus-free client side (core/host_client): the request
+# builder and reply matching every client uses, and a component's status as JSON.
+include(Catch)
+add_executable(host_client_tests test_host_request.cpp test_component_json.cpp)
+target_link_libraries(host_client_tests PRIVATE diddy::host_protocol catch_main)
+catch_discover_tests(host_client_tests TEST_PREFIX "host client: ")
