@@ -1,6 +1,11 @@
 # Benchmarks: not tests, never in ctest. `bench/run.sh` builds and runs them (see bench/README.md).
 # navigation/'s trial library is also the pathfinder trial tests', so it is there without the
 # benchmarks too (-DDIDDY_BUILD_BENCHMARKS=OFF, as the cross-build for the Pi has it).
+# The benchmarks' statistics (common/percentile.hpp), one convention for every figure; also
+# without the benchmarks, for its unit tests.
+add_library(diddy_bench_stats STATIC common/percentile.cpp)
+target_include_directories(diddy_bench_stats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+
 add_subdirectory(navigation)
 if(NOT DIDDY_BUILD_BENCHMARKS)
   return()
@@ -39,7 +44,7 @@ target_include_directories(diddy-bench PRIVATE common)
 # diddy_dbwriter_logic: the in-process ingest drives the dbwriter's WhiteboardWriter, CommitLoop
 # and IngestQueue directly (it brings SQLite and the whiteboard's schema along).
 # diddy_hardware and the fakes: hw_io drives the XLoBorg and motor drivers' logic on the fakes in-process.
-target_link_libraries(diddy-bench PRIVATE diddy_host_client diddy_dbwriter_logic diddy_hardware diddy::hw_fakes
+target_link_libraries(diddy-bench PRIVATE diddy_bench_stats diddy_host_client diddy_dbwriter_logic diddy_hardware diddy::hw_fakes
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Building diddy-bench builds everything it runs, the simulation loop's components included.
 # (diddy-host brings diddy-child-host, which runs its isolated instances.)

@@ -10,16 +10,6 @@
 
 namespace diddy::bench {
 
-double percentile(std::vector<double> values, double p) {
-    if (values.empty()) {
-        return 0;
-    }
-    const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(values.size())));
-    const std::size_t index = std::clamp<std::size_t>(rank, 1, values.size()) - 1;
-    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(index), values.end());
-    return values[index];
-}
-
 HopSummary summarize(const std::vector<HopMeasurement>& rounds, int64_t warmup) {
     HopSummary summary;
     std::vector<double> latencies;

@@ -2,6 +2,8 @@
 // What one hop scenario measured, and the figures made from it. Every scenario, the raw
 // LCM baseline included, goes through summarize(), so all are computed the same way.
 
+#include "percentile.hpp"  // the figures' percentile, for the hop scenarios and the report
+
 #include <cstdint>
 #include <filesystem>
 #include <utility>
@@ -31,9 +33,6 @@ struct HopSummary {
 // Latency percentiles over the samples with seq >= warmup, pooled over the rounds; losses
 // over all of them.
 HopSummary summarize(const std::vector<HopMeasurement>& rounds, int64_t warmup);
-
-// Nearest-rank percentile (0 < p <= 100) of unsorted values; 0 for none.
-double percentile(std::vector<double> values, double p);
 
 // bench_sender's "sent N" file.
 int64_t read_sent_count(const std::filesystem::path& file);

@@ -1,5 +1,7 @@
 #include "results_report.hpp"
 
+#include "percentile.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

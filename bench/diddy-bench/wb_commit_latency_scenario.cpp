@@ -2,7 +2,7 @@
 
 #include "bench_message.hpp"
 #include "bus.hpp"
-#include "hop_samples.hpp"
+#include "percentile.hpp"
 #include "whiteboard_bench.hpp"
 
 #include <diddy/channels.hpp>

@@ -6,5 +6,5 @@ target_link_libraries(diddy_navigation_trial PUBLIC pathfinder_logic simulator_l
 
 if(DIDDY_BUILD_BENCHMARKS)
   add_executable(diddy-nav-bench main.cpp)
-  target_link_libraries(diddy-nav-bench PRIVATE diddy_navigation_trial CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_link_libraries(diddy-nav-bench PRIVATE diddy_bench_stats diddy_navigation_trial CLI11::CLI11 nlohmann_json::nlohmann_json)
 endif()

@@ -10,6 +10,7 @@
 //   build/bin/diddy-nav-bench [--runs 100] [--sensors xloborg] [--output bench-results/navigation]
 
 #include "navigation_trial.hpp"
+#include "percentile.hpp"
 #include "pathfinder_config.hpp"
 #include "settings_from_config.hpp"  // the simulator's
 
@@ -26,6 +27,7 @@
 #include <sstream>
 
 namespace fs = std::filesystem;
+using diddy::bench::percentile;
 using diddy::navigation::TrialResult;
 using diddy::pathfinder::Waypoint;
 
@@ -43,13 +45,6 @@ const std::vector<Route> kRoutes = {
 
 diddy::Config config_of(const std::string& section, const std::string& text) {
     return diddy::Config(section, toml::parse(text));
-}
-
-double percentile(std::vector<double> values, double share) {
-    if (values.empty()) return NAN;
-    std::sort(values.begin(), values.end());
-    const auto index = static_cast<std::size_t>(std::ceil(share * static_cast<double>(values.size()))) - 1;
-    return values[std::min(index, values.size() - 1)];
 }
 
 std::string fixed_text(double value, int decimals) {
@@ -146,9 +141,9 @@ int main(int argc, char** argv) {
                 {"estimator", estimator},
                 {"within_margin", within},
                 {"runs", runs},
-                {"error_median_m", percentile(errors, 0.5)},
-                {"error_p95_m", percentile(errors, 0.95)},
-                {"arrive_median_s", arrivals.empty() ? nlohmann::json(nullptr) : nlohmann::json(percentile(arrivals, 0.5))},
+                {"error_median_m", percentile(errors, 50)},
+                {"error_p95_m", percentile(errors, 95)},
+                {"arrive_median_s", arrivals.empty() ? nlohmann::json(nullptr) : nlohmann::json(percentile(arrivals, 50))},
                 {"finished", arrivals.size()},
                 {"never_declared", undeclared},
                 {"typical_seed", seeds[typical]},
@@ -158,9 +153,9 @@ int main(int argc, char** argv) {
             report["results"].push_back(line);
             std::cout << std::left << std::setw(10) << route.name << std::setw(15) << estimator << std::right
                       << " within 0.10 m: " << std::setw(3) << within << "/" << runs << std::fixed << std::setprecision(3)
-                      << "  error p50 " << percentile(errors, 0.5) << " m  p95 " << percentile(errors, 0.95)
+                      << "  error p50 " << percentile(errors, 50) << " m  p95 " << percentile(errors, 95)
                       << " m  arrive p50 " << std::setprecision(1)
-                      << (arrivals.empty() ? std::string("-") : fixed_text(percentile(arrivals, 0.5), 1) + " s") << " ("
+                      << (arrivals.empty() ? std::string("-") : fixed_text(percentile(arrivals, 50), 1) + " s") << " ("
                       << arrivals.size() << " finished)  never declared "
                       << undeclared << "  (worst: seed " << seeds[worst] << ", " << std::setprecision(3)
                       << results[worst].error_m << " m)\n";
