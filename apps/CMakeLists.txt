@@ -6,9 +6,10 @@ target_link_libraries(diddy-child-host PRIVATE diddy::host_core CLI11::CLI11)
 add_dependencies(diddy-host diddy-child-host)
 
 # What diddy-ctl's commands and the calibrations share: the options before a command, how
-# hosts and their components are shown, which instance is which, the exit codes.
+# hosts and their components are shown, which instance is which, the exit codes, and the name
+# the messages start with.
 add_library(diddy_ctl_common STATIC diddy-ctl/global_options.cpp diddy-ctl/hardware_status.cpp diddy-ctl/output.cpp
-  diddy-ctl/instance_lookup.cpp)
+  diddy-ctl/instance_lookup.cpp diddy-ctl/program_name.cpp)
 target_include_directories(diddy_ctl_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/diddy-ctl)
 target_link_libraries(diddy_ctl_common PUBLIC diddy::host_client CLI11::CLI11 nlohmann_json::nlohmann_json)
 
@@ -32,7 +33,6 @@ add_library(diddy_calibrate STATIC
   diddy-calibrate/motion_file.cpp
   diddy-calibrate/pathfinder_update.cpp
   diddy-calibrate/paused_component.cpp
-  diddy-calibrate/program_name.cpp
   diddy-calibrate/turn_in_place.cpp)
 target_include_directories(diddy_calibrate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/diddy-calibrate)
 target_link_libraries(diddy_calibrate PUBLIC diddy_ctl_common diddy::calibration)

@@ -1,6 +1,7 @@
 #include "output.hpp"
 
 #include "component_json.hpp"
+#include "program_name.hpp"
 #include "wall_clock.hpp"
 
 #include <diddy/component_states.hpp>
@@ -162,7 +163,7 @@ std::string json_text(const nlohmann::json& value) {
 std::string seconds_text(std::chrono::milliseconds duration) { return fmt::format("{:g} s", duration.count() / 1000.0); }
 
 void say_no_host(std::ostream& out, const std::string& host, const std::string& url, std::chrono::milliseconds timeout) {
-    out << "diddy-ctl: no diddy host " << (host.empty() ? "" : "named '" + host + "' ") << "answered on " << url
+    out << program_name() << ": no diddy host " << (host.empty() ? "" : "named '" + host + "' ") << "answered on " << url
         << " within " << seconds_text(timeout) << "; is diddy-host running with the same --lcm-url?\n";
 }
 

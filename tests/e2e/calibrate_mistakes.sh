@@ -8,8 +8,11 @@
 source "$(dirname "$0")/calibrate_lib.sh"
 cd "$WORK"
 
-expect_refusal "no host" 3 "no diddy host answered on .* within 0.5 s; is diddy-host running" \
+expect_refusal "no host" 3 "^diddy-ctl: no diddy host answered on .* within 0.5 s; is diddy-host running" \
   ctl --timeout 0.5 calibrate magnetometer
+expect_refusal "diddy-calibrate with no host says so in its own name" 3 \
+  "^diddy-calibrate: no diddy host answered on .* within 0.5 s; is diddy-host running" \
+  "$DIDDY_BIN/diddy-calibrate" --timeout 0.5 speed
 
 # A robot without the robot component: calibrate does not know what it would fight with.
 calibrate_config "$WORK/no-robot.toml"
