@@ -5,7 +5,10 @@ uncertainty ellipses along the way and at the end, and the destination margin; a
 (OUTPUT with -dead-reckoning before .svg) the thesis's dead reckoning's typical runs.
 
     scripts/plot-navigation.py [RESULTS_DIR] [OUTPUT.svg]
-    defaults: bench-results/navigation docs/images/navigation-trajectories.svg
+    defaults: bench-results/navigation RESULTS_DIR/trajectories.svg
+
+The committed figures (docs/images/navigation-trajectories*.svg) are 100 seeds' runs: refresh
+them only from a full run, by naming them (bench/README.md says how).
 
 Needs matplotlib (Debian: apt-get install python3-matplotlib; or pip install matplotlib).
 """
@@ -68,7 +71,9 @@ def panel(axes, rows, route, title):
 
 def main():
     results = sys.argv[1] if len(sys.argv) > 1 else "bench-results/navigation"
-    output = sys.argv[2] if len(sys.argv) > 2 else "docs/images/navigation-trajectories.svg"
+    # Beside the results, never over the committed figures by default: a run of 10 seeds must not
+    # replace the 100 seeds' plots in docs/images/.
+    output = sys.argv[2] if len(sys.argv) > 2 else os.path.join(results, "trajectories.svg")
     summary_path = os.path.join(results, "navigation.json")
     if not os.path.exists(summary_path):
         sys.exit(f"plot-navigation: no {summary_path}: run build/bin/diddy-nav-bench --output {results} first")
