@@ -57,10 +57,21 @@ fs::path ComponentDirectories::locate(const fs::path& path, const fs::path& base
     std::error_code error;
     const fs::path working_directory = fs::current_path(error);
     const fs::path first = base.empty() ? working_directory : base;
-    if (fs::exists(first / path, error)) return base.empty() ? path : base / path;
+    const fs::path beside = base.empty() ? path : base / path;
+    const bool found_beside = fs::exists(first / path, error);
+    const auto admitted = [this](const fs::path& file) {
+        const fs::path real = resolved(file);
+        return std::any_of(directories_.begin(), directories_.end(),
+                           [&](const fs::path& directory) { return inside(real, directory); });
+    };
+    // A path is a path before it is a component's name, unless what it names could never load
+    // (a stray copy beside the config, outside every component directory) and a component
+    // directory has the library: then that one, rather than a refusal of the copy.
+    if (found_beside && admitted(first / path)) return beside;
     for (const fs::path& directory : directories_) {
         if (fs::exists(directory / path, error)) return directory / path;
     }
+    if (found_beside) return beside;  // admit() says why it cannot load, and the fix
     // With no base the path came from the command line or an install request: the host's own folder.
     const std::string where = base.empty() ? "the host's working directory " + first.string() : first.string();
     std::string message = "cannot load " + path.string() + ": no such file in " + where +

@@ -55,8 +55,17 @@ TEST_CASE("a relative load is found in its base first, then in the component dir
 
     // What an installed config names: a component by its path in a component directory.
     CHECK(directories.locate("hw/thunderborg.so", config_folder) == components / "hw" / "thunderborg.so");
-    // A file beside the config wins: a path is a path before it is a component's name.
-    CHECK(directories.locate("magnetometer.so", config_folder) == config_folder / "magnetometer.so");
+    // A stray copy beside the config, outside every component directory, could never load: the
+    // component directory's library is taken instead of a refusal.
+    CHECK(directories.locate("magnetometer.so", config_folder) == components / "magnetometer.so");
+    // A file beside the config that is in a component directory wins: a path is a path before
+    // it is a component's name.
+    touch(components / "hw" / "magnetometer.so");
+    CHECK(directories.locate("magnetometer.so", components / "hw") == components / "hw" / "magnetometer.so");
+    // Beside the config and in no component directory, nor anywhere else: that file, which the
+    // host then refuses with the fix (admit()).
+    touch(config_folder / "only_here.so");
+    CHECK(directories.locate("only_here.so", config_folder) == config_folder / "only_here.so");
     CHECK(directories.locate("/opt/x/absent.so", config_folder) == "/opt/x/absent.so");
     // --load's base is the working directory; the path stays as it was given.
     CHECK(directories.locate("config/magnetometer.so", {}) == "config/magnetometer.so");
