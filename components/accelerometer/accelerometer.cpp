@@ -4,6 +4,7 @@
 // readings come from: the simulator, or the XLoBorg driver (MMA8452Q) on the robot.
 //
 // Config: [accelerometer] in docs/configuration.md (or the section of its instance name).
+// The conversion lives in accelerometer_logic (acceleration.hpp); this file is the bus.
 
 #include <diddy/sensor_component.hpp>
 
@@ -12,7 +13,7 @@
 #include <diddy/raw_accelerometer_t.hpp>
 #include <diddy/register_component.hpp>
 
-#include <cmath>
+#include "acceleration.hpp"
 
 namespace {
 
@@ -21,33 +22,37 @@ public:
     explicit Accelerometer(diddy::Context& context)
         : SensorComponent(context),
           input_channel_(config().get<std::string>("input_channel", diddy::channel::raw_accelerometer)),
-          offset_mps2_(config().get_array<3>("offset_mps2", {0.0, 0.0, 0.0})),
-          breaking_below_mps2_(config().get<double>("breaking_below_mps2", -0.005, diddy::at_most(0.0))) {}
+          settings_(settings_from_config()) {}
 
     diddy::Result on_start() override {
         context().subscribe<diddy::raw_accelerometer_t>(input_channel_, [this](const diddy::raw_accelerometer_t& raw) {
             if (!from_input_sensor(raw.sensor)) return;  // another instance's sensor
             if (!plausible(input_channel_, raw.utime)) return;
-            const double x = raw.accel_mps2[0] - offset_mps2_[0];
-            const double y = raw.accel_mps2[1] - offset_mps2_[1];
-            const double z = raw.accel_mps2[2] - offset_mps2_[2];
-            if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
+            const auto acceleration = diddy::accelerometer::acceleration_of(raw.accel_mps2, settings_);
+            if (!acceleration) {
                 reject(raw.sensor + " gave a non-finite acceleration");
                 return;
             }
-            const double breaking = x < breaking_below_mps2_ ? 1.0 : 0.0;
-            publish_measurement(raw.utime, {{diddy::load::x, x},
-                                            {diddy::load::y, y},
-                                            {diddy::load::z, z},
-                                            {diddy::load::breaking, breaking}});
+            publish_measurement(raw.utime, {{diddy::load::x, acceleration->x},
+                                            {diddy::load::y, acceleration->y},
+                                            {diddy::load::z, acceleration->z},
+                                            {diddy::load::breaking, acceleration->breaking}});
         });
         return diddy::Result::success();
     }
 
 private:
+    diddy::accelerometer::AccelerometerSettings settings_from_config() {
+        const diddy::accelerometer::AccelerometerSettings defaults;
+        diddy::accelerometer::AccelerometerSettings settings;
+        settings.offset_mps2 = config().get_array<3>("offset_mps2", defaults.offset_mps2);
+        settings.breaking_below_mps2 =
+            config().get<double>("breaking_below_mps2", defaults.breaking_below_mps2, diddy::at_most(0.0));
+        return settings;
+    }
+
     const std::string input_channel_;
-    const std::array<double, 3> offset_mps2_;
-    const double breaking_below_mps2_;
+    const diddy::accelerometer::AccelerometerSettings settings_;
 };
 
 }  // namespace

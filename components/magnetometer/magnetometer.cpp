@@ -6,28 +6,25 @@
 // the calibration file it reads (docs/calibration.md). A raw field far from horizontal_field_ut
 // with no calibration is hard iron: said once (hard_iron_sign.hpp).
 //
-// Bearing: compass convention (0 north, 90 east, clockwise) from the horizontal field in the
-// body frame (x forward, y left): atan2(y, x) of (field - offset) * scale. No tilt
-// compensation: the robot drives on the flat, so z (and its offset) plays no part.
+// Bearing: field_bearing.hpp (magnetometer_logic), the conversion the benchmarks' in-process
+// loops share.
 
 #include <diddy/sensor_component.hpp>
 
-#include <diddy/bearing.hpp>
 #include <diddy/channels.hpp>
 #include <diddy/load_names.hpp>
 #include <diddy/raw_magnetometer_t.hpp>
 #include <diddy/register_component.hpp>
 
 #include "calibration_file.hpp"
+#include "field_bearing.hpp"
 #include "hard_iron_sign.hpp"
 #include "magnetometer_calibration.hpp"
 
 #include <fmt/format.h>
 
 #include <atomic>
-#include <cmath>
 #include <filesystem>
-#include <numbers>
 
 namespace {
 
@@ -60,13 +57,14 @@ public:
                 context().report_problem(uncalibrated_);
                 uncalibrated_shown_ = true;
             }
-            const auto [x, y] = diddy::calibration::calibrated_horizontal(calibration_, raw.field_ut[0], raw.field_ut[1]);
-            if (!std::isfinite(x) || !std::isfinite(y) || (x == 0.0 && y == 0.0)) {
+            const auto bearing =
+                diddy::magnetometer::field_bearing_deg(calibration_, raw.field_ut[0], raw.field_ut[1], declination_deg_);
+            if (!bearing) {
+                const auto [x, y] = diddy::calibration::calibrated_horizontal(calibration_, raw.field_ut[0], raw.field_ut[1]);
                 reject(fmt::format("{} gave no usable horizontal field ({}, {}) uT", raw.sensor, x, y));
                 return;
             }
-            const double bearing = diddy::wrap_bearing_deg(std::atan2(y, x) * 180.0 / std::numbers::pi + declination_deg_);
-            publish_measurement(raw.utime, {{diddy::load::bearing, bearing}});
+            publish_measurement(raw.utime, {{diddy::load::bearing, *bearing}});
         });
         return diddy::Result::success();
     }

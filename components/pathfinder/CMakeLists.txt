@@ -21,6 +21,7 @@ diddy_add_logic_library(pathfinder_logic
     sensor_problem.cpp
     sensor_watch.cpp
     pathfinder_config.cpp
+    physical_state_message.cpp
     standstill.cpp
     text.cpp
     turn_watch.cpp

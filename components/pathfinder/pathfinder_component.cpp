@@ -19,6 +19,7 @@
 // from the thesis). The estimators are in docs/estimator.md.
 
 #include "pathfinder.hpp"
+#include "physical_state_message.hpp"
 #include "problem_report.hpp"
 #include "sensor_problem.hpp"
 #include "pathfinder_config.hpp"
@@ -49,49 +50,11 @@ namespace {
 
 namespace logic = diddy::pathfinder;  // the bus-free part, pathfinder_logic
 
-static_assert(static_cast<int>(logic::MovementState::stopped) == diddy::physical_state_t::STOPPED);
-static_assert(static_cast<int>(logic::MovementState::forward) == diddy::physical_state_t::FORWARD);
-static_assert(static_cast<int>(logic::MovementState::breaking) == diddy::physical_state_t::BREAKING);
-static_assert(static_cast<int>(logic::MovementState::rotate_left) == diddy::physical_state_t::ROTATE_LEFT);
-static_assert(static_cast<int>(logic::MovementState::rotate_right) == diddy::physical_state_t::ROTATE_RIGHT);
-static_assert(logic::route_action::go_to == diddy::command_t::GOTO);
-static_assert(logic::route_action::append == diddy::command_t::APPEND);
-static_assert(logic::route_action::cancel == diddy::command_t::CANCEL);
-
 using SteadyClock = std::chrono::steady_clock;
 
 // The writer's heartbeat is judged by the wall clock (WriterWatch).
 int64_t wall_us() {
     return std::chrono::duration_cast<std::chrono::microseconds>(SteadyClock::now().time_since_epoch()).count();
-}
-
-diddy::physical_state_t message_of(const logic::PhysicalState& state) {
-    diddy::physical_state_t message{};
-    message.utime = state.utime;
-    message.x = state.estimate.x;
-    message.y = state.estimate.y;
-    message.bearing_deg = state.estimate.bearing_deg;
-    message.velocity = state.estimate.velocity_mps;
-    message.acceleration = state.estimate.acceleration_mps2;
-    message.movement_state = static_cast<int8_t>(state.movement_state);
-    message.has_destination = state.destination.has_value();
-    // 0 rather than NaN without a destination: JSON (the panel) has no NaN.
-    message.dest_x = state.destination ? state.destination->x : 0.0;
-    message.dest_y = state.destination ? state.destination->y : 0.0;
-    message.has_uncertainty = state.estimate.uncertainty.has_value();
-    if (const auto& uncertainty = state.estimate.uncertainty) {
-        message.position_covariance[0] = uncertainty->xx_m2;
-        message.position_covariance[1] = uncertainty->xy_m2;
-        message.position_covariance[2] = uncertainty->yy_m2;
-        message.bearing_sd_deg = uncertainty->bearing_sd_deg;
-        message.velocity_sd_mps = uncertainty->velocity_sd_mps;
-    }
-    if (const auto& arrival = state.arrival) {
-        message.arrival_request_id = arrival->request_id;
-        message.arrival = arrival->known ? diddy::physical_state_t::ARRIVED : diddy::physical_state_t::ARRIVAL_UNKNOWN;
-        message.arrival_problem = arrival->problem;
-    }
-    return message;
 }
 
 class PathfinderComponent final : public diddy::Component {
@@ -267,11 +230,7 @@ private:
     }
 
     void publish(const logic::PhysicalState& state) {
-        diddy::physical_state_t message = message_of(state);
-        message.estimator = logic::estimator_name(pathfinder_.estimator_kind());
-        message.late_samples_used = pathfinder_.late_samples_used();
-        message.late_samples_dropped = pathfinder_.late_samples_dropped();
-        context().publish(settings_.physical_state_channel, message);
+        context().publish(settings_.physical_state_channel, logic::physical_state_message(state, pathfinder_));
     }
 
     void on_command(const diddy::command_t& message) {

@@ -6,9 +6,10 @@
 // A limit on DIDDY_POWER_LIMIT (power_limit_t, e.g. from an adaptation rule when the battery
 // runs low) caps the scale further until another limit lifts it (percent = 100).
 //
-// Config: [robot] in docs/configuration.md.
+// Config: [robot] in docs/configuration.md. The mapping lives in robot_logic
+// (engine_power_for.hpp); this file is the bus.
 
-#include <diddy/movement_power.hpp>
+#include "engine_power_for.hpp"
 
 #include <diddy/channels.hpp>
 #include <diddy/engine_power_t.hpp>
@@ -18,9 +19,7 @@
 #include <diddy/refusals.hpp>
 #include <diddy/register_component.hpp>
 
-#include <algorithm>
 #include <cmath>
-#include <utility>
 
 namespace {
 
@@ -29,15 +28,20 @@ using diddy::physical_state_t;
 class Robot final : public diddy::Component {
 public:
     explicit Robot(diddy::Context& context)
-        : Component(context), power_percent_(config().get<double>("power_percent", 100.0, diddy::between(0.0, 100.0))) {}
+        : Component(context),
+          power_percent_(
+              config().get<double>("power_percent", diddy::robot::default_power_percent, diddy::between(0.0, 100.0))) {}
 
     diddy::Result on_start() override {
         context().subscribe<physical_state_t>(diddy::channel::physical_state, [this](const physical_state_t& state) {
-            const auto [left, right] = power_for(state.movement_state);
+            const auto scaled = diddy::robot::engine_power_for(state.movement_state, power_percent_, limit_percent_);
+            if (!scaled.known_state && diddy::worth_logging(++unknown_states_)) {
+                log().warn("unknown movement state {}: engines off; {} so far", state.movement_state, unknown_states_);
+            }
             diddy::engine_power_t power;
             power.utime = state.utime;
-            power.left = scaled(left);
-            power.right = scaled(right);
+            power.left = scaled.left;
+            power.right = scaled.right;
             context().publish(diddy::channel::engine_power, power);
         });
         context().subscribe<diddy::power_limit_t>(diddy::channel::power_limit, [this](const diddy::power_limit_t& limit) {
@@ -69,18 +73,6 @@ public:
     }
 
 private:
-    std::pair<int, int> power_for(int8_t movement_state) {
-        if (auto power = diddy::movement_power(movement_state)) return *power;
-        if (diddy::worth_logging(++unknown_states_)) {
-            log().warn("unknown movement state {}: engines off; {} so far", movement_state, unknown_states_);
-        }
-        return {0, 0};
-    }
-
-    int16_t scaled(int percent) const {
-        return static_cast<int16_t>(std::lround(percent * std::min(power_percent_, limit_percent_) / 100.0));
-    }
-
     const double power_percent_;
     double limit_percent_ = 100.0;  // from DIDDY_POWER_LIMIT
     uint64_t unknown_states_ = 0;

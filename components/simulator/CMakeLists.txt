@@ -18,6 +18,7 @@ diddy_add_logic_library(simulator_logic
     magnetometer_model.cpp
     motor_field.cpp
     mounting_tilt.cpp
+    raw_sample_messages.cpp
     run_draws.cpp
     saved_state.cpp
     sensor_noise.cpp

@@ -14,6 +14,7 @@
 // (Context::when_settled), and for the engine power when every sample due was published, but
 // those a silent fault keeps back.
 
+#include "raw_sample_messages.hpp"
 #include "settings_from_config.hpp"
 #include "stepper.hpp"
 
@@ -22,8 +23,6 @@
 #include <diddy/engine_power_t.hpp>
 #include <diddy/ground_truth_t.hpp>
 #include <diddy/log_throttle.hpp>
-#include <diddy/raw_accelerometer_t.hpp>
-#include <diddy/raw_magnetometer_t.hpp>
 #include <diddy/register_component.hpp>
 #include <diddy/sim_clock_t.hpp>
 
@@ -139,21 +138,12 @@ private:
             context().publish(diddy::channel::clock, clock);
         }
         for (std::size_t i = 0; i < step.magnetic_fields_ut.size(); ++i) {
-            const auto& field = step.magnetic_fields_ut[i];
-            if (!field) continue;
-            diddy::raw_magnetometer_t raw;
-            raw.utime = step.utime;
-            raw.sensor = settings_.magnetometers[i];
-            std::copy(field->begin(), field->end(), raw.field_ut);
-            raw.temperature_c = settings_.temperature_c;
-            context().publish(diddy::channel::raw_magnetometer, raw);
+            if (const auto raw = diddy::simulator::raw_magnetometer_message(step, i, settings_)) {
+                context().publish(diddy::channel::raw_magnetometer, *raw);
+            }
         }
-        if (step.acceleration_mps2) {
-            diddy::raw_accelerometer_t raw;
-            raw.utime = step.utime;
-            raw.sensor = diddy::simulator::accelerometer_name;
-            std::copy(step.acceleration_mps2->begin(), step.acceleration_mps2->end(), raw.accel_mps2);
-            context().publish(diddy::channel::raw_accelerometer, raw);
+        if (const auto raw = diddy::simulator::raw_accelerometer_message(step)) {
+            context().publish(diddy::channel::raw_accelerometer, *raw);
         }
         diddy::ground_truth_t truth;
         truth.utime = step.utime;

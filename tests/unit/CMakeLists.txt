@@ -48,6 +48,8 @@ add_subdirectory(in_host_delivery)
 # The logic of the simulation-loop components, each tested on its own.
 add_subdirectory(pathfinder)
 add_subdirectory(magnetometer)
+add_subdirectory(accelerometer)
+add_subdirectory(robot)
 add_subdirectory(simulator)
 add_subdirectory(dbwriter)
 add_subdirectory(wire)

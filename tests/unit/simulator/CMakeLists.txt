@@ -18,6 +18,7 @@ add_executable(simulator_tests
   test_sensor_profile.cpp
   test_run_draws.cpp
   test_realistic_robot.cpp
-  test_speed_factors.cpp)
+  test_speed_factors.cpp
+  test_raw_sample_messages.cpp)
 target_link_libraries(simulator_tests PRIVATE simulator_logic diddy::sdk nlohmann_json::nlohmann_json catch_main)
 catch_discover_tests(simulator_tests TEST_PREFIX "simulator: ")

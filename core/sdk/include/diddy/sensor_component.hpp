@@ -11,7 +11,7 @@
 #include <diddy/clock.hpp>
 #include <diddy/component.hpp>
 #include <diddy/log_throttle.hpp>
-#include <diddy/measurement_t.hpp>
+#include <diddy/measurement_message.hpp>
 #include <diddy/random_id.hpp>
 #include <diddy/refusals.hpp>
 
@@ -88,20 +88,8 @@ protected:
 
     // Publishes the next measurement on DIDDY_MEASUREMENT, stamped with the raw sample's utime.
     void publish_measurement(int64_t utime, const std::vector<std::pair<const char*, double>>& values) {
-        diddy::measurement_t measurement{};
-        measurement.utime = utime;
-        measurement.sensor = sensor_;
-        measurement.seq = ++last_seq_;
-        measurement.session = session_;
-        measurement.sim_time = context().clock().simulated();
-        for (const auto& [description, value] : values) {
-            diddy::dataload_t load;
-            load.description = description;
-            load.value = value;
-            measurement.loads.push_back(load);
-        }
-        measurement.n_loads = static_cast<int32_t>(measurement.loads.size());
-        context().publish(diddy::channel::measurement, measurement);
+        context().publish(diddy::channel::measurement,
+                          measurement_message(utime, sensor_, ++last_seq_, session_, context().clock().simulated(), values));
     }
 
     // Counts a reading that cannot become a measurement; logs the first and every 1000th.
