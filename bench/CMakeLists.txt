@@ -7,6 +7,7 @@ add_library(diddy_bench_stats STATIC common/percentile.cpp)
 target_include_directories(diddy_bench_stats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 
 add_subdirectory(navigation)
+add_subdirectory(limit)
 if(NOT DIDDY_BUILD_BENCHMARKS)
   return()
 endif()
@@ -31,6 +32,7 @@ add_executable(diddy-bench
   diddy-bench/results_report.cpp
   diddy-bench/route_watch.cpp
   diddy-bench/sim_latency_scenario.cpp
+  diddy-bench/sim_limit_scenario.cpp
   diddy-bench/sim_lockstep_scenario.cpp
   diddy-bench/sim_loop.cpp
   diddy-bench/dbwriter_process.cpp
@@ -44,7 +46,9 @@ target_include_directories(diddy-bench PRIVATE common)
 # diddy_dbwriter_logic: the in-process ingest drives the dbwriter's WhiteboardWriter, CommitLoop
 # and IngestQueue directly (it brings SQLite and the whiteboard's schema along).
 # diddy_hardware and the fakes: hw_io drives the XLoBorg and motor drivers' logic on the fakes in-process.
-target_link_libraries(diddy-bench PRIVATE diddy_bench_stats diddy_host_client diddy_dbwriter_logic diddy_hardware diddy::hw_fakes
+# diddy_limit_loop: sim_limit, the prototype run's logic in one thread, from config/prototype-run.toml.
+target_compile_definitions(diddy-bench PRIVATE DIDDY_PROTOTYPE_CONFIG="${PROJECT_SOURCE_DIR}/config/prototype-run.toml")
+target_link_libraries(diddy-bench PRIVATE diddy_bench_stats diddy_limit_loop diddy_host_client diddy_dbwriter_logic diddy_hardware diddy::hw_fakes
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Building diddy-bench builds everything it runs, the simulation loop's components included.
 # (diddy-host brings diddy-child-host, which runs its isolated instances.)

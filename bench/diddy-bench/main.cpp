@@ -1,7 +1,7 @@
 // diddy-bench: measures diddy's bus hop latency (one host, with in-host delivery and without,
 // two hosts, against a raw LCM hop), its reload time and the losses around a reload, the
-// footprint of an idle host, and the simulation loop: the prototype run's speed-up in
-// lockstep (direct and through the whiteboard, in-host delivery on and off), its
+// footprint of an idle host, and the simulation loop: the prototype run's limit (its
+// components' logic in one thread, no bus) and its speed-up in lockstep (direct and through the whiteboard, in-host delivery on and off), its
 // sensor-to-actuator latency in real time (on and off); and the whiteboard: diddy-dbwriter's
 // ingest rate (over LCM, and its logic in-process) beside raw SQLite's, its commit latency,
 // and what whiteboard mode adds to the loop's latency; and the Raspberry Pi's drivers on the
@@ -22,6 +22,7 @@
 #include "reload_scenario.hpp"
 #include "results_report.hpp"
 #include "sim_latency_scenario.hpp"
+#include "sim_limit_scenario.hpp"
 #include "sim_lockstep_scenario.hpp"
 #include "sim_whiteboard_scenario.hpp"
 #include "sqlite_raw_scenario.hpp"
@@ -47,7 +48,7 @@ namespace {
 
 const std::vector<std::string> kScenarios = {
     "raw", "one_host", "one_host_lcm", "two_hosts", "isolated_hop", "reload", "footprint",
-    "sim_lockstep", "sim_lockstep_lcm", "sim_lockstep_whiteboard", "sim_lockstep_whiteboard_lcm",
+    "sim_limit", "sim_lockstep", "sim_lockstep_lcm", "sim_lockstep_whiteboard", "sim_lockstep_whiteboard_lcm",
     "sim_latency", "sim_latency_lcm",
     "sqlite_raw", "wb_ingest", "wb_ingest_lcm", "wb_commit_latency", "sim_whiteboard",
     "adaptation", "hw_io", "deadman", "isolation"};
@@ -133,7 +134,7 @@ int main(int argc, char** argv) {
     app.add_option("--estimator", options.estimator, "the pathfinder's estimator in the simulation loop's scenarios")
         ->check(CLI::IsMember({"fused", "dead_reckoning"}));
     app.add_option("--lockstep-runs", options.lockstep_runs,
-                   "prototype runs in lockstep per sim_lockstep* scenario, each in a fresh host")
+                   "prototype runs in lockstep per sim_lockstep* scenario, each in a fresh host, and of sim_limit")
         ->check(CLI::PositiveNumber)->capture_default_str();
     app.add_option("--latency-seconds", options.latency_seconds, "the real-time loop's window")
         ->check(CLI::PositiveNumber)->capture_default_str();
@@ -262,8 +263,18 @@ int main(int argc, char** argv) {
         lockstep_wanted.push_back(scenario);
         results.lockstep.push_back({scenario.name, scenario.variant, {}});
     }
+    // The limit takes its turn with them, run by run, so that a busy spell weighs on all alike.
+    const fs::path limit_config = prototype_config();
+    if (wanted("sim_limit")) {
+        results.limit.emplace();
+        run_scenario(results, "sim_limit", " (warm-up, untimed)", [&] { warm_up_limit(limit_config); });
+    }
     for (int run = 1; run <= options.lockstep_runs; ++run) {
         const std::string of_run = " (run " + std::to_string(run) + " of " + std::to_string(options.lockstep_runs);
+        if (results.limit && !results.failed.count("sim_limit")) {
+            run_scenario(results, "sim_limit", of_run + ", one thread, no bus)",
+                         [&] { add_limit_run(*results.limit, limit_config); });
+        }
         for (std::size_t i = 0; i < lockstep_wanted.size(); ++i) {
             const LockstepScenario& scenario = lockstep_wanted[i];
             if (results.failed.count(scenario.name)) continue;

@@ -146,6 +146,42 @@ std::vector<double> speed_ups_of(const LockstepSeries& series) {
     return speed_ups;
 }
 
+// A lockstep speed-up as a fraction of the limit's median in the same run; "" without the limit.
+std::string of_limit(const BenchResults& results, double speed_up) {
+    if (!results.limit || results.limit->runs.empty()) return "";
+    const double limit = results.limit->median_speed_up();
+    return limit > 0 ? fixed(100.0 * speed_up / limit, 2) + " %" : "";
+}
+
+void limit_section(std::ostream& out, const BenchResults& results) {
+    if (!results.limit || results.limit->runs.empty()) return;
+    const LimitMeasurement& limit = *results.limit;
+    out << "### The limit: the prototype run in one thread, no bus (sim_limit)\n\n"
+        << "The same step's work with the same components' logic (simulator_logic's Stepper and sensors, the "
+        << "magnetometer's and accelerometer's conversions, pathfinder_logic, the robot's power mapping) called "
+        << "in one thread in a fixed order per " << kStepMs << " ms step, the messages (the lcmtypes) handed on "
+        << "by value: no LCM, no host, no threads, no sleeping (bench/limit/limit_loop.hpp). "
+        << "config/prototype-run.toml's values, [pathfinder] source = \"direct\"; the GOTO taken before the "
+        << "first step. Wall: the whole loop, first step to the state that shows the route over; speed-up: the "
+        << "robot time stepped over it. Per step: each step's cost, two clock reads around it. One untimed "
+        << "warm-up run first; the runs take turns with the lockstep scenarios'.\n\n"
+        << "| run | wall (ms) | sim (s) | steps | speed-up | steps per wall s | step p50 / p99 (µs) | "
+        << "true distance (m) | estimate distance (m) |\n"
+        << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (std::size_t run = 0; run < limit.runs.size(); ++run) {
+        const LimitRunFigures& r = limit.runs[run];
+        out << "| " << run + 1 << " | " << fixed(r.wall_s * 1000.0, 1) << " | " << fixed(r.sim_s, 2) << " | "
+            << r.steps << " | " << fixed(r.speed_up, 0) << "× | " << fixed(r.steps_per_second, 0) << " | "
+            << fixed(r.step_p50_us, 2) << " / " << fixed(r.step_p99_us, 2) << " | " << fixed(r.truth_distance_m, 3)
+            << " | " << fixed(r.estimate_distance_m, 3) << " |\n";
+    }
+    out << "\n| runs | speed-up median | steps per wall s, median | step p50 / p99, all runs (µs) |\n"
+        << "|---:|---:|---:|---:|\n"
+        << "| " << limit.runs.size() << " | **" << fixed(limit.median_speed_up(), 0) << "×** | "
+        << fixed(limit.median_steps_per_second(), 0) << " | " << fixed(limit.step_percentile_us(50), 2) << " / "
+        << fixed(limit.step_percentile_us(99), 2) << " |\n\n";
+}
+
 void lockstep_section(std::ostream& out, const BenchResults& results) {
     bool any = false;
     for (const auto& series : results.lockstep) any = any || !series.runs.empty();
@@ -182,9 +218,9 @@ void lockstep_section(std::ostream& out, const BenchResults& results) {
         }
         return std::nullopt;
     };
-    out << "\n| pathfinder source | in-host delivery | runs | speed-up median | min - max | on vs off (medians) | "
-        << "lockstep timeouts per run | goal |\n"
-        << "|---|---|---:|---:|---:|---:|---|---|\n";
+    out << "\n| pathfinder source | in-host delivery | runs | speed-up median | min - max | of the limit (medians) | "
+        << "on vs off (medians) | lockstep timeouts per run | goal |\n"
+        << "|---|---|---:|---:|---:|---:|---:|---|---|\n";
     int64_t writer_gaps = 0;
     bool any_writer = false;
     for (const auto& series : results.lockstep) {
@@ -205,7 +241,7 @@ void lockstep_section(std::ostream& out, const BenchResults& results) {
         out << "| " << (series.variant.whiteboard ? "whiteboard, through diddy-dbwriter" : "direct") << " | "
             << (series.variant.in_host_delivery ? "on" : "off") << " | " << series.runs.size() << " | **"
             << fixed(median) << "×** | " << fixed(*slowest) << "× - " << fixed(*fastest) << "× | "
-            << (series.variant.in_host_delivery && off ? ratio(median, *off) : "") << " | " << timeouts << " | "
+            << of_limit(results, median) << " | " << (series.variant.in_host_delivery && off ? ratio(median, *off) : "") << " | " << timeouts << " | "
             << (wanted ? "at least " + fixed(*wanted, 0) + "×: " + goal(median >= *wanted) : "none (the comparison)")
             << " |\n";
     }
@@ -634,6 +670,7 @@ std::string render_markdown(const BenchResults& results) {
     hop_section(out, results);
     reload_section(out, results);
     footprint_section(out, results);
+    limit_section(out, results);
     lockstep_section(out, results);
     loop_latency_section(out, results);
     ingest_section(out, results);

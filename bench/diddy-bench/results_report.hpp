@@ -10,6 +10,7 @@
 #include "isolation_scenario.hpp"
 #include "reload_scenario.hpp"
 #include "sim_latency_scenario.hpp"
+#include "sim_limit_scenario.hpp"
 #include "sim_lockstep_scenario.hpp"
 #include "sim_whiteboard_scenario.hpp"
 #include "sqlite_raw_scenario.hpp"
@@ -41,6 +42,7 @@ struct BenchResults {
     std::optional<HopSummary> raw_lcm, one_host, one_host_lcm, two_hosts, isolated_hop;
     std::optional<ReloadMeasurement> reload;
     std::vector<HostFootprint> footprint;
+    std::optional<LimitMeasurement> limit;  // sim_limit: the lockstep figures' fraction is of its median
     std::vector<LockstepSeries> lockstep;  // those that ran: direct on, off, whiteboard on, off
     std::optional<LoopLatencyMeasurement> loop_latency, loop_latency_lcm;  // in-host delivery on, off
     std::optional<IngestRate> raw_sqlite;

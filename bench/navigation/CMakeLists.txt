@@ -2,7 +2,7 @@
 # in-process lockstep runs of the simulator's and the pathfinder's logic (navigation_trial).
 add_library(diddy_navigation_trial STATIC navigation_trial.cpp)
 target_include_directories(diddy_navigation_trial PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(diddy_navigation_trial PUBLIC pathfinder_logic simulator_logic diddy::calibration)
+target_link_libraries(diddy_navigation_trial PUBLIC pathfinder_logic simulator_logic magnetometer_logic diddy::calibration)
 
 if(DIDDY_BUILD_BENCHMARKS)
   add_executable(diddy-nav-bench main.cpp)

@@ -4,24 +4,18 @@
 #include "simulated_robot.hpp"
 
 #include "circle_fit.hpp"
+#include "field_bearing.hpp"
 #include "magnetometer_calibration.hpp"
 
-#include <diddy/bearing.hpp>
 #include <diddy/load_names.hpp>
 
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 
 namespace diddy::navigation {
 namespace {
 
 using pathfinder::Reading;
-
-double bearing_of(const calibration::MagnetometerCalibration& calibration, const Eigen::Vector3d& field) {
-    const auto [x, y] = calibration::calibrated_horizontal(calibration, field.x(), field.y());
-    return diddy::wrap_bearing_deg(std::atan2(y, x) * 180.0 / std::numbers::pi);
-}
 
 // diddy-ctl calibrate magnetometer, hard iron only: a full turn in place each way (so that the
 // motors' field, opposite in the two turns, leaves no offset in it), a circle fit.
@@ -76,7 +70,11 @@ TrialResult run_trial(const TrialSettings& settings) {
             for (auto& group : outcome.processed) processed.push_back(std::move(group));
         };
         if (!output.magnetic_fields_ut.empty() && output.magnetic_fields_ut[0]) {
-            feed({utime, "magnetometer", ++seq, {{load::bearing, bearing_of(magnetometer, *output.magnetic_fields_ut[0])}}});
+            const Eigen::Vector3d& field = *output.magnetic_fields_ut[0];
+            // The magnetometer component's conversion; a field it rejects gives no measurement.
+            if (const auto bearing = magnetometer::field_bearing_deg(magnetometer, field.x(), field.y())) {
+                feed({utime, "magnetometer", ++seq, {{load::bearing, *bearing}}});
+            }
         }
         if (output.acceleration_mps2) {
             feed({utime, "accelerometer", ++seq, {{load::x, output.acceleration_mps2->x()}}});
