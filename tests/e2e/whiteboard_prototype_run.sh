@@ -22,7 +22,7 @@ wait_until_read "$writer"  # the run's last measurements taken off its socket: S
 kill -TERM "$writer"; wait "$writer" || fail "diddy-dbwriter did not exit 0 after SIGTERM"
 
 python3 - "$database" <<'PY' || fail "the whiteboard does not hold the run"
-import sqlite3, sys
+import re, sqlite3, sys
 db = sqlite3.connect(f"file:{sys.argv[1]}?mode=ro", uri=True)
 assert db.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
 for name, count, low, high in db.execute(
@@ -39,6 +39,8 @@ rows = db.execute("""select m.id AS mID, m.sensor_id AS sID, s.name AS sName, m.
 assert len(rows) == db.execute("SELECT count(*) FROM dataLoad").fetchone()[0] and rows, len(rows)
 # Simulated time reads as what it is, not as 1970.
 newest = rows[0][3]
-assert newest.startswith("sim 0000:00:") and not any(row[3].startswith("1970") for row in rows), newest
+# The run is about 50 s of sim time, and the simulator steps on until it is stopped: under an
+# hour, whatever the machine's speed.
+assert re.match(r"sim 0000:[0-5][0-9]:[0-5][0-9]", newest) and not any(row[3].startswith("1970") for row in rows), newest
 print(f"ok - Figure 8.44's query returns {len(rows)} rows, newest first, stamped with sim time ({newest})")
 PY
