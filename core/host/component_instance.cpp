@@ -1,5 +1,7 @@
 #include "component_instance.hpp"
 
+#include "queued_message.hpp"
+
 #include "diddy/log_throttle.hpp"
 
 #include <exception>
@@ -239,18 +241,13 @@ void ComponentInstance::subscribe_raw(const std::string& channel, RawHandler han
                 }
                 return;
             }
-            queued->fetch_add(size, std::memory_order_relaxed);
-            // Copy off the receive thread; the handler runs later on the component's thread. The
-            // bytes count as queued until the task is gone, run or dropped.
-            auto bytes = std::shared_ptr<std::string>(new std::string(static_cast<const char*>(data), size),
-                                                      [queued](std::string* copy) {
-                                                          queued->fetch_sub(copy->size(), std::memory_order_relaxed);
-                                                          delete copy;
-                                                      });
+            // Copy off the receive thread, in one allocation; the handler runs later on the
+            // component's thread. The bytes count as queued until the task is gone, run or dropped.
+            auto message = std::make_shared<const QueuedMessage>(from, data, size, queued);
             // The token goes with the message until its handler has run, or it is dropped.
-            executor->post([shared_handler, bytes, from, token = work->begin()] {
-                (*shared_handler)(RawMessage{from, bytes->data(), bytes->size()});
-            });
+            executor->post([shared_handler, message] {
+                (*shared_handler)(RawMessage{message->channel, message->bytes.data(), message->bytes.size()});
+            }, work->begin());
         }));
 }
 

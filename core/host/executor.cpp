@@ -30,14 +30,14 @@ void Executor::start() {
     thread_id_ = thread_.get_id();
 }
 
-void Executor::post(Task task) {
+void Executor::post(Task task, runtime::WorkInFlight::Token hold) {
     uint64_t dropped_now = 0;
     DropHandler on_drop;
-    Task oldest;  // destroyed after the lock: what it holds may call back (a token's end)
+    Queued oldest;  // destroyed after the lock: what it holds may call back (a token's end)
     {
         std::lock_guard lock(mutex_);
         if (!running_) {
-            return;
+            return;  // task and hold go here, after the lock
         }
         if (tasks_.size() >= queue_limit_) {
             oldest = std::move(tasks_.front());
@@ -45,7 +45,7 @@ void Executor::post(Task task) {
             dropped_now = ++dropped_;
             on_drop = on_drop_;
         }
-        tasks_.push_back(std::move(task));
+        tasks_.push_back({std::move(task), std::move(hold)});
     }
     wake_.notify_one();
     if (dropped_now != 0 && on_drop) {
@@ -88,8 +88,8 @@ void Executor::every_simulated(std::chrono::microseconds period, int64_t now_uti
     update_next_simulated_due();
 }
 
-void Executor::advance_to(int64_t utime, std::shared_ptr<void> hold) {
-    post([this, utime, hold = std::move(hold)] { run_simulated_timers(utime); });
+void Executor::advance_to(int64_t utime, runtime::WorkInFlight::Token hold) {
+    post([this, utime] { run_simulated_timers(utime); }, std::move(hold));
 }
 
 void Executor::update_next_simulated_due() {
@@ -164,6 +164,7 @@ void Executor::run() {
     std::unique_lock lock(mutex_);
     while (running_) {
         Task task;
+        runtime::WorkInFlight::Token hold;
         const auto now = std::chrono::steady_clock::now();
         auto due = std::min_element(timers_.begin(), timers_.end(),
                                     [](const Timer& a, const Timer& b) { return a.next < b.next; });
@@ -181,7 +182,8 @@ void Executor::run() {
                 task = due->tick;
             }
         } else if (!tasks_.empty()) {
-            task = std::move(tasks_.front());
+            task = std::move(tasks_.front().task);
+            hold = std::move(tasks_.front().hold);
             tasks_.pop_front();
         } else if (due != timers_.end()) {
             wake_.wait_until(lock, due->next);
@@ -199,10 +201,11 @@ void Executor::run() {
             if (on_error_) on_error_("an exception that is not a std::exception");
         }
         task = nullptr;  // destroy the task's captures before taking the lock
+        hold.reset();    // then its work is done: a token's end may call back
         lock.lock();
     }
     // Drop what is left here, on this thread, so that nothing of it outlives stop().
-    std::deque<Task> pending;
+    std::deque<Queued> pending;
     std::vector<Timer> timers;
     std::vector<SimulatedTimer> simulated_timers;
     pending.swap(tasks_);

@@ -8,6 +8,8 @@
 // simulator says so. A simulated timer's tick runs as a task in the queue, in the order in
 // which the clock's advance arrived among the messages, so a lockstep run is repeatable.
 
+#include "work_in_flight.hpp"
+
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -46,8 +48,9 @@ public:
     void set_drop_handler(DropHandler handler);
 
     void start();
-    // Queues a task. Ignored when the executor is not running.
-    void post(Task task);
+    // Queues a task. Ignored when the executor is not running. `hold` (a WorkInFlight token)
+    // goes with the task until it has run or is dropped.
+    void post(Task task, runtime::WorkInFlight::Token hold = {});
     // Runs tick every period, first one period from now. Dropped by stop().
     void every(std::chrono::microseconds period, Task tick);
     // Runs task once, `delay` from now (a timer, so it goes before queued tasks when due).
@@ -59,7 +62,7 @@ public:
     // The outside clock reached utime: queues a task that runs the simulated timers due by then
     // (each at most once: after a jump a timer does not burst, it keeps its phase). `hold`
     // goes with the task until it has run or is dropped (a WorkInFlight token).
-    void advance_to(int64_t utime, std::shared_ptr<void> hold = nullptr);
+    void advance_to(int64_t utime, runtime::WorkInFlight::Token hold = {});
     // The earliest utime at which a simulated timer is due (INT64_MAX: none), so that the
     // clock need not queue a task for every tick.
     int64_t next_simulated_due() const { return next_simulated_due_.load(std::memory_order_acquire); }
@@ -75,6 +78,10 @@ public:
     uint64_t dropped() const;
 
 private:
+    struct Queued {
+        Task task;
+        runtime::WorkInFlight::Token hold;  // beside the task, so that a Task stays copyable
+    };
     struct Timer {
         std::chrono::steady_clock::time_point next;
         std::chrono::microseconds period;  // 0: runs once (after())
@@ -92,7 +99,7 @@ private:
     const std::size_t queue_limit_;
     mutable std::mutex mutex_;
     std::condition_variable wake_;
-    std::deque<Task> tasks_;
+    std::deque<Queued> tasks_;
     std::vector<Timer> timers_;
     std::vector<SimulatedTimer> simulated_timers_;
     std::atomic<int64_t> next_simulated_due_{INT64_MAX};

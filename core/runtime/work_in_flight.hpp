@@ -8,23 +8,47 @@
 // publish started in this process, handler after handler, is done. Work in other processes
 // (an isolated instance, another host, diddy-dbwriter) is not seen here.
 // Safe from any thread; a token may outlive its WorkInFlight (a wedged component's leaked task).
+//
+// Every delivery begins and ends a token, so that is two atomic counts and no lock, no
+// allocation: the lock is taken only where callbacks may run, when the count reaches 0 while
+// a waiter waits (and by when_idle() and forget()). docs/in-host-delivery.md says why that
+// keeps forget()'s promise.
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
-#include <memory>
 #include <mutex>
 #include <vector>
 
 namespace diddy::runtime {
 
 class WorkInFlight {
+    struct State;
+
 public:
-    // The work is done when the last copy of its token is gone.
-    using Token = std::shared_ptr<void>;
+    // One piece of work, done when the token is gone (or reset()). Move-only: one token, one
+    // count; it keeps the count's state alive, so it may outlive its WorkInFlight.
+    class Token {
+    public:
+        Token() = default;
+        Token(Token&& other) noexcept : state_(other.state_) { other.state_ = nullptr; }
+        Token& operator=(Token&& other) noexcept;
+        Token(const Token&) = delete;
+        Token& operator=(const Token&) = delete;
+        ~Token() { reset(); }
+        void reset();
+        explicit operator bool() const { return state_ != nullptr; }
+
+    private:
+        friend class WorkInFlight;
+        explicit Token(State* state) : state_(state) {}
+        State* state_ = nullptr;
+    };
     using WaiterId = uint64_t;
 
-    WorkInFlight() = default;
+    WorkInFlight();
+    ~WorkInFlight();
     WorkInFlight(const WorkInFlight&) = delete;
     WorkInFlight& operator=(const WorkInFlight&) = delete;
 
@@ -47,15 +71,23 @@ private:
     };
     struct State {
         void end();
+        // Runs the waiters' callbacks if the count is 0 (under the locks).
+        void call_back_if_idle();
+        void release();  // one owner fewer (the WorkInFlight or a token); the last frees it
+
+        std::atomic<std::size_t> in_flight{0};
+        // The WorkInFlight and every token: the state lives until the last of them is gone.
+        std::atomic<std::size_t> owners{1};
+        // waiters.size(), readable without the lock: end() takes no lock when nobody waits.
+        std::atomic<std::size_t> waiting{0};
         // Held while callbacks run, so that forget() waits for them; recursive, because a
         // callback's task queue may drop a task whose token ends here again.
         std::recursive_mutex callbacks_mutex;
-        mutable std::mutex mutex;
-        std::size_t in_flight = 0;
+        std::mutex mutex;  // waiters, next_waiter
         std::vector<Waiter> waiters;
         WaiterId next_waiter = 1;
     };
-    const std::shared_ptr<State> state_ = std::make_shared<State>();
+    State* const state_;
 };
 
 }  // namespace diddy::runtime

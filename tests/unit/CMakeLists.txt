@@ -25,6 +25,7 @@ add_executable(unit_tests
   test_queue_clock.cpp
   test_echo_filter.cpp
   test_work_in_flight.cpp
+  test_queued_message.cpp
   isolation/test_child_protocol.cpp
   isolation/test_restart_policy.cpp
   isolation/test_isolation_settings.cpp)

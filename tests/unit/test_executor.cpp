@@ -221,3 +221,38 @@ TEST_CASE("a simulated timer waits while the clock stands still, skips what a ju
     CHECK(ticks == 3);
     REQUIRE(executor.stop());
 }
+
+// The work-in-flight token a task is posted with (every queued message's) ends after the task
+// has run, on the executor's thread, or when the task is dropped unrun.
+TEST_CASE("a task's work-in-flight token ends after the task has run, or when it is dropped") {
+    diddy::runtime::WorkInFlight work;
+    Executor executor(1);
+    executor.start();
+    std::promise<void> release;
+    auto released = release.get_future().share();
+    std::promise<void> blocking;
+    std::atomic<std::size_t> in_flight_while_running{0};
+    executor.post(
+        [&] {
+            in_flight_while_running = work.in_flight();
+            blocking.set_value();
+            released.wait();
+        },
+        work.begin());
+    blocking.get_future().wait();
+    CHECK(in_flight_while_running == 1);  // its own token, while it runs
+    executor.post([] {}, work.begin());   // queued
+    CHECK(work.in_flight() == 2);
+    executor.post([] {}, work.begin());   // the queue holds one: the one before is dropped, its token ends
+    CHECK(executor.dropped() == 1);
+    CHECK(work.in_flight() == 2);
+
+    std::promise<std::thread::id> idle_on;
+    work.when_idle(work.new_waiter(), [&] { idle_on.set_value(std::this_thread::get_id()); });
+    release.set_value();
+    auto idle = idle_on.get_future();
+    REQUIRE(idle.wait_for(5s) == std::future_status::ready);
+    CHECK(idle.get() != std::this_thread::get_id());  // the last ended on the executor's thread
+    CHECK(work.in_flight() == 0);
+    executor.stop();
+}

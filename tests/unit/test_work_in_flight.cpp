@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <deque>
 #include <functional>
 #include <future>
 #include <memory>
@@ -193,45 +194,103 @@ TEST_CASE("work in flight: forget waits for a callback of that waiter that is ru
     ender.join();
 }
 
-TEST_CASE("work in flight: a token copied into several places ends once when the last copy goes", "[work_in_flight]") {
+TEST_CASE("work in flight: a token moved from place to place ends once, where it last is", "[work_in_flight]") {
     WorkInFlight work;
     int calls = 0;
     WorkInFlight::Token original = work.begin();
-    std::vector<WorkInFlight::Token> copies(5, original);
     WorkInFlight::Token moved = std::move(original);
+    CHECK_FALSE(original);
+    CHECK(moved);
+    std::vector<WorkInFlight::Token> queue;
+    queue.push_back(std::move(moved));
+    WorkInFlight::Token other = work.begin();
+    other = std::move(queue.back());  // other's own work ends here; the moved one lives on
     CHECK(work.in_flight() == 1);
     work.when_idle(work.new_waiter(), [&] { ++calls; });
-
-    copies.pop_back();
-    copies.pop_back();
-    CHECK(work.in_flight() == 1);
-    moved.reset();
+    original.reset();  // moved from: nothing to end
+    moved = {};
+    queue.clear();
     CHECK(work.in_flight() == 1);
     CHECK(calls == 0);
-    copies.clear();
+    other.reset();
     CHECK(work.in_flight() == 0);
+    CHECK(calls == 1);
+    other.reset();  // once only
     CHECK(calls == 1);
 }
 
-TEST_CASE("work in flight: a token carried in a task that is dropped unrun still ends", "[work_in_flight]") {
+TEST_CASE("work in flight: a token held in a queue that is dropped unrun still ends", "[work_in_flight]") {
     WorkInFlight work;
     int calls = 0;
     {
-        std::function<void()> task = [token = work.begin()] {};
-        std::function<void()> copy = task;
+        std::deque<WorkInFlight::Token> queue;
+        queue.push_back(work.begin());
+        queue.push_back(work.begin());
         work.when_idle(work.new_waiter(), [&] { ++calls; });
-        CHECK(work.in_flight() == 1);
+        CHECK(work.in_flight() == 2);
     }
     CHECK(work.in_flight() == 0);
     CHECK(calls == 1);
 }
 
+// end() takes no lock unless it reaches 0 with a waiter; forget() must still be final. One
+// thread ends the work (its last end reaches 0 with the waiter's callback pending), the other
+// forgets the waiter at the same time. Whichever wins: once forget() has returned, no callback
+// of the waiter starts, and one that had started has finished.
+TEST_CASE("work in flight: no callback after forget, with forget racing the last end on another thread",
+          "[work_in_flight]") {
+    int called = 0;
+    int forgotten_first = 0;
+    for (int round = 0; round < 2000; ++round) {
+        WorkInFlight work;
+        const auto waiter = work.new_waiter();
+        std::atomic<bool> forget_returned{false};
+        std::atomic<int> running{0};
+        std::atomic<int> after_forget{0};
+        std::atomic<int> calls{0};
+        std::vector<WorkInFlight::Token> tokens;
+        for (int i = 0; i < 3; ++i) tokens.push_back(work.begin());
+        work.when_idle(waiter, [&] {
+            ++running;
+            if (forget_returned.load()) ++after_forget;
+            for (int i = 0; i < 20; ++i) std::this_thread::yield();  // a window for forget() to pass wrongly
+            ++calls;
+            --running;
+        });
+
+        std::promise<void> go;
+        std::shared_future<void> started = go.get_future().share();
+        std::thread ender([&tokens, started] {
+            started.wait();
+            tokens.clear();  // the last of the three reaches 0
+        });
+        go.set_value();
+        for (int spin = 0; spin < round % 50; ++spin) std::this_thread::yield();  // at varied points
+        work.forget(waiter);
+        const int running_when_forgotten = running.load();
+        forget_returned = true;
+        ender.join();
+        CHECK(running_when_forgotten == 0);
+        CHECK(after_forget.load() == 0);
+        CHECK(calls.load() <= 1);
+        CHECK(work.in_flight() == 0);
+        called += calls.load();
+        forgotten_first += calls.load() == 0 ? 1 : 0;
+    }
+    // Both orders happen on a machine with two cores or more; either is correct.
+    UNSCOPED_INFO("the callback ran in " << called << " rounds, forget() came first in " << forgotten_first);
+    SUCCEED();
+}
+
 TEST_CASE("work in flight: a token may outlive its WorkInFlight", "[work_in_flight]") {
     auto work = std::make_unique<WorkInFlight>();
     WorkInFlight::Token leaked = work->begin();  // as a wedged component's task would keep it
-    WorkInFlight::Token copy = leaked;
+    WorkInFlight::Token other = work->begin();
+    int calls = 0;
+    work->when_idle(work->new_waiter(), [&] { ++calls; });
     work.reset();
-    copy.reset();
+    other.reset();
     leaked.reset();  // ends against state that is still there (run under ASan to see it)
+    CHECK(calls == 1);  // as before: a waiter not forgotten is called when its work ends
     SUCCEED("no use after free");
 }
