@@ -71,8 +71,8 @@ void Bus::set_in_host_delivery(bool on) {
     if (on && !wire_) {
         wire_ = std::make_unique<WireSender>(
             lcm_,
-            [this](const std::string& channel, uint64_t failures) {
-                wire_failures_.fetch_add(1, std::memory_order_relaxed);
+            [](const std::string& channel, uint64_t failures) {
+                // Counted by the sender (wire_failures()); here only logged.
                 if (worth_logging(failures)) {
                     spdlog::warn("publishing on {} failed ({} failures so far)", channel, failures);
                 }

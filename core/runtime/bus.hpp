@@ -75,7 +75,9 @@ public:
     uint64_t unheard_echoes() const { return echoes_.unheard(); }
     // What the host's components' queued messages count in (lockstep waits for it to drain).
     WorkInFlight& work_in_flight() { return work_in_flight_; }
-    uint64_t wire_failures() const { return wire_failures_.load(std::memory_order_relaxed); }
+    // Messages LCM refused on the wire sender's thread (in-host delivery on; off, publish()
+    // returns the refusal and the caller counts it).
+    uint64_t wire_failures() const { return wire_ ? wire_->failures() : 0; }
 
     // Returns 0 on success, like lcm_publish. With in-host delivery on, this process's
     // subscribers have the message (queued) when it returns, and it is on its way to LCM,
@@ -148,7 +150,6 @@ private:
     EchoFilter echoes_;
     WorkInFlight work_in_flight_;
     std::unique_ptr<WireSender> wire_;  // made by set_in_host_delivery(true), before the flag
-    std::atomic<uint64_t> wire_failures_{0};
 
     std::atomic<bool> receiving_{false};
     std::thread receive_thread_;

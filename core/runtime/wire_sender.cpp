@@ -40,14 +40,12 @@ void WireSender::run() {
         if (on_sending_) on_sending_(message.channel, message.bytes);
         const int result =
             lcm_publish(lcm_, message.channel.c_str(), message.bytes.data(), static_cast<unsigned>(message.bytes.size()));
+        if (result != 0) {
+            const uint64_t failures = failures_.fetch_add(1, std::memory_order_relaxed) + 1;
+            if (on_failure_) on_failure_(message.channel, failures);
+        }
         lock.lock();
         sending_ = false;
-        if (result != 0) {
-            const uint64_t failures = ++failures_;
-            lock.unlock();
-            if (on_failure_) on_failure_(message.channel, failures);
-            lock.lock();
-        }
     }
 }
 

@@ -13,6 +13,7 @@
 
 #include <lcm/lcm.h>
 
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
@@ -44,6 +45,9 @@ public:
     [[nodiscard]] bool queue(const std::string& channel, const void* data, std::size_t size);
     void wake();
 
+    // Messages LCM refused so far: the one count of them (Bus::wire_failures() reads it).
+    uint64_t failures() const { return failures_.load(std::memory_order_relaxed); }
+
 private:
     struct Outgoing {
         std::string channel;
@@ -60,7 +64,7 @@ private:
     std::size_t queued_bytes_ = 0;
     bool sending_ = false;  // the thread holds a message it took from the queue
     bool stopping_ = false;
-    uint64_t failures_ = 0;
+    std::atomic<uint64_t> failures_{0};
     std::thread thread_;
 };
 

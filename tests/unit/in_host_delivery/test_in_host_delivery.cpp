@@ -629,3 +629,26 @@ TEST_CASE_METHOD(HostAndWitness,
     CHECK(own.bytes().front() == bytes);
     CHECK(witness_got.count() == 2);
 }
+
+// A message LCM refuses on the wire (a channel name longer than LCM takes) is counted once, in
+// one place: wire_failures() is the wire sender's own count, the one its log line shows. Until
+// issue 24 the Bus kept a second counter beside the sender's; a failure counted in both, or
+// counted again where publish() returns (0 here), would show here as more than N.
+TEST_CASE_METHOD(HostAndWitness, "in-host delivery: each message the wire refuses is counted once", "[bus][in_host]") {
+    const std::string refused(LCM_MAX_CHANNEL_NAME_LENGTH + 1, 'R');
+    const std::string after = "TEST_IHD_AFTER_REFUSED";
+    Recorder witness_got(witness.bus, after);
+    REQUIRE(both_heard_all());
+    REQUIRE(host.bus.wire_failures() == 0);
+
+    constexpr int N = 5;  // LCM says "channel name too long" on stderr for each
+    for (int i = 0; i < N; ++i) {
+        const std::string bytes = message("refused", i);
+        CHECK(host.bus.publish(refused, bytes.data(), bytes.size()) == 0);  // refused later, on the sender's thread
+    }
+    // The sender sends in order: once the message after them is on the wire, all N were tried.
+    const std::string last = message("after", 0);
+    CHECK(host.bus.publish(after, last.data(), last.size()) == 0);
+    REQUIRE(witness_got.wait_for_count(1));
+    CHECK(host.bus.wire_failures() == static_cast<uint64_t>(N));
+}
