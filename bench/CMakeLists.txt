@@ -55,6 +55,6 @@ target_link_libraries(diddy-bench PRIVATE diddy_bench_stats diddy_limit_loop did
 add_dependencies(diddy-bench diddy-host diddy-child-host diddy-dbwriter command_log bench_sender bench_receiver
   bench_crasher magnetometer accelerometer pathfinder robot simulator adaptation thunderborg fake_world)
 
-# hot-paths: ns per token, per queued message, per failed wire send (issue 24's hot paths).
+# hot-paths: ns per token, per queued message, per failed wire send (bench/README.md).
 add_executable(hot-paths hot_paths/hot_paths.cpp)
 target_link_libraries(hot-paths PRIVATE diddy_bench_stats diddy::host_core)
