@@ -15,6 +15,7 @@ add_library(diddy::sdk ALIAS diddy_sdk)
 add_library(diddy_runtime STATIC
   runtime/bus.cpp
   runtime/echo_filter.cpp
+  runtime/event_log_writer.cpp
   runtime/lcm_url.cpp
   runtime/time_follower.cpp
   runtime/wire_sender.cpp
@@ -26,6 +27,7 @@ add_library(diddy::runtime ALIAS diddy_runtime)
 # The host's machinery: loader, life-cycle, executors, host protocol, and (isolation/) the
 # child hosts of isolated instances. Only diddy-host, diddy-child-host and their tests use it.
 add_library(diddy_host_core STATIC
+  host/batch_run.cpp
   host/component_directories.cpp
   host/component_host.cpp
   host/component_instance.cpp

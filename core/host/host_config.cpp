@@ -109,7 +109,8 @@ namespace diddy::host {
 std::vector<std::string> instance_tables(const std::filesystem::path& file) {
     std::vector<std::string> names;
     for (const auto& [key, value] : parse_file(file)) {
-        if (key.str() != "host" && value.is_table()) names.emplace_back(key.str());
+        // [batch]: a batch run's own table (batch_run.hpp), like [host] no instance's.
+        if (key.str() != "host" && key.str() != "batch" && value.is_table()) names.emplace_back(key.str());
     }
     return names;
 }

@@ -36,7 +36,7 @@ HostConfig read_host_config(const std::filesystem::path& file);
 // The table of one instance, read anew from the file (empty when there is no file or no table).
 Config read_component_config(const std::optional<std::filesystem::path>& file, const std::string& instance_name);
 
-// The names of the file's tables other than [host]: each should name an instance.
+// The names of the file's tables other than [host] and [batch]: each should name an instance.
 std::vector<std::string> instance_tables(const std::filesystem::path& file);
 
 }  // namespace diddy::host

@@ -88,7 +88,19 @@ void Bus::set_in_host_delivery(bool on) {
     in_host_delivery_.store(on && wire_ != nullptr, std::memory_order_release);
 }
 
+void Bus::keep_in_host(Recorder record) {
+    record_ = std::move(record);
+    kept_in_host_.store(true, std::memory_order_release);
+}
+
 int Bus::publish(const std::string& channel, const void* data, std::size_t size) {
+    if (kept_in_host()) {
+        // Recorded before any subscriber sees it: what a handler publishes in reaction is
+        // then written after its cause, as on the wire.
+        if (record_) record_(channel, data, size);
+        dispatch(channel, data, size);
+        return 0;
+    }
     if (!in_host_delivery()) {
         return lcm_publish(lcm_, channel.c_str(), data, static_cast<unsigned>(size));
     }
@@ -147,6 +159,7 @@ void Bus::count_implausible(const std::string& channel, const std::string& why) 
 void Bus::on_lcm_message(const lcm_recv_buf_t* buffer, const char* channel, void* self) {
     Bus& bus = *static_cast<Bus*>(self);
     const std::string name(channel);
+    if (bus.kept_in_host()) return;  // nothing of ours went out; nothing from outside comes in
     if (bus.in_host_delivery() && bus.echoes_.is_echo(name, buffer->data, buffer->data_size)) {
         return;  // delivered in this process when it was published
     }

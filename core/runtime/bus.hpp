@@ -70,6 +70,12 @@ public:
     // (see above). Off by default: diddy-ctl, diddy-dbwriter and the tools need not.
     void set_in_host_delivery(bool on);
     bool in_host_delivery() const { return in_host_delivery_.load(std::memory_order_acquire); }
+    // Before the first publish(), once, instead of the above: a batch run's bus. publish()
+    // hands each message to `record` (the run's event log) and then to this Bus's own
+    // subscribers, and never to LCM: nothing this process publishes leaves it.
+    using Recorder = std::function<void(const std::string& channel, const void* data, std::size_t size)>;
+    void keep_in_host(Recorder record);
+    bool kept_in_host() const { return kept_in_host_.load(std::memory_order_acquire); }
     // Copies of our own messages that LCM never looped back (lost on the way): with in-host
     // delivery on, a sign that other processes lose messages too.
     uint64_t unheard_echoes() const { return echoes_.unheard(); }
@@ -147,6 +153,8 @@ private:
     std::set<std::string> lcm_channels_;  // channels LCM already delivers to us
     Refusals refusals_;
     std::atomic<bool> in_host_delivery_{false};
+    Recorder record_;  // set by keep_in_host(), before the flag
+    std::atomic<bool> kept_in_host_{false};
     EchoFilter echoes_;
     WorkInFlight work_in_flight_;
     std::unique_ptr<WireSender> wire_;  // made by set_in_host_delivery(true), before the flag

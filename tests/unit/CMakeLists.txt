@@ -25,6 +25,9 @@ add_executable(unit_tests
   test_queue_clock.cpp
   test_echo_filter.cpp
   test_work_in_flight.cpp
+  test_batch_run.cpp
+  test_event_log_writer.cpp
+  test_bus_kept_in_host.cpp
   test_queued_message.cpp
   isolation/test_child_protocol.cpp
   isolation/test_restart_policy.cpp
