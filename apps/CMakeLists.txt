@@ -1,5 +1,5 @@
 add_executable(diddy-host diddy-host/main.cpp)
-target_link_libraries(diddy-host PRIVATE diddy::host_core diddy::host_client CLI11::CLI11)
+target_link_libraries(diddy-host PRIVATE diddy::host_core diddy::host_client diddy_ctl_route CLI11::CLI11)
 # The host starts it for every isolated instance; it lives beside diddy-host.
 add_executable(diddy-child-host diddy-child-host/main.cpp)
 target_link_libraries(diddy-child-host PRIVATE diddy::host_core CLI11::CLI11)
@@ -39,9 +39,11 @@ target_link_libraries(diddy_calibrate PUBLIC diddy_ctl_common diddy::calibration
 add_executable(diddy-calibrate diddy-calibrate/main.cpp)
 target_link_libraries(diddy-calibrate PRIVATE diddy_calibrate)
 
-add_executable(diddy-ctl diddy-ctl/main.cpp diddy-ctl/adaptation_command.cpp diddy-ctl/route_commands.cpp
-  diddy-ctl/route_session.cpp diddy-ctl/route_watch.cpp)
-target_link_libraries(diddy-ctl PRIVATE diddy_ctl_common diddy_calibrate)
+# goto and its --wait, with its arrival report: diddy-ctl's, and a batch run's in diddy-host.
+add_library(diddy_ctl_route STATIC diddy-ctl/route_commands.cpp diddy-ctl/route_session.cpp diddy-ctl/route_watch.cpp)
+target_link_libraries(diddy_ctl_route PUBLIC diddy_ctl_common)
+add_executable(diddy-ctl diddy-ctl/main.cpp diddy-ctl/adaptation_command.cpp)
+target_link_libraries(diddy-ctl PRIVATE diddy_ctl_route diddy_calibrate)
 
 # diddy-spy: lcm-spy with the diddy types, started the way that works on Debian 12's Java 17.
 # Only with the type jar (cmake/LcmSpySupport.cmake).

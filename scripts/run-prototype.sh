@@ -5,17 +5,55 @@
 # destination. Exit 0 when it arrived; when it did not, or diddy-dbwriter or the host ended
 # before, it says so and keeps the logs. Without a multicast route it adds one as root, or
 # says the command (as scripts/run-simulation.sh does).
-#   scripts/run-prototype.sh [--json] [DEST_X DEST_Y]
+# --batch: the same run in direct mode as a batch run (diddy-host --batch, docs/simulation.md):
+# one host, no diddy-dbwriter, nothing on LCM; its messages in an LCM event log, kept with the
+# host's log (both named on stderr). The same report.
+#   scripts/run-prototype.sh [--json | --batch] [DEST_X DEST_Y]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 source "$root/scripts/run-lib.sh"
 build=${DIDDY_BUILD_DIR:-$root/build}
 json=()
+batch=""
 if [ "${1:-}" = "--json" ]; then json=(--json); shift; fi
+if [ "${1:-}" = "--batch" ]; then batch=1; shift; fi
+if [ -n "$batch" ] && [ ${#json[@]} -ne 0 ]; then
+  echo "run-prototype: --json and --batch do not go together yet (a batch run prints the text report)" >&2
+  exit 2
+fi
 dest_x=${1:-2.5}
 dest_y=${2:-3.5}
 
+# Lockstep gives the same run every time, unless a step's answer came after the simulator's
+# lockstep_timeout_ms (a busy machine): then the figures above are not the usual ones.
+say_lockstep_timeouts() {
+  local timeouts
+  timeouts=$(sed -n 's/.*lockstep timeouts \([0-9]*\),.*/\1/p' "$1" | tail -n 1)
+  if [ "${timeouts:-0}" != 0 ]; then
+    echo "run-prototype: $timeouts lockstep timeouts (a step's answer came after [simulator] lockstep_timeout_ms," \
+         "on a busy machine): this run is not the one the same config gives on a quiet machine" >&2
+  fi
+}
+
 "$root/scripts/build.sh" >/dev/null
+if [ -n "$batch" ]; then
+  work=$(mktemp -d "${TMPDIR:-/tmp}/diddy-prototype.XXXXXX")
+  # Direct mode (the whiteboard needs diddy-dbwriter on the wire), and the destination in [batch].
+  sed 's|^source = "whiteboard".*$|source = "direct"|' "$root/config/prototype-run.toml" >"$work/prototype-run.toml"
+  printf '\n[batch]\ngoto = [%s, %s]\nwithin_s = 120\n' "$dest_x" "$dest_y" >>"$work/prototype-run.toml"
+  cd "$root"
+  status=0
+  "$build/bin/diddy-host" --config "$work/prototype-run.toml" --batch "$work/prototype.lcmlog" 2>"$work/host.log" ||
+    status=$?
+  if [ "$status" -ne 0 ]; then
+    echo "run-prototype: the batch run failed ($(exit_text "$status")); its log: $work/host.log" >&2
+    exit "$status"
+  fi
+  say_lockstep_timeouts "$work/host.log"
+  echo "run-prototype: the run's messages, an LCM event log: $work/prototype.lcmlog" >&2
+  echo "run-prototype: the host's log: $work/host.log" >&2
+  exit 0
+fi
 # A port of its own, ttl=0: nothing leaves the machine and a running robot is not disturbed.
 export LCM_DEFAULT_URL="udpm://239.255.76.67:7671?ttl=0"
 ensure_multicast_route run-prototype
@@ -52,12 +90,6 @@ if [ "$status" -ne 0 ]; then
   exit "$status"
 fi
 stop $host $dbwriter
-# Lockstep gives the same run every time, unless a step's answer came after the simulator's
-# lockstep_timeout_ms (a busy machine): then the figures above are not the usual ones.
-timeouts=$(sed -n 's/.*lockstep timeouts \([0-9]*\),.*/\1/p' "$work/host.log" | tail -n 1)
-if [ "${timeouts:-0}" != 0 ]; then
-  echo "run-prototype: $timeouts lockstep timeouts (a step's answer came after [simulator] lockstep_timeout_ms," \
-       "on a busy machine): this run is not the one the same config gives on a quiet machine" >&2
-fi
+say_lockstep_timeouts "$work/host.log"
 trap - EXIT
 rm -rf "$work"

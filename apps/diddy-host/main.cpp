@@ -3,21 +3,31 @@
 //   diddy-host --load build/components/*.so
 //   diddy-host --config robot.toml --name bars --load mag_b=build/components/magnetometer.so
 //   diddy-host --load build/components/*.so --isolate control_panel   # the panel in a child host
+//   diddy-host --config run.toml --batch run.lcmlog    # a batch run: [batch] goto, nothing on LCM
 
+#include "batch_run.hpp"
 #include "bus.hpp"
 #include "bus_name.hpp"
 #include "command_line.hpp"
 #include "component_directories.hpp"
+#include "event_log_writer.hpp"
 #include "host_client.hpp"
 #include "host_config.hpp"
 #include "host_service.hpp"
 #include "load_spec.hpp"
+#include "route_commands.hpp"
 #include "termination_signals.hpp"
+#include "wall_clock.hpp"
+
+#include <diddy/channels.hpp>
+#include <diddy/command_t.hpp>
+#include <diddy/random_id.hpp>
 
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
@@ -25,6 +35,7 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <thread>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -41,6 +52,25 @@ std::optional<std::string> name_in_use(runtime::Bus& bus, const std::string& nam
     if (other == found.hosts.end()) return std::nullopt;
     return "another host named " + name + " (pid " + std::to_string(other->second.pid) + ") is on " + bus.url() +
            " already: stop it, or give this one its own name with --name NAME (or [host] name)";
+}
+
+// A batch run's route ends it, so a SIGINT or SIGTERM cancels the route (as diddy-ctl cancel
+// does): the pathfinder stops the robot, the route is over, and the run reports that it did
+// not arrive. Until `done`.
+std::thread cancel_on_termination(runtime::Bus& bus, const sigset_t& signals, const std::atomic<bool>& done) {
+    return std::thread([&bus, signals, &done] {
+        const timespec poll{0, 200'000'000};  // to notice `done`
+        while (!done.load()) {
+            const int signal = sigtimedwait(&signals, nullptr, &poll);
+            if (signal <= 0) continue;
+            spdlog::info("{}: cancelling the batch run's route", strsignal(signal));
+            command_t cancel{};
+            cancel.utime = runtime::wall_utime();
+            cancel.action = command_t::CANCEL;
+            cancel.request_id = random_id();
+            bus.publish(channel::command, cancel);
+        }
+    });
 }
 
 }  // namespace
@@ -75,12 +105,31 @@ int main(int argc, char** argv) {
     app.add_option("--isolate", isolate,
                    "run this instance in a child host the host supervises, so that its crash kills only the child "
                    "(repeatable; also `isolated = true` in its config table)");
+    std::optional<std::string> batch_log;
+    app.add_option("--batch", batch_log,
+                   "a batch run: keep every message in this host (nothing goes on LCM), write them to this LCM "
+                   "event log file, send the config's [batch] goto at the start and exit when the route is over, "
+                   "with diddy-ctl goto --wait's report and exit code");
     if (auto exit_code = runtime::parse_command_line(app, argc, argv)) return *exit_code;
 
     HostConfig host_config;
+    std::optional<BatchConfig> batch;
+    std::vector<LoadSpec> all_loads;
     try {
         if (config_path) {
             host_config = read_host_config(*config_path);
+        }
+        all_loads = host_config.load;  // relative to the config file's folder
+        for (const auto& text : loads) all_loads.push_back(parse_load_spec(text));  // to the working directory
+        if (batch_log) {
+            if (!config_path) {
+                throw ConfigError("--batch needs a --config with its [batch] table, e.g. [batch] goto = [2.5, 3.5]");
+            }
+            batch = read_batch_config(*config_path);
+            const std::string refused =
+                batch_refusal(fs::absolute(*config_path), all_loads, {isolate.begin(), isolate.end()},
+                              host_config.in_host_delivery && !no_in_host_delivery);
+            if (!refused.empty()) throw ConfigError(refused);
         }
     } catch (const std::exception& error) {
         std::cerr << "diddy-host: " << error.what() << "\n";
@@ -88,22 +137,39 @@ int main(int argc, char** argv) {
     }
     spdlog::set_default_logger(spdlog::stderr_color_mt("host"));
     spdlog::set_level(spdlog::level::from_str(log_level.value_or(host_config.log_level.value_or("info"))));
+    std::unique_ptr<runtime::EventLogWriter> event_log;
+    if (batch_log) {
+        try {
+            event_log = std::make_unique<runtime::EventLogWriter>(*batch_log);
+        } catch (const runtime::EventLogError& error) {
+            std::cerr << "diddy-host: " << error.what() << "\n";
+            return 1;
+        }
+    }
 
     const sigset_t termination_signals = runtime::block_termination_signals();
 
     std::unique_ptr<runtime::Bus> bus;
     try {
-        bus = std::make_unique<runtime::Bus>(lcm_url.value_or(host_config.lcm_url.value_or("")));
+        // A batch run's LCM is in this process only (memq://): nothing could go out even by mistake.
+        bus = std::make_unique<runtime::Bus>(batch ? std::string("memq://")
+                                                   : lcm_url.value_or(host_config.lcm_url.value_or("")));
     } catch (const runtime::BusError& error) {
         std::cerr << "diddy-host: " << error.what() << "\n";
         return 1;
     }
-    bus->set_in_host_delivery(host_config.in_host_delivery && !no_in_host_delivery);
+    if (event_log) {
+        bus->keep_in_host([log = event_log.get()](const std::string& channel, const void* data, std::size_t size) {
+            log->write(channel, data, size);
+        });
+    } else {
+        bus->set_in_host_delivery(host_config.in_host_delivery && !no_in_host_delivery);
+    }
     bus->start();
 
     HostServiceSettings settings;
     settings.name = name.value_or(host_config.name.value_or(runtime::default_bus_name()));
-    if (name || host_config.name) {
+    if ((name || host_config.name) && !batch) {
         if (auto taken = name_in_use(*bus, settings.name)) {
             std::cerr << "diddy-host: " << *taken << "\n";
             return 1;
@@ -111,6 +177,10 @@ int main(int argc, char** argv) {
     }
     // Every component's logger shares these sinks: lines read "[host-name/component] ...".
     spdlog::set_pattern("%H:%M:%S.%e %^%-5l%$ [" + settings.name + "/%n] %v");
+    if (event_log) {  // the first line of its log
+        spdlog::info("batch run: messages stay in this host, written to {} (stamped with the wall time); nothing "
+                     "goes on LCM", event_log->file().string());
+    }
     // The private copies of libraries: a directory only this host can write (mkdtemp makes it
     // 0700, under a name nobody could have made beforehand), so no one swaps a copy before dlopen.
     std::string private_directory =
@@ -142,17 +212,35 @@ int main(int argc, char** argv) {
     {
         HostService host(*bus, settings);
         spdlog::info("host {} on {} (pid {}); components from {}; in-host delivery {}", settings.name, bus->url(),
-                     getpid(), settings.components.directories.describe(), bus->in_host_delivery() ? "on" : "off");
+                     getpid(), settings.components.directories.describe(),
+                     bus->kept_in_host() ? "only (a batch run)" : bus->in_host_delivery() ? "on" : "off");
 
-        std::vector<LoadSpec> all_loads = host_config.load;  // relative to the config file's folder
-        for (const auto& text : loads) all_loads.push_back(parse_load_spec(text));  // to the working directory
         try {
             host.load(all_loads, host_config.not_started);
         } catch (const ConfigError& error) {
             std::cerr << "diddy-host: " << error.what() << "\n";  // nothing was started
             exit_code = 2;
         }
-        if (exit_code == 0) {
+        if (exit_code == 0 && batch) {
+            host.check_config_tables();
+            // The command diddy-ctl goto --wait sends, and its report: the same code, on this
+            // host's own bus. A termination signal still ends the run (the route then fails).
+            host_client::HostClient client(*bus);
+            ctl::RouteRequest request;
+            request.x = batch->goto_x;
+            request.y = batch->goto_y;
+            request.arrival = true;
+            request.within = batch->within;
+            std::atomic<bool> over{false};
+            std::thread canceller = cancel_on_termination(*bus, termination_signals, over);
+            exit_code = ctl::run_route_command(*bus, client, request);
+            over.store(true);
+            canceller.join();
+            spdlog::info("batch run over (exit code {}): {} messages written to {}{}", exit_code, event_log->written(),
+                         event_log->file().string(),
+                         event_log->failures() == 0 ? ""
+                                                    : "; " + std::to_string(event_log->failures()) + " failed to write");
+        } else if (exit_code == 0) {
             host.check_config_tables();
             const int signal = runtime::wait_for_termination(termination_signals);
             spdlog::info("{}: stopping components, last started first", strsignal(signal));

@@ -22,6 +22,7 @@ from check_links import ROOT  # noqa: E402  the same repository
 # keys but is in none is reported, so that a new component cannot go unchecked.
 SECTIONS = {
     "host": ["core/host/host_config.cpp"],
+    "batch": ["core/host/batch_run.cpp"],
     "NAME.isolation": ["core/host/isolation/isolation_settings.cpp"],
     "simulator": ["components/simulator"],
     "magnetometer": ["components/magnetometer"],

@@ -1,0 +1,97 @@
+#!/usr/bin/env bash
+# A batch run (scripts/run-prototype.sh --batch, diddy-host --batch): it arrives and prints
+# the prototype run's report; it gives the same run as the same config in direct mode on the
+# wire with diddy-ctl goto --wait; its event log is LCM's format and holds the run; nothing
+# of it reached the bus; and one through the whiteboard is refused with the reason.
+source "$(dirname "$0")/lib.sh"
+root=$(cd "$(dirname "$0")/../.." && pwd)
+: "${DIDDY_LCMTYPES_PYTHON:?set by CMake}"
+mask_wall() { sed -E 's/\([0-9.]+ s wall\)/(N s wall)/'; }
+
+# Anything on the bus is heard from here on.
+lcm-logger --quiet "$WORK/bus.lcmlog" >"$WORK/logger.log" 2>&1 &
+logger=$!
+HOST_PIDS+=($logger)
+wait_until_listening "$logger" lcm-logger
+
+status=0
+DIDDY_BUILD_DIR=$DIDDY_BUILD_DIR TMPDIR=$WORK "$root/scripts/run-prototype.sh" --batch \
+  >"$WORK/batch.txt" 2>"$WORK/batch.err" || status=$?
+[ "$status" -eq 0 ] || fail "run-prototype.sh --batch exited $status: $(cat "$WORK/batch.err")"
+grep -q "^arrived at destination (2.500000, 3.500000) in " "$WORK/batch.txt" ||
+  fail "the batch run did not report its arrival: $(cat "$WORK/batch.txt")"
+grep -q "^  (arrived: the pathfinder says so" "$WORK/batch.txt" || fail "no arrival line: $(cat "$WORK/batch.txt")"
+echo "ok - run-prototype.sh --batch arrives and prints the report"
+log=$(sed -n 's/^run-prototype: the run.s messages, an LCM event log: //p' "$WORK/batch.err")
+[ -s "$log" ] || fail "the batch run named no event log: $(cat "$WORK/batch.err")"
+
+# The same config in direct mode on the wire, the destination from diddy-ctl: the same report.
+sed 's|^source = "whiteboard".*$|source = "direct"|' "$root/config/prototype-run.toml" >"$WORK/direct.toml"
+"$DIDDY_BIN/diddy-host" --config "$WORK/direct.toml" --name wire-run >"$WORK/wire-host.log" 2>&1 &
+HOST_PIDS+=($!)
+wait_for_output wire-run ctl --host wire-run --timeout 0.2 list
+ctl goto 2.5 3.5 --wait --within 120 >"$WORK/wire.txt" 2>"$WORK/wire.err" || fail "the run on the wire failed: $(cat "$WORK/wire.err")"
+# The trajectory is the same: where the pathfinder reached the waypoint, to the printed digit.
+# (The report's last lines are not compared: on the wire diddy-ctl reads the states in its own
+# process while the lockstep loop goes on, so which braking state it reports varies.)
+[ -n "$(sed -n 's/.*route finished//p' "$WORK/wire-host.log")" ] || fail "the run on the wire did not finish its route"
+reached() { grep -o 'reached waypoint .*' "$1"; }
+if grep -q "lockstep timeouts [1-9]" "$WORK/wire-host.log"; then
+  echo "# the run on the wire had lockstep timeouts (a busy machine): not compared"
+else
+  batch_log=$(sed -n "s/^run-prototype: the host's log: //p" "$WORK/batch.err")
+  [ -n "$(reached "$batch_log")" ] || fail "the batch run's host log has no reached waypoint: $(cat "$batch_log")"
+  [ "$(reached "$WORK/wire-host.log")" = "$(reached "$batch_log")" ] ||
+    fail "the batch run reached the waypoint elsewhere than the same run on the wire: wire $(reached "$WORK/wire-host.log"), batch $(reached "$batch_log")"
+  echo "ok - the batch run takes the same trajectory as the same run on the wire ($(reached "$WORK/wire-host.log"))"
+fi
+
+# Nothing the batch run did was on the bus (the wire run came after it, and was heard).
+kill -TERM "$logger"; wait "$logger" || true
+
+# LCM's event log format: what lcm.EventLog reads (python3-lcm is not installed here, so its
+# format is read by hand: sync word, event number, utime, channel and data lengths).
+PYTHONPATH=$DIDDY_LCMTYPES_PYTHON python3 - "$log" "$WORK/bus.lcmlog" <<'PY' ||
+import struct, sys
+from diddy.physical_state_t import physical_state_t
+from diddy.ground_truth_t import ground_truth_t
+
+def events(path):
+    with open(path, "rb") as f:
+        data = f.read()
+    at = 0
+    while at < len(data):
+        sync, number, utime, channel_length, data_length = struct.unpack_from(">IqqII", data, at)
+        assert sync == 0xEDA1DA01, f"not an LCM event log at byte {at}"
+        at += 28
+        channel = data[at:at + channel_length].decode()
+        at += channel_length
+        yield channel, utime, data[at:at + data_length]
+        at += data_length
+
+batch = list(events(sys.argv[1]))
+channels = {channel for channel, _, _ in batch}
+for wanted in ("DIDDY_GROUND_TRUTH", "DIDDY_PHYSICAL_STATE", "DIDDY_CLOCK", "DIDDY_COMMAND"):
+    assert wanted in channels, f"no {wanted} in the batch run's log: {sorted(channels)}"
+states = [physical_state_t.decode(payload) for channel, _, payload in batch if channel == "DIDDY_PHYSICAL_STATE"]
+assert states[-1].arrival == physical_state_t.ARRIVED, "the log's last physical state is no arrival"
+truth = [ground_truth_t.decode(payload) for channel, _, payload in batch if channel == "DIDDY_GROUND_TRUTH"]
+assert abs(truth[-1].x - 2.5) < 0.1 and abs(truth[-1].y - 3.5) < 0.1, (truth[-1].x, truth[-1].y)
+utimes = [utime for _, utime, _ in batch]
+assert utimes == sorted(utimes), "the events are not in the order they were written"
+# The bus's log: only the wire run's messages, all heard after the batch run ended.
+batch_end = utimes[-1]
+heard = list(events(sys.argv[2]))
+early = [channel for channel, utime, _ in heard if utime <= batch_end]
+assert not early, f"{len(early)} messages on the bus during the batch run: {sorted(set(early))}"
+print(f"ok - the event log holds the run ({len(batch)} events, {len(states)} physical states, "
+      f"{len(truth)} ground truths) and nothing of it was on the bus ({len(heard)} heard, all from the wire run)")
+PY
+  fail "the batch run's event log is not what it should be"
+
+# Through the whiteboard: refused, saying why and the fix.
+cp "$root/config/prototype-run.toml" "$WORK/whiteboard.toml"
+printf '\n[batch]\ngoto = [2.5, 3.5]\n' >>"$WORK/whiteboard.toml"
+expect_refusal "a batch run through the whiteboard is refused with the reason" 2 \
+  'source = "whiteboard" reads the measurements through diddy-dbwriter.*set source = "direct"' \
+  "$DIDDY_BIN/diddy-host" --config "$WORK/whiteboard.toml" --batch "$WORK/refused.lcmlog"
