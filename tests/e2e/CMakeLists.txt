@@ -79,6 +79,8 @@ diddy_e2e_test(run_prototype_no_route NO_MULTICAST_ROUTE SIMULATION_LOOP)
 diddy_e2e_test(readme_prototype_run SIMULATION_LOOP)
 # A batch run: in one host, its event log, nothing on the bus; the same run as on the wire.
 diddy_e2e_test(batch_run SIMULATION_LOOP COST 10)
+# It reads the event log with LCM's Python lcm.EventLog, from the tests' venv (below).
+set_property(TEST "e2e: batch_run" APPEND PROPERTY ENVIRONMENT DIDDY_BROWSER_VENV=${CMAKE_BINARY_DIR}/browser-venv)
 diddy_e2e_test(two_simulators COST 10)
 
 # diddy-dbwriter: the whiteboard's one writer, fed by measurement-feeder (tests/unit/dbwriter).

@@ -49,25 +49,20 @@ fi
 # Nothing the batch run did was on the bus (the wire run came after it, and was heard).
 kill -TERM "$logger"; wait "$logger" || true
 
-# LCM's event log format: what lcm.EventLog reads (python3-lcm is not installed here, so its
-# format is read by hand: sync word, event number, utime, channel and data lengths).
-PYTHONPATH=$DIDDY_LCMTYPES_PYTHON python3 - "$log" "$WORK/bus.lcmlog" <<'PY' ||
-import struct, sys
+# LCM's own Python reader, lcm.EventLog, from the tests' venv (scripts/browser-test-env.sh
+# installs LCM's PyPI module there; scripts/run-tests.sh runs it before ctest).
+venv=${DIDDY_BROWSER_VENV:-$DIDDY_BUILD_DIR/browser-venv}
+"$venv/bin/python" -c 'import lcm' 2>/dev/null ||
+  fail "no Python venv with LCM's lcm module at $venv: run scripts/run-tests.sh (or scripts/browser-test-env.sh)"
+PYTHONPATH=$DIDDY_LCMTYPES_PYTHON "$venv/bin/python" - "$log" "$WORK/bus.lcmlog" <<'PY' ||
+import sys
+import lcm
 from diddy.physical_state_t import physical_state_t
 from diddy.ground_truth_t import ground_truth_t
 
 def events(path):
-    with open(path, "rb") as f:
-        data = f.read()
-    at = 0
-    while at < len(data):
-        sync, number, utime, channel_length, data_length = struct.unpack_from(">IqqII", data, at)
-        assert sync == 0xEDA1DA01, f"not an LCM event log at byte {at}"
-        at += 28
-        channel = data[at:at + channel_length].decode()
-        at += channel_length
-        yield channel, utime, data[at:at + data_length]
-        at += data_length
+    for event in lcm.EventLog(path, "r"):
+        yield event.channel, event.timestamp, event.data
 
 batch = list(events(sys.argv[1]))
 channels = {channel for channel, _, _ in batch}
