@@ -125,6 +125,11 @@ int main(int argc, char** argv) {
             if (!config_path) {
                 throw ConfigError("--batch needs a --config with its [batch] table, e.g. [batch] goto = [2.5, 3.5]");
             }
+            if (lcm_url) {
+                // It would be ignored: say so rather than let the user look for the run on that bus.
+                throw ConfigError("--batch keeps every message in this host and joins no bus, so --lcm-url " +
+                                  *lcm_url + " would do nothing: leave it out, or drop --batch to run on that bus");
+            }
             batch = read_batch_config(*config_path);
             const std::string refused =
                 batch_refusal(fs::absolute(*config_path), all_loads, {isolate.begin(), isolate.end()},

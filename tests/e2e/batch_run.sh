@@ -87,6 +87,9 @@ PY
 # Through the whiteboard: refused, saying why and the fix.
 cp "$root/config/prototype-run.toml" "$WORK/whiteboard.toml"
 printf '\n[batch]\ngoto = [2.5, 3.5]\n' >>"$WORK/whiteboard.toml"
+expect_refusal "a batch run given a bus is refused: it would join none" 2 \
+  "--batch keeps every message in this host and joins no bus, so --lcm-url udpm://239.255.76.67:7699\\?ttl=0 would do nothing" \
+  "$DIDDY_BIN/diddy-host" --config "$WORK/whiteboard.toml" --batch "$WORK/refused.lcmlog" --lcm-url "udpm://239.255.76.67:7699?ttl=0"
 expect_refusal "a batch run through the whiteboard is refused with the reason" 2 \
   'source = "whiteboard" reads the measurements through diddy-dbwriter.*set source = "direct"' \
   "$DIDDY_BIN/diddy-host" --config "$WORK/whiteboard.toml" --batch "$WORK/refused.lcmlog"
