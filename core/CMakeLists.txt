@@ -33,6 +33,7 @@ add_library(diddy_host_core STATIC
   host/component_instance.cpp
   host/component_library.cpp
   host/executor.cpp
+  host/shared_thread.cpp
   host/followed_simulator.cpp
   host/host_config.cpp
   host/host_service.cpp

@@ -40,7 +40,9 @@ RouteSession::RouteSession(runtime::Bus& bus, int8_t action, double x, double y)
         const bool stopped = !state.has_destination && state.movement_state == physical_state_t::STOPPED;
         stopped_in_a_row_ = stopped ? stopped_in_a_row_ + 1 : 0;
         state_ = state;
-        changed_.notify_all();
+        // Only what wait() looks for: a wake-up per state (100 a second of robot time) would
+        // cost a lockstep run a thread switch at every step.
+        if (stopped_in_a_row_ == 2) changed_.notify_all();
     }));
     subscriptions_.push_back(bus_.subscribe<ground_truth_t>(channel::ground_truth, [this](const ground_truth_t& truth) {
         std::lock_guard lock(mutex_);

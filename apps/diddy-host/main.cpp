@@ -101,6 +101,10 @@ int main(int argc, char** argv) {
     app.add_flag("--no-in-host-delivery", no_in_host_delivery,
                  "every message between this host's components goes through LCM, as between processes "
                  "(for comparison; also [host] in_host_delivery = false)");
+    bool own_threads = false;
+    app.add_flag("--own-threads", own_threads,
+                 "every component runs on a thread of its own, also with sim time on, where they share one by "
+                 "default (for comparison; also [host] shared_thread = false)");
     std::vector<std::string> isolate;
     app.add_option("--isolate", isolate,
                    "run this instance in a child host the host supervises, so that its crash kills only the child "
@@ -206,6 +210,10 @@ int main(int argc, char** argv) {
     settings.components.child_launch.log_level = spdlog::level::to_string_view(spdlog::get_level()).data();
     settings.components.isolate.insert(isolate.begin(), isolate.end());
     settings.sim_time = sim_time || host_config.sim_time;
+    // With sim time on nothing waits for the wall clock, and one thread runs a step's chain of
+    // components without a wake-up between them (core/host/shared_thread.hpp).
+    settings.components.shared_thread = !own_threads && host_config.shared_thread.value_or(settings.sim_time);
+    settings.components.handoff_after = host_config.handoff_after;
     std::optional<fs::path> config_file;
     if (config_path) config_file = fs::absolute(*config_path);
     settings.config_file = config_file;
@@ -216,9 +224,10 @@ int main(int argc, char** argv) {
     int exit_code = 0;
     {
         HostService host(*bus, settings);
-        spdlog::info("host {} on {} (pid {}); components from {}; in-host delivery {}", settings.name, bus->url(),
-                     getpid(), settings.components.directories.describe(),
-                     bus->kept_in_host() ? "only (a batch run)" : bus->in_host_delivery() ? "on" : "off");
+        spdlog::info("host {} on {} (pid {}); components from {}; in-host delivery {}; {}", settings.name,
+                     bus->url(), getpid(), settings.components.directories.describe(),
+                     bus->kept_in_host() ? "only (a batch run)" : bus->in_host_delivery() ? "on" : "off",
+                     settings.components.shared_thread ? "components share one thread" : "a thread per component");
 
         try {
             host.load(all_loads, host_config.not_started);

@@ -45,6 +45,7 @@ ComponentHost::ComponentHost(runtime::Bus& bus, const Clock& clock, SimClock* si
     if (!report_problem_) {
         report_problem_ = [](const std::string&, uint64_t, const std::string&) {};
     }
+    if (settings_.shared_thread) shared_thread_ = std::make_unique<SharedThread>(settings_.handoff_after);
     if (!settings_.config_for) {
         settings_.config_for = [](const std::string& name) { return Config(name, {}); };
     }
@@ -57,6 +58,10 @@ ComponentHost::~ComponentHost() {
     for (auto& [name, record] : records_) {
         if (record.instance && record.instance->wedged()) (void)record.instance.release();
     }
+    records_.clear();
+    // A thread it gave away to a component that still blocks comes back to it when that
+    // component's work ends: leak it, as the wedged component itself.
+    if (shared_thread_ && !shared_thread_->safe_to_destroy()) (void)shared_thread_.release();
 }
 
 ComponentHost::Record* ComponentHost::find(const std::string& name) {
@@ -115,9 +120,10 @@ std::unique_ptr<Instance> ComponentHost::make_instance(const std::string& name, 
                                                              report_problem_, loads_before);
     }
     auto logger = spdlog::default_logger()->clone(name);
-    return std::make_unique<ComponentInstance>(name, path, bus_, clock_, sim_clock_, std::move(logger),
-                                               settings_.instance, report_failure_, report_problem_,
-                                               settings_.private_directory);
+    InstanceSettings instance = settings_.instance;
+    instance.shared_thread = shared_thread_.get();
+    return std::make_unique<ComponentInstance>(name, path, bus_, clock_, sim_clock_, std::move(logger), instance,
+                                               report_failure_, report_problem_, settings_.private_directory);
 }
 
 bool ComponentHost::wants_isolation(const std::string& name) const {

@@ -9,6 +9,7 @@
 #include "isolation/child_connection.hpp"
 #include "isolation/restart_policy.hpp"
 #include "lifecycle.hpp"
+#include "shared_thread.hpp"
 #include "sim_clock.hpp"
 #include "wall_clock.hpp"
 
@@ -49,6 +50,10 @@ struct ComponentHostSettings {
     std::filesystem::path private_directory;  // where the private copies of libraries go
     ComponentDirectories directories;         // the only places libraries are loaded from
     InstanceSettings instance;
+    // Its components' executors share one thread (shared_thread.hpp; [host] shared_thread),
+    // and one of them that holds it longer than handoff_after gets a thread of its own.
+    bool shared_thread = false;
+    std::chrono::milliseconds handoff_after = kDefaultHandoffAfter;
     // The config section of an instance; read anew at every load, so a reload picks up edits.
     // Throws ConfigError when the config file cannot be read.
     std::function<Config(const std::string& instance_name)> config_for;
@@ -155,6 +160,7 @@ private:
     ComponentHostSettings settings_;
     FailureReporter report_failure_;
     ProblemReporter report_problem_;
+    std::unique_ptr<SharedThread> shared_thread_;  // before records_: it outlives every instance
     std::map<std::string, Record> records_;
     uint64_t starts_ = 0;
     uint64_t tickets_ = 0;

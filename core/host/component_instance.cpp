@@ -88,7 +88,7 @@ Result ComponentInstance::start() {
     if (object_ == nullptr) {
         return Result::failure("not loaded");
     }
-    executor_ = std::make_unique<Executor>(settings_.queue_limit);
+    executor_ = std::make_unique<Executor>(settings_.queue_limit, settings_.shared_thread);
     executor_->set_error_handler([this, load = load()](const std::string& what) {
         // The host stops a component whose handler threw; it decides on its own thread.
         on_failure_(name_, load, "a handler threw: " + what);
@@ -99,6 +99,12 @@ Result ComponentInstance::start() {
             logger_->warn("its queue is full ({} messages waiting): dropped the oldest message, {} so far; the "
                           "component is slower than its input", settings_.queue_limit, dropped);
         }
+    });
+    executor_->set_handoff_handler([this](std::chrono::milliseconds blocked) {
+        logger_->warn("its handler held the host's shared thread for {} ms: it runs on a thread of its own from now "
+                      "on, until it is started again, so that the other components go on; a handler that slow makes "
+                      "a lockstep run depend on timing (make it quicker, or raise [host] shared_thread_handoff_ms)",
+                      blocked.count());
     });
     executor_->start();
     if (sim_clock_ != nullptr) {

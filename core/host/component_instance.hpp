@@ -30,6 +30,9 @@ struct InstanceSettings {
     std::chrono::milliseconds hook_timeout = kDefaultHookTimeout;
     std::size_t queue_limit = 10000;                  // messages waiting for one component
     std::size_t queue_byte_limit = 16 * 1024 * 1024;  // and their bytes
+    // Its work runs on this thread in turn with the host's other components (it outlives the
+    // instance); null: on a thread of its own.
+    SharedThread* shared_thread = nullptr;
 };
 
 class ComponentInstance final : public Instance, private Context {

@@ -5,7 +5,18 @@
 
 namespace diddy::host {
 
-Executor::Executor(std::size_t queue_limit) : queue_limit_(queue_limit) {}
+namespace {
+// The executor whose work this thread runs now: its own thread's, or the shared thread's turn.
+thread_local const Executor* running_here = nullptr;
+
+struct RunningHere {
+    explicit RunningHere(const Executor* executor) : before(running_here) { running_here = executor; }
+    ~RunningHere() { running_here = before; }
+    const Executor* before;
+};
+}  // namespace
+
+Executor::Executor(std::size_t queue_limit, SharedThread* shared) : queue_limit_(queue_limit), shared_(shared) {}
 
 Executor::~Executor() { stop(); }
 
@@ -19,20 +30,40 @@ void Executor::set_drop_handler(DropHandler handler) {
     on_drop_ = std::move(handler);
 }
 
-void Executor::start() {
+void Executor::set_handoff_handler(HandoffHandler handler) {
     std::lock_guard lock(mutex_);
-    if (running_ || !finished_) {
-        return;
+    on_handoff_ = std::move(handler);
+}
+
+bool Executor::on_executor_thread() const { return running_here == this; }
+
+void Executor::start() {
+    SharedThread* shared = nullptr;
+    {
+        std::lock_guard lock(mutex_);
+        if (running_ || !finished_) {
+            return;
+        }
+        running_ = true;
+        finished_ = false;
+        shared = shared_;
+        if (shared == nullptr) thread_ = std::thread([this] { run(); });
     }
-    running_ = true;
-    finished_ = false;
-    thread_ = std::thread([this] { run(); });
-    thread_id_ = thread_.get_id();
+    if (shared != nullptr) shared->join(this);
+}
+
+void Executor::notify(SharedThread* shared) {
+    if (shared != nullptr) {
+        shared->wake();
+    } else {
+        wake_.notify_one();
+    }
 }
 
 void Executor::post(Task task, runtime::WorkInFlight::Token hold) {
     uint64_t dropped_now = 0;
     DropHandler on_drop;
+    SharedThread* shared = nullptr;
     Queued oldest;  // destroyed after the lock: what it holds may call back (a token's end)
     {
         std::lock_guard lock(mutex_);
@@ -46,14 +77,16 @@ void Executor::post(Task task, runtime::WorkInFlight::Token hold) {
             on_drop = on_drop_;
         }
         tasks_.push_back({std::move(task), std::move(hold)});
+        shared = shared_;
     }
-    wake_.notify_one();
+    notify(shared);
     if (dropped_now != 0 && on_drop) {
         on_drop(dropped_now);
     }
 }
 
 void Executor::every(std::chrono::microseconds period, Task tick) {
+    SharedThread* shared = nullptr;
     {
         std::lock_guard lock(mutex_);
         if (!running_) {
@@ -61,19 +94,22 @@ void Executor::every(std::chrono::microseconds period, Task tick) {
         }
         period = std::max(period, std::chrono::microseconds(1));
         timers_.push_back({std::chrono::steady_clock::now() + period, period, std::move(tick)});
+        shared = shared_;
     }
-    wake_.notify_one();
+    notify(shared);
 }
 
 void Executor::after(std::chrono::microseconds delay, Task task) {
+    SharedThread* shared = nullptr;
     {
         std::lock_guard lock(mutex_);
         if (!running_) {
             return;
         }
         timers_.push_back({std::chrono::steady_clock::now() + delay, std::chrono::microseconds(0), std::move(task)});
+        shared = shared_;
     }
-    wake_.notify_one();
+    notify(shared);
 }
 
 void Executor::every_simulated(std::chrono::microseconds period, int64_t now_utime, Task tick) {
@@ -132,6 +168,24 @@ bool Executor::stop(std::chrono::milliseconds timeout) {
         return true;
     }
     running_ = false;
+    if (SharedThread* shared = shared_) {
+        lock.unlock();
+        switch (shared->leave(this, timeout)) {
+            case SharedThread::Left::left:
+                drop_pending();
+                lock.lock();
+                finished_ = true;
+                finished_changed_.notify_all();
+                return true;
+            case SharedThread::Left::from_inside:
+                return true;  // the shared thread drops the rest after this task
+            case SharedThread::Left::timed_out:
+                return false;  // its task still runs there: nothing it uses may be freed
+            case SharedThread::Left::handed_off:
+                lock.lock();  // it has a thread of its own now: stop that, as below
+                break;
+        }
+    }
     wake_.notify_all();
     // A second stop() (the destructor's, after one that gave up or ran on this thread) finds
     // the thread detached already: it waits for finished_ as the first did, and must neither
@@ -160,62 +214,96 @@ uint64_t Executor::dropped() const {
     return dropped_;
 }
 
-void Executor::run() {
-    std::unique_lock lock(mutex_);
-    while (running_) {
-        Task task;
-        runtime::WorkInFlight::Token hold;
-        const auto now = std::chrono::steady_clock::now();
-        auto due = std::min_element(timers_.begin(), timers_.end(),
-                                    [](const Timer& a, const Timer& b) { return a.next < b.next; });
-        if (due != timers_.end() && due->next <= now) {
-            // A due timer goes before queued messages, so a busy queue never starves it.
-            if (due->period.count() == 0) {  // once
-                task = std::move(due->tick);
-                timers_.erase(due);
-            } else {
-                // Keep the phase; after a long stall skip the missed ticks instead of bursting.
-                due->next += due->period;
-                if (due->next < now) {
-                    due->next = now + due->period;
-                }
-                task = due->tick;
-            }
-        } else if (!tasks_.empty()) {
-            task = std::move(tasks_.front().task);
-            hold = std::move(tasks_.front().hold);
-            tasks_.pop_front();
-        } else if (due != timers_.end()) {
-            wake_.wait_until(lock, due->next);
-            continue;
+bool Executor::take_next(SteadyTime now, Queued& work, SteadyTime& next_due) {
+    auto due = std::min_element(timers_.begin(), timers_.end(),
+                                [](const Timer& a, const Timer& b) { return a.next < b.next; });
+    if (due != timers_.end() && due->next <= now) {
+        // A due timer goes before queued messages, so a busy queue never starves it.
+        if (due->period.count() == 0) {  // once
+            work.task = std::move(due->tick);
+            timers_.erase(due);
         } else {
-            wake_.wait(lock);
-            continue;
+            // Keep the phase; after a long stall skip the missed ticks instead of bursting.
+            due->next += due->period;
+            if (due->next < now) {
+                due->next = now + due->period;
+            }
+            work.task = due->tick;
         }
-        lock.unlock();
+        return true;
+    }
+    if (!tasks_.empty()) {
+        work = std::move(tasks_.front());
+        tasks_.pop_front();
+        return true;
+    }
+    next_due = due != timers_.end() ? due->next : SteadyTime::max();
+    return false;
+}
+
+bool Executor::take_next_shared(SteadyTime now, Queued& work, SteadyTime& next_due) {
+    std::lock_guard lock(mutex_);
+    next_due = SteadyTime::max();
+    return running_ && take_next(now, work, next_due);
+}
+
+void Executor::run_work(Queued& work) {
+    {
+        RunningHere here(this);
         try {
-            task();
+            work.task();
         } catch (const std::exception& error) {
             if (on_error_) on_error_(error.what());
         } catch (...) {
             if (on_error_) on_error_("an exception that is not a std::exception");
         }
-        task = nullptr;  // destroy the task's captures before taking the lock
-        hold.reset();    // then its work is done: a token's end may call back
-        lock.lock();
     }
-    // Drop what is left here, on this thread, so that nothing of it outlives stop().
+    work.task = nullptr;  // destroy the task's captures before taking the lock
+    work.hold.reset();    // then its work is done: a token's end may call back
+}
+
+Executor::HandoffHandler Executor::take_thread(std::thread thread) {
+    std::lock_guard lock(mutex_);
+    shared_ = nullptr;
+    thread_ = std::move(thread);
+    return on_handoff_;
+}
+
+void Executor::drop_pending() {
     std::deque<Queued> pending;
     std::vector<Timer> timers;
     std::vector<SimulatedTimer> simulated_timers;
-    pending.swap(tasks_);
-    timers.swap(timers_);
-    simulated_timers.swap(simulated_timers_);
-    next_simulated_due_.store(INT64_MAX, std::memory_order_release);
+    {
+        std::lock_guard lock(mutex_);
+        pending.swap(tasks_);
+        timers.swap(timers_);
+        simulated_timers.swap(simulated_timers_);
+        next_simulated_due_.store(INT64_MAX, std::memory_order_release);
+    }
+    // Destroyed without the lock: a task's token may call back and post here.
+}
+
+void Executor::run() {
+    RunningHere here(this);
+    std::unique_lock lock(mutex_);
+    while (running_) {
+        Queued work;
+        SteadyTime next_due;
+        if (!take_next(std::chrono::steady_clock::now(), work, next_due)) {
+            if (next_due == SteadyTime::max()) {
+                wake_.wait(lock);
+            } else {
+                wake_.wait_until(lock, next_due);
+            }
+            continue;
+        }
+        lock.unlock();
+        run_work(work);
+        lock.lock();
+    }
+    // Drop what is left here, on this thread, so that nothing of it outlives stop().
     lock.unlock();
-    pending.clear();
-    timers.clear();
-    simulated_timers.clear();
+    drop_pending();
     lock.lock();
     finished_ = true;
     finished_changed_.notify_all();

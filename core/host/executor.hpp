@@ -1,13 +1,15 @@
 #pragma once
 // A thread of one's own: runs posted tasks and periodic timers one at a time, in order.
 // Each component gets one, so a slow or blocked component delays nobody else; the host's
-// control loop runs on one too.
+// control loop runs on one too. With sim time on, a host's components' executors share one
+// thread instead (shared_thread.hpp): the same queue and timers, run in turn with the others.
 //
 // Timers come in two kinds: by the steady clock (every), and by an outside clock that the
 // owner advances (every_simulated, advance_to): sim time, which moves only when the
 // simulator says so. A simulated timer's tick runs as a task in the queue, in the order in
 // which the clock's advance arrived among the messages, so a lockstep run is repeatable.
 
+#include "shared_thread.hpp"
 #include "work_in_flight.hpp"
 
 #include <atomic>
@@ -38,14 +40,21 @@ public:
     // Called on the posting thread when a full queue drops its oldest task, with the count so far.
     using DropHandler = std::function<void(uint64_t dropped)>;
 
+    // Called on the watchdog's thread when this executor's work blocked the shared thread
+    // for `blocked` and the executor was given a thread of its own (SharedThread).
+    using HandoffHandler = std::function<void(std::chrono::milliseconds blocked)>;
+
     // queue_limit bounds the tasks waiting; past it the oldest is dropped and counted.
-    explicit Executor(std::size_t queue_limit = 10000);
+    // shared: run on that thread, in turn with its other executors (it must outlive this one);
+    // null: on a thread of its own.
+    explicit Executor(std::size_t queue_limit = 10000, SharedThread* shared = nullptr);
     ~Executor();
     Executor(const Executor&) = delete;
     Executor& operator=(const Executor&) = delete;
 
     void set_error_handler(ErrorHandler handler);
     void set_drop_handler(DropHandler handler);
+    void set_handoff_handler(HandoffHandler handler);
 
     void start();
     // Queues a task. Ignored when the executor is not running. `hold` (a WorkInFlight token)
@@ -74,10 +83,13 @@ public:
     bool stop(std::chrono::milliseconds timeout = kDefaultHookTimeout);
 
     bool running() const;
-    bool on_executor_thread() const { return std::this_thread::get_id() == thread_id_; }
+    // Whether the calling thread runs this executor's work now (its own thread, or the shared one).
+    bool on_executor_thread() const;
     uint64_t dropped() const;
 
 private:
+    friend class SharedThread;
+    using SteadyTime = std::chrono::steady_clock::time_point;
     struct Queued {
         Task task;
         runtime::WorkInFlight::Token hold;  // beside the task, so that a Task stays copyable
@@ -92,7 +104,19 @@ private:
         int64_t period_us;
         Task tick;
     };
-    void run();
+    void run();  // a thread of its own
+    // With mutex_ held: the next piece of work, a due timer before a queued task. Without one,
+    // `next_due` is when the earliest timer is due (SteadyTime::max(): none).
+    bool take_next(SteadyTime now, Queued& work, SteadyTime& next_due);
+    // Runs it without the lock, as the executor's work, and reports what it throws.
+    void run_work(Queued& work);
+    // For the shared thread: take_next() under the lock; nothing once stopped.
+    bool take_next_shared(SteadyTime now, Queued& work, SteadyTime& next_due);
+    void drop_pending();                       // once stopped: drops tasks and timers, on this thread
+    // A handoff: from now on it has a thread of its own, `thread`. Returns its handoff handler.
+    HandoffHandler take_thread(std::thread thread);
+    // New work: wakes whichever thread runs it (`shared`: shared_, read under the lock).
+    void notify(SharedThread* shared);
     void run_simulated_timers(int64_t utime);
     void update_next_simulated_due();  // with mutex_ held
 
@@ -105,12 +129,13 @@ private:
     std::atomic<int64_t> next_simulated_due_{INT64_MAX};
     ErrorHandler on_error_;
     DropHandler on_drop_;
+    HandoffHandler on_handoff_;
+    SharedThread* shared_;  // null: a thread of its own (from the start, or since a handoff)
     bool running_ = false;
-    bool finished_ = true;  // the thread has left run()
+    bool finished_ = true;  // the thread has left run(), or the shared thread let it go
     std::condition_variable finished_changed_;
     uint64_t dropped_ = 0;
     std::thread thread_;
-    std::thread::id thread_id_;
 };
 
 }  // namespace diddy::host

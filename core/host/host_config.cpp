@@ -63,6 +63,9 @@ HostConfig read_host_config(const std::filesystem::path& file) {
         host.get<int64_t>("hook_timeout_ms", kDefaultHookTimeout.count(), duration_ms()));
     config.sim_time = host.get<bool>("sim_time", false);
     config.in_host_delivery = host.get<bool>("in_host_delivery", true);
+    if (host.contains("shared_thread")) config.shared_thread = host.get<bool>("shared_thread", true);
+    config.handoff_after = std::chrono::milliseconds(
+        host.get<int64_t>("shared_thread_handoff_ms", kDefaultHandoffAfter.count(), duration_ms()));
     host.contains("load");  // read below as a list: marks them as known keys
     host.contains("component_dirs");
     host.contains("not_started");

@@ -25,6 +25,8 @@ struct HostConfig {
     std::optional<std::string> log_level;
     bool sim_time = false;
     bool in_host_delivery = true;  // components of this host hand messages to each other directly
+    std::optional<bool> shared_thread;  // its components share one thread; none: when sim_time is on
+    std::chrono::milliseconds handoff_after = kDefaultHandoffAfter;
     std::vector<std::filesystem::path> component_dirs;  // absolute; empty: the host's defaults
 };
 

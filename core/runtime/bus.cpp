@@ -125,7 +125,8 @@ Bus::SubscriptionId Bus::subscribe(const std::string& channel, Handler handler) 
     {
         std::lock_guard lock(dispatch_mutex_);
         id = next_id_++;
-        subscriptions_.emplace(id, Subscription{channel, std::move(handler)});
+        handlers_[channel].emplace(id, std::move(handler));
+        channel_of_.emplace(id, channel);
     }
     // One LCM subscription per channel, kept for the host's life: dispatch() finds the handlers.
     // Under neither of our locks: LCM holds its own while it calls dispatch(), whose handlers
@@ -145,7 +146,12 @@ Bus::SubscriptionId Bus::subscribe(const std::string& channel, Handler handler) 
 
 void Bus::unsubscribe(SubscriptionId id) {
     std::lock_guard lock(dispatch_mutex_);
-    subscriptions_.erase(id);
+    const auto channel = channel_of_.find(id);
+    if (channel == channel_of_.end()) return;
+    const auto handlers = handlers_.find(channel->second);
+    handlers->second.erase(id);
+    if (handlers->second.empty()) handlers_.erase(handlers);
+    channel_of_.erase(channel);
 }
 
 void Bus::count_malformed(const std::string& channel, std::size_t size, const std::string& why) {
@@ -173,10 +179,10 @@ void Bus::dispatch(const std::string& channel, const void* data, std::size_t siz
         return;
     }
     std::lock_guard lock(dispatch_mutex_);
-    for (auto& [id, subscription] : subscriptions_) {
-        if (subscription.channel == channel) {
-            subscription.handler(channel, data, size);
-        }
+    const auto handlers = handlers_.find(channel);
+    if (handlers == handlers_.end()) return;
+    for (auto& [id, handler] : handlers->second) {
+        handler(channel, data, size);
     }
 }
 

@@ -140,14 +140,13 @@ private:
     int queue_capacity_;
     lcm_t* lcm_ = nullptr;
 
-    struct Subscription {
-        std::string channel;
-        Handler handler;
-    };
     // Held while handlers run, so unsubscribe() waits for them; recursive, because with
     // in-host delivery a handler that publishes dispatches again on its own thread.
     std::recursive_mutex dispatch_mutex_;
-    std::map<SubscriptionId, Subscription> subscriptions_;
+    // Per channel, its handlers in the order they subscribed: a publish looks up one channel,
+    // not every subscription. Maps, so that a handler may subscribe while it is called.
+    std::map<std::string, std::map<SubscriptionId, Handler>, std::less<>> handlers_;
+    std::map<SubscriptionId, std::string> channel_of_;
     SubscriptionId next_id_ = 1;
     std::mutex lcm_channels_mutex_;
     std::set<std::string> lcm_channels_;  // channels LCM already delivers to us
