@@ -6,6 +6,12 @@
 add_library(diddy_bench_stats STATIC common/percentile.cpp)
 target_include_directories(diddy_bench_stats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 
+# The line a route's report says it arrived with (diddy-bench's sim_batch reads a batch run's
+# figures from it); a library of its own for its unit tests, also without the benchmarks.
+add_library(diddy_bench_route_arrival STATIC diddy-bench/route_arrival_line.cpp)
+target_include_directories(diddy_bench_route_arrival PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/diddy-bench)
+target_link_libraries(diddy_bench_route_arrival PUBLIC tomlplusplus::tomlplusplus)
+
 add_subdirectory(navigation)
 add_subdirectory(limit)
 if(NOT DIDDY_BUILD_BENCHMARKS)
@@ -31,6 +37,7 @@ add_executable(diddy-bench
   diddy-bench/reload_scenario.cpp
   diddy-bench/results_report.cpp
   diddy-bench/route_watch.cpp
+  diddy-bench/sim_batch_scenario.cpp
   diddy-bench/sim_latency_scenario.cpp
   diddy-bench/sim_limit_scenario.cpp
   diddy-bench/sim_lockstep_scenario.cpp
@@ -48,7 +55,7 @@ target_include_directories(diddy-bench PRIVATE common)
 # diddy_hardware and the fakes: hw_io drives the XLoBorg and motor drivers' logic on the fakes in-process.
 # diddy_limit_loop: sim_limit, the prototype run's logic in one thread, from config/prototype-run.toml.
 target_compile_definitions(diddy-bench PRIVATE DIDDY_PROTOTYPE_CONFIG="${PROJECT_SOURCE_DIR}/config/prototype-run.toml")
-target_link_libraries(diddy-bench PRIVATE diddy_bench_stats diddy_limit_loop diddy_host_client diddy_dbwriter_logic diddy_hardware diddy::hw_fakes
+target_link_libraries(diddy-bench PRIVATE diddy_bench_stats diddy_bench_route_arrival diddy_limit_loop diddy_host_client diddy_dbwriter_logic diddy_hardware diddy::hw_fakes
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Building diddy-bench builds everything it runs, the simulation loop's components included.
 # (diddy-host brings diddy-child-host, which runs its isolated instances.)

@@ -4,8 +4,10 @@
 #
 #   bench/run.sh              the full run: 10,000 messages per hop, 100 reloads, 10 s idle,
 #                             5 lockstep prototype runs per lockstep scenario (direct and through
-#                             the whiteboard, in-host delivery on and off), a 20 s real-time loop
-#                             (with in-host delivery on and off, and twice more for the whiteboard),
+#                             the whiteboard, in-host delivery on and off, one shared thread and
+#                             a thread per component) and per batch scenario (shared, own threads),
+#                             a 20 s real-time loop (in-host delivery on, on with a thread per
+#                             component, off, and twice more for the whiteboard),
 #                             300,000 whiteboard measurements, 3 s ingest steps,
 #                             200 adaptation triggers per check period, 5 real-time fallbacks,
 #                             60 s of simulated drivers' I2C (hw_io), 100 deadman trials,

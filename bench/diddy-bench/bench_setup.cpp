@@ -1,6 +1,7 @@
 #include "bench_setup.hpp"
 
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 namespace diddy::bench {
@@ -21,6 +22,13 @@ fs::path Workspace::write_config(const toml::table& config) const {
         throw BenchError("cannot write " + path.string());
     }
     return path;
+}
+
+std::string contents_of(const fs::path& file) {
+    std::ifstream in(file);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
 }
 
 void wait_for_file(const fs::path& file, std::chrono::milliseconds timeout, const std::string& what) {

@@ -82,6 +82,9 @@ private:
     std::filesystem::path directory_;
 };
 
+// The whole of `file` ("" when it cannot be read): a log, a report.
+std::string contents_of(const std::filesystem::path& file);
+
 // Waits until `file` exists; throws BenchError after `timeout`.
 void wait_for_file(const std::filesystem::path& file, std::chrono::milliseconds timeout, const std::string& what);
 

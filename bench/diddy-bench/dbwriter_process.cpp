@@ -5,7 +5,6 @@
 
 #include <sys/wait.h>
 
-#include <fstream>
 #include <regex>
 #include <sstream>
 #include <thread>
@@ -13,13 +12,6 @@
 namespace diddy::bench {
 
 namespace {
-
-std::string contents_of(const std::filesystem::path& file) {
-    std::ifstream in(file);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 std::string last_line_of(const std::string& text) {
     std::istringstream lines(text);

@@ -3,10 +3,14 @@
 #include "bench_setup.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cstring>
 #include <thread>
 
@@ -49,20 +53,48 @@ int end_process(pid_t pid, std::chrono::milliseconds timeout) {
     return status;
 }
 
-HostProcess::HostProcess(const HostLaunch& launch) : name_(launch.name) {
+int wait_for_exit(pid_t pid, std::chrono::milliseconds timeout) {
+    // A pidfd is readable once the process has exited: its exit is seen at once, without the
+    // steps of a polling loop (a batch run's whole process takes about a tenth of a second).
+    // (The system call itself: glibc 2.36's <sys/pidfd.h> declares pidfd_open without C linkage.)
+    const int pidfd = static_cast<int>(syscall(SYS_pidfd_open, pid, 0));
+    if (pidfd < 0) return end_process(pid, timeout);  // an old kernel: end_process waits first
+    pollfd exited{pidfd, POLLIN, 0};
+    int ready = 0;
+    do {
+        ready = poll(&exited, 1, static_cast<int>(timeout.count()));
+    } while (ready < 0 && errno == EINTR);
+    close(pidfd);
+    if (ready <= 0) {
+        end_process(pid, std::chrono::seconds(10));
+        return -1;
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return status;
+}
+
+std::vector<std::string> host_arguments(const HostLaunch& launch) {
     // The build's components and the benchmark's own (build-bench/bench/components/): a host
     // loads only from the directories it is given.
     const std::filesystem::path build = launch.executable.parent_path().parent_path();
-    std::vector<std::string> arguments = {launch.executable.string(), "--name", launch.name, "--lcm-url",
-                                          launch.lcm_url, "--component-dir", (build / "components").string(),
-                                          "--component-dir", (build / "bench" / "components").string()};
+    std::vector<std::string> arguments = {launch.executable.string(), "--name", launch.name};
+    if (!launch.lcm_url.empty()) {
+        arguments.insert(arguments.end(), {"--lcm-url", launch.lcm_url});
+    }
+    arguments.insert(arguments.end(), {"--component-dir", (build / "components").string(), "--component-dir",
+                                       (build / "bench" / "components").string()});
     if (!launch.config.empty()) {
         arguments.insert(arguments.end(), {"--config", launch.config.string()});
     }
     for (const auto& load : launch.loads) {
         arguments.insert(arguments.end(), {"--load", load});
     }
-    pid_ = spawn_logged(arguments, launch.log);
+    return arguments;
+}
+
+HostProcess::HostProcess(const HostLaunch& launch) : name_(launch.name) {
+    pid_ = spawn_logged(host_arguments(launch), launch.log);
 }
 
 HostProcess::~HostProcess() { terminate(); }

@@ -19,14 +19,22 @@ pid_t spawn_logged(const std::vector<std::string>& arguments, const std::filesys
 // status, or -1 when it had to be killed.
 int end_process(pid_t pid, std::chrono::milliseconds timeout);
 
+// Waits for the process to exit by itself and returns its wait status; after `timeout` ends
+// it as end_process does and returns -1.
+int wait_for_exit(pid_t pid, std::chrono::milliseconds timeout);
+
 struct HostLaunch {
     std::filesystem::path executable;  // build/bin/diddy-host
     std::string name;
-    std::string lcm_url;
+    std::string lcm_url;               // "" = none (a batch run joins no bus)
     std::filesystem::path config;      // "" = none
     std::vector<std::string> loads;    // NAME=PATH
     std::filesystem::path log;
 };
+
+// The command line of `launch`: the executable first, then --name, --lcm-url, the component
+// directories, --config and the --loads.
+std::vector<std::string> host_arguments(const HostLaunch& launch);
 
 class HostProcess {
 public:

@@ -1,8 +1,10 @@
 // diddy-bench: measures diddy's bus hop latency (one host, with in-host delivery and without,
 // two hosts, against a raw LCM hop), its reload time and the losses around a reload, the
 // footprint of an idle host, and the simulation loop: the prototype run's limit (its
-// components' logic in one thread, no bus) and its speed-up in lockstep (direct and through the whiteboard, in-host delivery on and off), its
-// sensor-to-actuator latency in real time (on and off); and the whiteboard: diddy-dbwriter's
+// components' logic in one thread, no bus) and its speed-up in lockstep (direct and through
+// the whiteboard, in-host delivery on and off, one shared thread and a thread per component)
+// and as a batch run (shared and own threads), its sensor-to-actuator latency in real time
+// (on, own threads, off); and the whiteboard: diddy-dbwriter's
 // ingest rate (over LCM, and its logic in-process) beside raw SQLite's, its commit latency,
 // and what whiteboard mode adds to the loop's latency; and the Raspberry Pi's drivers on the
 // fakes: their I2C traffic per control step (in-process) and the motor deadman's reaction
@@ -48,13 +50,15 @@ namespace {
 
 const std::vector<std::string> kScenarios = {
     "raw", "one_host", "one_host_lcm", "two_hosts", "isolated_hop", "reload", "footprint",
-    "sim_limit", "sim_lockstep", "sim_lockstep_lcm", "sim_lockstep_whiteboard", "sim_lockstep_whiteboard_lcm",
-    "sim_latency", "sim_latency_lcm",
+    "sim_limit", "sim_lockstep", "sim_lockstep_lcm", "sim_lockstep_own", "sim_lockstep_whiteboard",
+    "sim_lockstep_whiteboard_lcm", "sim_lockstep_whiteboard_own", "sim_batch", "sim_batch_own",
+    "sim_latency", "sim_latency_own", "sim_latency_lcm",
     "sqlite_raw", "wb_ingest", "wb_ingest_lcm", "wb_commit_latency", "sim_whiteboard",
     "adaptation", "hw_io", "deadman", "isolation"};
 
 // The lockstep scenarios: the prototype run direct and through the whiteboard, each with
-// in-host delivery on (the default) and off. They take turns run by run, as the hops do.
+// in-host delivery on (the default) and off, and on with a thread per component (one shared
+// thread is the default). They take turns run by run, as the hops do.
 struct LockstepScenario {
     std::string name;
     LoopVariant variant;
@@ -134,7 +138,8 @@ int main(int argc, char** argv) {
     app.add_option("--estimator", options.estimator, "the pathfinder's estimator in the simulation loop's scenarios")
         ->check(CLI::IsMember({"fused", "dead_reckoning"}));
     app.add_option("--lockstep-runs", options.lockstep_runs,
-                   "prototype runs in lockstep per sim_lockstep* scenario, each in a fresh host, and of sim_limit")
+                   "prototype runs in lockstep per sim_lockstep* and sim_batch* scenario, each in a fresh host, and "
+                   "of sim_limit")
         ->check(CLI::PositiveNumber)->capture_default_str();
     app.add_option("--latency-seconds", options.latency_seconds, "the real-time loop's window")
         ->check(CLI::PositiveNumber)->capture_default_str();
@@ -163,7 +168,7 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber)->capture_default_str();
     app.add_option("--port", options.first_port, "UDP port of the first scenario; each takes the next")
         ->capture_default_str();
-    app.add_option("--scenarios", scenarios, "which to run, e.g. raw,one_host")->check(CLI::IsMember(kScenarios))
+    app.add_option("--scenarios", scenarios, "which to run, e.g. raw,one_host or sim_limit,sim_batch,sim_batch_own")->check(CLI::IsMember(kScenarios))
         ->delimiter(',')->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)->capture_default_str();
     app.add_option("--build-dir", build, "where bin/diddy-host and the components are")->capture_default_str();
     app.add_option("--results", results_file, "Markdown file for the results (default: BUILD/bench/results.md)");
@@ -202,6 +207,9 @@ int main(int argc, char** argv) {
     const int one_host_lcm_port = raw_port + 15, lockstep_lcm_port = raw_port + 16,
               lockstep_whiteboard_port = raw_port + 17, lockstep_whiteboard_lcm_port = raw_port + 18,
               latency_lcm_port = raw_port + 19;
+    // A thread per component, beside the same scenarios with one shared thread: after those.
+    const int lockstep_own_port = raw_port + 20, lockstep_whiteboard_own_port = raw_port + 21,
+              latency_own_port = raw_port + 22;
     std::vector<HopMeasurement> raw_rounds, one_host_rounds, one_host_lcm_rounds, two_hosts_rounds, isolated_rounds;
     for (int round = 1; round <= options.rounds; ++round) {
         const std::string of_round = " (round " + std::to_string(round) + " of " + std::to_string(options.rounds) + ")";
@@ -254,8 +262,11 @@ int main(int argc, char** argv) {
     const std::vector<LockstepScenario> lockstep_scenarios = {
         {"sim_lockstep", {.whiteboard = false, .in_host_delivery = true}, port},
         {"sim_lockstep_lcm", {.whiteboard = false, .in_host_delivery = false}, lockstep_lcm_port},
+        {"sim_lockstep_own", {.whiteboard = false, .in_host_delivery = true, .shared_thread = false}, lockstep_own_port},
         {"sim_lockstep_whiteboard", {.whiteboard = true, .in_host_delivery = true}, lockstep_whiteboard_port},
         {"sim_lockstep_whiteboard_lcm", {.whiteboard = true, .in_host_delivery = false}, lockstep_whiteboard_lcm_port},
+        {"sim_lockstep_whiteboard_own", {.whiteboard = true, .in_host_delivery = true, .shared_thread = false},
+         lockstep_whiteboard_own_port},
     };
     std::vector<LockstepScenario> lockstep_wanted;
     for (const auto& scenario : lockstep_scenarios) {
@@ -263,7 +274,11 @@ int main(int argc, char** argv) {
         lockstep_wanted.push_back(scenario);
         results.lockstep.push_back({scenario.name, scenario.variant, {}});
     }
-    // The limit takes its turn with them, run by run, so that a busy spell weighs on all alike.
+    // The batch runs (no bus: no port) and the limit take their turns with them, run by run, so
+    // that a busy spell weighs on all alike.
+    for (const auto& [name, shared_thread] : {std::pair<std::string, bool>{"sim_batch", true}, {"sim_batch_own", false}}) {
+        if (wanted(name)) results.batch.push_back({name, shared_thread, {}});
+    }
     const fs::path limit_config = prototype_config();
     if (wanted("sim_limit")) {
         results.limit.emplace();
@@ -283,6 +298,15 @@ int main(int argc, char** argv) {
                     measure_lockstep_run(paths, options, scenario.port, scenario.variant, scenario.name, run));
             });
         }
+        for (BatchSeries& series : results.batch) {
+            if (results.failed.count(series.scenario)) continue;
+            run_scenario(results, series.scenario,
+                         of_run + ", a batch run, " + (series.shared_thread ? "one shared thread" : "--own-threads") + ")",
+                         [&] {
+                             series.runs.push_back(
+                                 measure_batch_run(paths, options, series.shared_thread, series.scenario, run));
+                         });
+        }
     }
     ++port;
     std::ostringstream latency_window;
@@ -290,6 +314,12 @@ int main(int argc, char** argv) {
     if (wanted("sim_latency")) {
         run_scenario(results, "sim_latency", latency_window.str(),
                      [&] { results.loop_latency = measure_loop_latency(paths, options, port); });
+    }
+    if (wanted("sim_latency_own")) {
+        run_scenario(results, "sim_latency_own", latency_window.str() + ", a thread per component", [&] {
+            results.loop_latency_own = measure_loop_latency(paths, options, latency_own_port, "sim_latency_own",
+                                                            {.whiteboard = false, .shared_thread = false});
+        });
     }
     if (wanted("sim_latency_lcm")) {
         run_scenario(results, "sim_latency_lcm", latency_window.str() + ", in-host delivery off", [&] {

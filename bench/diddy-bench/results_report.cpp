@@ -133,14 +133,26 @@ void footprint_section(std::ostream& out, const BenchResults& results) {
     out << "\n";
 }
 
-// The goal of a lockstep variant's median speed-up (issue 13); none for in-host delivery off,
-// which is run only to compare.
+// The goal of a lockstep variant's median speed-up (issues 13 and 24); none for in-host
+// delivery off or a thread per component, which are run only to compare.
 std::optional<double> lockstep_goal(const LoopVariant& variant) {
-    if (!variant.in_host_delivery) return std::nullopt;
+    if (!variant.in_host_delivery || !variant.shared_thread) return std::nullopt;
     return variant.whiteboard ? 60.0 : 200.0;
 }
 
-std::vector<double> speed_ups_of(const LockstepSeries& series) {
+constexpr double kBatchGoal = 1000.0;  // sim_batch's median speed-up (issue 24)
+
+std::string threads_text(bool shared_thread) { return shared_thread ? "one shared" : "one per component"; }
+
+// Whether any of the lockstep or batch series has a run to show.
+template <typename Series>
+bool any_runs(const std::vector<Series>& all) {
+    return std::any_of(all.begin(), all.end(), [](const Series& series) { return !series.runs.empty(); });
+}
+
+// A lockstep or a batch series' speed-ups, run by run.
+template <typename Series>
+std::vector<double> speed_ups_of(const Series& series) {
     std::vector<double> speed_ups;
     for (const auto& run : series.runs) speed_ups.push_back(run.speed_up());
     return speed_ups;
@@ -183,9 +195,7 @@ void limit_section(std::ostream& out, const BenchResults& results) {
 }
 
 void lockstep_section(std::ostream& out, const BenchResults& results) {
-    bool any = false;
-    for (const auto& series : results.lockstep) any = any || !series.runs.empty();
-    if (!any) return;
+    if (!any_runs(results.lockstep)) return;
     out << "### The prototype run in lockstep\n\n"
         << "A fresh diddy-host per run with the loop (magnetometer, accelerometer, pathfinder, robot, simulator; "
         << "sim time on, [simulator] rate = 0, " << kStepMs << " ms steps), the robot sent from (1, 1) facing 90 to "
@@ -195,7 +205,9 @@ void lockstep_section(std::ostream& out, const BenchResults& results) {
         << "(2.5, 3.5); the loop's latency is the simulator's, in lockstep. Direct: [pathfinder] source = "
         << "\"direct\"; whiteboard: source = \"whiteboard\", with a diddy-dbwriter on a fresh file in the run's "
         << "folder, started before the host. In-host delivery off: `[host] in_host_delivery = false`, nothing else "
-        << "changed. The variants take turns run by run.\n\n"
+        << "changed. Threads: one shared (`[host] shared_thread = true`, the default with sim time on: the host's "
+        << "components' executors take turns on one thread) or one per component (`shared_thread = false`, the path "
+        << "before it), nothing else changed. The variants take turns run by run.\n\n"
         << "| variant | run | wall (s) | sim (s) | speed-up | sim steps per wall s | true distance (m) | "
         << "estimate distance (m) | lockstep timeouts | loop p50 / p99 (µs) |\n"
         << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
@@ -209,18 +221,20 @@ void lockstep_section(std::ostream& out, const BenchResults& results) {
                 << fixed(r.loop.p50_us, 0) << " / " << fixed(r.loop.p99_us, 0) << " |\n";
         }
     }
-    auto median_of = [&](bool whiteboard, bool in_host_delivery) -> std::optional<double> {
+    auto median_of = [&](const LoopVariant& variant) -> std::optional<double> {
         for (const auto& series : results.lockstep) {
-            if (series.variant.whiteboard == whiteboard && series.variant.in_host_delivery == in_host_delivery &&
-                !series.runs.empty()) {
+            if (series.variant.whiteboard == variant.whiteboard &&
+                series.variant.in_host_delivery == variant.in_host_delivery &&
+                series.variant.shared_thread == variant.shared_thread && !series.runs.empty()) {
                 return percentile(speed_ups_of(series), 50);
             }
         }
         return std::nullopt;
     };
-    out << "\n| pathfinder source | in-host delivery | runs | speed-up median | min - max | of the limit (medians) | "
-        << "on vs off (medians) | lockstep timeouts per run | goal |\n"
-        << "|---|---|---:|---:|---:|---:|---:|---|---|\n";
+    out << "\n| pathfinder source | in-host delivery | threads | runs | speed-up median | min - max | "
+        << "of the limit (medians) | on vs off (medians) | shared vs own thread (medians) | lockstep timeouts per run | "
+        << "goal |\n"
+        << "|---|---|---|---:|---:|---:|---:|---:|---:|---|---|\n";
     int64_t writer_gaps = 0;
     bool any_writer = false;
     for (const auto& series : results.lockstep) {
@@ -228,7 +242,13 @@ void lockstep_section(std::ostream& out, const BenchResults& results) {
         const std::vector<double> speed_ups = speed_ups_of(series);
         const double median = percentile(speed_ups, 50);
         const auto [slowest, fastest] = std::minmax_element(speed_ups.begin(), speed_ups.end());
-        const auto off = median_of(series.variant.whiteboard, false);
+        // In-host delivery on against off with the same threads; one shared thread against one
+        // per component with the same delivery: each row against its comparison, if it ran.
+        LoopVariant off_variant = series.variant, own_variant = series.variant;
+        off_variant.in_host_delivery = false;
+        own_variant.shared_thread = false;
+        const auto off = series.variant.in_host_delivery ? median_of(off_variant) : std::nullopt;
+        const auto own = series.variant.shared_thread ? median_of(own_variant) : std::nullopt;
         std::string timeouts;
         for (const auto& run : series.runs) {
             timeouts += (timeouts.empty() ? "" : ", ") + std::to_string(run.loop.lockstep_timeouts);
@@ -239,9 +259,10 @@ void lockstep_section(std::ostream& out, const BenchResults& results) {
         }
         const auto wanted = lockstep_goal(series.variant);
         out << "| " << (series.variant.whiteboard ? "whiteboard, through diddy-dbwriter" : "direct") << " | "
-            << (series.variant.in_host_delivery ? "on" : "off") << " | " << series.runs.size() << " | **"
-            << fixed(median) << "×** | " << fixed(*slowest) << "× - " << fixed(*fastest) << "× | "
-            << of_limit(results, median) << " | " << (series.variant.in_host_delivery && off ? ratio(median, *off) : "") << " | " << timeouts << " | "
+            << (series.variant.in_host_delivery ? "on" : "off") << " | " << threads_text(series.variant.shared_thread)
+            << " | " << series.runs.size() << " | **" << fixed(median) << "×** | " << fixed(*slowest) << "× - "
+            << fixed(*fastest) << "× | " << of_limit(results, median) << " | " << (off ? ratio(median, *off) : "")
+            << " | " << (own ? ratio(median, *own) : "") << " | " << timeouts << " | "
             << (wanted ? "at least " + fixed(*wanted, 0) + "×: " + goal(median >= *wanted) : "none (the comparison)")
             << " |\n";
     }
@@ -251,9 +272,56 @@ void lockstep_section(std::ostream& out, const BenchResults& results) {
     }
 }
 
+void batch_section(std::ostream& out, const BenchResults& results) {
+    if (!any_runs(results.batch)) return;
+    out << "### The prototype run as a batch run\n\n"
+        << "`diddy-host --config CONFIG --batch LOG` per run, as `scripts/run-prototype.sh --batch` runs it: the "
+        << "lockstep scenarios' loop config in direct mode with `[batch] goto = [2.5, 3.5]`, `within_s = 120`. The "
+        << "host sends the GOTO itself, keeps every message in its process (memq://: nothing on LCM, no benchmark "
+        << "socket anywhere), writes them to an LCM event log in the run's folder and exits when the route is over, "
+        << "printing `diddy-ctl goto --wait`'s report. Route wall and sim: that report's line \"arrived at ... in S "
+        << "s of robot time (W s wall)\" (the host's figures, the wall to 10 ms); speed-up: sim over route wall. "
+        << "Process wall: diddy-bench's clock from starting diddy-host to its exit (loading the components, the "
+        << "route, stopping them). Threads: one shared (the default with sim time on), or one per component "
+        << "(`--own-threads`, the path before it), the same config. The runs take turns with the lockstep "
+        << "scenarios'.\n\n"
+        << "| threads | run | route wall (s) | process wall (s) | sim (s) | speed-up | lockstep timeouts |\n"
+        << "|---|---:|---:|---:|---:|---:|---:|\n";
+    std::optional<double> own_median;
+    for (const auto& series : results.batch) {
+        if (!series.shared_thread && !series.runs.empty()) own_median = percentile(speed_ups_of(series), 50);
+        for (std::size_t run = 0; run < series.runs.size(); ++run) {
+            const BatchRun& r = series.runs[run];
+            out << "| " << threads_text(series.shared_thread) << " | " << run + 1 << " | " << fixed(r.route_wall_s, 2)
+                << " | " << fixed(r.process_wall_s, 3) << " | " << fixed(r.sim_s, 2) << " | " << fixed(r.speed_up(), 0)
+                << "× | " << r.loop.lockstep_timeouts << " |\n";
+        }
+    }
+    out << "\n| threads | runs | speed-up median | min - max | of the limit (medians) | shared vs own thread "
+        << "(medians) | process wall median (s) | goal |\n"
+        << "|---|---:|---:|---:|---:|---:|---:|---|\n";
+    for (const auto& series : results.batch) {
+        if (series.runs.empty()) continue;
+        const std::vector<double> speed_ups = speed_ups_of(series);
+        std::vector<double> process_walls;
+        for (const auto& run : series.runs) process_walls.push_back(run.process_wall_s);
+        const double median = percentile(speed_ups, 50);
+        const auto [slowest, fastest] = std::minmax_element(speed_ups.begin(), speed_ups.end());
+        out << "| " << threads_text(series.shared_thread) << " | " << series.runs.size() << " | **" << fixed(median, 0)
+            << "×** | " << fixed(*slowest, 0) << "× - " << fixed(*fastest, 0) << "× | " << of_limit(results, median)
+            << " | " << (series.shared_thread && own_median ? ratio(median, *own_median) : "") << " | "
+            << fixed(percentile(process_walls, 50), 3) << " | "
+            << (series.shared_thread ? "at least " + fixed(kBatchGoal, 0) + "×: " + goal(median >= kBatchGoal)
+                                     : "none (the comparison)")
+            << " |\n";
+    }
+    out << "\n";
+}
+
 void loop_latency_section(std::ostream& out, const BenchResults& results) {
-    if (!results.loop_latency && !results.loop_latency_lcm) return;
+    if (!results.loop_latency && !results.loop_latency_own && !results.loop_latency_lcm) return;
     const auto& on = results.loop_latency;
+    const auto& own = results.loop_latency_own;
     const auto& off = results.loop_latency_lcm;
     out << "### Sensor-to-actuator latency at 100 Hz, in real time (µs)\n\n"
         << "The same loop with sim time on and [simulator] rate = 1.0 (a " << kStepMs
@@ -261,8 +329,10 @@ void loop_latency_section(std::ostream& out, const BenchResults& results) {
         << "simulator publishing a step's raw samples to the first engine power carrying their utime, through "
         << kLoopHops << " bus hops (raw sample → magnetometer / accelerometer → pathfinder → robot → simulator). "
         << "The simulator measures from its start to its stop; diddy-bench is off the bus for the window after the "
-        << "GOTO was taken. Run twice back to back, each in a fresh host: in-host delivery on (the default), then "
-        << "`[host] in_host_delivery = false`, nothing else changed.\n\n"
+        << "GOTO was taken. Run up to three times back to back, the same window, each in a fresh host: in-host "
+        << "delivery on and one shared thread (the defaults with sim time on), then `[host] shared_thread = false` "
+        << "(a thread per component, the path before it), then `[host] in_host_delivery = false` (one shared "
+        << "thread), each with nothing else changed.\n\n"
         << "| path | window (s) | samples | p50 | p99 | max | lockstep timeouts | clamped powers | "
         << "robot driving at the end |\n|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
     auto row = [&](const std::string& what, const std::optional<LoopLatencyMeasurement>& m) {
@@ -272,8 +342,9 @@ void loop_latency_section(std::ostream& out, const BenchResults& results) {
             << m->loop.lockstep_timeouts << " | " << m->loop.clamped_powers << " | "
             << (m->driving_at_end ? "yes" : "**no**") << " |\n";
     };
-    row("the loop, in-host delivery on (the simulator's report)", on);
-    row("the loop, in-host delivery off (every hop through LCM)", off);
+    row("the loop, in-host delivery on, one shared thread (the simulator's report)", on);
+    row("the loop, in-host delivery on, a thread per component", own);
+    row("the loop, in-host delivery off (every hop through LCM), one shared thread", off);
     if (results.raw_lcm) {
         const HopSummary& raw = *results.raw_lcm;
         out << "| raw LCM hop, this run's baseline (" << fixed(results.options.rate_hz, 0) << " Hz) | | "
@@ -288,8 +359,14 @@ void loop_latency_section(std::ostream& out, const BenchResults& results) {
                                : std::string("n/a (run `raw` too)");
     };
     if (on) {
-        out << "Goal: p99 under 500 µs with in-host delivery on, "
+        out << "Goal: p99 under 500 µs with in-host delivery on and one shared thread, "
             << goal(on->loop.count > 0 && on->loop.p99_us < 500.0) << " (p99 " << fixed(on->loop.p99_us) << " µs)";
+        if (own) {
+            out << "; shared against own threads: p50 " << ratio(on->loop.p50_us, own->loop.p50_us) << " ("
+                << fixed(on->loop.p50_us) << " against " << fixed(own->loop.p50_us) << " µs), p99 "
+                << ratio(on->loop.p99_us, own->loop.p99_us) << " (" << fixed(on->loop.p99_us) << " against "
+                << fixed(own->loop.p99_us) << " µs)";
+        }
         if (off) {
             out << "; on against off: p50 " << ratio(on->loop.p50_us, off->loop.p50_us) << ", p99 "
                 << ratio(on->loop.p99_us, off->loop.p99_us);
@@ -298,7 +375,8 @@ void loop_latency_section(std::ostream& out, const BenchResults& results) {
     }
     out << "Loop p50 vs " << kLoopHops << " × raw hop p50:";
     if (on) out << " in-host delivery on " << against_raw(*on);
-    if (off) out << (on ? "," : "") << " off " << against_raw(*off);
+    if (own) out << (on ? "," : "") << " on with a thread per component " << against_raw(*own);
+    if (off) out << (on || own ? "," : "") << " off " << against_raw(*off);
     out << ".\n\n";
 }
 
@@ -672,6 +750,7 @@ std::string render_markdown(const BenchResults& results) {
     footprint_section(out, results);
     limit_section(out, results);
     lockstep_section(out, results);
+    batch_section(out, results);
     loop_latency_section(out, results);
     ingest_section(out, results);
     commit_latency_section(out, results);

@@ -9,6 +9,7 @@
 #include "hw_io_scenario.hpp"
 #include "isolation_scenario.hpp"
 #include "reload_scenario.hpp"
+#include "sim_batch_scenario.hpp"
 #include "sim_latency_scenario.hpp"
 #include "sim_limit_scenario.hpp"
 #include "sim_lockstep_scenario.hpp"
@@ -26,12 +27,20 @@
 
 namespace diddy::bench {
 
-// The runs of one lockstep scenario (sim_lockstep, sim_lockstep_lcm, sim_lockstep_whiteboard,
-// sim_lockstep_whiteboard_lcm), which take turns run by run.
+// The runs of one lockstep scenario (sim_lockstep, sim_lockstep_lcm, sim_lockstep_own,
+// sim_lockstep_whiteboard, ...), which take turns run by run.
 struct LockstepSeries {
     std::string scenario;
     LoopVariant variant;
     std::vector<LockstepRun> runs;
+};
+
+// The runs of sim_batch (one shared thread) or sim_batch_own (a thread per component), which
+// take their turns with the lockstep scenarios'.
+struct BatchSeries {
+    std::string scenario;
+    bool shared_thread = true;
+    std::vector<BatchRun> runs;
 };
 
 struct BenchResults {
@@ -43,8 +52,10 @@ struct BenchResults {
     std::optional<ReloadMeasurement> reload;
     std::vector<HostFootprint> footprint;
     std::optional<LimitMeasurement> limit;  // sim_limit: the lockstep figures' fraction is of its median
-    std::vector<LockstepSeries> lockstep;  // those that ran: direct on, off, whiteboard on, off
-    std::optional<LoopLatencyMeasurement> loop_latency, loop_latency_lcm;  // in-host delivery on, off
+    std::vector<LockstepSeries> lockstep;  // those that ran: direct on, off, own threads, whiteboard ...
+    std::vector<BatchSeries> batch;        // those that ran: shared thread, own threads
+    // in-host delivery on, the same with a thread per component, in-host delivery off
+    std::optional<LoopLatencyMeasurement> loop_latency, loop_latency_own, loop_latency_lcm;
     std::optional<IngestRate> raw_sqlite;
     std::optional<InProcessIngest> in_process_ingest;
     std::vector<LcmIngestStep> lcm_ingest;

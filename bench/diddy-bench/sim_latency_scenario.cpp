@@ -15,8 +15,9 @@ LoopLatencyMeasurement measure_loop_latency(const BenchPaths& paths, const Bench
     const std::string url = lcm_url_for_port(port);
     const auto report = workspace.file("latency.json");
     auto [source, writer] = prepare_loop_source(paths, workspace, url, variant.whiteboard, options.estimator);
-    const auto config = workspace.write_config(sim_loop_config(1.0, report, source, variant.in_host_delivery));
-    HostProcess host(sim_loop_launch(paths, "bench_latency", url, config, workspace.file("bench_latency.log")));
+    const auto config = workspace.write_config(sim_loop_config(1.0, report, source, variant));
+    const auto log = workspace.file("bench_latency.log");
+    HostProcess host(sim_loop_launch(paths, "bench_latency", url, config, log));
 
     LoopLatencyMeasurement measurement;
     {
@@ -41,6 +42,7 @@ LoopLatencyMeasurement measure_loop_latency(const BenchPaths& paths, const Bench
     measurement.window_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
     host.terminate();  // the simulator writes its report in on_stop
     if (writer) measurement.writer = writer->stop();
+    check_thread_mode(log, variant.shared_thread);
     measurement.loop = read_loop_latency_report(report);
     return measurement;
 }

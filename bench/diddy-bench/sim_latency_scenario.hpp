@@ -23,7 +23,7 @@ struct LoopLatencyMeasurement {
 
 // `folder` under the runs; with variant.whiteboard the pathfinder reads source = "whiteboard"
 // from BUILD/bench/runs/FOLDER/whiteboard.db, written by a diddy-dbwriter started before the
-// host and stopped after it; else source = "direct". variant.in_host_delivery goes into [host].
+// host and stopped after it; else source = "direct". variant.in_host_delivery and variant.shared_thread go into [host].
 LoopLatencyMeasurement measure_loop_latency(const BenchPaths& paths, const BenchOptions& options, int port,
                                             const std::string& folder = "sim_latency", const LoopVariant& variant = {});
 

@@ -20,8 +20,9 @@ LockstepRun measure_lockstep_run(const BenchPaths& paths, const BenchOptions& op
     const std::string url = lcm_url_for_port(port);
     const auto report = workspace.file("latency.json");
     auto [source, writer] = prepare_loop_source(paths, workspace, url, variant.whiteboard, options.estimator);
-    const auto config = workspace.write_config(sim_loop_config(0.0, report, source, variant.in_host_delivery));
-    HostProcess host(sim_loop_launch(paths, "bench_lockstep", url, config, workspace.file("bench_lockstep.log")));
+    const auto config = workspace.write_config(sim_loop_config(0.0, report, source, variant));
+    const auto log = workspace.file("bench_lockstep.log");
+    HostProcess host(sim_loop_launch(paths, "bench_lockstep", url, config, log));
 
     LockstepRun result;
     {
@@ -41,6 +42,7 @@ LockstepRun measure_lockstep_run(const BenchPaths& paths, const BenchOptions& op
     }
     host.terminate();  // the simulator writes its report in on_stop
     if (writer) result.writer = writer->stop();
+    check_thread_mode(log, variant.shared_thread);
     result.loop = read_loop_latency_report(report);
     return result;
 }

@@ -4,7 +4,8 @@
 // the benchmark sends the GOTO and watches the pathfinder's physical state until the route
 // is over, as `diddy-ctl goto 2.5 3.5 --wait` does (so its socket is on the bus throughout).
 // The variant says where the pathfinder reads (direct, or the whiteboard a diddy-dbwriter
-// started beside the host writes) and whether the host delivers in-host.
+// started beside the host writes), whether the host delivers in-host, and whether its
+// components share one thread.
 
 #include "bench_setup.hpp"
 #include "dbwriter_process.hpp"

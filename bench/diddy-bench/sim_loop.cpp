@@ -6,14 +6,26 @@
 
 namespace diddy::bench {
 
+namespace {
+
+// What diddy-host's start-up line says of each mode (apps/diddy-host/main.cpp).
+const char* thread_mode_text(bool shared_thread) {
+    return shared_thread ? "components share one thread" : "a thread per component";
+}
+
+}  // namespace
+
 std::string LoopVariant::describe() const {
-    return std::string(whiteboard ? "whiteboard" : "direct") + ", in-host delivery " + (in_host_delivery ? "on" : "off");
+    return std::string(whiteboard ? "whiteboard" : "direct") + ", in-host delivery " + (in_host_delivery ? "on" : "off") +
+           (shared_thread ? ", one shared thread" : ", a thread per component");
 }
 
 toml::table sim_loop_config(double rate, const std::filesystem::path& latency_report, const LoopSource& source,
-                            bool in_host_delivery) {
+                            const LoopVariant& variant) {
     toml::table config{
-        {"host", toml::table{{"sim_time", true}, {"in_host_delivery", in_host_delivery}}},
+        {"host", toml::table{{"sim_time", true},
+                             {"in_host_delivery", variant.in_host_delivery},
+                             {"shared_thread", variant.shared_thread}}},
         {"simulator", toml::table{{"rate", rate},
                                   {"step_ms", kStepMs},
                                   {"start_x", kStartX},
@@ -28,6 +40,13 @@ toml::table sim_loop_config(double rate, const std::filesystem::path& latency_re
     };
     if (!source.database.empty()) config["pathfinder"].as_table()->insert("database", source.database.string());
     return config;
+}
+
+void check_thread_mode(const std::filesystem::path& host_log, bool shared_thread) {
+    if (contents_of(host_log).find(thread_mode_text(shared_thread)) == std::string::npos) {
+        throw BenchError(std::string("the host was to run with \"") + thread_mode_text(shared_thread) +
+                         "\" but its log does not say so: see " + host_log.string());
+    }
 }
 
 LoopSourceSetup prepare_loop_source(const BenchPaths& paths, const Workspace& workspace, const std::string& lcm_url,

@@ -35,19 +35,27 @@ struct LoopSource {
     std::string estimator = "fused";  // the pathfinder's: "fused" or "dead_reckoning"
 };
 
-// What the sim scenarios vary besides the rate: where the pathfinder reads, and whether the
-// host hands its components' messages to each other directly.
+// What the sim scenarios vary besides the rate: where the pathfinder reads, whether the host
+// hands its components' messages to each other directly, and whether its components share
+// one thread (the default with sim time on) or run a thread each (the path before it).
 struct LoopVariant {
     bool whiteboard = false;       // [pathfinder] source = "whiteboard", a diddy-dbwriter beside the host
     bool in_host_delivery = true;  // [host] in_host_delivery; false: every hop out on LCM and back
-    std::string describe() const;  // e.g. "whiteboard, in-host delivery off"
+    bool shared_thread = true;     // [host] shared_thread; false: a thread per component
+    std::string describe() const;  // e.g. "whiteboard, in-host delivery off, one shared thread"
 };
 
-// The config of the loop: [host] sim_time and in_host_delivery (always written, as source is),
-// [simulator] at `rate` (0 = lockstep) writing its latency report to `latency_report`,
-// [pathfinder] at the same start, reading `source`.
+// The config of the loop: [host] sim_time, in_host_delivery and shared_thread from `variant`
+// (always written, as source is), [simulator] at `rate` (0 = lockstep) writing its latency
+// report to `latency_report`, [pathfinder] at the same start, reading `source` (variant's
+// whiteboard is not read here: the source says it).
 toml::table sim_loop_config(double rate, const std::filesystem::path& latency_report, const LoopSource& source = {},
-                            bool in_host_delivery = true);
+                            const LoopVariant& variant = {});
+
+// Throws BenchError unless the host's log says its components run as `shared_thread` asks
+// (its start-up line: "components share one thread" or "a thread per component"), so that
+// no comparison measures the same path twice.
+void check_thread_mode(const std::filesystem::path& host_log, bool shared_thread);
 
 // The pathfinder's source of a run in `workspace`: direct, or for `whiteboard` a fresh
 // WORKSPACE/whiteboard.db and a diddy-dbwriter on it, started here, before the host, and

@@ -1,7 +1,8 @@
 # Unit tests of the benchmarks' statistics (bench/common): the figures' one convention; and of
-# the limit loop (bench/limit): it drives the prototype run as the lockstep host does.
+# the limit loop (bench/limit): it drives the prototype run as the lockstep host does; and of
+# the arrival line diddy-bench reads a batch run's figures from (bench/diddy-bench).
 include(Catch)
-add_executable(bench_tests test_percentile.cpp test_limit_loop.cpp)
-target_link_libraries(bench_tests PRIVATE diddy_bench_stats diddy_limit_loop catch_main)
+add_executable(bench_tests test_percentile.cpp test_limit_loop.cpp test_route_arrival_line.cpp)
+target_link_libraries(bench_tests PRIVATE diddy_bench_stats diddy_bench_route_arrival diddy_limit_loop catch_main)
 target_compile_definitions(bench_tests PRIVATE PROTOTYPE_CONFIG="${PROJECT_SOURCE_DIR}/config/prototype-run.toml")
 catch_discover_tests(bench_tests TEST_PREFIX "bench: ")
