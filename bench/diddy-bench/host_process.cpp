@@ -58,7 +58,18 @@ int wait_for_exit(pid_t pid, std::chrono::milliseconds timeout) {
     // steps of a polling loop (a batch run's whole process takes about a tenth of a second).
     // (The system call itself: glibc 2.36's <sys/pidfd.h> declares pidfd_open without C linkage.)
     const int pidfd = static_cast<int>(syscall(SYS_pidfd_open, pid, 0));
-    if (pidfd < 0) return end_process(pid, timeout);  // an old kernel: end_process waits first
+    if (pidfd < 0) {  // a kernel without pidfds: look every millisecond
+        const auto deadline = std::chrono::steady_clock::now() + timeout;
+        int status = 0;
+        while (waitpid(pid, &status, WNOHANG) == 0) {
+            if (std::chrono::steady_clock::now() > deadline) {
+                end_process(pid, std::chrono::seconds(10));
+                return -1;
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+        return status;
+    }
     pollfd exited{pidfd, POLLIN, 0};
     int ready = 0;
     do {
