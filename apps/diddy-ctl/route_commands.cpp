@@ -110,7 +110,7 @@ int report_arrival(const RouteSession::Arrival& arrival, int64_t request_id, con
         return code;
     }
     if (code == 0) {
-        std::printf("arrived at %s in %.2f s of robot time (%.2f s wall)\n", what.c_str(), robot_s, wall_s);
+        std::printf("arrived at %s in %.2f s of robot time (%.3f s wall)\n", what.c_str(), robot_s, wall_s);
     } else {
         std::fflush(stdout);
         std::cerr << "diddy-ctl: " << why << "\n";

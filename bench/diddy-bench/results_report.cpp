@@ -280,7 +280,7 @@ void batch_section(std::ostream& out, const BenchResults& results) {
         << "host sends the GOTO itself, keeps every message in its process (memq://: nothing on LCM, no benchmark "
         << "socket anywhere), writes them to an LCM event log in the run's folder and exits when the route is over, "
         << "printing `diddy-ctl goto --wait`'s report. Route wall and sim: that report's line \"arrived at ... in S "
-        << "s of robot time (W s wall)\" (the host's figures, the wall to 10 ms); speed-up: sim over route wall. "
+        << "s of robot time (W s wall)\" (the host's figures, the wall to 1 ms); speed-up: sim over route wall. "
         << "Process wall: diddy-bench's clock from starting diddy-host to its exit (loading the components, the "
         << "route, stopping them). Threads: one shared (the default with sim time on), or one per component "
         << "(`--own-threads`, the path before it), the same config. The runs take turns with the lockstep "

@@ -241,10 +241,13 @@ bool Executor::take_next(SteadyTime now, Queued& work, SteadyTime& next_due) {
     return false;
 }
 
-bool Executor::take_next_shared(SteadyTime now, Queued& work, SteadyTime& next_due) {
+bool Executor::take_next_shared(Queued& work, SteadyTime& next_due) {
     std::lock_guard lock(mutex_);
     next_due = SteadyTime::max();
-    return running_ && take_next(now, work, next_due);
+    if (!running_) return false;
+    // The clock is read only for an executor with timers: most have simulated ones only.
+    const SteadyTime now = timers_.empty() ? SteadyTime::min() : std::chrono::steady_clock::now();
+    return take_next(now, work, next_due);
 }
 
 void Executor::run_work(Queued& work) {

@@ -111,7 +111,7 @@ private:
     // Runs it without the lock, as the executor's work, and reports what it throws.
     void run_work(Queued& work);
     // For the shared thread: take_next() under the lock; nothing once stopped.
-    bool take_next_shared(SteadyTime now, Queued& work, SteadyTime& next_due);
+    bool take_next_shared(Queued& work, SteadyTime& next_due);
     void drop_pending();                       // once stopped: drops tasks and timers, on this thread
     // A handoff: from now on it has a thread of its own, `thread`. Returns its handoff handler.
     HandoffHandler take_thread(std::thread thread);

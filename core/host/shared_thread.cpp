@@ -67,7 +67,6 @@ void SharedThread::drain(uint64_t generation) {
         pending_.store(false);
         bool worked = false;
         auto earliest = std::chrono::steady_clock::time_point::max();
-        const auto now = std::chrono::steady_clock::now();  // once a pass: what timers are due
         for (std::size_t i = 0; i < executors_.size() && !stopping_; ++i) {
             Executor* executor = executors_[i];
             current_ = executor;
@@ -75,7 +74,7 @@ void SharedThread::drain(uint64_t generation) {
             lock.unlock();
             Executor::Queued work;
             Executor::SteadyTime due;
-            if (executor->take_next_shared(now, work, due)) {
+            if (executor->take_next_shared(work, due)) {
                 executor->run_work(work);
                 worked = true;
                 if (!executor->running()) executor->drop_pending();  // stopped from its own task

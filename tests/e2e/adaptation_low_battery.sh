@@ -7,9 +7,14 @@ source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/adaptation_lib.sh"
 
 adaptation_example low-battery "$WORK/battery.toml"
+# The simulator starts after the goto: in lockstep sim time runs as fast as the host can step,
+# and the robot must drive before the cap at 21 s, however soon that comes in wall time.
+sed -i 's|^sim_time = true$|&\nnot_started = ["simulator"]|' "$WORK/battery.toml"
+grep -q '^not_started = \["simulator"\]' "$WORK/battery.toml" || fail "the config does not hold the simulator back"
 trace_start "$WORK/run.csv"
 start_host battery --config "$WORK/battery.toml"
 ctl goto 2.5 3.5 >/dev/null
+ctl start simulator >/dev/null
 wait_for_decision "start command_log@battery ok"
 trace_stop
 # The simulation starts at 1 s of robot time: below 10.8 V (10.7) at 18 s + 1 s, held 2 s;

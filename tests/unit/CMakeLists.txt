@@ -14,6 +14,7 @@ add_executable(unit_tests
   test_known_keys.cpp
   test_refusals.cpp
   test_executor.cpp
+  test_shared_thread.cpp
   test_time_follower.cpp
   test_sim_time.cpp
   test_followed_simulator.cpp

@@ -23,7 +23,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A ComponentHost on an in-process bus, with the test thread as its control thread.
+// A ComponentHost on an in-process bus, with the test thread as its control thread; its
+// components each on a thread of their own, or (shared_thread) all on one.
 struct HostFixture {
     ScratchDirectory scratch;
     Bus bus{"memq://"};
@@ -35,9 +36,10 @@ struct HostFixture {
     std::map<std::string, std::string> config_text;  // instance name -> TOML of its section
     std::unique_ptr<ComponentHost> host;
 
-    HostFixture() {
+    explicit HostFixture(bool shared_thread = false) {
         ComponentHostSettings settings;
         settings.host_name = "test-host";
+        settings.shared_thread = shared_thread;
         settings.private_directory = scratch.path() / "private";
         settings.instance.hook_timeout = std::chrono::milliseconds(2000);
         settings.directories = ComponentDirectories({TEST_COMPONENT_DIR, scratch.path()});
@@ -68,6 +70,19 @@ struct HostFixture {
         std::unique_lock lock(mutex);
         return reported.wait_for(lock, timeout, [&] { return !failures.empty(); });
     }
+};
+
+// The guarantees a thread of one's own gives a component, which the shared thread must keep:
+// the tests of them run in both modes.
+struct EachOwnThread {
+    static constexpr bool shared = false;
+};
+struct OneSharedThread {
+    static constexpr bool shared = true;
+};
+template <class Threads>
+struct ThreadsFixture : HostFixture {
+    ThreadsFixture() : HostFixture(Threads::shared) {}
 };
 
 // Waits for the file a component touches (the slow one's entered_path, marker_path); the
@@ -143,13 +158,13 @@ TEST_CASE_METHOD(HostFixture, "illegal requests are refused and change nothing")
     CHECK_THAT(unknown.message, Catch::Contains("no component named 'nobody'") && Catch::Contains("it has: echo"));
 }
 
-TEST_CASE_METHOD(HostFixture, "a stopped component hears nothing: started again it answers again") {
-    REQUIRE(host->install("", test_component("echo_v1")).ok);
-    EchoProbe probe(bus);
+TEMPLATE_TEST_CASE_METHOD(ThreadsFixture, "a stopped component hears nothing: started again it answers again", "", EachOwnThread, OneSharedThread) {
+    REQUIRE(this->host->install("", test_component("echo_v1")).ok);
+    EchoProbe probe(this->bus);
     REQUIRE(probe.ping());
-    REQUIRE(host->stop("echo").ok);
+    REQUIRE(this->host->stop("echo").ok);
     CHECK_FALSE(probe.ping(0.0, std::chrono::milliseconds(300)));
-    REQUIRE(host->start("echo").ok);
+    REQUIRE(this->host->start("echo").ok);
     auto pong = probe.ping();
     REQUIRE(pong);
     CHECK(pong->right == 2);  // the same object: its count went on
@@ -201,18 +216,18 @@ TEST_CASE_METHOD(HostFixture, "a component whose start throws is FAILED with the
     CHECK(probe.ping());
 }
 
-TEST_CASE_METHOD(HostFixture, "a handler that throws makes its component FAILED and no one else") {
-    config_text["fragile"] = "throw_on_x = 13.0";
-    REQUIRE(host->install("fragile", test_component("echo_v1")).ok);
-    REQUIRE(host->install("", test_component("echo_v2")).ok);
-    EchoProbe probe(bus);
+TEMPLATE_TEST_CASE_METHOD(ThreadsFixture, "a handler that throws makes its component FAILED and no one else", "", EachOwnThread, OneSharedThread) {
+    this->config_text["fragile"] = "throw_on_x = 13.0";
+    REQUIRE(this->host->install("fragile", test_component("echo_v1")).ok);
+    REQUIRE(this->host->install("", test_component("echo_v2")).ok);
+    EchoProbe probe(this->bus);
     probe.ping(13.0, std::chrono::milliseconds(300));
-    REQUIRE(wait_for_failure(std::chrono::milliseconds(2000)));
-    CHECK(failures.front().first == "fragile");
-    CHECK_THAT(failures.front().second, Catch::Contains("ping with x = 13"));
-    host->fail(failures.front().first, failed_loads.front(), failures.front().second);  // what the control thread does
-    CHECK(state("fragile") == State::Failed);
-    CHECK(state("echo") == State::Active);
+    REQUIRE(this->wait_for_failure(std::chrono::milliseconds(2000)));
+    CHECK(this->failures.front().first == "fragile");
+    CHECK_THAT(this->failures.front().second, Catch::Contains("ping with x = 13"));
+    this->host->fail(this->failures.front().first, this->failed_loads.front(), this->failures.front().second);  // what the control thread does
+    CHECK(this->state("fragile") == State::Failed);
+    CHECK(this->state("echo") == State::Active);
     auto pong = probe.ping();
     REQUIRE(pong);
     CHECK(pong->left == 2);  // only echo (v2) answers now
@@ -231,23 +246,23 @@ TEST_CASE_METHOD(HostFixture, "bad libraries are refused and nothing is installe
     CHECK(state("echo") == State::Active);
 }
 
-TEST_CASE_METHOD(HostFixture, "reload swaps in the rebuilt library with its state and unmaps the old code") {
+TEMPLATE_TEST_CASE_METHOD(ThreadsFixture, "reload swaps in the rebuilt library with its state and unmaps the old code", "", EachOwnThread, OneSharedThread) {
     // The file the "build" writes: v1 first, then v2 copied over it in place.
-    const fs::path built = scratch.path() / "echo.so";
+    const fs::path built = this->scratch.path() / "echo.so";
     fs::copy_file(test_component("echo_v1"), built);
-    REQUIRE(host->install("", built).ok);
-    EchoProbe probe(bus);
+    REQUIRE(this->host->install("", built).ok);
+    EchoProbe probe(this->bus);
     auto before = probe.ping();
     REQUIRE(before);
     CHECK(before->left == 1);
 
     fs::copy_file(test_component("echo_v2"), built, fs::copy_options::overwrite_existing);
-    Result reply = host->reload("echo");
+    Result reply = this->host->reload("echo");
     INFO(reply.message);
     REQUIRE(reply.ok);
     CHECK_THAT(reply.message, Catch::Contains("old library unmapped") && Catch::Contains("state handed over"));
-    CHECK(state("echo") == State::Active);
-    CHECK(status("echo")->version == "1.2");
+    CHECK(this->state("echo") == State::Active);
+    CHECK(this->status("echo")->version == "1.2");
 
     auto after = probe.ping();
     REQUIRE(after);
@@ -355,18 +370,18 @@ TEST_CASE_METHOD(HostFixture, "uninstall stops the component then unloads and fo
     CHECK(host->install("", test_component("echo_v1")).ok);  // and can come back
 }
 
-TEST_CASE_METHOD(HostFixture, "stop_all stops the last started component first") {
-    REQUIRE(host->install("first", test_component("echo_v1")).ok);
-    REQUIRE(host->install("second", test_component("echo_v1")).ok);
+TEMPLATE_TEST_CASE_METHOD(ThreadsFixture, "stop_all stops the last started component first", "", EachOwnThread, OneSharedThread) {
+    REQUIRE(this->host->install("first", test_component("echo_v1")).ok);
+    REQUIRE(this->host->install("second", test_component("echo_v1")).ok);
     std::vector<std::string> stopped;
-    host->on_change([&] {
-        for (const auto& entry : host->status())
+    this->host->on_change([&] {
+        for (const auto& entry : this->host->status())
             if (entry.state == State::Stopping) stopped.push_back(entry.name);
     });
-    host->stop_all();
+    this->host->stop_all();
     CHECK(stopped == std::vector<std::string>{"second", "first"});
-    CHECK(state("first") == State::Resolved);
-    CHECK(state("second") == State::Resolved);
+    CHECK(this->state("first") == State::Resolved);
+    CHECK(this->state("second") == State::Resolved);
 }
 
 namespace {
@@ -378,62 +393,63 @@ void send_slow_request(Bus& bus) {
 
 }  // namespace
 
-TEST_CASE_METHOD(HostFixture, "a slow component delays no other component") {
-    const fs::path entered = scratch.path() / "entered";
-    Gate gate(scratch.path() / "gate");
-    config_text["slow"] = slow_config(entered, gate, 0);
-    REQUIRE(host->install("", test_component("slow")).ok);
-    REQUIRE(host->install("", test_component("echo_v1")).ok);
-    send_slow_request(bus);
+TEMPLATE_TEST_CASE_METHOD(ThreadsFixture, "a slow component delays no other component", "", EachOwnThread, OneSharedThread) {
+    const fs::path entered = this->scratch.path() / "entered";
+    Gate gate(this->scratch.path() / "gate");
+    this->config_text["slow"] = slow_config(entered, gate, 0);
+    REQUIRE(this->host->install("", test_component("slow")).ok);
+    REQUIRE(this->host->install("", test_component("echo_v1")).ok);
+    send_slow_request(this->bus);
     REQUIRE(wait_for_file(entered));
-    // slow stays inside its handler until the gate opens: had echo shared its thread, it
-    // could not answer at all. The timeout only bounds a hang.
-    EchoProbe probe(bus);
+    // slow stays inside its handler until the gate opens. echo answers because it has a thread
+    // of its own, or on a shared thread because the watchdog gave slow the thread it blocks:
+    // without either it could not answer at all. The timeout only bounds a hang.
+    EchoProbe probe(this->bus);
     for (int i = 0; i < 3; ++i) REQUIRE(probe.ping(0.0, std::chrono::milliseconds(10000)));
-    CHECK(state("slow") == State::Active);
+    CHECK(this->state("slow") == State::Active);
     gate.open();
 }
 
-TEST_CASE_METHOD(HostFixture, "stop returns only after the running handler has finished") {
-    const fs::path entered = scratch.path() / "entered";
-    const fs::path marker = scratch.path() / "handler-finished";
-    Gate gate(scratch.path() / "gate");
-    config_text["slow"] = slow_config(entered, gate, 300, marker);
-    REQUIRE(host->install("", test_component("slow")).ok);
-    send_slow_request(bus);
+TEMPLATE_TEST_CASE_METHOD(ThreadsFixture, "stop returns only after the running handler has finished", "", EachOwnThread, OneSharedThread) {
+    const fs::path entered = this->scratch.path() / "entered";
+    const fs::path marker = this->scratch.path() / "handler-finished";
+    Gate gate(this->scratch.path() / "gate");
+    this->config_text["slow"] = slow_config(entered, gate, 300, marker);
+    REQUIRE(this->host->install("", test_component("slow")).ok);
+    send_slow_request(this->bus);
     REQUIRE(wait_for_file(entered));
     REQUIRE_FALSE(fs::exists(marker));
     // The handler may go on only once stop() has begun (slow is STOPPING), and then takes
     // 300 ms more: a stop() that did not wait for it would return before the marker is there.
-    host->on_change([&] {
-        if (status("slow") && state("slow") == State::Stopping) gate.open();
+    this->host->on_change([&] {
+        if (this->status("slow") && this->state("slow") == State::Stopping) gate.open();
     });
-    const Result stopped = host->stop("slow");
-    host->on_change(nullptr);  // it uses the gate, which goes with this test
+    const Result stopped = this->host->stop("slow");
+    this->host->on_change(nullptr);  // it uses the gate, which goes with this test
     REQUIRE(stopped.ok);
     CHECK(fs::exists(marker));
-    CHECK(state("slow") == State::Resolved);
+    CHECK(this->state("slow") == State::Resolved);
 }
 
-TEST_CASE_METHOD(HostFixture, "a handler that never returns in time leaves its component FAILED and the host working") {
+TEMPLATE_TEST_CASE_METHOD(ThreadsFixture, "a handler that never returns in time leaves its component FAILED and the host working", "", EachOwnThread, OneSharedThread) {
     // The fixture's hook_timeout (2 s) bounds how long stop() waits; the gate holds the
     // handler past it, however slow the machine.
-    const fs::path entered = scratch.path() / "entered";
-    const fs::path marker = scratch.path() / "handler-finished";
-    Gate gate(scratch.path() / "gate");
-    config_text["slow"] = slow_config(entered, gate, 0, marker);
-    REQUIRE(host->install("", test_component("slow")).ok);
-    REQUIRE(host->install("", test_component("echo_v1")).ok);
-    send_slow_request(bus);
+    const fs::path entered = this->scratch.path() / "entered";
+    const fs::path marker = this->scratch.path() / "handler-finished";
+    Gate gate(this->scratch.path() / "gate");
+    this->config_text["slow"] = slow_config(entered, gate, 0, marker);
+    REQUIRE(this->host->install("", test_component("slow")).ok);
+    REQUIRE(this->host->install("", test_component("echo_v1")).ok);
+    send_slow_request(this->bus);
     REQUIRE(wait_for_file(entered));
-    Result stopped = host->stop("slow");
+    Result stopped = this->host->stop("slow");
     CHECK_FALSE(stopped.ok);
     CHECK_THAT(stopped.message, Catch::Contains("still running") && Catch::Contains("stays loaded"));
-    CHECK(state("slow") == State::Failed);
-    Result reload = host->reload("slow");
+    CHECK(this->state("slow") == State::Failed);
+    Result reload = this->host->reload("slow");
     CHECK_FALSE(reload.ok);
     CHECK_THAT(reload.message, Catch::Contains("wedged"));
-    EchoProbe probe(bus);
+    EchoProbe probe(this->bus);
     CHECK(probe.ping());
     gate.open();
     CHECK(wait_for_file(marker));  // the handler ends before the test does

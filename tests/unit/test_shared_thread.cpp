@@ -1,0 +1,299 @@
+// Executors that share one thread (shared_thread.hpp): the guarantees a thread of one's own
+// gave each component, kept on one thread, and the handoff of one that blocks it.
+#include "executor.hpp"
+#include "shared_thread.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <future>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+using diddy::host::Executor;
+using diddy::host::SharedThread;
+using namespace std::chrono_literals;
+
+namespace {
+
+// What ran, in order, from any thread.
+struct Trace {
+    void add(std::string what) {
+        std::lock_guard lock(mutex);
+        entries.push_back(std::move(what));
+    }
+    std::vector<std::string> snapshot() {
+        std::lock_guard lock(mutex);
+        return entries;
+    }
+    std::mutex mutex;
+    std::vector<std::string> entries;
+};
+
+// Waits on `executor`'s thread until everything posted before has run.
+void drain(Executor& executor) {
+    std::promise<void> done;
+    executor.post([&] { done.set_value(); });
+    done.get_future().wait();
+}
+
+std::thread::id thread_of(Executor& executor) {
+    std::promise<std::thread::id> id;
+    executor.post([&] { id.set_value(std::this_thread::get_id()); });
+    return id.get_future().get();
+}
+
+}  // namespace
+
+TEST_CASE("executors on a shared thread run their work on that one thread, each in its own order") {
+    SharedThread shared;
+    Executor a(10000, &shared), b(10000, &shared);
+    a.start();
+    b.start();
+    const auto thread = thread_of(a);
+    CHECK(thread != std::this_thread::get_id());
+    CHECK(thread_of(b) == thread);
+    std::vector<int> order_a, order_b;  // touched only on the shared thread
+    for (int i = 0; i < 100; ++i) {
+        a.post([&order_a, i] { order_a.push_back(i); });
+        b.post([&order_b, i] { order_b.push_back(i); });
+    }
+    drain(a);
+    drain(b);
+    REQUIRE(order_a.size() == 100);
+    REQUIRE(order_b.size() == 100);
+    for (int i = 0; i < 100; ++i) {
+        CHECK(order_a[i] == i);
+        CHECK(order_b[i] == i);
+    }
+    CHECK(shared.handoffs() == 0);
+}
+
+TEST_CASE("the shared thread takes one piece of work from each executor in turn, in the order they started") {
+    SharedThread shared;
+    Executor first(10000, &shared), second(10000, &shared), third(10000, &shared);
+    first.start();
+    second.start();
+    third.start();
+    Trace trace;
+    std::promise<void> done;
+    // Posted from a task on the shared thread, so that all of it waits before the drain looks:
+    // the order that follows is the drain's alone, not the posting's timing.
+    first.post([&] {
+        for (int i = 1; i <= 2; ++i) {
+            third.post([&trace, i] { trace.add("third " + std::to_string(i)); });
+            second.post([&trace, i] { trace.add("second " + std::to_string(i)); });
+            first.post([&trace, i] { trace.add("first " + std::to_string(i)); });
+        }
+        third.post([&] { done.set_value(); });
+    });
+    done.get_future().wait();
+    // The pass that ran the posting task goes on to second and third; then pass after pass.
+    CHECK(trace.snapshot() == std::vector<std::string>{"second 1", "third 1", "first 1", "second 2", "third 2",
+                                                       "first 2"});
+}
+
+TEST_CASE("on a shared thread an executor's due timer goes before its queued tasks") {
+    SharedThread shared;
+    Executor executor(10000, &shared);
+    executor.start();
+    Trace trace;
+    std::promise<void> done;
+    executor.post([&] {
+        executor.after(0us, [&] { trace.add("timer"); });
+        executor.post([&] { trace.add("task"); });
+        executor.post([&] { done.set_value(); });
+    });
+    done.get_future().wait();
+    CHECK(trace.snapshot() == std::vector<std::string>{"timer", "task"});
+}
+
+TEST_CASE("a periodic timer on a shared thread ticks while nothing is posted") {
+    SharedThread shared;
+    Executor executor(10000, &shared);
+    executor.start();
+    std::atomic<int> ticks{0};
+    std::promise<void> three;
+    executor.every(2ms, [&] {
+        if (++ticks == 3) three.set_value();
+    });
+    CHECK(three.get_future().wait_for(10s) == std::future_status::ready);
+    REQUIRE(executor.stop());
+}
+
+TEST_CASE("a task that throws on a shared thread is reported to its own executor, and the others go on") {
+    SharedThread shared;
+    Executor thrower(10000, &shared), other(10000, &shared);
+    std::vector<std::string> errors_thrower, errors_other;  // on the shared thread
+    thrower.set_error_handler([&](const std::string& what) { errors_thrower.push_back(what); });
+    other.set_error_handler([&](const std::string& what) { errors_other.push_back(what); });
+    thrower.start();
+    other.start();
+    thrower.post([] { throw std::runtime_error("bad message"); });
+    std::atomic<bool> other_ran{false};
+    other.post([&] { other_ran = true; });
+    drain(thrower);
+    drain(other);
+    CHECK(errors_thrower == std::vector<std::string>{"bad message"});
+    CHECK(errors_other.empty());
+    CHECK(other_ran);
+    std::atomic<bool> thrower_ran_again{false};
+    thrower.post([&] { thrower_ran_again = true; });
+    drain(thrower);
+    CHECK(thrower_ran_again);
+}
+
+TEST_CASE("stopping one executor of a shared thread waits for its running task, drops its queue, spares the others") {
+    SharedThread shared;
+    Executor stopped(10000, &shared), other(10000, &shared);
+    stopped.start();
+    other.start();
+    std::promise<void> started;
+    std::atomic<bool> finished{false};
+    std::atomic<int> later_ran{0};
+    stopped.post([&] {
+        started.set_value();
+        // Until stop() has begun (it cannot finish before this task does), then a while more.
+        while (stopped.running()) std::this_thread::sleep_for(1ms);
+        std::this_thread::sleep_for(20ms);
+        finished = true;
+    });
+    for (int i = 0; i < 10; ++i) stopped.post([&] { ++later_ran; });
+    started.get_future().wait();
+    REQUIRE(stopped.stop(10s));
+    CHECK(finished);
+    CHECK(later_ran == 0);
+    stopped.post([&] { ++later_ran; });  // ignored once stopped
+    std::atomic<bool> other_ran{false};
+    other.post([&] { other_ran = true; });
+    drain(other);
+    CHECK(other_ran);
+    CHECK(later_ran == 0);
+}
+
+TEST_CASE("an executor stopped from its own task on a shared thread drops the rest, and the others go on") {
+    SharedThread shared;
+    auto stopped = std::make_unique<Executor>(10000, &shared);
+    Executor other(10000, &shared);
+    stopped->start();
+    other.start();
+    std::atomic<int> later_ran{0};
+    std::promise<bool> stop_result;
+    stopped->post([&] { stop_result.set_value(stopped->stop()); });
+    for (int i = 0; i < 10; ++i) stopped->post([&] { ++later_ran; });
+    CHECK(stop_result.get_future().get());
+    drain(other);  // the shared thread has gone past the stopping task
+    stopped.reset();  // from this thread, as the host destroys it
+    CHECK(later_ran == 0);
+    std::atomic<bool> other_ran{false};
+    other.post([&] { other_ran = true; });
+    drain(other);
+    CHECK(other_ran);
+}
+
+TEST_CASE("an executor started again on a shared thread joins it anew, last in the order") {
+    SharedThread shared;
+    Executor first(10000, &shared), second(10000, &shared);
+    first.start();
+    second.start();
+    REQUIRE(first.stop());
+    first.start();
+    Trace trace;
+    std::promise<void> done;
+    second.post([&] {
+        first.post([&] { trace.add("first"); });
+        second.post([&] { trace.add("second"); });
+        first.post([&] { done.set_value(); });
+    });
+    done.get_future().wait();
+    // After the posting task (second's), the pass goes on to first, which now comes after it.
+    CHECK(trace.snapshot() == std::vector<std::string>{"first", "second"});
+}
+
+TEST_CASE("an executor whose task blocks the shared thread gets a thread of its own, and the others go on") {
+    SharedThread shared(20ms);
+    Executor blocker(10000, &shared), other(10000, &shared);
+    std::promise<std::chrono::milliseconds> handed_off;
+    blocker.set_handoff_handler([&](std::chrono::milliseconds blocked) { handed_off.set_value(blocked); });
+    blocker.start();
+    other.start();
+    const auto shared_thread = thread_of(other);
+    std::promise<void> release;
+    auto released = release.get_future().share();
+    std::promise<void> blocking;
+    blocker.post([&, released] {
+        blocking.set_value();
+        released.wait();
+    });
+    blocking.get_future().wait();
+    // The other executor's work runs while the blocker blocks, on a new shared thread.
+    auto handoff = handed_off.get_future();
+    REQUIRE(handoff.wait_for(10s) == std::future_status::ready);
+    CHECK(handoff.get() >= 20ms);
+    CHECK(shared.handoffs() == 1);
+    std::promise<void> other_ran;
+    other.post([&] { other_ran.set_value(); });
+    CHECK(other_ran.get_future().wait_for(10s) == std::future_status::ready);
+    const auto drain_now = thread_of(other);
+    CHECK(drain_now != shared_thread);
+    // Released, the blocker goes on, on the thread it blocked: its own from now on.
+    release.set_value();
+    CHECK(thread_of(blocker) == shared_thread);
+    REQUIRE(blocker.stop());
+    REQUIRE(other.stop());
+    CHECK(shared.safe_to_destroy());
+}
+
+TEST_CASE("stopping an executor that blocks a shared thread waits for it on its own thread once handed off") {
+    SharedThread shared(20ms);
+    Executor blocker(10000, &shared), other(10000, &shared);
+    blocker.start();
+    other.start();
+    std::promise<void> release;
+    auto released = release.get_future().share();
+    std::promise<void> blocking;
+    std::atomic<bool> finished{false};
+    blocker.post([&, released] {
+        blocking.set_value();
+        released.wait();
+        finished = true;
+    });
+    blocking.get_future().wait();
+    std::thread releaser([&] {
+        // Let the watchdog hand it off first: the other executor runs again once it has.
+        std::promise<void> other_ran;
+        other.post([&] { other_ran.set_value(); });
+        other_ran.get_future().wait();
+        release.set_value();
+    });
+    CHECK(blocker.stop(10s));
+    CHECK(finished);
+    releaser.join();
+    CHECK(shared.handoffs() == 1);
+    REQUIRE(other.stop());
+    CHECK(shared.safe_to_destroy());
+}
+
+TEST_CASE("a task's work-in-flight token on a shared thread ends after the task has run, or when it is dropped") {
+    diddy::runtime::WorkInFlight work;
+    SharedThread shared;
+    Executor executor(10000, &shared);
+    executor.start();
+    std::promise<std::size_t> in_flight_while_running;
+    executor.post([&] { in_flight_while_running.set_value(work.in_flight()); }, work.begin());
+    CHECK(in_flight_while_running.get_future().get() == 1);
+    drain(executor);
+    CHECK(work.in_flight() == 0);
+    std::promise<void> stopping;
+    executor.post([&] {
+        stopping.set_value();
+        while (executor.running()) std::this_thread::sleep_for(1ms);
+    });
+    executor.post([] {}, work.begin());
+    stopping.get_future().wait();
+    CHECK(work.in_flight() == 1);
+    REQUIRE(executor.stop());
+    CHECK(work.in_flight() == 0);  // dropped with the queue
+}
