@@ -191,6 +191,11 @@ int run_route_command(runtime::Bus& bus, host_client::HostClient& client, const 
         if (request.json) std::cout << json_text({{"answers", answered}}) << "\n";
         return 0;
     }
+    if (request.once_taken) {
+        if (const std::string why = request.once_taken(); !why.empty()) {
+            return say_why(request, kNoAnswer, why, answered);
+        }
+    }
     const host_client::BusDirectory directory = discovery.get();
     const std::string not_driven = directory.hosts.empty() ? "" : why_not_driven(directory);
     if (!request.arrival) {

@@ -8,6 +8,8 @@
 #include "host_client.hpp"
 
 #include <chrono>
+#include <functional>
+#include <string>
 
 namespace diddy::ctl {
 
@@ -21,6 +23,9 @@ struct RouteRequest {
     std::chrono::milliseconds answer_timeout{3000};               // --timeout
     std::chrono::milliseconds within{std::chrono::minutes(10)};   // --within, for --wait
     bool json = false;
+    // Called once every pathfinder that answered took the route, before the wait for the
+    // arrival (a batch run starts its simulator there). Returns "" or why the route cannot go on.
+    std::function<std::string()> once_taken;
 };
 
 // Exit codes (exit_codes.hpp): 0 done (arrived: the pathfinder says so for this goal), 1

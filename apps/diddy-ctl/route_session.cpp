@@ -42,7 +42,10 @@ RouteSession::RouteSession(runtime::Bus& bus, int8_t action, double x, double y)
         state_ = state;
         // Only what wait() looks for: a wake-up per state (100 a second of robot time) would
         // cost a lockstep run a thread switch at every step.
-        if (stopped_in_a_row_ == 2) changed_.notify_all();
+        if (stopped_in_a_row_ == 2) {
+            arrival_ = Arrival{state, first_state_, truth_};
+            changed_.notify_all();
+        }
     }));
     subscriptions_.push_back(bus_.subscribe<ground_truth_t>(channel::ground_truth, [this](const ground_truth_t& truth) {
         std::lock_guard lock(mutex_);
@@ -108,7 +111,7 @@ void RouteSession::clear(const std::string& host) {
 RouteSession::Outcome RouteSession::wait(SteadyClock::time_point deadline) {
     std::unique_lock lock(mutex_);
     for (;;) {
-        if (stopped_in_a_row_ >= 2) return {Outcome::Kind::route_over, Arrival{*state_, first_state_, truth_}, ""};
+        if (arrival_) return {Outcome::Kind::route_over, arrival_, ""};
         if (!changed_hosts_.empty()) return {Outcome::Kind::host_changed, std::nullopt, *changed_hosts_.begin()};
         const auto now = SteadyClock::now();
         for (const auto& [host, heard] : heard_) {

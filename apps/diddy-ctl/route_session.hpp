@@ -83,6 +83,9 @@ private:
     // is below its own threshold. Two in a row is the end.
     int stopped_in_a_row_ = 0;
     std::optional<ground_truth_t> truth_;
+    // Taken when the route is seen over (the second stopped state in a row), not when wait()
+    // wakes: the robot's clock may run on meanwhile (lockstep), and the report is of that moment.
+    std::optional<Arrival> arrival_;
     std::map<std::string, std::set<std::string>> watched_;     // host -> component names
     std::map<std::string, SteadyClock::time_point> heard_;     // host -> its last status
     std::set<std::string> changed_hosts_;                      // a watched component not ACTIVE

@@ -229,8 +229,9 @@ int main(int argc, char** argv) {
                      bus->kept_in_host() ? "only (a batch run)" : bus->in_host_delivery() ? "on" : "off",
                      settings.components.shared_thread ? "components share one thread" : "a thread per component");
 
+        std::vector<std::string> loaded;
         try {
-            host.load(all_loads, host_config.not_started);
+            loaded = host.load(all_loads, host_config.not_started, batch.has_value());
         } catch (const ConfigError& error) {
             std::cerr << "diddy-host: " << error.what() << "\n";  // nothing was started
             exit_code = 2;
@@ -245,6 +246,15 @@ int main(int argc, char** argv) {
             request.y = batch->goto_y;
             request.arrival = true;
             request.within = batch->within;
+            // The last instance (the simulator) starts once the route is taken: its first step
+            // then comes after the goto in every run, and each run of a config is the same run.
+            request.once_taken = [&]() -> std::string {
+                if (loaded.empty()) return "";
+                const auto reply = client.request(settings.name, "start", loaded.back(), "", std::chrono::seconds(10));
+                if (reply && reply->ok) return "";
+                return "the batch run could not start " + loaded.back() + " after its goto: " +
+                       (reply ? reply->message : std::string("the host did not answer"));
+            };
             std::atomic<bool> over{false};
             std::thread canceller = cancel_on_termination(*bus, termination_signals, over);
             exit_code = ctl::run_route_command(*bus, client, request);

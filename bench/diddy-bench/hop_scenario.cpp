@@ -13,8 +13,10 @@ HopMeasurement measure_diddy_hop(const BenchPaths& paths, const BenchOptions& op
     const bool two_hosts = layout == HopLayout::TwoHosts;
     const bool isolated = layout == HopLayout::Isolated;
     const bool in_host_delivery = layout != HopLayout::OneHostLcm;
+    const bool shared_thread = layout == HopLayout::OneHostShared;
     const char* folder = two_hosts          ? "hop_two_hosts"
                          : isolated         ? "hop_isolated"
+                         : shared_thread    ? "hop_one_host_shared"
                          : in_host_delivery ? "hop_one_host"
                                             : "hop_one_host_lcm";
     const Workspace workspace(paths, std::string(folder) + "/round" + std::to_string(round));
@@ -24,7 +26,8 @@ HopMeasurement measure_diddy_hop(const BenchPaths& paths, const BenchOptions& op
     toml::table receiver{{"channel", "BENCH_HOP"}, {"output", workspace.file("receiver.txt").string()}};
     if (isolated) receiver.insert("isolated", true);  // the host takes it out before the component sees its table
     const auto config = workspace.write_config(toml::table{
-        {"host", toml::table{{"in_host_delivery", in_host_delivery}}},  // written out, not left to the default
+        // Written out, not left to the defaults (wall clock: a thread per component unless shared).
+        {"host", toml::table{{"in_host_delivery", in_host_delivery}, {"shared_thread", shared_thread}}},
         {"receiver", std::move(receiver)},
         {"sender", toml::table{{"channel", "BENCH_HOP"},
                                {"rate_hz", options.rate_hz},

@@ -15,6 +15,7 @@ namespace diddy::bench {
 enum class HopLayout {
     OneHost,     // both in one host, in-host delivery on
     OneHostLcm,  // the same, with [host] in_host_delivery = false
+    OneHostShared,  // in-host delivery on, both on one shared thread ([host] shared_thread = true)
     TwoHosts,
     Isolated,
 };

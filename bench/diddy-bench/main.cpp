@@ -49,7 +49,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::vector<std::string> kScenarios = {
-    "raw", "one_host", "one_host_lcm", "two_hosts", "isolated_hop", "reload", "footprint",
+    "raw", "one_host", "one_host_lcm", "one_host_shared", "two_hosts", "isolated_hop", "reload", "footprint",
     "sim_limit", "sim_lockstep", "sim_lockstep_lcm", "sim_lockstep_own", "sim_lockstep_whiteboard",
     "sim_lockstep_whiteboard_lcm", "sim_lockstep_whiteboard_own", "sim_batch", "sim_batch_own",
     "sim_latency", "sim_latency_own", "sim_latency_lcm",
@@ -209,8 +209,9 @@ int main(int argc, char** argv) {
               latency_lcm_port = raw_port + 19;
     // A thread per component, beside the same scenarios with one shared thread: after those.
     const int lockstep_own_port = raw_port + 20, lockstep_whiteboard_own_port = raw_port + 21,
-              latency_own_port = raw_port + 22;
-    std::vector<HopMeasurement> raw_rounds, one_host_rounds, one_host_lcm_rounds, two_hosts_rounds, isolated_rounds;
+              latency_own_port = raw_port + 22, one_host_shared_port = raw_port + 23;
+    std::vector<HopMeasurement> raw_rounds, one_host_rounds, one_host_lcm_rounds, one_host_shared_rounds,
+        two_hosts_rounds, isolated_rounds;
     for (int round = 1; round <= options.rounds; ++round) {
         const std::string of_round = " (round " + std::to_string(round) + " of " + std::to_string(options.rounds) + ")";
         if (wanted("raw") && !results.failed.count("raw LCM hop")) {
@@ -231,6 +232,12 @@ int main(int argc, char** argv) {
                     measure_diddy_hop(paths, options, HopLayout::OneHostLcm, one_host_lcm_port, round));
             });
         }
+        if (wanted("one_host_shared") && !results.failed.count("one-host hop, one shared thread")) {
+            run_scenario(results, "one-host hop, one shared thread", of_round, [&] {
+                one_host_shared_rounds.push_back(
+                    measure_diddy_hop(paths, options, HopLayout::OneHostShared, one_host_shared_port, round));
+            });
+        }
         if (wanted("two_hosts") && !results.failed.count("two-host hop")) {
             run_scenario(results, "two-host hop", of_round, [&] {
                 two_hosts_rounds.push_back(
@@ -247,6 +254,7 @@ int main(int argc, char** argv) {
     if (!raw_rounds.empty()) results.raw_lcm = summarize(raw_rounds, options.warmup);
     if (!one_host_rounds.empty()) results.one_host = summarize(one_host_rounds, options.warmup);
     if (!one_host_lcm_rounds.empty()) results.one_host_lcm = summarize(one_host_lcm_rounds, options.warmup);
+    if (!one_host_shared_rounds.empty()) results.one_host_shared = summarize(one_host_shared_rounds, options.warmup);
     if (!two_hosts_rounds.empty()) results.two_hosts = summarize(two_hosts_rounds, options.warmup);
     if (!isolated_rounds.empty()) results.isolated_hop = summarize(isolated_rounds, options.warmup);
 

@@ -33,7 +33,8 @@ void hop_row(std::ostream& out, const std::string& hop, const std::optional<HopS
 }
 
 void hop_section(std::ostream& out, const BenchResults& results) {
-    if (!results.raw_lcm && !results.one_host && !results.one_host_lcm && !results.two_hosts && !results.isolated_hop) {
+    if (!results.raw_lcm && !results.one_host && !results.one_host_lcm && !results.one_host_shared &&
+        !results.two_hosts && !results.isolated_hop) {
         return;
     }
     out << "### Bus hop, one way (µs)\n\n"
@@ -47,6 +48,8 @@ void hop_section(std::ostream& out, const BenchResults& results) {
     hop_row(out, "two components in one host (in-host delivery on, the default)", results.one_host, results.raw_lcm);
     hop_row(out, "two components in one host, in-host delivery off (out on LCM and back)", results.one_host_lcm,
             results.raw_lcm);
+    hop_row(out, "two components in one host on one shared thread (`[host] shared_thread = true`; the default "
+                 "with sim time on)", results.one_host_shared, results.raw_lcm);
     hop_row(out, "two hosts (two processes)", results.two_hosts, results.raw_lcm);
     hop_row(out, "receiver isolated in a child host", results.isolated_hop, results.raw_lcm);
     out << "\n";

@@ -48,7 +48,8 @@ struct BenchResults {
     std::string started_at;                  // local time
     std::string load_before, load_after;     // /proc/loadavg: was the machine quiet?
     // one_host with in-host delivery on (the default), one_host_lcm the same with it off
-    std::optional<HopSummary> raw_lcm, one_host, one_host_lcm, two_hosts, isolated_hop;
+    // one_host_shared: one_host with both components on one shared thread ([host] shared_thread)
+    std::optional<HopSummary> raw_lcm, one_host, one_host_lcm, one_host_shared, two_hosts, isolated_hop;
     std::optional<ReloadMeasurement> reload;
     std::vector<HostFootprint> footprint;
     std::optional<LimitMeasurement> limit;  // sim_limit: the lockstep figures' fraction is of its median

@@ -122,11 +122,13 @@ void HostService::run_on_control_thread(std::function<void()> work) {
     finished.wait();
 }
 
-void HostService::load(const std::vector<LoadSpec>& loads, const std::vector<std::string>& not_started) {
+std::vector<std::string> HostService::load(const std::vector<LoadSpec>& loads,
+                                           const std::vector<std::string>& not_started, bool hold_back_last) {
     std::optional<std::string> refused;
+    std::vector<std::string> loaded;
     run_on_control_thread([&] {
         try {
-            load_all(*components_, loads, not_started);
+            loaded = load_all(*components_, loads, not_started, hold_back_last);
         } catch (const ConfigError& error) {
             refused = error.what();
         }
@@ -135,6 +137,7 @@ void HostService::load(const std::vector<LoadSpec>& loads, const std::vector<std
         const std::string file = settings_.config_file ? "config " + settings_.config_file->string() + ": " : "";
         throw ConfigError(file + *refused);
     }
+    return loaded;
 }
 
 void HostService::check_config_tables() {

@@ -62,7 +62,9 @@ public:
     // The load list at start-up (load_list.hpp): installs every load, then starts them but
     // those of not_started. Throws ConfigError, naming the config file, before anything starts
     // when a name of not_started is none of the loaded instances.
-    void load(const std::vector<LoadSpec>& loads, const std::vector<std::string>& not_started);
+    // Returns the instances the list named, in its order (load_all(), also for hold_back_last).
+    std::vector<std::string> load(const std::vector<LoadSpec>& loads, const std::vector<std::string>& not_started,
+                                  bool hold_back_last = false);
     // After the loads of the command line and [host] load: from now on, a table of the config
     // file that names no instance is shown as the host's problem (a typo like [pathfnder]).
     void check_config_tables();

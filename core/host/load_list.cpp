@@ -31,7 +31,8 @@ void check_not_started(const std::vector<std::string>& not_started, const std::v
     }
 }
 
-void load_all(ComponentHost& host, const std::vector<LoadSpec>& loads, const std::vector<std::string>& not_started) {
+std::vector<std::string> load_all(ComponentHost& host, const std::vector<LoadSpec>& loads,
+                                  const std::vector<std::string>& not_started, bool hold_back_last) {
     std::vector<std::string> loaded;    // what the list names, in its order, FAILED ones too
     std::vector<std::string> resolved;  // of those, the ones ready to start
     for (const auto& spec : loads) {
@@ -70,6 +71,11 @@ void load_all(ComponentHost& host, const std::vector<LoadSpec>& loads, const std
             spdlog::info("{} stays RESOLVED ([host] not_started): diddy-ctl start {} starts it", name, name);
             continue;
         }
+        if (hold_back_last && name == loaded.back()) {
+            spdlog::info("{} stays RESOLVED until the batch run's goto is taken, so that every run of this config "
+                         "is the same run", name);
+            continue;
+        }
         const Result started = host.start(name);
         if (started.ok) {
             spdlog::info("{}", started.message);
@@ -77,6 +83,7 @@ void load_all(ComponentHost& host, const std::vector<LoadSpec>& loads, const std
             spdlog::error("{}", started.message);
         }
     }
+    return loaded;
 }
 
 }  // namespace diddy::host

@@ -15,7 +15,11 @@ namespace diddy::host {
 // found as ComponentDirectories::locate says), then starts the
 // resolved ones but those named in not_started, and logs every outcome. Throws ConfigError,
 // before anything is started, when a name of not_started is none of the loaded instances.
-void load_all(ComponentHost& host, const std::vector<LoadSpec>& loads, const std::vector<std::string>& not_started);
+// hold_back_last: the list's last instance stays RESOLVED too (a batch run starts it once its
+// goto is taken: the simulator, which a load list names last). Returns the instances the list
+// named, in its order, FAILED ones too.
+std::vector<std::string> load_all(ComponentHost& host, const std::vector<LoadSpec>& loads,
+                                  const std::vector<std::string>& not_started, bool hold_back_last = false);
 
 // Throws ConfigError naming the first of not_started that is not in `loaded`, the loaded
 // names and the fix.

@@ -25,6 +25,13 @@ echo "ok - run-prototype.sh --batch arrives and prints the report"
 log=$(sed -n 's/^run-prototype: the run.s messages, an LCM event log: //p' "$WORK/batch.err")
 [ -s "$log" ] || fail "the batch run named no event log: $(cat "$WORK/batch.err")"
 
+# Again: the same run, its report to the digit and its messages to the bit.
+DIDDY_BUILD_DIR=$DIDDY_BUILD_DIR TMPDIR=$WORK "$root/scripts/run-prototype.sh" --batch \
+  >"$WORK/batch2.txt" 2>"$WORK/batch2.err" || fail "the second batch run failed: $(cat "$WORK/batch2.err")"
+[ "$(mask_wall <"$WORK/batch.txt")" = "$(mask_wall <"$WORK/batch2.txt")" ] ||
+  fail "two batch runs of one config reported differently: $(diff <(mask_wall <"$WORK/batch.txt") <(mask_wall <"$WORK/batch2.txt"))"
+log2=$(sed -n 's/^run-prototype: the run.s messages, an LCM event log: //p' "$WORK/batch2.err")
+
 # The same config in direct mode on the wire, the destination from diddy-ctl: the same report.
 sed 's|^source = "whiteboard".*$|source = "direct"|' "$root/config/prototype-run.toml" >"$WORK/direct.toml"
 "$DIDDY_BIN/diddy-host" --config "$WORK/direct.toml" --name wire-run >"$WORK/wire-host.log" 2>&1 &
@@ -32,8 +39,8 @@ HOST_PIDS+=($!)
 wait_for_output wire-run ctl --host wire-run --timeout 0.2 list
 ctl goto 2.5 3.5 --wait --within 120 >"$WORK/wire.txt" 2>"$WORK/wire.err" || fail "the run on the wire failed: $(cat "$WORK/wire.err")"
 # The trajectory is the same: where the pathfinder reached the waypoint, to the printed digit.
-# (The report's last lines are not compared: on the wire diddy-ctl reads the states in its own
-# process while the lockstep loop goes on, so which braking state it reports varies.)
+# (The reports are not compared: on the wire the goto reaches a simulator already stepping, at a
+# step that varies, and the report counts the robot time from the first state after it.)
 [ -n "$(sed -n 's/.*route finished//p' "$WORK/wire-host.log")" ] || fail "the run on the wire did not finish its route"
 reached() { grep -o 'reached waypoint .*' "$1"; }
 if grep -q "lockstep timeouts [1-9]" "$WORK/wire-host.log"; then
@@ -54,6 +61,27 @@ kill -TERM "$logger"; wait "$logger" || true
 venv=${DIDDY_BROWSER_VENV:-$DIDDY_BUILD_DIR/browser-venv}
 "$venv/bin/python" -c 'import lcm' 2>/dev/null ||
   fail "no Python venv with LCM's lcm module at $venv: run scripts/run-tests.sh (or scripts/browser-test-env.sh)"
+PYTHONPATH=$DIDDY_LCMTYPES_PYTHON "$venv/bin/python" - "$log" "$log2" <<'PY' ||
+import sys
+import lcm
+
+# Every message of the two runs the same to the bit, as far as both ran (the host stops a run
+# a little after its arrival, so one may be longer), but for the random ids a run draws: the
+# route request's (physical states carry it at the arrival), the sensors' sessions, and the
+# simulator's pid in its clock ticks.
+def payloads(path, channel):
+    return [event.data for event in lcm.EventLog(path, "r") if event.channel == channel]
+for channel in ("DIDDY_GROUND_TRUTH", "DIDDY_ENGINE_POWER", "DIDDY_RAW_MAG", "DIDDY_RAW_ACCEL"):
+    first, second = payloads(sys.argv[1], channel), payloads(sys.argv[2], channel)
+    common = min(len(first), len(second))
+    assert common > 4000, f"{channel}: only {common} messages in both runs"
+    differ = next((i for i in range(common) if first[i] != second[i]), None)
+    assert differ is None, f"{channel}: message {differ} of {common} differs between the two batch runs"
+print("ok - two batch runs of one config: the same report, and the same ground truth, engine powers and raw "
+      "samples to the bit")
+PY
+  fail "two batch runs of one config did not give the same run"
+
 PYTHONPATH=$DIDDY_LCMTYPES_PYTHON "$venv/bin/python" - "$log" "$WORK/bus.lcmlog" <<'PY' ||
 import sys
 import lcm
