@@ -80,6 +80,22 @@ TEST_CASE("the event log writer keeps every event whole when several threads wri
     }
 }
 
+TEST_CASE("the event log writer's events are in the file once flush() returns, and all of them at its end") {
+    diddy::test::ScratchDirectory scratch;
+    const auto file = scratch.path() / "flushed.lcmlog";
+    EventLogWriter writer(file);
+    // More than one batch's worth, so that the writer's thread takes several turns.
+    const std::string data(1000, 'd');
+    const int events = static_cast<int>(3 * EventLogWriter::kBatchBytes / data.size());
+    for (int i = 0; i < events; ++i) writer.write("BIG", data.data(), data.size(), i + 1);
+    writer.flush();
+    // LCM's stdio buffer may hold the last few kilobytes: read what the file has, then the
+    // whole count from the writer.
+    CHECK(std::filesystem::file_size(file) > (events - 10) * data.size());
+    CHECK(writer.written() == static_cast<uint64_t>(events));
+    CHECK(writer.failures() == 0);
+}
+
 TEST_CASE("the event log writer names the file and the fix when it cannot write it") {
     CHECK_THROWS_WITH(EventLogWriter("/nonexistent-directory/run.lcmlog"),
                       Catch::Contains("cannot write the event log /nonexistent-directory/run.lcmlog") &&
