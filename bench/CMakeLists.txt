@@ -48,6 +48,7 @@ add_executable(diddy-bench
   diddy-bench/wb_commit_latency_scenario.cpp
   diddy-bench/wb_ingest_lcm_scenario.cpp
   diddy-bench/wb_ingest_scenario.cpp
+  diddy-bench/wb_step_scenario.cpp
   diddy-bench/whiteboard_bench.cpp)
 target_include_directories(diddy-bench PRIVATE common)
 # diddy_dbwriter_logic: the in-process ingest drives the dbwriter's WhiteboardWriter, CommitLoop

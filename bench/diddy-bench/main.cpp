@@ -31,6 +31,7 @@
 #include "wb_commit_latency_scenario.hpp"
 #include "wb_ingest_lcm_scenario.hpp"
 #include "wb_ingest_scenario.hpp"
+#include "wb_step_scenario.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -53,7 +54,7 @@ const std::vector<std::string> kScenarios = {
     "sim_limit", "sim_lockstep", "sim_lockstep_lcm", "sim_lockstep_own", "sim_lockstep_whiteboard",
     "sim_lockstep_whiteboard_lcm", "sim_lockstep_whiteboard_own", "sim_batch", "sim_batch_own",
     "sim_latency", "sim_latency_own", "sim_latency_lcm",
-    "sqlite_raw", "wb_ingest", "wb_ingest_lcm", "wb_commit_latency", "sim_whiteboard",
+    "sqlite_raw", "wb_ingest", "wb_ingest_lcm", "wb_commit_latency", "wb_step", "sim_whiteboard",
     "adaptation", "hw_io", "deadman", "isolation"};
 
 // The lockstep scenarios: the prototype run direct and through the whiteboard, each with
@@ -210,6 +211,8 @@ int main(int argc, char** argv) {
     // A thread per component, beside the same scenarios with one shared thread: after those.
     const int lockstep_own_port = raw_port + 20, lockstep_whiteboard_own_port = raw_port + 21,
               latency_own_port = raw_port + 22, one_host_shared_port = raw_port + 23;
+    // The whiteboard step's floor, part by part: after those.
+    const int whiteboard_step_port = raw_port + 24;
     std::vector<HopMeasurement> raw_rounds, one_host_rounds, one_host_lcm_rounds, one_host_shared_rounds,
         two_hosts_rounds, isolated_rounds;
     for (int round = 1; round <= options.rounds; ++round) {
@@ -353,6 +356,10 @@ int main(int argc, char** argv) {
     if (wanted("wb_commit_latency")) {
         run_scenario(results, "wb_commit_latency", " (" + std::to_string(options.wb_commit_rates.size()) + " rates)",
                      [&] { results.commit_latency = measure_commit_latency(paths, options, port); });
+    }
+    if (wanted("wb_step")) {
+        run_scenario(results, "wb_step", " (" + std::to_string(kWbSteps) + " steps, over LCM and in-process)",
+                     [&] { results.whiteboard_step = measure_whiteboard_step(paths, whiteboard_step_port); });
     }
     ++port;
     if (wanted("sim_whiteboard")) {

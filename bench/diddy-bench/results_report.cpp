@@ -507,6 +507,79 @@ void commit_latency_section(std::ostream& out, const BenchResults& results) {
     out << "\n";
 }
 
+// The whiteboard step's floor: each part's p50 and p99, and what they add up to against the
+// lockstep whiteboard step of the same run.
+void whiteboard_step_section(std::ostream& out, const BenchResults& results) {
+    if (!results.whiteboard_step) return;
+    const WhiteboardStep& w = *results.whiteboard_step;
+    const double steps = static_cast<double>(w.steps);
+    out << "### The whiteboard step, part by part (µs)\n\n"
+        << w.steps << " steps of two measurements (three loads each), the first " << kWbStepWarmup
+        << " not measured, paced as lockstep paces them: the next step's are published as soon as the previous "
+        << "step's DIDDY_DB_COMMIT has been read. Over LCM a real diddy-dbwriter (its defaults) on a fresh file; "
+        << "in-process the writer's own logic on files of its own. It wrote " << w.writer.committed
+        << " measurements in " << w.writer.transactions << " transactions (" << fixed(w.writer.transactions / steps, 2)
+        << " a step), announced " << w.commits << " commits; " << w.timeouts << " steps timed out (100 ms); "
+        << "in-process, " << fixed(w.handoff_transactions / steps, 2) << " transactions a step. The read ran on the "
+        << "live file, which grew to " << w.file_rows << " measurements.\n\n"
+        << "| part | how | measured | p50 | p99 |\n|---|---|---:|---:|---:|\n";
+    auto row = [&](const std::string& part, const std::string& how, const PartFigures& f) {
+        out << "| " << part << " | " << how << " | " << f.measured << " | " << fixed(f.p50_us) << " | "
+            << fixed(f.p99_us) << " |\n";
+    };
+    auto inferred = [&](const std::string& part, const std::string& how, double p50) {
+        out << "| " << part << " | " << how << " | | " << fixed(p50) << " | |\n";
+    };
+    if (results.raw_lcm) {
+        out << "| raw LCM hop, the baseline | `raw`, this run, 1 kHz | " << results.raw_lcm->measured << " | "
+            << fixed(results.raw_lcm->p50_us) << " | " << fixed(results.raw_lcm->p99_us) << " |\n";
+    }
+    row("(b) publish → the DB_COMMIT covering both arrives", "over LCM: hop in, the writer, hop back", w.round_trip);
+    row("the writer without the bus", "in-process: push of two → the CommitLoop's announce (its thread woken, the "
+        "transaction)", w.handoff);
+    row("(c) the transaction alone", "WhiteboardWriter, one thread: BEGIN, 2 measurements + 6 loads, 2 sensor_loss, "
+        "COMMIT", w.transaction);
+    row("of (c), the COMMIT", "the WAL write, synchronous NORMAL", w.commit);
+    row("(d) the pathfinder's read", "WhiteboardSource::on_commit after each commit, live file", w.read);
+    row("of (d), the query", "WhiteboardReader::read_between alone, the finished file", w.query);
+    row("(b) + (d), per step", "publish → read done, as the stepping thread sees it", w.step);
+    const double hops = w.round_trip.p50_us - w.handoff.p50_us;
+    const double wake = w.handoff.p50_us - w.transaction.p50_us;
+    const double own_wake = w.step.p50_us - w.round_trip.p50_us - w.read.p50_us;
+    inferred("(a) + the hop back: two LCM hops", "p50 of (b) − the writer without the bus" +
+             (results.raw_lcm ? "; 2 × raw: " + fixed(2 * results.raw_lcm->p50_us) : std::string()), hops);
+    inferred("the writer's thread woken", "p50 of the writer without the bus − (c)", wake);
+    inferred("the reader's thread woken after the commit", "p50 of (b) + (d) − (b) − (d)", own_wake);
+    // The lockstep step of the same run, direct and through the whiteboard.
+    auto step_cost_us = [&](bool whiteboard) -> std::optional<double> {
+        for (const auto& series : results.lockstep) {
+            if (series.variant.whiteboard != whiteboard || !series.variant.in_host_delivery ||
+                !series.variant.shared_thread || series.runs.empty()) {
+                continue;
+            }
+            std::vector<double> costs;
+            for (const auto& run : series.runs) {
+                if (run.steps_per_wall_second() > 0) costs.push_back(1e6 / run.steps_per_wall_second());
+            }
+            return percentile(costs, 50);
+        }
+        return std::nullopt;
+    };
+    const auto whiteboard_step = step_cost_us(true), direct_step = step_cost_us(false);
+    if (whiteboard_step) inferred("a lockstep step through the whiteboard", "`sim_lockstep_whiteboard`: wall / steps, median of the runs", *whiteboard_step);
+    if (direct_step) inferred("a lockstep step, direct", "`sim_lockstep`: wall / steps, median of the runs", *direct_step);
+    if (whiteboard_step && direct_step) {
+        inferred("what the whiteboard adds to a step", "the two above's difference", *whiteboard_step - *direct_step);
+    }
+    const std::vector<std::pair<std::string, double>> parts = {
+        {"the two LCM hops", hops}, {"the writer's thread woken", wake}, {"the transaction", w.transaction.p50_us},
+        {"the pathfinder's read", w.read.p50_us}, {"the reader's thread woken", own_wake}};
+    const auto largest = std::max_element(parts.begin(), parts.end(),
+                                          [](const auto& a, const auto& b) { return a.second < b.second; });
+    out << "\nThe largest part: **" << largest->first << "**, " << fixed(largest->second) << " µs of the "
+        << fixed(w.step.p50_us) << " µs step (p50s).\n\n";
+}
+
 void whiteboard_loop_section(std::ostream& out, const BenchResults& results) {
     if (!results.whiteboard_loop) return;
     const LoopLatencyReport& direct = results.whiteboard_loop->direct.loop;
@@ -757,6 +830,7 @@ std::string render_markdown(const BenchResults& results) {
     loop_latency_section(out, results);
     ingest_section(out, results);
     commit_latency_section(out, results);
+    whiteboard_step_section(out, results);
     whiteboard_loop_section(out, results);
     adaptation_section(out, results);
     hw_io_section(out, results);

@@ -18,6 +18,7 @@
 #include "wb_commit_latency_scenario.hpp"
 #include "wb_ingest_lcm_scenario.hpp"
 #include "wb_ingest_scenario.hpp"
+#include "wb_step_scenario.hpp"
 #include "whiteboard_bench.hpp"
 
 #include <map>
@@ -61,6 +62,7 @@ struct BenchResults {
     std::optional<InProcessIngest> in_process_ingest;
     std::vector<LcmIngestStep> lcm_ingest;
     std::vector<CommitLatency> commit_latency;
+    std::optional<WhiteboardStep> whiteboard_step;  // wb_step
     std::optional<WhiteboardLoopLatency> whiteboard_loop;
     std::optional<AdaptationMeasurement> adaptation;
     std::optional<HwIoMeasurement> hw_io;
