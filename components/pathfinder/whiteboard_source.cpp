@@ -9,9 +9,11 @@ namespace fs = std::filesystem;
 WhiteboardSource::WhiteboardSource(fs::path database) : database_(fs::absolute(database).lexically_normal()) {}
 
 bool WhiteboardSource::same_file(const std::string& announced_database) const {
+    // The same spelling first: the usual case, and it needs no stat() of either path on every
+    // commit (a file that is not there yet is the same by name, as it was before).
+    if (fs::path(announced_database).lexically_normal() == database_) return true;
     std::error_code error;
-    if (fs::equivalent(database_, announced_database, error)) return true;
-    return fs::path(announced_database).lexically_normal() == database_;
+    return fs::equivalent(database_, announced_database, error);
 }
 
 bool WhiteboardSource::open(std::string& why) {

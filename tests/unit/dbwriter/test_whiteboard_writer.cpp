@@ -190,6 +190,28 @@ TEST_CASE("what is not committed is not readable and a rollback leaves no trace"
     CHECK(query_int(reader.database, "SELECT COUNT(*) FROM measurement m JOIN sensor s ON s.id = m.sensor_id") == 1);
 }
 
+TEST_CASE("a failed BEGIN or COMMIT says so, and the writer goes on with the next transaction") {
+    TemporaryDirectory directory;
+    const auto file = directory.path / "whiteboard.db";
+    WhiteboardWriter writer(file, Synchronous::normal);
+    writer.begin();
+    CHECK_THROWS_WITH(writer.begin(), Catch::Contains("cannot begin a transaction on") && Catch::Contains(file.string()));
+    writer.insert(make_measurement("sim_mag", 1, kStart));
+    writer.commit();  // the first transaction is unharmed
+    // A COMMIT that fails: a foreign key deferred to it and broken.
+    writer.begin();
+    query_text(writer.handle(), "PRAGMA defer_foreign_keys = ON");
+    query_text(writer.handle(), "INSERT INTO dataLoad(measurement_id, value, description) VALUES(999, 1.0, 'x')");
+    CHECK_THROWS_WITH(writer.commit(), Catch::Contains("cannot commit to whiteboard") && Catch::Contains("FOREIGN KEY"));
+    CHECK_FALSE(writer.in_transaction());  // rolled back
+    writer.begin();
+    writer.insert(make_measurement("sim_mag", 2, kStart));
+    writer.commit();
+    Connection reader(file);
+    CHECK(query_int(reader.database, "SELECT COUNT(*) FROM measurement") == 2);
+    CHECK(query_int(reader.database, "SELECT COUNT(*) FROM dataLoad WHERE measurement_id = 999") == 0);
+}
+
 TEST_CASE("sensor_loss rows are saved and read back") {
     TemporaryDirectory directory;
     const auto file = directory.path / "whiteboard.db";

@@ -223,6 +223,18 @@ TEST_CASE("whiteboard: a long backlog is read a bounded part per commit, and non
     CHECK(second.readings.back().seq == board.seq);
 }
 
+TEST_CASE("whiteboard: a commit naming the file in another spelling is this whiteboard's", "[whiteboard]") {
+    Scratch scratch;
+    Board board(scratch.path / "run.db");
+    fs::create_directory_symlink(scratch.path, scratch.path / "link");
+    WhiteboardSource by_link(scratch.path / "link" / "run.db");  // the writer names the file itself
+    CHECK(seqs(by_link.on_commit(board.write(1))) == std::vector<int64_t>{1});
+    WhiteboardSource by_dots(scratch.path / "sub" / ".." / "run.db");  // a spelling the same by name
+    Commit commit = board.write(1);
+    commit.database = (scratch.path / "." / "run.db").string();
+    CHECK(seqs(by_dots.on_commit(commit)) == std::vector<int64_t>{2});
+}
+
 TEST_CASE("whiteboard: a writer's status is this whiteboard's by file, however spelled, and by id", "[whiteboard]") {
     Scratch scratch;
     Board board(scratch.path / "run.db");
