@@ -535,19 +535,31 @@ void whiteboard_step_section(std::ostream& out, const BenchResults& results) {
             << fixed(results.raw_lcm->p50_us) << " | " << fixed(results.raw_lcm->p99_us) << " |\n";
     }
     row("(b) publish → the DB_COMMIT covering both arrives", "over LCM: hop in, the writer, hop back", w.round_trip);
+    row("of (b), the steps one transaction took", "both measurements in one transaction", w.one_commit);
+    row("of (b), the steps split in two", "the first measurement committed alone, then the second", w.split);
     row("the writer without the bus", "in-process: push of two → the CommitLoop's announce (its thread woken, the "
         "transaction)", w.handoff);
     row("(c) the transaction alone", "WhiteboardWriter, one thread: BEGIN, 2 measurements + 6 loads, 2 sensor_loss, "
         "COMMIT", w.transaction);
     row("of (c), the COMMIT", "the WAL write, synchronous NORMAL", w.commit);
     row("(d) the pathfinder's read", "WhiteboardSource::on_commit after each commit, live file", w.read);
-    row("of (d), the query", "WhiteboardReader::read_between alone, the finished file", w.query);
+    row("(d) on the finished file", "the same reads again once the writer has stopped: SQLite's page cache kept",
+        w.finished_read);
+    row("of that, the query", "WhiteboardReader::read_between alone, the finished file", w.query);
     row("(b) + (d), per step", "publish → read done, as the stepping thread sees it", w.step);
-    const double hops = w.round_trip.p50_us - w.handoff.p50_us;
+    // The hops from the steps the writer took in one transaction, as the in-process hand-off's all are.
+    const double hops = w.one_commit.p50_us - w.handoff.p50_us;
     const double wake = w.handoff.p50_us - w.transaction.p50_us;
     const double own_wake = w.step.p50_us - w.round_trip.p50_us - w.read.p50_us;
-    inferred("(a) + the hop back: two LCM hops", "p50 of (b) − the writer without the bus" +
+    // A commit in between makes a reader's connection drop its page cache and read the pages anew.
+    const double fresh_pages = w.read.p50_us - w.finished_read.p50_us;
+    inferred("(a) + the hop back: two LCM hops", "p50 of (b) in one transaction − the writer without the bus" +
              (results.raw_lcm ? "; 2 × raw: " + fixed(2 * results.raw_lcm->p50_us) : std::string()), hops);
+    const double split_share = w.round_trip.measured > 0 ? static_cast<double>(w.split.measured) / w.round_trip.measured : 0;
+    const double split_cost = split_share * (w.split.p50_us - w.one_commit.p50_us);
+    inferred("the split steps, spread over all", fixed(100 * split_share) + " % of the steps × (p50 split − p50 one)",
+             split_cost);
+    inferred("of (d), reading the pages anew after a commit", "p50 of (d) − (d) on the finished file", fresh_pages);
     inferred("the writer's thread woken", "p50 of the writer without the bus − (c)", wake);
     inferred("the reader's thread woken after the commit", "p50 of (b) + (d) − (b) − (d)", own_wake);
     // The lockstep step of the same run, direct and through the whiteboard.
@@ -573,7 +585,8 @@ void whiteboard_step_section(std::ostream& out, const BenchResults& results) {
     }
     const std::vector<std::pair<std::string, double>> parts = {
         {"the two LCM hops", hops}, {"the writer's thread woken", wake}, {"the transaction", w.transaction.p50_us},
-        {"the pathfinder's read", w.read.p50_us}, {"the reader's thread woken", own_wake}};
+        {"the pathfinder's read", w.read.p50_us}, {"the reader's thread woken", own_wake},
+        {"the split steps", split_cost}};
     const auto largest = std::max_element(parts.begin(), parts.end(),
                                           [](const auto& a, const auto& b) { return a.second < b.second; });
     out << "\nThe largest part: **" << largest->first << "**, " << fixed(largest->second) << " µs of the "

@@ -87,7 +87,7 @@ void measure_over_lcm(const Workspace& workspace, const BenchPaths& paths, int p
     DbwriterProcess writer(paths, database, url, workspace.file("dbwriter.log"));
     pathfinder::WhiteboardSource source(database);
     CommitWatch watch;
-    std::vector<double> round_trips, reads, steps;
+    std::vector<double> round_trips, reads, steps, one_commit, split;
     {
         runtime::Bus bus(url);
         bus.subscribe<diddy::db_commit_t>(diddy::channel::db_commit, [&](const diddy::db_commit_t& commit) {
@@ -97,6 +97,7 @@ void measure_over_lcm(const Workspace& workspace, const BenchPaths& paths, int p
         std::this_thread::sleep_for(std::chrono::milliseconds(200));  // subscribed on both sides
         int64_t covered = newest_measurement_id(database);           // a fresh file: 0
         for (int64_t step = 0; step < kWbSteps; ++step) {
+            const int64_t commits_before = watch.count();
             const auto published = std::chrono::steady_clock::now();
             for (std::size_t sensor = 0; sensor < kStepSensors.size(); ++sensor) {
                 const std::string bytes = encoded_bytes(step_measurement(step, sensor));
@@ -118,6 +119,8 @@ void measure_over_lcm(const Workspace& workspace, const BenchPaths& paths, int p
             }
             if (step < kWbStepWarmup) continue;
             round_trips.push_back(microseconds_between(published, commit->second));
+            // Did the writer commit the step's first measurement alone, before the second was queued?
+            (watch.count() - commits_before > 1 ? split : one_commit).push_back(round_trips.back());
             reads.push_back(microseconds_between(read_began, read_ended));
             steps.push_back(microseconds_between(published, read_ended));
         }
@@ -128,16 +131,32 @@ void measure_over_lcm(const Workspace& workspace, const BenchPaths& paths, int p
     result.steps = kWbSteps;
     result.file_rows = newest_measurement_id(database);
     result.round_trip = part_figures(round_trips);
+    result.one_commit = part_figures(one_commit);
+    result.split = part_figures(split);
     result.read = part_figures(reads);
     result.step = part_figures(steps);
 
-    // The query alone, step by step over the finished file.
+    // The same read step by step over the finished file, which no commit changes any more (so
+    // SQLite keeps its page cache between reads): the pathfinder's, then the query alone.
+    const auto per_step = static_cast<int64_t>(kStepSensors.size());
+    const std::string whiteboard_id = whiteboard::WhiteboardReader(database).whiteboard_id();
+    pathfinder::WhiteboardSource finished(database);
+    std::vector<double> finished_reads;
+    for (int64_t step = 0; step < result.file_rows / per_step; ++step) {
+        const pathfinder::Commit commit{(step + 1) * per_step, static_cast<int32_t>(per_step), whiteboard_id,
+                                        database.string()};
+        const auto began = std::chrono::steady_clock::now();
+        const auto outcome = finished.on_commit(commit, began);
+        if (step >= kWbStepWarmup) finished_reads.push_back(microseconds_between(began, std::chrono::steady_clock::now()));
+        if (outcome.readings.size() != kStepSensors.size()) throw BenchError("wb_step: the reader read a step short");
+    }
+    result.finished_read = part_figures(finished_reads);
     whiteboard::WhiteboardReader reader(database);
     std::vector<double> queries;
-    const auto per_step = static_cast<int64_t>(kStepSensors.size());
     for (int64_t step = kWbStepWarmup; step < result.file_rows / per_step; ++step) {
         const auto began = std::chrono::steady_clock::now();
-        const auto rows = reader.read_between(step * per_step, (step + 1) * per_step, pathfinder::WhiteboardSource::kMaxRowsPerRead);
+        const auto rows = reader.read_between(step * per_step, (step + 1) * per_step,
+                                              pathfinder::WhiteboardSource::kMaxRowsPerRead);
         queries.push_back(microseconds_between(began, std::chrono::steady_clock::now()));
         if (rows.size() != kStepSensors.size()) throw BenchError("wb_step: the query read a step short");
     }

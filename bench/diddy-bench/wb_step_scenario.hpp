@@ -8,8 +8,9 @@
 // (WhiteboardSource::on_commit, on the live file), and publishes the next step's at once.
 // In-process, the same number of steps through the writer's own logic: the IngestQueue to the
 // CommitLoop on its thread and back (the writer's hand-off, without the bus), and the
-// WhiteboardWriter's transaction alone, its COMMIT timed apart. Then the reader's query alone
-// on the finished file. The first kWbStepWarmup steps of each are not measured.
+// WhiteboardWriter's transaction alone, its COMMIT timed apart. Then the pathfinder's read
+// again, and the reader's query alone, on the finished file. The first kWbStepWarmup steps of
+// each are not measured.
 
 #include "bench_setup.hpp"
 #include "dbwriter_process.hpp"
@@ -35,13 +36,15 @@ struct WhiteboardStep {
     int64_t file_rows = 0;         // measurements in the file the read ran on, at the end
     DbwriterTotals writer;         // its transactions: one per step, or more?
     PartFigures round_trip;        // (b) publish of a step's two -> the DB_COMMIT covering them arrives
+    PartFigures one_commit, split; // of (b): the steps both of whose measurements one commit covered, and the rest
     PartFigures read;              // (d) WhiteboardSource::on_commit of that commit, live file
     PartFigures step;              // (b) + (d), per step: the whiteboard's part of a lockstep step
     PartFigures handoff;           // in-process: push of two -> the CommitLoop's announce, seen on the pushing thread
     int64_t handoff_transactions = 0;
     PartFigures transaction;       // (c) begin, two inserts, two sensor_loss, commit: WhiteboardWriter alone
     PartFigures commit;            // of (c), the COMMIT
-    PartFigures query;             // of (d), WhiteboardReader::read_between alone, on the finished file
+    PartFigures finished_read;     // (d) again, on the finished file (no commit in between)
+    PartFigures query;             // of that, WhiteboardReader::read_between alone
 };
 
 WhiteboardStep measure_whiteboard_step(const BenchPaths& paths, int port);
