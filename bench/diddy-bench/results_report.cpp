@@ -522,17 +522,17 @@ void whiteboard_step_section(std::ostream& out, const BenchResults& results) {
         << " a step), announced " << w.commits << " commits; " << w.timeouts << " steps timed out (100 ms); "
         << "in-process, " << fixed(w.handoff_transactions / steps, 2) << " transactions a step. The read ran on the "
         << "live file, which grew to " << w.file_rows << " measurements.\n\n"
-        << "| part | how | measured | p50 | p99 |\n|---|---|---:|---:|---:|\n";
+        << "| part | how | measured | p50 | p99 | mean |\n|---|---|---:|---:|---:|---:|\n";
     auto row = [&](const std::string& part, const std::string& how, const PartFigures& f) {
         out << "| " << part << " | " << how << " | " << f.measured << " | " << fixed(f.p50_us) << " | "
-            << fixed(f.p99_us) << " |\n";
+            << fixed(f.p99_us) << " | " << fixed(f.mean_us) << " |\n";
     };
     auto inferred = [&](const std::string& part, const std::string& how, double p50) {
-        out << "| " << part << " | " << how << " | | " << fixed(p50) << " | |\n";
+        out << "| " << part << " | " << how << " | | " << fixed(p50) << " | | |\n";
     };
     if (results.raw_lcm) {
         out << "| raw LCM hop, the baseline | `raw`, this run, 1 kHz | " << results.raw_lcm->measured << " | "
-            << fixed(results.raw_lcm->p50_us) << " | " << fixed(results.raw_lcm->p99_us) << " |\n";
+            << fixed(results.raw_lcm->p50_us) << " | " << fixed(results.raw_lcm->p99_us) << " | |\n";
     }
     row("(b) publish → the DB_COMMIT covering both arrives", "over LCM: hop in, the writer, hop back", w.round_trip);
     row("of (b), the steps one transaction took", "both measurements in one transaction", w.one_commit);
@@ -578,10 +578,17 @@ void whiteboard_step_section(std::ostream& out, const BenchResults& results) {
         return std::nullopt;
     };
     const auto whiteboard_step = step_cost_us(true), direct_step = step_cost_us(false);
-    if (whiteboard_step) inferred("a lockstep step through the whiteboard", "`sim_lockstep_whiteboard`: wall / steps, median of the runs", *whiteboard_step);
-    if (direct_step) inferred("a lockstep step, direct", "`sim_lockstep`: wall / steps, median of the runs", *direct_step);
+    // A lockstep run's step is its wall time over its steps: a mean, so in that column.
+    auto per_step = [&](const std::string& part, const std::string& how, double mean) {
+        out << "| " << part << " | " << how << " | | | | " << fixed(mean) << " |\n";
+    };
+    if (whiteboard_step) {
+        per_step("a lockstep step through the whiteboard", "`sim_lockstep_whiteboard`: wall / steps, median of the runs",
+                 *whiteboard_step);
+    }
+    if (direct_step) per_step("a lockstep step, direct", "`sim_lockstep`: wall / steps, median of the runs", *direct_step);
     if (whiteboard_step && direct_step) {
-        inferred("what the whiteboard adds to a step", "the two above's difference", *whiteboard_step - *direct_step);
+        per_step("what the whiteboard adds to a step", "the two above's difference", *whiteboard_step - *direct_step);
     }
     const std::vector<std::pair<std::string, double>> parts = {
         {"the two LCM hops", hops}, {"the writer's thread woken", wake}, {"the transaction", w.transaction.p50_us},
@@ -590,7 +597,12 @@ void whiteboard_step_section(std::ostream& out, const BenchResults& results) {
     const auto largest = std::max_element(parts.begin(), parts.end(),
                                           [](const auto& a, const auto& b) { return a.second < b.second; });
     out << "\nThe largest part: **" << largest->first << "**, " << fixed(largest->second) << " µs of the "
-        << fixed(w.step.p50_us) << " µs step (p50s).\n\n";
+        << fixed(w.step.p50_us) << " µs step (p50s). A run pays the mean: " << fixed(w.step.mean_us)
+        << " µs a step here";
+    if (whiteboard_step && direct_step) {
+        out << ", against the " << fixed(*whiteboard_step - *direct_step) << " µs the whiteboard adds to a lockstep step";
+    }
+    out << ".\n\n";
 }
 
 void whiteboard_loop_section(std::ostream& out, const BenchResults& results) {

@@ -18,6 +18,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
+#include <numeric>
 #include <optional>
 #include <string>
 #include <thread>
@@ -29,6 +30,9 @@ namespace {
 // A lockstep step's two measurements, as the loop's sensors send them: one a sensor each.
 constexpr std::array<const char*, 2> kStepSensors = {"bench_magnetometer", "bench_accelerometer"};
 constexpr auto kCommitTimeout = std::chrono::milliseconds(100);  // the simulator's lockstep timeout
+// In-process nothing is lost: a commit that takes long (a checkpoint's fsync on a busy disk) is
+// waited for and measured, and only one that never comes ends the scenario.
+constexpr auto kInProcessTimeout = std::chrono::seconds(10);
 
 diddy::measurement_t step_measurement(int64_t step, std::size_t sensor) {
     diddy::measurement_t message = make_whiteboard_measurement(step);
@@ -59,10 +63,11 @@ public:
         }
         changed_.notify_one();
     }
-    // The first commit covering `id`, or none within kCommitTimeout.
-    std::optional<std::pair<pathfinder::Commit, std::chrono::steady_clock::time_point>> covering(int64_t id) {
+    // The first commit covering `id`, or none within `timeout`.
+    std::optional<std::pair<pathfinder::Commit, std::chrono::steady_clock::time_point>> covering(
+        int64_t id, std::chrono::milliseconds timeout) {
         std::unique_lock lock(mutex_);
-        if (!changed_.wait_for(lock, kCommitTimeout, [&] { return latest_.last_measurement_id >= id; })) {
+        if (!changed_.wait_for(lock, timeout, [&] { return latest_.last_measurement_id >= id; })) {
             return std::nullopt;
         }
         return std::pair{latest_, arrived_};
@@ -103,7 +108,7 @@ void measure_over_lcm(const Workspace& workspace, const BenchPaths& paths, int p
                 const std::string bytes = encoded_bytes(step_measurement(step, sensor));
                 bus.publish(diddy::channel::measurement, bytes.data(), bytes.size());
             }
-            const auto commit = watch.covering(covered + static_cast<int64_t>(kStepSensors.size()));
+            const auto commit = watch.covering(covered + static_cast<int64_t>(kStepSensors.size()), kCommitTimeout);
             if (!commit) {
                 ++result.timeouts;
                 covered = newest_measurement_id(database);  // go on from what is there
@@ -186,11 +191,16 @@ void measure_handoff(const Workspace& workspace, WhiteboardStep& result) {
     });
     std::vector<double> handoffs;
     int64_t covered = 0;
-    for (int64_t step = 0; step < kWbSteps && !failure; ++step) {
+    for (int64_t step = 0; step < kWbSteps; ++step) {
         const auto pushed = std::chrono::steady_clock::now();
         for (std::size_t sensor = 0; sensor < kStepSensors.size(); ++sensor) queue.push(step_measurement(step, sensor));
-        const auto commit = watch.covering(covered + static_cast<int64_t>(kStepSensors.size()));
-        if (!commit) break;
+        const auto commit = watch.covering(covered + static_cast<int64_t>(kStepSensors.size()), kInProcessTimeout);
+        if (!commit) {
+            queue.close();
+            writing.join();  // then `failure` is safe to read
+            if (failure) std::rethrow_exception(failure);
+            throw BenchError("wb_step: the in-process CommitLoop announced no commit within 10 s");
+        }
         covered = commit->first.last_measurement_id;
         if (step >= kWbStepWarmup) handoffs.push_back(microseconds_between(pushed, commit->second));
     }
@@ -230,7 +240,9 @@ void measure_transaction(const Workspace& workspace, WhiteboardStep& result) {
 }  // namespace
 
 PartFigures part_figures(const std::vector<double>& samples_us) {
-    return {static_cast<int64_t>(samples_us.size()), percentile(samples_us, 50), percentile(samples_us, 99)};
+    const double total = std::accumulate(samples_us.begin(), samples_us.end(), 0.0);
+    return {static_cast<int64_t>(samples_us.size()), percentile(samples_us, 50), percentile(samples_us, 99),
+            samples_us.empty() ? 0.0 : total / static_cast<double>(samples_us.size())};
 }
 
 WhiteboardStep measure_whiteboard_step(const BenchPaths& paths, int port) {

@@ -26,6 +26,7 @@ inline constexpr int64_t kWbStepWarmup = 100;
 struct PartFigures {
     int64_t measured = 0;
     double p50_us = 0, p99_us = 0;
+    double mean_us = 0;  // what a run of many steps pays on average: the stalls (a checkpoint) included
 };
 PartFigures part_figures(const std::vector<double>& samples_us);
 
