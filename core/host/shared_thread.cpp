@@ -28,6 +28,17 @@ bool SharedThread::safe_to_destroy() {
     return threads_out_ == 0;
 }
 
+bool SharedThread::erase_from_order(Executor* executor) {
+    const auto member = std::find(executors_.begin(), executors_.end(), executor);
+    if (member == executors_.end()) return false;
+    // One before the drain's place in its pass (or the one it visits now) moves the rest up by
+    // one: the place must follow, or the pass skips the next executor, and that one's queued
+    // work then waits for a wake-up that need not come (a lockstep step would stall).
+    if (static_cast<std::size_t>(member - executors_.begin()) < next_) --next_;
+    executors_.erase(member);
+    return true;
+}
+
 void SharedThread::join(Executor* executor) {
     {
         std::lock_guard lock(mutex_);
@@ -38,7 +49,7 @@ void SharedThread::join(Executor* executor) {
 
 SharedThread::Left SharedThread::leave(Executor* executor, std::chrono::milliseconds timeout) {
     std::unique_lock lock(mutex_);
-    std::erase(executors_, executor);
+    erase_from_order(executor);
     const auto running_here = [&] {
         return current_ == executor || std::find(stale_.begin(), stale_.end(), executor) != stale_.end();
     };
@@ -67,8 +78,8 @@ void SharedThread::drain(uint64_t generation) {
         pending_.store(false);
         bool worked = false;
         auto earliest = std::chrono::steady_clock::time_point::max();
-        for (std::size_t i = 0; i < executors_.size() && !stopping_; ++i) {
-            Executor* executor = executors_[i];
+        for (next_ = 0; next_ < executors_.size() && !stopping_;) {
+            Executor* executor = executors_[next_++];
             current_ = executor;
             ++visits_;  // no clock read per visit: the watchdog tells a blocked one by its count
             lock.unlock();
@@ -143,9 +154,7 @@ Executor::HandoffHandler SharedThread::hand_off() {
     ++threads_out_;
     handoffs_.fetch_add(1, std::memory_order_relaxed);
     Executor::HandoffHandler told;
-    const auto member = std::find(executors_.begin(), executors_.end(), blocked);
-    if (member != executors_.end()) {
-        executors_.erase(member);
+    if (erase_from_order(blocked)) {
         told = blocked->take_thread(std::move(drain_));  // its own lock after ours
     } else {
         stale_.push_back(blocked);  // stopping already: its stop() waits for the work to end

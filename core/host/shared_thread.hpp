@@ -65,6 +65,8 @@ private:
     // New work for one of the executors (a post, a timer).
     void wake();
 
+    // With mutex_ held: takes it out of the order, keeping the drain's place. False: not in it.
+    bool erase_from_order(Executor* executor);
     void drain(uint64_t generation);
     void watch();
     // With mutex_ held: the running work has blocked the drain for too long. Its executor
@@ -75,6 +77,7 @@ private:
     const std::chrono::milliseconds handoff_after_;
     std::mutex mutex_;
     std::vector<Executor*> executors_;  // in the order they joined: the drain's order
+    std::size_t next_ = 0;             // the drain's place in a pass: the next one it visits
     Executor* current_ = nullptr;      // whose work the drain runs now
     uint64_t visits_ = 0;              // the drain's visits to an executor, counted
     std::condition_variable current_done_;  // current_ changed

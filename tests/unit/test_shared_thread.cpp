@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <future>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -296,4 +297,70 @@ TEST_CASE("a task's work-in-flight token on a shared thread ends after the task 
     CHECK(work.in_flight() == 1);
     REQUIRE(executor.stop());
     CHECK(work.in_flight() == 0);  // dropped with the queue
+}
+
+TEST_CASE("an executor stopped during a pass of the shared thread keeps the others' turns in that pass") {
+    SharedThread shared;
+    Executor first(10000, &shared), second(10000, &shared), third(10000, &shared);
+    first.start();
+    second.start();
+    third.start();
+    // A task of `poster` posts to one executor, then another, then stops first: what runs after.
+    const auto after_stop = [&](Executor& poster, Executor& one, std::string one_name, Executor& other,
+                                std::string other_name) {
+        Trace trace;
+        std::atomic<int> ran{0};
+        std::promise<void> done;
+        std::atomic<bool> stopped{false};
+        const auto record = [&](std::string name) {
+            trace.add(std::move(name));
+            if (++ran == 2) done.set_value();
+        };
+        poster.post([&] {
+            one.post([&] { record(one_name); });
+            other.post([&] { record(other_name); });
+            stopped = first.stop();
+        });
+        done.get_future().wait();
+        CHECK(stopped);
+        return trace.snapshot();
+    };
+    SECTION("stopped from the task of one after it") {
+        // first stands before second: the pass goes on to third, as it would have without the
+        // stop, and second's next task waits for the next pass.
+        CHECK(after_stop(second, second, "second", third, "third") == std::vector<std::string>{"third", "second"});
+    }
+    SECTION("stopped from its own task") {
+        // The pass goes on to second, the next in the order, then third.
+        CHECK(after_stop(first, third, "third", second, "second") == std::vector<std::string>{"second", "third"});
+    }
+}
+
+TEST_CASE("an executor that leaves the shared thread during a pass makes the drain skip no other one") {
+    // A leave() erases its executor from the order while the drain may be visiting the one
+    // before, or that one itself: the drain must still visit the next one in that pass, or
+    // the next one's queued task waits for a wake-up that need not come. The leaving one has
+    // many timers, none of them due, so that its visit takes long enough for the leave to hit
+    // it often; many rounds make a hit certain. Each round's timeout only bounds the hang.
+    SharedThread shared;
+    for (int round = 0; round < 2000; ++round) {
+        auto leaving = std::make_unique<Executor>(10000, &shared);
+        Executor next(10000, &shared);
+        leaving->start();
+        next.start();
+        for (int i = 0; i < 200; ++i) leaving->every(1h, [] {});
+        std::promise<void> go;
+        auto going = go.get_future().share();
+        std::thread stopper([&, going] {
+            going.wait();
+            leaving->stop();
+        });
+        std::promise<void> ran;
+        go.set_value();
+        next.post([&] { ran.set_value(); });
+        const bool stranded = ran.get_future().wait_for(10s) != std::future_status::ready;
+        stopper.join();
+        REQUIRE_FALSE(stranded);
+        REQUIRE(next.stop());
+    }
 }
