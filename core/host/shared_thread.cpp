@@ -25,7 +25,10 @@ SharedThread::~SharedThread() {
 
 bool SharedThread::safe_to_destroy() {
     std::lock_guard lock(mutex_);
-    return threads_out_ == 0;
+    // Once every executor has stopped, current_ is set only while the drain still runs the work
+    // of one whose stop() gave up before the watchdog handed it off (a hook timeout shorter than
+    // handoff_after): the destructor would join the drain, and so wait as long as that work runs.
+    return threads_out_ == 0 && current_ == nullptr;
 }
 
 bool SharedThread::erase_from_order(Executor* executor) {

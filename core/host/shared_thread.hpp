@@ -44,9 +44,10 @@ public:
     std::chrono::milliseconds handoff_after() const { return handoff_after_; }
     // Executors handed to a thread of their own so far.
     uint64_t handoffs() const { return handoffs_.load(std::memory_order_relaxed); }
-    // False while a thread it gave away still runs the work that blocked it: that thread comes
-    // back here when the work ends, so the owner must then leak this object, not free it (as
-    // the host leaks a library whose code still runs).
+    // False while a thread it gave away still runs the work that blocked it (that thread comes
+    // back here when the work ends), or while its drain still runs the work of an executor whose
+    // stop() gave up: the owner must then leak this object, not free it (as the host leaks a
+    // library whose code still runs).
     bool safe_to_destroy();
 
 private:

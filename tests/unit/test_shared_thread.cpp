@@ -364,3 +364,24 @@ TEST_CASE("an executor that leaves the shared thread during a pass makes the dra
         REQUIRE(next.stop());
     }
 }
+
+TEST_CASE("a shared thread whose drain still runs the task of an executor that gave up stopping is unsafe to destroy") {
+    // No handoff (its watchdog waits an hour): the blocked task keeps the drain. Destroying
+    // the shared thread would join the drain, and so hang as long as that task runs.
+    SharedThread shared(1h);
+    Executor blocker(10000, &shared);
+    blocker.start();
+    std::promise<void> release;
+    auto released = release.get_future().share();
+    std::promise<void> blocking;
+    blocker.post([&, released] {
+        blocking.set_value();
+        released.wait();
+    });
+    blocking.get_future().wait();
+    CHECK_FALSE(blocker.stop(0ms));
+    CHECK_FALSE(shared.safe_to_destroy());
+    release.set_value();
+    REQUIRE(blocker.stop(10s));
+    CHECK(shared.safe_to_destroy());
+}
