@@ -41,7 +41,8 @@ public:
     using DropHandler = std::function<void(uint64_t dropped)>;
 
     // Called on the watchdog's thread when this executor's work blocked the shared thread
-    // for `blocked` and the executor was given a thread of its own (SharedThread).
+    // for `blocked` and the executor was given a thread of its own (SharedThread). Its stop()
+    // waits for the handler to return, so the handler must not wait for the executor's work.
     using HandoffHandler = std::function<void(std::chrono::milliseconds blocked)>;
 
     // queue_limit bounds the tasks waiting; past it the oldest is dropped and counted.

@@ -104,6 +104,10 @@ void SharedThread::drain(uint64_t generation) {
                     stale_.erase(stale);  // it had stopped already: this thread just ends
                     return;
                 }
+                // The watchdog calls its handoff handler unlocked: until that has returned, its
+                // stop() must not finish (finished_ is set in run()), or its owner could free what
+                // the handler uses while it runs.
+                current_done_.wait(lock, [&] { return telling_ != executor; });
                 lock.unlock();
                 executor->run();  // it is this thread's executor now, until it stops
                 return;
@@ -145,7 +149,10 @@ void SharedThread::watch() {
         if (told) {
             lock.unlock();
             told(std::chrono::duration_cast<std::chrono::milliseconds>(blocked));
+            told = nullptr;
             lock.lock();
+            telling_ = nullptr;  // the thread handed off may go on to run() (drain())
+            current_done_.notify_all();
         }
     }
 }
@@ -159,6 +166,7 @@ Executor::HandoffHandler SharedThread::hand_off() {
     Executor::HandoffHandler told;
     if (erase_from_order(blocked)) {
         told = blocked->take_thread(std::move(drain_));  // its own lock after ours
+        if (told) telling_ = blocked;
     } else {
         stale_.push_back(blocked);  // stopping already: its stop() waits for the work to end
         drain_.detach();

@@ -92,6 +92,7 @@ private:
     std::thread watchdog_;
     std::vector<Executor*> stale_;     // stopping when handed off: their work still runs
     int threads_out_ = 0;              // threads given away whose blocking work has not ended
+    Executor* telling_ = nullptr;      // handed off; the watchdog calls its handoff handler now
     std::atomic<uint64_t> handoffs_{0};
 };
 

@@ -385,3 +385,35 @@ TEST_CASE("a shared thread whose drain still runs the task of an executor that g
     REQUIRE(blocker.stop(10s));
     CHECK(shared.safe_to_destroy());
 }
+
+TEST_CASE("an executor handed off from a shared thread stops only after its handoff handler has returned") {
+    // The watchdog calls the handler unlocked, after the handoff; its owner frees what the
+    // handler uses (the component) once stop() has returned. The handler here goes on until
+    // stop() returns, which it must not do first, or for 200 ms: that bound can only make a build
+    // with the bug pass, never fail a correct one (whose stop() waits those 200 ms).
+    SharedThread shared(20ms);
+    Executor blocker(10000, &shared);
+    std::promise<void> entered;
+    auto in_handler = entered.get_future().share();
+    std::promise<void> task_ended;
+    auto ended = task_ended.get_future().share();
+    std::promise<void> stop_returned;
+    auto stop_done = stop_returned.get_future().share();
+    auto handler_returned = std::make_shared<std::atomic<bool>>(false);
+    blocker.set_handoff_handler([&entered, ended, stop_done, handler_returned](std::chrono::milliseconds) {
+        entered.set_value();
+        ended.wait();
+        stop_done.wait_for(200ms);
+        *handler_returned = true;
+    });
+    blocker.start();
+    blocker.post([&task_ended, in_handler] {
+        in_handler.wait();  // blocks the shared thread until the watchdog hands it off
+        task_ended.set_value();
+    });
+    in_handler.wait();
+    REQUIRE(blocker.stop(10s));
+    const bool handler_first = *handler_returned;
+    stop_returned.set_value();
+    CHECK(handler_first);
+}
