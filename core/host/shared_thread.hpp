@@ -44,9 +44,10 @@ public:
     std::chrono::milliseconds handoff_after() const { return handoff_after_; }
     // Executors handed to a thread of their own so far.
     uint64_t handoffs() const { return handoffs_.load(std::memory_order_relaxed); }
-    // False while a thread it gave away still runs the work that blocked it: that thread comes
-    // back here when the work ends, so the owner must then leak this object, not free it (as
-    // the host leaks a library whose code still runs).
+    // False while a thread it gave away still runs the work that blocked it (that thread comes
+    // back here when the work ends), or while its drain still runs the work of an executor whose
+    // stop() gave up: the owner must then leak this object, not free it (as the host leaks a
+    // library whose code still runs).
     bool safe_to_destroy();
 
 private:
@@ -65,6 +66,8 @@ private:
     // New work for one of the executors (a post, a timer).
     void wake();
 
+    // With mutex_ held: takes it out of the order, keeping the drain's place. False: not in it.
+    bool erase_from_order(Executor* executor);
     void drain(uint64_t generation);
     void watch();
     // With mutex_ held: the running work has blocked the drain for too long. Its executor
@@ -75,6 +78,7 @@ private:
     const std::chrono::milliseconds handoff_after_;
     std::mutex mutex_;
     std::vector<Executor*> executors_;  // in the order they joined: the drain's order
+    std::size_t next_ = 0;             // the drain's place in a pass: the next one it visits
     Executor* current_ = nullptr;      // whose work the drain runs now
     uint64_t visits_ = 0;              // the drain's visits to an executor, counted
     std::condition_variable current_done_;  // current_ changed
@@ -88,6 +92,7 @@ private:
     std::thread watchdog_;
     std::vector<Executor*> stale_;     // stopping when handed off: their work still runs
     int threads_out_ = 0;              // threads given away whose blocking work has not ended
+    Executor* telling_ = nullptr;      // handed off; the watchdog calls its handoff handler now
     std::atomic<uint64_t> handoffs_{0};
 };
 

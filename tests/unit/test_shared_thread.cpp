@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <future>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -296,4 +297,123 @@ TEST_CASE("a task's work-in-flight token on a shared thread ends after the task 
     CHECK(work.in_flight() == 1);
     REQUIRE(executor.stop());
     CHECK(work.in_flight() == 0);  // dropped with the queue
+}
+
+TEST_CASE("an executor stopped during a pass of the shared thread keeps the others' turns in that pass") {
+    SharedThread shared;
+    Executor first(10000, &shared), second(10000, &shared), third(10000, &shared);
+    first.start();
+    second.start();
+    third.start();
+    // A task of `poster` posts to one executor, then another, then stops first: what runs after.
+    const auto after_stop = [&](Executor& poster, Executor& one, std::string one_name, Executor& other,
+                                std::string other_name) {
+        Trace trace;
+        std::atomic<int> ran{0};
+        std::promise<void> done;
+        std::atomic<bool> stopped{false};
+        const auto record = [&](std::string name) {
+            trace.add(std::move(name));
+            if (++ran == 2) done.set_value();
+        };
+        poster.post([&] {
+            one.post([&] { record(one_name); });
+            other.post([&] { record(other_name); });
+            stopped = first.stop();
+        });
+        done.get_future().wait();
+        CHECK(stopped);
+        return trace.snapshot();
+    };
+    SECTION("stopped from the task of one after it") {
+        // first stands before second: the pass goes on to third, as it would have without the
+        // stop, and second's next task waits for the next pass.
+        CHECK(after_stop(second, second, "second", third, "third") == std::vector<std::string>{"third", "second"});
+    }
+    SECTION("stopped from its own task") {
+        // The pass goes on to second, the next in the order, then third.
+        CHECK(after_stop(first, third, "third", second, "second") == std::vector<std::string>{"second", "third"});
+    }
+}
+
+TEST_CASE("an executor that leaves the shared thread during a pass makes the drain skip no other one") {
+    // A leave() erases its executor from the order while the drain may be visiting the one
+    // before, or that one itself: the drain must still visit the next one in that pass, or
+    // the next one's queued task waits for a wake-up that need not come. The leaving one has
+    // many timers, none of them due, so that its visit takes long enough for the leave to hit
+    // it often; many rounds make a hit certain. Each round's timeout only bounds the hang.
+    SharedThread shared;
+    for (int round = 0; round < 2000; ++round) {
+        auto leaving = std::make_unique<Executor>(10000, &shared);
+        Executor next(10000, &shared);
+        leaving->start();
+        next.start();
+        for (int i = 0; i < 200; ++i) leaving->every(1h, [] {});
+        std::promise<void> go;
+        auto going = go.get_future().share();
+        std::thread stopper([&, going] {
+            going.wait();
+            leaving->stop();
+        });
+        std::promise<void> ran;
+        go.set_value();
+        next.post([&] { ran.set_value(); });
+        const bool stranded = ran.get_future().wait_for(10s) != std::future_status::ready;
+        stopper.join();
+        REQUIRE_FALSE(stranded);
+        REQUIRE(next.stop());
+    }
+}
+
+TEST_CASE("a shared thread whose drain still runs the task of an executor that gave up stopping is unsafe to destroy") {
+    // No handoff (its watchdog waits an hour): the blocked task keeps the drain. Destroying
+    // the shared thread would join the drain, and so hang as long as that task runs.
+    SharedThread shared(1h);
+    Executor blocker(10000, &shared);
+    blocker.start();
+    std::promise<void> release;
+    auto released = release.get_future().share();
+    std::promise<void> blocking;
+    blocker.post([&, released] {
+        blocking.set_value();
+        released.wait();
+    });
+    blocking.get_future().wait();
+    CHECK_FALSE(blocker.stop(0ms));
+    CHECK_FALSE(shared.safe_to_destroy());
+    release.set_value();
+    REQUIRE(blocker.stop(10s));
+    CHECK(shared.safe_to_destroy());
+}
+
+TEST_CASE("an executor handed off from a shared thread stops only after its handoff handler has returned") {
+    // The watchdog calls the handler unlocked, after the handoff; its owner frees what the
+    // handler uses (the component) once stop() has returned. The handler here goes on until
+    // stop() returns, which it must not do first, or for 200 ms: that bound can only make a build
+    // with the bug pass, never fail a correct one (whose stop() waits those 200 ms).
+    SharedThread shared(20ms);
+    Executor blocker(10000, &shared);
+    std::promise<void> entered;
+    auto in_handler = entered.get_future().share();
+    std::promise<void> task_ended;
+    auto ended = task_ended.get_future().share();
+    std::promise<void> stop_returned;
+    auto stop_done = stop_returned.get_future().share();
+    auto handler_returned = std::make_shared<std::atomic<bool>>(false);
+    blocker.set_handoff_handler([&entered, ended, stop_done, handler_returned](std::chrono::milliseconds) {
+        entered.set_value();
+        ended.wait();
+        stop_done.wait_for(200ms);
+        *handler_returned = true;
+    });
+    blocker.start();
+    blocker.post([&task_ended, in_handler] {
+        in_handler.wait();  // blocks the shared thread until the watchdog hands it off
+        task_ended.set_value();
+    });
+    in_handler.wait();
+    REQUIRE(blocker.stop(10s));
+    const bool handler_first = *handler_returned;
+    stop_returned.set_value();
+    CHECK(handler_first);
 }
