@@ -159,7 +159,7 @@ int run_route_command(runtime::Bus& bus, host_client::HostClient& client, const 
             return client.discover("", request.answer_timeout, kGatherAnswers);
         });
     }
-    const auto sent_at = std::chrono::steady_clock::now();
+    auto sent_at = std::chrono::steady_clock::now();
     session.send();
     if (!request.answer) {
         std::cout << "sent " << what << " (not waiting for an answer)\n";
@@ -195,6 +195,9 @@ int run_route_command(runtime::Bus& bus, host_client::HostClient& client, const 
         if (const std::string why = request.once_taken(); !why.empty()) {
             return say_why(request, kNoAnswer, why, answered);
         }
+        // The route begins only now (a batch run's simulator has just started): its wall time
+        // counts from here, as its robot time counts from the first state after the answers.
+        sent_at = std::chrono::steady_clock::now();
     }
     const host_client::BusDirectory directory = discovery.get();
     const std::string not_driven = directory.hosts.empty() ? "" : why_not_driven(directory);

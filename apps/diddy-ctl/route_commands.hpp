@@ -24,7 +24,8 @@ struct RouteRequest {
     std::chrono::milliseconds within{std::chrono::minutes(10)};   // --within, for --wait
     bool json = false;
     // Called once every pathfinder that answered took the route, before the wait for the
-    // arrival (a batch run starts its simulator there). Returns "" or why the route cannot go on.
+    // arrival (a batch run starts its simulator there); the report's wall time then counts from
+    // its return. Returns "" or why the route cannot go on.
     std::function<std::string()> once_taken;
 };
 
