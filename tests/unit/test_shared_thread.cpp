@@ -40,6 +40,15 @@ void drain(Executor& executor) {
     done.get_future().wait();
 }
 
+// Whether a task posted to `executor` now runs, within a bound that only a hang reaches (the
+// task owns what it sets, so a late run after a failed check touches nothing freed).
+bool runs_again(Executor& executor) {
+    auto done = std::make_shared<std::promise<void>>();
+    auto ran = done->get_future();
+    executor.post([done] { done->set_value(); });
+    return ran.wait_for(std::chrono::seconds(10)) == std::future_status::ready;
+}
+
 std::thread::id thread_of(Executor& executor) {
     std::promise<std::thread::id> id;
     executor.post([&] { id.set_value(std::this_thread::get_id()); });
@@ -140,10 +149,7 @@ TEST_CASE("a task that throws on a shared thread is reported to its own executor
     CHECK(errors_thrower == std::vector<std::string>{"bad message"});
     CHECK(errors_other.empty());
     CHECK(other_ran);
-    std::atomic<bool> thrower_ran_again{false};
-    thrower.post([&] { thrower_ran_again = true; });
-    drain(thrower);
-    CHECK(thrower_ran_again);
+    CHECK(runs_again(thrower));
 }
 
 TEST_CASE("stopping one executor of a shared thread waits for its running task, drops its queue, spares the others") {
@@ -167,10 +173,7 @@ TEST_CASE("stopping one executor of a shared thread waits for its running task, 
     CHECK(finished);
     CHECK(later_ran == 0);
     stopped.post([&] { ++later_ran; });  // ignored once stopped
-    std::atomic<bool> other_ran{false};
-    other.post([&] { other_ran = true; });
-    drain(other);
-    CHECK(other_ran);
+    CHECK(runs_again(other));
     CHECK(later_ran == 0);
 }
 
@@ -188,10 +191,7 @@ TEST_CASE("an executor stopped from its own task on a shared thread drops the re
     drain(other);  // the shared thread has gone past the stopping task
     stopped.reset();  // from this thread, as the host destroys it
     CHECK(later_ran == 0);
-    std::atomic<bool> other_ran{false};
-    other.post([&] { other_ran = true; });
-    drain(other);
-    CHECK(other_ran);
+    CHECK(runs_again(other));
 }
 
 TEST_CASE("an executor started again on a shared thread joins it anew, last in the order") {
