@@ -7,20 +7,21 @@
 # says the command (as scripts/run-simulation.sh does).
 # --batch: the same run in direct mode as a batch run (diddy-host --batch, docs/simulation.md):
 # one host, no diddy-dbwriter, nothing on LCM; its messages in an LCM event log, kept with the
-# host's log (both named on stderr). The same report.
-#   scripts/run-prototype.sh [--json | --batch] [DEST_X DEST_Y]
+# host's log (both named on stderr). The same report (--json: as JSON, in either mode).
+#   scripts/run-prototype.sh [--json] [--batch] [DEST_X DEST_Y]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 source "$root/scripts/run-lib.sh"
 build=${DIDDY_BUILD_DIR:-$root/build}
 json=()
 batch=""
-if [ "${1:-}" = "--json" ]; then json=(--json); shift; fi
-if [ "${1:-}" = "--batch" ]; then batch=1; shift; fi
-if [ -n "$batch" ] && [ ${#json[@]} -ne 0 ]; then
-  echo "run-prototype: --json and --batch do not go together yet (a batch run prints the text report)" >&2
-  exit 2
-fi
+while [ $# -gt 0 ]; do
+  case $1 in
+    --json) json=(--json); shift ;;
+    --batch) batch=1; shift ;;
+    *) break ;;
+  esac
+done
 dest_x=${1:-2.5}
 dest_y=${2:-3.5}
 
@@ -43,8 +44,8 @@ if [ -n "$batch" ]; then
   printf '\n[batch]\ngoto = [%s, %s]\nwithin_s = 120\n' "$dest_x" "$dest_y" >>"$work/prototype-run.toml"
   cd "$root"
   status=0
-  "$build/bin/diddy-host" --config "$work/prototype-run.toml" --batch "$work/prototype.lcmlog" 2>"$work/host.log" ||
-    status=$?
+  "$build/bin/diddy-host" --config "$work/prototype-run.toml" --batch "$work/prototype.lcmlog" "${json[@]}" \
+    2>"$work/host.log" || status=$?
   if [ "$status" -ne 0 ]; then
     echo "run-prototype: the batch run failed ($(exit_text "$status")); its log: $work/host.log" >&2
     exit "$status"

@@ -114,6 +114,8 @@ int main(int argc, char** argv) {
                    "a batch run: keep every message in this host (nothing goes on LCM), write them to this LCM "
                    "event log file, send the config's [batch] goto at the start and exit when the route is over, "
                    "with diddy-ctl goto --wait's report and exit code");
+    bool json = false;
+    app.add_flag("--json", json, "with --batch: the report as diddy-ctl --json goto --wait prints it");
     if (auto exit_code = runtime::parse_command_line(app, argc, argv)) return *exit_code;
 
     HostConfig host_config;
@@ -125,6 +127,10 @@ int main(int argc, char** argv) {
         }
         all_loads = host_config.load;  // relative to the config file's folder
         for (const auto& text : loads) all_loads.push_back(parse_load_spec(text));  // to the working directory
+        if (json && !batch_log) {
+            throw ConfigError("--json prints a batch run's report as JSON: give --batch LOG too (a host that "
+                              "stays up has no report; diddy-ctl --json asks it)");
+        }
         if (batch_log) {
             if (!config_path) {
                 throw ConfigError("--batch needs a --config with its [batch] table, e.g. [batch] goto = [2.5, 3.5]");
@@ -246,6 +252,7 @@ int main(int argc, char** argv) {
             request.y = batch->goto_y;
             request.arrival = true;
             request.within = batch->within;
+            request.json = json;
             // The last instance (the simulator) starts once the route is taken: its first step
             // then comes after the goto in every run, and each run of a config is the same run.
             request.once_taken = [&]() -> std::string {

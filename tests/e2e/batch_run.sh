@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A batch run (scripts/run-prototype.sh --batch, diddy-host --batch): it arrives and prints
-# the prototype run's report; it gives the same run as the same config in direct mode on the
+# the prototype run's report (--json: as JSON); it gives the same run as the same config in direct mode on the
 # wire with diddy-ctl goto --wait; its event log is LCM's format and holds the run; nothing
 # of it reached the bus; and one through the whiteboard is refused with the reason.
 source "$(dirname "$0")/lib.sh"
@@ -31,6 +31,22 @@ DIDDY_BUILD_DIR=$DIDDY_BUILD_DIR TMPDIR=$WORK "$root/scripts/run-prototype.sh" -
 [ "$(mask_wall <"$WORK/batch.txt")" = "$(mask_wall <"$WORK/batch2.txt")" ] ||
   fail "two batch runs of one config reported differently: $(diff <(mask_wall <"$WORK/batch.txt") <(mask_wall <"$WORK/batch2.txt"))"
 log2=$(sed -n 's/^run-prototype: the run.s messages, an LCM event log: //p' "$WORK/batch2.err")
+
+# With --json, the same report as JSON, as diddy-ctl --json goto --wait prints it.
+DIDDY_BUILD_DIR=$DIDDY_BUILD_DIR TMPDIR=$WORK "$root/scripts/run-prototype.sh" --batch --json \
+  >"$WORK/batch.json" 2>"$WORK/batch3.err" || fail "the batch run with --json failed: $(cat "$WORK/batch3.err")"
+robot_s=$(sed -n 's/^arrived at destination .* in \([0-9.]*\) s of robot time.*/\1/p' "$WORK/batch.txt")
+python3 - "$WORK/batch.json" "$robot_s" <<'PY' || fail "the batch run's JSON report is not the text report's: $(cat "$WORK/batch.json")"
+import json, sys
+report = json.load(open(sys.argv[1]))
+assert report["arrived"] is True and report["destination"] == [2.5, 3.5], report
+assert f'{report["robot_time_s"]:.2f}' == sys.argv[2], (report["robot_time_s"], sys.argv[2])
+assert report["truth_distance_m"] < 0.1 and report["wall_time_s"] > 0, report
+PY
+echo "ok - run-prototype.sh --batch --json prints the same report as JSON"
+expect_refusal "--json without --batch is refused: a host that stays up has no report" 2 \
+  "--json prints a batch run's report as JSON: give --batch LOG too" \
+  "$DIDDY_BIN/diddy-host" --config "$root/config/prototype-run.toml" --json
 
 # The same config in direct mode on the wire, the destination from diddy-ctl: the same report.
 sed 's|^source = "whiteboard".*$|source = "direct"|' "$root/config/prototype-run.toml" >"$WORK/direct.toml"
