@@ -39,7 +39,6 @@ RouteSession::RouteSession(runtime::Bus& bus, int8_t action, double x, double y)
         if (!first_state_) first_state_ = state;
         const bool stopped = !state.has_destination && state.movement_state == physical_state_t::STOPPED;
         stopped_in_a_row_ = stopped ? stopped_in_a_row_ + 1 : 0;
-        state_ = state;
         // Only what wait() looks for: a wake-up per state (100 a second of robot time) would
         // cost a lockstep run a thread switch at every step.
         if (stopped_in_a_row_ == 2) {

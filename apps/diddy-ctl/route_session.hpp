@@ -77,7 +77,6 @@ private:
     std::vector<command_reply_t> answers_;
     bool accepted_ = false;  // an accepting answer came: from now on states count
     std::optional<physical_state_t> first_state_;
-    std::optional<physical_state_t> state_;
     // The step that reaches the last waypoint already says STOPPED (power 0, 0) while the
     // robot still rolls; from the next one on the pathfinder says BREAKING until its estimate
     // is below its own threshold. Two in a row is the end.

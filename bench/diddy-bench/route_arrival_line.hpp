@@ -2,11 +2,11 @@
 // The line that says a route arrived, as diddy-ctl goto --wait prints it and a batch run's
 // host (diddy-host --batch, the same code) on its stdout:
 //
-//   arrived at destination (2.500000, 3.500000) in 49.64 s of robot time (0.19 s wall)
+//   arrived at destination (2.500000, 3.500000) in 49.64 s of robot time (0.067 s wall)
 //
 // Its two figures are the route's own: robot time from the first physical state after the
 // GOTO to the arrival, and the wall time over the same span (the host's clock, printed to
-// 10 ms).
+// 1 ms).
 
 #include <string>
 

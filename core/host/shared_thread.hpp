@@ -41,7 +41,6 @@ public:
     SharedThread(const SharedThread&) = delete;
     SharedThread& operator=(const SharedThread&) = delete;
 
-    std::chrono::milliseconds handoff_after() const { return handoff_after_; }
     // Executors handed to a thread of their own so far.
     uint64_t handoffs() const { return handoffs_.load(std::memory_order_relaxed); }
     // False while a thread it gave away still runs the work that blocked it (that thread comes
