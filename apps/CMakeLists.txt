@@ -1,4 +1,4 @@
-add_executable(diddy-host diddy-host/main.cpp)
+add_executable(diddy-host diddy-host/main.cpp diddy-host/batch_route.cpp)
 target_link_libraries(diddy-host PRIVATE diddy::host_core diddy::host_client diddy_ctl_route CLI11::CLI11)
 # The host starts it for every isolated instance; it lives beside diddy-host.
 add_executable(diddy-child-host diddy-child-host/main.cpp)

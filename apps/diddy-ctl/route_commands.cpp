@@ -20,8 +20,6 @@ namespace diddy::ctl {
 
 namespace {
 
-// After the first answer, how long the others' (several pathfinders) may take.
-constexpr auto kGatherAnswers = std::chrono::milliseconds(100);
 // How far (per axis, m) the simulator's true robot may be from the pathfinder's estimate for
 // its claimed arrival to stand: what a noisy run's estimate is off (sim_noise's: 0.16 m) and
 // more. Against the estimate, not the destination: a pathfinder with a wider
@@ -46,6 +44,13 @@ std::string where_text(double x, double y, double bearing, const RouteRequest& r
 nlohmann::json offsets_json(double x, double y, double bearing, const RouteRequest& request) {
     return {{"x", x}, {"y", y}, {"bearing_deg", bearing}, {"dx", x - request.x}, {"dy", y - request.y},
             {"distance_m", std::hypot(x - request.x, y - request.y)}};
+}
+
+// 120, 0.5, 90.25: as a user writes the limit.
+std::string seconds_text(double seconds) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", seconds);
+    return text;
 }
 
 bool estimate_agrees(const physical_state_t& estimate, double true_x, double true_y) {
@@ -156,7 +161,7 @@ int run_route_command(runtime::Bus& bus, host_client::HostClient& client, const 
     std::future<host_client::BusDirectory> discovery;
     if (request.answer && !request.cancel) {
         discovery = std::async(std::launch::async, [&client, &request] {
-            return client.discover("", request.answer_timeout, kGatherAnswers);
+            return client.discover("", request.answer_timeout, request.gather);
         });
     }
     auto sent_at = std::chrono::steady_clock::now();
@@ -165,7 +170,7 @@ int run_route_command(runtime::Bus& bus, host_client::HostClient& client, const 
         std::cout << "sent " << what << " (not waiting for an answer)\n";
         return 0;
     }
-    const auto answers = session.answers(request.answer_timeout, kGatherAnswers);
+    const auto answers = session.answers(request.answer_timeout, request.gather);
     if (answers.empty()) {
         std::cerr << "diddy-ctl: no pathfinder answered " << what << " on DIDDY_COMMAND_REPLY within "
                   << std::chrono::duration<double>(request.answer_timeout).count() << " s on " << bus.url()
@@ -178,7 +183,7 @@ int run_route_command(runtime::Bus& bus, host_client::HostClient& client, const 
         refused = refused || !answer.accepted;
         answered.push_back({{"pathfinder", answer.pathfinder}, {"accepted", answer.accepted != 0},
                             {"message", answer.message}, {"waypoints", answer.waypoints}});
-        if (!request.json) {
+        if (!request.json && (request.print_when_taken || !answer.accepted)) {
             (answer.accepted ? std::cout : std::cerr)
                 << (answer.accepted ? "" : "diddy-ctl: refused: ") << answer.pathfinder << ": " << answer.message << "\n";
         }
@@ -202,6 +207,7 @@ int run_route_command(runtime::Bus& bus, host_client::HostClient& client, const 
     const host_client::BusDirectory directory = discovery.get();
     const std::string not_driven = directory.hosts.empty() ? "" : why_not_driven(directory);
     if (!request.arrival) {
+        if (!request.print_when_taken && not_driven.empty()) return 0;
         if (request.json) {
             nlohmann::json out = {{"answers", answered}};
             if (!not_driven.empty()) out["warning"] = not_driven;
@@ -216,7 +222,7 @@ int run_route_command(runtime::Bus& bus, host_client::HostClient& client, const 
     for (const auto& answer : answers) {
         if (!answer.accepted) continue;
         auto found = find_instances(directory, "", answer.pathfinder);
-        if (found.empty()) found = find_instances(client.discover("", request.answer_timeout, kGatherAnswers), "",
+        if (found.empty()) found = find_instances(client.discover("", request.answer_timeout, request.gather), "",
                                                   answer.pathfinder);  // installed a moment ago?
         if (found.empty()) {
             return say_why(request, kPathfinderGone,
@@ -231,14 +237,23 @@ int run_route_command(runtime::Bus& bus, host_client::HostClient& client, const 
     }
     session.watch(watched.pathfinders);
     session.watch(watched.robots);
+    if (request.within_robot) session.limit_robot_time(*request.within_robot);
 
     const auto deadline = std::chrono::steady_clock::now() + request.within;
     for (;;) {
         const RouteSession::Outcome outcome = session.wait(deadline);
         if (outcome.kind == RouteSession::Outcome::Kind::timed_out) {
-            std::cerr << "diddy-ctl: the robot did not arrive at " << what << " within "
-                      << std::chrono::duration<double>(request.within).count() << " s\n";
-            return kNoAnswer;
+            return say_why(request, kNoAnswer,
+                           "the robot did not arrive at " + what + " within " +
+                               seconds_text(std::chrono::duration<double>(request.within).count()) + " s",
+                           answered);
+        }
+        if (outcome.kind == RouteSession::Outcome::Kind::robot_time_over) {
+            return say_why(request, kNoAnswer,
+                           "the robot did not arrive at " + what + " within " +
+                               seconds_text(std::chrono::duration<double>(*request.within_robot).count()) +
+                               " s of robot time",
+                           answered);
         }
         if (outcome.kind == RouteSession::Outcome::Kind::route_over) {
             const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent_at).count();

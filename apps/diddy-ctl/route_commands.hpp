@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace diddy::ctl {
@@ -22,7 +23,16 @@ struct RouteRequest {
     bool arrival = false; // goto --wait: and for the robot to arrive
     std::chrono::milliseconds answer_timeout{3000};               // --timeout
     std::chrono::milliseconds within{std::chrono::minutes(10)};   // --within, for --wait
+    // For --wait, robot time from the route's first state (a batch run's within_robot_s):
+    // with sim time the same step ends a run that never arrives, however fast the machine.
+    std::optional<std::chrono::microseconds> within_robot;
+    // After the first answer, how long the others (several pathfinders on the bus) may take.
+    // In one process (a batch run) every answer comes within microseconds of the first.
+    std::chrono::milliseconds gather{100};
     bool json = false;
+    // false: print nothing when every pathfinder took the command (a batch run's waypoints
+    // before its last, so that --json prints one report); a refusal is printed as ever.
+    bool print_when_taken = true;
     // Called once every pathfinder that answered took the route, before the wait for the
     // arrival (a batch run starts its simulator there); the report's wall time then counts from
     // its return. Returns "" or why the route cannot go on.

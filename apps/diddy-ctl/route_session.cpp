@@ -44,6 +44,10 @@ RouteSession::RouteSession(runtime::Bus& bus, int8_t action, double x, double y)
         if (stopped_in_a_row_ == 2) {
             arrival_ = Arrival{state, first_state_, truth_};
             changed_.notify_all();
+        } else if (robot_limit_ && !robot_time_over_ && !arrival_ &&
+                   state.utime - first_state_->utime >= robot_limit_->count()) {
+            robot_time_over_ = true;
+            changed_.notify_all();
         }
     }));
     subscriptions_.push_back(bus_.subscribe<ground_truth_t>(channel::ground_truth, [this](const ground_truth_t& truth) {
@@ -101,6 +105,11 @@ void RouteSession::on_host_status(const host_status_t& status) {
     }
 }
 
+void RouteSession::limit_robot_time(std::chrono::microseconds limit) {
+    std::lock_guard lock(mutex_);
+    robot_limit_ = limit;
+}
+
 void RouteSession::clear(const std::string& host) {
     std::lock_guard lock(mutex_);
     changed_hosts_.erase(host);
@@ -111,6 +120,7 @@ RouteSession::Outcome RouteSession::wait(SteadyClock::time_point deadline) {
     std::unique_lock lock(mutex_);
     for (;;) {
         if (arrival_) return {Outcome::Kind::route_over, arrival_, ""};
+        if (robot_time_over_) return {Outcome::Kind::robot_time_over, std::nullopt, ""};
         if (!changed_hosts_.empty()) return {Outcome::Kind::host_changed, std::nullopt, *changed_hosts_.begin()};
         const auto now = SteadyClock::now();
         for (const auto& [host, heard] : heard_) {

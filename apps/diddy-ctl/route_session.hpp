@@ -55,12 +55,16 @@ public:
         std::optional<ground_truth_t> truth;        // the true pose, with a simulator
     };
     struct Outcome {
-        enum class Kind { route_over, host_changed, timed_out } kind = Kind::timed_out;
+        enum class Kind { route_over, host_changed, timed_out, robot_time_over } kind = Kind::timed_out;
         std::optional<Arrival> arrival;  // route_over
         std::string host;                // host_changed: whose status to look at again
     };
+    // From now on, wake wait() once the states after the answer span `limit` of robot time
+    // (their utime) and the route is not over.
+    void limit_robot_time(std::chrono::microseconds limit);
+
     // Until the route is over (STOPPED without a route in two states in a row after the
-    // answer), a watched host changed or fell silent, or `deadline`.
+    // answer), a watched host changed or fell silent, the robot time's limit, or `deadline`.
     Outcome wait(SteadyClock::time_point deadline);
     // The host's components were found ACTIVE after all (a reload passes through other
     // states): wake for it again only on its next change.
@@ -85,6 +89,8 @@ private:
     // Taken when the route is seen over (the second stopped state in a row), not when wait()
     // wakes: the robot's clock may run on meanwhile (lockstep), and the report is of that moment.
     std::optional<Arrival> arrival_;
+    std::optional<std::chrono::microseconds> robot_limit_;
+    bool robot_time_over_ = false;
     std::map<std::string, std::set<std::string>> watched_;     // host -> component names
     std::map<std::string, SteadyClock::time_point> heard_;     // host -> its last status
     std::set<std::string> changed_hosts_;                      // a watched component not ACTIVE

@@ -3,8 +3,9 @@
 //   diddy-host --load build/components/*.so
 //   diddy-host --config robot.toml --name bars --load mag_b=build/components/magnetometer.so
 //   diddy-host --load build/components/*.so --isolate control_panel   # the panel in a child host
-//   diddy-host --config run.toml --batch run.lcmlog    # a batch run: [batch] goto, nothing on LCM
+//   diddy-host --config run.toml --batch run.lcmlog    # a batch run: [batch] goto or route, nothing on LCM
 
+#include "batch_route.hpp"
 #include "batch_run.hpp"
 #include "bus.hpp"
 #include "bus_name.hpp"
@@ -15,7 +16,6 @@
 #include "host_config.hpp"
 #include "host_service.hpp"
 #include "load_spec.hpp"
-#include "route_commands.hpp"
 #include "termination_signals.hpp"
 #include "wall_clock.hpp"
 
@@ -27,7 +27,6 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-#include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
@@ -56,22 +55,46 @@ std::optional<std::string> name_in_use(runtime::Bus& bus, const std::string& nam
 
 // A batch run's route ends it, so a SIGINT or SIGTERM cancels the route (as diddy-ctl cancel
 // does): the pathfinder stops the robot, the route is over, and the run reports that it did
-// not arrive. Until `done`.
-std::thread cancel_on_termination(runtime::Bus& bus, const sigset_t& signals, const std::atomic<bool>& done) {
-    return std::thread([&bus, signals, &done] {
-        const timespec poll{0, 200'000'000};  // to notice `done`
-        while (!done.load()) {
-            const int signal = sigtimedwait(&signals, nullptr, &poll);
-            if (signal <= 0) continue;
-            spdlog::info("{}: cancelling the batch run's route", strsignal(signal));
-            command_t cancel{};
-            cancel.utime = runtime::wall_utime();
-            cancel.action = command_t::CANCEL;
-            cancel.request_id = random_id();
-            bus.publish(channel::command, cancel);
-        }
-    });
-}
+// not arrive. While it lives: its destructor wakes its thread at once (a signal to that thread
+// alone), so the run ends when its route does, not at a poll's next turn.
+class RouteCanceller {
+public:
+    RouteCanceller(runtime::Bus& bus, const sigset_t& termination) {
+        sigset_t wake;
+        sigemptyset(&wake);
+        sigaddset(&wake, kWake);
+        // Blocked before the thread starts, which inherits the mask: the wake can never find
+        // it unblocked (SIGUSR2's default would end the process).
+        sigset_t before;
+        pthread_sigmask(SIG_BLOCK, &wake, &before);
+        sigset_t waited = termination;
+        sigaddset(&waited, kWake);
+        thread_ = std::thread([&bus, waited] {
+            for (;;) {
+                int signal = 0;
+                sigwait(&waited, &signal);
+                if (signal == kWake) return;
+                spdlog::info("{}: cancelling the batch run's route", strsignal(signal));
+                command_t cancel{};
+                cancel.utime = runtime::wall_utime();
+                cancel.action = command_t::CANCEL;
+                cancel.request_id = random_id();
+                bus.publish(channel::command, cancel);
+            }
+        });
+        pthread_sigmask(SIG_SETMASK, &before, nullptr);
+    }
+    ~RouteCanceller() {
+        pthread_kill(thread_.native_handle(), kWake);
+        thread_.join();
+    }
+    RouteCanceller(const RouteCanceller&) = delete;
+    RouteCanceller& operator=(const RouteCanceller&) = delete;
+
+private:
+    static constexpr int kWake = SIGUSR2;
+    std::thread thread_;
+};
 
 }  // namespace
 
@@ -152,6 +175,9 @@ int main(int argc, char** argv) {
     }
     spdlog::set_default_logger(spdlog::stderr_color_mt("host"));
     spdlog::set_level(spdlog::level::from_str(log_level.value_or(host_config.log_level.value_or("info"))));
+    // Before the first thread (the event log's writer): a thread started earlier would take a
+    // SIGTERM with its default action and end the process uncleanly.
+    const sigset_t termination_signals = runtime::block_termination_signals();
     std::unique_ptr<runtime::EventLogWriter> event_log;
     if (batch_log) {
         try {
@@ -161,8 +187,6 @@ int main(int argc, char** argv) {
             return 1;
         }
     }
-
-    const sigset_t termination_signals = runtime::block_termination_signals();
 
     std::unique_ptr<runtime::Bus> bus;
     try {
@@ -244,29 +268,12 @@ int main(int argc, char** argv) {
         }
         if (exit_code == 0 && batch) {
             host.check_config_tables();
-            // The command diddy-ctl goto --wait sends, and its report: the same code, on this
-            // host's own bus. A termination signal still ends the run (the route then fails).
+            // What diddy-ctl goto, goto --append and goto --wait send, and the report: the same
+            // code, on this host's own bus. A termination signal still ends the run (the route
+            // then fails).
             host_client::HostClient client(*bus);
-            ctl::RouteRequest request;
-            request.x = batch->goto_x;
-            request.y = batch->goto_y;
-            request.arrival = true;
-            request.within = batch->within;
-            request.json = json;
-            // The last instance (the simulator) starts once the route is taken: its first step
-            // then comes after the goto in every run, and each run of a config is the same run.
-            request.once_taken = [&]() -> std::string {
-                if (loaded.empty()) return "";
-                const auto reply = client.request(settings.name, "start", loaded.back(), "", std::chrono::seconds(10));
-                if (reply && reply->ok) return "";
-                return "the batch run could not start " + loaded.back() + " after its goto: " +
-                       (reply ? reply->message : std::string("the host did not answer"));
-            };
-            std::atomic<bool> over{false};
-            std::thread canceller = cancel_on_termination(*bus, termination_signals, over);
-            exit_code = ctl::run_route_command(*bus, client, request);
-            over.store(true);
-            canceller.join();
+            RouteCanceller canceller(*bus, termination_signals);
+            exit_code = run_batch_route(*bus, client, {*batch, settings.name, loaded, json});
             spdlog::info("batch run over (exit code {}): {} messages written to {}{}", exit_code, event_log->written(),
                          event_log->file().string(),
                          event_log->failures() == 0 ? ""

@@ -7,23 +7,37 @@ namespace diddy::host {
 namespace {
 
 const char* const kGotoExample = "[batch] goto = [2.5, 3.5]";
+const char* const kRouteExample = "[batch] route = [[1.5, 1.0], [2.5, 3.5]]";
 
 }  // namespace
 
 BatchConfig read_batch_config(const std::filesystem::path& file) {
     const std::optional<std::filesystem::path> path = file;
     const Config config = read_component_config(path, "batch");
-    if (!config.contains("goto")) {
+    const bool one = config.contains("goto");
+    const bool several = config.contains("route");
+    if (!one && !several) {
         throw ConfigError("config " + file.string() + ": a batch run takes its destination from the config: add " +
-                          kGotoExample);
+                          kGotoExample + " (one destination) or " + kRouteExample + " (waypoints in order)");
     }
-    // Names the key when it is not two finite numbers.
-    const auto point = config.get_array<2>("goto", {});
+    if (one && several) {
+        throw ConfigError("config " + file.string() + ": [batch] has both goto and route: keep goto for one "
+                          "destination or route for waypoints in order, not both");
+    }
     BatchConfig batch;
-    batch.goto_x = point[0];
-    batch.goto_y = point[1];
+    // Each names the key when it is not two finite numbers (route: which entry).
+    if (one) {
+        const auto point = config.get_array<2>("goto", {});
+        batch.route.push_back({point[0], point[1]});
+    } else {
+        for (const auto& point : config.get_arrays<2>("route")) batch.route.push_back({point[0], point[1]});
+    }
     const double within_s = config.get<double>("within_s", 120.0, at_least(0.001));
     batch.within = std::chrono::milliseconds(static_cast<int64_t>(within_s * 1000.0));
+    if (config.contains("within_robot_s")) {
+        const double robot_s = config.get<double>("within_robot_s", 0.0, above(0.0));
+        batch.within_robot = std::chrono::microseconds(static_cast<int64_t>(robot_s * 1e6));
+    }
     if (std::string problem = config.unknown_keys_problem(); !problem.empty()) throw ConfigError(problem);
     return batch;
 }

@@ -16,13 +16,22 @@
 namespace diddy::host {
 
 struct BatchConfig {
-    double goto_x = 0.0;  // [batch] goto = [X, Y]: the destination, sent as diddy-ctl goto --wait sends it
-    double goto_y = 0.0;
+    struct Point {
+        double x = 0.0;
+        double y = 0.0;
+    };
+    // [batch] goto = [X, Y] (one destination) or route = [[X, Y], ...] (waypoints in order,
+    // the last the destination): sent as diddy-ctl goto and goto --append send them, the last
+    // waited for as goto --wait waits.
+    std::vector<Point> route;
     std::chrono::milliseconds within{std::chrono::seconds(120)};  // [batch] within_s: wall time for the route
+    // [batch] within_robot_s: robot time for the route, counted from its first state; none by
+    // default. A robot that never arrives ends the run at the same step every time.
+    std::optional<std::chrono::microseconds> within_robot;
 };
 
 // Reads the [batch] table; throws ConfigError naming the file, the key and the fix (no
-// table, no goto, a bad one, an unknown key).
+// table, neither goto nor route or both, a bad one, an unknown key).
 BatchConfig read_batch_config(const std::filesystem::path& file);
 
 // Why this host cannot run as a batch run ("" when it can): a pathfinder that reads its

@@ -187,7 +187,9 @@ void Bus::dispatch(const std::string& channel, const void* data, std::size_t siz
 }
 
 void Bus::start() {
-    if (receiving_.exchange(true)) {
+    // Kept in the host, nothing comes in from LCM: no thread to read it (and none to wait
+    // for at stop(), up to the receive loop's 100 ms).
+    if (kept_in_host() || receiving_.exchange(true)) {
         return;
     }
     receive_thread_ = std::thread([this] { receive_loop(); });

@@ -70,9 +70,10 @@ public:
     // (see above). Off by default: diddy-ctl, diddy-dbwriter and the tools need not.
     void set_in_host_delivery(bool on);
     bool in_host_delivery() const { return in_host_delivery_.load(std::memory_order_acquire); }
-    // Before the first publish(), once, instead of the above: a batch run's bus. publish()
-    // hands each message to `record` (the run's event log) and then to this Bus's own
-    // subscribers, and never to LCM: nothing this process publishes leaves it.
+    // Before start() and the first publish(), once, instead of the above: a batch run's bus.
+    // publish() hands each message to `record` (the run's event log) and then to this Bus's
+    // own subscribers, and never to LCM: nothing this process publishes leaves it, and
+    // nothing is read from LCM.
     using Recorder = std::function<void(const std::string& channel, const void* data, std::size_t size)>;
     void keep_in_host(Recorder record);
     bool kept_in_host() const { return kept_in_host_.load(std::memory_order_acquire); }

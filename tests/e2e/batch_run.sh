@@ -2,7 +2,8 @@
 # A batch run (scripts/run-prototype.sh --batch, diddy-host --batch): it arrives and prints
 # the prototype run's report (--json: as JSON); it gives the same run as the same config in direct mode on the
 # wire with diddy-ctl goto --wait; its event log is LCM's format and holds the run; nothing
-# of it reached the bus; and one through the whiteboard is refused with the reason.
+# of it reached the bus; [batch] route and within_robot_s; SIGTERM cancels its route; and one
+# through the whiteboard is refused with the reason.
 source "$(dirname "$0")/lib.sh"
 root=$(cd "$(dirname "$0")/../.." && pwd)
 : "${DIDDY_LCMTYPES_PYTHON:?set by CMake}"
@@ -47,6 +48,50 @@ echo "ok - run-prototype.sh --batch --json prints the same report as JSON"
 expect_refusal "--json without --batch is refused: a host that stays up has no report" 2 \
   "--json prints a batch run's report as JSON: give --batch LOG too" \
   "$DIDDY_BIN/diddy-host" --config "$root/config/prototype-run.toml" --json
+
+# [batch] route: waypoints in order, each reached, the report of the last; within_robot_s
+# ends a run that has not arrived by then, at that robot time, with the reason (here as JSON).
+sed 's|^source = "whiteboard".*$|source = "direct"|' "$root/config/prototype-run.toml" >"$WORK/route.toml"
+printf '\n[batch]\nroute = [[1.0, 2.0], [2.5, 2.0], [2.5, 3.5]]\n' >>"$WORK/route.toml"
+"$DIDDY_BIN/diddy-host" --config "$WORK/route.toml" --batch "$WORK/route.lcmlog" >"$WORK/route.txt" 2>"$WORK/route.err" ||
+  fail "the batch run of a route failed: $(cat "$WORK/route.txt" "$WORK/route.err")"
+grep -q "^arrived at waypoint (2.500000, 3.500000) in " "$WORK/route.txt" || fail "no arrival at the route's end: $(cat "$WORK/route.txt")"
+[ "$(grep -o 'reached waypoint ([0-9., ]*)' "$WORK/route.err" | tr '\n' ';')" = \
+  "reached waypoint (1, 2);reached waypoint (2.5, 2);reached waypoint (2.5, 3.5);" ] ||
+  fail "the route's waypoints were not reached in order: $(grep 'reached waypoint' "$WORK/route.err")"
+# The simulator stops at the route's end, not at the host's shut-down after it.
+[ "$(grep -n 'simulator is STOPPING' "$WORK/route.err" | cut -d: -f1)" -lt "$(grep -n 'batch run over' "$WORK/route.err" | cut -d: -f1)" ] ||
+  fail "the simulator ran on after the route was over: $(grep -E 'simulator is|batch run over' "$WORK/route.err")"
+echo "ok - a batch run of [batch] route reaches its waypoints in order, and its simulator stops at the end"
+printf 'within_robot_s = 20\n' >>"$WORK/route.toml"
+status=0
+"$DIDDY_BIN/diddy-host" --config "$WORK/route.toml" --batch "$WORK/short.lcmlog" --json >"$WORK/short.json" 2>"$WORK/short.err" ||
+  status=$?
+[ "$status" -eq 3 ] || fail "a batch run past its within_robot_s exited $status, expected 3: $(cat "$WORK/short.json")"
+python3 - "$WORK/short.json" <<'PY' || fail "the report of a run past within_robot_s: $(cat "$WORK/short.json")"
+import json, sys
+report = json.load(open(sys.argv[1]))
+assert report["arrived"] is False and report["exit_code"] == 3, report
+assert report["reason"] == "the robot did not arrive at waypoint (2.500000, 3.500000) within 20 s of robot time", report
+PY
+echo "ok - within_robot_s ends a batch run that has not arrived, with the reason as JSON"
+
+# A SIGTERM during a batch run cancels its route: the robot stops, the run says it did not
+# arrive and the host exits. Real time ([simulator] rate = 1), so the route is still running.
+sed 's|^rate = 0.0 .*$|rate = 1.0|' "$WORK/route.toml" | grep -v '^within_robot_s' >"$WORK/slow.toml"
+grep -q '^rate = 1.0' "$WORK/slow.toml" || fail "no [simulator] rate line to change in $root/config/prototype-run.toml"
+"$DIDDY_BIN/diddy-host" --config "$WORK/slow.toml" --batch "$WORK/slow.lcmlog" >"$WORK/slow.txt" 2>"$WORK/slow.err" &
+slow=$!
+HOST_PIDS+=($slow)
+for _ in $(seq 100); do grep -q 'simulator is ACTIVE' "$WORK/slow.err" && break; sleep 0.1; done
+grep -q 'simulator is ACTIVE' "$WORK/slow.err" || fail "the real-time batch run's simulator did not start: $(cat "$WORK/slow.err")"
+kill -TERM "$slow"
+wait_for_exit "$slow" "the batch run given SIGTERM"
+[ "$EXIT_STATUS" -eq 1 ] || fail "the batch run given SIGTERM exited $EXIT_STATUS, expected 1 (did not arrive): $(cat "$WORK/slow.err")"
+grep -q "Terminated: cancelling the batch run's route" "$WORK/slow.err" || fail "no cancel on SIGTERM: $(cat "$WORK/slow.err")"
+grep -q "without the pathfinder reaching waypoint (2.500000, 3.500000)" "$WORK/slow.err" ||
+  fail "the cancelled run did not say it did not arrive: $(cat "$WORK/slow.err")"
+echo "ok - SIGTERM cancels a batch run's route, and the run reports that it did not arrive"
 
 # The same config in direct mode on the wire, the destination from diddy-ctl: the same report.
 sed 's|^source = "whiteboard".*$|source = "direct"|' "$root/config/prototype-run.toml" >"$WORK/direct.toml"

@@ -28,17 +28,36 @@ std::vector<LoadSpec> loads(std::initializer_list<const char*> texts) {
 TEST_CASE("a batch run's [batch] table gives the destination and the time it may take") {
     diddy::test::ScratchDirectory scratch;
     auto config = read_batch_config(write(scratch, "[batch]\ngoto = [2.5, 3]\nwithin_s = 30\n"));
-    CHECK(config.goto_x == 2.5);
-    CHECK(config.goto_y == 3.0);
+    REQUIRE(config.route.size() == 1);
+    CHECK(config.route[0].x == 2.5);
+    CHECK(config.route[0].y == 3.0);
     CHECK(config.within == std::chrono::seconds(30));
+    CHECK_FALSE(config.within_robot.has_value());
     config = read_batch_config(write(scratch, "[batch]\ngoto = [1, 1]\n"));
     CHECK(config.within == std::chrono::seconds(120));
+}
+
+TEST_CASE("a batch run's [batch] route gives waypoints in order, and within_robot_s a limit of robot time") {
+    diddy::test::ScratchDirectory scratch;
+    const auto config =
+        read_batch_config(write(scratch, "[batch]\nroute = [[1.5, 1], [1.5, 2], [2.5, 3.5]]\nwithin_robot_s = 90.5\n"));
+    REQUIRE(config.route.size() == 3);
+    CHECK(config.route[1].x == 1.5);
+    CHECK(config.route[1].y == 2.0);
+    CHECK(config.route[2].x == 2.5);
+    CHECK(config.within_robot == std::chrono::microseconds(90'500'000));
 }
 
 TEST_CASE("a batch run's [batch] table without a goto, a bad one or an unknown key is refused with the fix") {
     diddy::test::ScratchDirectory scratch;
     CHECK_THROWS_WITH(read_batch_config(write(scratch, "[host]\nname = 'x'\n")),
-                      Catch::Contains("add [batch] goto = [2.5, 3.5]"));
+                      Catch::Contains("add [batch] goto = [2.5, 3.5] (one destination) or [batch] route = "));
+    CHECK_THROWS_WITH(read_batch_config(write(scratch, "[batch]\ngoto = [1, 2]\nroute = [[1, 2]]\n")),
+                      Catch::Contains("[batch] has both goto and route"));
+    CHECK_THROWS_WITH(read_batch_config(write(scratch, "[batch]\nroute = [[1, 2], [3]]\n")),
+                      Catch::Contains("[batch] route: entry 2 is not a list of 2 numbers"));
+    CHECK_THROWS_WITH(read_batch_config(write(scratch, "[batch]\ngoto = [1, 2]\nwithin_robot_s = 0\n")),
+                      Catch::Contains("[batch] within_robot_s = 0: must be above 0"));
     CHECK_THROWS_WITH(read_batch_config(write(scratch, "[batch]\ngoto = [2.5]\n")),
                       Catch::Contains("[batch] goto: expected a list of 2 numbers"));
     CHECK_THROWS_WITH(read_batch_config(write(scratch, "[batch]\ngoto = [2.5, nan]\n")),

@@ -31,6 +31,21 @@ TEST_CASE("Config reads lists of numbers and names the key when a list does not 
     CHECK_THROWS_WITH(config.get_array<3>("words", {}), Catch::Contains("[mag] words: expected a list of 3 numbers"));
 }
 
+TEST_CASE("Config reads lists of points and names the entry that does not fit") {
+    Config config("batch", toml::parse("route = [[1.5, 1], [2.5, 3.5]]\nflat = [1.0, 2.0]\nempty = []\n"
+                                       "short = [[1, 2], [3]]\nfar = [[1, 2], [1, 1e9]]"));
+    const auto route = config.get_arrays<2>("route");
+    REQUIRE(route.size() == 2);
+    CHECK(route[0] == std::array<double, 2>{1.5, 1.0});
+    CHECK(route[1] == std::array<double, 2>{2.5, 3.5});
+    CHECK(config.get_arrays<2>("missing").empty());
+    CHECK_THROWS_WITH(config.get_arrays<2>("flat"), Catch::Contains("[batch] flat: entry 1 is not a list of 2 numbers") &&
+                                                        Catch::Contains("e.g. flat = [[1.5, 1.0], [2.5, 3.5]]"));
+    CHECK_THROWS_WITH(config.get_arrays<2>("empty"), Catch::Contains("[batch] empty: expected a list of lists of 2"));
+    CHECK_THROWS_WITH(config.get_arrays<2>("short"), Catch::Contains("[batch] short: entry 2 is not a list of 2"));
+    CHECK_THROWS_WITH(config.get_arrays<2>("far", diddy::between(-100, 100)), Catch::Contains("[batch] far = 1000000000"));
+}
+
 TEST_CASE("the host config file gives the [host] table and one table per instance") {
     diddy::test::ScratchDirectory scratch;
     const auto file = scratch.path() / "robot.toml";

@@ -156,19 +156,38 @@ public:
         if (node == nullptr) {
             return fallback;
         }
-        const toml::array* list = node->as_array();
         std::array<double, N> values{};
-        bool fits = list != nullptr && list->size() == N;
-        for (std::size_t i = 0; fits && i < N; ++i) {
-            auto value = list->get(i)->value<double>();  // integers convert too
-            fits = value.has_value();
-            if (fits) values[i] = *value;
-        }
-        if (!fits) {
+        if (!read_numbers(node->as_array(), values)) {
             throw ConfigError(where(key) + ": expected a list of " + std::to_string(N) + " numbers, e.g. " + key +
                               " = [0.0, 0.0, 0.0]" + fix());
         }
         for (double value : values) check_number(key, value, range);
+        return values;
+    }
+
+    // A list of lists of N numbers, e.g. `route = [[1.5, 1.0], [2.5, 3.5]]`, each number finite
+    // and in `range`; at least one entry. The error names the entry (counting from 1).
+    template <std::size_t N>
+    std::vector<std::array<double, N>> get_arrays(const std::string& key, Range range = {}) const {
+        asked_.insert(key);
+        const toml::node* node = table_.get(key);
+        if (node == nullptr) return {};
+        const toml::array* list = node->as_array();
+        const std::string example = std::string(", e.g. ") + key + " = [" + (N == 2 ? "[1.5, 1.0], [2.5, 3.5]" : "[...]") + "]";
+        if (list == nullptr || list->empty()) {
+            throw ConfigError(where(key) + ": expected a list of lists of " + std::to_string(N) + " numbers" + example +
+                              fix());
+        }
+        std::vector<std::array<double, N>> values;
+        for (std::size_t entry = 0; entry < list->size(); ++entry) {
+            std::array<double, N> value{};
+            if (!read_numbers(list->get(entry)->as_array(), value)) {
+                throw ConfigError(where(key) + ": entry " + std::to_string(entry + 1) + " is not a list of " +
+                                  std::to_string(N) + " numbers" + example + fix());
+            }
+            for (double number : value) check_number(key, number, range);
+            values.push_back(value);
+        }
         return values;
     }
 
@@ -270,6 +289,18 @@ private:
                 remember_places(*array->get(i), path + "[" + std::to_string(i + 1) + "]", places);
             }
         }
+    }
+
+    // `list` holds exactly N numbers (integers convert too): into `values`.
+    template <std::size_t N>
+    static bool read_numbers(const toml::array* list, std::array<double, N>& values) {
+        if (list == nullptr || list->size() != N) return false;
+        for (std::size_t i = 0; i < N; ++i) {
+            const auto value = list->get(i)->value<double>();
+            if (!value) return false;
+            values[i] = *value;
+        }
+        return true;
     }
 
     std::string where(const std::string& key) const { return "config [" + section_ + "] " + key; }
