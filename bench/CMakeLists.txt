@@ -12,6 +12,11 @@ add_library(diddy_bench_route_arrival STATIC diddy-bench/route_arrival_line.cpp)
 target_include_directories(diddy_bench_route_arrival PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/diddy-bench)
 target_link_libraries(diddy_bench_route_arrival PUBLIC tomlplusplus::tomlplusplus)
 
+# Starting a program as a child process and waiting for it: diddy-bench's hosts, and the
+# navigation benchmark's batch runs.
+add_library(diddy_bench_process STATIC common/child_process.cpp)
+target_include_directories(diddy_bench_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+
 add_subdirectory(navigation)
 add_subdirectory(limit)
 if(NOT DIDDY_BUILD_BENCHMARKS)
@@ -56,7 +61,7 @@ target_include_directories(diddy-bench PRIVATE common)
 # diddy_hardware and the fakes: hw_io drives the XLoBorg and motor drivers' logic on the fakes in-process.
 # diddy_limit_loop: sim_limit, the prototype run's logic in one thread, from config/prototype-run.toml.
 target_compile_definitions(diddy-bench PRIVATE DIDDY_PROTOTYPE_CONFIG="${PROJECT_SOURCE_DIR}/config/prototype-run.toml")
-target_link_libraries(diddy-bench PRIVATE diddy_bench_stats diddy_bench_route_arrival diddy_limit_loop diddy_host_client diddy_dbwriter_logic diddy_hardware diddy::hw_fakes
+target_link_libraries(diddy-bench PRIVATE diddy_bench_stats diddy_bench_process diddy_bench_route_arrival diddy_limit_loop diddy_host_client diddy_dbwriter_logic diddy_hardware diddy::hw_fakes
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Building diddy-bench builds everything it runs, the simulation loop's components included.
 # (diddy-host brings diddy-child-host, which runs its isolated instances.)

@@ -60,15 +60,21 @@ bool estimate_agrees(const physical_state_t& estimate, double true_x, double tru
 // The pathfinder's claim for this goal decides: the estimate alone never says "arrived" (a
 // pathfinder installed anew believes it stands at its start). With a simulator the true pose
 // must agree too.
+// `cut_short`: the route was not over but its robot time was: not arrived, for that reason;
+// the report is of the state at the limit.
 int report_arrival(const RouteSession::Arrival& arrival, int64_t request_id, const RouteRequest& request,
-                   double wall_s, const std::string& what, const nlohmann::json& answers) {
+                   double wall_s, const std::string& what, const nlohmann::json& answers,
+                   const std::string& cut_short = "") {
     const auto& state = arrival.state;
     const bool claimed = state.arrival_request_id == request_id && state.arrival != physical_state_t::ARRIVAL_NONE;
     const bool known = claimed && state.arrival == physical_state_t::ARRIVED;
     const bool truth_agrees = !arrival.truth || estimate_agrees(state, arrival.truth->x, arrival.truth->y);
     std::string why;  // why it did not arrive, with the fix
     int code = 0;
-    if (!claimed) {
+    if (!cut_short.empty()) {
+        code = kNoAnswer;
+        why = cut_short;
+    } else if (!claimed) {
         code = kRefused;
         why = "the route ended at " + where_text(state.x, state.y, state.bearing_deg, request) +
               " without the pathfinder reaching " + what +
@@ -248,15 +254,14 @@ int run_route_command(runtime::Bus& bus, host_client::HostClient& client, const 
                                seconds_text(std::chrono::duration<double>(request.within).count()) + " s",
                            answered);
         }
+        const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent_at).count();
         if (outcome.kind == RouteSession::Outcome::Kind::robot_time_over) {
-            return say_why(request, kNoAnswer,
-                           "the robot did not arrive at " + what + " within " +
-                               seconds_text(std::chrono::duration<double>(*request.within_robot).count()) +
-                               " s of robot time",
-                           answered);
+            return report_arrival(*outcome.arrival, session.request_id(), request, wall_s, what, answered,
+                                  "the robot did not arrive at " + what + " within " +
+                                      seconds_text(std::chrono::duration<double>(*request.within_robot).count()) +
+                                      " s of robot time");
         }
         if (outcome.kind == RouteSession::Outcome::Kind::route_over) {
-            const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent_at).count();
             return report_arrival(*outcome.arrival, session.request_id(), request, wall_s, what, answered);
         }
         const Verdict verdict = judge_host(client, outcome.host, watched, request.answer_timeout, what);

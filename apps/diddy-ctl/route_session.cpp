@@ -44,9 +44,9 @@ RouteSession::RouteSession(runtime::Bus& bus, int8_t action, double x, double y)
         if (stopped_in_a_row_ == 2) {
             arrival_ = Arrival{state, first_state_, truth_};
             changed_.notify_all();
-        } else if (robot_limit_ && !robot_time_over_ && !arrival_ &&
+        } else if (robot_limit_ && !at_limit_ && !arrival_ &&
                    state.utime - first_state_->utime >= robot_limit_->count()) {
-            robot_time_over_ = true;
+            at_limit_ = Arrival{state, first_state_, truth_};
             changed_.notify_all();
         }
     }));
@@ -120,7 +120,7 @@ RouteSession::Outcome RouteSession::wait(SteadyClock::time_point deadline) {
     std::unique_lock lock(mutex_);
     for (;;) {
         if (arrival_) return {Outcome::Kind::route_over, arrival_, ""};
-        if (robot_time_over_) return {Outcome::Kind::robot_time_over, std::nullopt, ""};
+        if (at_limit_) return {Outcome::Kind::robot_time_over, at_limit_, ""};
         if (!changed_hosts_.empty()) return {Outcome::Kind::host_changed, std::nullopt, *changed_hosts_.begin()};
         const auto now = SteadyClock::now();
         for (const auto& [host, heard] : heard_) {

@@ -56,7 +56,7 @@ public:
     };
     struct Outcome {
         enum class Kind { route_over, host_changed, timed_out, robot_time_over } kind = Kind::timed_out;
-        std::optional<Arrival> arrival;  // route_over
+        std::optional<Arrival> arrival;  // route_over; robot_time_over: the state at the limit
         std::string host;                // host_changed: whose status to look at again
     };
     // From now on, wake wait() once the states after the answer span `limit` of robot time
@@ -90,7 +90,7 @@ private:
     // wakes: the robot's clock may run on meanwhile (lockstep), and the report is of that moment.
     std::optional<Arrival> arrival_;
     std::optional<std::chrono::microseconds> robot_limit_;
-    bool robot_time_over_ = false;
+    std::optional<Arrival> at_limit_;  // the state that reached robot_limit_ (the route not over)
     std::map<std::string, std::set<std::string>> watched_;     // host -> component names
     std::map<std::string, SteadyClock::time_point> heard_;     // host -> its last status
     std::set<std::string> changed_hosts_;                      // a watched component not ACTIVE

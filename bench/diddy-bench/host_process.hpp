@@ -2,7 +2,7 @@
 // One diddy-host that the benchmark starts as a child process, its output in a log file.
 // The destructor ends it, so no host outlives a scenario, even one that threw.
 
-#include <sys/types.h>
+#include "child_process.hpp"
 
 #include <chrono>
 #include <filesystem>
@@ -10,18 +10,6 @@
 #include <vector>
 
 namespace diddy::bench {
-
-// Starts `arguments` (the first is the executable) with stdout and stderr in `log`.
-// Throws BenchError when it cannot start.
-pid_t spawn_logged(const std::vector<std::string>& arguments, const std::filesystem::path& log);
-
-// SIGTERM, then waits for the process to exit; SIGKILL after `timeout`. Returns its wait
-// status, or -1 when it had to be killed.
-int end_process(pid_t pid, std::chrono::milliseconds timeout);
-
-// Waits for the process to exit by itself and returns its wait status; after `timeout` ends
-// it as end_process does and returns -1.
-int wait_for_exit(pid_t pid, std::chrono::milliseconds timeout);
 
 struct HostLaunch {
     std::filesystem::path executable;  // build/bin/diddy-host

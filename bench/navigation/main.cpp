@@ -6,9 +6,12 @@
 // arrive and how many runs never declared arrival. It writes the figures as JSON and the
 // trajectories of a typical run (the median error) and of the worst as CSV, for
 // scripts/plot-navigation.py. A benchmark, not a test: it never fails on a missed goal.
+// --batch runs each trial as a batch run of the real components in a diddy-host instead
+// (batch_trial.hpp): the same figures, from the host's report, and no trajectories.
 //
-//   build/bin/diddy-nav-bench [--runs 100] [--sensors xloborg] [--output bench-results/navigation]
+//   build/bin/diddy-nav-bench [--runs 100] [--sensors xloborg] [--output bench-results/navigation] [--batch]
 
+#include "batch_trial.hpp"
 #include "navigation_trial.hpp"
 #include "percentile.hpp"
 #include "pathfinder_config.hpp"
@@ -80,10 +83,24 @@ int main(int argc, char** argv) {
     app.add_option("--output", output, "where the JSON and the trajectories go");
     app.add_option("--simulator-key", simulator_keys, "a [simulator] line to add, e.g. 'motor_speed_sd = 0.0' (repeatable)");
     app.add_option("--pathfinder-key", pathfinder_keys, "a [pathfinder] line to add, e.g. 'speed_scale_sd = 0.01' (repeatable)");
+    bool batch = false;
+    app.add_flag("--batch", batch,
+                 "run each trial as a batch run (diddy-host --batch, beside this program) of the real components, "
+                 "not in-process: the same figures, and no trajectories");
     CLI11_PARSE(app, argc, argv);
+    const fs::path host = fs::read_symlink("/proc/self/exe").parent_path() / "diddy-host";
+    if (batch && !fs::exists(host)) {
+        std::cerr << "diddy-nav-bench: --batch runs " << host.string()
+                  << ", which is not there: build it (scripts/build.sh)\n";
+        return 2;
+    }
 
     fs::create_directories(output);
-    nlohmann::json report = {{"sensors", sensors}, {"runs", runs}, {"first_seed", first_seed}, {"results", nlohmann::json::array()}};
+    nlohmann::json report = {{"sensors", sensors},
+                             {"runs", runs},
+                             {"first_seed", first_seed},
+                             {"mode", batch ? "batch" : "in-process"},
+                             {"results", nlohmann::json::array()}};
     const auto started = std::chrono::steady_clock::now();
     for (const Route& route : kRoutes) {
         for (const std::string& estimator : estimators) {
@@ -92,11 +109,11 @@ int main(int argc, char** argv) {
             for (int run = 0; run < runs; ++run) {
                 const uint64_t seed = first_seed + static_cast<uint64_t>(run);
                 diddy::navigation::TrialSettings trial;
+                std::string simulator = "sensors = \"" + sensors + "\"\nseed = " + std::to_string(seed) + "\n";
+                for (const std::string& key : simulator_keys) simulator += key + "\n";
+                std::string pathfinder = "estimator = \"" + estimator + "\"\n";
+                for (const std::string& key : pathfinder_keys) pathfinder += key + "\n";
                 try {
-                    std::string simulator = "sensors = \"" + sensors + "\"\nseed = " + std::to_string(seed) + "\n";
-                    for (const std::string& key : simulator_keys) simulator += key + "\n";
-                    std::string pathfinder = "estimator = \"" + estimator + "\"\n";
-                    for (const std::string& key : pathfinder_keys) pathfinder += key + "\n";
                     // As a host would: a key the component does not read is refused, not ignored.
                     const diddy::Config simulator_table = config_of("simulator", simulator);
                     trial.simulator = diddy::simulator::settings_from_config(simulator_table);
@@ -113,7 +130,25 @@ int main(int argc, char** argv) {
                     return 2;
                 }
                 trial.route = route.waypoints;
-                results.push_back(diddy::navigation::run_trial(trial));
+                if (batch) {
+                    diddy::navigation::BatchTrialSettings run;
+                    run.host = host;
+                    run.folder = fs::path(output) / "batch-run";
+                    run.simulator_lines = simulator;
+                    run.pathfinder_lines = pathfinder;
+                    run.magnetometer_offset_ut = diddy::navigation::calibrate_magnetometer(trial.simulator).offset_ut;
+                    run.route = route.waypoints;
+                    run.max_seconds = trial.max_seconds;
+                    run.destination_margin_m = trial.pathfinder.navigation.destination_margin_m;
+                    try {
+                        results.push_back(diddy::navigation::run_batch_trial(run));
+                    } catch (const std::exception& error) {
+                        std::cerr << "diddy-nav-bench: seed " << seed << ": " << error.what() << "\n";
+                        return 1;
+                    }
+                } else {
+                    results.push_back(diddy::navigation::run_trial(trial));
+                }
                 seeds.push_back(seed);
                 if ((run + 1) % 25 == 0) {
                     std::cerr << route.name << " / " << estimator << ": " << run + 1 << " of " << runs << " runs\n";
@@ -134,8 +169,10 @@ int main(int argc, char** argv) {
             const std::size_t typical = order[order.size() / 2];
             const std::size_t worst = order.back();
             const std::string stem = route.name + "-" + estimator;
-            write_trajectory(fs::path(output) / (stem + "-typical.csv"), results[typical]);
-            write_trajectory(fs::path(output) / (stem + "-worst.csv"), results[worst]);
+            if (!batch) {
+                write_trajectory(fs::path(output) / (stem + "-typical.csv"), results[typical]);
+                write_trajectory(fs::path(output) / (stem + "-worst.csv"), results[worst]);
+            }
             const nlohmann::json line = {
                 {"route", route.name},
                 {"estimator", estimator},
@@ -163,7 +200,12 @@ int main(int argc, char** argv) {
     }
     report["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     std::ofstream(fs::path(output) / "navigation.json") << report.dump(2) << "\n";
-    std::cout << "wrote " << (fs::path(output) / "navigation.json").string() << " and the trajectories; plot them with "
-              << "scripts/plot-navigation.py " << output << "\n";
+    std::cout << "took " << fixed_text(report["seconds"].get<double>(), 1) << " s "
+              << (batch ? "as batch runs" : "in-process") << "; wrote " << (fs::path(output) / "navigation.json").string();
+    if (batch) {
+        std::cout << " (no trajectories from batch runs: run without --batch for them)\n";
+    } else {
+        std::cout << " and the trajectories; plot them with scripts/plot-navigation.py " << output << "\n";
+    }
     return 0;
 }

@@ -13,13 +13,10 @@
 #include <stdexcept>
 
 namespace diddy::navigation {
-namespace {
 
 using pathfinder::Reading;
 
-// diddy-ctl calibrate magnetometer, hard iron only: a full turn in place each way (so that the
-// motors' field, opposite in the two turns, leaves no offset in it), a circle fit.
-calibration::MagnetometerCalibration calibrate(const simulator::SimulatorSettings& settings) {
+calibration::MagnetometerCalibration calibrate_magnetometer(const simulator::SimulatorSettings& settings) {
     simulator::SimulatedRobot robot(settings);
     std::vector<calibration::PlanePoint> points;
     const int64_t steps = static_cast<int64_t>(std::ceil(370.0 / settings.dynamics.rotation_dps / settings.step_s()));
@@ -40,13 +37,11 @@ calibration::MagnetometerCalibration calibrate(const simulator::SimulatorSetting
     return result;
 }
 
-}  // namespace
-
 TrialResult run_trial(const TrialSettings& settings) {
     if (settings.route.empty()) throw std::invalid_argument("a trial needs a route");
     TrialResult result;
     const calibration::MagnetometerCalibration magnetometer =
-        settings.calibrate_magnetometer ? calibrate(settings.simulator) : calibration::MagnetometerCalibration{};
+        settings.calibrate_magnetometer ? calibrate_magnetometer(settings.simulator) : calibration::MagnetometerCalibration{};
     result.calibration_offset_x = magnetometer.offset_ut[0];
     result.calibration_offset_y = magnetometer.offset_ut[1];
 

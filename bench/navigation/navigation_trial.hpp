@@ -9,6 +9,7 @@
 // magnetometer): the same robot (the same seed, so the same chip offsets and hard iron) turns
 // in place a full turn and a circle fit of the horizontal field gives the offset.
 
+#include "magnetometer_calibration.hpp"
 #include "pathfinder.hpp"
 #include "simulator_settings.hpp"
 
@@ -48,5 +49,10 @@ struct TrialResult {
 };
 
 TrialResult run_trial(const TrialSettings& settings);
+
+// diddy-ctl calibrate magnetometer, hard iron only: a full turn in place each way (so that the
+// motors' field, opposite in the two turns, leaves no offset in it), a circle fit. What
+// run_trial does first; a batch trial gives it to its magnetometer as offset_ut.
+calibration::MagnetometerCalibration calibrate_magnetometer(const simulator::SimulatorSettings& settings);
 
 }  // namespace diddy::navigation

@@ -125,3 +125,8 @@ set_property(TEST "e2e: control_panel" APPEND PROPERTY ENVIRONMENT
   DIDDY_BROWSER_VENV=${CMAKE_BINARY_DIR}/browser-venv)
 set_tests_properties("e2e: control_panel" PROPERTIES TIMEOUT 400)
 diddy_e2e_test(control_panel_mistakes COST 11)
+
+# The navigation benchmark's trial in-process and as batch runs of the real components agree.
+if(DIDDY_BUILD_BENCHMARKS)
+  diddy_e2e_test(nav_bench_batch SIMULATION_LOOP COST 6)
+endif()

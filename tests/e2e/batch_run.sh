@@ -73,6 +73,8 @@ import json, sys
 report = json.load(open(sys.argv[1]))
 assert report["arrived"] is False and report["exit_code"] == 3, report
 assert report["reason"] == "the robot did not arrive at waypoint (2.500000, 3.500000) within 20 s of robot time", report
+# The report is of the state at the limit: where the robot and its estimate were then.
+assert abs(report["robot_time_s"] - 20) < 0.05 and "truth" in report and "estimate" in report, report
 PY
 echo "ok - within_robot_s ends a batch run that has not arrived, with the reason as JSON"
 
