@@ -2,6 +2,7 @@
 
 #include "exit_codes.hpp"
 #include "output.hpp"
+#include "program_name.hpp"
 #include "route_session.hpp"
 #include "route_watch.hpp"
 
@@ -117,14 +118,14 @@ int report_arrival(const RouteSession::Arrival& arrival, int64_t request_id, con
         return code;
     }
     if (code == kRefused) {
-        std::cerr << "diddy-ctl: " << why << "\n";
+        std::cerr << program_name() << ": " << why << "\n";
         return code;
     }
     if (code == 0) {
         std::printf("arrived at %s in %.2f s of robot time (%.3f s wall)\n", what.c_str(), robot_s, wall_s);
     } else {
         std::fflush(stdout);
-        std::cerr << "diddy-ctl: " << why << "\n";
+        std::cerr << program_name() << ": " << why << "\n";
     }
     std::printf("  estimate: %s\n", where_text(state.x, state.y, state.bearing_deg, request).c_str());
     if (arrival.truth) {
@@ -143,7 +144,7 @@ int say_why(const RouteRequest& request, int code, const std::string& why, const
     if (request.json) {
         std::cout << json_text({{"arrived", false}, {"exit_code", code}, {"reason", why}, {"answers", answers}}) << "\n";
     } else {
-        std::cerr << "diddy-ctl: " << why << "\n";
+        std::cerr << program_name() << ": " << why << "\n";
     }
     return code;
 }
@@ -178,7 +179,7 @@ int run_route_command(runtime::Bus& bus, host_client::HostClient& client, const 
     }
     const auto answers = session.answers(request.answer_timeout, request.gather);
     if (answers.empty()) {
-        std::cerr << "diddy-ctl: no pathfinder answered " << what << " on DIDDY_COMMAND_REPLY within "
+        std::cerr << program_name() << ": no pathfinder answered " << what << " on DIDDY_COMMAND_REPLY within "
                   << std::chrono::duration<double>(request.answer_timeout).count() << " s on " << bus.url()
                   << "; is one running (diddy-ctl list)? --no-wait sends without waiting\n";
         return kNoAnswer;
@@ -191,7 +192,7 @@ int run_route_command(runtime::Bus& bus, host_client::HostClient& client, const 
                             {"message", answer.message}, {"waypoints", answer.waypoints}});
         if (!request.json && (request.print_when_taken || !answer.accepted)) {
             (answer.accepted ? std::cout : std::cerr)
-                << (answer.accepted ? "" : "diddy-ctl: refused: ") << answer.pathfinder << ": " << answer.message << "\n";
+                << (answer.accepted ? "" : program_name() + ": refused: ") << answer.pathfinder << ": " << answer.message << "\n";
         }
     }
     if (refused) {
@@ -219,7 +220,7 @@ int run_route_command(runtime::Bus& bus, host_client::HostClient& client, const 
             if (!not_driven.empty()) out["warning"] = not_driven;
             std::cout << json_text(out) << "\n";
         } else if (!not_driven.empty()) {
-            std::cerr << "diddy-ctl: warning: " << not_driven << "\n";
+            std::cerr << program_name() << ": warning: " << not_driven << "\n";
         }
         return 0;
     }

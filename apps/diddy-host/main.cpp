@@ -16,6 +16,7 @@
 #include "host_config.hpp"
 #include "host_service.hpp"
 #include "load_spec.hpp"
+#include "program_name.hpp"
 #include "termination_signals.hpp"
 #include "wall_clock.hpp"
 
@@ -272,6 +273,7 @@ int main(int argc, char** argv) {
             // code, on this host's own bus. A termination signal still ends the run (the route
             // then fails).
             host_client::HostClient client(*bus);
+            ctl::set_program_name("diddy-host");  // the route's messages are this program's
             RouteCanceller canceller(*bus, termination_signals);
             exit_code = run_batch_route(*bus, client, {*batch, settings.name, loaded, json});
             spdlog::info("batch run over (exit code {}): {} messages written to {}{}", exit_code, event_log->written(),
