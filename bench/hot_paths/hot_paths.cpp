@@ -13,7 +13,7 @@
 // would not refuse it):  tests/e2e/in_private_network.sh build/bin/hot-paths [scale]
 //
 // It compiles against the code before issue 24 (Token a shared_ptr the task captures) and
-// after (a move-only Token the executor holds beside the task; core/host/queued_message.hpp),
+// after (a move-only Token the executor holds beside the message; core/host/queued_message.hpp),
 // so one source measures both.
 
 #include "bus.hpp"
@@ -86,23 +86,43 @@ double begin_end_two_threads(long operations) {
 }
 
 // As ComponentInstance::subscribe_raw queues a message. Before: the bytes in a shared_ptr of
-// their own, the token (a shared_ptr) in the task. After: channel and bytes in one allocation,
-// the token (a move-only handle) beside the task in the executor's queue.
-void post_message(Executor& executor, WorkInFlight& work, const std::shared_ptr<std::function<void(std::size_t)>>& handler,
-                  const std::string& from, const std::shared_ptr<std::atomic<std::size_t>>& queued, const char* data,
-                  std::size_t size) {
+// their own, the token (a shared_ptr) in the task. After: the bytes in one allocation with a
+// header that shares the subscription's channel, handler and byte count, queued beside the
+// token with no task of its own.
 #if __has_include("queued_message.hpp")
-    auto message = std::make_shared<const diddy::host::QueuedMessage>(from, data, size, queued);
-    executor.post([handler, message] { (*handler)(message->bytes.size()); }, work.begin());
+using Subscription = std::shared_ptr<const diddy::host::QueuedMessage::Subscription>;
+Subscription subscription_for(const std::shared_ptr<std::function<void(std::size_t)>>& handler, const std::string& from,
+                              const std::shared_ptr<std::atomic<std::size_t>>& queued) {
+    return std::make_shared<const diddy::host::QueuedMessage::Subscription>(diddy::host::QueuedMessage::Subscription{
+        from, [handler](const diddy::RawMessage& message) { (*handler)(message.size); }, queued});
+}
+void post_message(Executor& executor, WorkInFlight& work, const Subscription& subscription, const char* data,
+                  std::size_t size) {
+    executor.post(diddy::host::QueuedMessage::copy(subscription, data, size), work.begin());
+}
 #else
+struct Subscription {
+    std::shared_ptr<std::function<void(std::size_t)>> handler;
+    std::string from;
+    std::shared_ptr<std::atomic<std::size_t>> queued;
+};
+Subscription subscription_for(const std::shared_ptr<std::function<void(std::size_t)>>& handler, const std::string& from,
+                              const std::shared_ptr<std::atomic<std::size_t>>& queued) {
+    return {handler, from, queued};
+}
+void post_message(Executor& executor, WorkInFlight& work, const Subscription& subscription, const char* data,
+                  std::size_t size) {
+    const auto& queued = subscription.queued;
     queued->fetch_add(size, std::memory_order_relaxed);
     auto bytes = std::shared_ptr<std::string>(new std::string(data, size), [queued](std::string* copy) {
         queued->fetch_sub(copy->size(), std::memory_order_relaxed);
         delete copy;
     });
-    executor.post([handler, bytes, from, token = work.begin()] { (*handler)(bytes->size()); });
-#endif
+    executor.post([handler = subscription.handler, bytes, from = subscription.from, token = work.begin()] {
+        (*handler)(bytes->size());
+    });
 }
+#endif
 
 double queued_messages(long messages) {
     WorkInFlight work;
@@ -115,10 +135,11 @@ double queued_messages(long messages) {
     });
     auto queued = std::make_shared<std::atomic<std::size_t>>(0);
     const std::string from = "SENSOR_MAGNETOMETER";  // longer than a short string: allocated
+    const Subscription subscription = subscription_for(handler, from, queued);
     const std::string payload(64, 'x');  // about a sensor sample's size
     auto done = all_run.get_future();
     const auto start = Clock::now();
-    for (long i = 0; i < messages; ++i) post_message(executor, work, handler, from, queued, payload.data(), payload.size());
+    for (long i = 0; i < messages; ++i) post_message(executor, work, subscription, payload.data(), payload.size());
     done.wait();
     const auto took = Clock::now() - start;
     executor.stop();

@@ -229,17 +229,18 @@ void ComponentInstance::publish_raw(const std::string& channel, const void* data
 
 void ComponentInstance::subscribe_raw(const std::string& channel, RawHandler handler) {
     require_running("subscribe()");
-    auto shared_handler = std::make_shared<RawHandler>(std::move(handler));
+    // What its messages share: the bus delivers only this channel to it, so a message's
+    // channel is the subscription's, not a copy of its own.
+    auto subscription =
+        std::make_shared<const QueuedMessage::Subscription>(QueuedMessage::Subscription{channel, std::move(handler), queued_bytes_});
     Executor* executor = executor_.get();
-    std::shared_ptr<std::atomic<std::size_t>> queued = queued_bytes_;
     runtime::WorkInFlight* work = &bus_.work_in_flight();
     std::lock_guard lock(subscriptions_mutex_);
     subscriptions_.push_back(bus_.subscribe(
-        channel, [this, executor, shared_handler, queued, work](const std::string& from, const void* data,
-                                                                std::size_t size) {
+        channel, [this, executor, subscription, work](const std::string& from, const void* data, std::size_t size) {
             // A component slower than its input holds its messages: in count (the executor's
             // limit) and in bytes, so that large ones cannot pile up gigabytes.
-            if (queued->load(std::memory_order_relaxed) + size > settings_.queue_byte_limit) {
+            if (subscription->queued_bytes->load(std::memory_order_relaxed) + size > settings_.queue_byte_limit) {
                 if (worth_logging(++dropped_for_bytes_)) {
                     logger_->warn("{} bytes of messages wait for it already: dropped one on {}, {} so far; the "
                                   "component is slower than its input", settings_.queue_byte_limit, from,
@@ -247,13 +248,10 @@ void ComponentInstance::subscribe_raw(const std::string& channel, RawHandler han
                 }
                 return;
             }
-            // Copy off the receive thread, in one allocation; the handler runs later on the
-            // component's thread. The bytes count as queued until the task is gone, run or dropped.
-            auto message = std::make_shared<const QueuedMessage>(from, data, size, queued);
-            // The token goes with the message until its handler has run, or it is dropped.
-            executor->post([shared_handler, message] {
-                (*shared_handler)(RawMessage{message->channel, message->bytes.data(), message->bytes.size()});
-            }, work->begin());
+            // Copied off the publishing (or receive) thread, in one allocation; the handler runs
+            // later on the component's thread. The token goes with the message until its
+            // handler has run, or it is dropped.
+            executor->post(QueuedMessage::copy(subscription, data, size), work->begin());
         }));
 }
 

@@ -61,6 +61,14 @@ void Executor::notify(SharedThread* shared) {
 }
 
 void Executor::post(Task task, runtime::WorkInFlight::Token hold) {
+    push({std::move(task), nullptr, std::move(hold)});
+}
+
+void Executor::post(QueuedMessage::Ptr message, runtime::WorkInFlight::Token hold) {
+    push({nullptr, std::move(message), std::move(hold)});
+}
+
+void Executor::push(Queued work) {
     uint64_t dropped_now = 0;
     DropHandler on_drop;
     SharedThread* shared = nullptr;
@@ -68,7 +76,7 @@ void Executor::post(Task task, runtime::WorkInFlight::Token hold) {
     {
         std::lock_guard lock(mutex_);
         if (!running_) {
-            return;  // task and hold go here, after the lock
+            return;  // work goes here, after the lock
         }
         if (tasks_.size() >= queue_limit_) {
             oldest = std::move(tasks_.front());
@@ -76,7 +84,7 @@ void Executor::post(Task task, runtime::WorkInFlight::Token hold) {
             dropped_now = ++dropped_;
             on_drop = on_drop_;
         }
-        tasks_.push_back({std::move(task), std::move(hold)});
+        tasks_.push_back(std::move(work));
         shared = shared_;
     }
     notify(shared);
@@ -222,7 +230,7 @@ bool Executor::take_next(SteadyTime now, Queued& work, SteadyTime& next_due) {
         if (due->period.count() == 0) {  // once
             work.task = std::move(due->tick);
             timers_.erase(due);
-        } else {
+            } else {
             // Keep the phase; after a long stall skip the missed ticks instead of bursting.
             due->next += due->period;
             if (due->next < now) {
@@ -254,15 +262,20 @@ void Executor::run_work(Queued& work) {
     {
         RunningHere here(this);
         try {
-            work.task();
+            if (work.message) {
+                work.message->deliver();
+            } else {
+                work.task();
+            }
         } catch (const std::exception& error) {
             if (on_error_) on_error_(error.what());
         } catch (...) {
             if (on_error_) on_error_("an exception that is not a std::exception");
         }
     }
-    work.task = nullptr;  // destroy the task's captures before taking the lock
-    work.hold.reset();    // then its work is done: a token's end may call back
+    work.task = nullptr;     // destroy the task's captures before taking the lock
+    work.message.reset();    // and the message (its bytes leave the queue's count)
+    work.hold.reset();       // then its work is done: a token's end may call back
 }
 
 Executor::HandoffHandler Executor::take_thread(std::thread thread) {

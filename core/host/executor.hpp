@@ -9,6 +9,7 @@
 // simulator says so. A simulated timer's tick runs as a task in the queue, in the order in
 // which the clock's advance arrived among the messages, so a lockstep run is repeatable.
 
+#include "queued_message.hpp"
 #include "shared_thread.hpp"
 #include "work_in_flight.hpp"
 
@@ -61,6 +62,9 @@ public:
     // Queues a task. Ignored when the executor is not running. `hold` (a WorkInFlight token)
     // goes with the task until it has run or is dropped.
     void post(Task task, runtime::WorkInFlight::Token hold = {});
+    // Queues a message for its handler, as a task would be (the same queue, limit and order),
+    // without a task of its own: no allocation but the message's.
+    void post(QueuedMessage::Ptr message, runtime::WorkInFlight::Token hold = {});
     // Runs tick every period, first one period from now. Dropped by stop().
     void every(std::chrono::microseconds period, Task tick);
     // Runs task once, `delay` from now (a timer, so it goes before queued tasks when due).
@@ -92,7 +96,8 @@ private:
     friend class SharedThread;
     using SteadyTime = std::chrono::steady_clock::time_point;
     struct Queued {
-        Task task;
+        Task task;                   // a task, or
+        QueuedMessage::Ptr message;  // a message for its handler
         runtime::WorkInFlight::Token hold;  // beside the task, so that a Task stays copyable
     };
     struct Timer {
@@ -106,6 +111,8 @@ private:
         Task tick;
     };
     void run();  // a thread of its own
+    // post()'s: queues it, or drops it when not running; a full queue drops its oldest.
+    void push(Queued work);
     // With mutex_ held: the next piece of work, a due timer before a queued task. Without one,
     // `next_due` is when the earliest timer is due (SteadyTime::max(): none).
     bool take_next(SteadyTime now, Queued& work, SteadyTime& next_due);

@@ -4,7 +4,9 @@
 
 #include <atomic>
 #include <future>
+#include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -253,6 +255,51 @@ TEST_CASE("a task's work-in-flight token ends after the task has run, or when it
     auto idle = idle_on.get_future();
     REQUIRE(idle.wait_for(5s) == std::future_status::ready);
     CHECK(idle.get() != std::this_thread::get_id());  // the last ended on the executor's thread
+    CHECK(work.in_flight() == 0);
+    executor.stop();
+}
+
+// A message is queued as a task would be (ComponentInstance::subscribe_raw posts every one this
+// way): in order among the tasks, under the same limit, its token and bytes given back when its
+// handler has run or when it is dropped unrun.
+TEST_CASE("an executor delivers a queued message in order with its tasks, and a dropped one gives back its bytes") {
+    diddy::runtime::WorkInFlight work;
+    auto queued = std::make_shared<std::atomic<std::size_t>>(0);
+    std::vector<std::string> order;  // on the executor's thread only
+    auto subscription = std::make_shared<const diddy::host::QueuedMessage::Subscription>(
+        diddy::host::QueuedMessage::Subscription{"DIDDY_MEASUREMENT",
+                                                 [&](const diddy::RawMessage& message) {
+                                                     order.push_back(message.channel + " " +
+                                                                     std::string(static_cast<const char*>(message.data),
+                                                                                 message.size));
+                                                 },
+                                                 queued});
+    using diddy::host::QueuedMessage;
+    Executor executor(2);
+    executor.start();
+    std::promise<void> release;
+    auto released = release.get_future().share();
+    std::promise<void> blocking;
+    executor.post([&] {
+        blocking.set_value();
+        released.wait();
+    });
+    blocking.get_future().wait();
+    executor.post(QueuedMessage::copy(subscription, "first", 5), work.begin());
+    executor.post([&] { order.push_back("a task"); });
+    CHECK(queued->load() == 5);
+    CHECK(work.in_flight() == 1);
+    executor.post(QueuedMessage::copy(subscription, "third", 5), work.begin());  // the first is dropped
+    CHECK(executor.dropped() == 1);
+    CHECK(queued->load() == 5);
+    CHECK(work.in_flight() == 1);
+
+    std::promise<void> done;
+    executor.post([&] { done.set_value(); });  // the queue holds two: the task before is dropped
+    release.set_value();
+    REQUIRE(done.get_future().wait_for(5s) == std::future_status::ready);
+    CHECK(order == std::vector<std::string>{"DIDDY_MEASUREMENT third"});
+    CHECK(queued->load() == 0);
     CHECK(work.in_flight() == 0);
     executor.stop();
 }
