@@ -85,6 +85,7 @@ void Executor::push(Queued work) {
             on_drop = on_drop_;
         }
         tasks_.push_back(std::move(work));
+        note_work();
         shared = shared_;
     }
     notify(shared);
@@ -102,6 +103,7 @@ void Executor::every(std::chrono::microseconds period, Task tick) {
         }
         period = std::max(period, std::chrono::microseconds(1));
         timers_.push_back({std::chrono::steady_clock::now() + period, period, std::move(tick)});
+        note_work();
         shared = shared_;
     }
     notify(shared);
@@ -115,6 +117,7 @@ void Executor::after(std::chrono::microseconds delay, Task task) {
             return;
         }
         timers_.push_back({std::chrono::steady_clock::now() + delay, std::chrono::microseconds(0), std::move(task)});
+        note_work();
         shared = shared_;
     }
     notify(shared);
@@ -134,6 +137,13 @@ void Executor::every_simulated(std::chrono::microseconds period, int64_t now_uti
 
 void Executor::advance_to(int64_t utime, runtime::WorkInFlight::Token hold) {
     post([this, utime] { run_simulated_timers(utime); }, std::move(hold));
+}
+
+void Executor::note_work() {
+    // Sequentially consistent, as SharedThread's pending_: a drain that began its pass (cleared
+    // pending_) before a post's wake() set it sees this store, so it cannot skip the new work
+    // and then sleep.
+    has_work_.store(!tasks_.empty() || !timers_.empty());
 }
 
 void Executor::update_next_simulated_due() {
@@ -212,10 +222,7 @@ bool Executor::stop(std::chrono::milliseconds timeout) {
     return true;
 }
 
-bool Executor::running() const {
-    std::lock_guard lock(mutex_);
-    return running_;
-}
+bool Executor::running() const { return running_.load(); }
 
 uint64_t Executor::dropped() const {
     std::lock_guard lock(mutex_);
@@ -230,7 +237,8 @@ bool Executor::take_next(SteadyTime now, Queued& work, SteadyTime& next_due) {
         if (due->period.count() == 0) {  // once
             work.task = std::move(due->tick);
             timers_.erase(due);
-            } else {
+            note_work();
+        } else {
             // Keep the phase; after a long stall skip the missed ticks instead of bursting.
             due->next += due->period;
             if (due->next < now) {
@@ -243,6 +251,7 @@ bool Executor::take_next(SteadyTime now, Queued& work, SteadyTime& next_due) {
     if (!tasks_.empty()) {
         work = std::move(tasks_.front());
         tasks_.pop_front();
+        note_work();
         return true;
     }
     next_due = due != timers_.end() ? due->next : SteadyTime::max();
@@ -295,6 +304,7 @@ void Executor::drop_pending() {
         timers.swap(timers_);
         simulated_timers.swap(simulated_timers_);
         next_simulated_due_.store(INT64_MAX, std::memory_order_release);
+        note_work();
     }
     // Destroyed without the lock: a task's token may call back and post here.
 }

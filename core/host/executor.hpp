@@ -127,6 +127,12 @@ private:
     void notify(SharedThread* shared);
     void run_simulated_timers(int64_t utime);
     void update_next_simulated_due();  // with mutex_ held
+    void note_work();                  // with mutex_ held, after tasks_ or timers_ changed
+    // For the shared thread, without the lock: false when it has nothing to take (no task, no
+    // wall-clock timer), so that its drain passes it by without taking either lock. A stale
+    // true costs a visit that finds nothing, as before; it is never false with work posted
+    // before the drain's pass began (note_work()).
+    bool may_have_work() const { return has_work_.load(); }
 
     const std::size_t queue_limit_;
     mutable std::mutex mutex_;
@@ -135,11 +141,14 @@ private:
     std::vector<Timer> timers_;
     std::vector<SimulatedTimer> simulated_timers_;
     std::atomic<int64_t> next_simulated_due_{INT64_MAX};
+    std::atomic<bool> has_work_{false};  // !tasks_.empty() || !timers_.empty(), set under mutex_
     ErrorHandler on_error_;
     DropHandler on_drop_;
     HandoffHandler on_handoff_;
     SharedThread* shared_;  // null: a thread of its own (from the start, or since a handoff)
-    bool running_ = false;
+    // Set under mutex_; atomic so that running() takes no lock (the shared thread asks after
+    // every piece of work it runs).
+    std::atomic<bool> running_{false};
     bool finished_ = true;  // the thread has left run(), or the shared thread let it go
     std::condition_variable finished_changed_;
     uint64_t dropped_ = 0;

@@ -83,6 +83,9 @@ void SharedThread::drain(uint64_t generation) {
         auto earliest = std::chrono::steady_clock::time_point::max();
         for (next_ = 0; next_ < executors_.size() && !stopping_;) {
             Executor* executor = executors_[next_++];
+            // Most visits find an empty queue (a step's work is in one or two executors at a
+            // time): those cost neither lock (Executor::may_have_work()).
+            if (!executor->may_have_work()) continue;
             current_ = executor;
             ++visits_;  // no clock read per visit: the watchdog tells a blocked one by its count
             lock.unlock();
