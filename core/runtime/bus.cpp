@@ -179,9 +179,10 @@ void Bus::dispatch(const std::string& channel, const void* data, std::size_t siz
         return;
     }
     std::lock_guard lock(dispatch_mutex_);
-    const auto handlers = handlers_.find(channel);
-    if (handlers == handlers_.end()) return;
-    for (auto& [id, handler] : handlers->second) {
+    const auto found = handlers_.find(channel);
+    if (found == handlers_.end()) return;
+    auto& handlers = found->second;  // by reference: a handler's subscribe() may rehash handlers_
+    for (auto& [id, handler] : handlers) {
         handler(channel, data, size);
     }
 }

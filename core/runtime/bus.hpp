@@ -37,6 +37,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <unordered_map>
 
 namespace diddy::runtime {
 
@@ -144,8 +145,11 @@ private:
     // in-host delivery a handler that publishes dispatches again on its own thread.
     std::recursive_mutex dispatch_mutex_;
     // Per channel, its handlers in the order they subscribed: a publish looks up one channel,
-    // not every subscription. Maps, so that a handler may subscribe while it is called.
-    std::map<std::string, std::map<SubscriptionId, Handler>, std::less<>> handlers_;
+    // not every subscription, by its hash (a tree compared every channel's common "DIDDY_" at
+    // each level). Node-based maps, so that a handler may subscribe while it is called: a new
+    // channel may rehash the table, which moves no channel's handlers (dispatch() holds them
+    // by reference), and a new handler goes into a std::map, whose iterators stay valid.
+    std::unordered_map<std::string, std::map<SubscriptionId, Handler>> handlers_;
     std::map<SubscriptionId, std::string> channel_of_;
     SubscriptionId next_id_ = 1;
     std::mutex lcm_channels_mutex_;
