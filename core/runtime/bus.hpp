@@ -96,8 +96,9 @@ public:
     // cannot be encoded.
     template <class Message>
     int publish(const std::string& channel, const Message& message) {
-        const std::optional<std::string> bytes = encoded(message);
-        return bytes ? publish(channel, bytes->data(), bytes->size()) : -1;
+        int result = -1;
+        with_encoded(message, [&](const void* data, std::size_t size) { result = publish(channel, data, size); });
+        return result;
     }
 
     // The raw bytes of every message on channel. Safe from any thread. After unsubscribe()

@@ -93,7 +93,7 @@ Sample<T> sample(int elements = 2, const std::string& shorter_array = "") {
     Sample<T> made{};  // value-initialised: every member of the LCM class starts at zero
     SampleFiller filler(T::getTypeName(), elements, shorter_array);
     visit_fields(made.message, filler);
-    made.bytes = encoded(made.message);
+    made.bytes = test::wire::encoded(made.message);  // qualified: diddy::encoded is found by ADL too
     made.strings = std::move(filler.strings);
     made.arrays = std::move(filler.arrays);
     return made;

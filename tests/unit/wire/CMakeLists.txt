@@ -9,11 +9,12 @@ add_executable(wire_tests
   test_lying_counts.cpp
   test_fuzzer_killers.cpp
   test_random_mutations.cpp
-  test_bus_fuzzer_packets.cpp)
+  test_bus_fuzzer_packets.cpp
+  test_with_encoded.cpp)
 # tests/support: the types' fields written out by hand, and samples built from them;
 # tests/tools: bus-fuzzer's packet makers (header-only), checked here without a bus.
 target_include_directories(wire_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/tests/tools)
-target_link_libraries(wire_tests PRIVATE diddy::lcmtypes catch_main)
+target_link_libraries(wire_tests PRIVATE diddy::lcmtypes diddy::sdk catch_main)
 target_compile_definitions(wire_tests PRIVATE LCMTYPES_DIR="${PROJECT_SOURCE_DIR}/lcmtypes")
 catch_discover_tests(wire_tests TEST_PREFIX "wire: ")
 

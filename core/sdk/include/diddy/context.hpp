@@ -73,9 +73,7 @@ public:
     // Encodes an LCM-generated message (diddy/encoded.hpp) and publishes it on channel.
     template <class Message>
     void publish(const std::string& channel, const Message& message) {
-        if (const std::optional<std::string> bytes = encoded(message)) {
-            publish_raw(channel, bytes->data(), bytes->size());
-        }
+        with_encoded(message, [&](const void* data, std::size_t size) { publish_raw(channel, data, size); });
     }
 
     // Calls handler with every well-formed Message received on channel. The bytes are
