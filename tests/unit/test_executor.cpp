@@ -13,6 +13,34 @@
 using diddy::host::Executor;
 using namespace std::chrono_literals;
 
+namespace {
+
+// Holds an executor's thread in a task from construction until release() (or its end), so that
+// what is posted meanwhile waits in the queue.
+class Blocked {
+public:
+    explicit Blocked(Executor& executor) {
+        std::promise<void> running;
+        executor.post([&running, released = released_] {
+            running.set_value();
+            released.wait();
+        });
+        running.get_future().wait();
+    }
+    ~Blocked() { release(); }
+    Blocked(const Blocked&) = delete;
+    Blocked& operator=(const Blocked&) = delete;
+    void release() {
+        if (released_.wait_for(0s) != std::future_status::ready) release_.set_value();
+    }
+
+private:
+    std::promise<void> release_;
+    std::shared_future<void> released_ = release_.get_future().share();
+};
+
+}  // namespace
+
 TEST_CASE("an executor runs its tasks in order and one at a time and on its own thread") {
     Executor executor;
     executor.start();
@@ -116,21 +144,14 @@ TEST_CASE("a task that throws is reported and the executor keeps going") {
 TEST_CASE("a full queue drops its oldest task and counts it") {
     Executor executor(3);
     executor.start();
-    std::promise<void> release;
-    auto released = release.get_future().share();
-    std::promise<void> blocking;
-    executor.post([&] {
-        blocking.set_value();
-        released.wait();
-    });
-    blocking.get_future().wait();
+    Blocked blocked(executor);
     std::atomic<int> ran{0};
     for (int i = 0; i < 5; ++i) executor.post([&] { ++ran; });
     CHECK(executor.dropped() == 2);
     std::promise<void> done;
     executor.post([&] { done.set_value(); });  // the queue is still full: one more is dropped
     CHECK(executor.dropped() == 3);
-    release.set_value();
+    blocked.release();
     done.get_future().wait();
     CHECK(ran == 2);  // of the five, the last two
 }
@@ -161,18 +182,10 @@ TEST_CASE("a dropped task is reported to the drop handler") {
     std::atomic<uint64_t> reported{0};
     executor.set_drop_handler([&](uint64_t dropped) { reported = dropped; });
     executor.start();
-    std::promise<void> release;
-    auto released = release.get_future().share();
-    std::promise<void> blocking;
-    executor.post([&] {
-        blocking.set_value();
-        released.wait();
-    });
-    blocking.get_future().wait();
+    Blocked blocked(executor);
     executor.post([] {});
     executor.post([] {});
     CHECK(reported == 1);
-    release.set_value();
 }
 
 TEST_CASE("a simulated timer follows the clock it is given: every 25 steps of 10 ms for 250 ms") {
@@ -277,14 +290,7 @@ TEST_CASE("an executor delivers a queued message in order with its tasks, and a 
     using diddy::host::QueuedMessage;
     Executor executor(2);
     executor.start();
-    std::promise<void> release;
-    auto released = release.get_future().share();
-    std::promise<void> blocking;
-    executor.post([&] {
-        blocking.set_value();
-        released.wait();
-    });
-    blocking.get_future().wait();
+    Blocked blocked(executor);
     executor.post(QueuedMessage::copy(subscription, "first", 5), work.begin());
     executor.post([&] { order.push_back("a task"); });
     CHECK(queued->load() == 5);
@@ -296,7 +302,7 @@ TEST_CASE("an executor delivers a queued message in order with its tasks, and a 
 
     std::promise<void> done;
     executor.post([&] { done.set_value(); });  // the queue holds two: the task before is dropped
-    release.set_value();
+    blocked.release();
     REQUIRE(done.get_future().wait_for(5s) == std::future_status::ready);
     CHECK(order == std::vector<std::string>{"DIDDY_MEASUREMENT third"});
     CHECK(queued->load() == 0);
