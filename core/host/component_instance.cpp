@@ -273,7 +273,9 @@ void ComponentInstance::when_settled(std::function<void()> then) {
     require_running("when_settled()");
     Executor* executor = executor_.get();
     // Queued, never run inline: the caller's own handler is still running.
-    bus_.work_in_flight().when_idle(settle_waiter_, [executor, then = std::move(then)] { executor->post(then); });
+    // Called once (a waiter's callback is dropped after its call): it hands `then` on, not a copy.
+    bus_.work_in_flight().when_idle(settle_waiter_,
+                                    [executor, then = std::move(then)]() mutable { executor->post(std::move(then)); });
 }
 
 void ComponentInstance::report_malformed(const std::string& channel, std::size_t size, const std::string& why) {

@@ -51,6 +51,11 @@ void WorkInFlight::State::call_back_if_idle() {
         waiting.store(0);
     }
     for (Waiter& waiter : ready) waiter.then();
+    ready.clear();
+    // The list's room back, for the next waiter: a lockstep simulator waits once a step, and
+    // would otherwise cost an allocation each time.
+    std::lock_guard lock(mutex);
+    if (waiters.empty()) waiters.swap(ready);
 }
 
 void WorkInFlight::State::release() {
