@@ -95,28 +95,22 @@ void Executor::push(Queued work) {
 }
 
 void Executor::every(std::chrono::microseconds period, Task tick) {
-    SharedThread* shared = nullptr;
-    {
-        std::lock_guard lock(mutex_);
-        if (!running_) {
-            return;
-        }
-        period = std::max(period, std::chrono::microseconds(1));
-        timers_.push_back({std::chrono::steady_clock::now() + period, period, std::move(tick)});
-        note_work();
-        shared = shared_;
-    }
-    notify(shared);
+    period = std::max(period, std::chrono::microseconds(1));
+    add_timer(period, period, std::move(tick));
 }
 
 void Executor::after(std::chrono::microseconds delay, Task task) {
+    add_timer(delay, std::chrono::microseconds(0), std::move(task));
+}
+
+void Executor::add_timer(std::chrono::microseconds first_in, std::chrono::microseconds period, Task tick) {
     SharedThread* shared = nullptr;
     {
         std::lock_guard lock(mutex_);
         if (!running_) {
             return;
         }
-        timers_.push_back({std::chrono::steady_clock::now() + delay, std::chrono::microseconds(0), std::move(task)});
+        timers_.push_back({std::chrono::steady_clock::now() + first_in, period, std::move(tick)});
         note_work();
         shared = shared_;
     }

@@ -113,6 +113,8 @@ private:
     void run();  // a thread of its own
     // post()'s: queues it, or drops it when not running; a full queue drops its oldest.
     void push(Queued work);
+    // every()'s and after()'s: a timer due `first_in` from now, then every period (0: once).
+    void add_timer(std::chrono::microseconds first_in, std::chrono::microseconds period, Task tick);
     // With mutex_ held: the next piece of work, a due timer before a queued task. Without one,
     // `next_due` is when the earliest timer is due (SteadyTime::max(): none).
     bool take_next(SteadyTime now, Queued& work, SteadyTime& next_due);
