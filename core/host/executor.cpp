@@ -61,6 +61,14 @@ void Executor::notify(SharedThread* shared) {
 }
 
 void Executor::post(Task task, runtime::WorkInFlight::Token hold) {
+    push({std::move(task), nullptr, std::move(hold)});
+}
+
+void Executor::post(QueuedMessage::Ptr message, runtime::WorkInFlight::Token hold) {
+    push({nullptr, std::move(message), std::move(hold)});
+}
+
+void Executor::push(Queued work) {
     uint64_t dropped_now = 0;
     DropHandler on_drop;
     SharedThread* shared = nullptr;
@@ -68,7 +76,7 @@ void Executor::post(Task task, runtime::WorkInFlight::Token hold) {
     {
         std::lock_guard lock(mutex_);
         if (!running_) {
-            return;  // task and hold go here, after the lock
+            return;  // work goes here, after the lock
         }
         if (tasks_.size() >= queue_limit_) {
             oldest = std::move(tasks_.front());
@@ -76,7 +84,8 @@ void Executor::post(Task task, runtime::WorkInFlight::Token hold) {
             dropped_now = ++dropped_;
             on_drop = on_drop_;
         }
-        tasks_.push_back({std::move(task), std::move(hold)});
+        tasks_.push_back(std::move(work));
+        note_work();
         shared = shared_;
     }
     notify(shared);
@@ -86,27 +95,23 @@ void Executor::post(Task task, runtime::WorkInFlight::Token hold) {
 }
 
 void Executor::every(std::chrono::microseconds period, Task tick) {
-    SharedThread* shared = nullptr;
-    {
-        std::lock_guard lock(mutex_);
-        if (!running_) {
-            return;
-        }
-        period = std::max(period, std::chrono::microseconds(1));
-        timers_.push_back({std::chrono::steady_clock::now() + period, period, std::move(tick)});
-        shared = shared_;
-    }
-    notify(shared);
+    period = std::max(period, std::chrono::microseconds(1));
+    add_timer(period, period, std::move(tick));
 }
 
 void Executor::after(std::chrono::microseconds delay, Task task) {
+    add_timer(delay, std::chrono::microseconds(0), std::move(task));
+}
+
+void Executor::add_timer(std::chrono::microseconds first_in, std::chrono::microseconds period, Task tick) {
     SharedThread* shared = nullptr;
     {
         std::lock_guard lock(mutex_);
         if (!running_) {
             return;
         }
-        timers_.push_back({std::chrono::steady_clock::now() + delay, std::chrono::microseconds(0), std::move(task)});
+        timers_.push_back({std::chrono::steady_clock::now() + first_in, period, std::move(tick)});
+        note_work();
         shared = shared_;
     }
     notify(shared);
@@ -126,6 +131,13 @@ void Executor::every_simulated(std::chrono::microseconds period, int64_t now_uti
 
 void Executor::advance_to(int64_t utime, runtime::WorkInFlight::Token hold) {
     post([this, utime] { run_simulated_timers(utime); }, std::move(hold));
+}
+
+void Executor::note_work() {
+    // Sequentially consistent, as SharedThread's pending_: a drain that began its pass (cleared
+    // pending_) before a post's wake() set it sees this store, so it cannot skip the new work
+    // and then sleep.
+    has_work_.store(!tasks_.empty() || !timers_.empty());
 }
 
 void Executor::update_next_simulated_due() {
@@ -204,10 +216,7 @@ bool Executor::stop(std::chrono::milliseconds timeout) {
     return true;
 }
 
-bool Executor::running() const {
-    std::lock_guard lock(mutex_);
-    return running_;
-}
+bool Executor::running() const { return running_.load(); }
 
 uint64_t Executor::dropped() const {
     std::lock_guard lock(mutex_);
@@ -222,6 +231,7 @@ bool Executor::take_next(SteadyTime now, Queued& work, SteadyTime& next_due) {
         if (due->period.count() == 0) {  // once
             work.task = std::move(due->tick);
             timers_.erase(due);
+            note_work();
         } else {
             // Keep the phase; after a long stall skip the missed ticks instead of bursting.
             due->next += due->period;
@@ -235,6 +245,7 @@ bool Executor::take_next(SteadyTime now, Queued& work, SteadyTime& next_due) {
     if (!tasks_.empty()) {
         work = std::move(tasks_.front());
         tasks_.pop_front();
+        note_work();
         return true;
     }
     next_due = due != timers_.end() ? due->next : SteadyTime::max();
@@ -254,15 +265,20 @@ void Executor::run_work(Queued& work) {
     {
         RunningHere here(this);
         try {
-            work.task();
+            if (work.message) {
+                work.message->deliver();
+            } else {
+                work.task();
+            }
         } catch (const std::exception& error) {
             if (on_error_) on_error_(error.what());
         } catch (...) {
             if (on_error_) on_error_("an exception that is not a std::exception");
         }
     }
-    work.task = nullptr;  // destroy the task's captures before taking the lock
-    work.hold.reset();    // then its work is done: a token's end may call back
+    work.task = nullptr;     // destroy the task's captures before taking the lock
+    work.message.reset();    // and the message (its bytes leave the queue's count)
+    work.hold.reset();       // then its work is done: a token's end may call back
 }
 
 Executor::HandoffHandler Executor::take_thread(std::thread thread) {
@@ -282,6 +298,7 @@ void Executor::drop_pending() {
         timers.swap(timers_);
         simulated_timers.swap(simulated_timers_);
         next_simulated_due_.store(INT64_MAX, std::memory_order_release);
+        note_work();
     }
     // Destroyed without the lock: a task's token may call back and post here.
 }

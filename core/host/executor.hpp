@@ -9,6 +9,7 @@
 // simulator says so. A simulated timer's tick runs as a task in the queue, in the order in
 // which the clock's advance arrived among the messages, so a lockstep run is repeatable.
 
+#include "queued_message.hpp"
 #include "shared_thread.hpp"
 #include "work_in_flight.hpp"
 
@@ -61,6 +62,9 @@ public:
     // Queues a task. Ignored when the executor is not running. `hold` (a WorkInFlight token)
     // goes with the task until it has run or is dropped.
     void post(Task task, runtime::WorkInFlight::Token hold = {});
+    // Queues a message for its handler, as a task would be (the same queue, limit and order),
+    // without a task of its own: no allocation but the message's.
+    void post(QueuedMessage::Ptr message, runtime::WorkInFlight::Token hold = {});
     // Runs tick every period, first one period from now. Dropped by stop().
     void every(std::chrono::microseconds period, Task tick);
     // Runs task once, `delay` from now (a timer, so it goes before queued tasks when due).
@@ -92,7 +96,8 @@ private:
     friend class SharedThread;
     using SteadyTime = std::chrono::steady_clock::time_point;
     struct Queued {
-        Task task;
+        Task task;                   // a task, or
+        QueuedMessage::Ptr message;  // a message for its handler
         runtime::WorkInFlight::Token hold;  // beside the task, so that a Task stays copyable
     };
     struct Timer {
@@ -106,6 +111,10 @@ private:
         Task tick;
     };
     void run();  // a thread of its own
+    // post()'s: queues it, or drops it when not running; a full queue drops its oldest.
+    void push(Queued work);
+    // every()'s and after()'s: a timer due `first_in` from now, then every period (0: once).
+    void add_timer(std::chrono::microseconds first_in, std::chrono::microseconds period, Task tick);
     // With mutex_ held: the next piece of work, a due timer before a queued task. Without one,
     // `next_due` is when the earliest timer is due (SteadyTime::max(): none).
     bool take_next(SteadyTime now, Queued& work, SteadyTime& next_due);
@@ -120,6 +129,12 @@ private:
     void notify(SharedThread* shared);
     void run_simulated_timers(int64_t utime);
     void update_next_simulated_due();  // with mutex_ held
+    void note_work();                  // with mutex_ held, after tasks_ or timers_ changed
+    // For the shared thread, without the lock: false when it has nothing to take (no task, no
+    // wall-clock timer), so that its drain passes it by without taking either lock. A stale
+    // true costs a visit that finds nothing, as before; it is never false with work posted
+    // before the drain's pass began (note_work()).
+    bool may_have_work() const { return has_work_.load(); }
 
     const std::size_t queue_limit_;
     mutable std::mutex mutex_;
@@ -128,11 +143,14 @@ private:
     std::vector<Timer> timers_;
     std::vector<SimulatedTimer> simulated_timers_;
     std::atomic<int64_t> next_simulated_due_{INT64_MAX};
+    std::atomic<bool> has_work_{false};  // !tasks_.empty() || !timers_.empty(), set under mutex_
     ErrorHandler on_error_;
     DropHandler on_drop_;
     HandoffHandler on_handoff_;
     SharedThread* shared_;  // null: a thread of its own (from the start, or since a handoff)
-    bool running_ = false;
+    // Set under mutex_; atomic so that running() takes no lock (the shared thread asks after
+    // every piece of work it runs).
+    std::atomic<bool> running_{false};
     bool finished_ = true;  // the thread has left run(), or the shared thread let it go
     std::condition_variable finished_changed_;
     uint64_t dropped_ = 0;

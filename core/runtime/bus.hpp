@@ -37,6 +37,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <unordered_map>
 
 namespace diddy::runtime {
 
@@ -96,8 +97,9 @@ public:
     // cannot be encoded.
     template <class Message>
     int publish(const std::string& channel, const Message& message) {
-        const std::optional<std::string> bytes = encoded(message);
-        return bytes ? publish(channel, bytes->data(), bytes->size()) : -1;
+        int result = -1;
+        with_encoded(message, [&](const void* data, std::size_t size) { result = publish(channel, data, size); });
+        return result;
     }
 
     // The raw bytes of every message on channel. Safe from any thread. After unsubscribe()
@@ -145,8 +147,11 @@ private:
     // in-host delivery a handler that publishes dispatches again on its own thread.
     std::recursive_mutex dispatch_mutex_;
     // Per channel, its handlers in the order they subscribed: a publish looks up one channel,
-    // not every subscription. Maps, so that a handler may subscribe while it is called.
-    std::map<std::string, std::map<SubscriptionId, Handler>, std::less<>> handlers_;
+    // not every subscription, by its hash (a tree compared every channel's common "DIDDY_" at
+    // each level). Node-based maps, so that a handler may subscribe while it is called: a new
+    // channel may rehash the table, which moves no channel's handlers (dispatch() holds them
+    // by reference), and a new handler goes into a std::map, whose iterators stay valid.
+    std::unordered_map<std::string, std::map<SubscriptionId, Handler>> handlers_;
     std::map<SubscriptionId, std::string> channel_of_;
     SubscriptionId next_id_ = 1;
     std::mutex lcm_channels_mutex_;
