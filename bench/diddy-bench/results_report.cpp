@@ -295,7 +295,7 @@ void batch_section(std::ostream& out, const BenchResults& results) {
         if (!series.shared_thread && !series.runs.empty()) own_median = percentile(speed_ups_of(series), 50);
         for (std::size_t run = 0; run < series.runs.size(); ++run) {
             const BatchRun& r = series.runs[run];
-            out << "| " << threads_text(series.shared_thread) << " | " << run + 1 << " | " << fixed(r.route_wall_s, 2)
+            out << "| " << threads_text(series.shared_thread) << " | " << run + 1 << " | " << fixed(r.route_wall_s, 3)
                 << " | " << fixed(r.process_wall_s, 3) << " | " << fixed(r.sim_s, 2) << " | " << fixed(r.speed_up(), 0)
                 << "× | " << r.loop.lockstep_timeouts << " |\n";
         }
