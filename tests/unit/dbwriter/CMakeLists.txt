@@ -6,6 +6,7 @@ add_executable(dbwriter_tests
   test_commit_loop.cpp
   test_writer_lock.cpp)
 target_link_libraries(dbwriter_tests PRIVATE diddy_dbwriter_logic catch_main)
+target_include_directories(dbwriter_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # temporary_directory.hpp
 catch_discover_tests(dbwriter_tests TEST_PREFIX "dbwriter: ")
 
 # Tools for the end-to-end tests (tests/e2e/dbwriter_*.sh), in build/bin.

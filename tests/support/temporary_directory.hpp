@@ -1,5 +1,5 @@
 #pragma once
-// A directory of its own per test, removed afterwards.
+// A directory of its own per test, removed afterwards (the dbwriter's and the map's tests).
 
 #include <cstdlib>
 #include <filesystem>
@@ -8,7 +8,7 @@
 struct TemporaryDirectory {
     std::filesystem::path path;
     TemporaryDirectory() {
-        std::string pattern = (std::filesystem::temp_directory_path() / "dbwriter-test.XXXXXX").string();
+        std::string pattern = (std::filesystem::temp_directory_path() / "diddy-test.XXXXXX").string();
         path = mkdtemp(pattern.data());
     }
     ~TemporaryDirectory() {
