@@ -95,3 +95,22 @@ diddy_add_logic_library(diddy_calibration
   LIBRARIES diddy::sdk Eigen3::Eigen
   INCLUDE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/calibration)
 add_library(diddy::calibration ALIAS diddy_calibration)
+
+# Maps in the ROS map_server convention (a YAML file and a PGM or PNG image), as occupancy
+# grids: the simulator's world, the costmap's base layer and the panel's picture. Linked into
+# components, hence built unloadable. yaml-cpp and libpng are Debian's (scripts/bootstrap.sh).
+find_package(yaml-cpp REQUIRED)
+find_package(PNG REQUIRED)
+diddy_add_logic_library(diddy_map
+  SOURCES
+    map/footprint.cpp
+    map/map_file.cpp
+    map/map_image.cpp
+    map/map_yaml.cpp
+    map/occupancy_grid.cpp
+    map/pgm_image.cpp
+    map/pixel_value.cpp
+    map/png_image.cpp
+  LIBRARIES yaml-cpp PNG::PNG
+  INCLUDE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/map)
+add_library(diddy::map ALIAS diddy_map)

@@ -13,6 +13,7 @@ packages=(
   libeigen3-dev libsqlite3-dev sqlite3      # kinematics, the whiteboard (and its command line)
   libcli11-dev libtomlplusplus-dev libspdlog-dev nlohmann-json3-dev   # command lines, config, logs, JSON
   libcpp-httplib-dev                        # the control panel's HTTP server
+  libyaml-cpp-dev libpng-dev                # maps: their YAML and PNG images (core/map/)
   catch2                                    # unit tests
   iproute2 util-linux xvfb                  # tests: private network namespaces, a display for lcm-spy
   chromium python3-venv                     # the control panel's browser test: Debian's chromium, driven

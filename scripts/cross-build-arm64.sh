@@ -75,6 +75,7 @@ with_dependencies=(
   liblcm1 libglib2.0-0                        # LCM and what liblcm.so needs
   libsqlite3-dev libspdlog-dev libfmt-dev libtomlplusplus-dev catch2
   libcpp-httplib-dev                          # the control panel (and OpenSSL, zlib, Brotli, which it links)
+  libyaml-cpp-dev libpng-dev                  # maps (core/map/): yaml-cpp, and libpng with zlib
   libc6-dev linux-libc-dev libstdc++6 libgcc-s1
 )
 # liblcm-dev alone: it depends on liblcm-bin, the arm64 lcm-gen, which cannot run here (the

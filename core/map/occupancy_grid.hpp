@@ -1,0 +1,72 @@
+#pragma once
+// A map as cells: one occupancy value per pixel of the map's image, in the ROS convention
+// (nav_msgs/OccupancyGrid): 0 free ... 100 occupied, -1 unknown. Cells are kept as the image
+// holds them, row 0 at the top (the largest y), so that a cell's (column, row) is the pixel a
+// user finds in an image editor; the world frame is the simulator's (x east, y north, metres).
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+namespace diddy::map {
+
+// A pixel of the map's image: column from the left, row from the top.
+struct Cell {
+    int column = 0;
+    int row = 0;
+    friend bool operator==(const Cell&, const Cell&) = default;
+};
+
+struct WorldPoint {
+    double x = 0.0;
+    double y = 0.0;
+};
+
+// What a place in the world is. `outside` is beyond the map's edge: nothing is known there,
+// and a caller decides what that means (the simulator: a wall).
+enum class Occupancy { free, occupied, unknown, outside };
+
+constexpr std::int8_t kFreeValue = 0;
+constexpr std::int8_t kOccupiedValue = 100;
+constexpr std::int8_t kUnknownValue = -1;
+
+class OccupancyGrid {
+public:
+    // `values` row after row from the top row, width * height of them, each -1 or 0..100.
+    // `origin` is the world position of the bottom-left corner of the bottom-left cell.
+    // `source` names the file the grid came from, for messages ("" for a grid made in code).
+    OccupancyGrid(int width, int height, double resolution, WorldPoint origin, std::vector<std::int8_t> values,
+                  std::filesystem::path source = {});
+
+    int width() const { return width_; }
+    int height() const { return height_; }
+    double resolution() const { return resolution_; }  // metres per cell
+    WorldPoint origin() const { return origin_; }
+    const std::filesystem::path& source() const { return source_; }
+
+    bool contains(Cell cell) const;
+    // The cell holding a world point, or nullopt beyond the edge. A point on the border
+    // between two cells belongs to the one above it or to its right.
+    std::optional<Cell> cell_at(WorldPoint point) const;
+    // The cell a point would fall in if the grid went on forever (possibly outside it).
+    Cell unbounded_cell_at(WorldPoint point) const;
+    WorldPoint center_of(Cell cell) const;
+
+    // The value of a cell inside the grid (-1, 0..100).
+    std::int8_t value(Cell cell) const;
+    // Occupied from kOccupiedValue (Nav2's static layer's default lethal threshold), unknown
+    // at -1, free below; `outside` for a cell beyond the edge.
+    Occupancy occupancy(Cell cell) const;
+    Occupancy occupancy_at(WorldPoint point) const;
+
+private:
+    int width_;
+    int height_;
+    double resolution_;
+    WorldPoint origin_;
+    std::vector<std::int8_t> values_;
+    std::filesystem::path source_;
+};
+
+}  // namespace diddy::map
