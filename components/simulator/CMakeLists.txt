@@ -28,7 +28,7 @@ diddy_add_logic_library(simulator_logic
     simulated_robot.cpp
     simulator_settings.cpp
     stepper.cpp
-  LIBRARIES Eigen3::Eigen diddy::sdk)
+  LIBRARIES Eigen3::Eigen diddy::sdk diddy::map)
 target_link_libraries(simulator_logic PRIVATE nlohmann_json::nlohmann_json)
 
 # The settings from the config table are in the library too: the navigation benchmark builds its

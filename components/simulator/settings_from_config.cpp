@@ -5,6 +5,9 @@
 
 #include <diddy/refusals.hpp>
 
+#include "map_error.hpp"
+#include "map_file.hpp"
+
 #include <algorithm>
 #include <string>
 
@@ -59,6 +62,25 @@ std::vector<std::string> magnetometer_names(const diddy::Config& config, const s
     return names;
 }
 
+// The map, when one is configured, and the start pose checked on it: a start in a wall or
+// beyond the map's edge is refused here, before the first step, with the pixel and the fix.
+void read_world(const diddy::Config& config, SimulatorSettings& settings) {
+    settings.footprint.length =
+        config.get<double>("footprint_length_m", settings.footprint.length, diddy::between(0.01, 10.0));
+    settings.footprint.width = config.get<double>("footprint_width_m", settings.footprint.width, diddy::between(0.01, 10.0));
+    settings.world_file = config.get<std::string>("map", "");
+    if (settings.world_file.empty()) return;
+    try {
+        auto grid = std::make_shared<const map::OccupancyGrid>(map::load_map(settings.world_file));
+        map::check_start_pose(*grid, settings.footprint,
+                              {settings.start.x_m, settings.start.y_m, settings.start.bearing_deg});
+        settings.world = std::move(grid);
+    } catch (const map::MapError& error) {
+        throw diddy::ConfigError("config [" + config.section() + "] map = \"" + settings.world_file +
+                                 "\": " + error.what());
+    }
+}
+
 }  // namespace
 
 SimulatorSettings settings_from_config(const diddy::Config& config) {
@@ -99,6 +121,7 @@ SimulatorSettings settings_from_config(const diddy::Config& config) {
     settings.deadman_ms = config.get<int64_t>("deadman_ms", settings.deadman_ms, diddy::duration_ms());
     settings.latency_report_path = config.get<std::string>("latency_report_path", settings.latency_report_path);
     settings.faults = faults_from_config(config, settings.magnetometers);
+    read_world(config, settings);  // after the start pose, which it checks
     return settings;
 }
 

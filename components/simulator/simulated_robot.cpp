@@ -28,8 +28,22 @@ SimulatedRobot::SimulatedRobot(const SimulatorSettings& settings)
 }
 
 void SimulatedRobot::advance() {
-    pose_ = integrate(pose_, power_, settings_.dynamics, settings_.step_s(), draws_.speed_factors);
+    const Pose next = integrate(pose_, power_, settings_.dynamics, settings_.step_s(), draws_.speed_factors);
     ++step_index_;
+    if (settings_.world) {
+        auto blocked = map::where_blocked(*settings_.world, settings_.footprint, {next.x_m, next.y_m, next.bearing_deg});
+        if (blocked) {
+            if (!contact_) ++contacts_;
+            contact_ = blocked;
+            // The wall takes the step: no motion, and what the sensors feel of it is a stop.
+            pose_.acceleration_mps2 = -pose_.velocity_mps / settings_.step_s();
+            pose_.velocity_mps = 0.0;
+            pose_.angular_velocity_dps = 0.0;
+            return;
+        }
+        contact_.reset();
+    }
+    pose_ = next;
 }
 
 Eigen::Vector3d SimulatedRobot::field_at_magnetometers_ut() const {

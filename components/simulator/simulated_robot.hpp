@@ -78,8 +78,14 @@ public:
     void set_power(EnginePower power) { power_ = power; }
     EnginePower power() const { return power_; }
 
-    // One step of step_ms with the current power.
+    // One step of step_ms with the current power. On a map (SimulatorSettings::world), a step
+    // that would put the footprint on a wall is not taken: the robot stands where it was, its
+    // speed 0, in contact with that wall until a step takes it away.
     void advance();
+    // Contacts with a wall since the start: each time a step found the way blocked after one
+    // that was not. The wall's cell of the last one, while in contact.
+    int64_t contacts() const { return contacts_; }
+    const std::optional<map::Blockage>& contact() const { return contact_; }
     // The samples of the current step, as the faults in effect leave them. Draws noise and
     // dropout: call it once per step.
     StepOutput observe(int64_t utime);
@@ -117,6 +123,8 @@ private:
     std::size_t faults_in_effect_ = 0;  // of faults_, the first ones: taken effect and logged
     std::map<std::string, Eigen::Vector3d> last_readings_;
     std::optional<double> last_battery_volts_;
+    int64_t contacts_ = 0;
+    std::optional<map::Blockage> contact_;
 };
 
 }  // namespace diddy::simulator

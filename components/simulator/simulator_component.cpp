@@ -98,9 +98,10 @@ public:
         const auto latency = stepper_.latency();
         log().info("sensor-to-actuator latency: {} samples answered, p50 {} us, p99 {} us, max {} us", latency.count,
                    latency.p50_us, latency.p99_us, latency.max_us);
-        log().info("lockstep timeouts {}, clamped engine powers {}, ignored engine powers {}, deadman trips {}",
+        log().info("lockstep timeouts {}, clamped engine powers {}, ignored engine powers {}, deadman trips {}{}",
                    stepper_.lockstep_timeouts(), stepper_.clamped_powers(), stepper_.ignored_powers(),
-                   stepper_.deadman_trips());
+                   stepper_.deadman_trips(),
+                   settings_.world ? fmt::format(", wall contacts {}", stepper_.robot().contacts()) : std::string());
         if (!settings_.latency_report_path.empty()) {
             write_latency_report(latency);
         }
@@ -122,6 +123,7 @@ public:
 private:
     void publish(const StepOutput& step) {
         report_deadman();
+        report_contact();
         for (const auto& fault : step.faults_taking_effect) {
             log().info("fault at {:.2f} s: {}", fault.at_s, diddy::simulator::describe(fault));
         }
@@ -163,6 +165,20 @@ private:
     }
 
     // Once per trip, as the motor drivers say it (their log and problem), throttled.
+    // Each contact with a wall, when it begins (throttled as the other counts are).
+    void report_contact() {
+        const auto& robot = stepper_.robot();
+        if (robot.contacts() == reported_contacts_) return;
+        reported_contacts_ = robot.contacts();
+        if (!robot.contact() || !diddy::worth_logging(static_cast<uint64_t>(reported_contacts_))) return;
+        const auto& wall = *robot.contact();
+        const auto& pose = robot.pose();
+        log().warn("the robot at ({:.2f}, {:.2f}) facing {:.1f} ran into the wall at ({:.2f}, {:.2f}), pixel ({}, {}) "
+                   "of {}: it stopped there ({} contacts so far)",
+                   pose.x_m, pose.y_m, pose.bearing_deg, wall.center.x, wall.center.y, wall.cell.column, wall.cell.row,
+                   settings_.world_file, reported_contacts_);
+    }
+
     void report_deadman() {
         const uint64_t trips = stepper_.deadman_trips();
         if (trips == deadman_trips_reported_) return;
@@ -231,6 +247,7 @@ private:
 
     const diddy::simulator::SimulatorSettings settings_;
     Stepper stepper_;
+    int64_t reported_contacts_ = 0;
     bool started_before_ = false;
     bool problem_shown_ = false;
     std::string clock_sender_;  // sim_clock_t.sender

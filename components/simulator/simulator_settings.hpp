@@ -10,9 +10,13 @@
 
 #include <diddy/motor_deadman.hpp>
 
+#include "footprint.hpp"       // diddy::map's
+#include "occupancy_grid.hpp"
+
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -39,6 +43,11 @@ struct SimulatorSettings {
     int64_t lockstep_poll_ms = 2;
     int64_t deadman_ms = motor_deadman_ms;    // no engine power for this long of sim time: motors off
     std::string latency_report_path;          // "" = none
+    // map: the world's walls (docs/maps.md), none by default (the empty arena of old); the
+    // robot's footprint on it, footprint_length_m and footprint_width_m.
+    std::shared_ptr<const map::OccupancyGrid> world;
+    std::string world_file;                   // the map's YAML, as configured
+    map::Footprint footprint{0.24, 0.20};
 
     int64_t step_us() const { return step_ms * 1000; }
     int64_t deadman_us() const { return deadman_ms * 1000; }

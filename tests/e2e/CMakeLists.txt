@@ -126,6 +126,9 @@ set_property(TEST "e2e: control_panel" APPEND PROPERTY ENVIRONMENT
 set_tests_properties("e2e: control_panel" PROPERTIES TIMEOUT 400)
 diddy_e2e_test(control_panel_mistakes COST 11)
 
+# The simulator on a map: walls that stop the robot, contacts counted, bad maps refused.
+diddy_e2e_test(sim_map SIMULATION_LOOP COST 4)
+
 # The navigation benchmark's trial in-process and as batch runs of the real components agree.
 if(DIDDY_BUILD_BENCHMARKS)
   diddy_e2e_test(nav_bench_batch SIMULATION_LOOP COST 6)
