@@ -46,9 +46,10 @@ std::string fixed(double value) {
 
 std::string point_text(double x, double y) { return "(" + fixed(x) + ", " + fixed(y) + ")"; }
 
-}  // namespace
-
-std::vector<Cell> cells_under(const OccupancyGrid& grid, const Footprint& footprint, const Pose& pose) {
+// Calls visit(cell) for every cell cells_under() lists, in its order, without a list: the
+// simulator asks where_blocked() at every step.
+template <class Visit>
+void visit_cells_under(const OccupancyGrid& grid, const Footprint& footprint, const Pose& pose, Visit&& visit) {
     // The heading as a unit vector in (east, north): a compass bearing's sine is its east part.
     const double bearing = pose.bearing_deg * std::numbers::pi / 180.0;
     const Axis along{std::sin(bearing), std::cos(bearing)};
@@ -61,29 +62,35 @@ std::vector<Cell> cells_under(const OccupancyGrid& grid, const Footprint& footpr
     const Cell top_left = grid.unbounded_cell_at({pose.x - reach_x, pose.y + reach_y});
     const Cell bottom_right = grid.unbounded_cell_at({pose.x + reach_x, pose.y - reach_y});
 
-    std::vector<Cell> cells;
     const WorldPoint center{pose.x, pose.y};
     const double half_cell = grid.resolution() / 2.0;
     for (int row = top_left.row; row <= bottom_right.row; ++row)
         for (int column = top_left.column; column <= bottom_right.column; ++column)
             if (overlaps(center, along, across, half_length, half_width, grid.center_of({column, row}), half_cell))
-                cells.push_back({column, row});
+                visit(Cell{column, row});
+}
+
+}  // namespace
+
+std::vector<Cell> cells_under(const OccupancyGrid& grid, const Footprint& footprint, const Pose& pose) {
+    std::vector<Cell> cells;
+    visit_cells_under(grid, footprint, pose, [&](Cell cell) { cells.push_back(cell); });
     return cells;
 }
 
 std::optional<Blockage> where_blocked(const OccupancyGrid& grid, const Footprint& footprint, const Pose& pose) {
     std::optional<Blockage> nearest;
     double nearest_distance = 0.0;
-    for (const Cell cell : cells_under(grid, footprint, pose)) {
+    visit_cells_under(grid, footprint, pose, [&](Cell cell) {
         const Occupancy occupancy = grid.occupancy(cell);
-        if (occupancy != Occupancy::occupied && occupancy != Occupancy::outside) continue;
+        if (occupancy != Occupancy::occupied && occupancy != Occupancy::outside) return;
         const WorldPoint center = grid.center_of(cell);
         const double distance = std::hypot(center.x - pose.x, center.y - pose.y);
         if (!nearest || distance < nearest_distance) {
             nearest = Blockage{cell, center, occupancy};
             nearest_distance = distance;
         }
-    }
+    });
     return nearest;
 }
 
