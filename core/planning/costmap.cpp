@@ -14,10 +14,14 @@ constexpr double kWithin = 1e-9;
 
 }  // namespace
 
+double turning_radius_m(map::Footprint footprint, double resolution) {
+    return std::hypot(footprint.length, footprint.width) / 2.0 + resolution / 2.0;
+}
+
 Costmap::Costmap(map::OccupancyGrid grid, map::Footprint footprint, CostmapSettings settings)
     : grid_(std::move(grid)), footprint_(footprint), settings_(settings),
       lethal_radius_m_(settings.lethal_radius_m > 0.0 ? settings.lethal_radius_m
-                                                      : std::hypot(footprint.length, footprint.width) / 2.0) {
+                                                      : turning_radius_m(footprint, grid_.resolution())) {
     const std::size_t cells = static_cast<std::size_t>(grid_.width()) * static_cast<std::size_t>(grid_.height());
     obstacles_.assign(cells, kNone);
     costs_.assign(cells, kFreeCost);

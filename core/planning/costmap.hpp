@@ -51,6 +51,13 @@ struct ObstacleNear {
     double distance_m;       // from the place's cell centre to the obstacle cell's centre
 };
 
+// The default lethal radius: half the footprint's diagonal (the reach of its corners when it
+// turns in place) plus half a cell. Distances are measured centre to cell centre, and an
+// obstacle cell's face is half a cell nearer than its centre: with the diagonal alone a
+// robot at a cell 3 across and 1 along from a wall cell (0.158 m > 0.156 m) is free, and its
+// corner, turning, reaches the wall's face 0.127 m away.
+double turning_radius_m(map::Footprint footprint, double resolution);
+
 class Costmap {
 public:
     Costmap(map::OccupancyGrid grid, map::Footprint footprint, CostmapSettings settings = {});
@@ -58,8 +65,8 @@ public:
     const map::OccupancyGrid& grid() const { return grid_; }
     const CostmapSettings& settings() const { return settings_; }
     const map::Footprint& footprint() const { return footprint_; }
-    // The lethal distance of the robot's centre from an obstacle: half the footprint's diagonal
-    // (its circumscribed radius) unless the settings give another.
+    // The lethal distance of the robot's centre from an obstacle: turning_radius_m() unless the
+    // settings give another.
     double lethal_radius_m() const { return lethal_radius_m_; }
 
     // kObstacleCost beyond the edge.

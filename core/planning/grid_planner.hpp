@@ -31,7 +31,7 @@ struct PlannerSettings {
     double cost_weight = 2.0;
     // The costliest cell a shortcut of the string pulling may cross, unless the grid route
     // itself crossed a costlier one there. At the default costmap settings 128 is about
-    // 0.17 m from an obstacle cell's centre.
+    // 0.23 m from an obstacle cell's centre.
     std::uint8_t shortcut_cost_limit = 128;
 };
 

@@ -15,7 +15,7 @@ std::string extent_text(const map::OccupancyGrid& grid) {
                        low.y, high.y);
 }
 
-// "the robot's centre must stay more than 0.16 m from obstacles, to turn in place"
+// "the robot's centre must stay more than 0.18 m from obstacles, to turn in place"
 std::string clearance_text(const Costmap& costmap) {
     return fmt::format("the robot's centre must stay more than {:.2f} m from obstacles, to turn in place",
                        costmap.lethal_radius_m());

@@ -32,7 +32,7 @@ expect_refusal "a goal inside a wall is refused with its pixel" 1 \
   "refused: pathfinder: refused GOTO \\(0.02, 8\\): the goal \\(0.02, 8.00\\) is inside the wall at pixel \\(0, 39\\) of .*room.pgm: choose a goal in free space" \
   ctl goto 0.02 8
 expect_refusal "a goal too near a wall for the robot is refused with the clearance it needs" 1 \
-  "too close for the robot: the robot.s centre must stay more than 0.16 m from obstacles, to turn in place" \
+  "too close for the robot: the robot.s centre must stay more than 0.18 m from obstacles, to turn in place" \
   ctl goto 0.15 8
 ctl --json goto 2.5 3.5 >"$WORK/answer.json" || fail "goto (2.5, 3.5): $(cat "$WORK/answer.json")"
 python3 - "$WORK/answer.json" <<'PY' || fail "the answer has no planned route: $(cat "$WORK/answer.json")"

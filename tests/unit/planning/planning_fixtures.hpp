@@ -28,15 +28,16 @@ inline map::OccupancyGrid empty_grid(int columns, int rows, double resolution = 
 }
 
 // The DiddyBorg's footprint (components/simulator's default): inscribed radius 0.10 m,
-// circumscribed (the default lethal radius) 0.156 m.
+// circumscribed 0.156 m (the default lethal radius is that and half a cell).
 inline const map::Footprint kDiddyBorg{0.24, 0.20};
 
-// Nav2's geometry: lethal within the inscribed radius (0.10 m), and every echo marked, even one
+// Nav2's geometry: lethal within the inscribed radius (0.10 m), its decay, and every echo marked, even one
 // beside a map wall. The tests of the inflation's and the marking's mechanics use it; the
 // defaults have tests of their own.
 inline CostmapSettings nav2_inscribed() {
     CostmapSettings settings;
     settings.lethal_radius_m = 0.10;
+    settings.cost_scaling_per_m = 10.0;  // Nav2's default decay
     settings.map_echo_tolerance_m = 0.0;
     return settings;
 }

@@ -113,11 +113,16 @@ TEST_CASE("costmap: the settings set the inflation radius and the decay") {
     CHECK(costmap.cost({20, 29}) == static_cast<int>(252 * std::exp(-5.0 * 0.35)));  // 0.45 m
 }
 
-TEST_CASE("costmap: half the footprint's diagonal is lethal by default, so the robot can turn in place") {
+TEST_CASE("costmap: half the footprint's diagonal and half a cell is lethal by default, so the robot can turn in place") {
     const Costmap diddyborg(one_wall_cell(), kDiddyBorg);
-    CHECK(diddyborg.lethal_radius_m() == Approx(std::hypot(0.24, 0.20) / 2.0));  // 0.156 m
+    CHECK(diddyborg.lethal_radius_m() == Approx(std::hypot(0.24, 0.20) / 2.0 + 0.025));  // 0.181 m
     CHECK(diddyborg.lethal({23, 20}));        // 0.15 m from the wall cell: a corner would touch it turning
+    // 3 across and 1 along: 0.158 m centre to centre, beyond the diagonal's 0.156 m, but the
+    // wall cell's face is 0.127 m away and a corner, turning, would touch it.
+    CHECK(diddyborg.lethal({23, 21}));
+    CHECK(diddyborg.lethal({23, 22}));        // 0.180 m centre to centre, 0.15 m to the face
     CHECK_FALSE(diddyborg.lethal({24, 20}));  // 0.20 m
+    CHECK_FALSE(diddyborg.lethal({24, 21}));  // 0.206 m
     CostmapSettings nav2;
     nav2.lethal_radius_m = 0.05;  // the narrow footprint's inscribed radius, as Nav2 takes it
     const Costmap narrow(one_wall_cell(), diddy::map::Footprint{0.40, 0.10}, nav2);
