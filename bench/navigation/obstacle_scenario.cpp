@@ -35,6 +35,25 @@ map::WorldPoint point_along(const std::vector<map::WorldPoint>& route, double al
 
 }  // namespace
 
+bool can_turn_in_place(const map::OccupancyGrid& grid, const map::Footprint& footprint, map::WorldPoint at) {
+    // Turning, the footprint sweeps the disc its corners draw: no occupied cell (and no cell
+    // beyond the map's edge) may come nearer the centre than they reach.
+    const double reach = std::hypot(footprint.length, footprint.width) / 2.0;
+    const double half = grid.resolution() / 2.0;
+    const map::Cell centre = grid.unbounded_cell_at(at);
+    const int cells = static_cast<int>(std::ceil(reach / grid.resolution())) + 1;
+    for (int row = centre.row - cells; row <= centre.row + cells; ++row)
+        for (int column = centre.column - cells; column <= centre.column + cells; ++column) {
+            const map::Cell cell{column, row};
+            if (grid.contains(cell) && grid.occupancy(cell) != map::Occupancy::occupied) continue;
+            const map::WorldPoint middle = grid.center_of(cell);
+            const double dx = std::max(0.0, std::abs(at.x - middle.x) - half);
+            const double dy = std::max(0.0, std::abs(at.y - middle.y) - half);
+            if (std::hypot(dx, dy) < reach) return false;
+        }
+    return true;
+}
+
 map::OccupancyGrid world_of(const map::OccupancyGrid& grid, const Scenario& scenario) {
     if (!scenario.box) return grid;
     return map::with_obstacles(grid, {*scenario.box});
@@ -60,10 +79,9 @@ std::optional<Scenario> sample_scenario(const planning::Costmap& costmap, std::m
         scenario.goal = place();
         scenario.start_bearing_deg = bearing(random);
         if (distance(scenario.start, scenario.goal) < least_apart) continue;
-        if (map::where_blocked(grid, costmap.footprint(),
-                               {scenario.start.x, scenario.start.y, scenario.start_bearing_deg})) {
-            continue;
-        }
+        // The robot turns in place before it sets off: a start in a free cell but off its
+        // centre, nearer a wall than its corners reach, would touch the wall turning.
+        if (!can_turn_in_place(grid, costmap.footprint(), scenario.start)) continue;
         const planning::PlanResult plan = planning::plan_route(costmap, scenario.start, scenario.goal);
         if (!plan.route) continue;
         scenario.planned_m = plan.route->length_m;

@@ -44,4 +44,8 @@ std::optional<Scenario> sample_scenario(const planning::Costmap& costmap, std::m
 // The world the simulator's robot meets in a scenario: the map with its box painted in.
 map::OccupancyGrid world_of(const map::OccupancyGrid& grid, const Scenario& scenario);
 
+// Whether the footprint at `at` touches no wall at any bearing: a start the robot can turn in
+// place at, as it does before it sets off.
+bool can_turn_in_place(const map::OccupancyGrid& grid, const map::Footprint& footprint, map::WorldPoint at);
+
 }  // namespace diddy::navigation

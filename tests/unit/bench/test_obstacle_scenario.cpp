@@ -47,6 +47,7 @@ TEST_CASE("the obstacle benchmark's starts and goals are free and reachable on e
         CHECK_FALSE(costmap.lethal_at(scenario->start));
         CHECK_FALSE(costmap.lethal_at(scenario->goal));
         CHECK_FALSE(map::where_blocked(grid, kDiddyBorg, {scenario->start.x, scenario->start.y, scenario->start_bearing_deg}));
+        CHECK(navigation::can_turn_in_place(grid, kDiddyBorg, scenario->start));
         CHECK(std::hypot(scenario->goal.x - scenario->start.x, scenario->goal.y - scenario->start.y) >= 1.0);
         const planning::PlanResult on_map = planning::plan_route(costmap, scenario->start, scenario->goal);
         REQUIRE(on_map.route);
@@ -65,6 +66,18 @@ TEST_CASE("the obstacle benchmark's starts and goals are free and reachable on e
         CHECK_FALSE(world.lethal_at(scenario->goal));
         CHECK(planning::plan_route(world, scenario->start, scenario->goal).route);
     }
+}
+
+TEST_CASE("the obstacle benchmark's start must leave room to turn in place") {
+    const map::OccupancyGrid grid = map::load_map(std::string(MAPS_DIR) + "/warehouse.yaml");
+    // Aisle 1 beside the end of shelf 2 (x from 4.50): a cell that is not lethal, but its
+    // corner, turning, reaches 4.50 (warehouse seed 53 of the benchmark touched there).
+    CHECK_FALSE(navigation::can_turn_in_place(grid, kDiddyBorg, {4.345, 6.19}));
+    CHECK(navigation::can_turn_in_place(grid, kDiddyBorg, {4.25, 6.3}));  // the aisle's middle
+    CHECK(map::where_blocked(grid, kDiddyBorg, {4.345, 6.19, 270.0}) == std::nullopt);  // facing west it stands clear
+    // 0.153 m from the corner of shelf 5's top end (7.6, 9.4): inside the corners' reach
+    // (0.156 m) over only a few degrees of the turn (seed 366 touched it).
+    CHECK_FALSE(navigation::can_turn_in_place(grid, kDiddyBorg, {7.63, 9.55}));
 }
 
 TEST_CASE("the obstacle benchmark's scenarios come from the seed alone") {
