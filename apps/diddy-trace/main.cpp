@@ -9,7 +9,7 @@
 //   x, y             m, world frame (x east, y north)            estimate, truth
 //   bearing_deg      compass degrees, 0 north, 90 east            estimate, truth
 //   velocity         m/s along the robot's heading                estimate, truth
-//   movement_state   STOPPED, FORWARD, BREAKING, ROTATE_LEFT, ROTATE_RIGHT    estimate
+//   movement_state   STOPPED, FORWARD, BREAKING, ROTATE_LEFT, ROTATE_RIGHT, REVERSE   estimate
 //   has_destination  1 while the pathfinder has a route, else 0  estimate
 //   dest_x, dest_y   m, where it is heading                       estimate (empty without a route)
 //   left_power, right_power   percent, -100..100                  engine power

@@ -33,6 +33,7 @@ diddy_add_logic_library(pathfinder_logic
     planning_messages.cpp
     route_planner.cpp
     safety_stop.cpp
+    back_off.cpp
   LIBRARIES diddy::whiteboard diddy::sdk diddy::calibration diddy::planning Eigen3::Eigen)
 target_link_libraries(pathfinder_logic PRIVATE nlohmann_json::nlohmann_json)
 

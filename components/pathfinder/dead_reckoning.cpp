@@ -14,7 +14,7 @@ DeadReckoning::DeadReckoning(const StartPose& start) {
     estimate_.bearing_deg = wrap_bearing_deg(start.bearing_deg);
 }
 
-void DeadReckoning::apply(const Sample& group) {
+void DeadReckoning::apply(const Sample& group, bool reversing) {
     // Groups come in utime order; a repeated utime (ungrouped mode) moves nothing.
     double dt_s = 0.0;
     if (last_utime_ && group.utime > *last_utime_) {
@@ -28,7 +28,9 @@ void DeadReckoning::apply(const Sample& group) {
     }
 
     const double velocity_before = estimate_.velocity_mps;
-    const double velocity_after = std::max(0.0, velocity_before + estimate_.acceleration_mps2 * dt_s);
+    const double integrated = velocity_before + estimate_.acceleration_mps2 * dt_s;
+    const bool backwards = reversing || velocity_before < 0.0;
+    const double velocity_after = backwards ? std::min(0.0, integrated) : std::max(0.0, integrated);
     const double distance_m = (velocity_before + velocity_after) / 2.0 * dt_s;
     const double bearing_rad = estimate_.bearing_deg * std::numbers::pi / 180.0;
     // Compass convention: bearing 0 is +y (north), 90 is +x (east).

@@ -4,7 +4,9 @@
 //
 // Fixed from the thesis: the acceleration keeps its sign (the body x load itself, not
 // sqrt(x^2 + y^2)), the step is the trapezoid of the old and new velocity, time comes from
-// the samples' utime (never the wall clock), and the robot never reverses (v >= 0).
+// the samples' utime (never the wall clock), and the velocity never crosses 0 by integration:
+// it stays >= 0 but while the robot is driven backwards (the safety layer's REVERSE) or still
+// slowing from it (v < 0), where it stays <= 0.
 
 #include "estimate.hpp"
 #include "sample.hpp"
@@ -20,7 +22,8 @@ public:
 
     // Applies one group: its bearing first, then its acceleration, then moves over the time
     // since the previous group (none for the first). A value the group lacks keeps its last value.
-    void apply(const Sample& group);
+    // `reversing`: the engines drive the robot backwards over that interval.
+    void apply(const Sample& group, bool reversing = false);
 
     const Estimate& estimate() const { return estimate_; }
     // The utime of the last group applied; none before the first.

@@ -26,7 +26,7 @@ struct Estimate {
     double x = 0.0;                   // m, world frame, east
     double y = 0.0;                   // m, world frame, north
     double bearing_deg = 0.0;         // compass, [0, 360)
-    double velocity_mps = 0.0;        // along body x, >= 0
+    double velocity_mps = 0.0;        // along body x, negative only while backing off (REVERSE)
     double acceleration_mps2 = 0.0;   // along body x, signed (negative while braking)
     std::optional<Uncertainty> uncertainty;  // none from dead reckoning
 };

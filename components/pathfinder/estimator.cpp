@@ -24,7 +24,7 @@ void Estimator::apply(const Sample& group, const CommandedPower& power) {
         estimate_ = fused->estimate();
     } else {
         auto& reckoning = std::get<DeadReckoning>(filter_);
-        reckoning.apply(group);
+        reckoning.apply(group, power.common_percent() < 0.0);
         estimate_ = reckoning.estimate();
     }
 }

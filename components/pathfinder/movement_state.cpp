@@ -9,6 +9,7 @@ const char* movement_state_name(MovementState state) {
         case MovementState::breaking: return "BREAKING";
         case MovementState::rotate_left: return "ROTATE_LEFT";
         case MovementState::rotate_right: return "ROTATE_RIGHT";
+        case MovementState::reverse: return "REVERSE";
     }
     return "UNKNOWN";
 }

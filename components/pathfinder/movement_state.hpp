@@ -12,6 +12,7 @@ enum class MovementState : int8_t {
     breaking = 2,  // the thesis's (and the bus contract's) spelling
     rotate_left = 3,   // counter-clockwise: the compass bearing decreases
     rotate_right = 4,  // clockwise: the compass bearing increases
+    reverse = 5,       // straight back: not the thesis's; only the safety layer's back-off (back_off.hpp)
 };
 
 const char* movement_state_name(MovementState state);

@@ -27,9 +27,10 @@ bool Navigator::at(const Estimate& estimate, const Waypoint& waypoint) const {
     double y = estimate.y;
     if (moving(estimate)) {
         const double bearing = estimate.bearing_deg * std::numbers::pi / 180.0;
+        // Signed: a robot backing off stops behind where it is.
         const double braking_m =
             settings_.stop_braking_mps2 > 0.0
-                ? estimate.velocity_mps * estimate.velocity_mps / (2.0 * settings_.stop_braking_mps2)
+                ? estimate.velocity_mps * std::abs(estimate.velocity_mps) / (2.0 * settings_.stop_braking_mps2)
                 : 0.0;
         x += braking_m * std::sin(bearing);
         y += braking_m * std::cos(bearing);
@@ -57,7 +58,7 @@ std::string Navigator::why_uncertain(const Estimate& estimate) const {
 }
 
 bool Navigator::moving(const Estimate& estimate) const {
-    return estimate.velocity_mps > settings_.moving_threshold_mps;
+    return std::abs(estimate.velocity_mps) > settings_.moving_threshold_mps;  // either way: REVERSE too
 }
 
 NavigationDecision Navigator::decide(const Estimate& estimate, Route& route, MovementState previous) const {

@@ -21,7 +21,8 @@ Pathfinder::Pathfinder(const PathfinderSettings& settings)
       history_(settings.max_lateness_us),
       sensor_watch_(settings.stale_after_us),
       motor_(settings.estimator.fused.motor),
-      safety_(settings.safety) {
+      safety_(settings.safety),
+      back_off_(settings.back_off) {
     if (settings.planning.map) planner_.emplace(settings.planning);
 }
 
@@ -143,16 +144,9 @@ ProcessedGroup Pathfinder::process(const Sample& group) {
     // that entry's interval starts: older powers are of no interval still to predict.
     if (const auto from = history_.entries().front().before.last_utime()) powers_.forget_before(*from);
     result.previous_movement_state = last_movement_state_;
+    back_off_.track(last_movement_state_, estimator_.estimate());
     result.decision = navigator_.decide(estimator_.estimate(), route_, last_movement_state_);
-    if (result.decision.movement_state == MovementState::forward && route_.destination()) {
-        const Estimate& now = estimator_.estimate();
-        const double to_go = std::hypot(route_.destination()->x - now.x, route_.destination()->y - now.y);
-        if (auto why = safety_.why_stop(group.utime, to_go)) {
-            result.decision.movement_state =
-                navigator_.moving(estimator_.estimate()) ? MovementState::breaking : MovementState::stopped;
-            result.safety_stop = "stopped short: " + *why;
-        }
-    }
+    apply_safety(group.utime, result);
     last_movement_state_ = result.decision.movement_state;
     if (const auto expected = movement_power(static_cast<int8_t>(last_movement_state_))) {
         powers_.expect(group.utime, {expected->first * power_scale_, expected->second * power_scale_});
@@ -170,6 +164,74 @@ ProcessedGroup Pathfinder::process(const Sample& group) {
     result.state.destination = route_.destination();
     result.state.arrival = arrival_;
     return result;
+}
+
+void Pathfinder::apply_safety(int64_t utime, ProcessedGroup& result) {
+    const Estimate& now = estimator_.estimate();
+    MovementState& decided = result.decision.movement_state;
+    const MovementState halt = navigator_.moving(now) ? MovementState::breaking : MovementState::stopped;
+    if (back_off_.active()) {
+        const BackOffStep step = back_off_.step(now, safety_.nearest_ahead(utime), safety_.why_stop_reversing(utime));
+        if (step.reversing) {
+            decided = MovementState::reverse;
+            result.safety_stop = safety_stop_;  // still the back-off's own words
+            return;
+        }
+        decided = halt;
+        result.backed_off = step.message;
+        const std::string why = replan_pending_.value_or("stopped short") + "; backed off to (" + number_text(now.x) +
+                                ", " + number_text(now.y) + ")";
+        replan_pending_.reset();
+        if (!route_.waypoints().empty()) result.route_change = plan_again(why);
+        return;
+    }
+    stop_short(utime, result);
+    if (replan_pending_ && !back_off_.active()) {
+        // Too near what the sensors saw to plan from: brake, and standing, back off it first.
+        if (navigator_.moving(now)) {
+            decided = MovementState::breaking;
+            return;
+        }
+        if (route_.destination() && begin_back_off(utime, result, *replan_pending_)) return;
+        // No back-off came of it: plan from here (its way out first), or say boxed in.
+        const std::string why = *replan_pending_;
+        replan_pending_.reset();
+        if (route_.waypoints().empty()) return;  // the route went meanwhile (a cancel): nothing to plan
+        result.route_change = plan_again(why);
+        if (!route_.destination()) decided = halt;
+    }
+}
+
+void Pathfinder::stop_short(int64_t utime, ProcessedGroup& result) {
+    const Estimate& now = estimator_.estimate();
+    MovementState& decided = result.decision.movement_state;
+    if (!route_.destination()) return;
+    std::optional<std::string> why;
+    if (decided == MovementState::forward) {
+        why = safety_.why_stop(utime, std::hypot(route_.destination()->x - now.x, route_.destination()->y - now.y));
+    } else if (planner_ && (decided == MovementState::rotate_left || decided == MovementState::rotate_right)) {
+        const map::Footprint& footprint = planner_->costmap().footprint();
+        why = safety_.why_stop_turning(utime, std::hypot(footprint.length, footprint.width) / 2.0);
+    }
+    if (!why) return;
+    decided = navigator_.moving(now) ? MovementState::breaking : MovementState::stopped;
+    result.safety_stop = safety_stop_ = "stopped short: " + *why;
+    // Standing, too near to turn clear, on a route the planner can change: back off first.
+    if (decided == MovementState::stopped) begin_back_off(utime, result, safety_stop_);
+}
+
+bool Pathfinder::begin_back_off(int64_t utime, ProcessedGroup& result, const std::string& why) {
+    if (!planner_) return false;
+    const auto ahead = safety_.nearest_ahead(utime);
+    if (!ahead) return false;
+    const BackOffStep step = back_off_.begin(*ahead, estimator_.estimate(), *route_.destination());
+    if (step.reversing) {
+        result.decision.movement_state = MovementState::reverse;
+        result.safety_stop = safety_stop_ = step.message;
+        return true;
+    }
+    if (!step.message.empty()) result.safety_stop = safety_stop_ = why + "; " + step.message;
+    return false;
 }
 
 std::optional<std::string> Pathfinder::on_engine_power(int64_t utime, const CommandedPower& power, int64_t now_utime) {
@@ -282,19 +344,32 @@ std::optional<RouteChange> Pathfinder::replan_if_blocked() {
     const map::WorldPoint here{estimate().x, estimate().y};
     const auto blocked = planner_->blocked(here, route_.waypoints());
     if (!blocked) return std::nullopt;
+    if (planner_->costmap().lethal_at(here) && settings_.back_off.back_off_m > 0.0) {
+        // Too near what it saw to plan from: the safety layer backs the robot off first (when
+        // the echo is ahead; else the next group plans its way out from here, or finds it
+        // boxed in).
+        replan_pending_ = "the route was blocked at (" + number_text(blocked->where.x) + ", " +
+                          number_text(blocked->where.y) + "), too near the robot to plan from";
+        return std::nullopt;
+    }
+    return plan_again("the route was blocked at (" + number_text(blocked->where.x) + ", " +
+                      number_text(blocked->where.y) + ")");
+}
+
+RouteChange Pathfinder::plan_again(const std::string& why) {
+    const map::WorldPoint here{estimate().x, estimate().y};
     std::vector<Waypoint> goals;
     for (const Waypoint& waypoint : route_.waypoints()) {
         if (!waypoint.via) goals.push_back(waypoint);
     }
-    const std::string where = "(" + number_text(blocked->where.x) + ", " + number_text(blocked->where.y) + ")";
     std::vector<Waypoint> route;
     map::WorldPoint from = here;
     for (const Waypoint& goal : goals) {
         auto planned = planner_->plan(from, goal);
-        if (auto* why = std::get_if<std::string>(&planned)) {
+        if (auto* refusal = std::get_if<std::string>(&planned)) {
             route_ = Route(settings_.arena, settings_.max_route_waypoints);  // stop: nothing is left to drive to
-            route_problem_ = "boxed in: the route is blocked at " + where + " and no other reaches (" +
-                             number_text(goal.x) + ", " + number_text(goal.y) + "): " + *why +
+            route_problem_ = "boxed in: " + why + " and no other route reaches (" +
+                             number_text(goal.x) + ", " + number_text(goal.y) + "): " + *refusal +
                              "; stopped and dropped the route: clear the way and send the goal again";
             return RouteChange{true, route_problem_};
         }
@@ -304,7 +379,7 @@ std::optional<RouteChange> Pathfinder::replan_if_blocked() {
     }
     replace_route(route);
     ++replans_;
-    return RouteChange{false, "the route was blocked at " + where + ": planned again, " + std::to_string(route.size()) +
+    return RouteChange{false, why + ": planned again, " + std::to_string(route.size()) +
                                   (route.size() == 1 ? " waypoint" : " waypoints") + " (" + std::to_string(replans_) +
                                   (replans_ == 1 ? " replan" : " replans") + " so far)"};
 }

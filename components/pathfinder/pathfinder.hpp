@@ -11,8 +11,10 @@
 //   TurnWatch: does the compass follow the turns the motor model predicts? If not, stop.
 //   With a map: RoutePlanner plans each goal's route on the costmap; range readings mark and
 //   clear it, and a route they block is planned again. SafetyStop: never forward into an echo.
+//   BackOff: stopped short too near to turn, reverse a little, then plan again.
 
 #include "answered_commands.hpp"
+#include "back_off.hpp"
 #include "estimate_history.hpp"
 #include "estimator.hpp"
 #include "measurement.hpp"
@@ -57,6 +59,7 @@ struct PathfinderSettings {
     int64_t max_lateness_us = 250'000;
     PlanningSettings planning;  // without a map: no planning, the goals are driven to in straight lines
     SafetySettings safety;
+    BackOffSettings back_off;  // only with a map: a back-off ends with the route planned again
 };
 
 // What DIDDY_PHYSICAL_STATE carries.
@@ -68,19 +71,21 @@ struct PhysicalState {
     std::optional<ArrivalClaim> arrival;  // of the last waypoint reached; none reached since it started
 };
 
+// What a range reading or a back-off did to the route (with a map): planned again around what it showed,
+// or no route is left (the robot is boxed in: it stops, the route is dropped).
+struct RouteChange {
+    bool blocked = false;
+    std::string message;  // what happened and, when blocked, what to do
+};
+
 struct ProcessedGroup {
     PhysicalState state;
     NavigationDecision decision;
     MovementState previous_movement_state = MovementState::stopped;  // what the group before decided
     std::string turn_given_up;  // set on the group where the compass was found not to follow a turn
-    std::string safety_stop;    // set while the safety layer holds the robot: why
-};
-
-// What a range reading did to the route (with a map): planned again around what it showed,
-// or no route is left (the robot is boxed in: it stops, the route is dropped).
-struct RouteChange {
-    bool blocked = false;
-    std::string message;  // what happened and, when blocked, what to do
+    std::string safety_stop;    // set while the safety layer holds the robot or backs it off: why
+    std::string backed_off;     // set on the group where a back-off ended: how far, why it ended
+    std::optional<RouteChange> route_change;  // the route planned again after a back-off
 };
 
 struct MeasurementOutcome {
@@ -159,6 +164,16 @@ private:
     CommandAnswer planned_command(const RouteCommand& command);
     // The route planned again from the estimate through its goals, when the costmap now blocks it.
     std::optional<RouteChange> replan_if_blocked();
+    // The route planned again from the estimate through its goals; `why` begins its message.
+    RouteChange plan_again(const std::string& why);
+    // The safety layer on the navigator's decision: stop short of an echo ahead, back off.
+    void apply_safety(int64_t utime, ProcessedGroup& result);
+    // Stops a FORWARD short of an echo ahead, and a turn in place (with a map) whose corners
+    // would reach one; standing, it backs off.
+    void stop_short(int64_t utime, ProcessedGroup& result);
+    // With a map, a standing robot and an echo ahead nearer than back_off_clear_m: REVERSE.
+    // Or not, and `why` the safety layer holds it, with the reason it cannot back off.
+    bool begin_back_off(int64_t utime, ProcessedGroup& result, const std::string& why);
     void replace_route(const std::vector<Waypoint>& waypoints);
     // Why `utime` cannot be of this run by the clock (beyond any clock, too far ahead or behind).
     std::optional<std::string> stamped_far_from_clock(int64_t utime, int64_t now_utime) const;
@@ -188,6 +203,11 @@ private:
     std::optional<ArrivalClaim> arrival_;  // of the last waypoint reached
     std::optional<RoutePlanner> planner_;  // with a map
     SafetyStop safety_;
+    BackOff back_off_;
+    std::string safety_stop_;  // the safety layer's words while it holds or backs the robot
+    // A range reading blocked the route where the robot stands, too near to plan from: why;
+    // planned again after the back-off (or at the next group, when none comes of it).
+    std::optional<std::string> replan_pending_;
     std::string route_problem_;
     int64_t replans_ = 0;
 };

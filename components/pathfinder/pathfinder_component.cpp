@@ -243,6 +243,8 @@ private:
                 }
                 update_problem();
             }
+            if (!processed.backed_off.empty()) log().info("{}", processed.backed_off);
+            if (processed.route_change) on_route_change(*processed.route_change, /*always_log=*/true);  // rare
             // While an input is silent the robot is held stopped; a late group must not restart it.
             if (!pathfinder_.sensors_stale()) {
                 publish(processed.state);
@@ -282,11 +284,11 @@ private:
         update_problem();  // an accepted command ends a turn given up
     }
 
-    // A range reading blocked the route: planned again, or given up (boxed in).
-    void on_route_change(const logic::RouteChange& change) {
+    // A range reading blocked the route, or a back-off ended: planned again, or given up (boxed in).
+    void on_route_change(const logic::RouteChange& change, bool always_log = false) {
         if (change.blocked) {
             log().warn("{}", change.message);
-        } else if (diddy::worth_logging(static_cast<uint64_t>(pathfinder_.replans()))) {
+        } else if (always_log || diddy::worth_logging(static_cast<uint64_t>(pathfinder_.replans()))) {
             log().info("{}", change.message);
         }
         publish_route(change.blocked ? diddy::route_t::BLOCKED : diddy::route_t::REPLANNED, change.message);

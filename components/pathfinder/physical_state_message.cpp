@@ -10,6 +10,7 @@ static_assert(static_cast<int>(MovementState::forward) == diddy::physical_state_
 static_assert(static_cast<int>(MovementState::breaking) == diddy::physical_state_t::BREAKING);
 static_assert(static_cast<int>(MovementState::rotate_left) == diddy::physical_state_t::ROTATE_LEFT);
 static_assert(static_cast<int>(MovementState::rotate_right) == diddy::physical_state_t::ROTATE_RIGHT);
+static_assert(static_cast<int>(MovementState::reverse) == diddy::physical_state_t::REVERSE);
 static_assert(route_action::go_to == diddy::command_t::GOTO);
 static_assert(route_action::append == diddy::command_t::APPEND);
 static_assert(route_action::cancel == diddy::command_t::CANCEL);

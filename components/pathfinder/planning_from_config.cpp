@@ -42,4 +42,13 @@ SafetySettings safety_from_config(const Config& config) {
     return safety;
 }
 
+BackOffSettings back_off_from_config(const Config& config, double braking_mps2) {
+    BackOffSettings back_off;
+    back_off.back_off_m = config.get<double>("back_off_m", back_off.back_off_m, between(0.0, 1.0));
+    back_off.clear_ahead_m = config.get<double>("back_off_clear_m", back_off.clear_ahead_m, between(0.0, 4.0));
+    back_off.tries = static_cast<int>(config.get<int64_t>("back_off_tries", back_off.tries, at_least(1)));
+    back_off.braking_mps2 = braking_mps2;
+    return back_off;
+}
+
 }  // namespace diddy::pathfinder

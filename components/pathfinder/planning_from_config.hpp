@@ -3,6 +3,7 @@
 // planner's and the safety layer's settings, docs/configuration.md); a map that cannot be read
 // or a start inside a wall throws diddy::ConfigError with the file, the line or the pixel, and the fix.
 
+#include "back_off.hpp"
 #include "route_planner.hpp"
 #include "safety_stop.hpp"
 
@@ -13,5 +14,7 @@ namespace diddy::pathfinder {
 // `start` is the estimate's, checked on the map with the footprint.
 PlanningSettings planning_from_config(const Config& config, const StartPose& start);
 SafetySettings safety_from_config(const Config& config);
+// `braking_mps2`: the motor model's, so that a back-off ends where the robot stops.
+BackOffSettings back_off_from_config(const Config& config, double braking_mps2);
 
 }  // namespace diddy::pathfinder

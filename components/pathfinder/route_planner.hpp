@@ -33,8 +33,8 @@ struct PlanningSettings {
     double max_leg_m = 0.5;
 
     // The planner's defaults, with shortcuts kept further from walls than its own: a cost of
-    // 64 is about 0.24 m from an obstacle cell at the default inflation, so the footprint
-    // (0.16 m to a corner) can turn in place on a corner of the route.
+    // 64 is about 0.27 m from an obstacle cell at the default inflation, 0.09 m more than the
+    // lethal radius, so that an estimate a few centimetres off still turns clear of a corner.
     static planning::PlannerSettings clear_of_walls() {
         planning::PlannerSettings settings;
         settings.shortcut_cost_limit = 64;
@@ -47,8 +47,16 @@ public:
     explicit RoutePlanner(const PlanningSettings& settings);
 
     // The waypoints from `from` to `goal`: the corners on the way (via, no request id), then the
-    // goal itself (with the goal's request id). Or why not, with the fix.
+    // goal itself (with the goal's request id). Or why not, with the fix. A `from` within the
+    // lethal radius of an obstacle but not in one (the estimate drifted there, or the sensors
+    // marked something beside the robot) plans from way_out(), reached first.
     std::variant<std::vector<Waypoint>, std::string> plan(map::WorldPoint from, const Waypoint& goal) const;
+
+    // For a `from` that is lethal but no obstacle: the nearest cell centre that is not lethal,
+    // within kWayOutM (straight there, the robot leaves the band it may not plan in). None when
+    // `from` is not lethal, or is in an obstacle, or no such cell is that near.
+    static constexpr double kWayOutM = 0.10;
+    std::optional<map::WorldPoint> way_out(map::WorldPoint from) const;
 
     // Marks and clears the costmap with a range measurement taken at `estimate`; true when a
     // cell's obstacle changed.

@@ -199,8 +199,8 @@ SavedState saved_state_from_json(const std::string& text) {
         state.rejected_measurements = document.at("rejected_measurements").get<int64_t>();
         if (version >= 3) {
             const int movement = document.at("movement_state").get<int>();
-            if (movement < 0 || movement > static_cast<int>(MovementState::rotate_right)) {
-                throw std::runtime_error("movement_state " + std::to_string(movement) + " is none of 0 to 4");
+            if (movement < 0 || movement > static_cast<int>(MovementState::reverse)) {
+                throw std::runtime_error("movement_state " + std::to_string(movement) + " is none of 0 to 5");
             }
             state.movement_state = static_cast<MovementState>(movement);
             state.quiet_since_utime = optional_from<int64_t>(document, "quiet_since_utime");

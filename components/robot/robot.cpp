@@ -1,6 +1,6 @@
 // robot: the movement state the pathfinder decides, as engine power (thesis Figure 8.51):
 //   FORWARD (100, 100), BREAKING (0, 0), ROTATE_LEFT (-100, 100), ROTATE_RIGHT (100, -100),
-//   STOPPED (0, 0). Every engine_power_t carries the utime of the physical state it came from
+//   STOPPED (0, 0); REVERSE (-100, -100), the safety layer's back-off. Every engine_power_t carries the utime of the physical state it came from
 // (a causal timestamp), which is what lets the simulator run in lockstep.
 //
 // A limit on DIDDY_POWER_LIMIT (power_limit_t, e.g. from an adaptation rule when the battery

@@ -72,7 +72,7 @@ sensing_config "$WORK/boxed.toml" '[[1.3, 0.2, 1.6, 1.8], [0.2, 1.3, 1.6, 1.6], 
 status=0
 "$DIDDY_BIN/diddy-host" --config "$WORK/boxed.toml" --batch /dev/null >"$WORK/boxed.txt" 2>"$WORK/boxed.err" || status=$?
 [ "$status" -ne 0 ] || fail "a robot boxed in reported an arrival: $(cat "$WORK/boxed.txt")"
-grep -Eq "boxed in: the route is blocked at .* and no other reaches \\(4, 1\\): .*stopped and dropped the route" "$WORK/boxed.err" ||
+grep -Eq "boxed in: the route was blocked at .* and no other route reaches \\(4, 1\\): .*stopped and dropped the route" "$WORK/boxed.err" ||
   fail "the pathfinder did not say it is boxed in: $(grep -E 'pathfinder' "$WORK/boxed.err")"
 grep -q "contacts with walls and obstacles 0$" "$WORK/boxed.err" ||
   fail "the boxed-in robot touched something: $(grep -E 'ran into|contacts' "$WORK/boxed.err")"

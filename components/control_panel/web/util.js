@@ -8,7 +8,7 @@ export const HISTORY_MS = 60000;      // trails and plots keep the last minute
 export const SAMPLE_GAP_MS = 1000;    // samples come 10 a second: a longer gap is missing data, drawn as a gap
 
 const COMPONENT_STATES = ['', 'INSTALLED', 'RESOLVED', 'STARTING', 'ACTIVE', 'STOPPING', 'UNINSTALLED', 'FAILED'];
-const MOVEMENT_STATES = ['STOPPED', 'FORWARD', 'BREAKING', 'ROTATE_LEFT', 'ROTATE_RIGHT'];
+const MOVEMENT_STATES = ['STOPPED', 'FORWARD', 'BREAKING', 'ROTATE_LEFT', 'ROTATE_RIGHT', 'REVERSE'];
 
 export function isNumber(v) {
   return typeof v === 'number' && Number.isFinite(v);

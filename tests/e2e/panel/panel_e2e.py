@@ -41,7 +41,7 @@ from playwright.sync_api import sync_playwright
 
 from panel_browser import launch_chromium, new_panel_context, screenshot
 
-MOVING_STATES = {"FORWARD", "BREAKING", "ROTATE_LEFT", "ROTATE_RIGHT"}
+MOVING_STATES = {"FORWARD", "BREAKING", "ROTATE_LEFT", "ROTATE_RIGHT", "REVERSE"}
 
 
 class Failure(Exception):

@@ -24,7 +24,8 @@ add_executable(pathfinder_tests
   test_writer_watch.cpp
   test_problem_report.cpp
   test_physical_state_message.cpp
-  test_planned_route.cpp)
+  test_planned_route.cpp
+  test_back_off.cpp)
 target_compile_definitions(pathfinder_tests PRIVATE MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")  # the shipped maps
 # The whiteboard source is tested against files written by diddy-dbwriter's own writer.
 target_link_libraries(pathfinder_tests PRIVATE pathfinder_logic diddy_dbwriter_logic catch_main)

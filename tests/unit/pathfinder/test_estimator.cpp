@@ -80,6 +80,28 @@ TEST_CASE("estimator: braking lowers the velocity and never below 0", "[estimato
     CHECK(estimator.estimate().velocity_mps == 0.0);
 }
 
+TEST_CASE("estimator: driven backwards (REVERSE) the velocity goes below 0, and braking from it stops at 0", "[estimator]") {
+    DeadReckoning estimator(at_origin_facing(90.0));
+    estimator.apply(group(0, 90.0, -0.02), /*reversing=*/true);
+    estimator.apply(group(2 * second, 90.0, -0.02), /*reversing=*/true);  // -0.04 m/s
+    CHECK(estimator.estimate().velocity_mps == Approx(-0.04));
+    CHECK(estimator.estimate().x == Approx(-0.04));  // 2 s from rest at -0.02: -0.04 m, west
+    // The engines off: braking (a positive acceleration) brings it to 0, not forward, even
+    // where the last step's integral would overshoot.
+    int64_t utime = 2 * second;
+    for (int step = 0; step < 9; ++step) {
+        utime += 100'000;
+        estimator.apply(group(utime, 90.0, 0.04));
+        CHECK(estimator.estimate().velocity_mps < 0.0);
+    }
+    utime += 150'000;
+    estimator.apply(group(utime, 90.0, 0.04));  // -0.004 + 0.006
+    CHECK(estimator.estimate().velocity_mps == 0.0);
+    // Standing, the same acceleration forward drives it forward again.
+    estimator.apply(group(utime + second, 90.0, 0.04));
+    CHECK(estimator.estimate().velocity_mps > 0.0);
+}
+
 TEST_CASE("estimator: rotating in place changes the bearing and not the position", "[estimator]") {
     DeadReckoning estimator(StartPose{});
     int64_t utime = 0;

@@ -39,6 +39,14 @@ TEST_CASE("navigator: no destination and moving -> BREAKING", "[navigator]") {
     CHECK(navigator.decide(at(1, 1, 90, 0.05), route).movement_state == MovementState::breaking);
 }
 
+TEST_CASE("navigator: moving backwards (a back-off) is moving: BREAKING, not a turn", "[navigator]") {
+    Route none = route_to({});
+    CHECK(navigator.decide(at(1, 1, 90, -0.05), none).movement_state == MovementState::breaking);
+    Route north = route_to({{1.0, 3.0}});
+    CHECK(navigator.decide(at(1, 1, 90, -0.05), north).movement_state == MovementState::breaking);
+    CHECK(navigator.decide(at(1, 1, 90, 0.0), north).movement_state == MovementState::rotate_left);
+}
+
 TEST_CASE("navigator: at the last waypoint -> STOPPED and no destination", "[navigator]") {
     Route route = route_to({{2.5, 3.5}});
     const NavigationDecision decision = navigator.decide(at(2.45, 3.58, 30, 0.08), route);

@@ -232,3 +232,23 @@ TEST_CASE("planned route: [pathfinder] map loads the map, takes its extent as th
     CHECK_THROWS_WITH(settings_from_config(diddy::Config("pathfinder", toml::parse("map = '" + arena + "'\nstart_x = 0.05\n"))),
                       Contains("start pose (0.05, 1.00) is inside a wall"));
 }
+
+TEST_CASE("planned route: a robot within the lethal radius of a wall plans from the nearest clear place") {
+    PathfinderSettings settings = on_map("arena");
+    settings.estimator.start = {0.24, 1.0, 90.0};  // in a cell 0.15 m from the border wall's cells
+    Pathfinder pathfinder(settings);
+    REQUIRE(pathfinder.planner()->costmap().lethal_at({0.24, 1.0}));
+    const auto answer = pathfinder.on_command({route_action::go_to, 3.0, 1.0, 1});
+    REQUIRE(answer.outcome.accepted);
+    const Waypoint out = pathfinder.route().waypoints().front();
+    CHECK(out.via);
+    CHECK(out.x > 0.24);  // away from the wall
+    CHECK(std::hypot(out.x - 0.24, out.y - 1.0) <= RoutePlanner::kWayOutM);
+    CHECK_FALSE(pathfinder.planner()->costmap().lethal_at({out.x, out.y}));
+    // In the wall itself there is no way out: refused.
+    settings.estimator.start = {0.05, 1.0, 90.0};
+    Pathfinder in_wall(settings);
+    const auto refused = in_wall.on_command({route_action::go_to, 3.0, 1.0, 2});
+    CHECK_FALSE(refused.outcome.accepted);
+    CHECK_THAT(refused.outcome.message, Contains("stands in the wall") && Contains("back the robot out of it"));
+}

@@ -102,7 +102,7 @@ TEST_CASE("saved state: malformed text is refused with a reason", "[saved state]
     const std::string stopped = "\"movement_state\":0";
     REQUIRE(text.find(stopped) != std::string::npos);
     text.replace(text.find(stopped), stopped.size(), "\"movement_state\":7");
-    CHECK_THROWS_WITH(saved_state_from_json(text), Contains("movement_state 7 is none of 0 to 4"));
+    CHECK_THROWS_WITH(saved_state_from_json(text), Contains("movement_state 7 is none of 0 to 5"));
 }
 
 TEST_CASE("saved state: a reloaded pathfinder continues bit for bit", "[saved state]") {

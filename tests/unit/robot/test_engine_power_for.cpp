@@ -32,6 +32,13 @@ TEST_CASE("engine power: scaled by the lower of power_percent and the limit, rou
     CHECK(engine_power_for(physical_state_t::ROTATE_LEFT, 100.0, 50.5).left == -51);
 }
 
+TEST_CASE("engine power: REVERSE, the safety layer's back-off, drives both sides backwards, scaled", "[engine power]") {
+    const auto full = engine_power_for(physical_state_t::REVERSE, 100.0, 100.0);
+    CHECK((full.left == -100 && full.right == -100 && full.known_state));
+    const auto limited = engine_power_for(physical_state_t::REVERSE, 100.0, 50.0);
+    CHECK((limited.left == -50 && limited.right == -50));
+}
+
 TEST_CASE("engine power: an unknown movement state turns the engines off", "[engine power]") {
     const auto power = engine_power_for(42, 100.0, 100.0);
     CHECK_FALSE(power.known_state);
