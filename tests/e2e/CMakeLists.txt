@@ -142,6 +142,8 @@ diddy_e2e_test(sim_planning SIMULATION_LOOP COST 4)
 # Range sensors in the loop: an unknown box planned around, a robot boxed in; it reads the event log.
 diddy_e2e_test(sim_avoidance SIMULATION_LOOP COST 4)
 set_property(TEST "e2e: sim_avoidance" APPEND PROPERTY ENVIRONMENT DIDDY_BROWSER_VENV=${CMAKE_BINARY_DIR}/browser-venv)
+diddy_e2e_test(sim_back_off COST 45)
+set_property(TEST "e2e: sim_back_off" APPEND PROPERTY ENVIRONMENT DIDDY_BROWSER_VENV=${CMAKE_BINARY_DIR}/browser-venv)
 # Range measurements through the whiteboard, and the SQL of docs/whiteboard.md on them.
 diddy_e2e_test(whiteboard_ranges SIMULATION_LOOP COST 4)
 # Obstacles from config and from diddy-ctl obstacle; it reads a batch run's event log as batch_run does.
