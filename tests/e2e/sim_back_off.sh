@@ -38,9 +38,14 @@ while drive.poll() is None and time.monotonic() < deadline:
     if dropped is None and truth and truth[-1].x >= 1.4 and truth[-1].velocity > 0.06:
         # The front face is 0.12 m ahead of the centre; braking from 0.08 m/s takes 0.08 m.
         x = truth[-1].x + 0.12 + 0.13
-        dropped = x
-        subprocess.run([ctl, "obstacle", "add", f"{x:.3f}", "0.7", f"{x + 0.2:.3f}", "1.3", "--name", "dropped"],
-                       check=True, stdout=subprocess.DEVNULL)
+        placed = subprocess.run([ctl, "obstacle", "add", f"{x:.3f}", "0.7", f"{x + 0.2:.3f}", "1.3", "--name", "dropped"],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        # A busy machine may let the robot reach the place first: the simulator refuses a box
+        # on the robot, and the next ground truth gives another place.
+        if placed.returncode == 0:
+            dropped = x
+        elif "would cover the robot" not in placed.stderr:
+            sys.exit("obstacle add: " + placed.stderr)
 if drive.poll() is None:
     drive.kill()
     sys.exit("the robot did not arrive within 240 s")
