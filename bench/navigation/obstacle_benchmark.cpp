@@ -50,6 +50,7 @@ nlohmann::json run_json(const Run& run) {
                           {"to_shortest", run.result.truth.length_m / s.shortest_grid_m},
                           {"to_any_angle", run.result.truth.length_m / s.shortest_any_angle_m},
                           {"contacts", run.result.truth.contact_count},
+                          {"back_offs", run.result.back_offs},
                           {"finished", run.result.finished},
                           {"within_margin", run.result.within_margin},
                           {"error_m", run.result.error_m},
@@ -64,8 +65,8 @@ nlohmann::json run_json(const Run& run) {
 }
 
 struct Group {
-    int runs = 0, collided = 0, within = 0, no_report = 0;
-    std::int64_t contacts = 0;
+    int runs = 0, collided = 0, within = 0, no_report = 0, backed_off = 0;
+    std::int64_t contacts = 0, back_offs = 0;
     std::vector<double> ratios;      // of the runs within the margin: to the shortest grid route
     std::vector<double> any_angle;   // and to its string-pulled version
 };
@@ -149,6 +150,8 @@ int run_obstacle_benchmark(const ObstacleBenchmarkOptions& options) {
             group->no_report += run.error.empty() ? 0 : 1;
             group->collided += run.result.truth.contact_count > 0 ? 1 : 0;
             group->contacts += run.result.truth.contact_count;
+            group->backed_off += run.result.back_offs > 0 ? 1 : 0;
+            group->back_offs += run.result.back_offs;
             if (run.result.within_margin) {
                 ++group->within;
                 group->ratios.push_back(run.result.truth.length_m / run.scenario.shortest_grid_m);
@@ -163,14 +166,16 @@ int run_obstacle_benchmark(const ObstacleBenchmarkOptions& options) {
                              {"groups", nlohmann::json::array()}};
     for (const Run& run : runs) report["runs"].push_back(run_json(run));
     std::string table =
-        "| map | unknown box | runs | runs with a collision | contacts | within the margin | taken / shortest grid route p50 "
-        "| p95 | max | taken / any-angle p50 | max |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "| map | unknown box | runs | runs with a collision | contacts | runs that backed off | back-offs | within the margin "
+        "| taken / shortest grid route p50 | p95 | max | taken / any-angle p50 | max |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     const auto row = [&](const std::string& name, const std::string& box, const Group& group) {
         const auto ratio = [&](double p, const std::vector<double>& values) {
             return values.empty() ? std::string("-") : fixed(percentile(values, p), 2);
         };
         table += "| " + name + " | " + box + " | " + std::to_string(group.runs) + " | " + std::to_string(group.collided) +
-                 " | " + std::to_string(group.contacts) + " | " + std::to_string(group.within) + " (" +
+                 " | " + std::to_string(group.contacts) + " | " + std::to_string(group.backed_off) + " | " +
+                 std::to_string(group.back_offs) + " | " + std::to_string(group.within) + " (" +
                  fixed(100.0 * group.within / group.runs, 0) + " %) | " + ratio(50, group.ratios) + " | " + ratio(95, group.ratios) +
                  " | " + ratio(100, group.ratios) + " | " + ratio(50, group.any_angle) + " | " + ratio(100, group.any_angle) + " |\n";
         report["groups"].push_back({{"map", name},
@@ -178,6 +183,8 @@ int run_obstacle_benchmark(const ObstacleBenchmarkOptions& options) {
                                     {"runs", group.runs},
                                     {"collided", group.collided},
                                     {"contacts", group.contacts},
+                                    {"backed_off", group.backed_off},
+                                    {"back_offs", group.back_offs},
                                     {"within_margin", group.within},
                                     {"no_report", group.no_report},
                                     {"to_shortest_p50", group.ratios.empty() ? 0.0 : percentile(group.ratios, 50)},

@@ -45,6 +45,15 @@ std::string pathfinder_giving_up(const std::filesystem::path& log) {
     return found;
 }
 
+// How many back-offs the host's log tells of: the pathfinder logs each one's end, unthrottled.
+int back_offs_in(const std::filesystem::path& log) {
+    std::ifstream file(log);
+    std::string line;
+    int count = 0;
+    while (std::getline(file, line)) count += line.find("/pathfinder] backed off ") != std::string::npos ? 1 : 0;
+    return count;
+}
+
 }  // namespace
 
 std::string scenario_simulator_lines(const ObstacleTrialSettings& settings) {
@@ -96,6 +105,7 @@ ObstacleTrialResult run_obstacle_trial(const ObstacleTrialSettings& settings) {
             result.reason += (result.reason.empty() ? "" : " | ") + line;
         }
     }
+    result.back_offs = back_offs_in(settings.folder / "host.log");
     result.truth = read_truth(run.event_log);
     return result;
 }

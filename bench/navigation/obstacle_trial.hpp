@@ -29,6 +29,7 @@ struct ObstacleTrialResult {
     int exit_code = 0;              // the batch run's (diddy-ctl goto --wait's)
     std::string reason;             // why it did not arrive, the report's and the pathfinder's words
     double error_m = 0.0;           // true final position to the goal
+    int back_offs = 0;              // the safety layer backed the robot off this often (its log)
     TruthTrack truth;
 };
 

@@ -19,6 +19,11 @@ for r in runs:
     assert "error" not in r, r["error"]
     assert r["taken_m"] > 0 and r["shortest_grid_m"] >= 1.0, r
     assert r["finished"] or r.get("reason"), r  # a run that did not arrive says why
+# The back-offs (from each run's log) add up in the table's last row.
+assert all(isinstance(r["back_offs"], int) and r["back_offs"] >= 0 for r in runs), runs
+total = next(g for g in report["groups"] if g["map"] == "all")
+assert total["back_offs"] == sum(r["back_offs"] for r in runs), (total, runs)
+assert total["backed_off"] == sum(1 for r in runs if r["back_offs"] > 0), total
 box = runs[1]["box"]
 assert abs((box[2] - box[0]) - 0.3) < 1e-9 and abs((box[3] - box[1]) - 0.3) < 1e-9, box
 assert open(sys.argv[2], "rb").read(8) == b"\x89PNG\r\n\x1a\n", "arena.png is not a PNG"
