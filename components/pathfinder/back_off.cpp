@@ -32,7 +32,7 @@ bool BackOff::exhausted(const Waypoint& destination) const {
     return destination_ && *destination_ == destination && tries_ >= settings_.tries;
 }
 
-BackOffStep BackOff::begin(const Echo& ahead, const Estimate& estimate, const Waypoint& destination) {
+BackOffStep BackOff::begin(const Echo& ahead, const Estimate& estimate, const Waypoint& destination, int64_t utime) {
     if (settings_.back_off_m <= 0.0 || ahead.range_m >= settings_.clear_ahead_m) return {};
     if (!destination_ || *destination_ != destination) {
         destination_ = destination;
@@ -52,6 +52,7 @@ BackOffStep BackOff::begin(const Echo& ahead, const Estimate& estimate, const Wa
     active_ = true;
     began_x_ = estimate.x;
     began_y_ = estimate.y;
+    began_utime_ = utime;
     limit_m_ = room;
     ++tries_;
     ++total_;
@@ -61,7 +62,7 @@ BackOffStep BackOff::begin(const Echo& ahead, const Estimate& estimate, const Wa
 }
 
 BackOffStep BackOff::step(const Estimate& estimate, const std::optional<Echo>& ahead,
-                          const std::optional<std::string>& rear_stop) {
+                          const std::optional<std::string>& rear_stop, int64_t utime) {
     const double gone = std::hypot(estimate.x - began_x_, estimate.y - began_y_);
     // Where it would stop, braking now from its speed backwards.
     const double braking = settings_.braking_mps2 > 0.0
@@ -74,6 +75,9 @@ BackOffStep BackOff::step(const Estimate& estimate, const std::optional<Echo>& a
         why = "as far as it may (" + metres(limit_m_) + ")";
     } else if (!ahead || ahead->range_m >= settings_.clear_ahead_m) {
         why = "clear ahead";
+    } else if (utime - began_utime_ >= settings_.longest_us) {
+        why = "given up after " + number_text(static_cast<double>(settings_.longest_us) / 1e6) +
+              " s (is something holding it, or is the estimate not moving?)";
     }
     if (why.empty()) return {true, ""};
     active_ = false;

@@ -18,6 +18,7 @@
 #include "route.hpp"
 #include "safety_stop.hpp"
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -28,6 +29,9 @@ struct BackOffSettings {
     double clear_ahead_m = 0.25;  // back off while the echo ahead is nearer than this (from the sensor)
     int tries = 3;                // back-offs towards one destination before the robot stays stopped
     double braking_mps2 = 0.04;   // to stop reversing where the robot, braking, stops at back_off_m
+    // A back-off still going after this much sample time ends anyway: a robot held from behind
+    // (or an estimate that does not move) would otherwise reverse for ever.
+    int64_t longest_us = 10'000'000;
 };
 
 // What begin() or step() decided.
@@ -47,11 +51,12 @@ public:
     // After a safety stop, with the robot standing: starts reversing when the echo ahead is
     // nearer than clear_ahead_m and there is ground behind to reverse onto. `reversing` false
     // when it does not start (message: why, "" when nothing needs it).
-    BackOffStep begin(const Echo& ahead, const Estimate& estimate, const Waypoint& destination);
+    BackOffStep begin(const Echo& ahead, const Estimate& estimate, const Waypoint& destination, int64_t utime);
     // While active(): REVERSE until it is back_off_m (or the ground it drove on) from where it
-    // began, the echo ahead is clear_ahead_m away or gone, or `rear_stop` (a sensor behind).
+    // began, the echo ahead is clear_ahead_m away or gone, `rear_stop` (a sensor behind), or
+    // longest_us has passed since it began.
     BackOffStep step(const Estimate& estimate, const std::optional<Echo>& ahead,
-                     const std::optional<std::string>& rear_stop);
+                     const std::optional<std::string>& rear_stop, int64_t utime);
 
     bool active() const { return active_; }
     // Backing off again would be the tries+1-th time towards this destination.
@@ -64,6 +69,7 @@ private:
     double straight_m_ = 0.0;       // driven straight forward since the last turn
     bool active_ = false;
     double began_x_ = 0.0, began_y_ = 0.0;
+    int64_t began_utime_ = 0;
     double limit_m_ = 0.0;           // this back-off goes at most this far
     std::optional<Waypoint> destination_;  // the one the tries count towards
     int tries_ = 0;

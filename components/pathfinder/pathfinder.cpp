@@ -171,7 +171,8 @@ void Pathfinder::apply_safety(int64_t utime, ProcessedGroup& result) {
     MovementState& decided = result.decision.movement_state;
     const MovementState halt = navigator_.moving(now) ? MovementState::breaking : MovementState::stopped;
     if (back_off_.active()) {
-        const BackOffStep step = back_off_.step(now, safety_.nearest_ahead(utime), safety_.why_stop_reversing(utime));
+        const BackOffStep step =
+            back_off_.step(now, safety_.nearest_ahead(utime), safety_.why_stop_reversing(utime), utime);
         if (step.reversing) {
             decided = MovementState::reverse;
             result.safety_stop = safety_stop_;  // still the back-off's own words
@@ -224,7 +225,7 @@ bool Pathfinder::begin_back_off(int64_t utime, ProcessedGroup& result, const std
     if (!planner_) return false;
     const auto ahead = safety_.nearest_ahead(utime);
     if (!ahead) return false;
-    const BackOffStep step = back_off_.begin(*ahead, estimator_.estimate(), *route_.destination());
+    const BackOffStep step = back_off_.begin(*ahead, estimator_.estimate(), *route_.destination(), utime);
     if (step.reversing) {
         result.decision.movement_state = MovementState::reverse;
         result.safety_stop = safety_stop_ = step.message;

@@ -32,7 +32,7 @@ BackOff driven_east(double metres, BackOffSettings settings = {}) {
 
 TEST_CASE("back-off: no need while the echo ahead is clear_ahead_m away or more") {
     BackOff back_off = driven_east(0.5);
-    const BackOffStep step = back_off.begin({"range_front", 0.25, 0.12}, estimate_at(1.5, 1.0, 90.0), kGoal);
+    const BackOffStep step = back_off.begin({"range_front", 0.25, 0.12}, estimate_at(1.5, 1.0, 90.0), kGoal, 0);
     CHECK_FALSE(step.reversing);
     CHECK(step.message.empty());
     CHECK_FALSE(back_off.active());
@@ -40,14 +40,14 @@ TEST_CASE("back-off: no need while the echo ahead is clear_ahead_m away or more"
 
 TEST_CASE("back-off: reverses at most back_off_m, and only over ground it drove forward on") {
     BackOff far = driven_east(0.5);
-    BackOffStep step = far.begin(kNear, estimate_at(1.5, 1.0, 90.0), kGoal);
+    BackOffStep step = far.begin(kNear, estimate_at(1.5, 1.0, 90.0), kGoal, 0);
     CHECK(step.reversing);
     CHECK(step.message == "backing off: range_front reads 0.05 m ahead, nearer than back_off_clear_m 0.25; reversing "
                           "at most 0.1 m (try 1 of 3)");
     CHECK(far.active());
 
     BackOff near = driven_east(0.04);
-    step = near.begin(kNear, estimate_at(1.04, 1.0, 90.0), kGoal);
+    step = near.begin(kNear, estimate_at(1.04, 1.0, 90.0), kGoal, 0);
     CHECK(step.reversing);
     CHECK_THAT(step.message, Contains("reversing at most 0.04 m"));
 }
@@ -55,7 +55,7 @@ TEST_CASE("back-off: reverses at most back_off_m, and only over ground it drove 
 TEST_CASE("back-off: a robot that has just turned in place knows no ground behind it and stays stopped") {
     BackOff back_off = driven_east(0.5);
     back_off.track(MovementState::rotate_left, estimate_at(1.5, 1.0, 60.0));
-    const BackOffStep step = back_off.begin(kNear, estimate_at(1.5, 1.0, 60.0), kGoal);
+    const BackOffStep step = back_off.begin(kNear, estimate_at(1.5, 1.0, 60.0), kGoal, 0);
     CHECK_FALSE(step.reversing);
     CHECK_THAT(step.message, Contains("cannot back off: it has not driven forward since it started or last turned") && Contains("clear the way"));
 }
@@ -65,21 +65,21 @@ TEST_CASE("back-off: reversing uses up the ground behind") {
     back_off.track(MovementState::reverse, estimate_at(1.45, 1.0, 90.0, -0.05));
     back_off.track(MovementState::forward, estimate_at(1.47, 1.0, 90.0));
     // 0.5 - 0.05 + 0.02 = 0.47 m known: more than back_off_m, so still 0.1 m.
-    CHECK_THAT(back_off.begin(kNear, estimate_at(1.47, 1.0, 90.0), kGoal).message, Contains("at most 0.1 m"));
+    CHECK_THAT(back_off.begin(kNear, estimate_at(1.47, 1.0, 90.0), kGoal, 0).message, Contains("at most 0.1 m"));
     BackOff short_one = driven_east(0.06);
     short_one.track(MovementState::reverse, estimate_at(1.02, 1.0, 90.0, -0.05));
-    CHECK_THAT(short_one.begin(kNear, estimate_at(1.02, 1.0, 90.0), kGoal).message, Contains("at most 0.02 m"));
+    CHECK_THAT(short_one.begin(kNear, estimate_at(1.02, 1.0, 90.0), kGoal, 0).message, Contains("at most 0.02 m"));
 }
 
 TEST_CASE("back-off: ends where the robot, braking, stops at the limit") {
     BackOffSettings settings;
     settings.braking_mps2 = 0.04;
     BackOff back_off = driven_east(0.5, settings);
-    REQUIRE(back_off.begin(kNear, estimate_at(1.5, 1.0, 90.0), kGoal).reversing);
+    REQUIRE(back_off.begin(kNear, estimate_at(1.5, 1.0, 90.0), kGoal, 0).reversing);
     // 0.05 m back at 0.05 m/s: braking takes 0.031 m more, 0.081 m in all: on.
-    CHECK(back_off.step(estimate_at(1.45, 1.0, 90.0, -0.05), kNear, std::nullopt).reversing);
+    CHECK(back_off.step(estimate_at(1.45, 1.0, 90.0, -0.05), kNear, std::nullopt, 0).reversing);
     // 0.07 m back: 0.101 m with the braking: done.
-    const BackOffStep done = back_off.step(estimate_at(1.43, 1.0, 90.0, -0.05), kNear, std::nullopt);
+    const BackOffStep done = back_off.step(estimate_at(1.43, 1.0, 90.0, -0.05), kNear, std::nullopt, 0);
     CHECK_FALSE(done.reversing);
     CHECK(done.message == "backed off 0.07 m, as far as it may (0.1 m): planning again from (1.43, 1)");
     CHECK_FALSE(back_off.active());
@@ -87,20 +87,30 @@ TEST_CASE("back-off: ends where the robot, braking, stops at the limit") {
 
 TEST_CASE("back-off: ends when the echo ahead is clear, or gone, or a sensor behind sees something") {
     BackOff clear = driven_east(0.5);
-    REQUIRE(clear.begin(kNear, estimate_at(1.5, 1.0, 90.0), kGoal).reversing);
-    CHECK_THAT(clear.step(estimate_at(1.48, 1.0, 90.0, -0.01), Echo{"range_front", 0.26, 0.12}, std::nullopt).message,
+    REQUIRE(clear.begin(kNear, estimate_at(1.5, 1.0, 90.0), kGoal, 0).reversing);
+    CHECK_THAT(clear.step(estimate_at(1.48, 1.0, 90.0, -0.01), Echo{"range_front", 0.26, 0.12}, std::nullopt, 0).message,
                Contains("clear ahead"));
 
     BackOff gone = driven_east(0.5);
-    REQUIRE(gone.begin(kNear, estimate_at(1.5, 1.0, 90.0), kGoal).reversing);
-    CHECK_FALSE(gone.step(estimate_at(1.48, 1.0, 90.0, -0.01), std::nullopt, std::nullopt).reversing);
+    REQUIRE(gone.begin(kNear, estimate_at(1.5, 1.0, 90.0), kGoal, 0).reversing);
+    CHECK_FALSE(gone.step(estimate_at(1.48, 1.0, 90.0, -0.01), std::nullopt, std::nullopt, 0).reversing);
 
     BackOff rear = driven_east(0.5);
-    REQUIRE(rear.begin(kNear, estimate_at(1.5, 1.0, 90.0), kGoal).reversing);
+    REQUIRE(rear.begin(kNear, estimate_at(1.5, 1.0, 90.0), kGoal, 0).reversing);
     const BackOffStep stopped =
-        rear.step(estimate_at(1.49, 1.0, 90.0, -0.01), kNear, std::string("range_rear reads 0.1 m behind (safety_stop_m 0.15)"));
+        rear.step(estimate_at(1.49, 1.0, 90.0, -0.01), kNear, std::string("range_rear reads 0.1 m behind (safety_stop_m 0.15)"), 0);
     CHECK_FALSE(stopped.reversing);
     CHECK_THAT(stopped.message, Contains("backed off 0.01 m, range_rear reads 0.1 m behind"));
+}
+
+TEST_CASE("back-off: one that goes on for longest_us ends anyway: a robot held from behind would reverse for ever") {
+    BackOff back_off = driven_east(0.5);
+    REQUIRE(back_off.begin(kNear, estimate_at(1.5, 1.0, 90.0), kGoal, 1'000'000).reversing);
+    CHECK(back_off.step(estimate_at(1.5, 1.0, 90.0), kNear, std::nullopt, 10'999'999).reversing);
+    const BackOffStep done = back_off.step(estimate_at(1.5, 1.0, 90.0), kNear, std::nullopt, 11'000'000);
+    CHECK_FALSE(done.reversing);
+    CHECK(done.message == "backed off 0 m, given up after 10 s (is something holding it, or is the estimate not "
+                          "moving?): planning again from (1.5, 1)");
 }
 
 TEST_CASE("back-off: after back_off_tries towards one destination the robot stays stopped; a new one starts afresh") {
@@ -108,16 +118,16 @@ TEST_CASE("back-off: after back_off_tries towards one destination the robot stay
     settings.tries = 2;
     BackOff back_off = driven_east(0.5, settings);
     for (int i = 0; i < 2; ++i) {
-        REQUIRE(back_off.begin(kNear, estimate_at(1.5, 1.0, 90.0), kGoal).reversing);
-        back_off.step(estimate_at(1.5, 1.0, 90.0), std::nullopt, std::nullopt);  // clear: done
+        REQUIRE(back_off.begin(kNear, estimate_at(1.5, 1.0, 90.0), kGoal, 0).reversing);
+        back_off.step(estimate_at(1.5, 1.0, 90.0), std::nullopt, std::nullopt, 0);  // clear: done
         back_off.track(MovementState::forward, estimate_at(1.5, 1.0, 90.0));
     }
     CHECK(back_off.exhausted(kGoal));
-    const BackOffStep refused = back_off.begin(kNear, estimate_at(1.5, 1.0, 90.0), kGoal);
+    const BackOffStep refused = back_off.begin(kNear, estimate_at(1.5, 1.0, 90.0), kGoal, 0);
     CHECK_FALSE(refused.reversing);
     CHECK(refused.message == "backed off 2 times on the way to (5, 1) and stopped short again (back_off_tries 2): "
                              "stays stopped; clear the way or send another goal");
-    CHECK(back_off.begin(kNear, estimate_at(1.5, 1.0, 90.0), Waypoint{5.0, 3.0, 2, false}).reversing);
+    CHECK(back_off.begin(kNear, estimate_at(1.5, 1.0, 90.0), Waypoint{5.0, 3.0, 2, false}, 0).reversing);
     CHECK(back_off.backed_off() == 3);
 }
 
@@ -125,7 +135,7 @@ TEST_CASE("back-off: 0 back_off_m never backs off") {
     BackOffSettings settings;
     settings.back_off_m = 0.0;
     BackOff back_off = driven_east(0.5, settings);
-    const BackOffStep step = back_off.begin(kNear, estimate_at(1.5, 1.0, 90.0), kGoal);
+    const BackOffStep step = back_off.begin(kNear, estimate_at(1.5, 1.0, 90.0), kGoal, 0);
     CHECK_FALSE(step.reversing);
     CHECK(step.message.empty());
 }
