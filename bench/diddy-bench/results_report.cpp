@@ -1,21 +1,15 @@
 #include "results_report.hpp"
 
+#include "fixed_text.hpp"
 #include "percentile.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 namespace diddy::bench {
 
 namespace {
-
-std::string fixed(double value, int decimals = 1) {
-    char text[64];
-    std::snprintf(text, sizeof text, "%.*f", decimals, value);
-    return text;
-}
 
 std::string ratio(double value, double baseline) {
     return baseline > 0 ? fixed(value / baseline, 2) + "×" : "n/a";

@@ -15,6 +15,7 @@
 //   build/bin/diddy-nav-bench --obstacles [--runs 100] [--maps maps/room.yaml ...] [--output bench-results/navigation]
 
 #include "batch_trial.hpp"
+#include "fixed_text.hpp"
 #include "navigation_trial.hpp"
 #include "obstacle_benchmark.hpp"
 #include "percentile.hpp"
@@ -31,7 +32,6 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <sstream>
 
 namespace fs = std::filesystem;
 using diddy::bench::percentile;
@@ -52,12 +52,6 @@ const std::vector<Route> kRoutes = {
 
 diddy::Config config_of(const std::string& section, const std::string& text) {
     return diddy::Config(section, toml::parse(text));
-}
-
-std::string fixed_text(double value, int decimals) {
-    std::ostringstream text;
-    text << std::fixed << std::setprecision(decimals) << value;
-    return text.str();
 }
 
 void write_trajectory(const fs::path& path, const TrialResult& result) {
@@ -219,7 +213,7 @@ int main(int argc, char** argv) {
                       << " within 0.10 m: " << std::setw(3) << within << "/" << runs << std::fixed << std::setprecision(3)
                       << "  error p50 " << percentile(errors, 50) << " m  p95 " << percentile(errors, 95)
                       << " m  arrive p50 " << std::setprecision(1)
-                      << (arrivals.empty() ? std::string("-") : fixed_text(percentile(arrivals, 50), 1) + " s") << " ("
+                      << (arrivals.empty() ? std::string("-") : diddy::bench::fixed(percentile(arrivals, 50), 1) + " s") << " ("
                       << arrivals.size() << " finished)  never declared "
                       << undeclared << "  (worst: seed " << seeds[worst] << ", " << std::setprecision(3)
                       << results[worst].error_m << " m)\n";
@@ -227,7 +221,7 @@ int main(int argc, char** argv) {
     }
     report["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     std::ofstream(fs::path(output) / "navigation.json") << report.dump(2) << "\n";
-    std::cout << "took " << fixed_text(report["seconds"].get<double>(), 1) << " s "
+    std::cout << "took " << diddy::bench::fixed(report["seconds"].get<double>(), 1) << " s "
               << (batch ? "as batch runs" : "in-process") << "; wrote " << (fs::path(output) / "navigation.json").string();
     if (batch) {
         std::cout << " (no trajectories from batch runs: run without --batch for them)\n";

@@ -1,5 +1,6 @@
 #include "obstacle_benchmark.hpp"
 
+#include "fixed_text.hpp"
 #include "map_file.hpp"
 #include "obstacle_trial.hpp"
 #include "percentile.hpp"
@@ -8,7 +9,6 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
-#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -17,6 +17,7 @@ namespace diddy::navigation {
 namespace {
 
 namespace fs = std::filesystem;
+using bench::fixed;
 using bench::percentile;
 
 const map::Footprint kDiddyBorg{0.24, 0.20};
@@ -29,12 +30,6 @@ struct Run {
     ObstacleTrialResult result;
     std::string error;  // the run gave no report
 };
-
-std::string fixed(double value, int decimals) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.*f", decimals, value);
-    return text;
-}
 
 nlohmann::json run_json(const Run& run) {
     const Scenario& s = run.scenario;

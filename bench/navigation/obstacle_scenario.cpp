@@ -38,7 +38,7 @@ map::WorldPoint point_along(const std::vector<map::WorldPoint>& route, double al
 bool can_turn_in_place(const map::OccupancyGrid& grid, const map::Footprint& footprint, map::WorldPoint at) {
     // Turning, the footprint sweeps the disc its corners draw: no occupied cell (and no cell
     // beyond the map's edge) may come nearer the centre than they reach.
-    const double reach = std::hypot(footprint.length, footprint.width) / 2.0;
+    const double reach = footprint.turning_reach_m();
     const double half = grid.resolution() / 2.0;
     const map::Cell centre = grid.unbounded_cell_at(at);
     const int cells = static_cast<int>(std::ceil(reach / grid.resolution())) + 1;

@@ -33,25 +33,23 @@ std::string pose_lines(const Scenario& scenario) {
     return text.str();
 }
 
-// A line of the host's log that says why the pathfinder gave up ("boxed in: ..."), or "".
-std::string pathfinder_giving_up(const std::filesystem::path& log) {
-    std::ifstream file(log);
-    std::string line, found;
-    while (std::getline(file, line)) {
-        if (line.find("boxed in") != std::string::npos || line.find("dropped the route") != std::string::npos) {
-            found = line;
-        }
-    }
-    return found;
-}
+// What the host's log says of the pathfinder, read once.
+struct PathfinderLog {
+    std::string giving_up;  // the last line saying why it gave up ("boxed in: ..."), or ""
+    int back_offs = 0;      // it logs each back-off's end, unthrottled
+};
 
-// How many back-offs the host's log tells of: the pathfinder logs each one's end, unthrottled.
-int back_offs_in(const std::filesystem::path& log) {
+PathfinderLog read_pathfinder_log(const std::filesystem::path& log) {
     std::ifstream file(log);
     std::string line;
-    int count = 0;
-    while (std::getline(file, line)) count += line.find("/pathfinder] backed off ") != std::string::npos ? 1 : 0;
-    return count;
+    PathfinderLog found;
+    while (std::getline(file, line)) {
+        if (line.find("boxed in") != std::string::npos || line.find("dropped the route") != std::string::npos) {
+            found.giving_up = line;
+        }
+        if (line.find("/pathfinder] backed off ") != std::string::npos) ++found.back_offs;
+    }
+    return found;
 }
 
 }  // namespace
@@ -99,13 +97,12 @@ ObstacleTrialResult run_obstacle_trial(const ObstacleTrialSettings& settings) {
     result.within_margin = outcome.result.within_margin;
     result.exit_code = outcome.exit_code;
     result.error_m = outcome.result.error_m;
+    const PathfinderLog log = read_pathfinder_log(settings.folder / "host.log");
     if (!result.within_margin) {
         result.reason = outcome.message;
-        if (const std::string line = pathfinder_giving_up(settings.folder / "host.log"); !line.empty()) {
-            result.reason += (result.reason.empty() ? "" : " | ") + line;
-        }
+        if (!log.giving_up.empty()) result.reason += (result.reason.empty() ? "" : " | ") + log.giving_up;
     }
-    result.back_offs = back_offs_in(settings.folder / "host.log");
+    result.back_offs = log.back_offs;
     result.truth = read_truth(run.event_log);
     return result;
 }

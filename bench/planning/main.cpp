@@ -9,6 +9,7 @@
 //   bench/run.sh --planning [--pairs 1000] [--readings 20000] [--seed 1] [--maps maps/room.yaml ...]
 
 #include "costmap.hpp"
+#include "fixed_text.hpp"
 #include "grid_planner.hpp"
 #include "map_file.hpp"
 #include "percentile.hpp"
@@ -18,23 +19,17 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
 
 namespace fs = std::filesystem;
+using diddy::bench::fixed;
 using diddy::bench::percentile;
 using namespace diddy::planning;
 
 namespace {
-
-std::string fixed(double value, int decimals) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.*f", decimals, value);
-    return text;
-}
 
 std::vector<std::string> shipped_maps() {
     std::vector<std::string> maps;
