@@ -38,7 +38,7 @@ BackOffStep BackOff::begin(const Echo& ahead, const Estimate& estimate, const Wa
         destination_ = destination;
         tries_ = 0;
     }
-    if (tries_ >= settings_.tries) {
+    if (exhausted(destination)) {
         return {false, "backed off " + std::to_string(tries_) + (tries_ == 1 ? " time" : " times") +
                            " on the way to (" + number_text(destination.x) + ", " + number_text(destination.y) +
                            ") and stopped short again (back_off_tries " + std::to_string(settings_.tries) +

@@ -166,10 +166,13 @@ ProcessedGroup Pathfinder::process(const Sample& group) {
     return result;
 }
 
+MovementState Pathfinder::halt() const {
+    return navigator_.moving(estimator_.estimate()) ? MovementState::breaking : MovementState::stopped;
+}
+
 void Pathfinder::apply_safety(int64_t utime, ProcessedGroup& result) {
     const Estimate& now = estimator_.estimate();
     MovementState& decided = result.decision.movement_state;
-    const MovementState halt = navigator_.moving(now) ? MovementState::breaking : MovementState::stopped;
     if (back_off_.active()) {
         const BackOffStep step =
             back_off_.step(now, safety_.nearest_ahead(utime), safety_.why_stop_reversing(utime), utime);
@@ -178,7 +181,7 @@ void Pathfinder::apply_safety(int64_t utime, ProcessedGroup& result) {
             result.safety_stop = safety_stop_;  // still the back-off's own words
             return;
         }
-        decided = halt;
+        decided = halt();
         result.backed_off = step.message;
         const std::string why = replan_pending_.value_or("stopped short") + "; backed off to (" + number_text(now.x) +
                                 ", " + number_text(now.y) + ")";
@@ -199,7 +202,7 @@ void Pathfinder::apply_safety(int64_t utime, ProcessedGroup& result) {
         replan_pending_.reset();
         if (route_.waypoints().empty()) return;  // the route went meanwhile (a cancel): nothing to plan
         result.route_change = plan_again(why);
-        if (!route_.destination()) decided = halt;
+        if (!route_.destination()) decided = halt();
     }
 }
 
@@ -211,11 +214,10 @@ void Pathfinder::stop_short(int64_t utime, ProcessedGroup& result) {
     if (decided == MovementState::forward) {
         why = safety_.why_stop(utime, std::hypot(route_.destination()->x - now.x, route_.destination()->y - now.y));
     } else if (planner_ && (decided == MovementState::rotate_left || decided == MovementState::rotate_right)) {
-        const map::Footprint& footprint = planner_->costmap().footprint();
-        why = safety_.why_stop_turning(utime, std::hypot(footprint.length, footprint.width) / 2.0);
+        why = safety_.why_stop_turning(utime, planner_->costmap().footprint().turning_reach_m());
     }
     if (!why) return;
-    decided = navigator_.moving(now) ? MovementState::breaking : MovementState::stopped;
+    decided = halt();
     result.safety_stop = safety_stop_ = "stopped short: " + *why;
     // Standing, too near to turn clear, on a route the planner can change: back off first.
     if (decided == MovementState::stopped) begin_back_off(utime, result, safety_stop_);

@@ -168,6 +168,8 @@ private:
     RouteChange plan_again(const std::string& why);
     // The safety layer on the navigator's decision: stop short of an echo ahead, back off.
     void apply_safety(int64_t utime, ProcessedGroup& result);
+    // Engines off: BREAKING while the estimate moves (either way), else STOPPED.
+    MovementState halt() const;
     // Stops a FORWARD short of an echo ahead, and a turn in place (with a map) whose corners
     // would reach one; standing, it backs off.
     void stop_short(int64_t utime, ProcessedGroup& result);

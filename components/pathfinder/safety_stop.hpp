@@ -49,7 +49,6 @@ public:
 
     // The nearest fresh echo from a sensor looking ahead, at any range.
     std::optional<Echo> nearest_ahead(int64_t utime) const;
-    const SafetySettings& settings() const { return settings_; }
 
 private:
     struct Sighting {

@@ -72,6 +72,8 @@ void visit_cells_under(const OccupancyGrid& grid, const Footprint& footprint, co
 
 }  // namespace
 
+double Footprint::turning_reach_m() const { return std::hypot(length, width) / 2.0; }
+
 std::vector<Cell> cells_under(const OccupancyGrid& grid, const Footprint& footprint, const Pose& pose) {
     std::vector<Cell> cells;
     visit_cells_under(grid, footprint, pose, [&](Cell cell) { cells.push_back(cell); });

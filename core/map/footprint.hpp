@@ -21,6 +21,9 @@ struct Pose {
 struct Footprint {
     double length = 0.0;  // along the heading, metres
     double width = 0.0;   // across it
+
+    // How far from the centre its corners reach when it turns in place: half the diagonal.
+    double turning_reach_m() const;
 };
 
 // Every cell whose square overlaps the rectangle with a positive area (a rectangle that only

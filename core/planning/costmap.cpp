@@ -15,7 +15,7 @@ constexpr double kWithin = 1e-9;
 }  // namespace
 
 double turning_radius_m(map::Footprint footprint, double resolution) {
-    return std::hypot(footprint.length, footprint.width) / 2.0 + resolution / 2.0;
+    return footprint.turning_reach_m() + resolution / 2.0;
 }
 
 Costmap::Costmap(map::OccupancyGrid grid, map::Footprint footprint, CostmapSettings settings)

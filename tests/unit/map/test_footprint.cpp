@@ -91,3 +91,8 @@ TEST_CASE("footprint: a start pose beyond the map's edge is refused with the map
                       "start pose (1.50, 0.50) puts the robot beyond the edge of walls.pgm, which spans x 0.00 to "
                       "1.00 and y 0.00 to 1.00: move start_x/start_y or use a larger map");
 }
+
+TEST_CASE("footprint: turning in place, its corners reach half the diagonal from the centre") {
+    CHECK(diddy::map::Footprint{0.24, 0.20}.turning_reach_m() == Approx(0.15620).margin(1e-5));
+    CHECK(diddy::map::Footprint{0.30, 0.40}.turning_reach_m() == Approx(0.25));
+}
