@@ -3,6 +3,8 @@
 #include "program_name.hpp"
 #include "termination_signals.hpp"
 
+#include <iostream>
+
 namespace diddy::ctl {
 
 const char* const kCalibrateExitCodes =
@@ -114,6 +116,12 @@ void CalibrateCommands::block_termination_signals() {
 
 int CalibrateCommands::run(runtime::Bus& bus, host_client::HostClient& client, const CalibrateContext& context) {
     set_program_name(context.program);
+    if (!context.robot.empty()) {
+        std::cerr << context.program << ": calibrate drives the robot with no name only; calibrate robot "
+                  << context.robot << " on a bus of its own (a host with no [host] robot, its own --lcm-url), "
+                  << "then copy the calibration file to where its instances read it\n";
+        return 2;
+    }
     if (magnetometer_->parsed()) {
         magnetometer_request_.host = context.host;
         magnetometer_request_.json = context.json;

@@ -25,6 +25,7 @@ struct CalibrateContext {
     bool json = false;         // --json
     std::chrono::milliseconds timeout{3000};  // --timeout: for hosts' answers and the first samples
     std::string command_line;  // as typed (command_line_of): the file records what made it
+    std::string robot;         // --robot: refused for now, the calibrations drive the robot with no name
 };
 
 // The exit codes of the calibrations, for the program's --help.

@@ -52,5 +52,5 @@ int main(int argc, char** argv) {
     bus->start();
     return calibrations.run(*bus, client,
                             {program, options.host, options.json, ctl::timeout_of(options),
-                             ctl::command_line_of(program, argc, argv)});
+                             ctl::command_line_of(program, argc, argv), options.robot});
 }

@@ -4,6 +4,7 @@
 
 #include <diddy/adaptation_status_t.hpp>
 #include <diddy/channels.hpp>
+#include <diddy/robot_name.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -61,15 +62,19 @@ void print(const adaptation_status_t& status) {
 
 }  // namespace
 
-int show_adaptation(runtime::Bus& bus, std::chrono::milliseconds timeout, bool json) {
+int show_adaptation(runtime::Bus& bus, const std::string& robot, std::chrono::milliseconds timeout, bool json) {
     std::mutex mutex;
     std::condition_variable arrived;
     std::map<std::string, adaptation_status_t> statuses;  // by instance@host
-    const auto id = bus.subscribe<adaptation_status_t>(channel::adaptation_status, [&](const adaptation_status_t& status) {
-        std::lock_guard lock(mutex);
-        statuses[status.instance + "@" + status.host] = status;
-        arrived.notify_all();
-    });
+    // Every robot's, unless one is named.
+    const std::string heard_on = channel::for_robot(channel::adaptation_status, robot);
+    const auto id = bus.subscribe_family<adaptation_status_t>(
+        channel::adaptation_status, [&](const std::string& from, const adaptation_status_t& status) {
+            if (!robot.empty() && from != heard_on) return;
+            std::lock_guard lock(mutex);
+            statuses[status.instance + "@" + status.host] = status;
+            arrived.notify_all();
+        });
     {
         // It reports once a second: wait for the first, then a little for others.
         std::unique_lock lock(mutex);
@@ -80,7 +85,7 @@ int show_adaptation(runtime::Bus& bus, std::chrono::milliseconds timeout, bool j
     bus.unsubscribe(id);
     std::lock_guard lock(mutex);
     if (statuses.empty()) {
-        std::cerr << "diddy-ctl: no adaptation component reported on " << channel::adaptation_status << " within "
+        std::cerr << "diddy-ctl: no adaptation component reported on " << heard_on << " within "
                   << timeout.count() / 1000.0 << " s; is adaptation.so loaded (diddy-ctl list) and ACTIVE? "
                   << "It reports once a second: raise --timeout above 1\n";
         return 3;

@@ -10,6 +10,7 @@
 namespace diddy::ctl {
 
 // Exit codes as in main.cpp: 0 shown, 3 no adaptation component reported within `timeout`.
-int show_adaptation(runtime::Bus& bus, std::chrono::milliseconds timeout, bool json);
+// robot: only the adaptation of this robot; "" for every robot's.
+int show_adaptation(runtime::Bus& bus, const std::string& robot, std::chrono::milliseconds timeout, bool json);
 
 }  // namespace diddy::ctl

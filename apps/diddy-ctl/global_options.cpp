@@ -2,6 +2,8 @@
 
 #include "lcm_url.hpp"
 
+#include <diddy/robot_name.hpp>
+
 #include <iostream>
 
 namespace diddy::ctl {
@@ -11,6 +13,11 @@ void add_global_options(CLI::App& app, GlobalOptions& options) {
     app.add_option("--timeout", options.timeout_s, "seconds to wait for an answer")->capture_default_str();
     app.add_flag("--json", options.json, "print JSON, for scripts");
     app.add_option("--lcm-url", options.lcm_url, "LCM URL (default: $LCM_DEFAULT_URL, else LCM's default)");
+    app.add_option("--robot", options.robot,
+                   "the robot to command and watch, by name (its channels end in /NAME); default: the robot with "
+                   "no name")
+        ->envname("DIDDY_ROBOT")
+        ->check([](const std::string& name) { return robot_name_problem(name); });
 }
 
 std::chrono::milliseconds timeout_of(const GlobalOptions& options) {

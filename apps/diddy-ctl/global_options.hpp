@@ -1,6 +1,6 @@
 #pragma once
 // The options every command of diddy-ctl takes before its name, and diddy-calibrate too
-// (--host, --timeout, --json, --lcm-url), and the bus they open.
+// (--host, --robot, --timeout, --json, --lcm-url), and the bus they open.
 
 #include "bus.hpp"
 
@@ -17,6 +17,7 @@ struct GlobalOptions {
     double timeout_s = 3.0; // --timeout: seconds to wait for an answer
     bool json = false;      // --json: print JSON, for scripts
     std::string lcm_url;    // --lcm-url
+    std::string robot;      // --robot (or $DIDDY_ROBOT): whose channels; "" for the robot with no name
 };
 
 void add_global_options(CLI::App& app, GlobalOptions& options);

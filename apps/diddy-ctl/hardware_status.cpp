@@ -20,7 +20,9 @@ bool has_board_id(const hw_status_t& status) { return status.device != "XLoBorg"
 }  // namespace
 
 HardwareWatch::HardwareWatch(runtime::Bus& bus) : bus_(bus) {
-    subscription_ = bus_.subscribe<hw_status_t>(channel::hw_status, [this](const hw_status_t& status) {
+    // Every robot's drivers: an instance name is unique in its host, whichever robot it serves.
+    subscription_ = bus_.subscribe_family<hw_status_t>(channel::hw_status, [this](const std::string&,
+                                                                                  const hw_status_t& status) {
         std::lock_guard lock(mutex_);
         statuses_[status.instance] = status;
         heard_.notify_all();

@@ -1,6 +1,8 @@
 // diddy-ctl: the command line for a running robot.
 //
 //   diddy-ctl list                 every host and every component, with its state (and child host, when isolated)
+//   --robot NAME (or $DIDDY_ROBOT) before a command: goto, cancel and adaptation work on that
+//                                  robot's channels (docs/bus-contract.md, "Robots")
 //   diddy-ctl status [NAME]        every field of every component, or of one
 //   diddy-ctl install PATH [--name NAME] [--isolated]
 //                                  --isolated: in a child host the host supervises
@@ -240,6 +242,7 @@ int main(int argc, char** argv) {
         route.answer_timeout = timeout_of(options);
         route.within = std::chrono::milliseconds(static_cast<int64_t>(within_s * 1000));
         route.json = options.json;
+        route.robot = options.robot;
         return ctl::run_route_command(*bus, client, route);
     }
     if (obstacles->parsed()) {
@@ -251,10 +254,10 @@ int main(int argc, char** argv) {
         obstacle.json = options.json;
         return ctl::run_obstacle_command(*bus, obstacle);
     }
-    if (adaptation->parsed()) return ctl::show_adaptation(*bus, timeout_of(options), options.json);
+    if (adaptation->parsed()) return ctl::show_adaptation(*bus, options.robot, timeout_of(options), options.json);
     if (calibrations.parsed()) {
         return calibrations.run(*bus, client, {"diddy-ctl", options.host, options.json, timeout_of(options),
-                                               ctl::command_line_of("diddy-ctl", argc, argv)});
+                                               ctl::command_line_of("diddy-ctl", argc, argv), options.robot});
     }
     if (list->parsed()) return show_hosts(client, *bus, options, false);
     if (status->parsed()) return show_hosts(client, *bus, options, true);

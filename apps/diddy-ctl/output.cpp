@@ -169,29 +169,33 @@ void say_no_host(std::ostream& out, const std::string& host, const std::string& 
 
 void print_list(std::ostream& out, const host_client::BusDirectory& directory, const HardwareStatuses& hardware) {
     std::size_t host_width = 4, name_width = 9, version_width = 7, isolated_width = 8;
+    std::size_t robot_width = 0;  // no ROBOT column while no component serves a named robot: the list as before
     for (const auto& [name, host] : directory.hosts) {
         host_width = std::max(host_width, name.size());
         for (const auto& component : host.components) {
             name_width = std::max(name_width, component.name.size());
+            if (!component.robot.empty()) robot_width = std::max({robot_width, std::size_t{5}, component.robot.size()});
             version_width = std::max(version_width, component.version.size());
             isolated_width = std::max(isolated_width, isolation_cell(component).size());
         }
     }
     // The path last: it is the longest, and the columns before it stay aligned.
-    auto row = [&](const std::string& host, const std::string& name, const std::string& state,
-                   const std::string& version, const std::string& since, const std::string& isolated,
-                   const std::string& path) {
+    auto row = [&](const std::string& host, const std::string& name, const std::string& robot,
+                   const std::string& state, const std::string& version, const std::string& since,
+                   const std::string& isolated, const std::string& path) {
         out << std::left << std::setw(static_cast<int>(host_width) + 2) << host << std::setw(static_cast<int>(name_width) + 2)
-            << name << std::setw(13) << state << std::setw(static_cast<int>(version_width) + 2) << version
+            << name;
+        if (robot_width > 0) out << std::setw(static_cast<int>(robot_width) + 2) << (robot.empty() ? "-" : robot);
+        out << std::setw(13) << state << std::setw(static_cast<int>(version_width) + 2) << version
             << std::setw(8) << since << std::setw(static_cast<int>(isolated_width) + 2) << isolated << path << "\n";
     };
-    if (!directory.hosts.empty()) row("HOST", "COMPONENT", "STATE", "VERSION", "SINCE", "ISOLATED", "PATH");
+    if (!directory.hosts.empty()) row("HOST", "COMPONENT", "ROBOT", "STATE", "VERSION", "SINCE", "ISOLATED", "PATH");
     for (const auto& [name, host] : directory.hosts) {
         if (host.components.empty()) {
-            row(name, "-", "-", "-", "-", "-", "(no components)");
+            row(name, "-", "-", "-", "-", "-", "-", "(no components)");
         }
         for (const auto& component : host.components) {
-            row(name, component.name, component_state_name(component.state), component.version,
+            row(name, component.name, component.robot, component_state_name(component.state), component.version,
                 age(component.since_utime), isolation_cell(component), component.path);
             if (auto driver = hardware.find(component.name); driver != hardware.end()) {
                 out << "    " << component.name << ": " << hardware_line(driver->second) << "\n";
@@ -225,8 +229,9 @@ void print_status(std::ostream& out, const host_client::BusDirectory& directory,
             out << (only.empty() ? "  " : "") << component.name << "\n";
             const std::string indent = only.empty() ? "    " : "  ";
             auto or_none = [](const std::string& text) { return text.empty() ? std::string("none") : text; };
-            out << indent << "host:    " << name << "\n"
-                << indent << "state:   " << component_state_name(component.state) << " since "
+            out << indent << "host:    " << name << "\n";
+            if (!component.robot.empty()) out << indent << "robot:   " << component.robot << "\n";
+            out << indent << "state:   " << component_state_name(component.state) << " since "
                 << local_time(component.since_utime) << " (" << age(component.since_utime) << ", wall clock)\n"
                 << indent << "version: " << component.version << "\n"
                 << indent << "path:    " << component.path << "\n"

@@ -6,12 +6,15 @@
 #include "route_session.hpp"
 #include "route_watch.hpp"
 
+#include <diddy/channels.hpp>
 #include <diddy/command_t.hpp>
 #include <diddy/physical_state_t.hpp>
+#include <diddy/robot_name.hpp>
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <set>
 #include <cstdio>
 #include <future>
 #include <iostream>
@@ -140,6 +143,24 @@ int report_arrival(const RouteSession::Arrival& arrival, int64_t request_id, con
     return code;
 }
 
+// What to try when no pathfinder answered: the robots the hosts name, when the command went to
+// another (a fleet's robots all have names; `--robot` says which).
+std::string which_robot_hint(const host_client::BusDirectory& directory, const std::string& robot) {
+    std::set<std::string> robots;
+    for (const auto& [name, host] : directory.hosts) {
+        for (const auto& component : host.components) {
+            if (!component.robot.empty()) robots.insert(component.robot);
+        }
+    }
+    std::string listed;
+    for (const auto& name : robots) listed += (listed.empty() ? "" : ", ") + name;
+    if (!robots.empty() && robots.count(robot) == 0) {
+        return (robot.empty() ? "the robots on the bus are " + listed + ": say which with --robot NAME; "
+                              : "no component serves robot " + robot + "; the robots on the bus are " + listed + "; ");
+    }
+    return "is one running (diddy-ctl list)? ";
+}
+
 int say_why(const RouteRequest& request, int code, const std::string& why, const nlohmann::json& answers) {
     if (request.json) {
         std::cout << json_text({{"arrived", false}, {"exit_code", code}, {"reason", why}, {"answers", answers}}) << "\n";
@@ -160,7 +181,7 @@ int run_route_command(runtime::Bus& bus, host_client::HostClient& client, const 
     const std::string what = request.cancel ? "cancel"
                                             : std::string(request.append ? "waypoint " : "destination ") +
                                                   point_text(request.x, request.y);
-    RouteSession session(bus, action, request.x, request.y);
+    RouteSession session(bus, request.robot, action, request.x, request.y);
     // Who drives the route, from the hosts' own statuses, asked while the pathfinders answer:
     // the pathfinders that take it, and the robot components that turn its states into
     // engine power. Asked before the command goes out, so that what happens to them after
@@ -179,9 +200,11 @@ int run_route_command(runtime::Bus& bus, host_client::HostClient& client, const 
     }
     const auto answers = session.answers(request.answer_timeout, request.gather);
     if (answers.empty()) {
-        std::cerr << program_name() << ": no pathfinder answered " << what << " on DIDDY_COMMAND_REPLY within "
-                  << std::chrono::duration<double>(request.answer_timeout).count() << " s on " << bus.url()
-                  << "; is one running (diddy-ctl list)? --no-wait sends without waiting\n";
+        std::cerr << program_name() << ": no pathfinder answered " << what << " on "
+                  << channel::for_robot(channel::command_reply, request.robot) << " within "
+                  << std::chrono::duration<double>(request.answer_timeout).count() << " s on " << bus.url() << "; "
+                  << which_robot_hint(client.discover("", request.answer_timeout, request.gather), request.robot)
+                  << "--no-wait sends without waiting\n";
         return kNoAnswer;
     }
     bool refused = false;
@@ -214,7 +237,7 @@ int run_route_command(runtime::Bus& bus, host_client::HostClient& client, const 
         sent_at = std::chrono::steady_clock::now();
     }
     const host_client::BusDirectory directory = discovery.get();
-    const std::string not_driven = directory.hosts.empty() ? "" : why_not_driven(directory);
+    const std::string not_driven = directory.hosts.empty() ? "" : why_not_driven(directory, request.robot);
     if (!request.arrival) {
         if (!request.print_when_taken && not_driven.empty()) return 0;
         if (request.json) {
@@ -242,7 +265,9 @@ int run_route_command(runtime::Bus& bus, host_client::HostClient& client, const 
         watched.pathfinders.insert(watched.pathfinders.end(), found.begin(), found.end());
     }
     for (auto& robot : find_instances(directory, "robot.so", "")) {
-        if (robot.status.state == component_status_t::ACTIVE) watched.robots.push_back(robot);
+        if (robot.status.state == component_status_t::ACTIVE && robot.status.robot == request.robot) {
+            watched.robots.push_back(robot);
+        }
     }
     session.watch(watched.pathfinders);
     session.watch(watched.robots);

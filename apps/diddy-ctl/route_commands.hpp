@@ -19,6 +19,7 @@ struct RouteRequest {
     double y = 0.0;
     bool append = false;
     bool cancel = false;
+    std::string robot;    // --robot: whose channels; "" for the robot with no name
     bool answer = true;   // wait for the pathfinders' answers (--no-wait: fire and forget)
     bool arrival = false; // goto --wait: and for the robot to arrive
     std::chrono::milliseconds answer_timeout{3000};               // --timeout

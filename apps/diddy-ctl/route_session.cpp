@@ -4,6 +4,7 @@
 
 #include <diddy/channels.hpp>
 #include <diddy/random_id.hpp>
+#include <diddy/robot_name.hpp>
 
 namespace diddy::ctl {
 
@@ -16,14 +17,16 @@ constexpr auto kLookEvery = std::chrono::milliseconds(250);  // for a silence, w
 
 }  // namespace
 
-RouteSession::RouteSession(runtime::Bus& bus, int8_t action, double x, double y) : bus_(bus) {
+RouteSession::RouteSession(runtime::Bus& bus, const std::string& robot, int8_t action, double x, double y)
+    : bus_(bus), command_channel_(channel::for_robot(channel::command, robot)) {
     command_.utime = runtime::wall_utime();
     command_.action = action;
     command_.x = x;
     command_.y = y;
     command_.request_id = random_id();
 
-    subscriptions_.push_back(bus_.subscribe<command_reply_t>(channel::command_reply, [this](const command_reply_t& reply) {
+    subscriptions_.push_back(bus_.subscribe<command_reply_t>(
+        channel::for_robot(channel::command_reply, robot), [this](const command_reply_t& reply) {
         if (reply.request_id != command_.request_id) return;  // another sender's command
         std::lock_guard lock(mutex_);
         for (const auto& known : answers_) {
@@ -33,7 +36,8 @@ RouteSession::RouteSession(runtime::Bus& bus, int8_t action, double x, double y)
         accepted_ = accepted_ || reply.accepted;
         changed_.notify_all();
     }));
-    subscriptions_.push_back(bus_.subscribe<physical_state_t>(channel::physical_state, [this](const physical_state_t& state) {
+    subscriptions_.push_back(bus_.subscribe<physical_state_t>(
+        channel::for_robot(channel::physical_state, robot), [this](const physical_state_t& state) {
         std::lock_guard lock(mutex_);
         if (!accepted_) return;
         if (!first_state_) first_state_ = state;
@@ -50,7 +54,8 @@ RouteSession::RouteSession(runtime::Bus& bus, int8_t action, double x, double y)
             changed_.notify_all();
         }
     }));
-    subscriptions_.push_back(bus_.subscribe<ground_truth_t>(channel::ground_truth, [this](const ground_truth_t& truth) {
+    subscriptions_.push_back(bus_.subscribe<ground_truth_t>(
+        channel::for_robot(channel::ground_truth, robot), [this](const ground_truth_t& truth) {
         std::lock_guard lock(mutex_);
         truth_ = truth;
     }));
@@ -62,7 +67,7 @@ RouteSession::~RouteSession() {
     for (auto id : subscriptions_) bus_.unsubscribe(id);
 }
 
-void RouteSession::send() { bus_.publish(channel::command, command_); }
+void RouteSession::send() { bus_.publish(command_channel_, command_); }
 
 std::vector<command_reply_t> RouteSession::answers(std::chrono::milliseconds timeout, std::chrono::milliseconds gather) {
     const auto deadline = SteadyClock::now() + timeout;

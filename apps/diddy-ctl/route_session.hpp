@@ -31,7 +31,8 @@ class RouteSession {
 public:
     using SteadyClock = std::chrono::steady_clock;
 
-    RouteSession(runtime::Bus& bus, int8_t action, double x, double y);
+    // robot: whose channels it commands and watches ("" for the robot with no name).
+    RouteSession(runtime::Bus& bus, const std::string& robot, int8_t action, double x, double y);
     ~RouteSession();
     RouteSession(const RouteSession&) = delete;
     RouteSession& operator=(const RouteSession&) = delete;
@@ -74,6 +75,7 @@ private:
     void on_host_status(const host_status_t& status);
 
     runtime::Bus& bus_;
+    const std::string command_channel_;
     command_t command_;
     std::vector<runtime::Bus::SubscriptionId> subscriptions_;
     std::mutex mutex_;

@@ -35,10 +35,12 @@ bool active(const std::optional<component_status_t>& component) {
 
 }  // namespace
 
-std::string why_not_driven(const host_client::BusDirectory& directory) {
-    const std::vector<FoundInstance> robots = find_instances(directory, "robot.so", "");
+std::string why_not_driven(const host_client::BusDirectory& directory, const std::string& robot_name) {
+    std::vector<FoundInstance> robots = find_instances(directory, "robot.so", "");
+    std::erase_if(robots, [&](const FoundInstance& robot) { return robot.status.robot != robot_name; });
     if (robots.empty()) {
-        return "no robot component (robot.so) runs on any host (hosts: " + host_list(directory) +
+        const std::string whose = robot_name.empty() ? "" : " for robot " + robot_name;
+        return "no robot component (robot.so)" + whose + " runs on any host (hosts: " + host_list(directory) +
                "): nothing turns the pathfinder's physical state into engine power; install it: diddy-ctl "
                "install robot.so";
     }

@@ -17,10 +17,10 @@ struct RouteDrivers {
     std::vector<FoundInstance> robots;       // ACTIVE when it was accepted
 };
 
-// Why nothing will move, with the fix ("" when a robot component is ACTIVE). The robot
-// component (robot.so) turns the pathfinder's physical state into engine power, with the
+// Why nothing will move, with the fix ("" when a robot component of `robot` is ACTIVE). The
+// robot component (robot.so) turns the pathfinder's physical state into engine power, with the
 // simulator and with a motor driver (thunderborg, picoborg_rev) alike.
-std::string why_not_driven(const host_client::BusDirectory& directory);
+std::string why_not_driven(const host_client::BusDirectory& directory, const std::string& robot);
 
 struct Verdict {
     int exit_code = 0;  // 0: the route goes on

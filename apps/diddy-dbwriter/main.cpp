@@ -22,6 +22,7 @@
 #include "writer_status.hpp"
 
 #include <diddy/channels.hpp>
+#include <diddy/robot_name.hpp>
 #include <diddy/host_request_t.hpp>
 #include <diddy/log_throttle.hpp>
 #include <diddy/measurement_t.hpp>
@@ -138,9 +139,13 @@ int main(int argc, char** argv) {
             kill(getpid(), SIGUSR1);
         }
     });
-    const auto measurements =
-        bus->subscribe<measurement_t>(channel::measurement, [&](const measurement_t& measurement) {
-            if (!queue.push(measurement)) {
+    // Every robot's: a named robot's sensor is stored as ROBOT/SENSOR (docs/whiteboard.md).
+    const auto measurements = bus->subscribe_family<measurement_t>(
+        channel::measurement, [&](const std::string& from, measurement_t measurement) {
+            if (const auto robot = channel::robot_of(from, channel::measurement); robot && !robot->empty()) {
+                measurement.sensor = *robot + "/" + measurement.sensor;
+            }
+            if (!queue.push(std::move(measurement))) {
                 const uint64_t count = queue.dropped();
                 if (worth_logging(count)) {
                     spdlog::warn("the writer is behind: dropped a measurement, queue full ({} dropped so far)", count);

@@ -240,6 +240,7 @@ int main(int argc, char** argv) {
     settings.components.child_launch.program = fs::read_symlink("/proc/self/exe").parent_path() / "diddy-child-host";
     settings.components.child_launch.log_level = spdlog::level::to_string_view(spdlog::get_level()).data();
     settings.components.isolate.insert(isolate.begin(), isolate.end());
+    settings.components.robot = host_config.robot;
     settings.sim_time = sim_time || host_config.sim_time;
     // With sim time on nothing waits for the wall clock, and one thread runs a step's chain of
     // components without a wake-up between them (core/host/shared_thread.hpp).

@@ -21,7 +21,8 @@ class Accelerometer final : public diddy::SensorComponent {
 public:
     explicit Accelerometer(diddy::Context& context)
         : SensorComponent(context),
-          input_channel_(config().get<std::string>("input_channel", diddy::channel::raw_accelerometer)),
+          input_channel_(
+              config().get<std::string>("input_channel", context.channel(diddy::channel::raw_accelerometer))),
           settings_(settings_from_config()) {}
 
     diddy::Result on_start() override {

@@ -70,8 +70,12 @@ public:
         started_wall_us_ = wall_us();
         clock_.start();  // the time the rules are judged at: the host's, in this queue's order
         engine_.emplace(settings_, context().name(), now, outputs());
+        // A rule names the base (DIDDY_BATTERY.volts); for a named robot that is its own channel.
         for (const auto& channel : watched_channels()) {
-            context().subscribe_raw(channel, [this](const diddy::RawMessage& raw) { on_message(raw); });
+            const ChannelEntry* entry = find_channel(channel);
+            const std::string heard_on = entry != nullptr && entry->per_robot ? context().channel(channel) : channel;
+            context().subscribe_raw(heard_on,
+                                    [this, channel](const diddy::RawMessage& raw) { on_message(channel, raw); });
         }
         context().subscribe<diddy::host_status_t>(diddy::channel::host_status,
                                                   [this](const diddy::host_status_t& status) { on_host_status(status); });
@@ -122,14 +126,14 @@ private:
             limit.utime = clock_.now_utime();
             limit.source = source;
             limit.percent = percent;
-            context().publish(diddy::channel::power_limit, limit);
+            context().publish(context().channel(diddy::channel::power_limit), limit);
         };
         out.cancel_route = [this] {
             diddy::command_t command{};
             command.utime = clock_.now_utime();
             command.action = diddy::command_t::CANCEL;
             command.request_id = diddy::random_id();
-            context().publish(diddy::channel::command, command);
+            context().publish(context().channel(diddy::channel::command), command);
         };
         out.event = [this](const Event& event) { on_event(event); };
         return out;
@@ -144,15 +148,16 @@ private:
     // Every host answers a list request with its status, so the rules know the instances at once.
     void ask_hosts() { send_request("", "list", "", ""); }
 
-    void on_message(const diddy::RawMessage& raw) {
+    // `channel`: the base the rules name, whichever robot's channel it came on.
+    void on_message(const std::string& channel, const diddy::RawMessage& raw) {
         std::string why;
-        const auto observation = observe(raw.channel, raw.data, raw.size, &why);
+        const auto observation = observe(channel, raw.data, raw.size, &why);
         if (!observation) {
             context().report_malformed(raw.channel, raw.size, why);
             return;
         }
         const int64_t now = clock_.now_utime();
-        engine_->observe(raw.channel, *observation, heard_utime(observation->utime, now), now, wall_us());
+        engine_->observe(channel, *observation, heard_utime(observation->utime, now), now, wall_us());
     }
 
     void on_host_status(const diddy::host_status_t& status) {
@@ -176,7 +181,7 @@ private:
     }
 
     void on_event(const Event& event) {
-        context().publish(diddy::channel::adaptation, to_message(event));
+        context().publish(context().channel(diddy::channel::adaptation), to_message(event));
         if (event.ok) {
             log().info("{}: {} -> {}: {}", event.rule, event.observed, event.action, event.message);
         } else {
@@ -218,7 +223,7 @@ private:
         status.n_rules = static_cast<int32_t>(status.rules.size());
         for (const auto& event : engine_->recent()) status.recent.push_back(to_message(event));
         status.n_recent = static_cast<int32_t>(status.recent.size());
-        context().publish(diddy::channel::adaptation_status, status);
+        context().publish(context().channel(diddy::channel::adaptation_status), status);
     }
 
     const AdaptationSettings settings_;

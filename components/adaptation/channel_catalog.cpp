@@ -78,9 +78,10 @@ const std::vector<ChannelEntry>& channel_catalog() {
          {"x", "y", "bearing_deg", "velocity", "acceleration", "movement_state", "has_destination", "dest_x", "dest_y"}, ""},
         {channel::engine_power, "engine_power_t", {"left", "right"}, ""},
         {channel::ground_truth, "ground_truth_t", {"x", "y", "bearing_deg", "velocity", "angular_velocity_dps"}, ""},
-        {channel::clock, "sim_clock_t", {"rate"}, ""},
+        {channel::clock, "sim_clock_t", {"rate"}, "", false},
         {channel::battery, "battery_t", {"volts"}, "source"},
-        {channel::dbwriter_status, "dbwriter_status_t", {"measurements", "rate", "lost_total", "dropped"}, "name"},
+        {channel::dbwriter_status, "dbwriter_status_t", {"measurements", "rate", "lost_total", "dropped"}, "name",
+         false},
     };
     return catalog;
 }

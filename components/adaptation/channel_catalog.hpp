@@ -24,6 +24,7 @@ struct ChannelEntry {
     std::string type;                  // e.g. "battery_t"
     std::vector<std::string> fields;   // the numeric fields a condition may name
     std::string sensor_field;          // what `[name]` filters on, "" when the type has none
+    bool per_robot = true;             // a robot's own (DIDDY_BATTERY/r1): a rule means its instance's robot's
 };
 
 const std::vector<ChannelEntry>& channel_catalog();

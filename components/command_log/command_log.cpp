@@ -4,6 +4,7 @@
 //
 // Config: [command_log] in docs/configuration.md (or the section of its instance name).
 
+#include <diddy/channels.hpp>
 #include <diddy/command_t.hpp>
 #include <diddy/register_component.hpp>
 
@@ -23,7 +24,8 @@ const char* action_name(int8_t action) {
 class CommandLog final : public diddy::Component {
 public:
     explicit CommandLog(diddy::Context& context)
-        : Component(context), channel_(config().get<std::string>("channel", "DIDDY_COMMAND")) {}
+        : Component(context),
+          channel_(config().get<std::string>("channel", context.channel(diddy::channel::command))) {}
 
     diddy::Result on_start() override {
         context().subscribe<diddy::command_t>(channel_, [this](const diddy::command_t& command) {

@@ -109,36 +109,38 @@ public:
 
 private:
     template <class Message, class Update>
-    void watch(const char* channel, Update update) {
+    void watch(const std::string& channel, Update update) {
         context().subscribe<Message>(channel, [this, update](const Message& message) {
             std::lock_guard lock(mutex_);
             (model_.operator->()->*update)(message, wall_ms());
         });
     }
 
+    // The page shows this instance's robot (its `robot`, or [host] robot): its channels.
     void subscribe_to_what_the_page_shows() {
         using namespace diddy;
-        watch<physical_state_t>(channel::physical_state, &PanelModel::on_physical_state);
-        watch<ground_truth_t>(channel::ground_truth, &PanelModel::on_ground_truth);
-        watch<engine_power_t>(channel::engine_power, &PanelModel::on_engine_power);
-        watch<battery_t>(channel::battery, &PanelModel::on_battery);
+        watch<physical_state_t>(context().channel(channel::physical_state), &PanelModel::on_physical_state);
+        watch<ground_truth_t>(context().channel(channel::ground_truth), &PanelModel::on_ground_truth);
+        watch<engine_power_t>(context().channel(channel::engine_power), &PanelModel::on_engine_power);
+        watch<battery_t>(context().channel(channel::battery), &PanelModel::on_battery);
         watch<host_status_t>(channel::host_status, &PanelModel::on_host_status);
         watch<dbwriter_status_t>(channel::dbwriter_status, &PanelModel::on_dbwriter_status);
-        watch<adaptation_status_t>(channel::adaptation_status, &PanelModel::on_adaptation_status);
-        watch<hw_status_t>(channel::hw_status, &PanelModel::on_hw_status);
-        watch<costmap_t>(channel::costmap, &PanelModel::on_costmap);
-        watch<route_t>(channel::route, &PanelModel::on_planned_route);
-        watch<measurement_t>(channel::measurement, &PanelModel::on_measurement);
+        watch<adaptation_status_t>(context().channel(channel::adaptation_status), &PanelModel::on_adaptation_status);
+        watch<hw_status_t>(context().channel(channel::hw_status), &PanelModel::on_hw_status);
+        watch<costmap_t>(context().channel(channel::costmap), &PanelModel::on_costmap);
+        watch<route_t>(context().channel(channel::route), &PanelModel::on_planned_route);
+        watch<measurement_t>(context().channel(channel::measurement), &PanelModel::on_measurement);
         context().subscribe<sim_world_t>(channel::sim_world, [this](const sim_world_t& world) {
             if (world.request_id != 0) world_replies_->deliver(world.request_id, world);
             std::lock_guard lock(mutex_);
             model_->on_sim_world(world, wall_ms());  // may load the map file it names: once per name
         });
-        context().subscribe<command_t>(channel::command, [this](const command_t& command) {
+        context().subscribe<command_t>(context().channel(channel::command), [this](const command_t& command) {
             std::lock_guard lock(mutex_);
             model_->on_command(command);
         });
-        context().subscribe<command_reply_t>(channel::command_reply, [this](const command_reply_t& reply) {
+        context().subscribe<command_reply_t>(
+            context().channel(channel::command_reply), [this](const command_reply_t& reply) {
             command_replies_->deliver(reply.request_id, reply);
             std::lock_guard lock(mutex_);
             model_->on_command_reply(reply, wall_ms());
@@ -215,7 +217,7 @@ private:
         command.y = checked.request->y;
         command.request_id = diddy::random_id();
         command_replies_->expect(command.request_id);
-        context().publish(diddy::channel::command, command);
+        context().publish(context().channel(diddy::channel::command), command);
         const auto reply = command_replies_->wait(command.request_id, settings_.request_timeout);
         if (!reply) {
             return action_answer(504, false,

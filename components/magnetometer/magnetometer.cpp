@@ -34,7 +34,7 @@ class Magnetometer final : public diddy::SensorComponent {
 public:
     explicit Magnetometer(diddy::Context& context)
         : SensorComponent(context),
-          input_channel_(config().get<std::string>("input_channel", diddy::channel::raw_magnetometer)),
+          input_channel_(config().get<std::string>("input_channel", context.channel(diddy::channel::raw_magnetometer))),
           calibration_(read_calibration()),
           declination_deg_(config().get<double>("declination_deg", 0.0, diddy::between(-180.0, 180.0))) {
         expected_field_.horizontal_field_ut =

@@ -62,9 +62,11 @@ int64_t wall_us() {
 class PathfinderComponent final : public diddy::Component {
 public:
     explicit PathfinderComponent(diddy::Context& context)
-        : Component(context), settings_(logic::settings_from_config(config())), pathfinder_(settings_.logic) {
+        : Component(context),
+          settings_(logic::settings_from_config(config(), context.robot())),
+          pathfinder_(settings_.logic) {
         if (settings_.whiteboard) {
-            whiteboard_ = std::make_unique<logic::WhiteboardSource>(settings_.database);
+            whiteboard_ = std::make_unique<logic::WhiteboardSource>(settings_.database, context.robot());
         }
     }
 
@@ -87,12 +89,13 @@ public:
         }
         context().subscribe<diddy::command_t>(settings_.command_channel,
                                               [this](const diddy::command_t& message) { on_command(message); });
-        context().subscribe<diddy::engine_power_t>(diddy::channel::engine_power, [this](const diddy::engine_power_t& power) {
+        context().subscribe<diddy::engine_power_t>(
+            context().channel(diddy::channel::engine_power), [this](const diddy::engine_power_t& power) {
             const int64_t now = clock_.now_utime();
             follow_clock(now);
             if (auto refused = pathfinder_.on_engine_power(
                     power.utime, {static_cast<double>(power.left), static_cast<double>(power.right)}, now)) {
-                context().report_implausible(diddy::channel::engine_power, *refused);
+                context().report_implausible(context().channel(diddy::channel::engine_power), *refused);
             }
         });
         context().every(std::chrono::milliseconds(settings_.stale_check_period_ms), [this] { check_sensors(); });
@@ -268,7 +271,7 @@ private:
         reply.waypoints = static_cast<int32_t>(pathfinder_.route().waypoints().size());
         for (const auto& point : answer.planned) reply.route.push_back({point.x, point.y});
         reply.n_route = static_cast<int32_t>(reply.route.size());
-        context().publish(diddy::channel::command_reply, reply);
+        context().publish(context().channel(diddy::channel::command_reply), reply);
         if (!answer.planned.empty() && !answer.repeated) {
             route_request_id_ = message.request_id;
             publish_route(diddy::route_t::PLANNED, answer.outcome.message);
@@ -305,8 +308,9 @@ private:
         }
         const std::string& said = message.empty() && state == diddy::route_t::BLOCKED ? pathfinder_.route_problem() : message;
         const logic::Estimate& estimate = pathfinder_.estimate();
-        context().publish(diddy::channel::route, logic::route_message(clock_.now_utime(), context().name(), route_request_id_,
-                                                                      state, said, {estimate.x, estimate.y}, route));
+        context().publish(context().channel(diddy::channel::route),
+                          logic::route_message(clock_.now_utime(), context().name(), route_request_id_, state, said,
+                                               {estimate.x, estimate.y}, route));
     }
 
     // At most once a second (the timer), and at once when a reading changed the route.
@@ -314,7 +318,8 @@ private:
         const auto* planner = pathfinder_.planner();
         if (!planner || planner->costmap().revision() == costmap_revision_published_) return;
         costmap_revision_published_ = planner->costmap().revision();
-        context().publish(diddy::channel::costmap, logic::costmap_message(clock_.now_utime(), context().name(), *planner));
+        context().publish(context().channel(diddy::channel::costmap),
+                          logic::costmap_message(clock_.now_utime(), context().name(), *planner));
     }
 
     void follow_clock(int64_t now) {

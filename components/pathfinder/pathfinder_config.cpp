@@ -5,6 +5,7 @@
 #include "text.hpp"
 
 #include <diddy/channels.hpp>
+#include <diddy/robot_name.hpp>
 
 #include <filesystem>
 
@@ -72,7 +73,7 @@ void read_fused(const diddy::Config& config, FusedSettings& fused) {
 
 }  // namespace
 
-ComponentSettings settings_from_config(const diddy::Config& config) {
+ComponentSettings settings_from_config(const diddy::Config& config, const std::string& robot) {
     ComponentSettings settings;
     PathfinderSettings& logic = settings.logic;
     EstimatorSettings& estimator = logic.estimator;
@@ -119,9 +120,12 @@ ComponentSettings settings_from_config(const diddy::Config& config) {
     logic.max_behind_us = config.get<int64_t>("max_behind_ms", 10000, diddy::duration_ms()) * 1000;
     settings.stale_check_period_ms = config.get<int64_t>("stale_check_period_ms", 50, diddy::duration_ms());
 
-    settings.measurement_channel = config.get<std::string>("measurement_channel", channel::measurement);
-    settings.command_channel = config.get<std::string>("command_channel", channel::command);
-    settings.physical_state_channel = config.get<std::string>("physical_state_channel", channel::physical_state);
+    // By default its robot's own channels (DIDDY_MEASUREMENT/r1); a value given is taken as written.
+    settings.measurement_channel =
+        config.get<std::string>("measurement_channel", channel::for_robot(channel::measurement, robot));
+    settings.command_channel = config.get<std::string>("command_channel", channel::for_robot(channel::command, robot));
+    settings.physical_state_channel =
+        config.get<std::string>("physical_state_channel", channel::for_robot(channel::physical_state, robot));
     settings.commit_channel = config.get<std::string>("commit_channel", channel::db_commit);
     settings.whiteboard = config.get_choice("source", "whiteboard", {"whiteboard", "direct"}) == "whiteboard";
     settings.database = config.get<std::string>("database", "diddy-whiteboard.db");

@@ -25,6 +25,7 @@ struct ComponentSettings {
     std::string motor_model;  // where the fused estimator's motor model comes from, for the log
 };
 
-ComponentSettings settings_from_config(const diddy::Config& config);
+// robot: the robot it serves (Context::robot()), whose channels are the defaults of the *_channel keys.
+ComponentSettings settings_from_config(const diddy::Config& config, const std::string& robot = "");
 
 }  // namespace diddy::pathfinder

@@ -6,7 +6,8 @@ namespace diddy::pathfinder {
 
 namespace fs = std::filesystem;
 
-WhiteboardSource::WhiteboardSource(fs::path database) : database_(fs::absolute(database).lexically_normal()) {}
+WhiteboardSource::WhiteboardSource(fs::path database, std::string robot)
+    : database_(fs::absolute(database).lexically_normal()), prefix_(robot.empty() ? "" : robot + "/") {}
 
 bool WhiteboardSource::same_file(const std::string& announced_database) const {
     // The same spelling first: the usual case, and it needs no stat() of either path on every
@@ -82,7 +83,11 @@ CommitOutcome WhiteboardSource::on_commit(const Commit& commit, std::chrono::ste
         }
         const auto rows = reader_->read_between(cursor_->last_read_id, commit.last_measurement_id, kMaxRowsPerRead);
         for (const auto& row : rows) {
+            // One whiteboard holds a fleet's sensors: only its own robot's, by their own names.
+            const bool own = prefix_.empty() ? row.sensor.find('/') == std::string::npos : row.sensor.rfind(prefix_, 0) == 0;
+            if (!own) continue;
             outcome.readings.push_back(reading_of(row));
+            outcome.readings.back().sensor.erase(0, prefix_.size());
         }
         const int64_t newest_read = rows.empty() ? cursor_->last_read_id : rows.back().id;
         // A full read leaves the rest to the next commit; a short one means the commit

@@ -56,7 +56,9 @@ public:
     // How often a commit announcing another id for this file makes it look at the file again.
     static constexpr std::chrono::seconds kReopenInterval{1};
 
-    explicit WhiteboardSource(std::filesystem::path database);
+    // robot: the robot whose rows it reads. diddy-dbwriter stores a named robot's sensor as
+    // ROBOT/SENSOR; the robot with no name ("") reads the rows whose sensor has no '/'.
+    explicit WhiteboardSource(std::filesystem::path database, std::string robot = "");
 
     CommitOutcome on_commit(const Commit& commit,
                             std::chrono::steady_clock::time_point now = std::chrono::steady_clock::now());
@@ -77,6 +79,7 @@ private:
     bool open(std::string& why);
 
     std::filesystem::path database_;  // absolute
+    std::string prefix_;              // "r1/" of its robot's sensors; "" for the robot with no name
     std::unique_ptr<whiteboard::WhiteboardReader> reader_;
     std::optional<WhiteboardCursor> cursor_;
     std::optional<WhiteboardCursor> saved_;  // from a reload, until the first commit

@@ -29,7 +29,7 @@ class RangeSensor final : public diddy::SensorComponent {
 public:
     explicit RangeSensor(diddy::Context& context)
         : SensorComponent(context),
-          input_channel_(config().get<std::string>("input_channel", diddy::channel::raw_range)),
+          input_channel_(config().get<std::string>("input_channel", context.channel(diddy::channel::raw_range))),
           mount_(diddy::range::range_mount_from_config(config())) {}
 
     diddy::Result on_start() override {

@@ -33,7 +33,8 @@ public:
               config().get<double>("power_percent", diddy::robot::default_power_percent, diddy::between(0.0, 100.0))) {}
 
     diddy::Result on_start() override {
-        context().subscribe<physical_state_t>(diddy::channel::physical_state, [this](const physical_state_t& state) {
+        context().subscribe<physical_state_t>(
+            context().channel(diddy::channel::physical_state), [this](const physical_state_t& state) {
             const auto scaled = diddy::robot::engine_power_for(state.movement_state, power_percent_, limit_percent_);
             if (!scaled.known_state && diddy::worth_logging(++unknown_states_)) {
                 log().warn("unknown movement state {}: engines off; {} so far", state.movement_state, unknown_states_);
@@ -42,11 +43,12 @@ public:
             power.utime = state.utime;
             power.left = scaled.left;
             power.right = scaled.right;
-            context().publish(diddy::channel::engine_power, power);
+            context().publish(context().channel(diddy::channel::engine_power), power);
         });
-        context().subscribe<diddy::power_limit_t>(diddy::channel::power_limit, [this](const diddy::power_limit_t& limit) {
+        context().subscribe<diddy::power_limit_t>(
+            context().channel(diddy::channel::power_limit), [this](const diddy::power_limit_t& limit) {
             if (!std::isfinite(limit.percent) || limit.percent < 0.0 || limit.percent > 100.0) {
-                context().report_implausible(diddy::channel::power_limit,
+                context().report_implausible(context().channel(diddy::channel::power_limit),
                                              "a power limit of " + std::to_string(limit.percent) + " % (0..100)");
                 return;
             }

@@ -68,7 +68,8 @@ public:
 
     diddy::Result on_start() override {
         context().subscribe<diddy::engine_power_t>(
-            diddy::channel::engine_power, [this](const diddy::engine_power_t& power) { on_engine_power(power); });
+            context().channel(diddy::channel::engine_power),
+            [this](const diddy::engine_power_t& power) { on_engine_power(power); });
         context().subscribe<diddy::sim_obstacle_t>(
             diddy::channel::sim_obstacle, [this](const diddy::sim_obstacle_t& request) { on_obstacle(request); });
         context().every_wall_clock(std::chrono::seconds(1), [this] { publish_world(0, {}); });
@@ -156,16 +157,16 @@ private:
         }
         for (std::size_t i = 0; i < step.magnetic_fields_ut.size(); ++i) {
             if (const auto raw = diddy::simulator::raw_magnetometer_message(step, i, settings_)) {
-                context().publish(diddy::channel::raw_magnetometer, *raw);
+                context().publish(context().channel(diddy::channel::raw_magnetometer), *raw);
             }
         }
         if (const auto raw = diddy::simulator::raw_accelerometer_message(step)) {
-            context().publish(diddy::channel::raw_accelerometer, *raw);
+            context().publish(context().channel(diddy::channel::raw_accelerometer), *raw);
         }
         if (obstacles_) {  // on a map (ultrasonic modules need one): its walls and the obstacles now
             const auto echoes = ultraborg_.fire(step.step_index, step.pose, *obstacles_->world());
             for (const auto& raw : diddy::simulator::raw_range_messages(step, echoes)) {
-                context().publish(diddy::channel::raw_range, raw);
+                context().publish(context().channel(diddy::channel::raw_range), raw);
             }
         }
         diddy::ground_truth_t truth;
@@ -177,13 +178,13 @@ private:
         truth.angular_velocity_dps = step.pose.angular_velocity_dps;
         truth.in_contact = stepper_.robot().contact().has_value();
         truth.contacts = stepper_.robot().contacts();
-        context().publish(diddy::channel::ground_truth, truth);
+        context().publish(context().channel(diddy::channel::ground_truth), truth);
         if (step.battery_volts) {
             diddy::battery_t battery;
             battery.utime = step.utime;
             battery.source = "sim";
             battery.volts = *step.battery_volts;
-            context().publish(diddy::channel::battery, battery);
+            context().publish(context().channel(diddy::channel::battery), battery);
         }
     }
 

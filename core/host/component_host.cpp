@@ -153,7 +153,8 @@ Result ComponentHost::resolve(Record& record, std::unique_ptr<ComponentLibrary> 
         enter(record, State::Failed, error.what());
         return Result::failure(error.what());
     }
-    Result constructed = instance.construct(std::move(library), std::move(config.component));
+    Result constructed =
+        instance.construct(std::move(library), std::move(config.component), config.robot.value_or(settings_.robot));
     if (!constructed.ok) {
         enter(record, State::Failed, constructed.message);
         return Result::failure(instance.name() + ": " + constructed.message);
@@ -578,7 +579,7 @@ std::vector<ComponentStatus> ComponentHost::status() const {
         statuses.push_back({name, record.instance->path().string(), record.instance->version(), record.state,
                             record.error, record.problem, record.warning, record.since_utime,
                             record.instance->refusals(), record.isolated, record.instance->child_pid(),
-                            record.restarts.restarts(), record.instance->dropped()});
+                            record.restarts.restarts(), record.instance->dropped(), record.instance->robot()});
     }
     return statuses;
 }

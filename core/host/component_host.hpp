@@ -43,10 +43,13 @@ struct ComponentStatus {
     int child_pid = 0;      // that child's pid, 0 when none runs
     int restarts = 0;       // restarts after crashes, in its life
     uint64_t dropped = 0;   // messages dropped for it: its queue was full
+    std::string robot;      // the robot it serves, "" for none
 };
 
 struct ComponentHostSettings {
     std::string host_name = "host";
+    // [host] robot: the robot an instance serves when its table names none ("" for none).
+    std::string robot;
     std::filesystem::path private_directory;  // where the private copies of libraries go
     ComponentDirectories directories;         // the only places libraries are loaded from
     InstanceSettings instance;

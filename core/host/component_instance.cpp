@@ -54,7 +54,7 @@ ComponentInstance::~ComponentInstance() {
     }
 }
 
-Result ComponentInstance::construct(std::unique_ptr<ComponentLibrary> library, Config config) {
+Result ComponentInstance::construct(std::unique_ptr<ComponentLibrary> library, Config config, std::string robot) {
     if (!library) {
         try {
             library = ComponentLibrary::open(path_, private_directory_);
@@ -64,6 +64,7 @@ Result ComponentInstance::construct(std::unique_ptr<ComponentLibrary> library, C
     }
     library_ = std::move(library);
     config_ = std::move(config);
+    robot_ = std::move(robot);
     const auto& descriptor = library_->descriptor();
     version_ = descriptor.version != nullptr ? descriptor.version : "";
     load_.fetch_add(1, std::memory_order_acq_rel);

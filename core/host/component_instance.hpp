@@ -46,13 +46,14 @@ public:
     ~ComponentInstance() override;
 
     const std::string& name() const override { return name_; }
+    const std::string& robot() const override { return robot_; }
     const std::filesystem::path& path() const override { return path_; }
     const std::string& version() const override { return version_; }
     bool loaded() const override { return object_ != nullptr; }
     uint64_t load() const override { return load_.load(std::memory_order_acquire); }
     bool wedged() const override { return wedged_; }
 
-    Result construct(std::unique_ptr<ComponentLibrary> library, Config config) override;
+    Result construct(std::unique_ptr<ComponentLibrary> library, Config config, std::string robot) override;
     Result start() override;
     Result stop() override;
     std::optional<std::string> save_state(std::string& error) override;
@@ -85,6 +86,7 @@ private:
     const std::string name_;
     const std::filesystem::path path_;
     Config config_;
+    std::string robot_;
     runtime::Bus& bus_;
     const Clock& clock_;
     SimClock* sim_clock_;

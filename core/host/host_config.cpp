@@ -1,5 +1,7 @@
 #include "host_config.hpp"
 
+#include "diddy/robot_name.hpp"
+
 
 namespace diddy::host {
 
@@ -55,6 +57,12 @@ HostConfig read_host_config(const std::filesystem::path& file) {
     }
     const Config host("host", *host_table);
     if (host.contains("name")) config.name = host.get<std::string>("name", "");
+    if (host.contains("robot")) {
+        config.robot = host.get<std::string>("robot", "");
+        if (std::string problem = robot_name_problem(config.robot); !problem.empty()) {
+            throw ConfigError("config " + file.string() + ": [host] " + problem);
+        }
+    }
     if (host.contains("lcm_url")) config.lcm_url = host.get<std::string>("lcm_url", "");
     if (host.contains("log_level")) {
         config.log_level = host.get_choice("log_level", "info", {"trace", "debug", "info", "warn", "error"});

@@ -18,6 +18,7 @@ namespace diddy::host {
 
 struct HostConfig {
     std::optional<std::string> name;
+    std::string robot;  // the robot its instances serve when their tables name none; "" for none
     std::optional<std::string> lcm_url;
     std::vector<LoadSpec> load;            // each with the file's folder as its base
     std::vector<std::string> not_started;  // instances of the load list left RESOLVED

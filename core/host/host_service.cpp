@@ -248,6 +248,7 @@ void HostService::publish_status() {
         entry.child_pid = component.child_pid;
         entry.restarts = component.restarts;
         entry.dropped = static_cast<int64_t>(component.dropped);
+        entry.robot = component.robot;
         entry.n_refused = static_cast<int32_t>(entry.refused.size());
         status.components.push_back(entry);
     }

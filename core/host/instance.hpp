@@ -31,6 +31,8 @@ public:
     virtual ~Instance() = default;
 
     virtual const std::string& name() const = 0;
+    // The robot it serves, "" for none: given at each construct().
+    virtual const std::string& robot() const = 0;
     virtual const std::filesystem::path& path() const = 0;
     virtual const std::string& version() const = 0;
     virtual bool loaded() const = 0;
@@ -39,10 +41,10 @@ public:
     // A handler or hook that never returned: the code is still running, so it can never be unloaded.
     virtual bool wedged() const = 0;
 
-    // Constructs the component with this config from `library` (opened by the host), or from
-    // its path when null. Fails (and destroys it again) when the config holds a key the
-    // component never asked for.
-    virtual Result construct(std::unique_ptr<ComponentLibrary> library, Config config) = 0;
+    // Constructs the component with this config, serving `robot`, from `library` (opened by the
+    // host), or from its path when null. Fails (and destroys it again) when the config holds a
+    // key the component never asked for.
+    virtual Result construct(std::unique_ptr<ComponentLibrary> library, Config config, std::string robot) = 0;
     // Starts the component's thread and runs on_start() there.
     virtual Result start() = 0;
     // Drops subscriptions and timers, waits for the running handler, then runs on_stop().

@@ -28,7 +28,8 @@ nlohmann::json component_json(const component_status_t& component) {
             {"isolated", component.isolated != 0},
             {"child_pid", component.child_pid},
             {"restarts", component.restarts},
-            {"dropped", component.dropped}};
+            {"dropped", component.dropped},
+            {"robot", component.robot}};
 }
 
 }  // namespace diddy::host_client

@@ -1,5 +1,7 @@
 #include "bus.hpp"
 
+#include <diddy/robot_name.hpp>
+
 #include "lcm_url.hpp"
 
 #include <cstdio>
@@ -10,10 +12,15 @@ namespace diddy::runtime {
 
 namespace {
 
-// LCM subscribes by regular expression; we want exactly this channel name.
-std::string exact_channel_pattern(const std::string& channel) {
+// The family of a channel: its part before the first '/' ("DIDDY_MEASUREMENT" of
+// "DIDDY_MEASUREMENT/r1").
+std::string family_of(const std::string& channel) { return channel.substr(0, channel.find('/')); }
+
+// LCM subscribes by regular expression (anchored at both ends); we want exactly the family:
+// FAMILY and FAMILY/anything, not FAMILY_STATUS.
+std::string family_pattern(const std::string& family) {
     static const std::regex special(R"([.^$|()\[\]{}*+?\\])");
-    return std::regex_replace(channel, special, R"(\$&)");
+    return std::regex_replace(family, special, R"(\$&)") + "(/.*)?";
 }
 
 }  // namespace
@@ -117,41 +124,58 @@ int Bus::publish(const std::string& channel, const void* data, std::size_t size)
 
 bool Bus::lcm_delivers(const std::string& channel) {
     std::lock_guard lock(lcm_channels_mutex_);
-    return lcm_channels_.count(channel) != 0;
+    return lcm_channels_.count(family_of(channel)) != 0;
 }
 
-Bus::SubscriptionId Bus::subscribe(const std::string& channel, Handler handler) {
+void Bus::lcm_subscribe_family_of(const std::string& channel) {
+    // One LCM subscription per family, kept for the host's life: dispatch() finds the handlers.
+    // Under neither of our locks: LCM holds its own while it calls dispatch(), whose handlers
+    // may publish, and publish() asks lcm_delivers().
+    const std::string family = family_of(channel);
+    bool first = false;
+    {
+        std::lock_guard lock(lcm_channels_mutex_);
+        first = lcm_channels_.insert(family).second;
+    }
+    if (first) {
+        lcm_subscription_t* subscription =
+            lcm_subscribe(lcm_, family_pattern(family).c_str(), &Bus::on_lcm_message, this);
+        lcm_subscription_set_queue_capacity(subscription, queue_capacity_);
+    }
+}
+
+Bus::SubscriptionId Bus::add_handler(HandlerTable& table, std::map<SubscriptionId, std::string>& key_of,
+                                     const std::string& key, Handler handler) {
     SubscriptionId id = 0;
     {
         std::lock_guard lock(dispatch_mutex_);
         id = next_id_++;
-        handlers_[channel].emplace(id, std::move(handler));
-        channel_of_.emplace(id, channel);
+        table[key].emplace(id, std::move(handler));
+        key_of.emplace(id, key);
     }
-    // One LCM subscription per channel, kept for the host's life: dispatch() finds the handlers.
-    // Under neither of our locks: LCM holds its own while it calls dispatch(), whose handlers
-    // may publish, and publish() asks lcm_delivers().
-    bool first = false;
-    {
-        std::lock_guard lock(lcm_channels_mutex_);
-        first = lcm_channels_.insert(channel).second;
-    }
-    if (first) {
-        lcm_subscription_t* subscription =
-            lcm_subscribe(lcm_, exact_channel_pattern(channel).c_str(), &Bus::on_lcm_message, this);
-        lcm_subscription_set_queue_capacity(subscription, queue_capacity_);
-    }
+    lcm_subscribe_family_of(key);
     return id;
+}
+
+Bus::SubscriptionId Bus::subscribe(const std::string& channel, Handler handler) {
+    return add_handler(handlers_, channel_of_, channel, std::move(handler));
+}
+
+Bus::SubscriptionId Bus::subscribe_family(const std::string& base, Handler handler) {
+    return add_handler(families_, family_of_, base, std::move(handler));
 }
 
 void Bus::unsubscribe(SubscriptionId id) {
     std::lock_guard lock(dispatch_mutex_);
-    const auto channel = channel_of_.find(id);
-    if (channel == channel_of_.end()) return;
-    const auto handlers = handlers_.find(channel->second);
-    handlers->second.erase(id);
-    if (handlers->second.empty()) handlers_.erase(handlers);
-    channel_of_.erase(channel);
+    for (auto [table, key_of] : {std::pair{&handlers_, &channel_of_}, std::pair{&families_, &family_of_}}) {
+        const auto key = key_of->find(id);
+        if (key == key_of->end()) continue;
+        const auto handlers = table->find(key->second);
+        handlers->second.erase(id);
+        if (handlers->second.empty()) table->erase(handlers);
+        key_of->erase(key);
+        return;
+    }
 }
 
 void Bus::count_malformed(const std::string& channel, std::size_t size, const std::string& why) {
@@ -173,17 +197,28 @@ void Bus::on_lcm_message(const lcm_recv_buf_t* buffer, const char* channel, void
 }
 
 void Bus::dispatch(const std::string& channel, const void* data, std::size_t size) {
+    std::lock_guard lock(dispatch_mutex_);
+    // By pointer, not iterator: a handler's subscribe() may rehash the tables, which moves no node.
+    std::map<SubscriptionId, Handler>* exact = nullptr;
+    if (const auto found = handlers_.find(channel); found != handlers_.end()) exact = &found->second;
+    std::map<SubscriptionId, Handler>* family = nullptr;
+    if (!families_.empty()) {
+        const std::string base = family_of(channel);
+        const auto found = families_.find(base);
+        // A family's handlers get the base and its robots' channels, not BASE/anything.
+        if (found != families_.end() && channel::robot_of(channel, base)) family = &found->second;
+    }
+    if (exact == nullptr && family == nullptr) return;  // another robot's, say: not ours to judge
     if (size > kMaxMessageBytes) {
         count_malformed(channel, size, "larger than the " + std::to_string(kMaxMessageBytes / 1024) +
                                            " KiB a diddy message may be");
         return;
     }
-    std::lock_guard lock(dispatch_mutex_);
-    const auto found = handlers_.find(channel);
-    if (found == handlers_.end()) return;
-    auto& handlers = found->second;  // by reference: a handler's subscribe() may rehash handlers_
-    for (auto& [id, handler] : handlers) {
-        handler(channel, data, size);
+    if (exact != nullptr) {
+        for (auto& [id, handler] : *exact) handler(channel, data, size);
+    }
+    if (family != nullptr) {
+        for (auto& [id, handler] : *family) handler(channel, data, size);
     }
 }
 

@@ -51,7 +51,8 @@ public:
     using Handler = std::function<void(const std::string& channel, const void* data, std::size_t size)>;
     using SubscriptionId = uint64_t;
 
-    // LCM queues at most this many received messages per channel until they are dispatched
+    // LCM queues at most this many received messages per channel family (a base and its
+    // robots' channels, BASE and BASE/r1: see subscribe_family) until they are dispatched
     // (LCM's own default is 30: a few milliseconds of a busy receive thread at kilohertz rates).
     static constexpr int kDefaultQueueCapacity = 10000;
     // No diddy message is larger (a host's status with fifty components is some 50 KiB): a
@@ -105,22 +106,27 @@ public:
     // The raw bytes of every message on channel. Safe from any thread. After unsubscribe()
     // returns, the handler is not running and will not be called again.
     SubscriptionId subscribe(const std::string& channel, Handler handler);
+    // The raw bytes of every message on `base` and on every robot's channel of it (BASE/r1,
+    // BASE/r2: diddy/robot_name.hpp); the handler is given the channel it came on. For whom
+    // listens to a whole fleet: the writer, diddy-trace, the panel.
+    SubscriptionId subscribe_family(const std::string& base, Handler handler);
     void unsubscribe(SubscriptionId id);
 
     // Every well-formed Message on channel; the rest is counted in refusals() and logged
     // (the first, then every 1000th).
     template <class Message>
     SubscriptionId subscribe(const std::string& channel, std::function<void(const Message&)> handler) {
-        return subscribe(channel, [this, handler = std::move(handler)](const std::string& from, const void* data,
-                                                                      std::size_t size) {
-            Message message;
-            std::string why;
-            if (!wire::decode(data, size, message, &why)) {
-                count_malformed(from, size, why);
-                return;
-            }
+        return subscribe(channel, decoding<Message>([handler = std::move(handler)](const std::string&,
+                                                                                   const Message& message) {
             handler(message);
-        });
+        }));
+    }
+
+    // Every well-formed Message of the family `base`, with the channel it came on.
+    template <class Message>
+    SubscriptionId subscribe_family(const std::string& base,
+                                    std::function<void(const std::string& channel, const Message&)> handler) {
+        return subscribe_family(base, decoding<Message>(std::move(handler)));
     }
 
     // What this program refused on its subscriptions, per channel (shown in its status).
@@ -134,9 +140,28 @@ public:
     void stop();
 
 private:
+    using HandlerTable = std::unordered_map<std::string, std::map<SubscriptionId, Handler>>;
+
+    // A handler that checks and decodes each message as Message, counts and logs what it
+    // refuses, and hands the rest on with the channel it came on.
+    template <class Message, class Then>
+    Handler decoding(Then then) {
+        return [this, then = std::move(then)](const std::string& from, const void* data, std::size_t size) {
+            Message message;
+            std::string why;
+            if (!wire::decode(data, size, message, &why)) {
+                count_malformed(from, size, why);
+                return;
+            }
+            then(from, message);
+        };
+    }
+    SubscriptionId add_handler(HandlerTable& table, std::map<SubscriptionId, std::string>& key_of,
+                               const std::string& key, Handler handler);
     static void on_lcm_message(const lcm_recv_buf_t* buffer, const char* channel, void* self);
     void dispatch(const std::string& channel, const void* data, std::size_t size);
     bool lcm_delivers(const std::string& channel);
+    void lcm_subscribe_family_of(const std::string& channel);
     void receive_loop();
 
     std::string url_;
@@ -151,11 +176,15 @@ private:
     // each level). Node-based maps, so that a handler may subscribe while it is called: a new
     // channel may rehash the table, which moves no channel's handlers (dispatch() holds them
     // by reference), and a new handler goes into a std::map, whose iterators stay valid.
-    std::unordered_map<std::string, std::map<SubscriptionId, Handler>> handlers_;
+    HandlerTable handlers_;
     std::map<SubscriptionId, std::string> channel_of_;
+    HandlerTable families_;  // by base
+    std::map<SubscriptionId, std::string> family_of_;
     SubscriptionId next_id_ = 1;
     std::mutex lcm_channels_mutex_;
-    std::set<std::string> lcm_channels_;  // channels LCM already delivers to us
+    // LCM subscribes by family (the part of a channel before its first '/'), once each: the
+    // families never overlap, so LCM hands each message over once, whoever subscribed to it.
+    std::set<std::string> lcm_channels_;  // the families LCM already delivers to us
     Refusals refusals_;
     std::atomic<bool> in_host_delivery_{false};
     Recorder record_;  // set by keep_in_host(), before the flag

@@ -2,6 +2,8 @@
 // TEST_PING it answers an engine_power_t on TEST_PONG with left = ECHO_BEHAVIOUR (a
 // compile-time number, so two builds behave differently) and right = how many pings it
 // has answered in its life, reloads included (it hands that count across a reload).
+// Serving a robot (`robot = "r1"`, or [host] robot), it pings and pongs on TEST_PING/r1 and
+// TEST_PONG/r1, as a component does on its robot's channels.
 // A CANCEL ping reports a problem through report_problem(); an APPEND ping clears it.
 // Config: `throw_on_x` (number): a ping with that x makes the handler throw.
 //         `greeting` (string): read in the constructor, so a wrong type fails construction.
@@ -32,7 +34,7 @@ public:
           tick_ms_(config().get<int64_t>("tick_ms", 0, diddy::at_least(0))) {}
 
     diddy::Result on_start() override {
-        context().subscribe<diddy::command_t>("TEST_PING", [this](const diddy::command_t& ping) {
+        context().subscribe<diddy::command_t>(context().channel("TEST_PING"), [this](const diddy::command_t& ping) {
             // A CANCEL ping reports a problem, an APPEND ping clears it: the status shows it meanwhile.
             if (ping.action == diddy::command_t::CANCEL) context().report_problem("asked to worry");
             if (ping.action == diddy::command_t::APPEND) context().report_problem("");
@@ -43,7 +45,7 @@ public:
             pong.utime = ping.utime;
             pong.left = ECHO_BEHAVIOUR;
             pong.right = static_cast<int16_t>(++answered_);
-            context().publish("TEST_PONG", pong);
+            context().publish(context().channel("TEST_PONG"), pong);
         });
         if (tick_ms_ > 0) {
             context().every(std::chrono::milliseconds(tick_ms_), [this] {

@@ -29,6 +29,8 @@ add_executable(unit_tests
   test_batch_run.cpp
   test_event_log_writer.cpp
   test_bus_kept_in_host.cpp
+  test_bus_families.cpp
+  test_robot_name.cpp
   test_queued_message.cpp
   isolation/test_child_protocol.cpp
   isolation/test_restart_policy.cpp

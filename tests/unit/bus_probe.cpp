@@ -1,5 +1,7 @@
 #include "bus_probe.hpp"
 
+#include <diddy/robot_name.hpp>
+
 #include <diddy/command_t.hpp>
 
 #include <random>
@@ -17,8 +19,9 @@ ScratchDirectory::~ScratchDirectory() {
     std::filesystem::remove_all(path_, ignored);
 }
 
-EchoProbe::EchoProbe(runtime::Bus& bus) : bus_(bus) {
-    subscription_ = bus_.subscribe("TEST_PONG", [this](const std::string&, const void* data, std::size_t size) {
+EchoProbe::EchoProbe(runtime::Bus& bus, std::string robot) : bus_(bus), robot_(std::move(robot)) {
+    subscription_ = bus_.subscribe(channel::for_robot("TEST_PONG", robot_), [this](const std::string&, const void* data,
+                                                                                   std::size_t size) {
         diddy::engine_power_t pong;
         if (pong.decode(data, 0, static_cast<int>(size)) < 0) return;
         std::lock_guard lock(mutex_);
@@ -34,7 +37,7 @@ std::optional<diddy::engine_power_t> EchoProbe::ping(double x, std::chrono::mill
     ping.utime = next_ping_++;
     ping.action = action;
     ping.x = x;
-    bus_.publish("TEST_PING", ping);
+    bus_.publish(channel::for_robot("TEST_PING", robot_), ping);
     std::unique_lock lock(mutex_);
     const bool answered = arrived_.wait_for(lock, timeout, [&] {
         while (!pongs_.empty() && pongs_.front().utime != ping.utime) pongs_.pop_front();  // stale answers

@@ -33,7 +33,8 @@ private:
 
 class EchoProbe {
 public:
-    explicit EchoProbe(runtime::Bus& bus);
+    // robot: ping an echo that serves it, on TEST_PING/ROBOT ("" for the bare TEST_PING).
+    explicit EchoProbe(runtime::Bus& bus, std::string robot = "");
     ~EchoProbe();
     // Sends a ping with this x and returns the pong, or nullopt after timeout.
     std::optional<diddy::engine_power_t> ping(double x = 0.0,
@@ -44,6 +45,7 @@ public:
 
 private:
     runtime::Bus& bus_;
+    const std::string robot_;
     runtime::Bus::SubscriptionId subscription_;
     std::mutex mutex_;
     std::condition_variable arrived_;

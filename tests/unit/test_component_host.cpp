@@ -36,9 +36,11 @@ struct HostFixture {
     std::map<std::string, std::string> config_text;  // instance name -> TOML of its section
     std::unique_ptr<ComponentHost> host;
 
-    explicit HostFixture(bool shared_thread = false) {
+    // robot: [host] robot, the robot of every instance whose table names none.
+    explicit HostFixture(bool shared_thread = false, std::string robot = "") {
         ComponentHostSettings settings;
         settings.host_name = "test-host";
+        settings.robot = std::move(robot);
         settings.shared_thread = shared_thread;
         settings.private_directory = scratch.path() / "private";
         settings.instance.hook_timeout = std::chrono::milliseconds(2000);
@@ -80,6 +82,10 @@ struct EachOwnThread {
 struct OneSharedThread {
     static constexpr bool shared = true;
 };
+struct RobotHostFixture : HostFixture {
+    RobotHostFixture() : HostFixture(false, "r7") {}
+};
+
 template <class Threads>
 struct ThreadsFixture : HostFixture {
     ThreadsFixture() : HostFixture(Threads::shared) {}
@@ -514,4 +520,43 @@ TEST_CASE_METHOD(HostFixture, "a failure or a problem of the code before a reloa
     CHECK(status("echo")->problem.empty());
     host->note_problem("echo", 2, "a new worry");
     CHECK(status("echo")->problem == "a new worry");
+}
+
+TEST_CASE_METHOD(HostFixture, "an instance serving a robot works on its robot's channels, the others on the bare ones") {
+    config_text["echo_r1"] = "robot = 'r1'\ngreeting = 'hi'";
+    REQUIRE(host->install("echo_r1", test_component("echo_v1")).ok);
+    REQUIRE(host->install("", test_component("echo_v1")).ok);
+    CHECK(status("echo_r1")->robot == "r1");
+    CHECK(status("echo")->robot.empty());
+    EchoProbe robot_one(bus, "r1");
+    EchoProbe unnamed(bus);
+    const auto pong = robot_one.ping();
+    REQUIRE(pong);
+    CHECK(pong->right == 1);  // echo_r1's first: the unnamed echo heard nothing of it
+    const auto bare = unnamed.ping();
+    REQUIRE(bare);
+    CHECK(bare->right == 1);
+    CHECK_FALSE(EchoProbe(bus, "r2").ping(0.0, std::chrono::milliseconds(200)));  // no echo serves r2
+}
+
+TEST_CASE_METHOD(RobotHostFixture, "[host] robot is every instance's robot, and an instance's own robot key wins") {
+    config_text["other"] = "robot = 'r8'";
+    REQUIRE(host->install("", test_component("echo_v1")).ok);
+    REQUIRE(host->install("other", test_component("echo_v1")).ok);
+    CHECK(status("echo")->robot == "r7");
+    CHECK(status("other")->robot == "r8");
+    CHECK(EchoProbe(bus, "r7").ping());
+    CHECK(EchoProbe(bus, "r8").ping());
+    CHECK_FALSE(EchoProbe(bus).ping(0.0, std::chrono::milliseconds(200)));
+}
+
+TEST_CASE_METHOD(HostFixture, "a robot name that cannot be one makes the instance FAILED with the fix") {
+    config_text["dotted"] = "robot = 'r.1'";
+    const Result reply = host->install("dotted", test_component("echo_v1"));
+    CHECK_FALSE(reply.ok);
+    CHECK_THAT(reply.message, Catch::Contains("[dotted]: robot name 'r.1' has a character other than letters"));
+    CHECK(state("dotted") == State::Failed);
+    config_text["numbered"] = "robot = 7";
+    CHECK_THAT(host->install("numbered", test_component("echo_v1")).message,
+               Catch::Contains("robot must be a name in quotes, e.g. robot = \"r1\""));
 }

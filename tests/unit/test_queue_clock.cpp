@@ -28,6 +28,7 @@ class TestContext final : public diddy::Context {
 public:
     explicit TestContext(bool simulated) : clock_(simulated), logger_("test") {}
     const std::string& name() const override { return name_; }
+    const std::string& robot() const override { return robot_; }
     const diddy::Config& config() const override { return config_; }
     spdlog::logger& log() override { return logger_; }
     const diddy::Clock& clock() const override { return clock_; }
@@ -53,6 +54,7 @@ public:
 
 private:
     std::string name_ = "test";
+    std::string robot_;
     diddy::Config config_;
     spdlog::logger logger_;
     std::map<std::string, RawHandler> handlers_;

@@ -100,7 +100,7 @@ private:
         truth.angular_velocity_dps = step.output.pose.angular_velocity_dps;
         truth.in_contact = world_->robot().contact().has_value();
         truth.contacts = world_->robot().contacts();
-        context().publish(diddy::channel::ground_truth, truth);
+        context().publish(context().channel(diddy::channel::ground_truth), truth);
         diddy::fake_motors_t motors;
         motors.utime = now;
         motors.board = world_->board_name();
@@ -108,7 +108,7 @@ private:
         motors.motor2 = step.motor2;
         motors.failsafe_on = world_->failsafe_enabled();
         motors.failsafe_trips = world_->failsafe_trips();
-        context().publish(diddy::channel::fake_motors, motors);
+        context().publish(context().channel(diddy::channel::fake_motors), motors);
     }
 
     const FakeWorldSettings settings_;

@@ -33,7 +33,7 @@ void HwStatusPublisher::update(hw_status_t status, int64_t now_us) {
     const bool due = last_published_us_ < 0 || now_us - last_published_us_ >= period_us || now_us < last_published_us_;
     if (!due && !differs(status, last_)) return;
     status.utime = now_us;
-    context_.publish(channel::hw_status, status);
+    context_.publish(context_.channel(channel::hw_status), status);
     last_ = std::move(status);
     last_published_us_ = now_us;
 }

@@ -49,7 +49,7 @@ Result MotorDriverComponent::on_start() {
         publish_status(now);
         return Result::failure(start_failure(*failed));
     }
-    context().subscribe<engine_power_t>(channel::engine_power, [this](const engine_power_t& power) {
+    context().subscribe<engine_power_t>(context().channel(channel::engine_power), [this](const engine_power_t& power) {
         driver_->command(power.left, power.right, context().clock().now_utime());
     });
     context().every(std::chrono::microseconds(settings_.control_period_us), [this] { tick(); });

@@ -37,7 +37,7 @@ private:
         battery.utime = now_us;
         battery.source = battery_source_;
         battery.volts = *status.battery_volts;
-        context().publish(diddy::channel::battery, battery);
+        context().publish(context().channel(diddy::channel::battery), battery);
     }
 
     const std::string battery_source_;

@@ -91,7 +91,7 @@ private:
             raw.module = static_cast<int8_t>(reading->module);
             raw.echo_us = reading->echo_us;
             raw.filtered = reading->filtered;
-            context().publish(diddy::channel::raw_range, raw);
+            context().publish(context().channel(diddy::channel::raw_range), raw);
         }
         if (status.io_errors > io_errors) log().warn("{}", status.last_error);
         if (status.recoveries > recoveries) log().info("{} answers again", board_->label());

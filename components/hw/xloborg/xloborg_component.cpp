@@ -104,7 +104,7 @@ private:
             raw.utime = now;
             raw.sensor = settings_.accel_sensor;
             std::copy(sample.accel_mps2->begin(), sample.accel_mps2->end(), raw.accel_mps2);
-            context().publish(diddy::channel::raw_accelerometer, raw);
+            context().publish(context().channel(diddy::channel::raw_accelerometer), raw);
             ++samples_;
         }
         if (sample.field_ut) {
@@ -113,7 +113,7 @@ private:
             raw.sensor = settings_.mag_sensor;
             std::copy(sample.field_ut->begin(), sample.field_ut->end(), raw.field_ut);
             raw.temperature_c = sample.temperature_c;
-            context().publish(diddy::channel::raw_magnetometer, raw);
+            context().publish(context().channel(diddy::channel::raw_magnetometer), raw);
             ++samples_;
         }
         temperature_c_ = sample.temperature_c;

@@ -107,7 +107,7 @@ private:
 
     void handle(const Message& command) {
         switch (command.kind) {
-        case Kind::Construct: send(done(construct(command.field(0), command.field(1)))); break;
+        case Kind::Construct: send(done(construct(command.field(0), command.field(1), command.field(2)))); break;
         case Kind::Start: send(done(loaded() ? instance_->start() : not_loaded())); break;
         case Kind::Stop: send(done(loaded() ? instance_->stop() : not_loaded())); break;
         case Kind::SaveState: {
@@ -146,7 +146,7 @@ private:
     bool loaded() const { return instance_ && instance_->loaded(); }
     static Result not_loaded() { return Result::failure("the component is not constructed in its child host"); }
 
-    Result construct(const std::string& name, const std::string& config_text) {
+    Result construct(const std::string& name, const std::string& config_text, const std::string& robot) {
         toml::table table;
         try {
             table = toml::parse(config_text);
@@ -162,7 +162,7 @@ private:
             [](const std::string&, uint64_t, const std::string& why) { send(Message{Kind::Failed, {why}}); },
             [](const std::string&, uint64_t, const std::string& problem) { send(Message{Kind::Problem, {problem}}); },
             options_.private_directory);
-        return instance_->construct(std::move(library_), Config(name, std::move(table)));
+        return instance_->construct(std::move(library_), Config(name, std::move(table)), robot);
     }
 
     const ChildHostOptions& options_;

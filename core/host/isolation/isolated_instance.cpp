@@ -37,7 +37,8 @@ std::string IsolatedInstance::with_memory_note(const std::string& why) const {
     return why + " (it ran out of its memory limit: memory_limit_mb = " + std::to_string(settings_.memory_limit_mb) + ")";
 }
 
-Result IsolatedInstance::construct(std::unique_ptr<ComponentLibrary> /*library: opened by the child*/, Config config) {
+Result IsolatedInstance::construct(std::unique_ptr<ComponentLibrary> /*library: opened by the child*/, Config config,
+                                   std::string robot) {
     if (child_ && (constructed_ || !child_->alive())) {
         unload();  // a child host serves one load; a new load gets a new process
     }
@@ -59,7 +60,9 @@ Result IsolatedInstance::construct(std::unique_ptr<ComponentLibrary> /*library: 
             on_failure_(name_, load, with_memory_note(how));
         },
     });
-    Result constructed = child_->call(Message{Kind::Construct, {name_, toml_text(config.table())}}, hook_wait());
+    robot_ = std::move(robot);
+    Result constructed =
+        child_->call(Message{Kind::Construct, {name_, toml_text(config.table()), robot_}}, hook_wait());
     if (!constructed.ok) {
         unload();
         return constructed;

@@ -33,13 +33,14 @@ public:
     }
 
     const std::string& name() const override { return name_; }
+    const std::string& robot() const override { return robot_; }
     const std::filesystem::path& path() const override { return path_; }
     const std::string& version() const override { return version_; }
     bool loaded() const override { return constructed_ && child_ && child_->alive(); }
     uint64_t load() const override { return load_.load(std::memory_order_acquire); }
     bool wedged() const override { return false; }  // a child that hangs is killed, never left running
 
-    Result construct(std::unique_ptr<ComponentLibrary> library, Config config) override;
+    Result construct(std::unique_ptr<ComponentLibrary> library, Config config, std::string robot) override;
     Result start() override;
     Result stop() override;
     std::optional<std::string> save_state(std::string& error) override;
@@ -57,6 +58,7 @@ private:
     std::string with_memory_note(const std::string& why) const;
 
     const std::string name_;
+    std::string robot_;  // given at each construct
     const std::filesystem::path path_;
     const ChildLaunch launch_;
     IsolationSettings settings_;

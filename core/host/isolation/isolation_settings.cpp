@@ -1,5 +1,7 @@
 #include "isolation_settings.hpp"
 
+#include "diddy/robot_name.hpp"
+
 namespace diddy::host::isolation {
 namespace {
 
@@ -57,7 +59,17 @@ InstanceConfig split_instance_config(const Config& whole) {
             throw ConfigError(problem);
         }
     }
-    split.component = whole.without({"isolated", "isolation"});
+    if (const toml::node* node = component.get("robot")) {
+        const std::optional<std::string> robot = node->value<std::string>();
+        if (!robot) {
+            throw ConfigError("config [" + section + "]: robot must be a name in quotes, e.g. robot = \"r1\"");
+        }
+        if (std::string problem = robot_name_problem(*robot); !problem.empty()) {
+            throw ConfigError("config [" + section + "]: " + problem);
+        }
+        split.robot = *robot;
+    }
+    split.component = whole.without({"isolated", "isolation", "robot"});
     return split;
 }
 

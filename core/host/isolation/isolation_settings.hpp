@@ -1,13 +1,15 @@
 #pragma once
 // Which instances run isolated, and how their child hosts are watched and restarted: the
 // instance's `isolated` and its [NAME.isolation] table (docs/configuration.md, "Any instance";
-// docs/isolation.md says what happens at a crash). The host takes `isolated` and the isolation
-// table out before the component sees its table.
+// docs/isolation.md says what happens at a crash). The host takes `isolated`, the isolation
+// table and `robot` (the robot the instance serves) out before the component sees its table.
 
 #include "diddy/config.hpp"
 
 #include <chrono>
 #include <cstddef>
+#include <optional>
+#include <string>
 
 namespace diddy::host::isolation {
 
@@ -29,11 +31,12 @@ struct IsolationSettings {
 struct InstanceConfig {
     Config component;      // what the component sees through context.config()
     bool isolated = false; // `isolated = true`
+    std::optional<std::string> robot;  // `robot = "r1"`: the robot it serves, over [host] robot
     IsolationSettings isolation;
 };
 
 // Splits the table. Throws ConfigError naming the key and the fix for a bad or unknown
-// key of the isolation table.
+// key of the isolation table, or a robot name that cannot be one.
 InstanceConfig split_instance_config(const Config& table);
 
 }  // namespace diddy::host::isolation

@@ -18,6 +18,7 @@ TEST_CASE("a component's JSON has the fields diddy-ctl and the panel read, its s
     status.child_pid = 4431;
     status.restarts = 2;
     status.dropped = 7;
+    status.robot = "r2";
     diddy::channel_refusals_t refused{};
     refused.channel = "DIDDY_RAW_MAGNETOMETER";
     refused.malformed = 3;
@@ -42,7 +43,8 @@ TEST_CASE("a component's JSON has the fields diddy-ctl and the panel read, its s
                            {"isolated", true},
                            {"child_pid", 4431},
                            {"restarts", 2},
-                           {"dropped", 7}};
+                           {"dropped", 7},
+                           {"robot", "r2"}};
     CHECK(row == expected);
 }
 

@@ -29,9 +29,10 @@ std::string refusal(const std::string& toml_text) {
 
 }  // namespace
 
-TEST_CASE("isolation settings: isolated and the isolation table are the host's and the component never sees them") {
+TEST_CASE("isolation settings: isolated, robot and the isolation table are the host's and the component never sees them") {
     const InstanceConfig config = split(R"(
 isolated = true
+robot = "r2"
 tick_ms = 5
 greeting = "hi"
 
@@ -45,12 +46,14 @@ stable_after_ms = 3000
 save_state_ms = 100
 )");
     CHECK(config.isolated);
+    CHECK(config.robot == "r2");
     CHECK(config.component.section() == "crasher");
     CHECK(config.component.table().size() == 2);
     CHECK(config.component.table().contains("tick_ms"));
     CHECK(config.component.table().contains("greeting"));
     CHECK_FALSE(config.component.table().contains("isolated"));
     CHECK_FALSE(config.component.table().contains("isolation"));
+    CHECK_FALSE(config.component.table().contains("robot"));
     CHECK(config.isolation.watchdog == 200ms);
     CHECK(config.isolation.memory_limit_mb == 256);
     CHECK(config.isolation.save_state_every == 100ms);

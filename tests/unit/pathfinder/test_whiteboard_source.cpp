@@ -35,13 +35,13 @@ struct Board {
 
     explicit Board(fs::path at) : file(std::move(at)), writer(file, diddy::dbwriter::Synchronous::normal) {}
 
-    Commit write(int count) {
+    Commit write(int count, const std::string& sensor = "magnetometer") {
         writer.begin();
         int64_t last = 0;
         for (int i = 0; i < count; ++i) {
             diddy::measurement_t measurement{};
             measurement.utime = 1'000'000 + ++seq * 10'000;
-            measurement.sensor = "magnetometer";
+            measurement.sensor = sensor;
             measurement.seq = seq;
             measurement.loads = {{"bearing", static_cast<double>(seq)}};
             measurement.n_loads = 1;
@@ -245,4 +245,22 @@ TEST_CASE("whiteboard: a writer's status is this whiteboard's by file, however s
     source.on_commit(board.write(1));
     CHECK(source.is_this_whiteboard(board.file.string(), board.writer.whiteboard_id()));
     CHECK_FALSE(source.is_this_whiteboard(board.file.string(), "0000000000000000"));
+}
+
+TEST_CASE("whiteboard: a fleet's whiteboard gives each robot's source its own rows, by their own names", "[whiteboard]") {
+    Scratch scratch;
+    Board board(scratch.path / "fleet.db");
+    WhiteboardSource first(board.file, "r1");
+    WhiteboardSource unnamed(board.file);
+    std::vector<Reading> mine, bare;
+    for (const std::string sensor : {"r1/magnetometer", "r2/magnetometer", "magnetometer"}) {
+        const Commit commit = board.write(1, sensor);  // seqs 1, 2, 3: one row each
+        for (auto& reading : first.on_commit(commit).readings) mine.push_back(reading);
+        for (auto& reading : unnamed.on_commit(commit).readings) bare.push_back(reading);
+    }
+    REQUIRE(mine.size() == 1);
+    CHECK(mine[0].sensor == "magnetometer");
+    CHECK(mine[0].seq == 1);
+    REQUIRE(bare.size() == 1);
+    CHECK(bare[0].seq == 3);
 }

@@ -14,7 +14,7 @@ extern "C" {
 #endif
 
 /* Raise on any change to the descriptor, to diddy::Component or to diddy::Context. */
-#define DIDDY_COMPONENT_ABI_VERSION 4u
+#define DIDDY_COMPONENT_ABI_VERSION 5u
 
 #define DIDDY_COMPONENT_ENTRY_SYMBOL "diddy_component_entry"
 

@@ -12,6 +12,7 @@
 #include "diddy/clock.hpp"
 #include "diddy/config.hpp"
 #include "diddy/encoded.hpp"
+#include "diddy/robot_name.hpp"
 
 #include <diddy/wire_check.hpp>  // generated with the types: checks a message before LCM decodes it
 
@@ -22,6 +23,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 
 namespace diddy {
 
@@ -40,6 +42,9 @@ public:
 
     // The instance name: unique within the host, and the name of its config section.
     virtual const std::string& name() const = 0;
+    // The robot this instance serves: its table's `robot`, else [host] robot; "" for the robot
+    // with no name (docs/bus-contract.md, "Robots").
+    virtual const std::string& robot() const = 0;
     virtual const Config& config() const = 0;
     virtual spdlog::logger& log() = 0;
     virtual const Clock& clock() const = 0;
@@ -69,6 +74,10 @@ public:
     // Counts and logs a message that decoded but cannot be true (a sample stamped far in the
     // future, a clock that jumps): the component refuses it and says why.
     virtual void report_implausible(const std::string& channel, const std::string& why) = 0;
+
+    // This instance's robot's channel of a per-robot base: channel(channel::engine_power) is
+    // "DIDDY_ENGINE_POWER/r1" for robot r1, "DIDDY_ENGINE_POWER" for the robot with no name.
+    std::string channel(std::string_view base) const { return channel::for_robot(base, robot()); }
 
     // Encodes an LCM-generated message (diddy/encoded.hpp) and publishes it on channel.
     template <class Message>

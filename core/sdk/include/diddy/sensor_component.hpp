@@ -88,7 +88,7 @@ protected:
 
     // Publishes the next measurement on DIDDY_MEASUREMENT, stamped with the raw sample's utime.
     void publish_measurement(int64_t utime, const std::vector<std::pair<const char*, double>>& values) {
-        context().publish(diddy::channel::measurement,
+        context().publish(context().channel(diddy::channel::measurement),
                           measurement_message(utime, sensor_, ++last_seq_, session_, context().clock().simulated(), values));
     }
 
