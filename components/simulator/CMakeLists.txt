@@ -12,6 +12,7 @@ diddy_add_logic_library(simulator_logic
     engine_power.cpp
     fault_schedule.cpp
     faults_from_config.cpp
+    fleet_from_config.cpp
     grid_ray.cpp
     kinematics.cpp
     latency_recorder.cpp

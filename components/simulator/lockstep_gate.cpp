@@ -1,18 +1,23 @@
 #include "lockstep_gate.hpp"
 
+#include <algorithm>
+
 namespace diddy::simulator {
 
-void LockstepGate::await(int64_t utime, bool power_due, bool settle, SteadyTime since) {
+void LockstepGate::await(int64_t utime, const std::vector<bool>& power_due, bool settle, SteadyTime since) {
+    due_ = power_due;
+    powers_due_ = static_cast<std::size_t>(std::count(due_.begin(), due_.end(), true));
     awaited_power_.reset();
     settling_for_.reset();
-    if (power_due) awaited_power_ = utime;
+    if (powers_due_ > 0) awaited_power_ = utime;
     if (settle) settling_for_ = utime;
     since_ = since;
 }
 
-bool LockstepGate::offer(int64_t power_utime) {
-    if (awaited_power_ && *awaited_power_ == power_utime) {
-        awaited_power_.reset();
+bool LockstepGate::offer(std::size_t robot, int64_t power_utime) {
+    if (awaiting_power_of(robot) && *awaited_power_ == power_utime) {
+        due_[robot] = false;
+        if (--powers_due_ == 0) awaited_power_.reset();
         return true;
     }
     ++ignored_powers_;
@@ -27,6 +32,8 @@ bool LockstepGate::expire(SteadyTime now) {
     if (!waiting() || now - since_ < timeout_) {
         return false;
     }
+    std::fill(due_.begin(), due_.end(), false);
+    powers_due_ = 0;
     awaited_power_.reset();
     settling_for_.reset();
     ++timeouts_;

@@ -24,6 +24,10 @@ bool ObstacleWorld::taken(const std::string& name) const {
 }
 
 ObstacleOutcome ObstacleWorld::add(map::Box box, const map::Footprint& footprint, const map::Pose& robot) {
+    return add(std::move(box), footprint, std::vector<PlacedRobot>{{"", robot}});
+}
+
+ObstacleOutcome ObstacleWorld::add(map::Box box, const map::Footprint& footprint, const std::vector<PlacedRobot>& robots) {
     if (box.name.empty()) {
         for (int number = 1; box.name.empty(); ++number) {
             const std::string name = "obstacle-" + std::to_string(number);
@@ -37,9 +41,12 @@ ObstacleOutcome ObstacleWorld::add(map::Box box, const map::Footprint& footprint
     }
     if (auto problem = map::box_problem(*map_, box)) return {false, "obstacle " + box.name + ": " + *problem};
     auto world = std::make_shared<const map::OccupancyGrid>(map::with_obstacles(*world_, {box}));
-    if (map::where_blocked(*world, footprint, robot) && !map::where_blocked(*world_, footprint, robot)) {
-        return {false, fmt::format("obstacle {}: {} would cover the robot, at ({:.2f}, {:.2f}): place it beside the robot",
-                                   box.name, map::describe(box), robot.x, robot.y)};
+    for (const auto& [name, robot] : robots) {
+        if (map::where_blocked(*world, footprint, robot) && !map::where_blocked(*world_, footprint, robot)) {
+            const std::string who = name.empty() ? "the robot" : "robot " + name;
+            return {false, fmt::format("obstacle {}: {} would cover {}, at ({:.2f}, {:.2f}): place it beside {}", box.name,
+                                       map::describe(box), who, robot.x, robot.y, who)};
+        }
     }
     world_ = std::move(world);
     boxes_.push_back(box);

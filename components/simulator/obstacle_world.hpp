@@ -25,8 +25,15 @@ public:
     // `boxes` as checked by the config reader (named, on the map, off the start pose).
     ObstacleWorld(std::shared_ptr<const map::OccupancyGrid> map, std::vector<map::Box> boxes);
 
-    // Names an unnamed box obstacle-N (the first N not taken).
+    // A robot where it stands now, by name ("" for the robot with no name).
+    struct PlacedRobot {
+        std::string name;
+        map::Pose pose;
+    };
+
+    // Names an unnamed box obstacle-N (the first N not taken). Refused when it would cover a robot.
     ObstacleOutcome add(map::Box box, const map::Footprint& footprint, const map::Pose& robot);
+    ObstacleOutcome add(map::Box box, const map::Footprint& footprint, const std::vector<PlacedRobot>& robots);
     ObstacleOutcome remove(const std::string& name);
     ObstacleOutcome clear();
 

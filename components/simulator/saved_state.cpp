@@ -5,9 +5,10 @@
 #include <stdexcept>
 
 namespace diddy::simulator {
+namespace {
 
-std::string to_json(const SavedState& state) {
-    const Pose& pose = state.robot.pose;
+nlohmann::json robot_json(const RobotState& robot) {
+    const Pose& pose = robot.pose;
     nlohmann::json json = {
         {"x", pose.x_m},
         {"y", pose.y_m},
@@ -15,21 +16,69 @@ std::string to_json(const SavedState& state) {
         {"velocity", pose.velocity_mps},
         {"angular_velocity_dps", pose.angular_velocity_dps},
         {"acceleration_mps2", pose.acceleration_mps2},
-        {"left", state.robot.power.left_percent},
-        {"right", state.robot.power.right_percent},
-        {"step_index", state.robot.step_index},
-        {"contacts", state.robot.contacts},
-        {"sim_utime", state.sim_utime},
-        {"random_state", state.robot.random_state},
-        {"chip_random_state", state.robot.chip_random_state},
+        {"left", robot.power.left_percent},
+        {"right", robot.power.right_percent},
+        {"step_index", robot.step_index},
+        {"contacts", robot.contacts},
+        {"random_state", robot.random_state},
+        {"chip_random_state", robot.chip_random_state},
     };
     nlohmann::json readings = nlohmann::json::object();
-    for (const auto& [sensor, reading] : state.robot.last_readings) {
+    for (const auto& [sensor, reading] : robot.last_readings) {
         readings[sensor] = {reading.x(), reading.y(), reading.z()};
     }
     json["last_readings"] = readings;
-    if (state.robot.last_battery_volts) {
-        json["last_battery_volts"] = *state.robot.last_battery_volts;
+    if (robot.last_battery_volts) {
+        json["last_battery_volts"] = *robot.last_battery_volts;
+    }
+    return json;
+}
+
+RobotState robot_from_json(const nlohmann::json& json) {
+    RobotState robot;
+    Pose& pose = robot.pose;
+    pose.x_m = json.at("x").get<double>();
+    pose.y_m = json.at("y").get<double>();
+    pose.bearing_deg = json.at("bearing_deg").get<double>();
+    pose.velocity_mps = json.at("velocity").get<double>();
+    pose.angular_velocity_dps = json.at("angular_velocity_dps").get<double>();
+    pose.acceleration_mps2 = json.at("acceleration_mps2").get<double>();
+    robot.power = {json.at("left").get<int>(), json.at("right").get<int>()};
+    robot.step_index = json.at("step_index").get<int64_t>();
+    robot.random_state = json.at("random_state").get<std::string>();
+    // Absent in the state of a simulator built before the sensor profiles: seeded afresh.
+    if (json.contains("chip_random_state")) {
+        robot.chip_random_state = json.at("chip_random_state").get<std::string>();
+    }
+    // Absent in the state of a simulator built before the fault schedule: nothing was stuck.
+    if (json.contains("last_readings")) {
+        for (const auto& [sensor, reading] : json.at("last_readings").items()) {
+            robot.last_readings[sensor] = {reading.at(0).get<double>(), reading.at(1).get<double>(),
+                                           reading.at(2).get<double>()};
+        }
+    }
+    if (json.contains("last_battery_volts")) {
+        robot.last_battery_volts = json.at("last_battery_volts").get<double>();
+    }
+    // Absent in the state of a simulator built before the map: no contact was possible.
+    if (json.contains("contacts")) robot.contacts = json.at("contacts").get<int64_t>();
+    return robot;
+}
+
+}  // namespace
+
+std::string to_json(const SavedState& state) {
+    // The first robot's fields at the top, as a one-robot simulator has always saved them.
+    nlohmann::json json = robot_json(state.robot);
+    json["sim_utime"] = state.sim_utime;
+    if (!state.robots.empty()) {
+        nlohmann::json robots = nlohmann::json::array();
+        for (const auto& [name, robot] : state.robots) {
+            nlohmann::json entry = robot_json(robot);
+            entry["name"] = name;
+            robots.push_back(std::move(entry));
+        }
+        json["robots"] = robots;
     }
     if (state.obstacles) {
         nlohmann::json boxes = nlohmann::json::array();
@@ -46,33 +95,13 @@ SavedState saved_state_from_json(const std::string& text) {
     try {
         const nlohmann::json json = nlohmann::json::parse(text);
         SavedState state;
-        Pose& pose = state.robot.pose;
-        pose.x_m = json.at("x").get<double>();
-        pose.y_m = json.at("y").get<double>();
-        pose.bearing_deg = json.at("bearing_deg").get<double>();
-        pose.velocity_mps = json.at("velocity").get<double>();
-        pose.angular_velocity_dps = json.at("angular_velocity_dps").get<double>();
-        pose.acceleration_mps2 = json.at("acceleration_mps2").get<double>();
-        state.robot.power = {json.at("left").get<int>(), json.at("right").get<int>()};
-        state.robot.step_index = json.at("step_index").get<int64_t>();
+        state.robot = robot_from_json(json);
         state.sim_utime = json.at("sim_utime").get<int64_t>();
-        state.robot.random_state = json.at("random_state").get<std::string>();
-        // Absent in the state of a simulator built before the sensor profiles: seeded afresh.
-        if (json.contains("chip_random_state")) {
-            state.robot.chip_random_state = json.at("chip_random_state").get<std::string>();
-        }
-        // Absent in the state of a simulator built before the fault schedule: nothing was stuck.
-        if (json.contains("last_readings")) {
-            for (const auto& [sensor, reading] : json.at("last_readings").items()) {
-                state.robot.last_readings[sensor] = {reading.at(0).get<double>(), reading.at(1).get<double>(),
-                                                     reading.at(2).get<double>()};
+        if (json.contains("robots")) {
+            for (const auto& entry : json.at("robots")) {
+                state.robots.push_back({entry.at("name").get<std::string>(), robot_from_json(entry)});
             }
         }
-        if (json.contains("last_battery_volts")) {
-            state.robot.last_battery_volts = json.at("last_battery_volts").get<double>();
-        }
-        // Absent in the state of a simulator built before the map: no contact was possible.
-        if (json.contains("contacts")) state.robot.contacts = json.at("contacts").get<int64_t>();
         if (json.contains("obstacles")) {
             state.obstacles.emplace();
             for (const auto& box : json.at("obstacles")) {

@@ -1,7 +1,8 @@
 #pragma once
 // What the simulator hands across a reload, as JSON: the true pose, the power it drives with,
 // the step count and sim time, the random generators, and each sensor's last reading (which a
-// stuck sensor repeats), so a reloaded simulator carries on where the old one stopped.
+// stuck sensor repeats), so a reloaded simulator carries on where the old one stopped. In a
+// world of named robots, each robot's under its name too.
 
 #include "obstacles.hpp"
 #include "simulated_robot.hpp"
@@ -14,10 +15,17 @@
 
 namespace diddy::simulator {
 
-struct SavedState {
+// One robot of a world of named robots ([[simulator.robots]]).
+struct NamedRobotState {
+    std::string name;
     RobotState robot;
+};
+
+struct SavedState {
+    RobotState robot;       // the first robot's (the only one, without [[simulator.robots]])
     int64_t sim_utime = 0;  // the sim time of the last published step
     std::optional<std::vector<map::Box>> obstacles;  // the world's, with a map (none saved without one)
+    std::vector<NamedRobotState> robots;  // every robot's, by name, in a world of named robots
 };
 
 std::string to_json(const SavedState& state);

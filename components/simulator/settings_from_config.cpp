@@ -1,5 +1,7 @@
 #include "settings_from_config.hpp"
 
+#include "fleet_from_config.hpp"
+
 #include "faults_from_config.hpp"
 #include "sensor_profile_from_config.hpp"
 #include "ultrasonic_from_config.hpp"
@@ -83,7 +85,9 @@ std::vector<map::Box> read_obstacles(const diddy::Config& config, const Simulato
         if (auto problem = map::box_problem(*settings.map, box)) {
             throw diddy::ConfigError(where + *problem + "; fix the entry in the host's config file");
         }
-        if (map::where_blocked(map::with_obstacles(*settings.map, {box}), settings.footprint, start)) {
+        // With [[simulator.robots]] tables fleet_from_config checks each robot's start instead.
+        if (!config.table().contains("robots") &&
+            map::where_blocked(map::with_obstacles(*settings.map, {box}), settings.footprint, start)) {
             throw diddy::ConfigError(fmt::format("{}{} covers the robot's start pose ({:g}, {:g}): move the obstacle "
                                                  "or start_x/start_y",
                                                  where, map::describe(box), start.x, start.y));
@@ -103,8 +107,10 @@ void read_world(const diddy::Config& config, SimulatorSettings& settings) {
     if (!settings.world_file.empty()) {
         try {
             auto grid = std::make_shared<const map::OccupancyGrid>(map::load_map(settings.world_file));
-            map::check_start_pose(*grid, settings.footprint,
-                                  {settings.start.x_m, settings.start.y_m, settings.start.bearing_deg});
+            if (!config.table().contains("robots")) {  // else each robot's start, in fleet_from_config
+                map::check_start_pose(*grid, settings.footprint,
+                                      {settings.start.x_m, settings.start.y_m, settings.start.bearing_deg});
+            }
             settings.map = std::move(grid);
         } catch (const map::MapError& error) {
             throw diddy::ConfigError("config [" + config.section() + "] map = \"" + settings.world_file +
@@ -165,6 +171,7 @@ SimulatorSettings settings_from_config(const diddy::Config& config) {
     settings.latency_report_path = config.get<std::string>("latency_report_path", settings.latency_report_path);
     settings.faults = faults_from_config(config, settings.magnetometers);
     world_from_config(config, settings);  // after the start pose, which it checks
+    fleet_from_config(config, settings);  // after the world, which its starts are checked on
     return settings;
 }
 

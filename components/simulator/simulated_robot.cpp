@@ -27,22 +27,29 @@ SimulatedRobot::SimulatedRobot(const SimulatorSettings& settings)
     pose_.bearing_deg = diddy::wrap_bearing_deg(pose_.bearing_deg);
 }
 
-void SimulatedRobot::advance() {
-    const Pose next = integrate(pose_, power_, settings_.dynamics, settings_.step_s(), draws_.speed_factors);
+Pose SimulatedRobot::proposed() const {
+    return integrate(pose_, power_, settings_.dynamics, settings_.step_s(), draws_.speed_factors);
+}
+
+void SimulatedRobot::advance(const std::string* robot_in_way) {
+    const Pose next = proposed();
     ++step_index_;
+    std::optional<map::Blockage> blocked;
     if (settings_.world) {
-        auto blocked = map::where_blocked(*settings_.world, settings_.footprint, {next.x_m, next.y_m, next.bearing_deg});
-        if (blocked) {
-            if (!contact_) ++contacts_;
-            contact_ = blocked;
-            // The wall takes the step: no motion, and what the sensors feel of it is a stop.
-            pose_.acceleration_mps2 = -pose_.velocity_mps / settings_.step_s();
-            pose_.velocity_mps = 0.0;
-            pose_.angular_velocity_dps = 0.0;
-            return;
-        }
-        contact_.reset();
+        blocked = map::where_blocked(*settings_.world, settings_.footprint, {next.x_m, next.y_m, next.bearing_deg});
     }
+    if (blocked || robot_in_way) {
+        if (!in_contact()) ++contacts_;  // a contact's onset, with a wall or a robot alike
+        contact_ = blocked;
+        robot_contact_ = robot_in_way ? std::optional<std::string>(*robot_in_way) : std::nullopt;
+        // The wall (or the robot) takes the step: no motion, and what the sensors feel of it is a stop.
+        pose_.acceleration_mps2 = -pose_.velocity_mps / settings_.step_s();
+        pose_.velocity_mps = 0.0;
+        pose_.angular_velocity_dps = 0.0;
+        return;
+    }
+    contact_.reset();
+    robot_contact_.reset();
     pose_ = next;
 }
 

@@ -34,6 +34,7 @@ namespace diddy::simulator {
 
 // What one step publishes, all stamped with its utime.
 struct StepOutput {
+    std::size_t robot = 0;  // which of the simulator's robots (Stepper::robot_name)
     int64_t utime = 0;
     int64_t step_index = 0;
     Pose pose;                                          // ground truth
@@ -79,16 +80,22 @@ public:
     void set_power(EnginePower power) { power_ = power; }
     EnginePower power() const { return power_; }
 
+    // Where one step of step_ms with the current power would take it, walls or not.
+    Pose proposed() const;
     // One step of step_ms with the current power. On a map (SimulatorSettings::world), a step
     // that would put the footprint on a wall is not taken: the robot stands where it was, its
-    // speed 0, in contact with that wall until a step takes it away.
-    void advance();
+    // speed 0, in contact with that wall until a step takes it away. So with `robot_in_way`,
+    // the name of another robot this step would run into (Stepper decides, for both at once).
+    void advance(const std::string* robot_in_way = nullptr);
     // The world the robot meets from the next step on (obstacles placed or taken away).
     void set_world(std::shared_ptr<const map::OccupancyGrid> world) { settings_.world = std::move(world); }
     // Contacts with a wall since the start: each time a step found the way blocked after one
     // that was not. The wall's cell of the last one, while in contact.
     int64_t contacts() const { return contacts_; }
     const std::optional<map::Blockage>& contact() const { return contact_; }
+    // The other robot it is in contact with ("" for the robot with no name), while it is.
+    const std::optional<std::string>& robot_contact() const { return robot_contact_; }
+    bool in_contact() const { return contact_.has_value() || robot_contact_.has_value(); }
     // The samples of the current step, as the faults in effect leave them. Draws noise and
     // dropout: call it once per step.
     StepOutput observe(int64_t utime);
@@ -128,6 +135,7 @@ private:
     std::optional<double> last_battery_volts_;
     int64_t contacts_ = 0;
     std::optional<map::Blockage> contact_;
+    std::optional<std::string> robot_contact_;
 };
 
 }  // namespace diddy::simulator

@@ -14,6 +14,10 @@
 // waits after every step until the host's components have handled what it set off
 // (Context::when_settled), and for the engine power when every sample due was published, but
 // those a silent fault keeps back.
+//
+// A world of robots ([[simulator.robots]]): each robot publishes and listens on its own channels
+// (DIDDY_RAW_MAG/r1, DIDDY_ENGINE_POWER/r1, ...), one DIDDY_CLOCK ticks for all of them, and
+// a robot that runs into another stops as at a wall (stepper.hpp).
 
 #include "obstacle_world.hpp"
 #include "raw_sample_messages.hpp"
@@ -56,6 +60,13 @@ public:
           settings_(diddy::simulator::settings_from_config(config())),
           stepper_(settings_, diddy::simulator::time_mode(context.clock().simulated(), settings_.rate),
                    [this](const StepOutput& step) { publish(step); }) {
+        if (!settings_.robots.empty() && !context.robot().empty()) {
+            throw diddy::ConfigError("config [" + config().section() + "]: robot = \"" + context.robot() +
+                                     "\", but the simulator's robots are its [[" + config().section() +
+                                     ".robots]] tables, each on its own channels; remove robot (or [host] robot)");
+        }
+        for (std::size_t i = 0; i < stepper_.robot_count(); ++i) channels_.emplace_back(channels_of(i));
+        reported_.resize(stepper_.robot_count());
         if (settings_.map) obstacles_.emplace(settings_.map, settings_.obstacles);
         if (stepper_.mode() == TimeMode::lockstep) {
             // Each step waits until the host has handled all it set off (in-host delivery), so
@@ -67,9 +78,10 @@ public:
     }
 
     diddy::Result on_start() override {
-        context().subscribe<diddy::engine_power_t>(
-            context().channel(diddy::channel::engine_power),
-            [this](const diddy::engine_power_t& power) { on_engine_power(power); });
+        for (std::size_t i = 0; i < channels_.size(); ++i) {
+            context().subscribe<diddy::engine_power_t>(
+                channels_[i].engine_power, [this, i](const diddy::engine_power_t& power) { on_engine_power(i, power); });
+        }
         context().subscribe<diddy::sim_obstacle_t>(
             diddy::channel::sim_obstacle, [this](const diddy::sim_obstacle_t& request) { on_obstacle(request); });
         context().every_wall_clock(std::chrono::seconds(1), [this] { publish_world(0, {}); });
@@ -105,13 +117,22 @@ public:
 
     diddy::Result on_stop() override {
         const auto latency = stepper_.latency();
-        log().info("sensor-to-actuator latency: {} samples answered, p50 {} us, p99 {} us, max {} us", latency.count,
-                   latency.p50_us, latency.p99_us, latency.max_us);
+        for (std::size_t i = 0; i < stepper_.robot_count(); ++i) {
+            const auto each = stepper_.latency(i);
+            log().info("{}sensor-to-actuator latency: {} samples answered, p50 {} us, p99 {} us, max {} us", who(i),
+                       each.count, each.p50_us, each.p99_us, each.max_us);
+        }
+        int64_t contacts = 0;
+        uint64_t trips = 0;
+        for (std::size_t i = 0; i < stepper_.robot_count(); ++i) {
+            contacts += stepper_.robot(i).contacts();
+            trips += stepper_.deadman_trips(i);
+        }
         log().info("lockstep timeouts {}, clamped engine powers {}, ignored engine powers {}, deadman trips {}{}",
-                   stepper_.lockstep_timeouts(), stepper_.clamped_powers(), stepper_.ignored_powers(),
-                   stepper_.deadman_trips(),
-                   settings_.world ? fmt::format(", contacts with walls and obstacles {}", stepper_.robot().contacts())
-                                   : std::string());
+                   stepper_.lockstep_timeouts(), stepper_.clamped_powers(), stepper_.ignored_powers(), trips,
+                   stepper_.robot_count() > 1 ? fmt::format(", contacts with walls, obstacles and robots {}", contacts)
+                   : settings_.world          ? fmt::format(", contacts with walls and obstacles {}", contacts)
+                                              : std::string());
         if (!settings_.latency_report_path.empty()) {
             write_latency_report(latency);
         }
@@ -137,13 +158,34 @@ public:
     }
 
 private:
+    // A robot's channels, made once: a step publishes on them at 100 Hz.
+    struct RobotChannels {
+        std::string raw_magnetometer, raw_accelerometer, raw_range, ground_truth, battery, engine_power;
+    };
+    RobotChannels channels_of(std::size_t robot) {
+        const std::string& name = stepper_.robot_name(robot);
+        // The robot with no name serves the instance's robot (its `robot`, or [host] robot).
+        auto of = [&](const char* base) {
+            return name.empty() ? context().channel(base) : diddy::channel::for_robot(base, name);
+        };
+        return {of(diddy::channel::raw_magnetometer), of(diddy::channel::raw_accelerometer), of(diddy::channel::raw_range),
+                of(diddy::channel::ground_truth), of(diddy::channel::battery), of(diddy::channel::engine_power)};
+    }
+    // "r2: " before what a log line says of robot r2; "" for the robot with no name.
+    std::string who(std::size_t robot) const {
+        const std::string& name = stepper_.robot_name(robot);
+        return name.empty() ? std::string() : name + ": ";
+    }
+
     void publish(const StepOutput& step) {
-        report_deadman();
-        report_contact();
+        const std::size_t robot = step.robot;
+        const RobotChannels& channels = channels_[robot];
+        report_deadman(robot);
+        report_contact(robot);
         for (const auto& fault : step.faults_taking_effect) {
-            log().info("fault at {:.2f} s: {}", fault.at_s, diddy::simulator::describe(fault));
+            log().info("{}fault at {:.2f} s: {}", who(robot), fault.at_s, diddy::simulator::describe(fault));
         }
-        if (stepper_.mode() != TimeMode::wall_clock) {
+        if (stepper_.mode() != TimeMode::wall_clock && robot == 0) {  // one tick of the world's time
             diddy::sim_clock_t clock;
             clock.utime = step.utime;
             clock.rate = settings_.rate;
@@ -157,16 +199,16 @@ private:
         }
         for (std::size_t i = 0; i < step.magnetic_fields_ut.size(); ++i) {
             if (const auto raw = diddy::simulator::raw_magnetometer_message(step, i, settings_)) {
-                context().publish(context().channel(diddy::channel::raw_magnetometer), *raw);
+                context().publish(channels.raw_magnetometer, *raw);
             }
         }
         if (const auto raw = diddy::simulator::raw_accelerometer_message(step)) {
-            context().publish(context().channel(diddy::channel::raw_accelerometer), *raw);
+            context().publish(channels.raw_accelerometer, *raw);
         }
         if (obstacles_) {  // on a map (ultrasonic modules need one): its walls and the obstacles now
             const auto echoes = ultraborg_.fire(step.step_index, step.pose, *obstacles_->world());
             for (const auto& raw : diddy::simulator::raw_range_messages(step, echoes)) {
-                context().publish(context().channel(diddy::channel::raw_range), raw);
+                context().publish(channels.raw_range, raw);
             }
         }
         diddy::ground_truth_t truth;
@@ -176,31 +218,38 @@ private:
         truth.bearing_deg = step.pose.bearing_deg;
         truth.velocity = step.pose.velocity_mps;
         truth.angular_velocity_dps = step.pose.angular_velocity_dps;
-        truth.in_contact = stepper_.robot().contact().has_value();
-        truth.contacts = stepper_.robot().contacts();
-        context().publish(context().channel(diddy::channel::ground_truth), truth);
+        truth.in_contact = stepper_.robot(robot).in_contact();
+        truth.contacts = stepper_.robot(robot).contacts();
+        context().publish(channels.ground_truth, truth);
         if (step.battery_volts) {
             diddy::battery_t battery;
             battery.utime = step.utime;
             battery.source = "sim";
             battery.volts = *step.battery_volts;
-            context().publish(context().channel(diddy::channel::battery), battery);
+            context().publish(channels.battery, battery);
         }
     }
 
     // Once per trip, as the motor drivers say it (their log and problem), throttled.
     // Each contact with a wall, when it begins (throttled as the other counts are).
-    void report_contact() {
-        const auto& robot = stepper_.robot();
-        if (robot.contacts() == reported_contacts_) return;
-        reported_contacts_ = robot.contacts();
-        if (!robot.contact() || !diddy::worth_logging(static_cast<uint64_t>(reported_contacts_))) return;
-        const auto& wall = *robot.contact();
+    void report_contact(std::size_t index) {
+        const auto& robot = stepper_.robot(index);
+        int64_t& reported = reported_[index].contacts;
+        if (robot.contacts() == reported) return;
+        reported = robot.contacts();
+        if (!robot.in_contact() || !diddy::worth_logging(static_cast<uint64_t>(reported))) return;
         const auto& pose = robot.pose();
-        log().warn("the robot at ({:.2f}, {:.2f}) facing {:.1f} ran into {} at ({:.2f}, {:.2f}), pixel ({}, {}) "
+        const std::string name = stepper_.robot_name(index).empty() ? "the robot" : "robot " + stepper_.robot_name(index);
+        if (robot.robot_contact()) {
+            log().warn("{} at ({:.2f}, {:.2f}) facing {:.1f} ran into robot {}: it stopped there ({} contacts so far)",
+                       name, pose.x_m, pose.y_m, pose.bearing_deg, *robot.robot_contact(), reported);
+            return;
+        }
+        const auto& wall = *robot.contact();
+        log().warn("{} at ({:.2f}, {:.2f}) facing {:.1f} ran into {} at ({:.2f}, {:.2f}), pixel ({}, {}) "
                    "of {}: it stopped there ({} contacts so far)",
-                   pose.x_m, pose.y_m, pose.bearing_deg, what_is_at(wall.center), wall.center.x, wall.center.y,
-                   wall.cell.column, wall.cell.row, settings_.world_file, reported_contacts_);
+                   name, pose.x_m, pose.y_m, pose.bearing_deg, what_is_at(wall.center), wall.center.x, wall.center.y,
+                   wall.cell.column, wall.cell.row, settings_.world_file, reported);
     }
 
     // "the wall", or "obstacle NAME" when the cell is one of the boxes the map does not have.
@@ -216,13 +265,13 @@ private:
         return "the wall";
     }
 
-    void report_deadman() {
-        const uint64_t trips = stepper_.deadman_trips();
-        if (trips == deadman_trips_reported_) return;
-        deadman_trips_reported_ = trips;
-        const std::string problem = fmt::format("deadman: no DIDDY_ENGINE_POWER for {} ms of sim time: motors off "
-                                                "until the next, as the robot's motor board would",
-                                                settings_.deadman_ms);
+    void report_deadman(std::size_t robot) {
+        const uint64_t trips = stepper_.deadman_trips(robot);
+        if (trips == reported_[robot].deadman_trips) return;
+        reported_[robot].deadman_trips = trips;
+        const std::string problem = fmt::format("deadman: no {} for {} ms of sim time: motors off until the next, as "
+                                                "the robot's motor board would",
+                                                channels_[robot].engine_power, settings_.deadman_ms);
         if (diddy::worth_logging(trips)) {
             log().warn("{} ({} so far): are the pathfinder and the robot component running?", problem, trips);
         }
@@ -252,9 +301,13 @@ private:
             outcome = {false, "the simulator has no map, so nothing to put an obstacle on; set [simulator] map "
                               "(maps/arena.yaml is the empty arena) and reload it"};
         } else if (request.action == diddy::sim_obstacle_t::ADD) {
-            const auto& pose = stepper_.robot().pose();
+            std::vector<diddy::simulator::ObstacleWorld::PlacedRobot> robots;
+            for (std::size_t i = 0; i < stepper_.robot_count(); ++i) {
+                const auto& pose = stepper_.robot(i).pose();
+                robots.push_back({stepper_.robot_name(i), {pose.x_m, pose.y_m, pose.bearing_deg}});
+            }
             outcome = obstacles_->add({request.name, request.x_min, request.y_min, request.x_max, request.y_max},
-                                      settings_.footprint, {pose.x_m, pose.y_m, pose.bearing_deg});
+                                      settings_.footprint, robots);
         } else if (request.action == diddy::sim_obstacle_t::REMOVE) {
             outcome = obstacles_->remove(request.name);
         } else if (request.action == diddy::sim_obstacle_t::CLEAR) {
@@ -291,8 +344,8 @@ private:
         context().publish(diddy::channel::sim_world, world);
     }
 
-    void on_engine_power(const diddy::engine_power_t& power) {
-        const auto outcome = stepper_.on_engine_power(power.utime, power.left, power.right);
+    void on_engine_power(std::size_t robot, const diddy::engine_power_t& power) {
+        const auto outcome = stepper_.on_engine_power(robot, power.utime, power.left, power.right);
         if (outcome.clamped && diddy::worth_logging(stepper_.clamped_powers())) {
             log().warn("engine power ({}, {}) at utime {} is outside -100..100: clamped; {} clamped so far", power.left,
                        power.right, power.utime, stepper_.clamped_powers());
@@ -303,8 +356,18 @@ private:
         }
     }
 
+    // The channels whose power the step waits for: DIDDY_ENGINE_POWER, or the robots' that are late.
+    std::string awaited_power_channels() const {
+        std::string channels;
+        for (std::size_t i = 0; i < channels_.size(); ++i) {
+            if (stepper_.awaiting_power_of(i)) channels += (channels.empty() ? "" : ", ") + channels_[i].engine_power;
+        }
+        return channels;
+    }
+
     void poll() {
         const auto awaited = stepper_.awaited_utime();
+        const std::string late = awaited_power_channels();  // before poll() ends the wait
         const bool awaiting_power = stepper_.awaiting_power();
         const uint64_t timeouts_before = stepper_.lockstep_timeouts();
         stepper_.poll();
@@ -314,9 +377,9 @@ private:
         }
         const std::string problem =
             awaiting_power
-                ? fmt::format("lockstep: no DIDDY_ENGINE_POWER with utime {} within {} ms; stepped with the previous "
-                              "power ({} timeouts so far): is the robot component running?",
-                              awaited.value_or(0), settings_.lockstep_timeout_ms, timeouts)
+                ? fmt::format("lockstep: no {} with utime {} within {} ms; stepped with the previous power ({} "
+                              "timeouts so far): is the robot component running?",
+                              late, awaited.value_or(0), settings_.lockstep_timeout_ms, timeouts)
                 : fmt::format("lockstep: the host's components were still handling the step at utime {} after {} ms; "
                               "stepped on ({} timeouts so far): a handler that slow makes the run depend on timing; "
                               "raise lockstep_timeout_ms in [{}] if it must be",
@@ -346,11 +409,15 @@ private:
     const diddy::simulator::SimulatorSettings settings_;
     const diddy::simulator::SimulatedUltraBorg ultraborg_{settings_.ultrasonic, settings_.step_us(), settings_.seed};
     Stepper stepper_;
-    int64_t reported_contacts_ = 0;
+    std::vector<RobotChannels> channels_;  // per robot of the stepper
+    struct Reported {
+        int64_t contacts = 0;
+        uint64_t deadman_trips = 0;
+    };
+    std::vector<Reported> reported_;  // per robot: what the log has said
     bool started_before_ = false;
     bool problem_shown_ = false;
     std::string clock_sender_;  // sim_clock_t.sender
-    uint64_t deadman_trips_reported_ = 0;
     // The map's obstacles, with a map: from config, then as placed and taken away (kept across a reload).
     std::optional<diddy::simulator::ObstacleWorld> obstacles_;
 };

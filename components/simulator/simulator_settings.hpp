@@ -24,6 +24,12 @@
 
 namespace diddy::simulator {
 
+// One robot of the world ([[simulator.robots]]): its name (its channels end in /NAME) and start.
+struct RobotStart {
+    std::string name;
+    Pose start;
+};
+
 struct SimulatorSettings {
     Pose start{1.0, 1.0, 90.0};               // start_x, start_y, start_bearing_deg
     DynamicsParameters dynamics;
@@ -53,6 +59,9 @@ struct SimulatorSettings {
     std::string world_file;                   // the map's YAML, as configured
     map::Footprint footprint{0.24, 0.20};
     UltrasonicSettings ultrasonic;            // [[simulator.ultrasonic]] and the ultrasonic_ keys: none by default
+    // [[simulator.robots]]: the world's robots, each with the sensors above; none: one robot with
+    // no name at `start`.
+    std::vector<RobotStart> robots;
 
     int64_t step_us() const { return step_ms * 1000; }
     int64_t deadman_us() const { return deadman_ms * 1000; }

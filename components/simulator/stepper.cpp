@@ -1,5 +1,9 @@
 #include "stepper.hpp"
 
+#include "fleet_from_config.hpp"
+
+#include <algorithm>
+#include <stdexcept>
 #include <utility>
 
 namespace diddy::simulator {
@@ -23,16 +27,48 @@ Stepper::Stepper(const SimulatorSettings& settings, TimeMode mode, Publish publi
       mode_(mode),
       publish_(std::move(publish)),
       steady_now_(std::move(steady_now)),
-      robot_(settings),
       gate_(std::chrono::milliseconds(settings.lockstep_timeout_ms)),
-      deadman_(settings.deadman_us()),
-      sim_utime_(settings.start_utime) {}
+      sim_utime_(settings.start_utime) {
+    if (settings.robots.empty()) {
+        robots_.push_back({"", SimulatedRobot(settings), LatencyRecorder(), Deadman(settings.deadman_us())});
+    }
+    for (const RobotStart& start : settings.robots) {
+        robots_.push_back({start.name, SimulatedRobot(robot_settings(settings, start)), LatencyRecorder(),
+                           Deadman(settings.deadman_us())});
+    }
+}
+
+SavedState Stepper::state() const {
+    SavedState state{robots_.front().robot.state(), sim_utime_, std::nullopt, {}};
+    if (!robots_.front().name.empty()) {
+        for (const Slot& slot : robots_) state.robots.push_back({slot.name, slot.robot.state()});
+    }
+    return state;
+}
 
 void Stepper::restore(const SavedState& state) {
-    robot_.restore(state.robot);
+    std::vector<std::string> saved_names, names;
+    for (const auto& saved : state.robots) saved_names.push_back(saved.name);
+    for (const Slot& slot : robots_) {
+        if (!slot.name.empty()) names.push_back(slot.name);
+    }
+    if (saved_names != names) {
+        auto listed = [](const std::vector<std::string>& list) {
+            std::string text;
+            for (const auto& name : list) text += (text.empty() ? "" : ", ") + name;
+            return text.empty() ? std::string("the robot with no name") : text;
+        };
+        throw std::invalid_argument("the saved state is of " + listed(saved_names) + ", this world's robots are " +
+                                    listed(names) + ": the [[simulator.robots]] tables changed; stop and start it "
+                                    "instead of reloading it");
+    }
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+        Slot& slot = robots_[i];
+        slot.robot.restore(state.robots.empty() ? state.robot : state.robots[i].robot);
+        // When the last power came is not saved: a robot that drives counts from here.
+        if (slot.robot.power() != EnginePower{}) slot.deadman.power_arrived(state.sim_utime);
+    }
     sim_utime_ = state.sim_utime;
-    // When the last power came is not saved: a robot that drives counts from here.
-    if (robot_.power() != EnginePower{}) deadman_.power_arrived(sim_utime_);
     resumed_ = true;  // that step was published already: the next one comes first
 }
 
@@ -65,20 +101,21 @@ void Stepper::poll() {
     run_until_wait();  // after a timeout: with the previous power
 }
 
-PowerOutcome Stepper::on_engine_power(int64_t utime, int left_percent, int right_percent) {
+PowerOutcome Stepper::on_engine_power(std::size_t robot, int64_t utime, int left_percent, int right_percent) {
+    Slot& slot = robots_.at(robot);
     const ClampedPower clamped = clamp_power(left_percent, right_percent);
     if (clamped.clamped) {
         ++clamped_powers_;
     }
-    latency_.power_arrived(utime, steady_now_());
+    slot.latency.power_arrived(utime, steady_now_());
     if (mode_ != TimeMode::lockstep) {
-        adopt(clamped.power);
+        adopt(slot, clamped.power);
         return {clamped.clamped, true};
     }
-    if (!gate_.offer(utime)) {
+    if (!gate_.offer(robot, utime)) {
         return {clamped.clamped, false};
     }
-    adopt(clamped.power);
+    adopt(slot, clamped.power);
     run_until_wait();
     return {clamped.clamped, true};
 }
@@ -89,31 +126,63 @@ void Stepper::on_settled(int64_t utime) {
     run_until_wait();
 }
 
-void Stepper::adopt(EnginePower power) {
-    robot_.set_power(power);
-    deadman_.power_arrived(sim_utime_);  // it drives from the next step, which begins now
+void Stepper::adopt(Slot& slot, EnginePower power) {
+    slot.robot.set_power(power);
+    slot.deadman.power_arrived(sim_utime_);  // it drives from the next step, which begins now
+}
+
+const std::string* Stepper::robot_in_way(std::size_t i, const std::vector<Pose>& proposed) const {
+    auto pose_of = [](const Pose& pose) { return map::Pose{pose.x_m, pose.y_m, pose.bearing_deg}; };
+    const map::Pose next = pose_of(proposed[i]);
+    for (std::size_t j = 0; j < robots_.size(); ++j) {
+        if (j == i) continue;
+        if (map::footprints_overlap(settings_.footprint, next, pose_of(robots_[j].robot.pose())) ||
+            map::footprints_overlap(settings_.footprint, next, pose_of(proposed[j]))) {
+            return &robots_[j].name;
+        }
+    }
+    return nullptr;
 }
 
 void Stepper::advance() {
-    if (deadman_.expires(sim_utime_)) robot_.set_power({});
-    robot_.advance();
+    for (Slot& slot : robots_) {
+        if (slot.deadman.expires(sim_utime_)) slot.robot.set_power({});
+    }
+    if (robots_.size() == 1) {
+        robots_.front().robot.advance();
+    } else {
+        // Every robot's next pose first, then each step judged against all of them: the same
+        // whatever the order.
+        std::vector<Pose> proposed;
+        proposed.reserve(robots_.size());
+        for (const Slot& slot : robots_) proposed.push_back(slot.robot.proposed());
+        std::vector<const std::string*> in_way(robots_.size());
+        for (std::size_t i = 0; i < robots_.size(); ++i) in_way[i] = robot_in_way(i, proposed);
+        for (std::size_t i = 0; i < robots_.size(); ++i) robots_[i].robot.advance(in_way[i]);
+    }
     sim_utime_ += settings_.step_us();
 }
 
 void Stepper::publish_current(int64_t wall_utime) {
     const int64_t utime = mode_ == TimeMode::wall_clock ? wall_utime : sim_utime_;
-    const StepOutput output = robot_.observe(utime);
-    const SteadyTime published_at = steady_now_();
-    publish_(output);
-    if (output.has_samples()) latency_.sample_published(utime, published_at);
+    std::vector<bool> power_due(robots_.size(), false);
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+        Slot& slot = robots_[i];
+        StepOutput output = slot.robot.observe(utime);
+        output.robot = i;
+        const SteadyTime published_at = steady_now_();
+        publish_(output);
+        if (output.has_samples()) slot.latency.sample_published(utime, published_at);
+        // The pathfinder answers a step at once only when it has both sensors' samples of it;
+        // with one dropped it answers when the next step's samples arrive, so waiting for a power
+        // would only cost a timeout. The late answer is ignored: the trajectory stays the same.
+        // A sensor a silent fault keeps quiet sends nothing to wait for: the others' samples are all.
+        power_due[i] = output.has_samples() && output.has_all_samples();
+    }
     if (mode_ != TimeMode::lockstep) return;
-    // The pathfinder answers a step at once only when it has both sensors' samples of it;
-    // with one dropped it answers when the next step's samples arrive, so waiting for a power
-    // would only cost a timeout. The late answer is ignored: the trajectory stays the same.
-    // A sensor a silent fault keeps quiet sends nothing to wait for: the others' samples are all.
-    const bool power_due = output.has_samples() && output.has_all_samples();
+    const bool any_power_due = std::find(power_due.begin(), power_due.end(), true) != power_due.end();
     const bool settle = static_cast<bool>(request_settle_);
-    if (!power_due && !settle) return;
+    if (!any_power_due && !settle) return;
     gate_.await(utime, power_due, settle, steady_now_());
     if (settle) request_settle_(utime);  // may answer at once: on_settled() then comes as a task
 }

@@ -12,7 +12,13 @@
 //               the next; without one those steps do not wait.
 //
 // Outside lockstep the newest engine power is adopted whenever it arrives. Every step is
-// handed to the publish callback; integration always uses the fixed step, never a clock.
+// handed to the publish callback, once per robot of the world (SimulatorSettings::robots), in
+// their order; integration always uses the fixed step, never a clock.
+//
+// Several robots share the world's time: a lockstep step waits for the power of every robot
+// whose samples were all published. They run into each other as into walls: a robot's step is
+// refused when its footprint would overlap another's, where that one stands or where it is
+// about to be, so that which robot steps first cannot matter (both of a head-on meeting stop).
 //
 // The motor board's deadman (deadman.hpp) runs on sim time in every mode: a step that begins
 // deadman_ms after the last adopted power drives with power 0, until the next. In lockstep only
@@ -31,6 +37,8 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace diddy::simulator {
 
@@ -67,7 +75,11 @@ public:
     void tick(int64_t wall_utime = 0);
     // lockstep: the poll timer fired; ends a timed-out wait, or goes on with a long run of steps.
     void poll();
-    PowerOutcome on_engine_power(int64_t utime, int left_percent, int right_percent);
+    // Robot 0's power (the robot with no name, when the world has no [[simulator.robots]]).
+    PowerOutcome on_engine_power(int64_t utime, int left_percent, int right_percent) {
+        return on_engine_power(0, utime, left_percent, right_percent);
+    }
+    PowerOutcome on_engine_power(std::size_t robot, int64_t utime, int left_percent, int right_percent);
     // lockstep: the host settled after the step stamped utime (set_settle).
     void on_settled(int64_t utime);
 
@@ -75,23 +87,38 @@ public:
     bool waiting() const { return gate_.waiting(); }
     std::optional<int64_t> awaited_utime() const { return gate_.awaited_utime(); }
     bool awaiting_power() const { return gate_.awaiting_power(); }
+    bool awaiting_power_of(std::size_t robot) const { return gate_.awaiting_power_of(robot); }
     int64_t sim_utime() const { return sim_utime_; }
-    const SimulatedRobot& robot() const { return robot_; }
-    void set_world(std::shared_ptr<const map::OccupancyGrid> world) { robot_.set_world(std::move(world)); }
+    std::size_t robot_count() const { return robots_.size(); }
+    const SimulatedRobot& robot(std::size_t index = 0) const { return robots_[index].robot; }
+    const std::string& robot_name(std::size_t index) const { return robots_[index].name; }
+    void set_world(std::shared_ptr<const map::OccupancyGrid> world) {
+        for (auto& slot : robots_) slot.robot.set_world(world);
+    }
     uint64_t clamped_powers() const { return clamped_powers_; }
     uint64_t lockstep_timeouts() const { return gate_.timeouts(); }
     uint64_t ignored_powers() const { return gate_.ignored_powers(); }
-    LatencySummary latency() const { return latency_.summary(); }
-    uint64_t deadman_trips() const { return deadman_.trips(); }
-    bool deadman_tripped() const { return deadman_.tripped(); }
+    LatencySummary latency(std::size_t robot = 0) const { return robots_[robot].latency.summary(); }
+    uint64_t deadman_trips(std::size_t robot = 0) const { return robots_[robot].deadman.trips(); }
+    bool deadman_tripped(std::size_t robot = 0) const { return robots_[robot].deadman.tripped(); }
 
-    SavedState state() const { return {robot_.state(), sim_utime_, std::nullopt}; }
-    // Before start(): carry on from a reloaded simulator's state.
+    SavedState state() const;
+    // Before start(): carry on from a reloaded simulator's state. Throws std::invalid_argument
+    // when it holds other robots than this world's.
     void restore(const SavedState& state);
 
 private:
-    void adopt(EnginePower power);
+    struct Slot {
+        std::string name;
+        SimulatedRobot robot;
+        LatencyRecorder latency;
+        Deadman deadman;
+    };
+
+    void adopt(Slot& slot, EnginePower power);
     void advance();
+    // The robot that robot i's next step would run into, if any (robot_bodies of this step).
+    const std::string* robot_in_way(std::size_t i, const std::vector<Pose>& proposed) const;
     void publish_current(int64_t wall_utime);
     void run_until_wait();
 
@@ -100,10 +127,8 @@ private:
     Publish publish_;
     SteadyNow steady_now_;
     RequestSettle request_settle_;
-    SimulatedRobot robot_;
+    std::vector<Slot> robots_;
     LockstepGate gate_;
-    LatencyRecorder latency_;
-    Deadman deadman_;
     int64_t sim_utime_;
     uint64_t clamped_powers_ = 0;
     bool resumed_ = false;

@@ -38,6 +38,12 @@ bool overlaps(WorldPoint center, Axis along, Axis across, double half_length, do
     return true;
 }
 
+// The heading as a unit vector in (east, north): a compass bearing's sine is its east part.
+Axis heading_of(const Pose& pose) {
+    const double bearing = pose.bearing_deg * std::numbers::pi / 180.0;
+    return {std::sin(bearing), std::cos(bearing)};
+}
+
 std::string fixed(double value) {
     char text[32];
     std::snprintf(text, sizeof text, "%.2f", value);
@@ -50,9 +56,7 @@ std::string point_text(double x, double y) { return "(" + fixed(x) + ", " + fixe
 // simulator asks where_blocked() at every step.
 template <class Visit>
 void visit_cells_under(const OccupancyGrid& grid, const Footprint& footprint, const Pose& pose, Visit&& visit) {
-    // The heading as a unit vector in (east, north): a compass bearing's sine is its east part.
-    const double bearing = pose.bearing_deg * std::numbers::pi / 180.0;
-    const Axis along{std::sin(bearing), std::cos(bearing)};
+    const Axis along = heading_of(pose);
     const Axis across{-along.y, along.x};
     const double half_length = footprint.length / 2.0;
     const double half_width = footprint.width / 2.0;
@@ -73,6 +77,28 @@ void visit_cells_under(const OccupancyGrid& grid, const Footprint& footprint, co
 }  // namespace
 
 double Footprint::turning_reach_m() const { return std::hypot(length, width) / 2.0; }
+
+bool footprints_overlap(const Footprint& footprint, const Pose& a, const Pose& b) {
+    const double dx = b.x - a.x;
+    const double dy = b.y - a.y;
+    if (std::hypot(dx, dy) >= 2.0 * footprint.turning_reach_m()) return false;  // too far apart to touch
+    const Axis a_along = heading_of(a);
+    const Axis b_along = heading_of(b);
+    const Axis a_across{-a_along.y, a_along.x};
+    const Axis b_across{-b_along.y, b_along.x};
+    const double half_length = footprint.length / 2.0;
+    const double half_width = footprint.width / 2.0;
+    // Separating axes of two rectangles: the four edge directions.
+    auto radius = [&](Axis axis, Axis along, Axis across) {
+        return half_length * std::abs(dot(axis, along.x, along.y)) + half_width * std::abs(dot(axis, across.x, across.y));
+    };
+    for (const Axis axis : {a_along, a_across, b_along, b_across}) {
+        if (std::abs(dot(axis, dx, dy)) >= radius(axis, a_along, a_across) + radius(axis, b_along, b_across) - kTouching) {
+            return false;
+        }
+    }
+    return true;
+}
 
 std::vector<Cell> cells_under(const OccupancyGrid& grid, const Footprint& footprint, const Pose& pose) {
     std::vector<Cell> cells;

@@ -31,6 +31,10 @@ struct Footprint {
 // sees that the robot reaches out of the map. Row by row from the top, left to right.
 std::vector<Cell> cells_under(const OccupancyGrid& grid, const Footprint& footprint, const Pose& pose);
 
+// Whether two robots of this footprint, at `a` and at `b`, overlap with a positive area (two
+// that only touch do not): the simulator's test for robots running into each other.
+bool footprints_overlap(const Footprint& footprint, const Pose& a, const Pose& b);
+
 // A cell under the footprint that the robot cannot stand on: occupied, or beyond the edge.
 struct Blockage {
     Cell cell;

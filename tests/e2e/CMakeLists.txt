@@ -94,6 +94,7 @@ diddy_e2e_test(whiteboard_prototype_run SIMULATION_LOOP)
 # A robot with a name: its channels, the writer, diddy-ctl --robot and diddy-trace (docs/bus-contract.md).
 diddy_e2e_test(robot_named SIMULATION_LOOP COST 10)
 diddy_e2e_test(robot_two_in_one_host COST 20)
+diddy_e2e_test(fleet_one_world SIMULATION_LOOP COST 20)
 diddy_e2e_test(whiteboard_replay SIMULATION_LOOP COST 54)
 diddy_e2e_test(whiteboard_reload SIMULATION_LOOP)
 

@@ -96,3 +96,21 @@ TEST_CASE("footprint: turning in place, its corners reach half the diagonal from
     CHECK(diddy::map::Footprint{0.24, 0.20}.turning_reach_m() == Approx(0.15620).margin(1e-5));
     CHECK(diddy::map::Footprint{0.30, 0.40}.turning_reach_m() == Approx(0.25));
 }
+
+TEST_CASE("footprint: two robots overlap when their rectangles share area, not when they only touch") {
+    const diddy::map::Footprint footprint{0.24, 0.20};
+    using diddy::map::footprints_overlap;
+    // Both facing north: side by side, 0.20 m apart centre to centre, they touch along a side.
+    CHECK_FALSE(footprints_overlap(footprint, {1.0, 1.0, 0.0}, {1.20, 1.0, 0.0}));
+    CHECK(footprints_overlap(footprint, {1.0, 1.0, 0.0}, {1.19, 1.0, 0.0}));
+    // Nose to tail: 0.24 m touches, 0.23 m overlaps.
+    CHECK_FALSE(footprints_overlap(footprint, {1.0, 1.0, 0.0}, {1.0, 1.24, 0.0}));
+    CHECK(footprints_overlap(footprint, {1.0, 1.0, 0.0}, {1.0, 1.23, 0.0}));
+    // One turned by 45 degrees beside the other: its corner reaches 0.156 m, so at 0.25 m
+    // centre to centre (0.10 m + 0.156 m > 0.25 m) they overlap, at 0.26 m they do not.
+    CHECK(footprints_overlap(footprint, {1.0, 1.0, 0.0}, {1.25, 1.0, 45.0}));
+    CHECK_FALSE(footprints_overlap(footprint, {1.0, 1.0, 0.0}, {1.26, 1.0, 45.0}));
+    // Symmetric, and far apart is apart.
+    CHECK(footprints_overlap(footprint, {1.25, 1.0, 45.0}, {1.0, 1.0, 0.0}));
+    CHECK_FALSE(footprints_overlap(footprint, {1.0, 1.0, 0.0}, {5.0, 5.0, 0.0}));
+}

@@ -77,6 +77,18 @@ TEST_CASE("obstacles: placed and taken away at run time, named, never on the rob
     CHECK(world.remove("obstacle-2").message == "no obstacle named 'obstacle-2'; the world has none");
 }
 
+
+TEST_CASE("obstacles: a box over any robot of a world is refused, naming the robot") {
+    const SimulatorSettings settings = settings_from_config(config(kOnArena));
+    ObstacleWorld world(settings.map, settings.obstacles);
+    const std::vector<ObstacleWorld::PlacedRobot> robots{{"r1", {1.0, 1.0, 90.0}}, {"r2", {3.0, 1.0, 0.0}}};
+    auto on_second = world.add({"crate", 2.9, 0.9, 3.2, 1.2}, settings.footprint, robots);
+    CHECK_FALSE(on_second.accepted);
+    CHECK(on_second.message == "obstacle crate: box (2.9, 0.9)-(3.2, 1.2) would cover robot r2, at (3.00, 1.00): "
+                               "place it beside robot r2");
+    CHECK(world.add({"crate", 2.0, 0.9, 2.3, 1.2}, settings.footprint, robots).accepted);  // between them
+}
+
 TEST_CASE("obstacles: a robot meets an obstacle placed in its way, and the contact is counted") {
     SimulatorSettings settings = settings_from_config(config(kOnArena + "start_x = 2.0\nstart_y = 5.0\n"));
     settings.dynamics.top_speed_mps = 0.5;

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Two robots in one simulated world, in lockstep (one host, a stack per robot): both drive at
+# once and arrive; then r1 is sent through where r2 stands, with no sensor to see it and no
+# traffic to stop it, and runs into r2 as into a wall: it stops, the contact is counted and
+# logged, and r2 is not pushed.
+source "$(dirname "$0")/lib.sh"
+
+loads=""
+for robot in r1 r2; do
+  for kind in magnetometer accelerometer pathfinder robot; do loads+="\"$robot-$kind=$DIDDY_COMPONENTS/$kind.so\", "; done
+done
+{
+  printf '[host]\nsim_time = true\nload = [%s"%s"]\n' "$loads" "$DIDDY_COMPONENTS/simulator.so"
+  printf '[simulator]\nrate = 0.0\nlockstep_timeout_ms = 10000\n'
+  for robot in "r1 1.0" "r2 2.0"; do
+    read -r name x <<<"$robot"
+    printf '[[simulator.robots]]\nname = "%s"\nstart_x = %s\nstart_y = 1.0\nstart_bearing_deg = 0.0\n' "$name" "$x"
+    printf '[%s-pathfinder]\nrobot = "%s"\nsource = "direct"\nstart_x = %s\nstart_y = 1.0\nstart_bearing_deg = 0.0\n' \
+      "$name" "$name" "$x"
+    for kind in magnetometer accelerometer robot; do printf '[%s-%s]\nrobot = "%s"\n' "$name" "$kind" "$name"; done
+  done
+} >"$WORK/world.toml"
+start_host world --config "$WORK/world.toml"
+wait_for_list "r2-pathfinder +r2 +ACTIVE"
+"$DIDDY_BIN/diddy-trace" --all-robots --output "$WORK/world.csv" &
+TRACE_PID=$!
+HOST_PIDS+=($TRACE_PID)
+wait_until_listening "$TRACE_PID" diddy-trace
+
+ctl --robot r1 goto 1.0 1.4 --wait --within 120 >"$WORK/r1.txt" 2>&1 &
+first=$!
+ctl --robot r2 goto 2.0 1.4 --wait --within 120 >"$WORK/r2.txt" 2>&1 || fail "r2 did not arrive: $(cat "$WORK/r2.txt")"
+wait "$first" || fail "r1 did not arrive: $(cat "$WORK/r1.txt")"
+echo "ok - two robots in one lockstep world drive at once, and both arrive"
+
+status=0
+ctl --robot r1 goto 3.0 1.4 --wait --within 120 >"$WORK/into.txt" 2>&1 || status=$?
+[ "$status" -ne 0 ] || fail "r1 arrived through r2: $(cat "$WORK/into.txt")"
+grep -q "robot r1 at ([0-9.]*, [0-9.]*) facing [0-9.]* ran into robot r2: it stopped there" "$WORK/world.log" ||
+  fail "the simulator did not log r1 running into r2"
+wait_until_read "$TRACE_PID"
+kill -TERM "$TRACE_PID"; wait "$TRACE_PID" || true
+python3 - "$WORK/world.csv" <<'PY' || fail "the trace does not show r1 stopped at r2"
+import csv, sys
+truth = {}
+for row in csv.DictReader(open(sys.argv[1])):
+    if row["channel"] == "DIDDY_GROUND_TRUTH":
+        truth.setdefault(row["robot"], []).append(row)
+r1, r2 = truth["r1"], truth["r2"]
+assert int(r1[-1]["contacts"]) >= 1 and int(r2[-1]["contacts"]) >= 1, (r1[-1], r2[-1])
+r2_x = {round(float(r["x"]), 9) for r in r2[len(r2) // 2:]}
+assert r2_x == {2.0}, r2_x  # standing, and never pushed
+farthest = max(float(r["x"]) for r in r1)
+assert farthest <= 2.0 - 0.20 + 1e-6, farthest  # nose to its side: never through it
+print(f"ok - r1 stopped at x {farthest:.3f}, at r2's side (x 2.0); both count the contact, and r2 was not pushed")
+PY
