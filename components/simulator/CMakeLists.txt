@@ -23,6 +23,7 @@ diddy_add_logic_library(simulator_logic
     obstacle_world.cpp
     mounting_tilt.cpp
     range_model.cpp
+    robot_ray.cpp
     raw_sample_messages.cpp
     run_draws.cpp
     saved_state.cpp

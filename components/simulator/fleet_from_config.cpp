@@ -26,8 +26,9 @@ RobotStart read_robot(const ConfigEntry& entry) {
     if (const std::string problem = robot_name_problem(robot.name); !problem.empty()) reader.refuse(problem);
     robot.start.x_m = reader.number("start_x", "metres east where it starts, e.g. start_x = 1.0");
     robot.start.y_m = reader.number("start_y", "metres north where it starts, e.g. start_y = 1.0");
-    robot.start.bearing_deg = reader.number_in(
-        "start_bearing_deg", "the compass bearing it starts facing, e.g. start_bearing_deg = 90", diddy::between(0, 360));
+    robot.start.bearing_deg = reader.number_in("start_bearing_deg",
+                                               "the compass bearing it starts facing, e.g. start_bearing_deg = 90",
+                                               diddy::between(0, 360));
     return robot;
 }
 
@@ -39,10 +40,10 @@ void fleet_from_config(const diddy::Config& config, SimulatorSettings& settings)
     const std::string section = config.section();
     for (const char* key : {"start_x", "start_y", "start_bearing_deg"}) {
         if (config.contains(key)) {
-            throw diddy::ConfigError(fmt::format("config [{}] {}: the start of the robot with no name, but the world's "
-                                                 "robots are [[{}.robots]] tables; give each its start there and remove "
-                                                 "{}",
-                                                 section, key, section, key));
+            throw diddy::ConfigError(fmt::format(
+                "config [{}] {}: the start of the robot with no name, but the world's robots are [[{}.robots]] "
+                "tables; give each its start there and remove {}",
+                section, key, section, key));
         }
     }
     for (const ConfigEntry& entry : entries) {
@@ -50,7 +51,9 @@ void fleet_from_config(const diddy::Config& config, SimulatorSettings& settings)
         const EntryReader reader(*entry.table, entry.where);
         const map::Pose pose{robot.start.x_m, robot.start.y_m, robot.start.bearing_deg};
         for (const RobotStart& other : settings.robots) {
-            if (other.name == robot.name) reader.refuse("robot " + robot.name + " is named twice: give each its own name");
+            if (other.name == robot.name) {
+                reader.refuse("robot " + robot.name + " is named twice: give each its own name");
+            }
             if (map::footprints_overlap(settings.footprint, pose, {other.start.x_m, other.start.y_m,
                                                                    other.start.bearing_deg})) {
                 reader.refuse(fmt::format("{} would start on top of {} at ({:g}, {:g}): start them at least {:.2f} m "

@@ -27,7 +27,8 @@ ObstacleOutcome ObstacleWorld::add(map::Box box, const map::Footprint& footprint
     return add(std::move(box), footprint, std::vector<PlacedRobot>{{"", robot}});
 }
 
-ObstacleOutcome ObstacleWorld::add(map::Box box, const map::Footprint& footprint, const std::vector<PlacedRobot>& robots) {
+ObstacleOutcome ObstacleWorld::add(map::Box box, const map::Footprint& footprint,
+                                   const std::vector<PlacedRobot>& robots) {
     if (box.name.empty()) {
         for (int number = 1; box.name.empty(); ++number) {
             const std::string name = "obstacle-" + std::to_string(number);
@@ -44,8 +45,8 @@ ObstacleOutcome ObstacleWorld::add(map::Box box, const map::Footprint& footprint
     for (const auto& [name, robot] : robots) {
         if (map::where_blocked(*world, footprint, robot) && !map::where_blocked(*world_, footprint, robot)) {
             const std::string who = name.empty() ? "the robot" : "robot " + name;
-            return {false, fmt::format("obstacle {}: {} would cover {}, at ({:.2f}, {:.2f}): place it beside {}", box.name,
-                                       map::describe(box), who, robot.x, robot.y, who)};
+            return {false, fmt::format("obstacle {}: {} would cover {}, at ({:.2f}, {:.2f}): place it beside {}",
+                                       box.name, map::describe(box), who, robot.x, robot.y, who)};
         }
     }
     world_ = std::move(world);

@@ -38,7 +38,7 @@ ModuleInWorld module_in_world(const Pose& robot, const UltrasonicModule& module)
 }
 
 ConeView look(const map::OccupancyGrid& world, const Pose& robot, const UltrasonicModule& module,
-              const RangeModelParameters& model) {
+              const RangeModelParameters& model, const RobotBodies* others) {
     const ModuleInWorld at = module_in_world(robot, module);
     const int rays = rays_across_cone(model, world.resolution());
     const double half_cone = radians(model.cone_deg) / 2.0;
@@ -47,7 +47,14 @@ ConeView look(const map::OccupancyGrid& world, const Pose& robot, const Ultrason
     ConeView view;
     view.echoes.reserve(static_cast<std::size_t>(rays));
     for (int i = 0; i < rays; ++i) {
-        const auto hit = cast_ray(world, at.position, at.direction_rad - half_cone + i * between_rays, model.max_range_m);
+        const double direction = at.direction_rad - half_cone + i * between_rays;
+        auto hit = cast_ray(world, at.position, direction, model.max_range_m);
+        if (others != nullptr && !others->poses.empty()) {
+            const double reach = hit ? hit->distance_m : model.max_range_m;
+            if (auto body = cast_ray_at_bodies(world, others->footprint, others->poses, at.position, direction, reach)) {
+                hit = body;  // a robot before the wall
+            }
+        }
         if (hit && hit->cos_incidence >= least_cos) view.echoes.push_back({hit->cell, hit->distance_m});
     }
     return view;

@@ -2,7 +2,7 @@
 // One HC-SR04 on the world's map: what its cone sees, and the echo time it reports for it.
 //
 // The cone is a fan of rays (rays_across_cone) from the module's place on the robot, each cast
-// to the first reflecting cell (grid_ray.hpp). A ray that meets its surface further from the
+// to the first reflecting cell (grid_ray.hpp), or the nearer face of another robot (robot_ray.hpp). A ray that meets its surface further from the
 // normal than the grazing limit brings nothing back (the pulse glances off, away from the
 // module); the others are the cone's echoes, and the nearest of them is what the module times.
 // What it reports (measured_echo_us): that distance with Gaussian noise, on the module's 3 mm
@@ -11,6 +11,7 @@
 
 #include "grid_ray.hpp"
 #include "pose.hpp"
+#include "robot_ray.hpp"
 #include "ultrasonic_settings.hpp"
 
 #include "occupancy_grid.hpp"  // diddy::map's
@@ -53,8 +54,9 @@ struct ModuleInWorld {
 };
 ModuleInWorld module_in_world(const Pose& robot, const UltrasonicModule& module);
 
+// `others`: the other robots of the world, whose rectangles reflect as walls do (none: null).
 ConeView look(const map::OccupancyGrid& world, const Pose& robot, const UltrasonicModule& module,
-              const RangeModelParameters& model);
+              const RangeModelParameters& model, const RobotBodies* others = nullptr);
 
 // The echo time the board gives for the first echo to arrive from `distance_m` (nullopt:
 // none), with `noise_m` added: NO_ECHO when the noisy distance is beyond max_range_m, else the

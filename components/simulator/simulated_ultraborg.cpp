@@ -29,7 +29,7 @@ SimulatedUltraBorg::SimulatedUltraBorg(const UltrasonicSettings& settings, int64
 }
 
 std::vector<RangeEcho> SimulatedUltraBorg::fire(int64_t step_index, const Pose& robot,
-                                                const map::OccupancyGrid& world) const {
+                                                const map::OccupancyGrid& world, const RobotBodies* others) const {
     std::vector<const UltrasonicModule*> firing;
     for (std::size_t i = 0; i < settings_.modules.size(); ++i) {
         if (schedule_.fires(i, step_index)) firing.push_back(&settings_.modules[i]);
@@ -37,7 +37,7 @@ std::vector<RangeEcho> SimulatedUltraBorg::fire(int64_t step_index, const Pose& 
     if (firing.empty()) return {};
     std::vector<ConeView> views;
     views.reserve(firing.size());
-    for (const UltrasonicModule* module : firing) views.push_back(look(world, robot, *module, settings_.model));
+    for (const UltrasonicModule* module : firing) views.push_back(look(world, robot, *module, settings_.model, others));
 
     std::vector<RangeEcho> echoes;
     echoes.reserve(firing.size());

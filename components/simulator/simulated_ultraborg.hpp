@@ -37,8 +37,10 @@ public:
     SimulatedUltraBorg(const UltrasonicSettings& settings, int64_t step_us, uint64_t seed);
 
     // The modules firing at step `step_index`, in socket order, and what each reads with the
-    // robot at `robot` on `world`. None when no module is configured or none fires.
-    std::vector<RangeEcho> fire(int64_t step_index, const Pose& robot, const map::OccupancyGrid& world) const;
+    // robot at `robot` on `world`, among `others` (the world's other robots; none: null). None
+    // when no module is configured or none fires.
+    std::vector<RangeEcho> fire(int64_t step_index, const Pose& robot, const map::OccupancyGrid& world,
+                                const RobotBodies* others = nullptr) const;
 
     const UltraBorgSchedule& schedule() const { return schedule_; }
 

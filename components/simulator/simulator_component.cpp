@@ -19,6 +19,7 @@
 // (DIDDY_RAW_MAG/r1, DIDDY_ENGINE_POWER/r1, ...), one DIDDY_CLOCK ticks for all of them, and
 // a robot that runs into another stops as at a wall (stepper.hpp).
 
+#include "fleet_from_config.hpp"
 #include "obstacle_world.hpp"
 #include "raw_sample_messages.hpp"
 #include "settings_from_config.hpp"
@@ -43,6 +44,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <unistd.h>
@@ -65,7 +67,14 @@ public:
                                      "\", but the simulator's robots are its [[" + config().section() +
                                      ".robots]] tables, each on its own channels; remove robot (or [host] robot)");
         }
-        for (std::size_t i = 0; i < stepper_.robot_count(); ++i) channels_.emplace_back(channels_of(i));
+        for (std::size_t i = 0; i < stepper_.robot_count(); ++i) {
+            channels_.emplace_back(channels_of(i));
+            // Each robot's UltraBorg draws its own noise, as its other sensors do (the robot with
+            // no name: the world's seed, as before).
+            const diddy::simulator::RobotStart start{stepper_.robot_name(i), settings_.start};
+            ultraborgs_.emplace_back(settings_.ultrasonic, settings_.step_us(),
+                                     diddy::simulator::robot_settings(settings_, start).seed);
+        }
         reported_.resize(stepper_.robot_count());
         if (settings_.map) obstacles_.emplace(settings_.map, settings_.obstacles);
         if (stepper_.mode() == TimeMode::lockstep) {
@@ -80,7 +89,8 @@ public:
     diddy::Result on_start() override {
         for (std::size_t i = 0; i < channels_.size(); ++i) {
             context().subscribe<diddy::engine_power_t>(
-                channels_[i].engine_power, [this, i](const diddy::engine_power_t& power) { on_engine_power(i, power); });
+                channels_[i].engine_power,
+                [this, i](const diddy::engine_power_t& power) { on_engine_power(i, power); });
         }
         context().subscribe<diddy::sim_obstacle_t>(
             diddy::channel::sim_obstacle, [this](const diddy::sim_obstacle_t& request) { on_obstacle(request); });
@@ -168,9 +178,23 @@ private:
         auto of = [&](const char* base) {
             return name.empty() ? context().channel(base) : diddy::channel::for_robot(base, name);
         };
-        return {of(diddy::channel::raw_magnetometer), of(diddy::channel::raw_accelerometer), of(diddy::channel::raw_range),
-                of(diddy::channel::ground_truth), of(diddy::channel::battery), of(diddy::channel::engine_power)};
+        return {of(diddy::channel::raw_magnetometer), of(diddy::channel::raw_accelerometer),
+                of(diddy::channel::raw_range), of(diddy::channel::ground_truth),
+                of(diddy::channel::battery), of(diddy::channel::engine_power)};
     }
+    // The world's other robots, which robot's range sensors see; null when it is alone.
+    const diddy::simulator::RobotBodies* other_robots(std::size_t robot) {
+        if (stepper_.robot_count() < 2) return nullptr;
+        others_.footprint = settings_.footprint;
+        others_.poses.clear();
+        for (std::size_t j = 0; j < stepper_.robot_count(); ++j) {
+            if (j == robot) continue;
+            const auto& pose = stepper_.robot(j).pose();
+            others_.poses.push_back({pose.x_m, pose.y_m, pose.bearing_deg});
+        }
+        return &others_;
+    }
+
     // "r2: " before what a log line says of robot r2; "" for the robot with no name.
     std::string who(std::size_t robot) const {
         const std::string& name = stepper_.robot_name(robot);
@@ -206,7 +230,8 @@ private:
             context().publish(channels.raw_accelerometer, *raw);
         }
         if (obstacles_) {  // on a map (ultrasonic modules need one): its walls and the obstacles now
-            const auto echoes = ultraborg_.fire(step.step_index, step.pose, *obstacles_->world());
+            const auto echoes = ultraborgs_[robot].fire(step.step_index, step.pose, *obstacles_->world(),
+                                                        other_robots(robot));
             for (const auto& raw : diddy::simulator::raw_range_messages(step, echoes)) {
                 context().publish(channels.raw_range, raw);
             }
@@ -239,7 +264,8 @@ private:
         reported = robot.contacts();
         if (!robot.in_contact() || !diddy::worth_logging(static_cast<uint64_t>(reported))) return;
         const auto& pose = robot.pose();
-        const std::string name = stepper_.robot_name(index).empty() ? "the robot" : "robot " + stepper_.robot_name(index);
+        const std::string& robot_name = stepper_.robot_name(index);
+        const std::string name = robot_name.empty() ? "the robot" : "robot " + robot_name;
         if (robot.robot_contact()) {
             log().warn("{} at ({:.2f}, {:.2f}) facing {:.1f} ran into robot {}: it stopped there ({} contacts so far)",
                        name, pose.x_m, pose.y_m, pose.bearing_deg, *robot.robot_contact(), reported);
@@ -277,6 +303,7 @@ private:
         }
         context().report_problem(problem);
         problem_shown_ = true;
+        problem_of_ = robot;  // its power ends it
     }
 
     // The obstacles the simulator before the reload had, where this one's map has room for them.
@@ -350,7 +377,7 @@ private:
             log().warn("engine power ({}, {}) at utime {} is outside -100..100: clamped; {} clamped so far", power.left,
                        power.right, power.utime, stepper_.clamped_powers());
         }
-        if (outcome.adopted && problem_shown_) {
+        if (outcome.adopted && problem_shown_ && (!problem_of_ || *problem_of_ == robot)) {
             context().report_problem("");
             problem_shown_ = false;
         }
@@ -387,6 +414,7 @@ private:
         log().warn("{}", problem);
         context().report_problem(problem);
         problem_shown_ = true;
+        problem_of_.reset();  // any power that steps on ends it
     }
 
     void write_latency_report(const diddy::simulator::LatencySummary& latency) {
@@ -407,7 +435,8 @@ private:
     }
 
     const diddy::simulator::SimulatorSettings settings_;
-    const diddy::simulator::SimulatedUltraBorg ultraborg_{settings_.ultrasonic, settings_.step_us(), settings_.seed};
+    std::vector<diddy::simulator::SimulatedUltraBorg> ultraborgs_;  // per robot of the stepper
+    diddy::simulator::RobotBodies others_;                          // other_robots()'s, reused
     Stepper stepper_;
     std::vector<RobotChannels> channels_;  // per robot of the stepper
     struct Reported {
@@ -417,6 +446,7 @@ private:
     std::vector<Reported> reported_;  // per robot: what the log has said
     bool started_before_ = false;
     bool problem_shown_ = false;
+    std::optional<std::size_t> problem_of_;  // the robot whose deadman the problem tells of
     std::string clock_sender_;  // sim_clock_t.sender
     // The map's obstacles, with a map: from config, then as placed and taken away (kept across a reload).
     std::optional<diddy::simulator::ObstacleWorld> obstacles_;

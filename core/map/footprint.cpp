@@ -90,7 +90,8 @@ bool footprints_overlap(const Footprint& footprint, const Pose& a, const Pose& b
     const double half_width = footprint.width / 2.0;
     // Separating axes of two rectangles: the four edge directions.
     auto radius = [&](Axis axis, Axis along, Axis across) {
-        return half_length * std::abs(dot(axis, along.x, along.y)) + half_width * std::abs(dot(axis, across.x, across.y));
+        return half_length * std::abs(dot(axis, along.x, along.y)) +
+               half_width * std::abs(dot(axis, across.x, across.y));
     };
     for (const Axis axis : {a_along, a_across, b_along, b_across}) {
         if (std::abs(dot(axis, dx, dy)) >= radius(axis, a_along, a_across) + radius(axis, b_along, b_across) - kTouching) {

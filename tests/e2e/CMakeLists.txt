@@ -95,6 +95,7 @@ diddy_e2e_test(whiteboard_prototype_run SIMULATION_LOOP)
 diddy_e2e_test(robot_named SIMULATION_LOOP COST 10)
 diddy_e2e_test(robot_two_in_one_host COST 20)
 diddy_e2e_test(fleet_one_world SIMULATION_LOOP COST 20)
+diddy_e2e_test(fleet_sensors SIMULATION_LOOP COST 20)
 diddy_e2e_test(whiteboard_replay SIMULATION_LOOP COST 54)
 diddy_e2e_test(whiteboard_reload SIMULATION_LOOP)
 

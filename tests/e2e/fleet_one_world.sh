@@ -1,25 +1,13 @@
 #!/usr/bin/env bash
-# Two robots in one simulated world, in lockstep (one host, a stack per robot): both drive at
-# once and arrive; then r1 is sent through where r2 stands, with no sensor to see it and no
-# traffic to stop it, and runs into r2 as into a wall: it stops, the contact is counted and
-# logged, and r2 is not pushed.
+# Two robots in one simulated world, in lockstep (the shipped config/two-robots.toml: one host,
+# a stack per robot): both drive at once and arrive; then r1 is sent through where r2 stands,
+# with no sensor to see it and no traffic to stop it, and runs into r2 as into a wall: it
+# stops, the contact is counted and logged, and r2 is not pushed.
 source "$(dirname "$0")/lib.sh"
 
-loads=""
-for robot in r1 r2; do
-  for kind in magnetometer accelerometer pathfinder robot; do loads+="\"$robot-$kind=$DIDDY_COMPONENTS/$kind.so\", "; done
-done
-{
-  printf '[host]\nsim_time = true\nload = [%s"%s"]\n' "$loads" "$DIDDY_COMPONENTS/simulator.so"
-  printf '[simulator]\nrate = 0.0\nlockstep_timeout_ms = 10000\n'
-  for robot in "r1 1.0" "r2 2.0"; do
-    read -r name x <<<"$robot"
-    printf '[[simulator.robots]]\nname = "%s"\nstart_x = %s\nstart_y = 1.0\nstart_bearing_deg = 0.0\n' "$name" "$x"
-    printf '[%s-pathfinder]\nrobot = "%s"\nsource = "direct"\nstart_x = %s\nstart_y = 1.0\nstart_bearing_deg = 0.0\n' \
-      "$name" "$name" "$x"
-    for kind in magnetometer accelerometer robot; do printf '[%s-%s]\nrobot = "%s"\n' "$name" "$kind" "$name"; done
-  done
-} >"$WORK/world.toml"
+# The shipped config/two-robots.toml, in lockstep.
+sed 's/^rate = 1.0 .*/rate = 0.0\nlockstep_timeout_ms = 10000/' "$DIDDY_SOURCE_DIR/config/two-robots.toml" >"$WORK/world.toml"
+grep -q "^rate = 0.0" "$WORK/world.toml" || fail "config/two-robots.toml has no 'rate = 1.0' line to put in lockstep"
 start_host world --config "$WORK/world.toml"
 wait_for_list "r2-pathfinder +r2 +ACTIVE"
 "$DIDDY_BIN/diddy-trace" --all-robots --output "$WORK/world.csv" &

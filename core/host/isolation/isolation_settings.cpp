@@ -62,7 +62,8 @@ InstanceConfig split_instance_config(const Config& whole) {
     if (const toml::node* node = component.get("robot")) {
         const std::optional<std::string> robot = node->value<std::string>();
         if (!robot) {
-            const std::string hint = node->is_array() ? " (a simulated world's robots are [[" + section + ".robots]] tables)" : "";
+            const std::string hint =
+                node->is_array() ? " (a simulated world's robots are [[" + section + ".robots]] tables)" : "";
             throw ConfigError("config [" + section + "]: robot must be a name in quotes, e.g. robot = \"r1\"" + hint);
         }
         if (std::string problem = robot_name_problem(*robot); !problem.empty()) {

@@ -27,7 +27,8 @@ add_executable(simulator_tests
   test_range_model.cpp
   test_simulated_ultraborg.cpp
   test_ultrasonic_config.cpp
-  test_fleet.cpp)
+  test_fleet.cpp
+  test_robot_ray.cpp)
 target_link_libraries(simulator_tests PRIVATE simulator_logic diddy::sdk nlohmann_json::nlohmann_json catch_main)
 target_compile_definitions(simulator_tests PRIVATE MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")  # the shipped maps
 catch_discover_tests(simulator_tests TEST_PREFIX "simulator: ")
