@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <unistd.h>
 #include <regex>
+#include <string_view>
 
 namespace diddy::runtime {
 
@@ -14,7 +15,8 @@ namespace {
 
 // The family of a channel: its part before the first '/' ("DIDDY_MEASUREMENT" of
 // "DIDDY_MEASUREMENT/r1").
-std::string family_of(const std::string& channel) { return channel.substr(0, channel.find('/')); }
+// A view: the wire sender asks lcm_delivers() for every message it sends.
+std::string_view family_of(std::string_view channel) { return channel.substr(0, channel.find('/')); }
 
 // LCM subscribes by regular expression (anchored at both ends); we want exactly the family:
 // FAMILY and FAMILY/anything, not FAMILY_STATUS.
@@ -124,14 +126,14 @@ int Bus::publish(const std::string& channel, const void* data, std::size_t size)
 
 bool Bus::lcm_delivers(const std::string& channel) {
     std::lock_guard lock(lcm_channels_mutex_);
-    return lcm_channels_.count(family_of(channel)) != 0;
+    return lcm_channels_.find(family_of(channel)) != lcm_channels_.end();
 }
 
 void Bus::lcm_subscribe_family_of(const std::string& channel) {
     // One LCM subscription per family, kept for the host's life: dispatch() finds the handlers.
     // Under neither of our locks: LCM holds its own while it calls dispatch(), whose handlers
     // may publish, and publish() asks lcm_delivers().
-    const std::string family = family_of(channel);
+    const std::string family(family_of(channel));
     bool first = false;
     {
         std::lock_guard lock(lcm_channels_mutex_);
@@ -203,7 +205,7 @@ void Bus::dispatch(const std::string& channel, const void* data, std::size_t siz
     if (const auto found = handlers_.find(channel); found != handlers_.end()) exact = &found->second;
     std::map<SubscriptionId, Handler>* family = nullptr;
     if (!families_.empty()) {
-        const std::string base = family_of(channel);
+        const std::string base(family_of(channel));
         const auto found = families_.find(base);
         // A family's handlers get the base and its robots' channels, not BASE/anything.
         if (found != families_.end() && channel::robot_of(channel, base)) family = &found->second;

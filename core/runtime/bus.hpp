@@ -184,7 +184,7 @@ private:
     std::mutex lcm_channels_mutex_;
     // LCM subscribes by family (the part of a channel before its first '/'), once each: the
     // families never overlap, so LCM hands each message over once, whoever subscribed to it.
-    std::set<std::string> lcm_channels_;  // the families LCM already delivers to us
+    std::set<std::string, std::less<>> lcm_channels_;  // the families LCM already delivers to us
     Refusals refusals_;
     std::atomic<bool> in_host_delivery_{false};
     Recorder record_;  // set by keep_in_host(), before the flag
