@@ -10,10 +10,7 @@ sed 's/^rate = 1.0 .*/rate = 0.0\nlockstep_timeout_ms = 10000/' "$DIDDY_SOURCE_D
 grep -q "^rate = 0.0" "$WORK/world.toml" || fail "config/two-robots.toml has no 'rate = 1.0' line to put in lockstep"
 start_host world --config "$WORK/world.toml"
 wait_for_list "r2-pathfinder +r2 +ACTIVE"
-"$DIDDY_BIN/diddy-trace" --all-robots --output "$WORK/world.csv" &
-TRACE_PID=$!
-HOST_PIDS+=($TRACE_PID)
-wait_until_listening "$TRACE_PID" diddy-trace
+trace_start "$WORK/world.csv" --all-robots
 
 ctl --robot r1 goto 1.0 1.4 --wait --within 120 >"$WORK/r1.txt" 2>&1 &
 first=$!
@@ -27,7 +24,7 @@ ctl --robot r1 goto 3.0 1.4 --wait --within 120 >"$WORK/into.txt" 2>&1 || status
 grep -q "robot r1 at ([0-9.]*, [0-9.]*) facing [0-9.]* ran into robot r2: it stopped there" "$WORK/world.log" ||
   fail "the simulator did not log r1 running into r2"
 wait_until_read "$TRACE_PID"
-kill -TERM "$TRACE_PID"; wait "$TRACE_PID" || true
+trace_stop
 python3 - "$WORK/world.csv" <<'PY' || fail "the trace does not show r1 stopped at r2"
 import csv, sys
 truth = {}

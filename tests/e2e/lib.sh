@@ -208,10 +208,11 @@ $pathfinder_keys
 TOML
 }
 
-# trace_start FILE / trace_stop: record the run with diddy-trace.
+# trace_start FILE [OPTIONS...] / trace_stop: record the run with diddy-trace (OPTIONS: its
+# own, e.g. --all-robots).
 trace_start() {
   # diddy-trace asks for a 4 MB socket buffer itself: a lockstep run sends in bursts.
-  "$DIDDY_BIN/diddy-trace" --output "$1" &
+  "$DIDDY_BIN/diddy-trace" --output "$1" "${@:2}" &
   TRACE_PID=$!
   HOST_PIDS+=($TRACE_PID)
   wait_until_listening "$TRACE_PID" diddy-trace  # it hears the run from here on

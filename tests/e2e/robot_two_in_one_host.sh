@@ -27,13 +27,10 @@ wait_for_list "r2-simulator +r2 +ACTIVE"
 [ "$(ctl list | grep -Ec ' (r1|r2) +ACTIVE ')" -eq 10 ] || fail "not every instance serves its robot: $(ctl list)"
 echo "ok - one host runs two robots' stacks of the same libraries, each instance on its robot's channels"
 
-"$DIDDY_BIN/diddy-trace" --all-robots --output "$WORK/pair.csv" &
-TRACE_PID=$!
-HOST_PIDS+=($TRACE_PID)
-wait_until_listening "$TRACE_PID" diddy-trace
+trace_start "$WORK/pair.csv" --all-robots
 ctl --robot r1 goto 1.35 1.0 --wait --within 120 >"$WORK/r1.txt" || fail "r1 did not arrive: $(cat "$WORK/r1.txt")"
 wait_until_read "$TRACE_PID"
-kill -TERM "$TRACE_PID"; wait "$TRACE_PID" || true
+trace_stop
 python3 - "$WORK/pair.csv" <<'PY' || fail "the goto for r1 did not move r1 alone"
 import csv, sys
 truth = {}
