@@ -131,3 +131,11 @@ diddy_add_logic_library(diddy_planning
   LIBRARIES diddy::map fmt::fmt
   INCLUDE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/planning)
 add_library(diddy::planning ALIAS diddy_planning)
+
+# The lane graphs a fleet drives on (maps/*.lanes.toml): read, built, checked against their map,
+# and routed on. The traffic component's, hence built unloadable. docs/traffic.md describes them.
+diddy_add_logic_library(diddy_lanes
+  SOURCES traffic/lane_file.cpp traffic/lane_graph.cpp traffic/lane_routes.cpp
+  LIBRARIES diddy::planning tomlplusplus::tomlplusplus fmt::fmt
+  INCLUDE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/traffic)
+add_library(diddy::lanes ALIAS diddy_lanes)

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Writes the shipped maps, maps/*.yaml and maps/*.pgm, in the ROS map_server convention.
+"""Writes the shipped maps, maps/*.yaml and maps/*.pgm, in the ROS map_server convention, and
+the warehouse's lane graph, maps/warehouse.lanes.toml (docs/traffic.md).
 
     scripts/make-maps.py [OUTPUT_FOLDER]    (default: the repository's maps/)
 
@@ -92,6 +93,71 @@ def warehouse():
     return world
 
 
+def warehouse_aisles():
+    """The x of each aisle's centre, west to east: the lane graph's aisles."""
+    shelves = 8
+    first_x = SIZE_M - WALL_M - shelves * (WAREHOUSE_SHELF_M + WAREHOUSE_AISLE_M)
+    return [round(first_x + k * (WAREHOUSE_SHELF_M + WAREHOUSE_AISLE_M) + WAREHOUSE_SHELF_M + WAREHOUSE_AISLE_M / 2, 2)
+            for k in range(shelves)]
+
+
+def warehouse_lanes():
+    """The warehouse's one-way lanes, as a TOML drawing: aisles alternately north and south,
+    the cross aisle west, the top aisle east, a road east under the shelves and one west along
+    the bottom wall, a lane north along the west wall with six drive-through parking bays, a link
+    from it onto the road, and a lane from the cross aisle south onto the road. The shortest
+    loop is round two aisles (docs/traffic.md: why no robot deadlocks). Every lane keeps the robot's centre 0.25 m or more from a
+    wall or a shelf, more than the costmap's lethal 0.181 m."""
+    aisles = warehouse_aisles()
+    road, bottom, cross, top = 1.70, 0.35, 5.80, 9.65
+    west_up, west_down = 0.60, 2.10
+    bays = [1.00, 2.40, 3.80, 5.20, 6.60, 8.00]  # where each bay's pocket leaves the west lane
+    lanes, places = [], []
+
+    def lane(name, points):
+        lanes.append((name, points))
+
+    low, high = 3.75, 7.75  # the shelves' stations, halfway along each aisle's two halves
+    for k, x in enumerate(aisles):
+        points = [(x, road), (x, low), (x, cross), (x, high), (x, top)]
+        if k % 2 == 1:
+            points.reverse()  # south
+        if k == len(aisles) - 1:
+            points.append((x, bottom))  # the east aisle runs on down to the bottom road
+        lane(f"aisle-{k + 1}", points)
+        places.append((f"shelf-{k + 1}-low", "station", (x, low)))
+        places.append((f"shelf-{k + 1}-high", "station", (x, high)))
+    lane("top", [(west_up, top)] + [(x, top) for x in aisles])
+    lane("cross", [(x, cross) for x in reversed(aisles)] + [(west_down, cross)])
+    lane("road", [(west_down, road)] + [(x, road) for x in aisles])
+    docks = (7.00, 4.25)
+    lane("bottom", [(aisles[-1], bottom)] + [(x, bottom) for x in docks] + [(west_up, bottom)])
+    lane("west-down", [(west_down, cross), (west_down, road)])  # onto the road east
+    up = [(west_up, bottom)]
+    for y in bays:
+        up += [(west_up, y), (west_up, round(y + 0.9, 2))]
+    lane("west-up", up + [(west_up, top)])
+    lane("link", [(west_up, bays[1]), (west_down, road)])  # from the bays onto the road east
+    for n, y in enumerate(bays):
+        pocket = (round(west_up + 0.75, 2), round(y + 0.45, 2))
+        lane(f"bay-{n + 1}", [(west_up, y), pocket, (west_up, round(y + 0.9, 2))])
+        places.append((f"bay-{n + 1}", "parking", pocket))
+    for n, x in enumerate(reversed(docks)):
+        places.append((f"dock-{n + 1}", "station", (x, bottom)))
+
+    def point(p):
+        return f"[{p[0]:.2f}, {p[1]:.2f}]"
+
+    text = ["# " + line for line in textwrap.wrap(" ".join(warehouse_lanes.__doc__.split()), 92)]
+    text += ["# Written by scripts/make-maps.py; docs/traffic.md describes the format.",
+             'map = "warehouse.yaml"', "spacing_m = 0.45", "separation_m = 0.45", ""]
+    for name, points in lanes:
+        text += ["[[lanes]]", f'name = "{name}"', "points = [" + ", ".join(point(p) for p in points) + "]", ""]
+    for name, kind, at in places:
+        text += ["[[places]]", f'name = "{name}"', f'kind = "{kind}"', f"at = {point(at)}", ""]
+    return "\n".join(text)
+
+
 YAML = """{title}
 # Written by scripts/make-maps.py; docs/maps.md describes the format and the maps.
 image: {name}.pgm
@@ -114,6 +180,8 @@ def main():
             image.write(make().pgm())
         with open(os.path.join(output, name + ".yaml"), "w", newline="\n") as description:
             description.write(YAML.format(title=title, name=name, resolution=RESOLUTION))
+    with open(os.path.join(output, "warehouse.lanes.toml"), "w", newline="\n") as lanes:
+        lanes.write(warehouse_lanes())
 
 
 if __name__ == "__main__":

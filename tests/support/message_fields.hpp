@@ -41,6 +41,11 @@
 #include "diddy/sim_obstacle_t.hpp"
 #include "diddy/sim_world_t.hpp"
 #include "diddy/sim_clock_t.hpp"
+#include "diddy/traffic_grant_t.hpp"
+#include "diddy/traffic_reply_t.hpp"
+#include "diddy/traffic_request_t.hpp"
+#include "diddy/traffic_robot_t.hpp"
+#include "diddy/traffic_status_t.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -61,7 +66,8 @@ namespace test::wire {
         diddy::power_limit_t, diddy::hw_status_t, diddy::fake_motors_t,                              \
         diddy::raw_accelerometer_t, diddy::raw_magnetometer_t, diddy::raw_range_t, diddy::sim_box_t,   \
         diddy::costmap_run_t, diddy::costmap_t, diddy::point_t, diddy::route_t, diddy::sim_clock_t,   \
-        diddy::sim_obstacle_t, diddy::sim_world_t
+        diddy::sim_obstacle_t, diddy::sim_world_t, diddy::traffic_grant_t, diddy::traffic_reply_t,     \
+        diddy::traffic_request_t, diddy::traffic_robot_t, diddy::traffic_status_t
 
 using AllTypes = std::tuple<DIDDY_LCM_TYPES>;
 
@@ -401,6 +407,65 @@ void visit_fields(diddy::sim_world_t& m, V& v) {
     v.flag("accepted", m.accepted);
     v.text("message", m.message);
     v.array("obstacles", m.n_obstacles, m.obstacles);
+}
+
+template <class V>
+void visit_fields(diddy::traffic_grant_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.text("traffic", m.traffic);
+    v.integer("move_id", m.move_id);
+    v.integer("grant_id", m.grant_id);
+    v.flag("to_goal", m.to_goal);
+    v.array("points", m.n_points, m.points);
+}
+
+template <class V>
+void visit_fields(diddy::traffic_request_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.integer("request_id", m.request_id);
+    v.text("robot", m.robot);
+    v.integer("action", m.action);
+    v.text("place", m.place);
+    v.real("x", m.x);
+    v.real("y", m.y);
+}
+
+template <class V>
+void visit_fields(diddy::traffic_reply_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.integer("request_id", m.request_id);
+    v.text("traffic", m.traffic);
+    v.text("robot", m.robot);
+    v.flag("accepted", m.accepted);
+    v.text("message", m.message);
+    v.text("goal", m.goal);
+    v.real("route_m", m.route_m);
+}
+
+template <class V>
+void visit_fields(diddy::traffic_robot_t& m, V& v) {
+    v.text("name", m.name);
+    v.integer("state", m.state);
+    v.text("node", m.node);
+    v.text("goal", m.goal);
+    v.integer("move_id", m.move_id);
+    v.text("held_by", m.held_by);
+    v.real("held_s", m.held_s);
+    v.real("longest_hold_s", m.longest_hold_s);
+    v.text("message", m.message);
+}
+
+template <class V>
+void visit_fields(diddy::traffic_status_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.text("traffic", m.traffic);
+    v.text("lanes", m.lanes);
+    v.integer("deadlock_free_up_to", m.deadlock_free_up_to);
+    v.flag("recovering", m.recovering);
+    v.integer("moves", m.moves);
+    v.integer("arrivals", m.arrivals);
+    v.integer("deadlocks", m.deadlocks);
+    v.array("robots", m.n_robots, m.robots);
 }
 
 template <class V>

@@ -38,10 +38,15 @@ inline const std::vector<ChannelContract>& bus_contract() {
         {"DIDDY_HW_STATUS", "hw_status_t", &make_packet<diddy::hw_status_t>},
         {"DIDDY_SIM_OBSTACLE", "sim_obstacle_t", &make_packet<diddy::sim_obstacle_t>},
         {"DIDDY_SIM_WORLD", "sim_world_t", &make_packet<diddy::sim_world_t>},
+        {"DIDDY_TRAFFIC_REQUEST", "traffic_request_t", &make_packet<diddy::traffic_request_t>},
+        {"DIDDY_TRAFFIC_REPLY", "traffic_reply_t", &make_packet<diddy::traffic_reply_t>},
+        {"DIDDY_TRAFFIC_STATUS", "traffic_status_t", &make_packet<diddy::traffic_status_t>},
         // A named robot's (docs/bus-contract.md, "Robots"): what a robot of another name, or
         // the robot with no name, must shrug off as not its own.
         {"DIDDY_ENGINE_POWER/r1", "engine_power_t", &make_packet<diddy::engine_power_t>},
         {"DIDDY_COMMAND/r1", "command_t", &make_packet<diddy::command_t>},
+        {"DIDDY_TRAFFIC/r1", "traffic_grant_t", &make_packet<diddy::traffic_grant_t>},
+        {"DIDDY_PHYSICAL_STATE/r1", "physical_state_t", &make_packet<diddy::physical_state_t>},
     };
     return channels;
 }

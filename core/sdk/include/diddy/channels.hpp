@@ -29,5 +29,9 @@ inline constexpr const char* hw_status = "DIDDY_HW_STATUS";           // hw_stat
 inline constexpr const char* sim_obstacle = "DIDDY_SIM_OBSTACLE";     // sim_obstacle_t: put or take away a box in the simulated world
 inline constexpr const char* sim_world = "DIDDY_SIM_WORLD";           // sim_world_t: the simulated world's map and obstacles
 inline constexpr const char* fake_motors = "DIDDY_FAKE_MOTORS";       // fake_motors_t: the fake world's board, for tests
+inline constexpr const char* traffic = "DIDDY_TRAFFIC";               // traffic_grant_t: how far a robot may drive (per robot)
+inline constexpr const char* traffic_request = "DIDDY_TRAFFIC_REQUEST"; // traffic_request_t: a move for a robot of the fleet
+inline constexpr const char* traffic_reply = "DIDDY_TRAFFIC_REPLY";   // traffic_reply_t
+inline constexpr const char* traffic_status = "DIDDY_TRAFFIC_STATUS"; // traffic_status_t
 
 }  // namespace diddy::channel
