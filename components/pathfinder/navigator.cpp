@@ -9,7 +9,7 @@
 namespace diddy::pathfinder {
 
 bool Navigator::at(const Estimate& estimate, const Waypoint& waypoint) const {
-    if (waypoint.via) {
+    if (waypoint.via && !waypoint.corner) {
         // A planner's corner or a point on a long leg: the robot need not stop there, only pass
         // near it on its way, within via_radius_m, or have passed it (no longer ahead) within
         // twice that; a robot that turned back for a point it passed 6 cm beside would crawl.

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace diddy::pathfinder {
 
@@ -139,6 +140,7 @@ ProcessedGroup Pathfinder::process(const Sample& group) {
         turn_problem_ = *given_up;
         result.turn_given_up = *given_up;
         route_ = Route(settings_.arena, settings_.max_route_waypoints);
+        cancelled_move_ = move_;  // under traffic: its grants would only give the route back
     }
     // The history filters again from its oldest entry at most, with the power in effect where
     // that entry's interval starts: older powers are of no interval still to predict.
@@ -224,7 +226,7 @@ void Pathfinder::stop_short(int64_t utime, ProcessedGroup& result) {
 }
 
 bool Pathfinder::begin_back_off(int64_t utime, ProcessedGroup& result, const std::string& why) {
-    if (!planner_) return false;
+    if (!planner_ || settings_.traffic) return false;
     const auto ahead = safety_.nearest_ahead(utime);
     if (!ahead) return false;
     const BackOffStep step = back_off_.begin(*ahead, estimator_.estimate(), *route_.destination(), utime);
@@ -258,6 +260,20 @@ CommandAnswer Pathfinder::on_command(const RouteCommand& command) {
         repeated.repeated = true;
         return repeated;
     }
+    if (settings_.traffic) {
+        CommandAnswer answer;
+        if (command.action == route_action::cancel) {
+            cancelled_move_ = move_;
+            route_ = Route(settings_.arena, settings_.max_route_waypoints);
+            answer.outcome = {true, "CANCEL: stopped; the traffic component's grants for move " + std::to_string(move_) +
+                                        " are ignored until it sends another move"};
+        } else {
+            answer.outcome = {false, "refused: this robot is driven by a traffic component (traffic = true): send it "
+                                     "with diddy-ctl --robot NAME move PLACE (or X Y)"};
+        }
+        answered_.remember(command.request_id, answer.outcome);
+        return answer;
+    }
     const bool planning = planner_ && (command.action == route_action::go_to || command.action == route_action::append) &&
                           std::isfinite(command.x) && std::isfinite(command.y);
     CommandAnswer answer;
@@ -273,6 +289,40 @@ CommandAnswer Pathfinder::on_command(const RouteCommand& command) {
         route_problem_.clear();
     }
     return answer;
+}
+
+bool Pathfinder::on_grant(const TrafficGrant& grant) {
+    if (grant.move_id != 0 && grant.move_id == cancelled_move_) return false;
+    // The same grant again (traffic sends each once a second): the route driven from it stands,
+    // also once its points are reached and dropped.
+    if (last_grant_ && *last_grant_ == grant) return false;
+    last_grant_ = grant;
+    std::vector<Waypoint> route;
+    for (std::size_t i = 0; i < grant.points.size(); ++i) {
+        const bool last = i + 1 == grant.points.size();
+        const auto [x, y] = grant.points[i];
+        // Where the lane turns the robot turns on the spot, so it must be there, not 0.15 m short:
+        // in a 0.5 m aisle the diagonal from there would cut the shelf's corner.
+        bool corner = false;
+        if (!last) {
+            const auto [from_x, from_y] = i == 0 ? std::pair{estimate().x, estimate().y} : grant.points[i - 1];
+            const auto [to_x, to_y] = grant.points[i + 1];
+            const double in = std::atan2(x - from_x, y - from_y), out = std::atan2(to_x - x, to_y - y);
+            corner = std::hypot(x - from_x, y - from_y) > 1e-6 &&
+                     std::abs(std::remainder(out - in, 2.0 * std::numbers::pi)) > 10.0 * std::numbers::pi / 180.0;
+        }
+        // Only the stop line is stopped at; the goal's arrival is claimed for the move.
+        route.push_back({x, y, last && grant.to_goal ? grant.move_id : 0, !last, corner});
+    }
+    if (grant.move_id != move_) {
+        move_ = grant.move_id;
+        cancelled_move_ = 0;
+        turn_problem_.clear();
+        turn_watch_.reset();
+    }
+    if (std::equal(route.begin(), route.end(), route_.waypoints().begin(), route_.waypoints().end())) return false;
+    replace_route(route);
+    return true;
 }
 
 namespace {
@@ -323,7 +373,7 @@ CommandAnswer Pathfinder::planned_command(const RouteCommand& command) {
 void Pathfinder::replace_route(const std::vector<Waypoint>& waypoints) {
     route_ = Route(settings_.arena, settings_.max_route_waypoints);
     for (const Waypoint& waypoint : waypoints) {
-        route_.apply({route_action::append, waypoint.x, waypoint.y, waypoint.request_id, waypoint.via});
+        route_.apply({route_action::append, waypoint.x, waypoint.y, waypoint.request_id, waypoint.via, waypoint.corner});
     }
 }
 
@@ -339,7 +389,8 @@ MeasurementOutcome Pathfinder::on_range(const Reading& reading) {
     safety_.observe(reading.sensor, reading.utime, measurement);
     if (!planner_) return outcome;  // no map to mark: the safety layer alone uses it
     outcome.costmap_changed = planner_->observe(measurement, estimate());
-    if (outcome.costmap_changed) outcome.route_change = replan_if_blocked();
+    // Under traffic the route is the grant: the traffic component, not the costmap, routes.
+    if (outcome.costmap_changed && !settings_.traffic) outcome.route_change = replan_if_blocked();
     return outcome;
 }
 
@@ -438,7 +489,7 @@ std::vector<std::string> Pathfinder::restore(const SavedState& saved) {
     route_ = Route(settings_.arena, settings_.max_route_waypoints);
     for (const Waypoint& waypoint : saved.route) {
         const CommandOutcome outcome =
-            route_.apply({route_action::append, waypoint.x, waypoint.y, waypoint.request_id, waypoint.via});
+            route_.apply({route_action::append, waypoint.x, waypoint.y, waypoint.request_id, waypoint.via, waypoint.corner});
         if (!outcome.accepted) {
             warnings.push_back("saved waypoint dropped: " + outcome.message);
         }

@@ -60,6 +60,10 @@ struct PathfinderSettings {
     PlanningSettings planning;  // without a map: no planning, the goals are driven to in straight lines
     SafetySettings safety;
     BackOffSettings back_off;  // only with a map: a back-off ends with the route planned again
+    // Driven by a traffic component (traffic = true): the route is its grant, nothing else; no
+    // goal is taken from DIDDY_COMMAND, nothing is planned, and the safety layer stops the robot
+    // but never backs it off (against a one-way lane, into a robot behind).
+    bool traffic = false;
 };
 
 // What DIDDY_PHYSICAL_STATE carries.
@@ -114,6 +118,10 @@ public:
     // uses sample time.
     MeasurementOutcome on_measurement(const Reading& reading, int64_t now_utime);
     CommandAnswer on_command(const RouteCommand& command);
+    // A traffic component's grant (traffic = true): the route becomes its points, driven through
+    // and stopped at the last; the arrival is claimed for the move only at its goal. Returns
+    // whether the route changed. A grant of a move cancelled here is ignored.
+    bool on_grant(const TrafficGrant& grant);
     // What the robot drives with from `utime` (that of the physical state it answered) on.
     // Until it arrives, the pathfinder expects the power of the state it decided, at the scale
     // the robot last drove with (power_percent, a power limit): in lockstep the simulator may
@@ -198,6 +206,9 @@ private:
     std::string turn_problem_;
     uint64_t clock_resets_ = 0;
     int64_t rejected_measurements_ = 0;
+    int64_t cancelled_move_ = 0;  // traffic: the move a CANCEL stopped, whose grants are ignored
+    int64_t move_ = 0;            // traffic: the move of the grant driven
+    std::optional<TrafficGrant> last_grant_;
     double power_scale_ = 1.0;  // the robot's last nonzero power over the movement state's
     int64_t late_used_ = 0;
     int64_t late_dropped_ = 0;

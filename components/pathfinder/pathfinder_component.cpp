@@ -31,6 +31,7 @@
 
 #include <diddy/channels.hpp>
 #include <diddy/command_reply_t.hpp>
+#include <diddy/traffic_grant_t.hpp>
 #include <diddy/command_t.hpp>
 #include <diddy/db_commit_t.hpp>
 #include <diddy/dbwriter_status_t.hpp>
@@ -89,6 +90,10 @@ public:
         }
         context().subscribe<diddy::command_t>(settings_.command_channel,
                                               [this](const diddy::command_t& message) { on_command(message); });
+        if (settings_.logic.traffic) {
+            context().subscribe<diddy::traffic_grant_t>(context().channel(diddy::channel::traffic),
+                                                        [this](const diddy::traffic_grant_t& grant) { on_grant(grant); });
+        }
         context().subscribe<diddy::engine_power_t>(
             context().channel(diddy::channel::engine_power), [this](const diddy::engine_power_t& power) {
             const int64_t now = clock_.now_utime();
@@ -118,7 +123,9 @@ public:
             std::to_string(pathfinder_.route().waypoints().size()) + "; reading " +
             (whiteboard_ ? "the whiteboard " + whiteboard_->database().string() + " after each " + settings_.commit_channel
                          : settings_.measurement_channel) +
-            " and " + settings_.command_channel + ", publishing " + settings_.physical_state_channel);
+            " and " + settings_.command_channel +
+            (settings_.logic.traffic ? ", driven by the grants on " + context().channel(diddy::channel::traffic) : "") +
+            ", publishing " + settings_.physical_state_channel);
     }
 
     diddy::Result on_stop() override {
@@ -257,6 +264,17 @@ private:
 
     void publish(const logic::PhysicalState& state) {
         context().publish(settings_.physical_state_channel, logic::physical_state_message(state, pathfinder_));
+    }
+
+    void on_grant(const diddy::traffic_grant_t& message) {
+        logic::TrafficGrant grant;
+        grant.move_id = message.move_id;
+        grant.to_goal = message.to_goal;
+        for (const auto& point : message.points) grant.points.emplace_back(point.x, point.y);
+        if (pathfinder_.on_grant(grant)) {
+            log().debug("grant {} of move {}: {} points{}", message.grant_id, message.move_id, message.n_points,
+                        message.to_goal ? ", to the goal" : "");
+        }
     }
 
     void on_command(const diddy::command_t& message) {

@@ -115,6 +115,11 @@ ComponentSettings settings_from_config(const diddy::Config& config, const std::s
         static_cast<std::size_t>(config.get<int64_t>("max_route_waypoints", 1000, diddy::at_least(1)));
     logic.limits.max_acceleration_mps2 = config.get<double>("max_acceleration_mps2", 100.0, diddy::above(0.0));
     logic.group_by_utime = config.get<bool>("group_by_utime", true);
+    logic.traffic = config.get<bool>("traffic", false);
+    if (logic.traffic && robot.empty()) {
+        throw diddy::ConfigError("config [" + config.section() + "] traffic = true needs the robot's name (robot = \"r1\" "
+                                 "in this table, or [host] robot): traffic grants each robot its own DIDDY_TRAFFIC/NAME");
+    }
     logic.stale_after_us = config.get<int64_t>("stale_after_ms", 500, diddy::duration_ms()) * 1000;
     logic.max_ahead_us = config.get<int64_t>("max_ahead_ms", 1000, diddy::duration_ms()) * 1000;
     logic.max_behind_us = config.get<int64_t>("max_behind_ms", 10000, diddy::duration_ms()) * 1000;

@@ -42,7 +42,7 @@ CommandOutcome Route::apply(const RouteCommand& command) {
                 return {false, *why};
             }
             waypoints_.clear();
-            waypoints_.push_back({command.x, command.y, command.request_id, command.via});
+            waypoints_.push_back({command.x, command.y, command.request_id, command.via, command.corner});
             return {true, "GOTO (" + number_text(command.x) + ", " + number_text(command.y) +
                               ") accepted: the route is this one waypoint"};
         }
@@ -55,7 +55,7 @@ CommandOutcome Route::apply(const RouteCommand& command) {
                                    "): the route is full (" + size_text() +
                                    ", max_route_waypoints); route kept"};
             }
-            waypoints_.push_back({command.x, command.y, command.request_id, command.via});
+            waypoints_.push_back({command.x, command.y, command.request_id, command.via, command.corner});
             return {true, "APPEND (" + number_text(command.x) + ", " + number_text(command.y) + ") accepted: route has " +
                               size_text()};
         }

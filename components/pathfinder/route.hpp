@@ -7,6 +7,8 @@
 #include <deque>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace diddy::pathfinder {
 
@@ -26,6 +28,10 @@ struct Waypoint {
     // A corner of the planned route on the way to the goal (a planning pathfinder's, with a
     // map), not a goal of its own: reaching it claims no arrival.
     bool via = false;
+    // A via where the way turns (a traffic grant's corner of a lane): reached as a goal is, within
+    // the aim, not passed early like a planner's corner, whose route cuts no corner of a wall.
+    // It claims no arrival either.
+    bool corner = false;
 
     bool operator==(const Waypoint&) const = default;
 };
@@ -59,6 +65,17 @@ struct RouteCommand {
     double y = 0.0;
     int64_t request_id = 0;  // the sender's, echoed in the answer; 0 = none
     bool via = false;        // a planner's corner on the way (Waypoint::via)
+    bool corner = false;     // a via reached exactly (Waypoint::corner)
+};
+
+// What a traffic component lets the robot drive (traffic_grant_t): the points ahead, the stop
+// line last, which is the move's goal when to_goal.
+struct TrafficGrant {
+    int64_t move_id = 0;
+    bool to_goal = false;
+    std::vector<std::pair<double, double>> points;
+
+    bool operator==(const TrafficGrant&) const = default;
 };
 
 struct CommandOutcome {

@@ -103,8 +103,8 @@ std::string to_json(const SavedState& state) {
     for (const Waypoint& waypoint : state.route) {
         // The command's id third, when it had one, and a fourth 1 for a planner's corner: older
         // code reads the first two.
-        if (waypoint.via) {
-            route.push_back(json{waypoint.x, waypoint.y, waypoint.request_id, 1});
+        if (waypoint.via) {  // 2: a corner reached exactly (Waypoint::corner)
+            route.push_back(json{waypoint.x, waypoint.y, waypoint.request_id, waypoint.corner ? 2 : 1});
         } else {
             route.push_back(waypoint.request_id != 0 ? json{waypoint.x, waypoint.y, waypoint.request_id}
                                                      : json{waypoint.x, waypoint.y});
@@ -179,7 +179,8 @@ SavedState saved_state_from_json(const std::string& text) {
         for (const json& waypoint : document.at("route")) {
             state.route.push_back({waypoint.at(0).get<double>(), waypoint.at(1).get<double>(),
                                    waypoint.size() > 2 ? waypoint.at(2).get<int64_t>() : 0,
-                                   waypoint.size() > 3 && waypoint.at(3).get<int>() == 1});
+                                   waypoint.size() > 3 && waypoint.at(3).get<int>() >= 1,
+                                   waypoint.size() > 3 && waypoint.at(3).get<int>() == 2});
         }
         if (version == 1) {
             // One freshness for every input: each input was as fresh as the newest measurement.

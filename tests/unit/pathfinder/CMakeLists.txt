@@ -20,6 +20,7 @@ add_executable(pathfinder_tests
   test_late_samples.cpp
   test_navigator_arrival.cpp
   test_saved_state_filter.cpp
+  test_traffic_grants.cpp
   test_turn_watch.cpp
   test_writer_watch.cpp
   test_problem_report.cpp
