@@ -95,8 +95,15 @@ void Stepper::poll() {
     if (mode_ != TimeMode::lockstep) {
         return;
     }
-    if (gate_.waiting() && !gate_.expire(steady_now_())) {
-        return;
+    if (gate_.waiting()) {
+        std::vector<bool> late(robots_.size());
+        for (std::size_t i = 0; i < robots_.size(); ++i) late[i] = gate_.awaiting_power_of(i);
+        if (!gate_.expire(steady_now_())) return;
+        if (robots_.size() > 1) {
+            for (std::size_t i = 0; i < robots_.size(); ++i) {
+                if (late[i]) robots_[i].answering = false;
+            }
+        }
     }
     run_until_wait();  // after a timeout: with the previous power
 }
@@ -109,6 +116,11 @@ PowerOutcome Stepper::on_engine_power(std::size_t robot, int64_t utime, int left
     }
     slot.latency.power_arrived(utime, steady_now_());
     if (mode_ != TimeMode::lockstep) {
+        adopt(slot, clamped.power);
+        return {clamped.clamped, true};
+    }
+    if (!slot.answering) {  // back: awaited again from the next step on
+        slot.answering = true;
         adopt(slot, clamped.power);
         return {clamped.clamped, true};
     }
@@ -177,7 +189,7 @@ void Stepper::publish_current(int64_t wall_utime) {
         // with one dropped it answers when the next step's samples arrive, so waiting for a power
         // would only cost a timeout. The late answer is ignored: the trajectory stays the same.
         // A sensor a silent fault keeps quiet sends nothing to wait for: the others' samples are all.
-        power_due[i] = output.has_samples() && output.has_all_samples();
+        power_due[i] = output.has_samples() && output.has_all_samples() && slot.answering;
     }
     if (mode_ != TimeMode::lockstep) return;
     const bool any_power_due = std::find(power_due.begin(), power_due.end(), true) != power_due.end();

@@ -113,6 +113,11 @@ private:
         SimulatedRobot robot;
         LatencyRecorder latency;
         Deadman deadman;
+        // Of several robots: false once it missed a step's wait (its pathfinder stopped, say), so
+        // that one silent robot does not slow the world to a step per lockstep_timeout_ms. It is
+        // not waited for until its next power, which it then drives with; its deadman stops it
+        // meanwhile. One robot alone is always waited for, as before.
+        bool answering = true;
     };
 
     void adopt(Slot& slot, EnginePower power);

@@ -28,7 +28,8 @@ SimulatorSettings world(const std::vector<RobotStart>& robots) {
 // A stepper over a world, recording every step it publishes, per robot.
 struct Fleet {
     explicit Fleet(const SimulatorSettings& settings)
-        : stepper(settings, TimeMode::lockstep, [this](const StepOutput& step) { published.push_back(step); }) {}
+        : stepper(settings, TimeMode::lockstep, [this](const StepOutput& step) { published.push_back(step); },
+                  [this] { return now; }) {}
     std::vector<StepOutput> of(std::size_t robot) const {
         std::vector<StepOutput> steps;
         for (const auto& step : published)
@@ -39,6 +40,7 @@ struct Fleet {
         stepper.on_engine_power(robot, of(robot).back().utime, left, right);
     }
     std::vector<StepOutput> published;
+    std::chrono::steady_clock::time_point now{};  // the stepper's steady clock, moved by hand
     Stepper stepper;
 };
 
@@ -62,6 +64,26 @@ TEST_CASE("fleet: a lockstep step waits for the power of every robot, then steps
     CHECK(fleet.of(0).back().utime == fleet.of(1).back().utime);  // one time for the world
     CHECK(fleet.of(0).back().pose.velocity_mps > 0.0);             // r1 drives
     CHECK(fleet.of(1).back().pose.velocity_mps == 0.0);            // r2 stands
+}
+
+TEST_CASE("fleet: a robot that missed a step's wait is not waited for until its next power") {
+    using namespace std::chrono_literals;
+    Fleet fleet(world({{"r1", {1.0, 1.0, 90.0}}, {"r2", {3.0, 1.0, 90.0}}}));
+    fleet.stepper.start();
+    fleet.answer(0, 100, 100);
+    fleet.now += 100ms;  // lockstep_timeout_ms: r2's pathfinder has stopped, say
+    fleet.stepper.poll();
+    REQUIRE(fleet.stepper.lockstep_timeouts() == 1);
+    REQUIRE(fleet.published.size() == 4);
+    CHECK_FALSE(fleet.stepper.awaiting_power_of(1));  // r2 is not waited for any more
+    fleet.answer(0, 100, 100);
+    REQUIRE(fleet.published.size() == 6);  // r1's answer alone steps the world
+    CHECK(fleet.stepper.lockstep_timeouts() == 1);
+    fleet.answer(1, 100, 100);  // r2 answers again: it drives with it, and is waited for again
+    CHECK(fleet.stepper.robot(1).power() == EnginePower{100, 100});
+    fleet.answer(0, 100, 100);
+    REQUIRE(fleet.published.size() == 8);
+    CHECK(fleet.stepper.awaiting_power_of(1));
 }
 
 TEST_CASE("fleet: two robots driving head on both stop at contact, and their order does not matter") {
