@@ -42,7 +42,8 @@ target_link_libraries(diddy-calibrate PRIVATE diddy_calibrate)
 # goto and its --wait, with its arrival report: diddy-ctl's, and a batch run's in diddy-host.
 add_library(diddy_ctl_route STATIC diddy-ctl/route_commands.cpp diddy-ctl/route_session.cpp diddy-ctl/route_watch.cpp)
 target_link_libraries(diddy_ctl_route PUBLIC diddy_ctl_common)
-add_executable(diddy-ctl diddy-ctl/main.cpp diddy-ctl/adaptation_command.cpp diddy-ctl/obstacle_command.cpp)
+add_executable(diddy-ctl diddy-ctl/main.cpp diddy-ctl/adaptation_command.cpp diddy-ctl/obstacle_command.cpp
+  diddy-ctl/traffic_command.cpp)
 target_link_libraries(diddy-ctl PRIVATE diddy_ctl_route diddy_calibrate)
 
 # diddy-spy: lcm-spy with the diddy types, started the way that works on Debian 12's Java 17.

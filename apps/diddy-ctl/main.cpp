@@ -10,6 +10,9 @@
 //   diddy-ctl isolate NAME         reload an in-process component into a child host
 //   diddy-ctl goto X Y [--append] [--wait [--within SECONDS]] [--no-wait]
 //   diddy-ctl cancel [--no-wait]
+//   diddy-ctl --robot NAME move PLACE|X Y [--wait [--within SECONDS]] | --cancel
+//                                  a move through the traffic component (docs/traffic.md)
+//   diddy-ctl traffic              the traffic component's robots: state, node, goal, what each waits for
 //   diddy-ctl adaptation           the adaptation components: mode, rules, last decisions
 //   diddy-ctl calibrate magnetometer|rotation|speed [OPTIONS]
 //                                  turns or drives the robot, fits the magnetometer's offsets, or the
@@ -25,6 +28,7 @@
 
 #include "adaptation_command.hpp"
 #include "obstacle_command.hpp"
+#include "traffic_command.hpp"
 #include "calibrate_cli.hpp"
 #include "exit_codes.hpp"
 #include "global_options.hpp"
@@ -218,6 +222,17 @@ int main(int argc, char** argv) {
     obstacle_remove->add_option("name", obstacle.name, "the obstacle's name (diddy-ctl obstacle list)")->required();
     auto* obstacle_clear = obstacles->add_subcommand("clear", "take every obstacle away (the map's walls stay)");
     obstacles->add_subcommand("list", "the simulated world's map and obstacles");
+    ctl::MoveRequest move;
+    std::vector<std::string> move_goal;
+    double move_within_s = 600.0;
+    auto* move_command = app.add_subcommand("move", "send --robot NAME to a place of the traffic component's lane graph, "
+                                                    "or to the lane node nearest X Y (docs/traffic.md)");
+    move_command->add_option("goal", move_goal, "PLACE, or X Y in metres");
+    move_command->add_flag("--cancel", move.cancel, "stop the robot's move: it stops at the next node it may stop at");
+    move_command->add_flag("--wait", move.wait, "return when the robot's pathfinder says it arrived");
+    move_command->add_option("--within", move_within_s, "seconds --wait waits before it gives up")->capture_default_str();
+    auto* traffic = app.add_subcommand("traffic", "every robot of the traffic component's fleet: its state, node, goal, "
+                                                  "what it waits for");
     auto* adaptation = app.add_subcommand("adaptation", "the adaptation components: mode, each rule's state, the "
                                                         "last decisions");
     auto* calibrate = app.add_subcommand("calibrate", "calibrate a sensor by moving the robot (docs/calibration.md)");
@@ -254,6 +269,30 @@ int main(int argc, char** argv) {
         obstacle.json = options.json;
         return ctl::run_obstacle_command(*bus, obstacle);
     }
+    if (move_command->parsed()) {
+        if (move.cancel == !move_goal.empty() || move_goal.size() > 2) {
+            std::cerr << "diddy-ctl: move takes a PLACE, or X Y, or --cancel alone, e.g. diddy-ctl --robot r1 move "
+                         "shelf-3-high\n";
+            return 2;
+        }
+        if (move_goal.size() == 2) {
+            try {
+                move.point = {std::stod(move_goal[0]), std::stod(move_goal[1])};
+            } catch (const std::exception&) {
+                std::cerr << "diddy-ctl: move " << move_goal[0] << " " << move_goal[1]
+                          << ": X Y must be numbers in metres (or give one PLACE)\n";
+                return 2;
+            }
+        } else if (move_goal.size() == 1) {
+            move.place = move_goal[0];
+        }
+        move.robot = options.robot;
+        move.timeout = timeout_of(options);
+        move.within = std::chrono::milliseconds(static_cast<int64_t>(move_within_s * 1000));
+        move.json = options.json;
+        return ctl::run_move_command(*bus, move);
+    }
+    if (traffic->parsed()) return ctl::show_traffic(*bus, timeout_of(options), options.json);
     if (adaptation->parsed()) return ctl::show_adaptation(*bus, options.robot, timeout_of(options), options.json);
     if (calibrations.parsed()) {
         return calibrations.run(*bus, client, {"diddy-ctl", options.host, options.json, timeout_of(options),
