@@ -12,6 +12,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <future>
 #include <unistd.h>
 
@@ -182,13 +183,28 @@ void HostService::shut_down() {
 }
 
 void HostService::handle_request(const diddy::host_request_t& request) {
+    constexpr std::size_t kPerformedKept = 64;
+    const auto earlier = std::find_if(performed_.begin(), performed_.end(),
+                                      [&](const auto& entry) { return entry.first == request.request_id; });
+    if (request.verb != "list" && request.request_id != 0 && earlier != performed_.end()) {
+        publish_reply(request, earlier->second);  // a resend: the first answer again
+        return;
+    }
     Result result = shut_down_ ? Result::failure("host " + settings_.name + " is shutting down") : perform(request);
+    if (request.verb != "list" && request.request_id != 0) {
+        performed_.emplace_back(request.request_id, result);
+        if (performed_.size() > kPerformedKept) performed_.pop_front();
+    }
     // The reply says it all to the requester; the log keeps a few, shortened, so that a flood
     // of hostile requests (10,000-character names, 100 kB paths) cannot flood it.
     if (!result.ok && worth_logging(++refused_requests_)) {
         spdlog::warn("refused {} {}: {} ({} requests refused so far)", printable(request.verb, 40),
                      printable(request.component, 80), printable(result.message, 400), refused_requests_);
     }
+    publish_reply(request, result);
+}
+
+void HostService::publish_reply(const diddy::host_request_t& request, const Result& result) {
     diddy::host_reply_t message;
     message.utime = clock_->now_utime();
     message.request_id = request.request_id;

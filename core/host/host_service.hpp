@@ -14,6 +14,7 @@
 #include <diddy/result.hpp>
 
 #include <chrono>
+#include <deque>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -93,7 +94,12 @@ private:
     std::atomic<int> waiting_requests_{0};
     RateLimit list_requests_{kListsPerSecond};  // the bus thread's
     bool shut_down_ = false;           // control thread only
+    void publish_reply(const diddy::host_request_t& request, const Result& result);
     uint64_t refused_requests_ = 0;    // control thread only
+    // Control thread only: the last requests performed, by id, with their results, so that a
+    // resend (diddy-ctl sends again until answered: a busy bus drops packets) is answered with
+    // the first result and not performed twice.
+    std::deque<std::pair<int64_t, Result>> performed_;
     bool check_tables_ = false;        // control thread only
     std::string problem_;              // control thread only
 };

@@ -10,6 +10,7 @@ using SteadyClock = std::chrono::steady_clock;
 
 namespace {
 constexpr auto kAskAgainAfter = std::chrono::milliseconds(250);
+constexpr auto kSendAgainAfter = std::chrono::milliseconds(500);  // a verb: a reload may take a while
 }  // namespace
 
 HostClient::HostClient(runtime::Bus& bus)
@@ -79,8 +80,18 @@ std::optional<host_reply_t> HostClient::request(const std::string& host, const s
                                                 const std::string& component, const std::string& path,
                                                 std::chrono::milliseconds timeout, bool isolated) {
     const auto deadline = SteadyClock::now() + timeout;
-    const int64_t id = requester_.send({host, verb, component, path, isolated});
-    return requester_.wait(id, host, deadline);
+    const HostRequest sent{host, verb, component, path, isolated};
+    const int64_t id = requester_.send(sent);
+    // Sent again now and then with the same id until answered: a busy bus (a lockstep world of
+    // several robots) can overflow the host's receive buffer and drop it. The host performs a
+    // request once and answers a resend with the first result.
+    for (;;) {
+        const auto until = std::min(deadline, SteadyClock::now() + kSendAgainAfter);
+        if (requester_.wait_for_answer(id, until)) break;
+        if (SteadyClock::now() < until || until == deadline) break;  // abandoned, or the time is up
+        requester_.resend(id, sent);
+    }
+    return requester_.wait(id, host, SteadyClock::now());
 }
 
 }  // namespace diddy::host_client

@@ -51,7 +51,8 @@ public:
     // Sends with a fresh id, keeping nothing: for a caller that matches the replies itself
     // (the adaptation's runner) or wants none (a list whose answer is the hosts' statuses).
     int64_t send_unawaited(const HostRequest& request);
-    // The same request again with the same id (a list is safe to repeat), still awaited.
+    // The same request again with the same id, still awaited: a list is safe to repeat, and a
+    // host answers any other resend with its first result (host_service.cpp).
     void resend(int64_t request_id, const HostRequest& request);
 
     // A reply heard on DIDDY_HOST_REPLY; true when it answers an awaited request. A host's

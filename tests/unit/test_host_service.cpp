@@ -104,6 +104,22 @@ TEST_CASE_METHOD(ServiceFixture, "an unknown verb or component is refused with w
     CHECK_THAT(component->message, Catch::Contains("no component named 'ghost'"));
 }
 
+TEST_CASE_METHOD(ServiceFixture, "a resend of a request is answered with its first result, not performed again") {
+    REQUIRE(request("install", "", test_component("echo_v1").string())->ok);
+    REQUIRE(request("stop", "echo")->ok);
+    --next_id;  // the stop again, with its id: a resend, as diddy-ctl sends one when no answer came
+    {
+        std::lock_guard lock(mutex);
+        replies.erase(next_id);
+    }
+    const auto resent = request("stop", "echo");
+    REQUIRE(resent);
+    CHECK(resent->ok);  // performed again, the stop of a stopped component would be refused
+    const auto fresh = request("stop", "echo");  // a new id: performed, and refused
+    REQUIRE(fresh);
+    CHECK_FALSE(fresh->ok);
+}
+
 TEST_CASE_METHOD(ServiceFixture, "a request for another host is left to that host") {
     diddy::host_request_t other{};
     other.request_id = 999;
