@@ -296,6 +296,9 @@ bool Pathfinder::on_grant(const TrafficGrant& grant) {
     // The same grant again (traffic sends each once a second): the route driven from it stands,
     // also once its points are reached and dropped.
     if (last_grant_ && *last_grant_ == grant) return false;
+    // The goal of a move it has claimed the arrival for: traffic's grant after the arrival,
+    // which would only send it to the goal again.
+    if (grant.to_goal && grant.move_id != 0 && arrival_ && arrival_->request_id == grant.move_id) return false;
     last_grant_ = grant;
     std::vector<Waypoint> route;
     for (std::size_t i = 0; i < grant.points.size(); ++i) {

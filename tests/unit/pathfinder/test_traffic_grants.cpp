@@ -69,6 +69,9 @@ TEST_CASE("traffic: the goal's arrival is claimed for the move; a stop line's is
     processed = group(pathfinder, 1'010'000);
     REQUIRE(processed.size() == 1);
     CHECK(processed[0].state.arrival->request_id == 7);
+    // Traffic's grant after the arrival (the goal alone) does not send it there again.
+    CHECK_FALSE(pathfinder.on_grant(grant(7, true, {{1.0, 1.0}, {1.0, 1.0}})));
+    CHECK(pathfinder.route().waypoints().empty());
 }
 
 TEST_CASE("traffic: GOTO and APPEND are refused with what to use; CANCEL stops until another move", "[traffic]") {
