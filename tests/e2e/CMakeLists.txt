@@ -96,6 +96,11 @@ diddy_e2e_test(robot_named SIMULATION_LOOP COST 10)
 diddy_e2e_test(robot_two_in_one_host COST 20)
 diddy_e2e_test(fleet_one_world SIMULATION_LOOP COST 20)
 diddy_e2e_test(fleet_sensors SIMULATION_LOOP COST 20)
+diddy_e2e_test(fleet_traffic SIMULATION_LOOP COST 30)
+# The traffic scenarios of docs/traffic.md in the real simulator, each a test of its own.
+foreach(scenario fleet_head_on fleet_swap fleet_same_goal fleet_crossing fleet_idle_in_way fleet_failed_in_way)
+  diddy_e2e_test(${scenario} SIMULATION_LOOP COST 15)
+endforeach()
 diddy_e2e_test(whiteboard_replay SIMULATION_LOOP COST 54)
 diddy_e2e_test(whiteboard_reload SIMULATION_LOOP)
 

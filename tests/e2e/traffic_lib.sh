@@ -1,0 +1,86 @@
+# The warehouse under the traffic component, in lockstep, for one scenario of
+# docs/traffic.md: robots placed where the scenario needs them, and the checks every scenario
+# makes. Sourced after lib.sh.
+
+# traffic_world "NAME X Y BEARING"...: writes the world (one host: traffic, a stack per robot, the
+# simulator) and starts it, from the repository's top (the maps are relative to it). A robot that
+# misses one step's wait is then not waited for (lockstep_timeout_ms 1000).
+traffic_world() {
+  cd "$DIDDY_SOURCE_DIR"
+  local loads='"traffic.so", ' names="" robot name x y bearing kind
+  for robot in "$@"; do
+    read -r name x y bearing <<<"$robot"
+    for kind in magnetometer accelerometer pathfinder robot; do loads+="\"$name-$kind=$kind.so\", "; done
+    names+="${names:+, }\"$name\""
+  done
+  {
+    printf '[host]\nname = "world"\nsim_time = true\nload = [%s"simulator.so"]\n' "$loads"
+    printf '[traffic]\nlanes = "maps/warehouse.lanes.toml"\nrobots = [%s]\n' "$names"
+    printf '[simulator]\nrate = 0.0\nlockstep_timeout_ms = 1000\nmap = "maps/warehouse.yaml"\n'
+    for robot in "$@"; do
+      read -r name x y bearing <<<"$robot"
+      printf '[[simulator.robots]]\nname = "%s"\nstart_x = %s\nstart_y = %s\nstart_bearing_deg = %s\n' "$name" "$x" "$y" "$bearing"
+    done
+    for robot in "$@"; do
+      read -r name x y bearing <<<"$robot"
+      printf '[%s-pathfinder]\nrobot = "%s"\ntraffic = true\nsource = "direct"\nmap = "maps/warehouse.yaml"\n' "$name" "$name"
+      printf 'start_x = %s\nstart_y = %s\nstart_bearing_deg = %s\n' "$x" "$y" "$bearing"
+      for kind in magnetometer accelerometer robot; do printf '[%s-%s]\nrobot = "%s"\n' "$name" "$kind" "$name"; done
+    done
+  } >"$WORK/world.toml"
+  start_host world --config "$WORK/world.toml"
+  wait_for_list "traffic +- +ACTIVE"
+  ctl list | grep -q "traffic .*ACTIVE" || fail "traffic is not ACTIVE: $(ctl list)"
+  trace_start "$WORK/world.csv" --all-robots
+}
+
+# move_and_wait NAME PLACE...: sends the robot and waits in the background for its arrival; its
+# pid is in MOVE_PID, its output in $WORK/move-NAME.txt.
+move_and_wait() {
+  ctl --robot "$1" move "${@:2}" --wait --within 600 >"$WORK/move-$1.txt" 2>&1 &
+  MOVE_PID=$!
+}
+
+# arrived PID NAME X Y: the move's diddy-ctl ended with the robot at its goal: its pathfinder
+# claimed the arrival (exit 0), or stopped there unsure of its position (exit 4: the estimate has
+# no absolute position, and its uncertainty grows with the distance driven); and the true robot
+# stands within 0.25 m of the goal (X, Y).
+arrived() {
+  local status=0
+  wait "$1" || status=$?
+  [ "$status" -eq 0 ] || [ "$status" -eq 4 ] || fail "$2 did not arrive (exit $status): $(cat "$WORK/move-$2.txt"); $(ctl traffic)"
+  wait_until_read "$TRACE_PID"
+  python3 - "$WORK/world.csv" "$2" "$3" "$4" <<'PY' || fail "$2 is not at its goal ($3, $4): $(cat "$WORK/move-$2.txt")"
+import csv, math, sys
+truth = [row for row in csv.DictReader(open(sys.argv[1]))
+         if row["channel"] == "DIDDY_GROUND_TRUTH" and row.get("robot") == sys.argv[2]]
+x, y = float(truth[-1]["x"]), float(truth[-1]["y"])
+off = math.hypot(x - float(sys.argv[3]), y - float(sys.argv[4]))
+assert off <= 0.25, (x, y, off)
+print(f"ok - {sys.argv[2]} stands {off:.3f} m from its goal")
+PY
+}
+
+# no_contacts WHAT: no robot touched another or a wall (every robot's last ground truth counts 0).
+no_contacts() {
+  wait_until_read "$TRACE_PID"
+  python3 - "$WORK/world.csv" "$1" <<'PY' || fail "a robot touched something: see $WORK/world.log"
+import csv, sys
+last = {}
+for row in csv.DictReader(open(sys.argv[1])):
+    if row["channel"] == "DIDDY_GROUND_TRUTH" and row.get("robot"):  # not a line still being written
+        last[row["robot"]] = row
+assert last, "no ground truth recorded"
+touched = {name: row["contacts"] for name, row in last.items() if int(row["contacts"]) != 0}
+assert not touched, touched
+print(f"ok - {sys.argv[2]}: no robot touched another or a wall")
+PY
+}
+
+# longest_hold: the longest any robot has waited at a stop line, in robot seconds (the scenario's
+# figure for bench/README.md; the goal of 10 s is the benchmark's, not the test's).
+longest_hold() {
+  ctl --json traffic | python3 -c 'import json, sys
+robots = json.load(sys.stdin)["robots"]
+print(max(r["longest_hold_s"] for r in robots))'
+}
