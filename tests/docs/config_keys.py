@@ -28,6 +28,7 @@ SECTIONS = {
     "magnetometer": ["components/magnetometer"],
     "accelerometer": ["components/accelerometer"],
     "range": ["components/range"],
+    "traffic": ["components/traffic"],
     "pathfinder": ["components/pathfinder"],
     "robot": ["components/robot"],
     "adaptation": ["components/adaptation"],
