@@ -305,14 +305,18 @@ bool Pathfinder::on_grant(const TrafficGrant& grant) {
         const bool last = i + 1 == grant.points.size();
         const auto [x, y] = grant.points[i];
         // Where the lane turns the robot turns on the spot, so it must be there, not 0.15 m short:
-        // in a 0.5 m aisle the diagonal from there would cut the shelf's corner.
+        // in a 0.5 m aisle the diagonal from there would cut the shelf's corner. The way into the
+        // first point is the estimate's, a few centimetres off the lane: only a turn of over 45
+        // degrees there is a corner (the warehouse's are 59 degrees and more), or a point passed
+        // beside by more than the aim would be turned back for.
         bool corner = false;
         if (!last) {
             const auto [from_x, from_y] = i == 0 ? std::pair{estimate().x, estimate().y} : grant.points[i - 1];
             const auto [to_x, to_y] = grant.points[i + 1];
             const double in = std::atan2(x - from_x, y - from_y), out = std::atan2(to_x - x, to_y - y);
+            const double least_deg = i == 0 ? 45.0 : 10.0;
             corner = std::hypot(x - from_x, y - from_y) > 1e-6 &&
-                     std::abs(std::remainder(out - in, 2.0 * std::numbers::pi)) > 10.0 * std::numbers::pi / 180.0;
+                     std::abs(std::remainder(out - in, 2.0 * std::numbers::pi)) > least_deg * std::numbers::pi / 180.0;
         }
         // Only the stop line is stopped at; the goal's arrival is claimed for the move.
         route.push_back({x, y, last && grant.to_goal ? grant.move_id : 0, !last, corner});

@@ -49,6 +49,15 @@ TEST_CASE("traffic: the route is the grant, the stop line its one stop, lane cor
     CHECK_FALSE(pathfinder.on_grant(grant(5, false, {{2.0, 1.0}, {3.0, 1.0}, {3.0, 2.0}, {3.0, 3.0}})));
 }
 
+TEST_CASE("traffic: the first point is a corner only where the way turns by over 45 degrees", "[traffic]") {
+    Pathfinder pathfinder(under_traffic());  // at (1, 1)
+    // 4 cm beside the lane, 0.15 m short of its point: 15 degrees off the lane, no corner.
+    REQUIRE(pathfinder.on_grant(grant(5, false, {{1.04, 1.15}, {1.04, 1.6}})));
+    CHECK_FALSE(pathfinder.route().waypoints().front().corner);
+    REQUIRE(pathfinder.on_grant(grant(6, false, {{1.0, 1.5}, {1.5, 1.5}})));  // north, then east
+    CHECK(pathfinder.route().waypoints().front().corner);
+}
+
 TEST_CASE("traffic: a corner is reached within the aim, a straight point passed within the via radius", "[traffic]") {
     NavigationSettings settings;
     const Navigator navigator(settings);
