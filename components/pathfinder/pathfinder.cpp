@@ -2,13 +2,13 @@
 
 #include "text.hpp"
 
+#include <diddy/bearing.hpp>
 #include <diddy/clock.hpp>
 #include <diddy/log_throttle.hpp>
 #include <diddy/movement_power.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace diddy::pathfinder {
 
@@ -313,10 +313,8 @@ bool Pathfinder::on_grant(const TrafficGrant& grant) {
         if (!last) {
             const auto [from_x, from_y] = i == 0 ? std::pair{estimate().x, estimate().y} : grant.points[i - 1];
             const auto [to_x, to_y] = grant.points[i + 1];
-            const double in = std::atan2(x - from_x, y - from_y), out = std::atan2(to_x - x, to_y - y);
             const double least_deg = i == 0 ? 45.0 : 10.0;
-            corner = std::hypot(x - from_x, y - from_y) > 1e-6 &&
-                     std::abs(std::remainder(out - in, 2.0 * std::numbers::pi)) > least_deg * std::numbers::pi / 180.0;
+            corner = std::hypot(x - from_x, y - from_y) > 1e-6 && turn_at_deg(from_x, from_y, x, y, to_x, to_y) > least_deg;
         }
         // Only the stop line is stopped at; the goal's arrival is claimed for the move.
         route.push_back({x, y, last && grant.to_goal ? grant.move_id : 0, !last, corner});

@@ -2,12 +2,13 @@
 
 #include "lane_routes.hpp"
 
+#include <diddy/bearing.hpp>
+
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <set>
 
 namespace diddy::traffic {
@@ -277,9 +278,7 @@ bool FleetTraffic::turns_at(const Robot& robot, int i) const {
     const LaneNode& before = graph_.node(robot.route[static_cast<std::size_t>(i - 1)]);
     const LaneNode& node = graph_.node(robot.route[static_cast<std::size_t>(i)]);
     const LaneNode& after = graph_.node(robot.route[static_cast<std::size_t>(i + 1)]);
-    const double in = std::atan2(node.x - before.x, node.y - before.y);
-    const double out = std::atan2(after.x - node.x, after.y - node.y);
-    return std::abs(std::remainder(out - in, 2.0 * std::numbers::pi)) > 10.0 * std::numbers::pi / 180.0;
+    return turn_at_deg(before.x, before.y, node.x, node.y, after.x, after.y) > 10.0;
 }
 
 void FleetTraffic::advance(Robot& robot) {

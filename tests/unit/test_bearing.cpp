@@ -109,3 +109,10 @@ TEST_CASE("a step of exactly half a turn counts as +180", "[bearing]") {
     turned.add(90.0);  // -180 by std::remainder, +180 here
     CHECK(turned.turned_deg() == 180.0);
 }
+
+TEST_CASE("turn at a point: straight on 0, a right angle 90 either way, a reversal 180", "[bearing]") {
+    CHECK(diddy::turn_at_deg(0, 0, 0, 1, 0, 2) == Approx(0.0).margin(1e-12));
+    CHECK(diddy::turn_at_deg(0, 0, 0, 1, 1, 1) == Approx(90.0));   // north, then east
+    CHECK(diddy::turn_at_deg(0, 0, 0, 1, -1, 1) == Approx(90.0));  // north, then west
+    CHECK(diddy::turn_at_deg(0, 0, 0, 1, 0, 0) == Approx(180.0));
+}

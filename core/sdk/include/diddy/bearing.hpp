@@ -41,6 +41,15 @@ inline double wrap_turn_rad(double turn_rad) { return wrap_turn(turn_rad, 2.0 * 
 // The turn from one bearing to the next the short way round, in (-180, 180]: 350 to 10 is +20.
 inline double turn_between_deg(double from_deg, double to_deg) { return wrap_turn_deg(to_deg - from_deg); }
 
+// How much a way from a through b to c turns at b, either way, in [0, 180]: 0 straight on, 90 a
+// right angle (points in the world frame: x east, y north). A lane's corners, which traffic and
+// a pathfinder under traffic judge alike.
+inline double turn_at_deg(double a_x, double a_y, double b_x, double b_y, double c_x, double c_y) {
+    const double in_deg = std::atan2(b_x - a_x, b_y - a_y) * 180.0 / std::numbers::pi;
+    const double out_deg = std::atan2(c_x - b_x, c_y - b_y) * 180.0 / std::numbers::pi;
+    return std::abs(turn_between_deg(in_deg, out_deg));
+}
+
 // How far a sequence of bearings (or of any angles in degrees) has turned, each step taken the
 // short way round (turn_between_deg): 350, 10, 30 has turned +40, and ten full turns read 3600,
 // not 0. It holds so long as the robot turns less than half a turn between two bearings.
