@@ -46,6 +46,11 @@
 #include "diddy/traffic_request_t.hpp"
 #include "diddy/traffic_robot_t.hpp"
 #include "diddy/traffic_status_t.hpp"
+#include "diddy/task_event_t.hpp"
+#include "diddy/task_reply_t.hpp"
+#include "diddy/task_request_t.hpp"
+#include "diddy/task_t.hpp"
+#include "diddy/dispatcher_status_t.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -67,7 +72,8 @@ namespace test::wire {
         diddy::raw_accelerometer_t, diddy::raw_magnetometer_t, diddy::raw_range_t, diddy::sim_box_t,   \
         diddy::costmap_run_t, diddy::costmap_t, diddy::point_t, diddy::route_t, diddy::sim_clock_t,   \
         diddy::sim_obstacle_t, diddy::sim_world_t, diddy::traffic_grant_t, diddy::traffic_reply_t,     \
-        diddy::traffic_request_t, diddy::traffic_robot_t, diddy::traffic_status_t
+        diddy::traffic_request_t, diddy::traffic_robot_t, diddy::traffic_status_t, diddy::task_event_t,  \
+        diddy::task_reply_t, diddy::task_request_t, diddy::task_t, diddy::dispatcher_status_t
 
 using AllTypes = std::tuple<DIDDY_LCM_TYPES>;
 
@@ -212,6 +218,7 @@ void visit_fields(diddy::db_commit_t& m, V& v) {
     v.integer("lost_total", m.lost_total);
     v.text("whiteboard_id", m.whiteboard_id);
     v.text("database", m.database);
+    v.integer("last_task_event_id", m.last_task_event_id);
 }
 
 template <class V>
@@ -226,6 +233,7 @@ void visit_fields(diddy::dbwriter_status_t& m, V& v) {
     v.integer("lost_total", m.lost_total);
     v.integer("dropped", m.dropped);
     v.integer("last_measurement_id", m.last_measurement_id);
+    v.integer("last_task_event_id", m.last_task_event_id);
     v.integer("last_commit_utime", m.last_commit_utime);
     v.integer("deleted", m.deleted);
     v.integer("keep_rows", m.keep_rows);
@@ -466,6 +474,76 @@ void visit_fields(diddy::traffic_status_t& m, V& v) {
     v.integer("arrivals", m.arrivals);
     v.integer("deadlocks", m.deadlocks);
     v.array("robots", m.n_robots, m.robots);
+}
+
+template <class V>
+void visit_fields(diddy::task_event_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.flag("sim_time", m.sim_time);
+    v.text("dispatcher", m.dispatcher);
+    v.integer("event_id", m.event_id);
+    v.integer("task_id", m.task_id);
+    v.text("event", m.event);
+    v.text("state", m.state);
+    v.text("robot", m.robot);
+    v.text("detail", m.detail);
+    v.real("held_s", m.held_s);
+    v.integer("request_id", m.request_id);
+    v.text("pickup", m.pickup);
+    v.text("dropoff", m.dropoff);
+    v.integer("deadline_utime", m.deadline_utime);
+}
+
+template <class V>
+void visit_fields(diddy::task_request_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.integer("request_id", m.request_id);
+    v.integer("action", m.action);
+    v.text("pickup", m.pickup);
+    v.text("dropoff", m.dropoff);
+    v.real("deadline_s", m.deadline_s);
+    v.integer("task_id", m.task_id);
+}
+
+template <class V>
+void visit_fields(diddy::task_reply_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.integer("request_id", m.request_id);
+    v.text("dispatcher", m.dispatcher);
+    v.flag("accepted", m.accepted);
+    v.integer("task_id", m.task_id);
+    v.text("message", m.message);
+}
+
+template <class V>
+void visit_fields(diddy::task_t& m, V& v) {
+    v.integer("id", m.id);
+    v.text("state", m.state);
+    v.text("robot", m.robot);
+    v.text("pickup", m.pickup);
+    v.text("dropoff", m.dropoff);
+    v.integer("submitted_utime", m.submitted_utime);
+    v.integer("deadline_utime", m.deadline_utime);
+    v.integer("updated_utime", m.updated_utime);
+    v.real("held_s", m.held_s);
+    v.flag("late", m.late);
+    v.text("detail", m.detail);
+}
+
+template <class V>
+void visit_fields(diddy::dispatcher_status_t& m, V& v) {
+    v.integer("utime", m.utime);
+    v.text("dispatcher", m.dispatcher);
+    v.flag("ready", m.ready);
+    v.text("message", m.message);
+    v.text("whiteboard", m.whiteboard);
+    v.integer("stored_event_id", m.stored_event_id);
+    v.integer("unstored_events", m.unstored_events);
+    v.integer("submitted", m.submitted);
+    v.integer("delivered", m.delivered);
+    v.integer("late", m.late);
+    v.integer("cancelled", m.cancelled);
+    v.array("tasks", m.n_tasks, m.tasks);
 }
 
 template <class V>

@@ -41,6 +41,10 @@ inline const std::vector<ChannelContract>& bus_contract() {
         {"DIDDY_TRAFFIC_REQUEST", "traffic_request_t", &make_packet<diddy::traffic_request_t>},
         {"DIDDY_TRAFFIC_REPLY", "traffic_reply_t", &make_packet<diddy::traffic_reply_t>},
         {"DIDDY_TRAFFIC_STATUS", "traffic_status_t", &make_packet<diddy::traffic_status_t>},
+        {"DIDDY_TASK_REQUEST", "task_request_t", &make_packet<diddy::task_request_t>},
+        {"DIDDY_TASK_REPLY", "task_reply_t", &make_packet<diddy::task_reply_t>},
+        {"DIDDY_TASK_EVENT", "task_event_t", &make_packet<diddy::task_event_t>},
+        {"DIDDY_DISPATCHER_STATUS", "dispatcher_status_t", &make_packet<diddy::dispatcher_status_t>},
         // A named robot's (docs/bus-contract.md, "Robots"): what a robot of another name, or
         // the robot with no name, must shrug off as not its own.
         {"DIDDY_ENGINE_POWER/r1", "engine_power_t", &make_packet<diddy::engine_power_t>},

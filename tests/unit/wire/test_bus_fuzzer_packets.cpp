@@ -49,7 +49,7 @@ bool well_formed_for(const ChannelContract& channel, const Bytes& bytes, std::st
 }  // namespace
 
 TEST_CASE("bus-fuzzer: every channel of the contract names a type the tests know", "[wire][bus-fuzzer]") {
-    CHECK(bus_contract().size() == 28);
+    CHECK(bus_contract().size() == 32);
     for (const ChannelContract& channel : bus_contract()) {
         bool known = false;
         test::wire::for_each_type([&](auto none) { known |= std::string(decltype(none)::getTypeName()) == channel.type; });

@@ -33,5 +33,9 @@ inline constexpr const char* traffic = "DIDDY_TRAFFIC";               // traffic
 inline constexpr const char* traffic_request = "DIDDY_TRAFFIC_REQUEST"; // traffic_request_t: a move for a robot of the fleet
 inline constexpr const char* traffic_reply = "DIDDY_TRAFFIC_REPLY";   // traffic_reply_t
 inline constexpr const char* traffic_status = "DIDDY_TRAFFIC_STATUS"; // traffic_status_t
+inline constexpr const char* task_request = "DIDDY_TASK_REQUEST";     // task_request_t: add or cancel a transport task
+inline constexpr const char* task_reply = "DIDDY_TASK_REPLY";         // task_reply_t
+inline constexpr const char* task_event = "DIDDY_TASK_EVENT";         // task_event_t: a task's step, for the whiteboard
+inline constexpr const char* dispatcher_status = "DIDDY_DISPATCHER_STATUS"; // dispatcher_status_t: the tasks
 
 }  // namespace diddy::channel
