@@ -70,11 +70,11 @@ target_include_directories(diddy_host_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(diddy_host_client PUBLIC diddy::host_protocol diddy::runtime)
 add_library(diddy::host_client ALIAS diddy_host_client)
 
-# The whiteboard's schema and its reader: diddy-dbwriter writes it, the pathfinder reads it
-# (linked into pathfinder.so, hence built to be unloadable).
+# The whiteboard's schema and its readers: diddy-dbwriter writes it, the pathfinder reads its
+# measurements and the dispatcher its tasks (linked into pathfinder.so, hence built to be unloadable).
 find_package(SQLite3 REQUIRED)
 diddy_add_logic_library(diddy_whiteboard
-  SOURCES whiteboard/schema.cpp whiteboard/whiteboard_reader.cpp
+  SOURCES whiteboard/schema.cpp whiteboard/whiteboard_reader.cpp whiteboard/task_reader.cpp
   LIBRARIES SQLite::SQLite3
   INCLUDE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/whiteboard)
 add_library(diddy::whiteboard ALIAS diddy_whiteboard)

@@ -31,6 +31,8 @@ CommitLoop::CommitLoop(WhiteboardWriter& writer, IngestQueue& queue, CommitLoopS
     for (const auto& [sensor, loss] : writer_.stored_losses()) tracker_.resume(sensor, loss);
     last_id_ = writer_.last_measurement_id();
     totals_.last_measurement_id = last_id_;
+    last_task_event_id_ = writer_.last_task_event_id();
+    totals_.last_task_event_id = last_task_event_id_;
 }
 
 CommitLoopTotals CommitLoop::totals() const {
@@ -75,27 +77,69 @@ void CommitLoop::write(const measurement_t& measurement) {
     touched_sensors_.insert(measurement.sensor);
 }
 
-void CommitLoop::commit_transaction(int32_t n_measurements) {
+void CommitLoop::write(const task_event_t& event) {
+    newest_event_utime_ = std::max(newest_event_utime_, event.utime);
+    switch (writer_.store_task_event(event)) {
+    case WhiteboardWriter::TaskEventOutcome::stored:
+        last_task_event_id_ = std::max(last_task_event_id_, event.event_id);
+        ++n_task_events_;
+        break;
+    case WhiteboardWriter::TaskEventOutcome::resent:
+        break;  // stored before: the commit's announcement is its receipt again
+    case WhiteboardWriter::TaskEventOutcome::early:
+        break;  // the one before it was lost on the way: both come again, in order
+    case WhiteboardWriter::TaskEventOutcome::unknown_task:
+        refuse(event, "the whiteboard holds no task " + std::to_string(event.task_id) +
+                          ": its \"submitted\" event never came (the dispatcher must send that one first; "
+                          "or it follows another whiteboard)");
+        break;
+    case WhiteboardWriter::TaskEventOutcome::bad_id:
+        refuse(event, "its ids must be positive");
+        break;
+    }
+}
+
+void CommitLoop::refuse(const task_event_t& event, const std::string& why) {
+    log_implausible(refusals_, *spdlog::default_logger(), channel::task_event,
+                    "task event " + std::to_string(event.event_id) + " (" + event.event + ") of task " +
+                        std::to_string(event.task_id) + " not stored: " + why);
+}
+
+void CommitLoop::write(const Ingested& item) {
+    if (const auto* measurement = std::get_if<measurement_t>(&item)) {
+        write(*measurement);
+        ++n_measurements_;
+    } else {
+        write(std::get<task_event_t>(item));
+    }
+}
+
+void CommitLoop::commit_transaction() {
     for (const auto& sensor : touched_sensors_) writer_.save_loss(sensor, *tracker_.find(sensor));
     writer_.commit();
     touched_sensors_.clear();
     {
         std::lock_guard lock(totals_mutex_);
-        totals_.measurements += static_cast<uint64_t>(n_measurements);
+        totals_.measurements += static_cast<uint64_t>(n_measurements_);
         totals_.transactions += 1;
         totals_.lost = tracker_.lost_total();
         totals_.last_measurement_id = last_id_;
+        totals_.task_events += n_task_events_;
+        totals_.last_task_event_id = last_task_event_id_;
         totals_.last_commit_wall_utime = wall_clock_();
     }
     db_commit_t commit{};
-    commit.utime = newest_utime_;
+    commit.utime = newest_utime_ != INT64_MIN ? newest_utime_ : newest_event_utime_;
     commit.last_measurement_id = last_id_;
-    commit.n_measurements = n_measurements;
+    commit.n_measurements = n_measurements_;
     commit.lost_total = tracker_.lost_total();
     commit.whiteboard_id = writer_.whiteboard_id();
     commit.database = writer_.file().string();
+    commit.last_task_event_id = last_task_event_id_;
     announce_(commit);
-    newest_utime_ = INT64_MIN;  // one forged time must not stamp every later commit
+    newest_utime_ = newest_event_utime_ = INT64_MIN;  // one forged time must not stamp every later commit
+    n_measurements_ = 0;
+    n_task_events_ = 0;
     retention_idle_ = false;
 }
 
@@ -124,7 +168,7 @@ void CommitLoop::retention_step() {
 }
 
 void CommitLoop::run() {
-    std::vector<measurement_t> batch;
+    std::vector<Ingested> batch;
     auto next_pulse = SteadyClock::now() + std::chrono::milliseconds(settings_.pulse_ms);
     try {
         while (true) {
@@ -148,8 +192,8 @@ void CommitLoop::run() {
             }
             writer_.begin();
             std::size_t n = 0;
-            for (const auto& measurement : batch) {
-                write(measurement);
+            for (const auto& item : batch) {
+                write(item);
                 ++n;
             }
             // Group commit: keep taking what arrived meanwhile, up to the batch.
@@ -157,12 +201,12 @@ void CommitLoop::run() {
                 batch.clear();
                 queue_.pop_now(batch, settings_.batch - n);
                 if (batch.empty()) break;
-                for (const auto& measurement : batch) {
-                    write(measurement);
+                for (const auto& item : batch) {
+                    write(item);
                     ++n;
                 }
             }
-            commit_transaction(static_cast<int32_t>(n));
+            commit_transaction();
             retention_step();
             // SQLite's own threshold, taken when nothing waits; under sustained load, later.
             if (writer_.wal_pages() >= (queue_.empty() ? kCheckpointPages : 10 * kCheckpointPages)) {

@@ -1,6 +1,7 @@
 // diddy-dbwriter: the one process that writes the SQLite whiteboard. It takes every
-// measurement_t on DIDDY_MEASUREMENT into the database with group commit, and after every
-// commit announces on DIDDY_DB_COMMIT what is now readable, and in which whiteboard.
+// measurement_t on DIDDY_MEASUREMENT, and every task_event_t on DIDDY_TASK_EVENT (the
+// dispatcher's tasks), into the database with group commit, and after every commit announces
+// on DIDDY_DB_COMMIT what is now readable, and in which whiteboard.
 //
 //   diddy-dbwriter [--database FILE] [--synchronous normal|full] [--batch N] [--pulse-ms MS]
 //                  [--keep-rows N] [--keep-seconds S] [--lcm-url URL] [--log-level L]
@@ -26,6 +27,7 @@
 #include <diddy/host_request_t.hpp>
 #include <diddy/log_throttle.hpp>
 #include <diddy/measurement_t.hpp>
+#include <diddy/task_event_t.hpp>
 
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -58,8 +60,8 @@ int wait_a_moment(const sigset_t& signals) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"diddy-dbwriter: writes every measurement on DIDDY_MEASUREMENT into the SQLite whiteboard "
-                 "and announces each commit on DIDDY_DB_COMMIT"};
+    CLI::App app{"diddy-dbwriter: writes every measurement on DIDDY_MEASUREMENT and every task event on "
+                 "DIDDY_TASK_EVENT into the SQLite whiteboard and announces each commit on DIDDY_DB_COMMIT"};
     std::string database = "diddy-whiteboard.db", lcm_url, synchronous = "normal", log_level = "info";
     CommitLoopSettings settings;
     app.add_option("--database", database, "the whiteboard file, created when missing")->capture_default_str();
@@ -152,6 +154,18 @@ int main(int argc, char** argv) {
                 }
             }
         });
+    // The dispatcher's: it sends each event again until a commit announces it stored, so a
+    // dropped one is only late.
+    const auto task_events = bus->subscribe<task_event_t>(channel::task_event, [&](const task_event_t& event) {
+        if (!queue.push(event)) {
+            const uint64_t count = queue.dropped_task_events();
+            if (worth_logging(count)) {
+                spdlog::warn("the writer is behind: dropped task event {} of task {}, queue full ({} dropped so far; "
+                             "the dispatcher sends it again)",
+                             event.event_id, event.task_id, count);
+            }
+        }
+    });
     // `diddy-ctl list` asks every host; the writer answers with its status, from the main
     // thread within 50 ms: a flood of requests makes at most 20 statuses a second, and the
     // bus thread goes on taking measurements.
@@ -160,11 +174,12 @@ int main(int argc, char** argv) {
         if (request.verb == "list" && request.host.empty()) asked = true;
     });
     bus->start();
-    spdlog::info("writing {} (whiteboard {}, pid {}, synchronous {}, batch {}, {}); measurements from {} on {}",
+    spdlog::info("writing {} (whiteboard {}, pid {}, synchronous {}, batch {}, {}); measurements from {} and task "
+                 "events from {} on {}",
                  file.string(), writer->whiteboard_id(), getpid(), synchronous, settings.batch,
                  settings.pulse_ms > 0 ? "commit every " + std::to_string(settings.pulse_ms) + " ms"
                                        : std::string("commit when drained"),
-                 channel::measurement, bus->url());
+                 channel::measurement, channel::task_event, bus->url());
     status->publish();
 
     int signal = 0;
@@ -178,6 +193,7 @@ int main(int argc, char** argv) {
     }
     if (signal != SIGUSR1) spdlog::info("{}: committing what is queued", strsignal(signal));
     bus->unsubscribe(measurements);  // no measurement is being queued now, nor will be
+    bus->unsubscribe(task_events);
     queue.close();
     writer_thread.join();
     status->publish(true);
@@ -190,8 +206,8 @@ int main(int argc, char** argv) {
     const CommitLoopTotals totals = loop->totals();
     const uint64_t malformed = bus->refusals().total();
     spdlog::info("committed {} measurements in {} transactions; lost {} (seq gaps), {} refused, {} dropped, "
-                 "{} deleted by retention; last id {}",
+                 "{} deleted by retention; last id {}; {} task events, the last {}",
                  totals.measurements, totals.transactions, totals.lost, malformed, queue.dropped(), totals.deleted,
-                 writer->last_measurement_id());
+                 writer->last_measurement_id(), totals.task_events, totals.last_task_event_id);
     return 0;
 }

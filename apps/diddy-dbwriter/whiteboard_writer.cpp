@@ -41,6 +41,27 @@ std::string remedy(int status) {
     }
 }
 
+// Each parameter by its type: an LCM boolean (int8_t) must be made a bool first, or it
+// matches none of them.
+void bind(sqlite3_stmt* statement, int index, int64_t value) { sqlite3_bind_int64(statement, index, value); }
+void bind(sqlite3_stmt* statement, int index, bool value) { sqlite3_bind_int(statement, index, value ? 1 : 0); }
+void bind(sqlite3_stmt* statement, int index, double value) { sqlite3_bind_double(statement, index, value); }
+void bind(sqlite3_stmt* statement, int index, const std::string& text) {
+    // SQLITE_TRANSIENT: SQLite copies the text, which need not outlive the call.
+    sqlite3_bind_text(statement, index, text.c_str(), static_cast<int>(text.size()), SQLITE_TRANSIENT);
+}
+
+// Binds `values` to ?1, ?2, ... in order, runs the statement once and resets it. Returns
+// sqlite3_step's status.
+template <class... Values>
+int run(sqlite3_stmt* statement, const Values&... values) {
+    int index = 0;
+    (bind(statement, ++index, values), ...);
+    const int status = sqlite3_step(statement);
+    sqlite3_reset(statement);
+    return status;
+}
+
 }  // namespace
 
 [[noreturn]] void WhiteboardWriter::fail(const std::string& doing, int status) {
@@ -109,21 +130,36 @@ WhiteboardWriter::WhiteboardWriter(const std::filesystem::path& file, Synchronou
             "INSERT INTO sensor_loss(sensor_id, last_seq, received, lost, session) VALUES(?1, ?2, ?3, ?4, ?5) "
             "ON CONFLICT(sensor_id) DO UPDATE SET last_seq = excluded.last_seq, received = excluded.received, "
             "lost = excluded.lost, session = excluded.session");
+        insert_task_ = prepare(
+            "INSERT OR IGNORE INTO task(id, request_id, pickup, dropoff, deadline_utime, submitted_utime, state, robot, "
+            "updated_utime, last_event_id, detail, sim_time, dispatcher) "
+            "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?6, ?9, ?10, ?11, ?12)");
+        select_task_ = prepare("SELECT last_event_id FROM task WHERE id = ?1");
+        select_task_event_ = prepare("SELECT 1 FROM task_event WHERE id = ?1");
+        insert_task_event_ = prepare(
+            "INSERT OR IGNORE INTO task_event(id, task_id, utime, timestamp, sim_time, event, state, robot, held_s, detail) "
+            "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)");
+        update_task_ = prepare(
+            "UPDATE task SET state = ?2, robot = ?3, updated_utime = ?4, detail = ?5, last_event_id = ?6 "
+            "WHERE id = ?1");
     } catch (...) {
-        for (auto* statement : {insert_sensor_, select_sensor_, insert_measurement_, insert_load_, save_loss_}) {
-            sqlite3_finalize(statement);
-        }
-        sqlite3_close(database_);
+        close();
         throw;
     }
 }
 
 WhiteboardWriter::~WhiteboardWriter() {
     if (in_transaction_) rollback();
-    for (auto* statement : {insert_sensor_, select_sensor_, insert_measurement_, insert_load_, save_loss_}) {
+    close();
+}
+
+void WhiteboardWriter::close() {
+    for (auto* statement : {insert_sensor_, select_sensor_, insert_measurement_, insert_load_, save_loss_, insert_task_,
+                            select_task_, select_task_event_, insert_task_event_, update_task_}) {
         sqlite3_finalize(statement);
     }
     sqlite3_close(database_);
+    database_ = nullptr;
 }
 
 void WhiteboardWriter::add_missing_columns() {
@@ -251,13 +287,82 @@ std::map<std::string, SensorLoss> WhiteboardWriter::stored_losses() {
     return losses;
 }
 
-int64_t WhiteboardWriter::last_measurement_id() {
-    sqlite3_stmt* select = prepare("SELECT COALESCE(MAX(id), 0) FROM measurement");
+int64_t WhiteboardWriter::max_id(const char* table) {
+    sqlite3_stmt* select = prepare(("SELECT COALESCE(MAX(id), 0) FROM " + std::string(table)).c_str());
     const int status = sqlite3_step(select);
     const int64_t id = status == SQLITE_ROW ? sqlite3_column_int64(select, 0) : 0;
     sqlite3_finalize(select);
-    if (status != SQLITE_ROW) fail("read", sqlite3_extended_errcode(database_));
+    if (status != SQLITE_ROW) fail(std::string("read the last ") + table + " id of", sqlite3_extended_errcode(database_));
     return id;
+}
+
+int64_t WhiteboardWriter::last_measurement_id() { return max_id("measurement"); }
+
+int64_t WhiteboardWriter::last_task_event_id() { return max_id("task_event"); }
+
+void WhiteboardWriter::insert_task(const task_event_t& submitted) {
+    // Its utime is both submitted_utime and updated_utime (?6).
+    const int status = run(insert_task_, submitted.task_id, submitted.request_id, submitted.pickup, submitted.dropoff,
+                           submitted.deadline_utime, submitted.utime, submitted.state, submitted.robot,
+                           submitted.event_id, submitted.detail, submitted.sim_time != 0, submitted.dispatcher);
+    if (status != SQLITE_DONE) {
+        fail("insert task " + std::to_string(submitted.task_id) + " into", sqlite3_extended_errcode(database_));
+    }
+}
+
+std::optional<int64_t> WhiteboardWriter::task_last_event_id(int64_t task_id) {
+    bind(select_task_, 1, task_id);
+    const int status = sqlite3_step(select_task_);
+    const std::optional<int64_t> last =
+        status == SQLITE_ROW ? std::optional<int64_t>(sqlite3_column_int64(select_task_, 0)) : std::nullopt;
+    sqlite3_reset(select_task_);
+    if (status != SQLITE_ROW && status != SQLITE_DONE) {
+        fail("find task " + std::to_string(task_id) + " in", sqlite3_extended_errcode(database_));
+    }
+    return last;
+}
+
+bool WhiteboardWriter::task_event_stored(int64_t event_id) {
+    bind(select_task_event_, 1, event_id);
+    const int status = sqlite3_step(select_task_event_);
+    sqlite3_reset(select_task_event_);
+    if (status != SQLITE_ROW && status != SQLITE_DONE) {
+        fail("find task event " + std::to_string(event_id) + " in", sqlite3_extended_errcode(database_));
+    }
+    return status == SQLITE_ROW;
+}
+
+bool WhiteboardWriter::insert_task_event(const task_event_t& event) {
+    const int status = run(insert_task_event_, event.event_id, event.task_id, event.utime,
+                           whiteboard::timestamp_text(event.utime, event.sim_time), event.sim_time != 0, event.event,
+                           event.state, event.robot, event.held_s, event.detail);
+    if (status != SQLITE_DONE) {
+        fail("insert task event " + std::to_string(event.event_id) + " into", sqlite3_extended_errcode(database_));
+    }
+    return sqlite3_changes(database_) > 0;  // 0: OR IGNORE found its id there
+}
+
+void WhiteboardWriter::update_task(const task_event_t& event) {
+    const int status =
+        run(update_task_, event.task_id, event.state, event.robot, event.utime, event.detail, event.event_id);
+    if (status != SQLITE_DONE) {
+        fail("update task " + std::to_string(event.task_id) + " in", sqlite3_extended_errcode(database_));
+    }
+}
+
+WhiteboardWriter::TaskEventOutcome WhiteboardWriter::store_task_event(const task_event_t& event) {
+    if (event.event_id <= 0 || event.task_id <= 0) return TaskEventOutcome::bad_id;
+    // In the chain's order only: so "the highest id stored" covers every event before it.
+    if (event.previous_event_id > 0 && !task_event_stored(event.previous_event_id)) return TaskEventOutcome::early;
+    if (event.event == "submitted") insert_task(event);  // a resent one finds its row there
+    // Looked up first: the foreign key would fail the statement, and an error here must not
+    // cost the transaction its measurements.
+    const std::optional<int64_t> last_event_id = task_last_event_id(event.task_id);
+    if (!last_event_id) return TaskEventOutcome::unknown_task;
+    if (!insert_task_event(event)) return TaskEventOutcome::resent;
+    // Only forward: an older event that arrives late is kept but does not set the state.
+    if (event.event_id > *last_event_id) update_task(event);
+    return TaskEventOutcome::stored;
 }
 
 int WhiteboardWriter::delete_oldest(const Retention& retention, int limit) {

@@ -7,10 +7,12 @@
 #include "loss_tracker.hpp"
 
 #include <diddy/measurement_t.hpp>
+#include <diddy/task_event_t.hpp>
 
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -38,6 +40,18 @@ public:
     // Inserts the measurement and its loads; registers its sensor on first sight. Returns the id.
     int64_t insert(const measurement_t& measurement);
     void save_loss(const std::string& sensor, const SensorLoss& loss);
+
+    // A task event into task_event, and its task's row brought up to date (docs/tasks.md):
+    // "submitted" makes the row; a newer event than the row's last_event_id sets its state.
+    // What could not be stored is not written at all, so that the transaction goes on.
+    enum class TaskEventOutcome {
+        stored,
+        resent,        // its event_id is stored already: nothing changes
+        early,         // the event before it (previous_event_id) is not stored yet: it comes again
+        unknown_task,  // no task row for its task_id: its "submitted" never came
+        bad_id,        // event_id or task_id not positive
+    };
+    TaskEventOutcome store_task_event(const task_event_t& event);
     // Throws WriterError (after rolling back) when the commit fails, e.g. SQLITE_FULL; what
     // was committed before stays.
     void commit();
@@ -47,12 +61,14 @@ public:
     // What earlier writers stored in sensor_loss, by sensor name.
     std::map<std::string, SensorLoss> stored_losses();
     int64_t last_measurement_id();  // highest measurement.id committed, 0 if none
+    int64_t last_task_event_id();   // highest task_event.id committed, 0 if none
 
     // Retention: deletes up to `limit` of the oldest measurements (and their loads) that are
     // beyond the newest `keep_rows` (0 = no limit) and older than their clock's cut-off: a
     // wall-clock row older than `wall_cutoff`, a simulated-time row older than `sim_cutoff`
     // (0 = no cut-off for that clock; both 0 = by count only). In a transaction of its own.
-    // Returns how many it deleted.
+    // Returns how many it deleted. Tasks and their events are never deleted: a dispatcher
+    // started again reads its tasks back from them.
     struct Retention {
         int64_t keep_rows = 0;
         int64_t wall_cutoff = 0;
@@ -73,8 +89,15 @@ public:
 
 private:
     void add_missing_columns();  // of a whiteboard an older writer made
+    void close();                // its statements and the connection
     std::string read_or_make_id();
     int64_t sensor_id(const std::string& name);
+    void insert_task(const task_event_t& submitted);
+    std::optional<int64_t> task_last_event_id(int64_t task_id);  // none: no such task
+    bool task_event_stored(int64_t event_id);
+    bool insert_task_event(const task_event_t& event);            // false: stored already
+    void update_task(const task_event_t& event);
+    int64_t max_id(const char* table);
     void execute(const char* sql, const char* doing);
     sqlite3_stmt* prepare(const char* sql);
     [[noreturn]] void fail(const std::string& doing, int status);
@@ -88,6 +111,11 @@ private:
     sqlite3_stmt* insert_measurement_ = nullptr;
     sqlite3_stmt* insert_load_ = nullptr;
     sqlite3_stmt* save_loss_ = nullptr;
+    sqlite3_stmt* insert_task_ = nullptr;
+    sqlite3_stmt* select_task_ = nullptr;
+    sqlite3_stmt* select_task_event_ = nullptr;
+    sqlite3_stmt* insert_task_event_ = nullptr;
+    sqlite3_stmt* update_task_ = nullptr;
     std::map<std::string, int64_t> sensor_ids_;
     bool in_transaction_ = false;
     int wal_pages_ = 0;

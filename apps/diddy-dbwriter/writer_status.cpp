@@ -54,6 +54,7 @@ void WriterStatus::publish(bool stopping) {
     status.lost_total = totals.lost;
     status.dropped = static_cast<int64_t>(queue_.dropped());
     status.last_measurement_id = totals.last_measurement_id;
+    status.last_task_event_id = totals.last_task_event_id;  // the dispatcher's receipt, if a db_commit_t was lost
     status.last_commit_utime = totals.last_commit_wall_utime;
     status.deleted = static_cast<int64_t>(totals.deleted);
     status.keep_rows = keep_rows_;

@@ -39,6 +39,32 @@ CREATE TABLE IF NOT EXISTS sensor_loss(  -- per sensor: what the writer saw of i
     received INTEGER NOT NULL,
     lost INTEGER NOT NULL,            -- over all its sessions
     session INTEGER NOT NULL DEFAULT 0);
+CREATE TABLE IF NOT EXISTS task(         -- one transport task (docs/tasks.md): its state is its newest event's
+    id INTEGER PRIMARY KEY,           -- the dispatcher's number for it
+    request_id INTEGER NOT NULL,      -- the client's request that submitted it
+    pickup TEXT NOT NULL,
+    dropoff TEXT NOT NULL,
+    deadline_utime INTEGER NOT NULL DEFAULT 0,   -- 0: none
+    submitted_utime INTEGER NOT NULL,
+    state TEXT NOT NULL,
+    robot TEXT NOT NULL DEFAULT '',
+    updated_utime INTEGER NOT NULL,
+    last_event_id INTEGER NOT NULL,   -- the event its state is from: an older one arriving late never moves it back
+    detail TEXT NOT NULL DEFAULT '',
+    sim_time INTEGER NOT NULL DEFAULT 0,
+    dispatcher TEXT NOT NULL DEFAULT '');
+CREATE TABLE IF NOT EXISTS task_event(   -- every step of every task, as the dispatcher sent it
+    id INTEGER PRIMARY KEY,           -- the dispatcher's event_id: a resend is stored once
+    task_id INTEGER NOT NULL REFERENCES task(id),
+    utime INTEGER NOT NULL,
+    timestamp TEXT NOT NULL,          -- as measurement.timestamp (timestamp_text)
+    sim_time INTEGER NOT NULL DEFAULT 0,
+    event TEXT NOT NULL,
+    state TEXT NOT NULL,              -- the task's after it
+    robot TEXT NOT NULL DEFAULT '',
+    held_s REAL NOT NULL DEFAULT 0,   -- its robot's wait at stop lines since the task's event before
+    detail TEXT NOT NULL DEFAULT '');
+CREATE INDEX IF NOT EXISTS task_event_by_task ON task_event(task_id);
 )SQL";
 
 // The columns added since the first whiteboards: (table, column, its declaration).

@@ -4,6 +4,8 @@ add_executable(dbwriter_tests
   test_loss_tracker.cpp
   test_whiteboard_writer.cpp
   test_commit_loop.cpp
+  test_task_events.cpp
+  test_task_reader.cpp
   test_writer_lock.cpp)
 target_link_libraries(dbwriter_tests PRIVATE diddy_dbwriter_logic catch_main)
 target_include_directories(dbwriter_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # temporary_directory.hpp

@@ -1,6 +1,4 @@
-#include "commit_loop.hpp"
-#include "temporary_directory.hpp"
-#include "test_helpers.hpp"
+#include "commit_loop_fixture.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -13,30 +11,7 @@
 #include <vector>
 
 using namespace diddy::dbwriter;
-
-namespace {
-
-constexpr int64_t kStart = 1700000000LL * 1000000;
-
-struct Fixture {
-    TemporaryDirectory directory;
-    std::filesystem::path file = directory.path / "whiteboard.db";
-    WhiteboardWriter writer{file, Synchronous::normal};
-    IngestQueue queue;
-    std::vector<diddy::db_commit_t> announced;
-    diddy::Refusals refusals;
-    int64_t wall_now = kStart + 1000;  // the writer's wall clock, by hand
-
-    CommitLoop make_loop(IngestQueue& from, CommitLoopSettings settings = {}) {
-        return CommitLoop(
-            writer, from, settings, [&](const diddy::db_commit_t& commit) { announced.push_back(commit); }, refusals,
-            [&] { return wall_now; });
-    }
-    void run(CommitLoopSettings settings = {}) { make_loop(queue, settings).run(); }
-    int64_t count(const std::string& sql) { return query_int(writer.handle(), sql); }
-};
-
-}  // namespace
+using Fixture = CommitLoopFixture;
 
 TEST_CASE("the commit loop writes everything queued and announces the last id") {
     Fixture fixture;

@@ -6,7 +6,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <fstream>
 #include <vector>
 
 using namespace diddy::dbwriter;
@@ -234,10 +233,7 @@ TEST_CASE("sensor_loss rows are saved and read back") {
 TEST_CASE("a file that is not a SQLite database is refused with the file and the fix") {
     TemporaryDirectory directory;
     const auto file = directory.path / "notes.txt";
-    {
-        std::ofstream text(file);
-        for (int i = 0; i < 200; ++i) text << "this is a text file, not a database\n";
-    }
+    write_text_file(file);
     CHECK_THROWS_WITH(WhiteboardWriter(file, Synchronous::normal),
                       Catch::Contains(file.string()) && Catch::Contains("not a SQLite database"));
 }
