@@ -29,6 +29,7 @@ SECTIONS = {
     "accelerometer": ["components/accelerometer"],
     "range": ["components/range"],
     "traffic": ["components/traffic"],
+    "dispatcher": ["components/dispatcher"],
     "pathfinder": ["components/pathfinder"],
     "robot": ["components/robot"],
     "adaptation": ["components/adaptation"],

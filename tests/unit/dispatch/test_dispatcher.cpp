@@ -1,0 +1,431 @@
+// The dispatcher's logic on a ring of lanes with three stations, driven by a fake fleet whose
+// robots reach a move's place on the next tick, and a fake writer that stores what it is told to.
+#include "dispatcher.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <set>
+
+using namespace diddy::dispatch;
+using Catch::Matchers::Contains;
+
+namespace {
+
+constexpr int64_t kTick = 200'000;
+
+// A 4 m ring, anticlockwise: stations a (south), b (east), c (north), a parking bay west.
+std::shared_ptr<const diddy::traffic::LaneGraph> ring() {
+    diddy::traffic::LaneDrawing drawing;
+    drawing.source = "ring";
+    drawing.lanes = {{"south", {{0.0, 0.0}, {4.0, 0.0}}},
+                     {"east", {{4.0, 0.0}, {4.0, 4.0}}},
+                     {"north", {{4.0, 4.0}, {0.0, 4.0}}},
+                     {"west", {{0.0, 4.0}, {0.0, 0.0}}}};
+    drawing.places = {{"a", "station", 2.0, 0.0}, {"b", "station", 4.0, 2.0}, {"c", "station", 2.0, 4.0},
+                      {"bay", "parking", 0.0, 2.0}};
+    return std::make_shared<diddy::traffic::LaneGraph>(diddy::traffic::build_lane_graph(drawing));
+}
+
+DispatcherSettings quick() {
+    DispatcherSettings settings;
+    settings.speed_mps = 0.5;
+    settings.loading_us = 1'000'000;
+    settings.unloading_us = 1'000'000;
+    return settings;
+}
+
+// The writer's projection of the events (as diddy-dbwriter keeps table task), for a restart.
+struct FakeWhiteboard {
+    std::map<int64_t, Task> tasks;
+    std::set<int64_t> events;
+    int64_t last_event_id = 0;
+
+    void store(const TaskEvent& event) {
+        if (events.count(event.event_id)) return;  // a resend
+        if (event.previous_event_id > 0 && !events.count(event.previous_event_id)) return;  // in order only
+        events.insert(event.event_id);
+        last_event_id = std::max(last_event_id, event.event_id);
+        Task& task = tasks[event.task_id];
+        if (event.event == "submitted") {
+            task.id = event.task_id;
+            task.request_id = event.request_id;
+            task.pickup = event.pickup;
+            task.dropoff = event.dropoff;
+            task.deadline_utime = event.deadline_utime;
+            task.submitted_utime = event.utime;
+        }
+        task.state = *state_from_name(event.state);
+        task.robot = event.robot;
+        task.detail = event.detail;
+        task.updated_utime = event.utime;
+        task.held_s += event.held_s;
+        task.last_event_id = event.event_id;
+    }
+
+    RecoveredTasks read() const {
+        RecoveredTasks stored;
+        for (const auto& [id, task] : tasks) {
+            (is_finished(task.state) ? stored.finished : stored.open).push_back(task);
+            stored.task_of_request[task.request_id] = id;
+            stored.last_task_id = std::max(stored.last_task_id, id);
+            ++stored.counts.submitted;
+        }
+        stored.last_event_id = last_event_id;
+        return stored;
+    }
+};
+
+struct Fleet {
+    Dispatcher dispatcher{quick()};
+    FakeWhiteboard whiteboard;
+    std::map<std::string, FleetRobot> robots;
+    std::vector<TaskEvent> events;       // every event sent, resends included
+    std::vector<MoveOrder> moves;
+    std::vector<TaskAnswer> answers;
+    bool writer_running = true;
+    std::function<bool(const TaskEvent&)> lose;  // the first event it is true of never reaches the writer
+    bool robots_drive = true;
+    int64_t now = 0;
+
+    Fleet(std::initializer_list<std::pair<const char*, const char*>> at) {
+        dispatcher.use_lanes(ring());
+        dispatcher.recover({}, 0, now);
+        for (const auto& [name, node] : at) robots[name] = {name, FleetRobot::State::idle, node, 0.0};
+        report();
+    }
+
+    void report() {
+        std::vector<FleetRobot> list;
+        for (const auto& [name, robot] : robots) list.push_back(robot);
+        dispatcher.fleet(list, now);
+    }
+
+    void collect() {
+        Outbox out = dispatcher.take_outbox();
+        for (const TaskEvent& event : out.events) {
+            events.push_back(event);
+            if (lose && lose(event)) {
+                lose = nullptr;
+                continue;
+            }
+            if (writer_running) whiteboard.store(event);
+        }
+        for (const MoveOrder& move : out.moves) {
+            moves.push_back(move);
+            if (robots_drive && !move.cancel) {  // there by the next tick
+                robots[move.robot].node = move.place;
+                dispatcher.arrival(move.robot, move.move_id, true, "", now);
+            }
+        }
+        answers.insert(answers.end(), out.answers.begin(), out.answers.end());
+        if (writer_running) dispatcher.stored(whiteboard.last_event_id);
+        collect_answers();
+    }
+
+    void collect_answers() {
+        Outbox out = dispatcher.take_outbox();
+        answers.insert(answers.end(), out.answers.begin(), out.answers.end());
+        events.insert(events.end(), out.events.begin(), out.events.end());
+    }
+
+    void add(int64_t request, const std::string& pickup, const std::string& dropoff, double deadline_s = 0.0) {
+        dispatcher.add(request, pickup, dropoff, deadline_s, now);
+        collect();
+    }
+
+    void run(double seconds) {
+        for (int64_t end = now + static_cast<int64_t>(seconds * 1e6); now < end; now += kTick) {
+            report();
+            dispatcher.tick(now);
+            collect();
+        }
+    }
+
+    // The events of one task, in order, resends left out.
+    std::vector<std::string> steps(int64_t task_id) const {
+        std::vector<std::string> names;
+        int64_t last = 0;
+        for (const TaskEvent& event : events) {
+            if (event.task_id != task_id || event.event_id <= last) continue;
+            last = event.event_id;
+            names.push_back(event.event);
+        }
+        return names;
+    }
+
+    // A copy (id 0 when there is none such).
+    Task task(int64_t id) const {
+        for (const Task& task : dispatcher.tasks()) {
+            if (task.id == id) return task;
+        }
+        return {};
+    }
+};
+
+const std::vector<std::string> kDelivery{"submitted",  "assigned",  "to_pickup", "loading",
+                                         "to_dropoff", "unloading", "delivered"};
+
+}  // namespace
+
+TEST_CASE("a task goes through every step to delivery, each stored before the next", "[dispatch]") {
+    Fleet fleet({{"r1", "bay"}});
+    fleet.add(7, "a", "b");
+    REQUIRE(fleet.answers.size() == 1);
+    CHECK(fleet.answers[0].accepted);
+    CHECK(fleet.answers[0].task_id == 1);
+    CHECK_THAT(fleet.answers[0].message, Contains("task 1 added: a to b"));
+    fleet.run(10);
+    CHECK(fleet.steps(1) == kDelivery);
+    REQUIRE(fleet.moves.size() == 2);
+    CHECK(fleet.moves[0].place == "a");
+    CHECK(fleet.moves[1].place == "b");
+    CHECK(fleet.dispatcher.counts().delivered == 1);
+    CHECK(fleet.task(1).state == TaskState::delivered);
+}
+
+TEST_CASE("an add is answered only once stored, and a resend is one task", "[dispatch]") {
+    Fleet fleet({{"r1", "bay"}});
+    fleet.writer_running = false;
+    fleet.add(7, "a", "b");
+    CHECK(fleet.answers.empty());
+    fleet.run(2);
+    // Decided, but not acted on: no robot moves for a task the whiteboard does not hold.
+    CHECK(fleet.steps(1) == std::vector<std::string>{"submitted", "assigned", "to_pickup"});
+    CHECK(fleet.moves.empty());
+    CHECK(std::count_if(fleet.events.begin(), fleet.events.end(), [](const TaskEvent& e) { return e.task_id == 1; }) >= 3);
+    fleet.add(7, "a", "b");  // the client's resend
+    CHECK(fleet.answers.empty());
+    fleet.writer_running = true;
+    fleet.run(0.6);  // the next resend is stored
+    REQUIRE(fleet.answers.size() == 1);
+    CHECK(fleet.answers[0].task_id == 1);
+    fleet.add(7, "a", "b");
+    REQUIRE(fleet.answers.size() == 2);
+    CHECK(fleet.answers[1].task_id == 1);
+    CHECK(fleet.dispatcher.counts().submitted == 1);
+}
+
+TEST_CASE("an event lost on the way holds back every step after it until it is sent again", "[dispatch]") {
+    Fleet fleet({{"r1", "bay"}, {"r2", "c"}});
+    fleet.lose = [](const TaskEvent& event) { return event.event == "assigned"; };
+    fleet.add(1, "a", "b");
+    fleet.add(2, "c", "a");
+    fleet.run(0.4);
+    // Task 1's assignment was lost; nothing sent after it is stored before it is, so neither robot moves.
+    CHECK(fleet.task(1).state == TaskState::to_pickup);
+    CHECK(fleet.task(2).state == TaskState::to_pickup);
+    CHECK(fleet.dispatcher.unstored_events() == 4);
+    CHECK(fleet.moves.empty());
+    fleet.run(0.6);  // the resend comes
+    CHECK(fleet.dispatcher.unstored_events() <= 1);
+    fleet.run(20);
+    CHECK(fleet.steps(1) == kDelivery);
+    CHECK(fleet.steps(2) == kDelivery);
+    for (const auto& [id, task] : fleet.whiteboard.tasks) CHECK(task.state == TaskState::delivered);
+}
+
+TEST_CASE("a task naming no station is refused with the stations", "[dispatch]") {
+    Fleet fleet({{"r1", "bay"}});
+    fleet.add(1, "nowhere", "b");
+    fleet.add(2, "bay", "b");
+    fleet.add(3, "a", "a");
+    fleet.add(4, "a", "b", -5.0);
+    REQUIRE(fleet.answers.size() == 4);
+    for (const TaskAnswer& answer : fleet.answers) CHECK_FALSE(answer.accepted);
+    CHECK_THAT(fleet.answers[0].message, Contains("\"nowhere\" is no place of the lane graph ring; its "
+                                                           "stations are a, b, c"));
+    CHECK_THAT(fleet.answers[1].message, Contains("\"bay\" is a parking place, not a station"));
+    CHECK_THAT(fleet.answers[2].message, Contains("both a"));
+    CHECK_THAT(fleet.answers[3].message, Contains("deadline -5 s"));
+    CHECK(fleet.events.empty());
+}
+
+TEST_CASE("a task goes to the robot that delivers it first", "[dispatch]") {
+    Fleet fleet({{"far", "c"}, {"near", "a"}});
+    fleet.add(1, "a", "b");
+    fleet.run(0.4);
+    CHECK(fleet.task(1).robot == "near");
+    // With a task in its queue, the same robot is slower than the other for the next one.
+    fleet.robots_drive = false;
+    fleet.add(2, "a", "c");
+    fleet.add(3, "a", "c");
+    fleet.run(0.4);
+    CHECK(fleet.task(2).robot != fleet.task(3).robot);
+}
+
+TEST_CASE("a robot takes at most queue_depth tasks; the rest wait for room", "[dispatch]") {
+    Fleet fleet({{"r1", "bay"}});
+    for (int request = 1; request <= 3; ++request) fleet.add(request, "a", "b");
+    fleet.run(0.4);
+    CHECK(fleet.task(1).robot == "r1");
+    CHECK(fleet.task(2).state == TaskState::assigned);
+    CHECK(fleet.task(3).state == TaskState::queued);
+    fleet.run(30);
+    for (int64_t id = 1; id <= 3; ++id) CHECK(fleet.steps(id) == kDelivery);
+}
+
+TEST_CASE("a failed robot's unloaded tasks go to another; a carried one waits for it", "[dispatch]") {
+    Fleet fleet({{"r1", "a"}, {"r2", "c"}});
+    fleet.robots_drive = false;
+    fleet.add(1, "a", "b");  // r1 is at a: it loads at once
+    fleet.add(2, "c", "a");  // r2's
+    fleet.run(0.6);
+    REQUIRE(fleet.task(1).robot == "r1");
+    REQUIRE(fleet.task(2).robot == "r2");
+    fleet.dispatcher.arrival("r1", fleet.moves[0].move_id, true, "", fleet.now);
+    fleet.run(0.4);
+    REQUIRE(fleet.task(1).state == TaskState::loading);
+    fleet.robots["r1"].state = FleetRobot::State::failed;
+    fleet.robots["r2"].state = FleetRobot::State::failed;
+    fleet.robots["r3"] = {"r3", FleetRobot::State::idle, "bay", 0.0};
+    fleet.robots_drive = true;
+    fleet.run(1);
+    CHECK(fleet.task(1).state == TaskState::stranded);
+    CHECK_THAT(fleet.task(1).detail, Contains("r1 failed with the load"));
+    CHECK(fleet.task(2).robot == "r3");  // given back, and given again
+    fleet.run(20);
+    CHECK(fleet.steps(2) == std::vector<std::string>{"submitted", "assigned", "to_pickup", "unassigned", "assigned",
+                                                     "to_pickup", "loading", "to_dropoff", "unloading", "delivered"});
+    CHECK(fleet.task(1).state == TaskState::stranded);
+    fleet.robots["r1"].state = FleetRobot::State::idle;  // it answers again
+    fleet.run(10);
+    CHECK(fleet.steps(1) == std::vector<std::string>{"submitted", "assigned", "to_pickup", "loading", "stranded",
+                                                     "to_dropoff", "unloading", "delivered"});
+}
+
+TEST_CASE("a dispatcher started again goes on from the last stored step, repeating none", "[dispatch]") {
+    Fleet fleet({{"r1", "bay"}});
+    fleet.robots_drive = false;
+    fleet.add(1, "a", "b");
+    fleet.run(0.6);
+    REQUIRE(fleet.moves.size() == 1);
+    fleet.dispatcher.arrival("r1", fleet.moves[0].move_id, true, "", fleet.now);
+    fleet.robots["r1"].node = "a";
+    fleet.run(2);  // loaded, and on its way to b
+    REQUIRE(fleet.task(1).state == TaskState::to_dropoff);
+    REQUIRE(fleet.moves.size() == 2);
+    const int64_t leg = fleet.moves[1].move_id;
+    // The robot arrives at b while the dispatcher is away; its pathfinder claims the move's id.
+    Dispatcher again(quick());
+    again.use_lanes(ring());
+    again.recover(fleet.whiteboard.read(), 100, fleet.now);
+    again.fleet({{"r1", FleetRobot::State::idle, "b", 0.0}}, fleet.now);
+    again.arrival("r1", leg, true, "", fleet.now);
+    again.tick(fleet.now);
+    Outbox first = again.take_outbox();
+    REQUIRE(first.moves.size() == 1);
+    CHECK(first.moves[0].move_id == leg);  // the same move asked again, not a new leg
+    CHECK(first.moves[0].place == "b");
+    std::vector<std::string> steps;
+    for (int i = 0; i < 20; ++i) {
+        fleet.now += kTick;
+        again.tick(fleet.now);
+        for (const TaskEvent& event : again.take_outbox().events) {
+            if (event.event_id > 100 && std::find(steps.begin(), steps.end(), event.event) == steps.end()) {
+                steps.push_back(event.event);
+            }
+            fleet.whiteboard.store(event);
+        }
+        again.stored(fleet.whiteboard.last_event_id);
+    }
+    CHECK(steps == std::vector<std::string>{"unloading", "delivered"});
+    CHECK(again.counts().delivered == 1);
+}
+
+TEST_CASE("a cancelled task stops its robot, and says where a load stays", "[dispatch]") {
+    Fleet fleet({{"r1", "bay"}});
+    fleet.robots_drive = false;
+    fleet.add(1, "a", "b");
+    fleet.add(2, "a", "c");
+    fleet.add(3, "b", "c");
+    fleet.run(0.6);
+    fleet.dispatcher.cancel(10, 3, fleet.now);  // still queued
+    fleet.collect();
+    fleet.dispatcher.cancel(11, 1, fleet.now);  // driving to its pickup
+    fleet.collect();
+    REQUIRE(fleet.answers.size() == 5);
+    CHECK(fleet.answers[3].accepted);
+    CHECK(fleet.answers[4].accepted);
+    // The cancel is a request of its own: traffic answers a resent id without doing anything.
+    const auto cancel = std::find_if(fleet.moves.begin(), fleet.moves.end(), [](const MoveOrder& m) { return m.cancel; });
+    REQUIRE(cancel != fleet.moves.end());
+    CHECK(cancel->robot == "r1");
+    CHECK(cancel->move_id != fleet.moves.front().move_id);
+    fleet.dispatcher.cancel(12, 1, fleet.now);
+    fleet.collect();
+    CHECK_FALSE(fleet.answers.back().accepted);
+    CHECK_THAT(fleet.answers.back().message, Contains("task 1 is cancelled already"));
+    fleet.dispatcher.cancel(13, 99, fleet.now);
+    fleet.collect();
+    CHECK_THAT(fleet.answers.back().message, Contains("no open task 99"));
+    // Task 2 comes next; cancelled while loading, its load stays on the robot.
+    fleet.robots_drive = true;
+    fleet.run(1.0);
+    const auto loading = [&] { return fleet.task(2).state == TaskState::loading; };
+    for (int i = 0; i < 20 && !loading(); ++i) fleet.run(0.2);
+    REQUIRE(loading());
+    fleet.dispatcher.cancel(14, 2, fleet.now);
+    fleet.collect();
+    CHECK_THAT(fleet.answers.back().message, Contains("with its load on r1"));
+    CHECK(fleet.dispatcher.counts().cancelled == 3);
+}
+
+TEST_CASE("a deadline no robot can meet is refused; one missed is counted late", "[dispatch]") {
+    Fleet fleet({{"r1", "c"}});
+    fleet.add(1, "a", "b", 3.0);  // c to a alone is 8 m at 0.5 m/s
+    REQUIRE(fleet.answers.size() == 1);
+    CHECK_FALSE(fleet.answers[0].accepted);
+    CHECK_THAT(fleet.answers[0].message, Contains("the quickest robot (r1 at c) needs about"));
+    fleet.robots_drive = false;
+    fleet.add(2, "a", "b", 60.0);  // task 1: a refused add is no task
+    REQUIRE(fleet.answers.back().task_id == 1);
+    fleet.run(0.6);
+    REQUIRE_FALSE(fleet.moves.empty());
+    fleet.run(61);  // it never gets there in time
+    fleet.robots_drive = true;
+    fleet.dispatcher.arrival("r1", fleet.moves.back().move_id, true, "", fleet.now);
+    fleet.run(10);
+    CHECK(fleet.steps(1).back() == "delivered");
+    CHECK_THAT(fleet.task(1).detail, Contains("after its deadline"));
+    CHECK(fleet.dispatcher.counts().late == 1);
+}
+
+TEST_CASE("a move traffic refuses, or a robot left idle short of its station, is asked again", "[dispatch]") {
+    Fleet fleet({{"r1", "bay"}});
+    fleet.robots_drive = false;
+    fleet.add(1, "a", "b");
+    fleet.run(0.6);
+    REQUIRE(fleet.moves.size() == 1);
+    fleet.dispatcher.move_refused("r1", fleet.moves[0].move_id, "r1 is off the lanes", fleet.now);
+    CHECK_THAT(fleet.task(1).detail, Contains("traffic refused its move: r1 is off the lanes"));
+    fleet.run(2.0);
+    CHECK(fleet.moves.size() == 1);  // not before retry_ms
+    fleet.run(1.4);
+    REQUIRE(fleet.moves.size() == 2);
+    CHECK(fleet.moves[1].move_id != fleet.moves[0].move_id);  // a resend of the old id would get the old answer
+    fleet.run(3.4);  // idle all along, no arrival: asked again
+    CHECK(fleet.moves.size() == 3);
+}
+
+TEST_CASE("a robot's holds at stop lines are added to its task", "[dispatch]") {
+    Fleet fleet({{"r1", "bay"}});
+    fleet.robots_drive = false;
+    fleet.add(1, "a", "b");
+    fleet.run(0.6);
+    fleet.robots["r1"].state = FleetRobot::State::held;
+    for (double held = 0.2; held <= 2.0; held += 0.2) {
+        fleet.robots["r1"].held_s = held;
+        fleet.run(0.2);
+    }
+    fleet.robots["r1"].state = FleetRobot::State::moving;
+    fleet.robots["r1"].held_s = 0.0;
+    fleet.run(0.2);
+    fleet.dispatcher.arrival("r1", fleet.moves.back().move_id, true, "", fleet.now);
+    fleet.run(0.4);
+    CHECK(fleet.task(1).state == TaskState::loading);
+    CHECK(fleet.task(1).held_s > 1.9);
+    CHECK(fleet.task(1).held_s < 2.1);
+}
