@@ -43,7 +43,7 @@ target_link_libraries(diddy-calibrate PRIVATE diddy_calibrate)
 add_library(diddy_ctl_route STATIC diddy-ctl/route_commands.cpp diddy-ctl/route_session.cpp diddy-ctl/route_watch.cpp)
 target_link_libraries(diddy_ctl_route PUBLIC diddy_ctl_common)
 add_executable(diddy-ctl diddy-ctl/main.cpp diddy-ctl/adaptation_command.cpp diddy-ctl/obstacle_command.cpp
-  diddy-ctl/traffic_command.cpp)
+  diddy-ctl/task_command.cpp diddy-ctl/traffic_command.cpp)
 target_link_libraries(diddy-ctl PRIVATE diddy_ctl_route diddy_calibrate)
 
 # diddy-spy: lcm-spy with the diddy types, started the way that works on Debian 12's Java 17.

@@ -13,6 +13,10 @@
 //   diddy-ctl --robot NAME move PLACE|X Y [--wait [--within SECONDS]] | --cancel
 //                                  a move through the traffic component (docs/traffic.md)
 //   diddy-ctl traffic              the traffic component's robots: state, node, goal, what each waits for
+//   diddy-ctl task add PICKUP DROPOFF [--deadline SECONDS]
+//                                  a transport task for the dispatcher (docs/tasks.md)
+//   diddy-ctl task cancel ID       cancel a task
+//   diddy-ctl task list            the dispatcher's tasks: state, robot, deadline (--robot NAME: that robot's)
 //   diddy-ctl adaptation           the adaptation components: mode, rules, last decisions
 //   diddy-ctl calibrate magnetometer|rotation|speed [OPTIONS]
 //                                  turns or drives the robot, fits the magnetometer's offsets, or the
@@ -28,6 +32,7 @@
 
 #include "adaptation_command.hpp"
 #include "obstacle_command.hpp"
+#include "task_command.hpp"
 #include "traffic_command.hpp"
 #include "calibrate_cli.hpp"
 #include "exit_codes.hpp"
@@ -44,6 +49,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <string>
 
 using namespace diddy;
 namespace fs = std::filesystem;
@@ -163,6 +169,17 @@ int send_verb(host_client::HostClient& client, const runtime::Bus& bus, const Op
     return reply->ok ? 0 : kRefused;
 }
 
+// "" for a --deadline of more than 0 seconds. CLI::PositiveNumber would do, but its message
+// names a range up to 1.8e308 instead of the fix.
+std::string deadline_problem(const std::string& text) {
+    try {
+        if (std::stod(text) > 0.0) return "";
+    } catch (const std::exception&) {
+    }
+    return text + " is no number of seconds above 0: give the seconds the task may take to be delivered, or "
+                  "leave --deadline out for no deadline";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -233,6 +250,20 @@ int main(int argc, char** argv) {
     move_command->add_option("--within", move_within_s, "seconds --wait waits before it gives up")->capture_default_str();
     auto* traffic = app.add_subcommand("traffic", "every robot of the traffic component's fleet: its state, node, goal, "
                                                   "what it waits for");
+    ctl::TaskRequest task;
+    auto* tasks = app.add_subcommand("task", "the dispatcher's transport tasks (docs/tasks.md)");
+    tasks->require_subcommand(1);
+    tasks->fallthrough();  // --json, --robot and --timeout after the verb too (its verbs inherit it)
+    auto* task_add = tasks->add_subcommand("add", "have a robot take a load from PICKUP to DROPOFF; prints the "
+                                                  "dispatcher's answer once the task is stored");
+    task_add->add_option("pickup", task.pickup, "where the load is: a station of the lane graph")->required();
+    task_add->add_option("dropoff", task.dropoff, "where it goes: a station of the lane graph")->required();
+    task_add->add_option("--deadline", task.deadline_s, "seconds it may take to be delivered (default: no deadline)")
+        ->check(deadline_problem);
+    auto* task_cancel = tasks->add_subcommand("cancel", "cancel the task ID; prints the dispatcher's answer");
+    task_cancel->add_option("id", task.task_id, "the task's ID (diddy-ctl task list)")->required();
+    auto* task_list = tasks->add_subcommand("list", "the dispatcher's tasks: state, robot, deadline (--robot NAME: "
+                                                    "only that robot's)");
     auto* adaptation = app.add_subcommand("adaptation", "the adaptation components: mode, each rule's state, the "
                                                         "last decisions");
     auto* calibrate = app.add_subcommand("calibrate", "calibrate a sensor by moving the robot (docs/calibration.md)");
@@ -293,6 +324,13 @@ int main(int argc, char** argv) {
         return ctl::run_move_command(*bus, move);
     }
     if (traffic->parsed()) return ctl::show_traffic(*bus, timeout_of(options), options.json);
+    if (task_add->parsed() || task_cancel->parsed()) {
+        task.cancel = task_cancel->parsed();
+        task.timeout = timeout_of(options);
+        task.json = options.json;
+        return ctl::run_task_command(*bus, task);
+    }
+    if (task_list->parsed()) return ctl::show_tasks(*bus, options.robot, timeout_of(options), options.json);
     if (adaptation->parsed()) return ctl::show_adaptation(*bus, options.robot, timeout_of(options), options.json);
     if (calibrations.parsed()) {
         return calibrations.run(*bus, client, {"diddy-ctl", options.host, options.json, timeout_of(options),
