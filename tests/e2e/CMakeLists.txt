@@ -46,6 +46,8 @@ diddy_e2e_test(isolation_invisible COST 6)
 diddy_e2e_test(isolation_mistakes COST 5)
 diddy_e2e_test(isolation_robot_profile)
 diddy_e2e_test(no_host COST 7)
+# diddy-ctl task with no dispatcher on the bus, and its command line's mistakes.
+diddy_e2e_test(ctl_task_mistakes COST 12)
 diddy_e2e_test(no_multicast_route NO_MULTICAST_ROUTE)
 if(DIDDY_WITH_SPY)  # cmake/LcmSpySupport.cmake
   diddy_e2e_test(lcm_spy)
@@ -101,6 +103,8 @@ diddy_e2e_test(fleet_traffic SIMULATION_LOOP COST 30)
 foreach(scenario fleet_head_on fleet_swap fleet_same_goal fleet_crossing fleet_idle_in_way fleet_failed_in_way)
   diddy_e2e_test(${scenario} SIMULATION_LOOP COST 15)
 endforeach()
+# Transport tasks through the dispatcher and the whiteboard (docs/tasks.md).
+diddy_e2e_test(fleet_tasks SIMULATION_LOOP COST 30)
 diddy_e2e_test(whiteboard_replay SIMULATION_LOOP COST 54)
 diddy_e2e_test(whiteboard_reload SIMULATION_LOOP)
 

@@ -4,10 +4,11 @@
 
 # traffic_world "NAME X Y BEARING"...: writes the world (one host: traffic, a stack per robot, the
 # simulator) and starts it, from the repository's top (the maps are relative to it). A robot that
-# misses one step's wait is then not waited for (lockstep_timeout_ms 1000).
+# misses one step's wait is then not waited for (lockstep_timeout_ms 1000). TRAFFIC_LOADS adds
+# components to the host's (e.g. '"dispatcher.so", ').
 traffic_world() {
   cd "$DIDDY_SOURCE_DIR"
-  local loads='"traffic.so", ' names="" robot name x y bearing kind
+  local loads="\"traffic.so\", ${TRAFFIC_LOADS:-}" names="" robot name x y bearing kind
   for robot in "$@"; do
     read -r name x y bearing <<<"$robot"
     for kind in magnetometer accelerometer pathfinder robot; do loads+="\"$name-$kind=$kind.so\", "; done
