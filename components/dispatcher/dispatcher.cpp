@@ -2,6 +2,8 @@
 
 #include "lane_routes.hpp"
 
+#include <diddy/log_throttle.hpp>
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -110,12 +112,17 @@ void Dispatcher::move_refused(const std::string& name, int64_t move_id, const st
     Robot* robot = find_robot(name);
     if (robot == nullptr || robot->move_id != move_id) return;
     robot->move_id = 0;
-    robot->retry_at = now + settings_.retry_us;
+    // What traffic refuses (a goal where a failed robot stands, say) it may refuse for long:
+    // each refusal in a row doubles the wait, up to 32 times retry_ms.
+    const int64_t wait = settings_.retry_us << std::min(robot->refusals++, 5);
+    robot->retry_at = now + wait;
     if (!robot->queue.empty()) {
         if (Task* task = find_task(robot->queue.front())) task->detail = "traffic refused its move: " + message;
     }
-    outbox_.log.push_back(fmt::format("{}: traffic refused move {} ({}); asked again in {:.0f} s", name, move_id,
-                                      message, seconds(settings_.retry_us)));
+    if (worth_logging(static_cast<uint64_t>(robot->refusals))) {
+        outbox_.log.push_back(fmt::format("{}: traffic refused move {} ({}; {} in a row); asked again in {:.0f} s",
+                                          name, move_id, message, robot->refusals, seconds(wait)));
+    }
 }
 
 void Dispatcher::stored(int64_t last_event_id) {
@@ -432,6 +439,7 @@ void Dispatcher::drive_or_stand(Robot& robot, Task& task, const std::string& sta
         return;
     }
     robot.move_id = 0;
+    robot.refusals = 0;
     task.dwell_until = now + dwell_us;
     const std::string unsure = robot.arrived_certain ? "" : " (its pathfinder is unsure: " + robot.arrival_problem + ")";
     emit(task, std::string(state_name(dwell)), dwell, "at " + station + unsure, now);

@@ -138,6 +138,7 @@ private:
         int64_t move_sent = -1;
         int64_t leg = 0;              // the event that began the leg the moves are for
         int64_t retry_at = 0;         // no move is sent before then (traffic refused the last)
+        int refusals = 0;             // moves traffic refused in a row, since the last arrival
         int64_t idle_since = -1;      // idle, short of the leg's station, since
         int64_t arrived_move = 0;     // the newest move it claims to have arrived for
         bool arrived_certain = true;

@@ -408,6 +408,15 @@ TEST_CASE("a move traffic refuses, or a robot left idle short of its station, is
     CHECK(fleet.moves[1].move_id != fleet.moves[0].move_id);  // a resend of the old id would get the old answer
     fleet.run(3.4);  // idle all along, no arrival: asked again
     CHECK(fleet.moves.size() == 3);
+    // Refused again and again, it asks less and less often: after 3, 6, 12 s.
+    for (int refusal = 0; refusal < 3; ++refusal) {
+        fleet.dispatcher.move_refused("r1", fleet.moves.back().move_id, "shelf is where r9 stopped", fleet.now);
+        const std::size_t before = fleet.moves.size();
+        fleet.run(3.0 * (1 << (refusal + 1)) - 0.4);
+        CHECK(fleet.moves.size() == before);
+        fleet.run(0.8);
+        CHECK(fleet.moves.size() == before + 1);
+    }
 }
 
 TEST_CASE("a robot's holds at stop lines are added to its task", "[dispatch]") {
