@@ -7,26 +7,7 @@ source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/traffic_lib.sh"
 start_whiteboard_writer "$WORK/whiteboard.db"
 traffic_world "r1 4.25 0.35 270.0" "r2 7.00 0.35 270.0"  # at dock-1 and dock-2
-# The dispatcher in a host of its own, so that it can be killed as a crash would end it.
-printf '[host]\nname = "dispatch"\nsim_time = true\nload = ["dispatcher.so"]\n' >"$WORK/dispatch.toml"
-start_host dispatch --config "$WORK/dispatch.toml"
-
-# task_field ID FIELD: the task's field as the dispatcher reports it ("" when it has no such task).
-task_field() {
-  ctl task list --json 2>/dev/null | python3 -c 'import json, sys
-tasks = [t for t in json.load(sys.stdin)["tasks"] if t["id"] == int(sys.argv[1])]
-print(tasks[0][sys.argv[2]] if tasks else "")' "$1" "$2"
-}
-# wait_for_task ID STATE SECONDS: until the task is in STATE, for at most SECONDS of wall time.
-wait_for_task() {
-  local deadline=$((SECONDS + $3))
-  until [ "$(task_field "$1" state)" = "$2" ]; do
-    [ $SECONDS -lt $deadline ] || fail "task $1 is not $2 after $3 s: $(ctl task list)"
-    sleep 0.5
-  done
-}
-
-wait_for_output '"ready": true' ctl task list --json
+dispatcher_host  # of its own, so that it can be killed as a crash would end it
 expect_output "the dispatcher read its (no) tasks back from the whiteboard" "ready" ctl task list
 expect_refusal "a task from no station is refused with the stations" 1 \
   'the pickup "nowhere" is no place of the lane graph .*stations are .*dock-1' ctl task add nowhere dock-1
@@ -37,8 +18,7 @@ wait_for_task 1 to_dropoff 300
   fail "the two tasks are not on two robots: $(ctl task list)"
 kill -KILL "$PID_dispatch"  # in the middle of task 1
 wait "$PID_dispatch" 2>/dev/null || true
-start_host dispatch --config "$WORK/dispatch.toml"
-wait_for_output '"ready": true' ctl task list --json
+dispatcher_host
 expect_output "the dispatcher killed in the middle of task 1 reads its tasks back" "2 submitted" ctl task list
 expect_output "and reloads" "reloaded dispatcher" ctl reload dispatcher
 wait_for_output '"ready": true' ctl task list --json
@@ -52,10 +32,6 @@ wait_for_task 3 to_dropoff 300
 robot=$(task_field 3 robot)
 expect_output "cancelled on its way" "task 3 cancelled with its load on $robot" ctl task cancel 3
 expect_refusal "cancelled once" 1 "task 3 is cancelled already" ctl task cancel 3
-robot_field() {
-  ctl --json traffic | python3 -c 'import json, sys
-print([r for r in json.load(sys.stdin)["robots"] if r["name"] == sys.argv[1]][0][sys.argv[2]])' "$1" "$2"
-}
 deadline=$((SECONDS + 60))
 until [ "$(robot_field "$robot" state)" = idle ]; do
   [ $SECONDS -lt $deadline ] || fail "$robot still drives after its task was cancelled: $(ctl traffic)"

@@ -85,3 +85,32 @@ longest_hold() {
 robots = json.load(sys.stdin)["robots"]
 print(max(r["longest_hold_s"] for r in robots))'
 }
+
+# robot_field NAME FIELD: the robot's field as traffic reports it (state, node, goal, ...).
+robot_field() {
+  ctl --json traffic | python3 -c 'import json, sys
+print([r for r in json.load(sys.stdin)["robots"] if r["name"] == sys.argv[1]][0][sys.argv[2]])' "$1" "$2"
+}
+
+# dispatcher_host: the dispatcher in a host of its own, "dispatch" (its pid in PID_dispatch), and
+# waits until it has read its tasks back from the whiteboard (a writer must run).
+dispatcher_host() {
+  printf '[host]\nname = "dispatch"\nsim_time = true\nload = ["dispatcher.so"]\n' >"$WORK/dispatch.toml"
+  start_host dispatch --config "$WORK/dispatch.toml"
+  wait_for_output '"ready": true' ctl task list --json
+}
+
+# task_field ID FIELD: the task's field as the dispatcher reports it ("" when it has no such task).
+task_field() {
+  ctl task list --json 2>/dev/null | python3 -c 'import json, sys
+tasks = [t for t in json.load(sys.stdin)["tasks"] if t["id"] == int(sys.argv[1])]
+print(tasks[0][sys.argv[2]] if tasks else "")' "$1" "$2"
+}
+# wait_for_task ID STATE SECONDS: until the task is in STATE, for at most SECONDS of wall time.
+wait_for_task() {
+  local deadline=$((SECONDS + $3))
+  until [ "$(task_field "$1" state)" = "$2" ]; do
+    [ $SECONDS -lt $deadline ] || fail "task $1 is not $2 after $3 s: $(ctl task list)"
+    sleep 0.5
+  done
+}
