@@ -57,6 +57,10 @@ void Dispatcher::recover(const RecoveredTasks& stored, int64_t id_floor, int64_t
                      [&](const Task* a, const Task* b) { return order(*a) < order(*b); });
     for (const Task* task : queued) robot_named(task->robot).queue.push_back(task->id);
     ready_ = true;
+    // A robot traffic called failed before the tasks were read gives them back now.
+    for (auto& [name, robot] : robots_) {
+        if (robot.state == FleetRobot::State::failed) fail(robot, now);
+    }
 }
 
 Dispatcher::Robot& Dispatcher::robot_named(const std::string& name) {

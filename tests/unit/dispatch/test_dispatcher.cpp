@@ -335,6 +335,25 @@ TEST_CASE("a dispatcher started again goes on from the last stored step, repeati
     CHECK(again.counts().delivered == 1);
 }
 
+TEST_CASE("a robot that failed while the dispatcher was away gives its tasks back when they are read", "[dispatch]") {
+    Fleet fleet({{"r1", "bay"}, {"r2", "c"}});
+    fleet.robots_drive = false;
+    fleet.add(1, "a", "b");
+    fleet.run(0.6);
+    const std::string first = fleet.task(1).robot;
+    REQUIRE(fleet.task(1).state == TaskState::to_pickup);
+    Dispatcher again(quick());
+    again.use_lanes(ring());
+    // Traffic reports the robot failed before the whiteboard is read.
+    again.fleet({{first, FleetRobot::State::failed, "bay", 0.0}, {first == "r1" ? "r2" : "r1", FleetRobot::State::idle, "c", 0.0}},
+                fleet.now);
+    again.recover(fleet.whiteboard.read(), 100, fleet.now);
+    const Outbox out = again.take_outbox();
+    REQUIRE(out.events.size() == 1);
+    CHECK(out.events[0].event == "unassigned");
+    CHECK(out.events[0].task_id == 1);
+}
+
 TEST_CASE("a cancelled task stops its robot, and says where a load stays", "[dispatch]") {
     Fleet fleet({{"r1", "bay"}});
     fleet.robots_drive = false;
