@@ -121,7 +121,7 @@ PY
 echo "ok - calibration.toml holds the offsets, the scale, how they were made and the motors' field, and the other table"
 
 for component in robot magnetometer simulator pathfinder; do expect_state sim $component ACTIVE; done
-if ctl list | grep -q "uncalibrated"; then fail "the reloaded magnetometer still says it is uncalibrated: $(ctl list)"; fi
+if listed "uncalibrated"; then fail "the reloaded magnetometer still says it is uncalibrated: $(ctl list)"; fi
 trace_for 1 after.csv
 read -r mean max count < <(bearing_errors after.csv)
 python3 -c "import sys; sys.exit(0 if $count > 20 and $mean <= 1.0 and $max <= 2.0 else 1)" ||

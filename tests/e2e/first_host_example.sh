@@ -20,7 +20,7 @@ expect_output "a destination is still accepted (the route waits for measurements
 "$DIDDY_BIN/diddy-dbwriter" >"$WORK/dbwriter.log" 2>&1 &  # as docs/running-a-host.md says: no options
 HOST_PIDS+=($!)
 wait_until_gone "pathfinder: no diddy-dbwriter"
-! ctl list | grep -q "pathfinder: no diddy-dbwriter" || fail "the pathfinder's problem stayed with diddy-dbwriter running"
+! listed "pathfinder: no diddy-dbwriter" || fail "the pathfinder's problem stayed with diddy-dbwriter running"
 echo "ok - with diddy-dbwriter running the problem is gone"
 expect_output "and the robot drives there" "^arrived at destination \(1.200000, 1.000000\)" \
   ctl goto 1.2 1.0 --wait --within 40

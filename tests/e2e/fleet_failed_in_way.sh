@@ -8,7 +8,7 @@ traffic_world "r1 2.725 1.70 90.0" "r2 5.15 3.75 0.0"  # the road facing east; s
 wait_for_output "^r2 +idle" ctl traffic  # it has reported where it stands
 ctl stop r2-pathfinder >/dev/null || fail "r2-pathfinder did not stop"
 wait_for_output "^r2 +failed" ctl traffic
-ctl traffic | grep -Eq "^r2 +failed .*no state for 1\.[01] s: stopped answering" ||
+grep -Eq "^r2 +failed .*no state for 1\.[01] s: stopped answering" <<<"$(ctl traffic)" ||
   fail "traffic did not call r2 failed within 1.1 s of its silence: $(ctl traffic)"
 move_and_wait r1 shelf-3-high
 r1=$MOVE_PID

@@ -14,7 +14,7 @@ wait_for_output "^r1 +idle" ctl traffic
 expect_output "a task" "^task 1 added: shelf-3-low to shelf-3-high" ctl task add shelf-3-low shelf-3-high
 wait_for_task 1 to_pickup 60
 [ "$(task_field 1 robot)" = r2 ] || fail "the task went to $(task_field 1 robot), not to r2, 9.0 m from it (r1: 12.4 m): $(ctl task list)"
-ctl stop r2-pathfinder >/dev/null || fail "r2-pathfinder did not stop"
+out=$(ctl --host world stop r2-pathfinder 2>&1) || fail "r2-pathfinder did not stop: $out"
 wait_for_output "^r2 +failed" ctl traffic
 deadline=$((SECONDS + 30))
 until [ "$(task_field 1 robot)" = r1 ]; do

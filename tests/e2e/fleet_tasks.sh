@@ -20,7 +20,7 @@ kill -KILL "$PID_dispatch"  # in the middle of task 1
 wait "$PID_dispatch" 2>/dev/null || true
 dispatcher_host
 expect_output "the dispatcher killed in the middle of task 1 reads its tasks back" "2 submitted" ctl task list
-expect_output "and reloads" "reloaded dispatcher" ctl reload dispatcher
+expect_output "and reloads" "reloaded dispatcher" ctl --host dispatch reload dispatcher
 wait_for_output '"ready": true' ctl task list --json
 wait_for_task 1 delivered 600
 wait_for_task 2 delivered 600

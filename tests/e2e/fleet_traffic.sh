@@ -15,7 +15,7 @@ grep -q "^rate = 0.0" "$WORK/world.toml" || fail "config/warehouse-fleet.toml ha
 cd "$DIDDY_SOURCE_DIR"  # the config names maps/ relative to here
 start_host world --config "$WORK/world.toml"
 wait_for_list "traffic +- +ACTIVE"
-ctl list | grep -q "traffic .*ACTIVE" || fail "traffic is not ACTIVE: $(ctl list)"
+listed "traffic .*ACTIVE" || fail "traffic is not ACTIVE: $(ctl list)"
 grep -q "3 robots (r1, r2, r3) on maps/warehouse.lanes.toml: [0-9]* nodes; up to 15 robots cannot deadlock" "$WORK/world.log" ||
   fail "traffic did not say what it drives and its deadlock bound"
 trace_start "$WORK/world.csv" --all-robots
@@ -58,7 +58,7 @@ assert math.hypot(c - a, d - b) <= 1.2 + 0.9, (a, b, c, d)' "$at_stop" "$after" 
 echo "ok - with traffic stopped r1 drives on to its stop line ($at_stop to $after) and holds still there"
 ctl start traffic >/dev/null || fail "traffic did not start again"
 wait_for_output "r1 +idle +shelf-1-high" ctl traffic
-ctl traffic | grep -Eq "^r1 +idle +shelf-1-high" || fail "r1 did not reach shelf-1-high after traffic came back: $(ctl traffic)"
+grep -Eq "^r1 +idle +shelf-1-high" <<<"$(ctl traffic)" || fail "r1 did not reach shelf-1-high after traffic came back: $(ctl traffic)"
 echo "ok - traffic back from a stop (its state kept), r1 drives on and arrives"
 
 # 3. Reloaded while r1 drives: it goes on from its saved state.
@@ -75,7 +75,7 @@ no_contacts "traffic reloaded and stopped mid-move"
 ctl stop r3-pathfinder >/dev/null || fail "r3-pathfinder did not stop"
 wait_for_output "^r3 +failed" ctl traffic
 # Its silence when traffic declared it failed, in robot time: traffic judges at every tick (0.1 s).
-ctl traffic | grep -Eq "^r3 +failed .*no state for 1\.[01] s: stopped answering" ||
+grep -Eq "^r3 +failed .*no state for 1\.[01] s: stopped answering" <<<"$(ctl traffic)" ||
   fail "traffic did not call r3 failed within 1.1 s of its silence: $(ctl traffic)"
 status=0
 ctl --robot r1 move bay-2 >"$WORK/refused.txt" 2>&1 || status=$?

@@ -102,6 +102,17 @@ wait_for_output() {
 # wait_for_list PATTERN / wait_until_gone PATTERN: until `diddy-ctl list` shows (no longer
 # shows) PATTERN (grep -E), for at most 10 s; the caller then checks.
 wait_for_list() { wait_for_output "$1" ctl list; }
+# listed PATTERN: `diddy-ctl list` shows PATTERN (grep), in one of three lists: a host busy in
+# lockstep can miss one list request (its receive buffer full), and then shows in no row of it.
+# Not `ctl list | grep -q`: grep's early exit ends ctl with SIGPIPE when more follows the match,
+# and under pipefail a match then reads as none.
+listed() {
+  local try
+  for try in 1 2 3; do
+    grep -q -- "$1" <<<"$(ctl list)" && return 0
+  done
+  return 1
+}
 wait_until_gone() {
   local deadline=$((SECONDS + 10))
   while grep -Eq -- "$1" <<<"$(ctl list 2>/dev/null)"; do

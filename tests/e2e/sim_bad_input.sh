@@ -32,5 +32,5 @@ echo "ok - stale sensors stop the engines"
 ctl start magnetometer >/dev/null
 ctl start accelerometer >/dev/null
 wait_until_gone "pathfinder: no measurement"
-! ctl list | grep -q "pathfinder: no measurement" || fail "the problem stayed after the sensors came back"
+! listed "pathfinder: no measurement" || fail "the problem stayed after the sensors came back"
 echo "ok - the problem clears when the sensors come back"

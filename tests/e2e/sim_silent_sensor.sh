@@ -36,7 +36,7 @@ PY
 
 ctl start magnetometer >/dev/null
 wait_until_gone "pathfinder: no bearing"
-! ctl list | grep -q "pathfinder: no bearing" || fail "the problem stayed after the compass came back"
+! listed "pathfinder: no bearing" || fail "the problem stayed after the compass came back"
 echo "ok - the problem clears when the compass comes back"
 expect_output "and the robot carries on to its destination" "^arrived at destination \(0.500000, 1.000000\)" \
   ctl goto 0.5 1.0 --wait --within 60

@@ -17,7 +17,7 @@ expect_output "the uncalibrated magnetometer warns as it starts, with the fix" \
 ctl goto 2.5 3.5 >/dev/null
 limit=$(($(host_utime compass) + 60000000))  # a minute of robot time: it stops in seconds
 deadline=$((SECONDS + 60))                   # only ends a hang of the loop itself
-until ctl list | grep -q "pathfinder: .*the bearing does not follow the turn"; do
+until listed "pathfinder: .*the bearing does not follow the turn"; do
   [ "$(host_utime compass)" -lt "$limit" ] || fail "still turning after 60 s of robot time: $(ctl list)"
   [ $SECONDS -lt $deadline ] || fail "the simulation did not run on: $(ctl list)"
   sleep 0.1

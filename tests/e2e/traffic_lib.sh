@@ -31,7 +31,7 @@ traffic_world() {
   } >"$WORK/world.toml"
   start_host world --config "$WORK/world.toml"
   wait_for_list "traffic +- +ACTIVE"
-  ctl list | grep -q "traffic .*ACTIVE" || fail "traffic is not ACTIVE: $(ctl list)"
+  listed "traffic .*ACTIVE" || fail "traffic is not ACTIVE: $(ctl list)"
   trace_start "$WORK/world.csv" --all-robots
 }
 
