@@ -17,6 +17,7 @@
 #include <diddy/db_commit_t.hpp>
 #include <diddy/dbwriter_status_t.hpp>
 #include <diddy/dispatcher_status_t.hpp>
+#include <diddy/log_throttle.hpp>
 #include <diddy/physical_state_t.hpp>
 #include <diddy/register_component.hpp>
 #include <diddy/task_event_t.hpp>
@@ -98,8 +99,12 @@ private:
             whiteboard_ = database;
             whiteboard_id_ = whiteboard_id;
         } else if (whiteboard_id != whiteboard_id_) {
-            // A second writer of another file on this bus: its receipts say nothing of ours.
-            log().warn("a writer of another whiteboard ({}) is on the bus; tasks stay in {}", database, whiteboard_);
+            // A second writer of another file on this bus: its receipts say nothing of ours. It
+            // commits up to a thousand times a second: said once, then every 1000th.
+            if (diddy::worth_logging(++other_writer_heard_)) {
+                log().warn("a writer of another whiteboard ({}) is on the bus; tasks stay in {} ({} times so far)",
+                           database, whiteboard_, other_writer_heard_);
+            }
             return;
         }
         if (wall_utime() - started_wall_ >= kSettleUs) writer_since_settle_ = true;
@@ -302,6 +307,7 @@ private:
     bool writer_since_settle_ = false;
     std::string whiteboard_;
     std::string whiteboard_id_;
+    uint64_t other_writer_heard_ = 0;  // commits and statuses of another whiteboard's writer
     std::string waiting_;
     std::string lanes_file_;     // the lanes it could not read: not tried again
     std::string lanes_problem_;
