@@ -10,6 +10,7 @@ using SteadyClock = std::chrono::steady_clock;
 
 namespace {
 constexpr auto kAskAgainAfter = std::chrono::milliseconds(250);
+constexpr auto kGatherResendEvery = std::chrono::milliseconds(100);
 constexpr auto kSendAgainAfter = std::chrono::milliseconds(500);  // a verb: a reload may take a while
 }  // namespace
 
@@ -62,7 +63,17 @@ BusDirectory HostClient::discover(const std::string& host, std::chrono::millisec
         }
         requester_.resend(id, list);
     }
-    if (host.empty()) requester_.pause_until(std::min(deadline, SteadyClock::now() + gather));
+    if (host.empty()) {
+        // The others' answers, asked for again within the window: a host whose socket buffer is
+        // full (a lockstep world floods the bus) drops a request, and would be left out of the
+        // list, or a component on it not found. A host answers each resend with the same reply.
+        const auto gathered = std::min(deadline, SteadyClock::now() + gather);
+        for (auto next = SteadyClock::now() + kGatherResendEvery; next < gathered; next += kGatherResendEvery) {
+            requester_.pause_until(next);
+            requester_.resend(id, list);
+        }
+        requester_.pause_until(gathered);
+    }
     const auto replies = requester_.take(id);
     std::lock_guard lock(mutex_);
     BusDirectory found;
