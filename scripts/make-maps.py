@@ -104,7 +104,7 @@ def warehouse_aisles():
 def warehouse_lanes():
     """The warehouse's one-way lanes, as a TOML drawing: aisles alternately north and south,
     the cross aisle west, the top aisle east, a road east under the shelves and one west along
-    the bottom wall, a lane north along the west wall with six drive-through parking bays, a link
+    the bottom wall, a lane north along the west wall with six drive-through bays (chargers in the first two), a link
     from it onto the road, and a lane from the cross aisle south onto the road. The shortest
     loop is round two aisles (docs/traffic.md: why no robot deadlocks). Every lane keeps the robot's centre 0.25 m or more from a
     wall or a shelf, more than the costmap's lethal 0.181 m."""
@@ -141,7 +141,8 @@ def warehouse_lanes():
     for n, y in enumerate(bays):
         pocket = (round(west_up + 0.75, 2), round(y + 0.45, 2))
         lane(f"bay-{n + 1}", [(west_up, y), pocket, (west_up, round(y + 0.9, 2))])
-        places.append((f"bay-{n + 1}", "parking", pocket))
+        # The first two bays have chargers (docs/tasks.md): traffic parks idle robots in the others.
+        places.append((f"bay-{n + 1}", "charger" if n < 2 else "parking", pocket))
     for n, x in enumerate(reversed(docks)):
         places.append((f"dock-{n + 1}", "station", (x, bottom)))
 

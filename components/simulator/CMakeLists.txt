@@ -1,12 +1,14 @@
 # The simulator: the true robot. Its logic (kinematics, sensor models, the sensor profiles and the
-# chips, noise, faults, stepping) is a static library free of the bus, tested by tests/unit/simulator;
-# the component wires it to LCM.
+# chips, noise, faults, the battery, stepping) is a static library free of the bus, tested by
+# tests/unit/simulator; the component wires it to LCM. (diddy::lanes: the chargers are the places
+# of a lane drawing.)
 find_package(Eigen3 REQUIRED NO_MODULE)
 
 diddy_add_logic_library(simulator_logic
   SOURCES
     accelerometer_chip.cpp
     accelerometer_model.cpp
+    battery_model.cpp
     config_entry.cpp
     deadman.cpp
     engine_power.cpp
@@ -37,7 +39,7 @@ diddy_add_logic_library(simulator_logic
     stepper.cpp
     ultraborg_schedule.cpp
     ultrasonic_from_config.cpp
-  LIBRARIES Eigen3::Eigen diddy::sdk diddy::map)
+  LIBRARIES Eigen3::Eigen diddy::sdk diddy::map diddy::lanes)
 target_link_libraries(simulator_logic PRIVATE nlohmann_json::nlohmann_json)
 
 # The settings from the config table are in the library too: the navigation benchmark builds its

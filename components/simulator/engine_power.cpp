@@ -1,6 +1,7 @@
 #include "engine_power.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 
 namespace diddy::simulator {
 
@@ -17,6 +18,10 @@ Motion classify(EnginePower power) {
     if (power == EnginePower{-full, full}) return Motion::rotate_left;
     if (power == EnginePower{full, -full}) return Motion::rotate_right;
     return Motion::differential;
+}
+
+double mean_power_fraction(EnginePower power) {
+    return (std::abs(power.left_percent) + std::abs(power.right_percent)) / (2.0 * max_power_percent);
 }
 
 }  // namespace diddy::simulator

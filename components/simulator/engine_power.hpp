@@ -28,4 +28,8 @@ enum class Motion { forward, brake, rotate_left, rotate_right, differential };
 
 Motion classify(EnginePower power);
 
+// The mean of |left| and |right| as a fraction of full power: 0 standing, 1 at full power on
+// both sides, whichever way they turn (what the motors draw from the battery).
+double mean_power_fraction(EnginePower power);
+
 }  // namespace diddy::simulator

@@ -13,11 +13,11 @@
 namespace diddy::simulator {
 namespace {
 
-constexpr const char* kRobotKeys = "name, start_x, start_y and start_bearing_deg";
+constexpr const char* kRobotKeys = "name, start_x, start_y, start_bearing_deg and, optionally, battery_volts";
 
 RobotStart read_robot(const ConfigEntry& entry) {
     const EntryReader reader(*entry.table, entry.where);
-    static const diddy::KnownKeys known{"name", "start_x", "start_y", "start_bearing_deg"};
+    static const diddy::KnownKeys known{"name", "start_x", "start_y", "start_bearing_deg", "battery_volts"};
     if (const auto unknown = known.unknown_in(*entry.table, entry.places); !unknown.empty()) {
         reader.refuse(diddy::KnownKeys::describe(unknown) + "; a robot has " + kRobotKeys);
     }
@@ -29,6 +29,12 @@ RobotStart read_robot(const ConfigEntry& entry) {
     robot.start.bearing_deg = reader.number_in("start_bearing_deg",
                                                "the compass bearing it starts facing, e.g. start_bearing_deg = 90",
                                                diddy::between(0, 360));
+    if (reader.find("battery_volts") != nullptr) {
+        robot.battery_volts = reader.number_in("battery_volts",
+                                               "its battery at the start, e.g. battery_volts = 11.2; leave it out "
+                                               "for the world's battery_volts",
+                                               diddy::at_least(0.0));
+    }
     return robot;
 }
 
@@ -76,6 +82,7 @@ void fleet_from_config(const diddy::Config& config, SimulatorSettings& settings)
 SimulatorSettings robot_settings(const SimulatorSettings& world, const RobotStart& robot) {
     SimulatorSettings settings = world;
     settings.start = robot.start;
+    if (robot.battery_volts) settings.battery_volts = *robot.battery_volts;
     if (!robot.name.empty()) {
         uint64_t name_hash = 0xcbf29ce484222325ull;  // FNV-1a
         for (const char c : robot.name) name_hash = (name_hash ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;

@@ -20,6 +20,7 @@ nlohmann::json robot_json(const RobotState& robot) {
         {"right", robot.power.right_percent},
         {"step_index", robot.step_index},
         {"contacts", robot.contacts},
+        {"battery_offset_volts", robot.battery_offset_volts},
         {"random_state", robot.random_state},
         {"chip_random_state", robot.chip_random_state},
     };
@@ -62,6 +63,10 @@ RobotState robot_from_json(const nlohmann::json& json) {
     }
     // Absent in the state of a simulator built before the map: no contact was possible.
     if (json.contains("contacts")) robot.contacts = json.at("contacts").get<int64_t>();
+    // Absent in the state of a simulator built before the battery model: nothing drained or charged.
+    if (json.contains("battery_offset_volts")) {
+        robot.battery_offset_volts = json.at("battery_offset_volts").get<double>();
+    }
     return robot;
 }
 

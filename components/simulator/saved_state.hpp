@@ -1,8 +1,9 @@
 #pragma once
 // What the simulator hands across a reload, as JSON: the true pose, the power it drives with,
-// the step count and sim time, the random generators, and each sensor's last reading (which a
-// stuck sensor repeats), so a reloaded simulator carries on where the old one stopped. In a
-// world of named robots, each robot's under its name too.
+// the step count and sim time, the random generators, each sensor's last reading (which a
+// stuck sensor repeats) and what the motors and the chargers did to the battery, so a reloaded
+// simulator carries on where the old one stopped. In a world of named robots, each robot's
+// under its name too.
 
 #include "obstacles.hpp"
 #include "simulated_robot.hpp"

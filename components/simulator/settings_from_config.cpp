@@ -8,12 +8,15 @@
 
 #include <diddy/refusals.hpp>
 
+#include "lane_error.hpp"  // diddy::lanes's
+#include "lane_file.hpp"
 #include "map_error.hpp"
 #include "map_file.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <string>
 
 namespace diddy::simulator {
@@ -125,6 +128,45 @@ void read_world(const diddy::Config& config, SimulatorSettings& settings) {
     }
 }
 
+// The chargers: the places of kind "charger" of the lane drawing at `file`.
+std::vector<Charger> read_chargers(const diddy::Config& config, const std::string& file) {
+    const std::string key = "config [" + config.section() + "] lanes = \"" + file + "\": ";
+    if (std::error_code error; !std::filesystem::exists(file, error)) {
+        throw diddy::ConfigError(key + "no such file; give the lane drawing's path, relative to the host's working "
+                                       "directory or absolute (maps/warehouse.lanes.toml is the shipped warehouse's)");
+    }
+    traffic::LoadedLanes lanes;
+    try {
+        lanes = traffic::load_lanes(file);
+    } catch (const traffic::LaneError& error) {
+        throw diddy::ConfigError(key + error.what());
+    }
+    std::vector<Charger> chargers;
+    for (const traffic::LaneNode& node : lanes.graph.nodes()) {
+        if (node.place == "charger") chargers.push_back({node.name, node.x, node.y});
+    }
+    if (chargers.empty()) {
+        throw diddy::ConfigError(key + "the drawing has no charger, so no robot could charge: add a place with kind = "
+                                       "\"charger\" at a point of a lane (docs/traffic.md), or leave lanes out");
+    }
+    return chargers;
+}
+
+// The battery: the fault schedule's closed form from its start and drain, and what the motors and
+// the chargers add to it step by step (battery_model.hpp).
+void read_battery(const diddy::Config& config, SimulatorSettings& settings) {
+    settings.battery_volts = config.get<double>("battery_volts", settings.battery_volts);
+    settings.battery_drain_v_per_s = config.get<double>("battery_drain_v_per_s", settings.battery_drain_v_per_s);
+    BatteryLoad& battery = settings.battery;
+    battery.motor_drain_v_per_s =
+        config.get<double>("battery_motor_drain_v_per_s", battery.motor_drain_v_per_s, diddy::at_least(0.0));
+    battery.charge_v_per_s = config.get<double>("charge_v_per_s", battery.charge_v_per_s, diddy::above(0.0));
+    battery.charger_reach_m = config.get<double>("charger_reach_m", battery.charger_reach_m, diddy::above(0.0));
+    battery.full_volts = config.get<double>("battery_full_volts", battery.full_volts, diddy::above(0.0));
+    settings.lanes_file = config.get<std::string>("lanes", settings.lanes_file);
+    if (!settings.lanes_file.empty()) battery.chargers = read_chargers(config, settings.lanes_file);
+}
+
 }  // namespace
 
 void world_from_config(const diddy::Config& config, SimulatorSettings& settings) {
@@ -156,8 +198,7 @@ SimulatorSettings settings_from_config(const diddy::Config& config) {
     settings.magnetometer = noise(config, "mag", "ut", settings.magnetometer);
     settings.accelerometer = noise(config, "accel", "mps2", settings.accelerometer);
     settings.seed = static_cast<uint64_t>(config.get<int64_t>("seed", static_cast<int64_t>(settings.seed)));
-    settings.battery_volts = config.get<double>("battery_volts", settings.battery_volts);
-    settings.battery_drain_v_per_s = config.get<double>("battery_drain_v_per_s", settings.battery_drain_v_per_s);
+    read_battery(config, settings);
     settings.temperature_c = config.get<double>("temperature_c", settings.temperature_c);
 
     settings.start_utime = config.get<int64_t>("start_utime", settings.start_utime, diddy::between(0, 1e15));

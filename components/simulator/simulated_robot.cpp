@@ -23,7 +23,8 @@ SimulatedRobot::SimulatedRobot(const SimulatorSettings& settings)
       level_to_body_(level_to_body(draws_.tilt)),
       accel_chip_noise_sd_mps2_(accel_noise_sd_mps2(settings.sensors.accel_noise_density_ug,
                                                     settings.sensors.accel_output_rate_hz(settings.sensor_rate_hz))),
-      pose_(settings.start) {
+      pose_(settings.start),
+      battery_(settings.battery) {
     pose_.bearing_deg = diddy::wrap_bearing_deg(pose_.bearing_deg);
 }
 
@@ -34,6 +35,11 @@ Pose SimulatedRobot::proposed() const {
 void SimulatedRobot::advance(const std::string* robot_in_way) {
     const Pose next = proposed();
     ++step_index_;
+    if (!settings_.battery.none()) {
+        // Also a step a wall refuses: the motors stall, and draw from the battery all the same.
+        battery_.step(power_, pose_.x_m, pose_.y_m, closed_battery_volts(settings_.elapsed_s(step_index_)),
+                      settings_.step_s());
+    }
     std::optional<map::Blockage> blocked;
     if (settings_.world) {
         blocked = map::where_blocked(*settings_.world, settings_.footprint, {next.x_m, next.y_m, next.bearing_deg});
@@ -147,9 +153,13 @@ std::optional<double> SimulatedRobot::battery(double elapsed_s) {
         return std::nullopt;
     }
     if (!condition.stuck || !last_battery_volts_) {
-        last_battery_volts_ = faults_.battery_volts(elapsed_s, settings_.battery_volts, settings_.battery_drain_v_per_s);
+        last_battery_volts_ = battery_.volts(closed_battery_volts(elapsed_s));
     }
     return last_battery_volts_;
+}
+
+double SimulatedRobot::closed_battery_volts(double elapsed_s) const {
+    return faults_.battery_volts(elapsed_s, settings_.battery_volts, settings_.battery_drain_v_per_s);
 }
 
 RobotState SimulatedRobot::state() const {
@@ -157,7 +167,8 @@ RobotState SimulatedRobot::state() const {
     random << random_;
     std::ostringstream chip_random;
     chip_random << chip_random_;
-    return {pose_, power_, step_index_, random.str(), chip_random.str(), last_readings_, last_battery_volts_, contacts_};
+    return {pose_, power_, step_index_, random.str(), chip_random.str(), last_readings_, last_battery_volts_, contacts_,
+            battery_.offset_volts()};
 }
 
 namespace {
@@ -188,6 +199,7 @@ void SimulatedRobot::restore(const RobotState& state) {
     last_readings_ = state.last_readings;
     last_battery_volts_ = state.last_battery_volts;
     contacts_ = state.contacts;
+    battery_.restore(state.battery_offset_volts);
     // The restored step was published before: its faults have taken effect and been logged.
     faults_in_effect_ = faults_.count_by(settings_.elapsed_s(step_index_));
 }

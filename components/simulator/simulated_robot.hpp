@@ -14,6 +14,7 @@
 // The run's offsets, tilt, hard iron, motor fields and speed factors are drawn once, at
 // construction (draws()); a side's speed factor scales its speed in advance().
 
+#include "battery_model.hpp"
 #include "engine_power.hpp"
 #include "fault_schedule.hpp"
 #include "pose.hpp"
@@ -71,6 +72,9 @@ struct RobotState {
     std::map<std::string, Eigen::Vector3d> last_readings;
     std::optional<double> last_battery_volts;
     int64_t contacts = 0;  // so that a reload goes on counting (DIDDY_GROUND_TRUTH's contacts)
+    // What the motors drained and the chargers charged so far (battery_model.hpp); 0 when saved
+    // before the battery model existed.
+    double battery_offset_volts = 0.0;
 };
 
 class SimulatedRobot {
@@ -82,9 +86,10 @@ public:
 
     // Where one step of step_ms with the current power would take it, walls or not.
     Pose proposed() const;
-    // One step of step_ms with the current power. On a map (SimulatorSettings::world), a step
-    // that would put the footprint on a wall is not taken: the robot stands where it was, its
-    // speed 0, in contact with that wall until a step takes it away. So with `robot_in_way`,
+    // One step of step_ms with the current power, which also drains the battery (and a charger
+    // where the step begins charges it: battery_model.hpp). On a map (SimulatorSettings::world),
+    // a step that would put the footprint on a wall is not taken: the robot stands where it was,
+    // its speed 0, in contact with that wall until a step takes it away. So with `robot_in_way`,
     // the name of another robot this step would run into (Stepper decides, for both at once).
     void advance(const std::string* robot_in_way = nullptr);
     // The world the robot meets from the next step on (obstacles placed or taken away).
@@ -119,6 +124,7 @@ private:
                                           const Eigen::Vector3d& truth, double elapsed_s, bool& silenced);
     Eigen::Vector3d chip_output(Chip chip, const Eigen::Vector3d& reading) const;
     std::optional<double> battery(double elapsed_s);
+    double closed_battery_volts(double elapsed_s) const;  // the fault schedule's, of time alone
 
     SimulatorSettings settings_;
     FaultSchedule faults_;
@@ -133,6 +139,7 @@ private:
     std::size_t faults_in_effect_ = 0;  // of faults_, the first ones: taken effect and logged
     std::map<std::string, Eigen::Vector3d> last_readings_;
     std::optional<double> last_battery_volts_;
+    BatteryModel battery_;
     int64_t contacts_ = 0;
     std::optional<map::Blockage> contact_;
     std::optional<std::string> robot_contact_;

@@ -5,7 +5,8 @@
 // fired at the step), its true pose (DIDDY_GROUND_TRUTH), the battery
 // (DIDDY_BATTERY, once a second of sim time) and, with sim time on, the time (DIDDY_CLOCK).
 // A fault schedule makes sensors fail and the battery drain at given moments of sim time,
-// each logged once as it takes effect ("fault at 20.00 s: sim_mag goes silent").
+// each logged once as it takes effect ("fault at 20.00 s: sim_mag goes silent"); the motors
+// drain the battery too, and the chargers of a lane drawing charge it (battery_model.hpp).
 // The logic lives in simulator_logic (stepper.hpp says when it steps, fault_schedule.hpp what
 // a fault does); this file is the bus.
 //
@@ -115,6 +116,11 @@ public:
         } else {
             // Once: so that a user can set it beside what the estimator learned.
             log().info("{}", diddy::simulator::describe(stepper_.robot().draws(), settings_.magnetometers));
+            if (const auto& battery = settings_.battery; !battery.chargers.empty()) {
+                log().info("{} chargers from {}: a robot within {:g} m of one charges at {:g} V/s up to {:g} V",
+                           battery.chargers.size(), settings_.lanes_file, battery.charger_reach_m,
+                           battery.charge_v_per_s, battery.full_volts);
+            }
         }
         started_before_ = true;
         stepper_.start(context().clock().now_utime());

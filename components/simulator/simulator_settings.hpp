@@ -2,6 +2,7 @@
 // Everything the simulator is configured with, as plain values with the defaults of the
 // thesis (settings_from_config.hpp reads them from the component's config table).
 
+#include "battery_model.hpp"
 #include "fault_schedule.hpp"
 #include "kinematics.hpp"
 #include "pose.hpp"
@@ -19,15 +20,18 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace diddy::simulator {
 
-// One robot of the world ([[simulator.robots]]): its name (its channels end in /NAME) and start.
+// One robot of the world ([[simulator.robots]]): its name (its channels end in /NAME), its start
+// and its battery at the start (none: the world's battery_volts).
 struct RobotStart {
     std::string name;
     Pose start;
+    std::optional<double> battery_volts = std::nullopt;
 };
 
 struct SimulatorSettings {
@@ -41,8 +45,12 @@ struct SimulatorSettings {
     NoiseParameters accelerometer;            // accel_noise_mps2, accel_bias_mps2, accel_dropout
     SensorProfile sensors;                    // sensors = "clean" and the keys it sets the defaults of
     uint64_t seed = 1;
-    double battery_volts = 12.0;
+    double battery_volts = 12.0;              // at the first step
     double battery_drain_v_per_s = 0.0;       // from the first step on; negative charges
+    // What the robot does to its battery besides: battery_motor_drain_v_per_s, the chargers of
+    // `lanes`, charge_v_per_s, charger_reach_m and battery_full_volts (battery_model.hpp).
+    BatteryLoad battery;
+    std::string lanes_file;                   // `lanes`, as configured: "" = none
     std::vector<Fault> faults;                // [[simulator.fault]], in the file's order
     double temperature_c = 20.0;             // the chips': DIDDY_RAW_MAG's, and the accelerometer offset's drift
     int64_t start_utime = 1000000;            // sim time of the first step

@@ -130,8 +130,9 @@ private:
     }
 
     void name_place(const LaneDrawing::Place& place) {
-        if (place.kind != "station" && place.kind != "parking") {
-            fail("place " + place.name + " has kind \"" + place.kind + "\": use \"station\" or \"parking\"");
+        if (place.kind != "station" && place.kind != "parking" && place.kind != "charger") {
+            fail("place " + place.name + " has kind \"" + place.kind +
+                 "\": use \"station\", \"parking\" or \"charger\"");
         }
         const auto at = node_at(place.x, place.y);
         if (!at) {

@@ -20,7 +20,7 @@ struct LaneDrawing {
     };
     struct Place {
         std::string name;
-        std::string kind;  // "station" (a goal of tasks) or "parking" (where an idle robot waits)
+        std::string kind;  // "station" (a goal of tasks), "parking" (where an idle robot waits) or "charger"
         double x = 0.0;
         double y = 0.0;
     };
@@ -42,7 +42,7 @@ struct LaneNode {
     // A fork, a merge, a crossing, or a node in conflict with one: no robot's stop line is put
     // here, so that a waiting robot never blocks another lane (docs/traffic.md, deadlock).
     bool box = false;
-    std::string place;  // "", "station" or "parking"
+    std::string place;  // "", "station", "parking" or "charger"
 };
 
 class LaneGraph {

@@ -1,5 +1,6 @@
 # The simulator's logic, tested without a bus: kinematics, sensor models, the sensor profiles and
-# their chips, noise, faults, the stepper, the ultrasonic range model and the simulated UltraBorg.
+# their chips, noise, faults, the battery, the stepper, the ultrasonic range model and the
+# simulated UltraBorg.
 include(Catch)
 add_executable(simulator_tests
   test_kinematics.cpp
@@ -28,7 +29,9 @@ add_executable(simulator_tests
   test_simulated_ultraborg.cpp
   test_ultrasonic_config.cpp
   test_fleet.cpp
-  test_robot_ray.cpp)
+  test_robot_ray.cpp
+  test_battery_model.cpp)
 target_link_libraries(simulator_tests PRIVATE simulator_logic diddy::sdk nlohmann_json::nlohmann_json catch_main)
 target_compile_definitions(simulator_tests PRIVATE MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")  # the shipped maps
+target_include_directories(simulator_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # temporary_directory.hpp
 catch_discover_tests(simulator_tests TEST_PREFIX "simulator: ")

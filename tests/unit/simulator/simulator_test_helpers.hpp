@@ -1,7 +1,8 @@
 #pragma once
-// What several simulator tests build alike: noisy settings and faults.
+// What several simulator tests build alike: noisy settings and faults, and a config's refusal.
 
 #include "fault_schedule.hpp"
+#include "settings_from_config.hpp"
 #include "simulator_settings.hpp"
 
 #include <string>
@@ -31,6 +32,16 @@ inline Fault make_bias(double at_s, const std::string& sensor, const Eigen::Vect
     Fault made = make_fault(at_s, sensor, FaultKind::bias);
     made.bias = bias;
     return made;
+}
+
+// Why a [simulator] table of `toml` is refused, or "accepted".
+inline std::string refusal(const std::string& toml) {
+    try {
+        settings_from_config(diddy::Config("simulator", toml::parse(toml)));
+    } catch (const diddy::ConfigError& error) {
+        return error.what();
+    }
+    return "accepted";
 }
 
 }  // namespace diddy::simulator::test

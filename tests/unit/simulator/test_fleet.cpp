@@ -3,6 +3,7 @@
 // does not change when another robot is added, and a saved state per robot.
 #include "saved_state.hpp"
 #include "settings_from_config.hpp"
+#include "simulator_test_helpers.hpp"
 #include "stepper.hpp"
 
 #include <catch2/catch.hpp>
@@ -13,6 +14,7 @@
 #include <vector>
 
 using namespace diddy::simulator;
+using diddy::simulator::test::refusal;
 
 namespace {
 
@@ -182,14 +184,6 @@ start_bearing_deg = 0
     CHECK(settings.robots[1].start.x_m == 2.0);
     CHECK(settings.robots[1].start.bearing_deg == 0.0);
 
-    auto refusal = [](const std::string& toml) {
-        try {
-            settings_from_config(config(toml));
-        } catch (const diddy::ConfigError& error) {
-            return std::string(error.what());
-        }
-        return std::string("accepted");
-    };
     const std::string r1 = "[[robots]]\nname = 'r1'\nstart_x = 1.0\nstart_y = 1.0\nstart_bearing_deg = 90\n";
     CHECK_THAT(refusal(r1 + "[[robots]]\nname = 'r1'\nstart_x = 3.0\nstart_y = 1.0\nstart_bearing_deg = 90\n"),
                Catch::Contains("robot r1 is named twice"));

@@ -255,7 +255,7 @@ TEST_CASE("a restored xloborg robot carries on with the same chip noise") {
     SimulatedRobot original(settings);
     drive(original, 123);
     SimulatedRobot restored(settings);
-    restored.restore(saved_state_from_json(to_json(SavedState{original.state(), 0, std::nullopt})).robot);
+    restored.restore(saved_state_from_json(to_json(SavedState{original.state(), 0, std::nullopt, {}})).robot);
     const auto expected = drive(original, 200);
     const auto carried_on = drive(restored, 200);
     for (std::size_t i = 0; i < expected.size(); ++i) {

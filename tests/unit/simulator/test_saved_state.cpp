@@ -13,12 +13,14 @@ TEST_CASE("the saved state round-trips through JSON bit for bit") {
     state.robot.power = {-100, 100};
     state.robot.step_index = 123456;
     state.robot.random_state = "1 2 3";
+    state.robot.battery_offset_volts = -1.0 / 3.0;
     state.sim_utime = 2234560000;
     const SavedState back = saved_state_from_json(to_json(state));
     CHECK(std::memcmp(&back.robot.pose, &state.robot.pose, sizeof(Pose)) == 0);
     CHECK(back.robot.power == state.robot.power);
     CHECK(back.robot.step_index == 123456);
     CHECK(back.robot.random_state == "1 2 3");
+    CHECK(back.robot.battery_offset_volts == -1.0 / 3.0);
     CHECK(back.sim_utime == 2234560000);
     CHECK(back.robot.last_readings.empty());
     CHECK_FALSE(back.robot.last_battery_volts);
@@ -37,6 +39,7 @@ TEST_CASE("the saved state carries each sensor's last reading, which a stuck sen
         "sim_utime": 1050000, "random_state": ""})");
     CHECK(old.robot.step_index == 5);
     CHECK(old.robot.last_readings.empty());
+    CHECK(old.robot.battery_offset_volts == 0.0);  // and from before the battery model: nothing drained
 }
 
 TEST_CASE("a saved state that does not fit is refused with the reason") {

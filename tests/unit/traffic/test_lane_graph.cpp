@@ -80,7 +80,7 @@ TEST_CASE("a drawing a fleet cannot drive is refused with the fix", "[lanes]") {
     SECTION("a place of an unknown kind") {
         LaneDrawing drawing = testing::square_ring();
         drawing.places.push_back({"s1", "dock", 1.0, 1.0});
-        REQUIRE_THROWS_WITH(build_lane_graph(drawing), Contains("use \"station\" or \"parking\""));
+        REQUIRE_THROWS_WITH(build_lane_graph(drawing), Contains("use \"station\", \"parking\" or \"charger\""));
     }
 }
 
