@@ -38,14 +38,23 @@ nlohmann::json to_json(const task_t& task) {
             {"late", static_cast<bool>(task.late)}, {"detail", task.detail}};
 }
 
+nlohmann::json to_json(const dispatcher_robot_t& robot) {
+    return {{"name", robot.name},
+            {"volts", robot.volts < 0.0 ? nlohmann::json() : nlohmann::json(robot.volts)},
+            {"charging", static_cast<bool>(robot.charging)}, {"charger", robot.charger}, {"tasks", robot.tasks},
+            {"detail", robot.detail}};
+}
+
 nlohmann::json to_json(const dispatcher_status_t& status) {
     nlohmann::json tasks = nlohmann::json::array();
     for (const auto& task : status.tasks) tasks.push_back(to_json(task));
+    nlohmann::json robots = nlohmann::json::array();
+    for (const auto& robot : status.robots) robots.push_back(to_json(robot));
     return {{"dispatcher", status.dispatcher}, {"utime", status.utime}, {"ready", static_cast<bool>(status.ready)},
             {"message", status.message}, {"whiteboard", status.whiteboard},
             {"stored_event_id", status.stored_event_id}, {"unstored_events", status.unstored_events},
             {"submitted", status.submitted}, {"delivered", status.delivered}, {"late", status.late},
-            {"cancelled", status.cancelled}, {"tasks", tasks}};
+            {"cancelled", status.cancelled}, {"tasks", tasks}, {"robots", robots}};
 }
 
 // A delivered or cancelled task's deadline no longer runs.
@@ -80,6 +89,16 @@ void print_tasks(const dispatcher_status_t& status) {
                       static_cast<long long>(task.id), task.state.c_str(),
                       task.robot.empty() ? "-" : task.robot.c_str(), task.pickup.c_str(), task.dropoff.c_str(),
                       task.held_s, deadline_text(task, status.utime).c_str(), task.detail.c_str());
+        std::cout << line;
+    }
+    if (status.robots.empty()) return;
+    std::snprintf(line, sizeof line, "\n%-10s %9s %6s  %s\n", "ROBOT", "BATTERY-V", "TASKS", "CHARGING");
+    std::cout << line;
+    for (const auto& robot : status.robots) {
+        char volts[32] = "-";
+        if (robot.volts >= 0.0) std::snprintf(volts, sizeof volts, "%.2f", robot.volts);
+        std::snprintf(line, sizeof line, "%-10s %9s %6d  %s\n", robot.name.c_str(), volts, robot.tasks,
+                      robot.charging ? robot.detail.c_str() : "-");
         std::cout << line;
     }
 }
@@ -123,6 +142,8 @@ int show_tasks(runtime::Bus& bus, const std::string& robot, std::chrono::millise
     if (!robot.empty()) {
         std::erase_if(status->tasks, [&](const task_t& task) { return task.robot != robot; });
         status->n_tasks = static_cast<int32_t>(status->tasks.size());
+        std::erase_if(status->robots, [&](const dispatcher_robot_t& row) { return row.name != robot; });
+        status->n_robots = static_cast<int32_t>(status->robots.size());
     }
     if (json) {
         std::cout << json_text(to_json(*status)) << "\n";

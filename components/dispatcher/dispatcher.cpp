@@ -114,13 +114,18 @@ void Dispatcher::arrival(const std::string& name, int64_t move_id, bool certain,
 
 void Dispatcher::move_refused(const std::string& name, int64_t move_id, const std::string& message, int64_t now) {
     Robot* robot = find_robot(name);
-    if (robot == nullptr || robot->move_id != move_id) return;
-    robot->move_id = 0;
+    if (robot == nullptr || move_id == 0 || (robot->move_id != move_id && robot->charge_move != move_id)) return;
+    if (robot->charge_move == move_id) {
+        robot->charge_move = 0;
+        robot->charge_detail = "traffic refused its move to " + robot->charger + ": " + message;
+    } else {
+        robot->move_id = 0;
+    }
     // What traffic refuses (a goal where a failed robot stands, say) it may refuse for long:
     // each refusal in a row doubles the wait, up to 32 times retry_ms.
     const int64_t wait = settings_.retry_us << std::min(robot->refusals++, 5);
     robot->retry_at = now + wait;
-    if (!robot->queue.empty()) {
+    if (!robot->queue.empty() && robot->charge_move == 0 && robot->move_id == 0 && !robot->charging) {
         if (Task* task = find_task(robot->queue.front())) task->detail = "traffic refused its move: " + message;
     }
     if (worth_logging(static_cast<uint64_t>(robot->refusals))) {
@@ -176,7 +181,7 @@ std::optional<double> Dispatcher::travel_s(const std::string& from, const std::s
     return cached->second / settings_.speed_mps;
 }
 
-double Dispatcher::busy_until(const Robot& robot, int64_t now, std::string* at) const {
+double Dispatcher::busy_until(const Robot& robot, int64_t now, std::string* at, bool* charge_first) const {
     const double load_s = seconds(settings_.loading_us), unload_s = seconds(settings_.unloading_us);
     double busy = 0.0;
     for (int64_t id : robot.queue) {
@@ -184,6 +189,11 @@ double Dispatcher::busy_until(const Robot& robot, int64_t now, std::string* at) 
         if (found == open_.end()) continue;
         const Task& task = found->second;
         const double dwell_left = std::max(0.0, seconds(task.dwell_until - now));
+        // A robot charges before a task it has not begun (step()).
+        if (task.state == TaskState::assigned && *charge_first) {
+            busy += charge_s(robot, at);
+            *charge_first = false;
+        }
         switch (task.state) {
             case TaskState::assigned:
             case TaskState::to_pickup:
@@ -205,7 +215,9 @@ double Dispatcher::busy_until(const Robot& robot, int64_t now, std::string* at) 
 
 std::optional<double> Dispatcher::delivery_s(const Robot& robot, const Task& task, int64_t now) const {
     std::string at = robot.node;
-    const double busy = busy_until(robot, now, &at);
+    bool charge_first = needs_charge(robot);
+    double busy = busy_until(robot, now, &at, &charge_first);
+    if (charge_first) busy += charge_s(robot, &at);
     const auto to_pickup = travel_s(at, task.pickup);
     const auto carry = travel_s(task.pickup, task.dropoff);
     if (!to_pickup || !carry) return std::nullopt;
@@ -380,6 +392,10 @@ void Dispatcher::fail(Robot& robot, int64_t now) {
              fmt::format("{} failed before loading it: it goes to another robot", who), now);
     }
     robot.move_id = 0;
+    // It charges again, if it must, when it answers: from its battery and where it stands then.
+    robot.charging = false;
+    robot.charger.clear();
+    robot.charge_move = 0;
 }
 
 void Dispatcher::assign(int64_t now) {
@@ -407,6 +423,9 @@ void Dispatcher::assign(int64_t now) {
         task->robot = best->name;
         best->queue.push_back(task->id);
         std::string detail = fmt::format("to {}: delivered in about {:.0f} s", best->name, best_s);
+        if (needs_charge(*best)) {
+            detail += fmt::format(", after charging at {} ({:.2f} V)", charger_for(*best, best->node), *best->volts);
+        }
         if (task->deadline_utime > 0 && now + static_cast<int64_t>(best_s * 1e6) > task->deadline_utime) {
             detail += fmt::format(", {:.0f} s after its deadline", seconds(now - task->deadline_utime) + best_s);
         }
@@ -456,6 +475,9 @@ void Dispatcher::step(Robot& robot, int64_t now) {
     // the receipt of the event it follows from. Several decisions may go out in one tick.
     for (int decisions = 0; decisions < 8; ++decisions) {
         while (!robot.queue.empty() && find_task(robot.queue.front()) == nullptr) robot.queue.pop_front();
+        // Low on battery, it charges before it begins a task, and while it has none.
+        const bool between_tasks = robot.queue.empty() || find_task(robot.queue.front())->state == TaskState::assigned;
+        if (between_tasks && charge(robot, now)) return;
         if (robot.queue.empty()) return;
         Task& task = *find_task(robot.queue.front());
         switch (task.state) {

@@ -13,6 +13,10 @@
 //   speed_mps, behind what is already in its queue (at most queue_depth tasks each).
 // - A robot that fails (traffic says FAILED) gives back the tasks it has not loaded; one it
 //   carries is stranded until the robot answers again.
+// - The battery (dispatcher_charging.cpp): a robot below low_battery_volts drives to the nearest
+//   free charger before its next task and stays until charged_volts; the cost of a task counts
+//   that time. Charging is no step of a task: a restarted dispatcher decides it again from the
+//   battery and where the robot stands.
 // - It decides nothing from the wall clock: every call takes the time.
 
 #include "dispatcher_settings.hpp"
@@ -74,6 +78,16 @@ struct Outbox {
     std::vector<std::string> log;   // one line per step, for the component's log
 };
 
+// A robot as the dispatcher sees it, for the status (dispatcher_robot_t).
+struct RobotView {
+    std::string name;
+    std::optional<double> volts;  // its newest battery reading, none heard yet
+    bool charging = false;        // on its way to a charger or at one
+    std::string charger;
+    int tasks = 0;                // in its queue
+    std::string detail;
+};
+
 struct TaskCounts {
     int64_t submitted = 0;
     int64_t delivered = 0;
@@ -111,6 +125,8 @@ public:
                  int64_t now_utime);
     // Traffic refused one of its moves: it is tried again after retry_us.
     void move_refused(const std::string& robot, int64_t move_id, const std::string& message, int64_t now_utime);
+    // A robot's battery reading (battery_t.volts).
+    void battery(const std::string& robot, double volts, int64_t now_utime);
     // The whiteboard has committed every event up to this id (db_commit_t.last_task_event_id).
     void stored(int64_t last_event_id);
 
@@ -124,6 +140,7 @@ public:
 
     // For the status: open tasks by id, then the newest finished ones.
     std::vector<Task> tasks() const;
+    std::vector<RobotView> robots() const;
     const TaskCounts& counts() const { return counts_; }
     int64_t stored_event_id() const { return stored_; }
     int unstored_events() const { return static_cast<int>(unstored_.size()); }
@@ -145,6 +162,15 @@ private:
         std::string arrival_problem;
         double hold_now_s = 0.0;      // the hold it is in
         double held_s = 0.0;          // holds since the current task's last event
+        std::optional<double> volts;  // the battery, as last heard
+        bool charging = false;        // low: to a charger or at one, until charged_volts
+        std::string charger;          // the charger it goes to or stands at ("" none yet)
+        int64_t charge_move = 0;      // the move to it, as last asked of traffic (0: none)
+        int64_t charge_sent = -1;
+        std::string charge_detail;    // why it does not charge yet, or how far it is
+        double charge_check_volts = 0.0;  // at the charger: the battery when last checked for a rise
+        int64_t charge_check_at = -1;
+        bool not_charging = false;        // no rise at the last check
     };
 
     Robot& robot_named(const std::string& name);
@@ -153,7 +179,9 @@ private:
     bool settled(const Task& task) const { return task.last_event_id <= stored_; }
     bool available(const Robot& robot) const;
     std::optional<double> travel_s(const std::string& from, const std::string& to) const;
-    double busy_until(const Robot& robot, int64_t now, std::string* at) const;
+    // Until its queue is done, from robot.node (in *at: where it is then). *charge_first: it
+    // charges before the first task it has not begun; false once that is counted.
+    double busy_until(const Robot& robot, int64_t now, std::string* at, bool* charge_first) const;
     std::optional<double> delivery_s(const Robot& robot, const Task& task, int64_t now) const;
     std::optional<std::string> station_problem(const std::string& name, const char* role) const;
     void emit(Task& task, const std::string& event, TaskState state, const std::string& detail, int64_t now,
@@ -165,6 +193,14 @@ private:
     void drive_or_stand(Robot& robot, Task& task, const std::string& station, TaskState dwell, int64_t dwell_us,
                         int64_t now);
     void fail(Robot& robot, int64_t now);
+    // Charging (dispatcher_charging.cpp). needs_charge: it charges before its next task. charge():
+    // one step towards a full battery; false once charged, and the robot goes on with its tasks.
+    bool needs_charge(const Robot& robot) const;
+    bool charge(Robot& robot, int64_t now);
+    // The charger it would use from `from`: its own, else the nearest free one ("" none free).
+    std::string charger_for(const Robot& robot, const std::string& from) const;
+    // The time from `*at` to charged at a charger, and the charger in *at.
+    double charge_s(const Robot& robot, std::string* at) const;
     void answer(TaskAnswer answer);
     void finish(Task& task);
 

@@ -13,6 +13,7 @@
 #include "recovered_tasks.hpp"
 #include "whiteboard_reader.hpp"
 
+#include <diddy/battery_t.hpp>
 #include <diddy/channels.hpp>
 #include <diddy/db_commit_t.hpp>
 #include <diddy/dbwriter_status_t.hpp>
@@ -179,13 +180,18 @@ private:
         std::vector<FleetRobot> robots;
         for (const auto& robot : status.robots) {
             robots.push_back({robot.name, fleet_state(robot.state), robot.node, robot.held_s});
-            if (heard_.insert(robot.name).second) watch_arrivals(robot.name);
+            if (heard_.insert(robot.name).second) watch(robot.name);
         }
         dispatcher_.fleet(robots, now());
         flush();
     }
 
-    void watch_arrivals(const std::string& robot) {
+    // Its arrivals, and its battery.
+    void watch(const std::string& robot) {
+        context().subscribe<diddy::battery_t>(diddy::channel::for_robot(diddy::channel::battery, robot),
+                                              [this, robot](const diddy::battery_t& battery) {
+                                                  dispatcher_.battery(robot, battery.volts, now());
+                                              });
         context().subscribe<diddy::physical_state_t>(
             diddy::channel::for_robot(diddy::channel::physical_state, robot),
             [this, robot](const diddy::physical_state_t& state) {
@@ -294,6 +300,17 @@ private:
             status.tasks.push_back(std::move(row));
         }
         status.n_tasks = static_cast<int32_t>(status.tasks.size());
+        for (const RobotView& robot : dispatcher_.robots()) {
+            diddy::dispatcher_robot_t row{};
+            row.name = robot.name;
+            row.volts = robot.volts.value_or(-1.0);
+            row.charging = robot.charging;
+            row.charger = robot.charger;
+            row.tasks = robot.tasks;
+            row.detail = robot.detail;
+            status.robots.push_back(std::move(row));
+        }
+        status.n_robots = static_cast<int32_t>(status.robots.size());
         context().publish(diddy::channel::dispatcher_status, status);
         // Without traffic it has nothing to dispatch, and says so only when asked: a single robot's
         // host loads it with every other component.

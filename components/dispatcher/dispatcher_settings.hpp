@@ -13,6 +13,12 @@ struct DispatcherSettings {
     int64_t retry_us = 3'000'000;       // a robot idle this long short of its leg's station is sent again
     int64_t resend_us = 500'000;        // an event not yet stored is sent again this often
     int64_t tick_us = 200'000;          // how often it assigns and steps the tasks
+    // The battery (DIDDY_BATTERY/NAME): below low_battery_volts a robot charges before its next
+    // task, at the nearest free charger of the lanes, until charged_volts; charge_v_per_s is the
+    // chargers' rate, for costs.
+    double low_battery_volts = 11.0;
+    double charged_volts = 11.8;
+    double charge_v_per_s = 0.02;
 };
 
 }  // namespace diddy::dispatch

@@ -106,6 +106,7 @@ endforeach()
 # Transport tasks through the dispatcher and the whiteboard (docs/tasks.md).
 diddy_e2e_test(fleet_tasks SIMULATION_LOOP COST 30)
 diddy_e2e_test(fleet_task_failed_robot SIMULATION_LOOP COST 15)
+diddy_e2e_test(fleet_charging SIMULATION_LOOP COST 15)
 diddy_e2e_test(whiteboard_replay SIMULATION_LOOP COST 54)
 diddy_e2e_test(whiteboard_reload SIMULATION_LOOP)
 

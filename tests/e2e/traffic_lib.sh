@@ -2,28 +2,30 @@
 # docs/traffic.md: robots placed where the scenario needs them, and the checks every scenario
 # makes. Sourced after lib.sh.
 
-# traffic_world "NAME X Y BEARING"...: writes the world (one host: traffic, a stack per robot, the
-# simulator) and starts it, from the repository's top (the maps are relative to it). A robot that
-# misses one step's wait is then not waited for (lockstep_timeout_ms 1000). TRAFFIC_LOADS adds
-# components to the host's (e.g. '"dispatcher.so", ').
+# traffic_world "NAME X Y BEARING [VOLTS]"...: writes the world (one host: traffic, a stack per
+# robot, the simulator) and starts it, from the repository's top (the maps are relative to it). A
+# robot that misses one step's wait is then not waited for (lockstep_timeout_ms 1000). VOLTS is
+# its battery at the start. TRAFFIC_LOADS adds components to the host's (e.g. '"dispatcher.so", '),
+# TRAFFIC_SIMULATOR lines to [simulator].
 traffic_world() {
   cd "$DIDDY_SOURCE_DIR"
-  local loads="\"traffic.so\", ${TRAFFIC_LOADS:-}" names="" robot name x y bearing kind
+  local loads="\"traffic.so\", ${TRAFFIC_LOADS:-}" names="" robot name x y bearing volts kind
   for robot in "$@"; do
-    read -r name x y bearing <<<"$robot"
+    read -r name x y bearing _ <<<"$robot"
     for kind in magnetometer accelerometer pathfinder robot; do loads+="\"$name-$kind=$kind.so\", "; done
     names+="${names:+, }\"$name\""
   done
   {
     printf '[host]\nname = "world"\nsim_time = true\nload = [%s"simulator.so"]\n' "$loads"
     printf '[traffic]\nlanes = "maps/warehouse.lanes.toml"\nrobots = [%s]\n' "$names"
-    printf '[simulator]\nrate = 0.0\nlockstep_timeout_ms = 1000\nmap = "maps/warehouse.yaml"\n'
+    printf '[simulator]\nrate = 0.0\nlockstep_timeout_ms = 1000\nmap = "maps/warehouse.yaml"\n%s\n' "${TRAFFIC_SIMULATOR:-}"
     for robot in "$@"; do
-      read -r name x y bearing <<<"$robot"
+      read -r name x y bearing volts <<<"$robot"
       printf '[[simulator.robots]]\nname = "%s"\nstart_x = %s\nstart_y = %s\nstart_bearing_deg = %s\n' "$name" "$x" "$y" "$bearing"
+      [ -z "$volts" ] || printf 'battery_volts = %s\n' "$volts"
     done
     for robot in "$@"; do
-      read -r name x y bearing <<<"$robot"
+      read -r name x y bearing _ <<<"$robot"
       printf '[%s-pathfinder]\nrobot = "%s"\ntraffic = true\nsource = "direct"\nmap = "maps/warehouse.yaml"\n' "$name" "$name"
       printf 'start_x = %s\nstart_y = %s\nstart_bearing_deg = %s\n' "$x" "$y" "$bearing"
       for kind in magnetometer accelerometer robot; do printf '[%s-%s]\nrobot = "%s"\n' "$name" "$kind" "$name"; done

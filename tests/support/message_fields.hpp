@@ -50,6 +50,7 @@
 #include "diddy/task_reply_t.hpp"
 #include "diddy/task_request_t.hpp"
 #include "diddy/task_t.hpp"
+#include "diddy/dispatcher_robot_t.hpp"
 #include "diddy/dispatcher_status_t.hpp"
 
 #include <cstddef>
@@ -73,7 +74,8 @@ namespace test::wire {
         diddy::costmap_run_t, diddy::costmap_t, diddy::point_t, diddy::route_t, diddy::sim_clock_t,   \
         diddy::sim_obstacle_t, diddy::sim_world_t, diddy::traffic_grant_t, diddy::traffic_reply_t,     \
         diddy::traffic_request_t, diddy::traffic_robot_t, diddy::traffic_status_t, diddy::task_event_t,  \
-        diddy::task_reply_t, diddy::task_request_t, diddy::task_t, diddy::dispatcher_status_t
+        diddy::task_reply_t, diddy::task_request_t, diddy::task_t, diddy::dispatcher_robot_t,   \
+        diddy::dispatcher_status_t
 
 using AllTypes = std::tuple<DIDDY_LCM_TYPES>;
 
@@ -531,6 +533,16 @@ void visit_fields(diddy::task_t& m, V& v) {
 }
 
 template <class V>
+void visit_fields(diddy::dispatcher_robot_t& m, V& v) {
+    v.text("name", m.name);
+    v.real("volts", m.volts);
+    v.flag("charging", m.charging);
+    v.text("charger", m.charger);
+    v.integer("tasks", m.tasks);
+    v.text("detail", m.detail);
+}
+
+template <class V>
 void visit_fields(diddy::dispatcher_status_t& m, V& v) {
     v.integer("utime", m.utime);
     v.text("dispatcher", m.dispatcher);
@@ -544,6 +556,7 @@ void visit_fields(diddy::dispatcher_status_t& m, V& v) {
     v.integer("late", m.late);
     v.integer("cancelled", m.cancelled);
     v.array("tasks", m.n_tasks, m.tasks);
+    v.array("robots", m.n_robots, m.robots);
 }
 
 template <class V>
