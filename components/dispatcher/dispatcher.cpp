@@ -112,6 +112,16 @@ void Dispatcher::arrival(const std::string& name, int64_t move_id, bool certain,
     robot->arrival_problem = problem;
 }
 
+void Dispatcher::move_accepted(const std::string& name, int64_t move_id) {
+    Robot* robot = find_robot(name);
+    if (robot == nullptr || move_id == 0) return;
+    const bool leg = robot->move_id == move_id && !robot->move_accepted;
+    const bool charge = robot->charge_move == move_id && !robot->charge_accepted;
+    if (!leg && !charge) return;
+    (leg ? robot->move_accepted : robot->charge_accepted) = true;
+    robot->idle_since = -1;  // a report of it idle from before traffic had the move is stale
+}
+
 void Dispatcher::move_refused(const std::string& name, int64_t move_id, const std::string& message, int64_t now) {
     Robot* robot = find_robot(name);
     if (robot == nullptr || move_id == 0 || (robot->move_id != move_id && robot->charge_move != move_id)) return;
@@ -434,6 +444,15 @@ void Dispatcher::assign(int64_t now) {
 }
 
 void Dispatcher::drive(Robot& robot, Task& task, const std::string& place, int64_t now) {
+    if (robot.move_id != 0 && !robot.move_accepted) {
+        // Lost on the way, or its answer is: the same id again, which traffic answers as it did
+        // the first time. In lockstep the robot's time runs on while traffic's answer travels.
+        if (now - robot.move_sent >= settings_.retry_us) {
+            robot.move_sent = now;
+            outbox_.moves.push_back({robot.name, robot.move_id, place, false});
+        }
+        return;
+    }
     if (robot.move_id != 0) {
         // Traffic calls a robot idle within reach_m of its goal; its pathfinder claims the arrival
         // only once it has stopped nearer. Idle at the station, it gets much longer to do that.
@@ -451,6 +470,7 @@ void Dispatcher::drive(Robot& robot, Task& task, const std::string& place, int64
     robot.move_id = robot.leg == task.last_event_id ? next_event_id_++ : task.last_event_id;
     robot.leg = task.last_event_id;
     robot.move_sent = now;
+    robot.move_accepted = false;
     robot.idle_since = -1;
     outbox_.moves.push_back({robot.name, robot.move_id, place, false});
 }

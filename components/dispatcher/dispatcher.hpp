@@ -123,6 +123,9 @@ public:
     // A robot's pathfinder claims an arrival for the move with this id (certain: ARRIVED).
     void arrival(const std::string& robot, int64_t move_id, bool certain, const std::string& problem,
                  int64_t now_utime);
+    // Traffic accepted one of its moves: from now on, a robot idle short of the move's place
+    // has finished or dropped it. Until then the move is sent again, with its id, every retry_us.
+    void move_accepted(const std::string& robot, int64_t move_id);
     // Traffic refused one of its moves: it is tried again after retry_us.
     void move_refused(const std::string& robot, int64_t move_id, const std::string& message, int64_t now_utime);
     // A robot's battery reading (battery_t.volts).
@@ -153,6 +156,7 @@ private:
         std::deque<int64_t> queue;    // task ids, the current one first
         int64_t move_id = 0;          // the move of the current leg, as last asked of traffic (0: none)
         int64_t move_sent = -1;
+        bool move_accepted = false;   // traffic said so: an idle robot is then done with it
         int64_t leg = 0;              // the event that began the leg the moves are for
         int64_t retry_at = 0;         // no move is sent before then (traffic refused the last)
         int refusals = 0;             // moves traffic refused in a row, since the last arrival
@@ -167,6 +171,7 @@ private:
         std::string charger;          // the charger it goes to or stands at ("" none yet)
         int64_t charge_move = 0;      // the move to it, as last asked of traffic (0: none)
         int64_t charge_sent = -1;
+        bool charge_accepted = false;
         std::string charge_detail;    // why it does not charge yet, or how far it is
         double charge_check_volts = 0.0;  // at the charger: the battery when last checked for a rise
         int64_t charge_check_at = -1;

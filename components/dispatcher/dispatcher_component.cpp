@@ -76,9 +76,13 @@ public:
                                                      [this](const diddy::traffic_status_t& status) { traffic(status); });
         context().subscribe<diddy::traffic_reply_t>(diddy::channel::traffic_reply,
                                                     [this](const diddy::traffic_reply_t& reply) {
-                                                        if (reply.accepted || !ours_.count(reply.request_id)) return;
-                                                        dispatcher_.move_refused(reply.robot, reply.request_id,
-                                                                                 reply.message, now());
+                                                        if (!ours_.count(reply.request_id)) return;
+                                                        if (reply.accepted) {
+                                                            dispatcher_.move_accepted(reply.robot, reply.request_id);
+                                                        } else {
+                                                            dispatcher_.move_refused(reply.robot, reply.request_id,
+                                                                                     reply.message, now());
+                                                        }
                                                         flush();
                                                     });
         context().subscribe<diddy::task_request_t>(diddy::channel::task_request,

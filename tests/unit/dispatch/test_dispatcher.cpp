@@ -274,6 +274,26 @@ TEST_CASE("a move traffic refuses, or a robot left idle short of its station, is
     }
 }
 
+TEST_CASE("a move traffic has not answered is sent again with its id; an accepted one that ends short, anew",
+          "[dispatch]") {
+    Fleet fleet({{"r1", "bay"}});
+    fleet.robots_drive = false;
+    fleet.traffic_answers = false;  // in lockstep the robot's time runs on while traffic's answer travels
+    fleet.add(1, "a", "b");
+    fleet.run(0.6);
+    REQUIRE(fleet.moves.size() == 1);
+    const int64_t first = fleet.moves[0].move_id;
+    fleet.run(3.4);  // the robot still reported idle: not a move given up, one not heard yet
+    REQUIRE(fleet.moves.size() == 2);
+    CHECK(fleet.moves[1].move_id == first);
+    fleet.dispatcher.move_accepted("r1", first);
+    fleet.run(2.0);
+    CHECK(fleet.moves.size() == 2);  // accepted: the idle reports before it do not count
+    fleet.run(1.4);  // idle since it was accepted, for retry_ms: traffic finished or dropped it
+    REQUIRE(fleet.moves.size() == 3);
+    CHECK(fleet.moves[2].move_id != first);
+}
+
 TEST_CASE("a robot's holds at stop lines are added to its task", "[dispatch]") {
     Fleet fleet({{"r1", "bay"}});
     fleet.robots_drive = false;
