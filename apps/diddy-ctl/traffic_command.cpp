@@ -11,6 +11,7 @@
 #include <diddy/traffic_reply_t.hpp>
 #include <diddy/traffic_request_t.hpp>
 #include <diddy/traffic_status_t.hpp>
+#include <diddy/traffic_state_name.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -23,20 +24,10 @@
 namespace diddy::ctl {
 namespace {
 
-const char* state_text(int8_t state) {
-    switch (state) {
-        case traffic_robot_t::IDLE: return "idle";
-        case traffic_robot_t::MOVING: return "moving";
-        case traffic_robot_t::HELD: return "held";
-        case traffic_robot_t::FAILED: return "failed";
-        default: return "unknown";
-    }
-}
-
 nlohmann::json to_json(const traffic_status_t& status) {
     nlohmann::json robots = nlohmann::json::array();
     for (const auto& robot : status.robots) {
-        robots.push_back({{"name", robot.name}, {"state", state_text(robot.state)}, {"node", robot.node},
+        robots.push_back({{"name", robot.name}, {"state", traffic_state_name(robot.state)}, {"node", robot.node},
                           {"goal", robot.goal}, {"move_id", robot.move_id}, {"held_by", robot.held_by},
                           {"held_s", robot.held_s}, {"longest_hold_s", robot.longest_hold_s},
                           {"message", robot.message}});
@@ -149,7 +140,7 @@ int show_traffic(runtime::Bus& bus, std::chrono::milliseconds timeout, bool json
     std::cout << line;
     for (const auto& robot : status->robots) {
         std::snprintf(line, sizeof line, "%-10s %-8s %-16s %-16s %-8s %8.1f %8.1f  %s\n", robot.name.c_str(),
-                      state_text(robot.state), robot.node.c_str(), robot.goal.empty() ? "-" : robot.goal.c_str(),
+                      traffic_state_name(robot.state), robot.node.c_str(), robot.goal.empty() ? "-" : robot.goal.c_str(),
                       robot.held_by.empty() ? "-" : robot.held_by.c_str(), robot.held_s, robot.longest_hold_s,
                       robot.message.c_str());
         std::cout << line;

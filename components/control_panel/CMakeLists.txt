@@ -1,5 +1,5 @@
-# The control panel (docs/control-panel.md). Its logic (the model of what the page shows, the
-# checks of what the page asks, the token) is free of the bus and of HTTP, so the unit tests
+# The control panel (docs/control-panel.md). Its logic (the model of what the page shows, a
+# fleet's too, the checks of what the page asks, the token) is free of the bus and of HTTP, so the unit tests
 # use it directly (tests/unit/control_panel); the component wires it to the bus and to the
 # HTTP server, and carries the page's files (web/) built in.
 diddy_add_logic_library(control_panel_logic
@@ -7,6 +7,8 @@ diddy_add_logic_library(control_panel_logic
     access_token.cpp
     component_actions.cpp
     costmap_cells.cpp
+    fleet_view.cpp
+    lane_stations.cpp
     library_list.cpp
     message_json.cpp
     panel_model.cpp
@@ -18,13 +20,13 @@ diddy_add_logic_library(control_panel_logic
     # The host's life-cycle table, compiled in (the host's library is not built for a .so),
     # so that the buttons follow the same rules as the host (component_actions.hpp).
     ${PROJECT_SOURCE_DIR}/core/host/lifecycle.cpp
-  LIBRARIES diddy::sdk diddy::host_protocol diddy::map nlohmann_json::nlohmann_json)
+  LIBRARIES diddy::sdk diddy::host_protocol diddy::map diddy::lanes nlohmann_json::nlohmann_json)
 target_include_directories(control_panel_logic PRIVATE ${PROJECT_SOURCE_DIR}/core/host)
 
 set(web_files index.html panel.css panel.js util.js dom.js token.js messages.js stream.js samples.js
   freshness.js arena.js trails.js arena-click.js route.js destination-form.js plots.js properties.js
   hosts.js install.js sections.js panel-info.js world-map.js obstacles.js obstacle-drop.js ranges.js
-  planned-route.js)
+  planned-route.js fleet.js fleet-selection.js tasks.js)
 list(TRANSFORM web_files PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/web/ OUTPUT_VARIABLE web_paths)
 set(web_assets ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
 list(JOIN web_files "," web_file_list)  # a ; would end the command in the shell

@@ -2,8 +2,9 @@
 // (docs/control-panel.md). This file is the wiring: it keeps the newest of every message
 // the page shows (PanelModel), serves it (PanelServer), and turns the page's checked
 // requests (panel_requests.hpp) into route commands on DIDDY_COMMAND, obstacles on
-// DIDDY_SIM_OBSTACLE and host requests on DIDDY_HOST_REQUEST through diddy-ctl's
-// HostRequester, waiting for their replies.
+// DIDDY_SIM_OBSTACLE, tasks on DIDDY_TASK_REQUEST and host requests on DIDDY_HOST_REQUEST
+// through diddy-ctl's HostRequester, waiting for their replies. Once a fleet's traffic or
+// dispatcher status is heard, it also listens to each robot's own channels (fleet_view.hpp).
 //
 // Config: [control_panel] in docs/configuration.md.
 
@@ -22,11 +23,15 @@
 #include <diddy/command_reply_t.hpp>
 #include <diddy/host_reply_t.hpp>
 #include <diddy/sim_obstacle_t.hpp>
+#include <diddy/task_reply_t.hpp>
+#include <diddy/task_request_t.hpp>
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <mutex>
+#include <set>
 
 namespace {
 
@@ -42,6 +47,11 @@ std::string json_text(const json& value) {
     // Strings from the bus may hold any bytes: replaced, never a throw in an HTTP thread.
     return value.dump(-1, ' ', false, json::error_handler_t::replace);
 }
+
+// At least this long for the dispatcher's answer (it comes once the whiteboard stored the
+// task), the request sent again this often until then: diddy-ctl task's.
+constexpr std::chrono::milliseconds kTaskReplyTimeout{5000};
+constexpr std::chrono::milliseconds kTaskResendPeriod{500};
 
 AccessToken access_token(const PanelSettings& settings) {
     if (is_loopback(settings.bind)) return AccessToken();
@@ -61,6 +71,8 @@ public:
             [this] { return context().clock().now_utime(); });
         command_replies_.emplace();
         world_replies_.emplace();
+        task_replies_.emplace();
+        followed_robots_.clear();  // the host dropped their subscriptions at the stop
         subscribe_to_what_the_page_shows();
         context().every_wall_clock(std::chrono::milliseconds(SampleHistory::kPeriodMs), [this] {
             std::lock_guard lock(mutex_);
@@ -94,6 +106,7 @@ public:
         host_requests_->abandon_all();
         command_replies_->abandon_all();
         world_replies_->abandon_all();
+        task_replies_->abandon_all();
         server_.reset();
         return diddy::Result::success();
     }
@@ -148,6 +161,53 @@ private:
         context().subscribe<host_reply_t>(channel::host_reply, [this](const host_reply_t& reply) {
             host_requests_->on_reply(reply);
         });
+        subscribe_to_the_fleet();
+    }
+
+    // A fleet: traffic's and the dispatcher's statuses, the dispatcher's answers to tasks, and
+    // the channels of each robot they name, from the first status that names it.
+    void subscribe_to_the_fleet() {
+        using namespace diddy;
+        context().subscribe<traffic_status_t>(channel::traffic_status, [this](const traffic_status_t& status) {
+            update_fleet(&PanelModel::on_traffic_status, status);
+        });
+        context().subscribe<dispatcher_status_t>(channel::dispatcher_status,
+                                                 [this](const dispatcher_status_t& status) {
+            update_fleet(&PanelModel::on_dispatcher_status, status);
+        });
+        context().subscribe<task_reply_t>(channel::task_reply, [this](const task_reply_t& reply) {
+            task_replies_->deliver(reply.request_id, reply);
+        });
+    }
+
+    template <class Status>
+    void update_fleet(void (PanelModel::*update)(const Status&, int64_t), const Status& status) {
+        std::set<std::string> robots;
+        {
+            std::lock_guard lock(mutex_);
+            (model_.operator->()->*update)(status, wall_ms());
+            robots = model_->fleet().robots();
+        }
+        for (const std::string& robot : robots) {
+            if (followed_robots_.insert(robot).second) follow_robot(robot);  // handlers run on one thread
+        }
+    }
+
+    void follow_robot(const std::string& robot) {
+        using namespace diddy;
+        watch_robot<physical_state_t>(channel::physical_state, robot, &PanelModel::on_fleet_estimate);
+        watch_robot<ground_truth_t>(channel::ground_truth, robot, &PanelModel::on_fleet_truth);
+        watch_robot<route_t>(channel::route, robot, &PanelModel::on_fleet_route);
+    }
+
+    template <class Message>
+    void watch_robot(const char* base, const std::string& robot,
+                     void (PanelModel::*update)(const std::string&, const Message&, int64_t)) {
+        context().subscribe<Message>(diddy::channel::for_robot(base, robot),
+                                     [this, robot, update](const Message& message) {
+            std::lock_guard lock(mutex_);
+            (model_.operator->()->*update)(robot, message, wall_ms());
+        });
     }
 
     PanelHandlers handlers() {
@@ -173,6 +233,7 @@ private:
         handlers.route = [this](const std::string& body) { return route(body); };
         handlers.host = [this](const std::string& body) { return host(body); };
         handlers.obstacle = [this](const std::string& body) { return obstacle(body); };
+        handlers.task = [this](const std::string& body) { return task(body); };
         return handlers;
     }
 
@@ -250,6 +311,41 @@ private:
         return action_answer(200, reply->accepted, "simulator: " + reply->message);
     }
 
+    // Sent again every half second with one request id until the dispatcher answers, as
+    // diddy-ctl task does; it answers an add once the task is stored, seconds on a busy writer.
+    ActionAnswer task(const std::string& body) {
+        std::vector<std::string> stations;
+        {
+            std::lock_guard lock(mutex_);
+            stations = model_->fleet().stations();
+        }
+        const Checked<TaskRequest> checked = check_task_request(body, stations);
+        if (!checked.request) return action_answer(400, false, checked.refusal);
+        diddy::task_request_t message{};
+        message.utime = context().clock().now_utime();
+        message.request_id = diddy::random_id();
+        message.action = checked.request->action;
+        message.pickup = checked.request->pickup;
+        message.dropoff = checked.request->dropoff;
+        message.deadline_s = checked.request->deadline_s;
+        message.task_id = checked.request->task_id;
+        const auto publish = [&] { context().publish(diddy::channel::task_request, message); };
+        const auto timeout = std::max(settings_.request_timeout, kTaskReplyTimeout);
+        task_replies_->expect(message.request_id);
+        publish();
+        const auto reply = task_replies_->wait(message.request_id, timeout, kTaskResendPeriod, publish);
+        if (!reply) {
+            return action_answer(504, false,
+                                 "no dispatcher answered on " + std::string(diddy::channel::task_reply) + " within " +
+                                     std::to_string(timeout.count()) +
+                                     " ms: is one running (diddy-ctl list)? It needs the traffic component and "
+                                     "diddy-dbwriter on the bus (docs/tasks.md)");
+        }
+        return {200, json_text({{"ok", static_cast<bool>(reply->accepted)},
+                                {"message", reply->dispatcher + ": " + reply->message},
+                                {"task_id", reply->task_id}})};
+    }
+
     ActionAnswer host(const std::string& body) {
         BusView view;
         {
@@ -283,6 +379,8 @@ private:
     std::optional<diddy::host_client::HostRequester> host_requests_;
     std::optional<PendingReplies<diddy::command_reply_t>> command_replies_;
     std::optional<PendingReplies<diddy::sim_world_t>> world_replies_;  // the simulator's answers to obstacles
+    std::optional<PendingReplies<diddy::task_reply_t>> task_replies_;  // the dispatcher's answers
+    std::set<std::string> followed_robots_;  // the fleet's robots whose channels are subscribed to
     std::optional<PanelServer> server_;
 };
 

@@ -120,6 +120,31 @@ void PanelModel::on_measurement(const measurement_t& measurement, int64_t now_ms
     remember(ranges_, measurement.sensor, measurement, now_ms);
 }
 
+void PanelModel::on_traffic_status(const traffic_status_t& status, int64_t now_ms) {
+    fleet_.on_traffic_status(status, now_ms);  // may read the lanes file it names: once per name
+    ++version_;
+}
+
+void PanelModel::on_dispatcher_status(const dispatcher_status_t& status, int64_t now_ms) {
+    fleet_.on_dispatcher_status(status, now_ms);
+    ++version_;
+}
+
+void PanelModel::on_fleet_estimate(const std::string& robot, const physical_state_t& state, int64_t now_ms) {
+    fleet_.on_estimate(robot, state, now_ms);
+    ++version_;
+}
+
+void PanelModel::on_fleet_truth(const std::string& robot, const ground_truth_t& truth, int64_t now_ms) {
+    fleet_.on_truth(robot, truth, now_ms);
+    ++version_;
+}
+
+void PanelModel::on_fleet_route(const std::string& robot, const route_t& route, int64_t now_ms) {
+    fleet_.on_route(robot, route, now_ms);
+    ++version_;
+}
+
 ArenaBounds PanelModel::arena() const { return world_map_.extent().value_or(settings_.arena); }
 
 void PanelModel::take_sample(int64_t now_ms) {
@@ -190,6 +215,7 @@ json PanelModel::state(int64_t now_ms) const {
         {"power", power_ ? power_json(*power_) : json(nullptr)},
         {"battery", battery_ ? battery_json(*battery_) : json(nullptr)},
         {"route", route},
+        {"fleet", fleet_.to_json(now_ms, settings_.quiet_after.count())},
         {"sample", sample ? sample_json(*sample) : json(nullptr)},
         {"sources",
          {{"estimate", source(estimate_heard_, now_ms)},

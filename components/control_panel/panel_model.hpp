@@ -3,6 +3,7 @@
 // object the page is sent (docs/control-panel.md). Not thread-safe: the component locks it,
 // since the bus handlers write it and the HTTP threads read it.
 
+#include "fleet_view.hpp"
 #include "freshness.hpp"
 #include "panel_requests.hpp"
 #include "panel_settings.hpp"
@@ -59,6 +60,13 @@ public:
     void on_planned_route(const route_t& route, int64_t now_ms);
     // Range measurements are kept, the newest per sensor; other measurements are not shown.
     void on_measurement(const measurement_t& measurement, int64_t now_ms);
+    // A fleet's statuses and its robots' own channels (fleet_view.hpp).
+    void on_traffic_status(const traffic_status_t& status, int64_t now_ms);
+    void on_dispatcher_status(const dispatcher_status_t& status, int64_t now_ms);
+    void on_fleet_estimate(const std::string& robot, const physical_state_t& state, int64_t now_ms);
+    void on_fleet_truth(const std::string& robot, const ground_truth_t& truth, int64_t now_ms);
+    void on_fleet_route(const std::string& robot, const route_t& route, int64_t now_ms);
+    const FleetView& fleet() const { return fleet_; }
     // Ten times a second: a sample of the trails and plots, when an estimate came since the last.
     void take_sample(int64_t now_ms);
 
@@ -118,6 +126,8 @@ private:
     std::optional<route_t> planned_route_;
     Heard planned_route_heard_;
     std::map<std::string, Entry<measurement_t>> ranges_;
+
+    FleetView fleet_;
 
     RouteMirror route_;
     SampleHistory history_;

@@ -2,9 +2,11 @@
 
 #include <diddy/command_t.hpp>
 #include <diddy/sim_obstacle_t.hpp>
+#include <diddy/task_request_t.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace diddy::panel {
@@ -136,6 +138,64 @@ Checked<ObstacleRequest> check_obstacle_request(const std::string& body) {
     } else {
         checked.refusal = "action \"" + *action + "\" is not one of add, remove, clear";
         return checked;
+    }
+    checked.request = request;
+    return checked;
+}
+
+Checked<TaskRequest> check_task_request(const std::string& body, const std::vector<std::string>& stations) {
+    Checked<TaskRequest> checked;
+    const auto document =
+        object_of(body, R"({"action": "add", "pickup": "dock-1", "dropoff": "shelf-3-high", "deadline_s": 900})",
+                  checked.refusal);
+    if (!document) return checked;
+    const auto action = text_field(*document, "action", checked.refusal);
+    if (!action) return checked;
+    TaskRequest request;
+    if (*action == "cancel") {
+        request.action = task_request_t::CANCEL;
+        const json* id = document->contains("task_id") ? &document->at("task_id") : nullptr;
+        if (!id || !id->is_number_integer() || id->get<int64_t>() <= 0) {
+            checked.refusal = "cancel needs task_id, a task's id (a whole number above 0, the task list's ID), got " +
+                              (id ? id->dump() : std::string("nothing"));
+            return checked;
+        }
+        request.task_id = id->get<int64_t>();
+        checked.request = request;
+        return checked;
+    }
+    if (*action != "add") {
+        checked.refusal = "action \"" + *action + "\" is not one of add, cancel";
+        return checked;
+    }
+    request.action = task_request_t::ADD;
+    const std::string known = stations.empty() ? std::string("the lane graph's stations")
+                                               : "one of " + listed({stations.begin(), stations.end()});
+    for (auto [key, field] : {std::pair{"pickup", &request.pickup}, std::pair{"dropoff", &request.dropoff}}) {
+        const auto name = text_field(*document, key, checked.refusal);
+        if (!name) return checked;
+        if (name->empty()) {
+            checked.refusal = std::string("no ") + key + " given: name " + known;
+            return checked;
+        }
+        if (!stations.empty() && std::find(stations.begin(), stations.end(), *name) == stations.end()) {
+            checked.refusal = std::string(key) + " \"" + *name + "\" is not a station of the lane graph: name " + known;
+            return checked;
+        }
+        *field = *name;
+    }
+    if (request.pickup == request.dropoff) {
+        checked.refusal = "pickup and dropoff are both " + request.pickup + ": a task carries a load to another station";
+        return checked;
+    }
+    if (document->contains("deadline_s") && !document->at("deadline_s").is_null()) {
+        const json& deadline = document->at("deadline_s");
+        if (!deadline.is_number() || deadline.get<double>() < 0.0) {
+            checked.refusal = "deadline_s must be a number of seconds from now, 0 or more (0 or none: no deadline), got " +
+                              deadline.dump();
+            return checked;
+        }
+        request.deadline_s = deadline.get<double>();  // finite: JSON has no NaN, the parser refuses overflow
     }
     checked.request = request;
     return checked;

@@ -1,5 +1,6 @@
 #pragma once
-// What the page may ask: a route command, an obstacle for the simulator, or a host request. Every request is checked here
+// What the page may ask: a route command, an obstacle for the simulator, a task for the
+// dispatcher, or a host request. Every request is checked here
 // before anything goes on the bus: numbers finite and inside the arena, hosts and components
 // that are on the bus, verbs the host knows, libraries from the install list. A refusal says
 // what was wrong and what to send instead; the page shows it.
@@ -12,6 +13,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace diddy::panel {
 
@@ -31,6 +33,17 @@ struct ObstacleRequest {
     double y_min = 0.0;
     double x_max = 0.0;
     double y_max = 0.0;
+};
+
+// A transport task for the dispatcher (task_request_t): ADD with its pickup, dropoff and an
+// optional deadline, or CANCEL by id. Whether the stations exist and the deadline can be met is
+// the dispatcher's to say; the panel refuses only what it can tell from the lane graph it read.
+struct TaskRequest {
+    int8_t action = 0;  // task_request_t::ADD or CANCEL
+    std::string pickup;
+    std::string dropoff;
+    double deadline_s = 0.0;  // 0: none
+    int64_t task_id = 0;
 };
 
 // start, stop, reload, isolate, uninstall or install; never isolated (the host's config
@@ -54,6 +67,8 @@ struct Checked {
 
 Checked<RouteRequest> check_route_request(const std::string& body, const ArenaBounds& arena);
 Checked<ObstacleRequest> check_obstacle_request(const std::string& body);
+// stations: the lane graph's (lane_stations.hpp); empty when unknown, and then any name goes.
+Checked<TaskRequest> check_task_request(const std::string& body, const std::vector<std::string>& stations);
 Checked<HostRequest> check_host_request(const std::string& body, const BusView& bus);
 
 }  // namespace diddy::panel

@@ -244,6 +244,7 @@ void PanelServer::routes() {
     server.Post("/api/route", control(handlers_.route));
     server.Post("/api/host", control(handlers_.host));
     server.Post("/api/obstacle", control(handlers_.obstacle));
+    server.Post("/api/task", control(handlers_.task));
 
     server.set_exception_handler([](const httplib::Request&, httplib::Response& response, std::exception_ptr error) {
         std::string what = "unknown error";

@@ -38,6 +38,7 @@ struct PanelHandlers {
     std::function<ActionAnswer(const std::string& body)> route;
     std::function<ActionAnswer(const std::string& body)> host;
     std::function<ActionAnswer(const std::string& body)> obstacle;
+    std::function<ActionAnswer(const std::string& body)> task;
 };
 
 class PanelServer {

@@ -3,9 +3,11 @@
 // a request with an id of its own and blocks that one browser's request (never a bus handler)
 // until the first reply with that id, or the timeout.
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -32,8 +34,27 @@ public:
     }
     // The reply, or nullopt after `timeout` or once abandon_all() was called. Forgets the id.
     std::optional<Reply> wait(int64_t id, std::chrono::milliseconds timeout) {
+        return wait(id, timeout, timeout, [] {});
+    }
+    // The same, calling `resend` every `resend_every` until then: a request lost on a busy bus
+    // (UDP drops what a full receive buffer cannot hold) goes again with the same id, as
+    // diddy-ctl's do, and its receiver answers a resend as it answered the first.
+    std::optional<Reply> wait(int64_t id, std::chrono::milliseconds timeout, std::chrono::milliseconds resend_every,
+                              const std::function<void()>& resend) {
+        const auto deadline = std::chrono::steady_clock::now() + timeout;
         std::unique_lock lock(mutex_);
-        changed_.wait_for(lock, timeout, [&] { return abandoned_ || pending_[id].has_value(); });
+        while (!abandoned_ && !pending_[id].has_value()) {
+            const auto now = std::chrono::steady_clock::now();
+            if (now >= deadline) break;
+            if (changed_.wait_until(lock, std::min(deadline, now + resend_every),
+                                    [&] { return abandoned_ || pending_[id].has_value(); })) {
+                break;
+            }
+            if (std::chrono::steady_clock::now() >= deadline) break;
+            lock.unlock();
+            resend();
+            lock.lock();
+        }
         std::optional<Reply> reply = pending_[id];
         pending_.erase(id);
         return reply;

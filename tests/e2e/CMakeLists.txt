@@ -150,6 +150,14 @@ set_property(TEST "e2e: control_panel_world" APPEND PROPERTY ENVIRONMENT
 diddy_e2e_test(control_panel_planning SIMULATION_LOOP COST 12)
 set_property(TEST "e2e: control_panel_planning" APPEND PROPERTY ENVIRONMENT
   DIDDY_BROWSER_VENV=${CMAKE_BINARY_DIR}/browser-venv)
+# The fleet view: a fleet's robots, its tasks, the filter by robot, a task added and cancelled.
+diddy_e2e_test(control_panel_fleet COST 15)
+set_property(TEST "e2e: control_panel_fleet" APPEND PROPERTY ENVIRONMENT
+  DIDDY_BROWSER_VENV=${CMAKE_BINARY_DIR}/browser-venv)
+# The same against a real fleet in lockstep: two robots, traffic, the dispatcher, the writer.
+diddy_e2e_test(control_panel_fleet_live SIMULATION_LOOP COST 40)
+set_property(TEST "e2e: control_panel_fleet_live" APPEND PROPERTY ENVIRONMENT
+  DIDDY_BROWSER_VENV=${CMAKE_BINARY_DIR}/browser-venv)
 
 # The simulator on a map: walls that stop the robot, contacts counted, bad maps refused.
 diddy_e2e_test(sim_map SIMULATION_LOOP COST 4)

@@ -47,7 +47,8 @@ function arenaBoundsOf(state) {
 
 // A robot shape pointing north (+y) at the origin, size r metres from centre to nose. Its
 // bounding box is centred on the origin, so that the marker's box is centred on the pose.
-function robotShapePoints(r) {
+// Also a fleet's robots' (fleet.js).
+export function robotShapePoints(r) {
   const p = [[0, r], [0.75 * r, -r], [0, -0.55 * r], [-0.75 * r, -r]];
   return p.map(([x, y]) => `${x.toFixed(4)},${y.toFixed(4)}`).join(' ');
 }
@@ -119,7 +120,7 @@ function layoutArena(bounds) {
 
 // The pose as a transform: compass bearing (0 = north = +y, 90 = east = +x) is clockwise;
 // in the y-up world a positive SVG rotation is counter-clockwise, hence the minus.
-function poseTransform(x, y, bearingDeg) {
+export function poseTransform(x, y, bearingDeg) {
   return `translate(${x.toFixed(4)} ${y.toFixed(4)}) rotate(${(-bearingDeg).toFixed(2)})`;
 }
 
@@ -201,7 +202,7 @@ function drawRoute(estimate, route) {
 function drawArenaOverlay(state, estimateFreshness) {
   const overlay = byId('arena-overlay');
   const f = estimateFreshness;
-  const show = f.quiet || !state.estimate;
+  const show = !state.fleet && (f.quiet || !state.estimate);   // a fleet's robots are drawn by fleet.js
   setHidden(overlay, !show);
   if (show) setText(overlay, state.estimate ? f.text : `${f.text}: waiting for the pathfinder's estimate`);
 }
@@ -215,7 +216,7 @@ export function drawArena(state) {
   const estimateFreshness = freshnessOf(sourceInfo(state, 'estimate'));
   const truthFreshness = freshnessOf(sourceInfo(state, 'truth'));
   const key = changeKey([state.arena, state.estimate, state.truth, state.route,
-    estimateFreshness.text, truthFreshness.quiet], NOT_DRAWN);
+    estimateFreshness.text, truthFreshness.quiet, !!state.fleet], NOT_DRAWN);
   if (key === arena.drawnKey) return;
 
   layoutArena(arenaBoundsOf(state));

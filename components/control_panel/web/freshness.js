@@ -1,5 +1,5 @@
 // Freshness: whether a source (the estimate, the true pose, the engine power, the battery,
-// each host, writer, adaptation and driver) is heard. Every [data-source=NAME] element says
+// each host, writer, adaptation and driver, a fleet's traffic and dispatcher) is heard. Every [data-source=NAME] element says
 // "live" (class live), "no data yet" (classes quiet never) or, with class quiet, "no data
 // since HH:MM:SS", so that the last values of a source gone quiet are never shown as if they
 // were current. Without class live a marker is drawn neutral (panel.css), as the markup's
@@ -20,6 +20,7 @@ export function sourceInfo(state, name) {
   if (kind === 'dbwriter') return find(state.dbwriters, 'name', id);
   if (kind === 'adaptation') return find(state.adaptation, 'instance', id);
   if (kind === 'hardware') return find(state.hardware, 'instance', id);
+  if (kind === 'fleet') return state.fleet ? state.fleet[id] || undefined : undefined;   // traffic, dispatcher
   return undefined;
 }
 
@@ -53,6 +54,7 @@ function freshnessKey(state) {
   for (const w of list(state.dbwriters)) add(`dbwriter:${w.name}`, w);
   for (const a of list(state.adaptation)) add(`adaptation:${a.instance}`, a);
   for (const h of list(state.hardware)) add(`hardware:${h.instance}`, h);
+  for (const name of ['traffic', 'dispatcher']) if (state.fleet) add(`fleet:${name}`, state.fleet[name]);
   return parts.join('\n');
 }
 

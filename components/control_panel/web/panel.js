@@ -12,7 +12,8 @@
 // destination-form.js, plots.js, properties.js, hosts.js, install.js, sections.js
 // (writers, adaptation, hardware), freshness.js ("no data since ..."), panel-info.js, and in
 // the arena world-map.js (the map or costmap), obstacles.js and obstacle-drop.js (the
-// simulator's obstacles), ranges.js (the range cones), planned-route.js.
+// simulator's obstacles), ranges.js (the range cones), planned-route.js; a fleet's robots in
+// fleet.js, its tasks in tasks.js, the robot they are filtered to in fleet-selection.js.
 
 import { initArena, drawArena } from './arena.js';
 import { initArenaClick } from './arena-click.js';
@@ -22,6 +23,9 @@ import { drawObstacles, initObstacles } from './obstacles.js';
 import { initObstacleDrop } from './obstacle-drop.js';
 import { drawRanges } from './ranges.js';
 import { drawPlannedRoute } from './planned-route.js';
+import { drawFleet, initFleet } from './fleet.js';
+import { drawTasks, initTasks } from './tasks.js';
+import { onSelectionChange } from './fleet-selection.js';
 import { initDestinationForm } from './destination-form.js';
 import { initPlots, drawPlots } from './plots.js';
 import { drawProperties } from './properties.js';
@@ -93,6 +97,8 @@ function drawFrame() {
   drawPart('the obstacles', drawObstacles, state);
   drawPart('the planned route', drawPlannedRoute, state);
   drawPart('the range sensors', drawRanges, state);
+  drawPart('the fleet', drawFleet, state);
+  drawPart('the tasks', drawTasks, state);
   drawPart('the trails', drawTrails, state);
   drawPart('the plots', drawPlots, state);
   drawPart('the properties', drawProperties, state);
@@ -123,6 +129,9 @@ function start() {
   initDestinationForm();
   initHosts();
   initInstallForm();
+  initFleet();
+  initTasks();
+  onSelectionChange(scheduleFrame);
 
   loadInitialState();
   loadHistory(scheduleFrame);

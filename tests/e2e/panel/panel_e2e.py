@@ -232,6 +232,27 @@ def in_browser(work, prefix, test):
     return 0
 
 
+def open_panel(browser, url, console, pages, name):
+    """A page of the panel at url in a context of the panel's window size, watched by console,
+    in pages as name (for the screenshots at a failure)."""
+    page = new_panel_context(browser).new_page()
+    page.set_default_timeout(30000)
+    pages[name] = page
+    console.watch(page, name)
+    page.goto(url)
+    return page
+
+
+def browser_test_main(doc, prefix, run, arguments=("--url", "--work")):
+    """The main() of a browser test: its arguments (each required), then run(browser, args,
+    console, pages) in chromium by in_browser, screenshots named PREFIX-... in --work."""
+    parser = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    for argument in arguments:
+        parser.add_argument(argument, required=True)
+    args = parser.parse_args()
+    return in_browser(args.work, prefix, lambda browser, console, pages: run(browser, args, console, pages))
+
+
 def travel_and_arrive(page, base, destination, margin, what, timeout_s):
     """Watches the page until the robot has moved and stands STOPPED at the destination."""
     start = marker(page, "#robot-estimate")

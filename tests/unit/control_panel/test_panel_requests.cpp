@@ -4,6 +4,7 @@
 
 #include <diddy/command_t.hpp>
 #include <diddy/sim_obstacle_t.hpp>
+#include <diddy/task_request_t.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -172,4 +173,53 @@ TEST_CASE("obstacle request: what the simulator could not take is refused with t
     CHECK_THAT(refusal(R"({"action": "move"})"), Contains("\"move\" is not one of add, remove, clear"));
     CHECK_THAT(refusal(R"({"action": "remove", "name": 7})"), Contains("name must be a string"));
     CHECK_THAT(refusal("[1, 2]"), Contains("not a JSON object"));
+}
+
+TEST_CASE("panel requests: a task to add, checked against the lane graph's stations", "[requests][task]") {
+    const std::vector<std::string> stations{"dock-1", "shelf-3-high", "shelf-5-low"};
+    const auto added = check_task_request(R"({"action": "add", "pickup": "dock-1", "dropoff": "shelf-3-high",
+                                              "deadline_s": 900})",
+                                          stations);
+    REQUIRE(added.request.has_value());
+    CHECK(int(added.request->action) == int(diddy::task_request_t::ADD));
+    CHECK(added.request->pickup == "dock-1");
+    CHECK(added.request->dropoff == "shelf-3-high");
+    CHECK(added.request->deadline_s == 900.0);
+    const auto no_deadline =
+        check_task_request(R"({"action": "add", "pickup": "dock-1", "dropoff": "shelf-5-low", "deadline_s": null})",
+                           stations);
+    REQUIRE(no_deadline.request.has_value());
+    CHECK(no_deadline.request->deadline_s == 0.0);
+    // Without a lane graph read, any name goes: the dispatcher says which are stations.
+    CHECK(check_task_request(R"({"action": "add", "pickup": "a", "dropoff": "b"})", {}).request.has_value());
+
+    const auto refusal = [&](const std::string& body) {
+        const auto checked = check_task_request(body, stations);
+        CHECK_FALSE(checked.request.has_value());
+        return checked.refusal;
+    };
+    CHECK_THAT(refusal(R"({"action": "add", "pickup": "dock-9", "dropoff": "shelf-3-high"})"),
+               Contains("pickup \"dock-9\" is not a station") && Contains("dock-1, shelf-3-high, shelf-5-low"));
+    CHECK_THAT(refusal(R"({"action": "add", "pickup": "dock-1"})"), Contains("no dropoff given"));
+    CHECK_THAT(refusal(R"({"action": "add", "pickup": "dock-1", "dropoff": "dock-1"})"),
+               Contains("both dock-1") && Contains("another station"));
+    CHECK_THAT(refusal(R"({"action": "add", "pickup": "dock-1", "dropoff": "shelf-5-low", "deadline_s": -5})"),
+               Contains("deadline_s must be a number of seconds") && Contains("-5"));
+    CHECK_THAT(refusal(R"({"action": "add", "pickup": "dock-1", "dropoff": "shelf-5-low", "deadline_s": "soon"})"),
+               Contains("\"soon\""));
+    CHECK_THAT(refusal(R"({"action": "move"})"), Contains("\"move\" is not one of add, cancel"));
+    CHECK_THAT(refusal("[1]"), Contains("not a JSON object") && Contains("\"pickup\": \"dock-1\""));
+}
+
+TEST_CASE("panel requests: a task to cancel, by its id", "[requests][task]") {
+    const auto cancelled = check_task_request(R"({"action": "cancel", "task_id": 7})", {});
+    REQUIRE(cancelled.request.has_value());
+    CHECK(int(cancelled.request->action) == int(diddy::task_request_t::CANCEL));
+    CHECK(cancelled.request->task_id == 7);
+    for (const char* body : {R"({"action": "cancel"})", R"({"action": "cancel", "task_id": 0})",
+                             R"({"action": "cancel", "task_id": "7"})", R"({"action": "cancel", "task_id": 2.5})"}) {
+        const auto checked = check_task_request(body, {});
+        CHECK_FALSE(checked.request.has_value());
+        CHECK_THAT(checked.refusal, Contains("cancel needs task_id") && Contains("the task list's ID"));
+    }
 }

@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <atomic>
 #include <string>
 #include <thread>
 
@@ -39,4 +40,21 @@ TEST_CASE("pending replies: abandoning wakes every waiter at once", "[replies]")
     CHECK_FALSE(replies.wait(7, 30s).has_value());
     CHECK(std::chrono::steady_clock::now() - start < 10s);
     stopper.join();
+}
+
+TEST_CASE("pending replies: resent every period until the reply, then no more", "[replies]") {
+    PendingReplies<std::string> replies;
+    replies.expect(9);
+    std::atomic<int> sent{0};
+    const auto reply = replies.wait(9, 5s, 10ms, [&] {
+        if (++sent == 3) replies.deliver(9, "answered the third");
+    });
+    CHECK(reply == std::optional<std::string>("answered the third"));
+    CHECK(sent == 3);
+
+    replies.expect(10);
+    int resent = 0;
+    CHECK_FALSE(replies.wait(10, 55ms, 20ms, [&] { ++resent; }).has_value());  // nobody answers
+    CHECK(resent >= 1);  // at 20 and 40 ms (fewer on a busy machine), none after the timeout
+    CHECK(resent <= 2);
 }
