@@ -35,6 +35,7 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <set>
 #include <thread>
 #include <unistd.h>
 
@@ -112,6 +113,12 @@ int main(int argc, char** argv) {
                    "file, then there)")
         ->expected(1, -1);
     app.add_option("--config", config_path, "TOML config: a [host] table, and one table per instance");
+    std::vector<std::string> only;
+    app.add_option("--only", only,
+                   "load only the instances whose names match one of these patterns (* ? [...]; an entry without "
+                   "NAME= by its file name without .so): one config of a whole fleet, a host per machine "
+                   "(docs/traffic.md)")
+        ->expected(1, -1);
     app.add_option("--name", name, "this host's name, unique on the bus (default: hostname-pid)");
     app.add_option("--lcm-url", lcm_url, "LCM URL (default: $LCM_DEFAULT_URL, else LCM's default)");
     app.add_option("--log-level", log_level, "trace, debug, info, warn, error (default: info)")
@@ -145,12 +152,19 @@ int main(int argc, char** argv) {
     HostConfig host_config;
     std::optional<BatchConfig> batch;
     std::vector<LoadSpec> all_loads;
+    std::set<std::string> left_out;  // by --only
     try {
         if (config_path) {
             host_config = read_host_config(*config_path);
         }
         all_loads = host_config.load;  // relative to the config file's folder
         for (const auto& text : loads) all_loads.push_back(parse_load_spec(text));  // to the working directory
+        if (!only.empty()) {  // one fleet's file, a host per machine: the rest is the other hosts'
+            const std::vector<LoadSpec> kept = only_matching(all_loads, only);
+            for (const LoadSpec& spec : all_loads) left_out.insert(load_name(spec));
+            for (const LoadSpec& spec : kept) left_out.erase(load_name(spec));
+            all_loads = kept;
+        }
         if (json && !batch_log) {
             throw ConfigError("--json prints a batch run's report as JSON: give --batch LOG too (a host that "
                               "stays up has no report; diddy-ctl --json asks it)");
@@ -249,6 +263,7 @@ int main(int argc, char** argv) {
     std::optional<fs::path> config_file;
     if (config_path) config_file = fs::absolute(*config_path);
     settings.config_file = config_file;
+    settings.left_out = left_out;
     settings.components.config_for = [config_file](const std::string& instance) {
         return read_component_config(config_file, instance);
     };

@@ -155,7 +155,8 @@ void HostService::update_config_problem() {
     std::string orphans;
     try {
         for (const std::string& table : instance_tables(*settings_.config_file)) {
-            if (!components_->has(table)) orphans += (orphans.empty() ? "[" : ", [") + table + "]";
+            if (components_->has(table) || settings_.left_out.count(table)) continue;
+            orphans += (orphans.empty() ? "[" : ", [") + table + "]";
         }
     } catch (const std::exception& error) {
         orphans.clear();  // an unreadable file shows up at the next load, with its own message

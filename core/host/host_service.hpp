@@ -30,6 +30,7 @@ struct HostServiceSettings {
     bool sim_time = false;                      // components read DIDDY_CLOCK's time, not the wall clock
     ComponentHostSettings components;           // host_name is set from name
     std::optional<std::filesystem::path> config_file;  // its instance tables should each name an instance
+    std::set<std::string> left_out;  // or one of these, which the config loads and --only left to other hosts
 };
 
 // At most `limit` events a second (on one thread: the bus's).

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace diddy::host {
 
@@ -16,5 +17,14 @@ struct LoadSpec {
 };
 
 LoadSpec parse_load_spec(const std::string& text, const std::filesystem::path& base = {});
+
+// The name a load is matched by: its NAME, else its file's name without ".so" (the component's
+// own name, as every shipped component has it).
+std::string load_name(const LoadSpec& spec);
+
+// diddy-host --only: the loads whose load_name() matches one of `globs` (fnmatch: * ? [...]), in
+// their order. One host per machine runs the one config file of a whole fleet this way. Throws
+// std::invalid_argument naming a glob that matches none, with the names there are.
+std::vector<LoadSpec> only_matching(const std::vector<LoadSpec>& loads, const std::vector<std::string>& globs);
 
 }  // namespace diddy::host

@@ -107,6 +107,8 @@ endforeach()
 diddy_e2e_test(fleet_tasks SIMULATION_LOOP COST 30)
 diddy_e2e_test(fleet_task_failed_robot SIMULATION_LOOP COST 15)
 diddy_e2e_test(fleet_charging SIMULATION_LOOP COST 15)
+# The fleet on three machines (network namespaces over veth), from one config with --only.
+diddy_e2e_test(fleet_many_machines SIMULATION_LOOP COST 60)
 diddy_e2e_test(whiteboard_replay SIMULATION_LOOP COST 54)
 diddy_e2e_test(whiteboard_reload SIMULATION_LOOP)
 

@@ -9,32 +9,57 @@
 # TRAFFIC_SIMULATOR lines to [simulator].
 traffic_world() {
   cd "$DIDDY_SOURCE_DIR"
-  local loads="\"traffic.so\", ${TRAFFIC_LOADS:-}" names="" robot name x y bearing volts kind
-  for robot in "$@"; do
-    read -r name x y bearing _ <<<"$robot"
-    for kind in magnetometer accelerometer pathfinder robot; do loads+="\"$name-$kind=$kind.so\", "; done
-    names+="${names:+, }\"$name\""
-  done
-  {
-    printf '[host]\nname = "world"\nsim_time = true\nload = [%s"simulator.so"]\n' "$loads"
-    printf '[traffic]\nlanes = "maps/warehouse.lanes.toml"\nrobots = [%s]\n' "$names"
-    printf '[simulator]\nrate = 0.0\nlockstep_timeout_ms = 1000\nmap = "maps/warehouse.yaml"\n%s\n' "${TRAFFIC_SIMULATOR:-}"
-    for robot in "$@"; do
-      read -r name x y bearing volts <<<"$robot"
-      printf '[[simulator.robots]]\nname = "%s"\nstart_x = %s\nstart_y = %s\nstart_bearing_deg = %s\n' "$name" "$x" "$y" "$bearing"
-      [ -z "$volts" ] || printf 'battery_volts = %s\n' "$volts"
-    done
-    for robot in "$@"; do
-      read -r name x y bearing _ <<<"$robot"
-      printf '[%s-pathfinder]\nrobot = "%s"\ntraffic = true\nsource = "direct"\nmap = "maps/warehouse.yaml"\n' "$name" "$name"
-      printf 'start_x = %s\nstart_y = %s\nstart_bearing_deg = %s\n' "$x" "$y" "$bearing"
-      for kind in magnetometer accelerometer robot; do printf '[%s-%s]\nrobot = "%s"\n' "$name" "$kind" "$name"; done
-    done
-  } >"$WORK/world.toml"
+  world_config "$@" >"$WORK/world.toml"
   start_host world --config "$WORK/world.toml"
   wait_for_list "traffic +- +ACTIVE"
   listed "traffic .*ACTIVE" || fail "traffic is not ACTIVE: $(ctl list)"
   trace_start "$WORK/world.csv" --all-robots
+}
+
+# world_config "NAME X Y BEARING [VOLTS]"...: traffic_world's config, on stdout.
+world_config() {
+  local loads="\"traffic.so\", ${TRAFFIC_LOADS:-}" robot name x y bearing
+  for robot in "$@"; do
+    read -r name x y bearing _ <<<"$robot"
+    loads+=$(robot_stack_loads "$name")
+  done
+  printf '[host]\nname = "world"\nsim_time = true\nload = [%s"simulator.so"]\n' "$loads"
+  world_tables "$@"
+  for robot in "$@"; do
+    read -r name x y bearing _ <<<"$robot"
+    robot_stack_tables "$name" "$x" "$y" "$bearing"
+  done
+}
+
+# world_tables "NAME X Y BEARING [VOLTS]"...: [traffic] and [simulator], with a
+# [[simulator.robots]] table per robot.
+world_tables() {
+  local robot name x y bearing volts names=""
+  for robot in "$@"; do
+    read -r name _ <<<"$robot"
+    names+="${names:+, }\"$name\""
+  done
+  printf '[traffic]\nlanes = "maps/warehouse.lanes.toml"\nrobots = [%s]\n' "$names"
+  printf '[simulator]\nrate = 0.0\nlockstep_timeout_ms = 1000\nmap = "maps/warehouse.yaml"\n%s\n' "${TRAFFIC_SIMULATOR:-}"
+  for robot in "$@"; do
+    read -r name x y bearing volts <<<"$robot"
+    printf '[[simulator.robots]]\nname = "%s"\nstart_x = %s\nstart_y = %s\nstart_bearing_deg = %s\n' "$name" "$x" "$y" "$bearing"
+    [ -z "$volts" ] || printf 'battery_volts = %s\n' "$volts"
+  done
+}
+
+# robot_stack_loads NAME / robot_stack_tables NAME X Y BEARING: one robot's components (its
+# magnetometer, accelerometer, pathfinder on traffic's grants, and robot) as a host's load entries,
+# and their config tables: the same whichever host loads them.
+robot_stack_loads() {
+  local kind
+  for kind in magnetometer accelerometer pathfinder robot; do printf '"%s-%s=%s.so", ' "$1" "$kind" "$kind"; done
+}
+robot_stack_tables() {
+  local kind
+  printf '[%s-pathfinder]\nrobot = "%s"\ntraffic = true\nsource = "direct"\nmap = "maps/warehouse.yaml"\n' "$1" "$1"
+  printf 'start_x = %s\nstart_y = %s\nstart_bearing_deg = %s\n' "$2" "$3" "$4"
+  for kind in magnetometer accelerometer robot; do printf '[%s-%s]\nrobot = "%s"\n' "$1" "$kind" "$1"; done
 }
 
 # move_and_wait NAME PLACE...: sends the robot and waits in the background for its arrival; its

@@ -19,6 +19,27 @@ TEST_CASE("a load spec is PATH or NAME=PATH") {
     CHECK(equals_in_path.path == "/opt/a=b/magnetometer.so");
 }
 
+TEST_CASE("diddy-host --only keeps the loads whose names match, and names a pattern that matches none") {
+    using diddy::host::load_name;
+    using diddy::host::only_matching;
+    const std::vector<diddy::host::LoadSpec> loads{parse_load_spec("traffic.so"), parse_load_spec("r1-robot=robot.so"),
+                                                   parse_load_spec("r1-pathfinder=pathfinder.so"),
+                                                   parse_load_spec("r2-robot=robot.so"),
+                                                   parse_load_spec("/opt/diddy/simulator.so")};
+    CHECK(load_name(loads[0]) == "traffic");
+    CHECK(load_name(loads[4]) == "simulator");
+    const auto r1 = only_matching(loads, {"r1-*"});
+    REQUIRE(r1.size() == 2);
+    CHECK(r1[0].name == "r1-robot");
+    CHECK(r1[1].name == "r1-pathfinder");
+    const auto world = only_matching(loads, {"traffic", "simulator"});
+    REQUIRE(world.size() == 2);
+    CHECK(world[1].path == "/opt/diddy/simulator.so");  // in the file's order
+    CHECK_THROWS_WITH(only_matching(loads, {"r1-*", "r9-*"}),
+                      Catch::Matchers::Contains("--only 'r9-*' matches none of the loads (traffic, r1-robot, "
+                                                "r1-pathfinder, r2-robot, simulator)"));
+}
+
 TEST_CASE("instance names are plain words and not the host's own section") {
     CHECK_FALSE(diddy::host::invalid_instance_name("mag_b-2.left"));
     CHECK(diddy::host::invalid_instance_name(""));
