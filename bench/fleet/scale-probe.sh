@@ -10,53 +10,17 @@
 # Runs in a private network namespace (only lo), under the build lock unless
 # DIDDY_BENCH_SHARE_CPU=1, from the build in $DIDDY_BUILD (default build/).
 set -euo pipefail
-root=$(cd "$(dirname "$0")/../.." && pwd)
-build=${DIDDY_BUILD:-$root/build}
-robots="1 5 10 25"
-seconds=15
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --robots) robots=$2; shift 2 ;;
-    --seconds) seconds=$2; shift 2 ;;
-    *) echo "scale-probe: unknown option $1; use --robots \"1 5 10\" or --seconds S" >&2; exit 2 ;;
-  esac
-done
-[ -x "$build/bin/diddy-host" ] || { echo "scale-probe: no $build/bin/diddy-host: build first (cmake --build build)" >&2; exit 2; }
-if [ -z "${DIDDY_IN_NAMESPACE:-}" ]; then
-  lock=()
-  [ -n "${DIDDY_BENCH_SHARE_CPU:-}" ] || lock=(flock /tmp/diddy-build.lock)
-  exec "${lock[@]}" unshare -rn env DIDDY_IN_NAMESPACE=1 "$0" --robots "$robots" --seconds "$seconds"
-fi
-ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo
-export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0"
-work=$(mktemp -d)
+source "$(dirname "$0")/fleet_bench_lib.sh" scale-probe "1 5 10 25" 15 "$@"
 trap 'rm -rf "$work"' EXIT
-
-config() {  # config N: the host's config for N robots standing 0.5 m apart
-  local n=$1 loads="" i x y
-  for i in $(seq "$n"); do
-    for kind in magnetometer accelerometer pathfinder robot; do loads+="\"r$i-$kind=$build/components/$kind.so\", "; done
-  done
-  printf '[host]\nsim_time = true\nload = [%s"%s"]\n[simulator]\nrate = 0.0\nlockstep_timeout_ms = 10000\n' \
-    "$loads" "$build/components/simulator.so"
-  for i in $(seq "$n"); do
-    x=$(awk -v i="$i" 'BEGIN { printf "%.2f", 0.5 + ((i - 1) % 18) * 0.5 }')
-    y=$(awk -v i="$i" 'BEGIN { printf "%.2f", 0.5 + int((i - 1) / 18) * 0.5 }')
-    printf '[[simulator.robots]]\nname = "r%s"\nstart_x = %s\nstart_y = %s\nstart_bearing_deg = 0.0\n' "$i" "$x" "$y"
-    printf '[r%s-pathfinder]\nrobot = "r%s"\nsource = "direct"\nstart_x = %s\nstart_y = %s\nstart_bearing_deg = 0.0\n' \
-      "$i" "$i" "$x" "$y"
-    for kind in magnetometer accelerometer robot; do printf '[r%s-%s]\nrobot = "r%s"\n' "$i" "$kind" "$i"; done
-  done
-}
 
 sim_utime() { "$build/bin/diddy-ctl" --json --timeout 2 list | python3 -c '
 import json, sys
 print(next(e["utime"] for e in json.load(sys.stdin) if e["kind"] == "host"))'; }
-cpu_ticks() { awk '{ print $14 + $15 }' "/proc/$1/stat"; }
 
 printf '| robots | instances | real-time factor | host CPU, cores | CPU per robot-step, us | host RSS, MiB |\n|---|---|---|---|---|---|\n'
 for n in $robots; do
-  config "$n" >"$work/fleet.toml"
+  standing_fleet_config "$n" "rate = 0.0
+lockstep_timeout_ms = 10000" >"$work/fleet.toml"
   "$build/bin/diddy-host" --name fleet --config "$work/fleet.toml" >"$work/host.log" 2>&1 &
   host=$!
   for _ in $(seq 300); do
