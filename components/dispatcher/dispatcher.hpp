@@ -176,6 +176,7 @@ private:
         double charge_check_volts = 0.0;  // at the charger: the battery when last checked for a rise
         int64_t charge_check_at = -1;
         bool not_charging = false;        // no rise at the last check
+        bool charge_decided = false;      // charge() has run for it since this dispatcher started
     };
 
     Robot& robot_named(const std::string& name);

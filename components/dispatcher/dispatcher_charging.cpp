@@ -26,9 +26,11 @@ bool Dispatcher::needs_charge(const Robot& robot) const {
     if (!robot.volts || !lanes_) return false;
     if (robot.charging) return *robot.volts < settings_.charged_volts;
     if (*robot.volts < settings_.low_battery_volts) return true;
+    // Just started: one that stands at a charger short of charged_volts was charging. Only then:
+    // a battery that sags a little once charged would otherwise keep a robot there.
     const auto at = lanes_->find(robot.node);
-    return at && lanes_->node(*at).place == "charger" && robot.state == FleetRobot::State::idle &&
-           *robot.volts < settings_.charged_volts;
+    return !robot.charge_decided && at && lanes_->node(*at).place == "charger" &&
+           robot.state == FleetRobot::State::idle && *robot.volts < settings_.charged_volts;
 }
 
 std::string Dispatcher::charger_for(const Robot& robot, const std::string& from) const {
@@ -60,7 +62,9 @@ double Dispatcher::charge_s(const Robot& robot, std::string* at) const {
 }
 
 bool Dispatcher::charge(Robot& robot, int64_t now) {
-    if (!needs_charge(robot)) {
+    const bool needed = needs_charge(robot);
+    robot.charge_decided = robot.charge_decided || robot.volts.has_value();
+    if (!needed) {
         if (robot.charging) {
             outbox_.log.push_back(fmt::format("{}: charged ({:.2f} V) at {}: back to work", robot.name,
                                               robot.volts.value_or(0.0), robot.charger));

@@ -99,6 +99,20 @@ TEST_CASE("a dispatcher started again keeps a robot at a charger charging until 
     CHECK(fleet.steps(1) == kDelivery);
 }
 
+TEST_CASE("a charged robot whose battery sags at the charger goes to work all the same", "[dispatch]") {
+    Fleet fleet({{"r1", "bay"}});
+    fleet.dispatcher.battery("r1", 10.5, fleet.now);
+    fleet.run(1);
+    REQUIRE(places(fleet.moves) == std::vector<std::string>{"plug-1"});
+    fleet.dispatcher.battery("r1", 11.8, fleet.now);
+    fleet.run(1);
+    CHECK_FALSE(view(fleet, "r1").charging);
+    fleet.dispatcher.battery("r1", 11.7, fleet.now);  // above low_battery_volts, short of charged_volts
+    fleet.add(1, "a", "b");
+    fleet.run(20);
+    CHECK(fleet.steps(1) == kDelivery);
+}
+
 TEST_CASE("without a battery reading, or above low_battery_volts, a robot does not charge", "[dispatch]") {
     Fleet fleet({{"r1", "bay"}, {"r2", "c"}});
     fleet.dispatcher.battery("r2", 11.2, fleet.now);
