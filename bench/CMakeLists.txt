@@ -24,6 +24,7 @@ if(NOT DIDDY_BUILD_BENCHMARKS)
 endif()
 add_subdirectory(components)
 add_subdirectory(planning)
+add_subdirectory(fleet)
 
 # diddy-bench drives real diddy-hosts; it talks to them with diddy-ctl's HostClient.
 add_executable(diddy-bench

@@ -15,11 +15,14 @@ if(DIDDY_BUILD_BENCHMARKS)
   # --obstacles: the benchmark on the maps, batch runs with range sensors, read from their
   # event logs (LCM's C API) and drawn with libpng.
   find_package(PNG REQUIRED)
-  add_executable(diddy-nav-bench main.cpp batch_trial.cpp obstacle_benchmark.cpp obstacle_trial.cpp route_picture.cpp
-    truth_log.cpp)
+  # The pictures of routes on a map, also bench/fleet's.
+  add_library(diddy_route_picture STATIC route_picture.cpp)
+  target_include_directories(diddy_route_picture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(diddy_route_picture PUBLIC diddy::map PRIVATE PNG::PNG)
+  add_executable(diddy-nav-bench main.cpp batch_trial.cpp obstacle_benchmark.cpp obstacle_trial.cpp truth_log.cpp)
   target_include_directories(diddy-nav-bench PRIVATE ${PROJECT_SOURCE_DIR}/apps/diddy-ctl)  # exit_codes.hpp
   target_link_libraries(diddy-nav-bench PRIVATE diddy_bench_stats diddy_bench_process diddy_navigation_trial
-    diddy_obstacle_scenario diddy::lcmtypes lcm::lcm PNG::PNG CLI11::CLI11 nlohmann_json::nlohmann_json)
+    diddy_obstacle_scenario diddy_route_picture diddy::lcmtypes lcm::lcm CLI11::CLI11 nlohmann_json::nlohmann_json)
   target_compile_definitions(diddy-nav-bench PRIVATE DIDDY_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
   add_dependencies(diddy-nav-bench diddy-host magnetometer accelerometer pathfinder range robot simulator)
 endif()

@@ -92,10 +92,11 @@ void write_route_picture(const map::OccupancyGrid& grid, const std::vector<Pictu
             for (int x = int(px(run.box->x_min)); x < int(px(run.box->x_max)); ++x) image.blend(x, y, kBox, 0.6);
     }
     for (const PictureRun& run : runs) {
-        const Rgb colour = run.arrived ? kArrived : kMissed;
+        const Rgb colour = run.colour ? *run.colour : run.arrived ? kArrived : kMissed;
+        const double alpha = run.colour ? 0.8 : run.arrived ? 0.35 : 0.8;
         for (std::size_t i = 1; i < run.route.size(); ++i) {
             image.line(px(run.route[i - 1].x), py(run.route[i - 1].y), px(run.route[i].x), py(run.route[i].y), colour,
-                       run.arrived ? 0.35 : 0.8);
+                       alpha);
         }
     }
     for (const PictureRun& run : runs) {
