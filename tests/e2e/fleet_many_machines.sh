@@ -17,8 +17,8 @@ ip link add lan0 type bridge
 ip link set lan0 type bridge mcast_snooping 0  # no IGMP querier on this LAN: flood multicast
 ip link set lan0 up
 
-# machine NAME ADDRESS: a network namespace held by a sleeping process, with lo and eth0 (10.77.0.ADDRESS
-# on the bridge) up and the multicast route on eth0.
+# machine NAME ADDRESS: a network namespace held by a sleeping process, with lo and eth0
+# (10.77.0.ADDRESS on the bridge) up and the multicast route on eth0.
 machine() {
   unshare -n sleep 100000 &
   local pid=$! ours
