@@ -2,8 +2,6 @@
 
 #include "lane_file.hpp"
 
-#include <filesystem>
-
 namespace diddy::panel {
 
 namespace {
@@ -21,10 +19,9 @@ void LaneStations::on_lanes_named(const std::string& file) {
             read.places.push_back({place.name, place.kind, place.x, place.y});
         }
     } catch (const std::exception& error) {
+        // A missing file's error names the working directory it was looked for in (read_lane_drawing).
         read.problem = "cannot read the lane graph " + file + " that traffic names (" + error.what() +
-                       "): the panel's host reads it relative to its working directory (" +
-                       std::filesystem::current_path().string() +
-                       "); start that host where traffic's is started, or type the stations' names";
+                       "): start the panel's host where traffic's is started, or type the stations' names";
     }
 }
 

@@ -16,7 +16,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <string>
 
 namespace diddy::simulator {
@@ -128,13 +127,10 @@ void read_world(const diddy::Config& config, SimulatorSettings& settings) {
     }
 }
 
-// The chargers: the places of kind "charger" of the lane drawing at `file`.
+// The chargers: the places of kind "charger" of the lane drawing at `file` (a missing file is
+// refused by read_lane_drawing, with the fix, as for traffic's and the dispatcher's lanes).
 std::vector<Charger> read_chargers(const diddy::Config& config, const std::string& file) {
     const std::string key = "config [" + config.section() + "] lanes = \"" + file + "\": ";
-    if (std::error_code error; !std::filesystem::exists(file, error)) {
-        throw diddy::ConfigError(key + "no such file; give the lane drawing's path, relative to the host's working "
-                                       "directory or absolute (maps/warehouse.lanes.toml is the shipped warehouse's)");
-    }
     traffic::LoadedLanes lanes;
     try {
         lanes = traffic::load_lanes(file);

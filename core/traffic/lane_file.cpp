@@ -44,11 +44,25 @@ std::string text_of(const std::string& source, const toml::table& table, const s
     return *value;
 }
 
+// Refused here rather than left to toml++ ("File could not be opened for reading", at line 0), so
+// that every reader (simulator, traffic, dispatcher, panel) says it the same way. A relative path
+// read by a host started in another folder is the usual cause: name the folder it was looked for in.
+void check_exists(const std::filesystem::path& file, const std::string& source) {
+    std::error_code error;
+    if (std::filesystem::exists(file, error)) return;
+    if (error) fail(source, "cannot be read (" + error.message() + "); check the path and its folders' permissions");
+    const std::string where =
+        file.is_absolute() ? "" : " in the working directory " + std::filesystem::current_path(error).string();
+    fail(source, "no such file" + where + "; give the lane drawing's path, relative to the working directory or "
+                 "absolute (maps/warehouse.lanes.toml is the shipped warehouse's)");
+}
+
 }  // namespace
 
 LaneDrawing read_lane_drawing(const std::filesystem::path& file) {
     LaneDrawing drawing;
     drawing.source = file.string();
+    check_exists(file, drawing.source);
     toml::table root;
     try {
         root = toml::parse_file(file.string());

@@ -15,7 +15,8 @@ struct LoadedLanes {
     std::string map;              // the map's file, as the lanes file names it, resolved beside it
 };
 
-// Reads the TOML drawing; throws LaneError with the file, the key and the fix.
+// Reads the TOML drawing; throws LaneError with the file, the key and the fix (a file that does not
+// exist: its path, the working directory a relative one was looked for in, and the fix).
 LaneDrawing read_lane_drawing(const std::filesystem::path& file);
 
 // Reads, builds and checks: the graph must be strongly connected, and with a map every lane must

@@ -240,7 +240,7 @@ TEST_CASE("battery: lanes names the chargers, and a drawing that does not load o
                    Catch::Contains("lane a point 1 must be a point [x, y]"));
     const std::string missing = (directory.path / "no-such.lanes.toml").string();
     CHECK_THAT(refusal("lanes = '" + missing + "'\n"),
-               Catch::Contains("config [simulator] lanes = \"" + missing + "\": no such file") &&
+               Catch::Contains("config [simulator] lanes = \"" + missing + "\": " + missing + ": no such file") &&
                    Catch::Contains("give the lane drawing's path"));
 
     const std::string no_charger = written(

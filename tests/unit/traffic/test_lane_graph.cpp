@@ -9,9 +9,11 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
 
 using namespace diddy::traffic;
 using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
 
 TEST_CASE("a lane is cut into nodes at least spacing_m apart, as near it as fits", "[lanes]") {
     const LaneGraph graph = build_lane_graph(testing::square_ring());
@@ -91,6 +93,20 @@ name = "a"
 points = [[1.0, 1.0], [3.0, 1.0]]
 )");
     REQUIRE_THROWS_WITH(load_lanes(file), Contains("leads nowhere") && Contains("join its lane"));
+}
+
+TEST_CASE("a lanes file that does not exist is refused with its path, where it was looked for, and the fix",
+          "[lanes]") {
+    const auto absolute = testing::write_file("here.lanes.toml", "").parent_path() / "no-such.lanes.toml";
+    REQUIRE_THROWS_WITH(read_lane_drawing(absolute), StartsWith(absolute.string() + ": no such file; ") &&
+                                                         Contains("give the lane drawing's path") &&
+                                                         Contains("maps/warehouse.lanes.toml"));
+    const std::filesystem::path relative = "no-such-folder/no-such.lanes.toml";
+    REQUIRE_THROWS_WITH(read_lane_drawing(relative),
+                        StartsWith(relative.string() + ": no such file in the working directory " +
+                                   std::filesystem::current_path().string() + "; ") &&
+                            Contains("relative to the working directory or absolute"));
+    REQUIRE_THROWS_WITH(load_lanes(relative), StartsWith(relative.string() + ": no such file"));
 }
 
 TEST_CASE("a lanes file's mistakes name the key", "[lanes]") {
