@@ -115,27 +115,28 @@ void Dispatcher::arrival(const std::string& name, int64_t move_id, bool certain,
 void Dispatcher::move_accepted(const std::string& name, int64_t move_id) {
     Robot* robot = find_robot(name);
     if (robot == nullptr || move_id == 0) return;
-    const bool leg = robot->move_id == move_id && !robot->move_accepted;
-    const bool charge = robot->charge_move == move_id && !robot->charge_accepted;
-    if (!leg && !charge) return;
-    (leg ? robot->move_accepted : robot->charge_accepted) = true;
-    robot->idle_since = -1;  // a report of it idle from before traffic had the move is stale
+    for (PendingMove* move : {&robot->leg_move, &robot->charge_move}) {
+        if (move->id != move_id || move->accepted) continue;
+        move->accepted = true;
+        robot->idle_since = -1;  // a report of it idle from before traffic had the move is stale
+        return;
+    }
 }
 
 void Dispatcher::move_refused(const std::string& name, int64_t move_id, const std::string& message, int64_t now) {
     Robot* robot = find_robot(name);
-    if (robot == nullptr || move_id == 0 || (robot->move_id != move_id && robot->charge_move != move_id)) return;
-    if (robot->charge_move == move_id) {
-        robot->charge_move = 0;
+    if (robot == nullptr || move_id == 0 || (robot->leg_move.id != move_id && robot->charge_move.id != move_id)) return;
+    if (robot->charge_move.id == move_id) {
+        robot->charge_move = {};
         robot->charge_detail = "traffic refused its move to " + robot->charger + ": " + message;
     } else {
-        robot->move_id = 0;
+        robot->leg_move = {};
     }
     // What traffic refuses (a goal where a failed robot stands, say) it may refuse for long:
     // each refusal in a row doubles the wait, up to 32 times retry_ms.
     const int64_t wait = settings_.retry_us << std::min(robot->refusals++, 5);
     robot->retry_at = now + wait;
-    if (!robot->queue.empty() && robot->charge_move == 0 && robot->move_id == 0 && !robot->charging) {
+    if (!robot->queue.empty() && robot->charge_move.id == 0 && robot->leg_move.id == 0 && !robot->charging) {
         if (Task* task = find_task(robot->queue.front())) task->detail = "traffic refused its move: " + message;
     }
     if (worth_logging(static_cast<uint64_t>(robot->refusals))) {
@@ -369,8 +370,8 @@ void Dispatcher::cancel(int64_t request_id, int64_t task_id, int64_t now) {
                                      robot->node);
             }
             // A request of its own: traffic answers a resent id with its first answer, and does nothing.
-            if (robot->move_id != 0) outbox_.moves.push_back({robot->name, next_event_id_++, "", true});
-            robot->move_id = 0;
+            if (robot->leg_move.id != 0) outbox_.moves.push_back({robot->name, next_event_id_++, "", true});
+            robot->leg_move = {};
         } else {
             robot->queue.erase(std::remove(robot->queue.begin(), robot->queue.end(), task->id), robot->queue.end());
         }
@@ -401,11 +402,11 @@ void Dispatcher::fail(Robot& robot, int64_t now) {
         emit(*task, "unassigned", TaskState::queued,
              fmt::format("{} failed before loading it: it goes to another robot", who), now);
     }
-    robot.move_id = 0;
+    robot.leg_move = {};
     // It charges again, if it must, when it answers: from its battery and where it stands then.
     robot.charging = false;
     robot.charger.clear();
-    robot.charge_move = 0;
+    robot.charge_move = {};
 }
 
 void Dispatcher::assign(int64_t now) {
@@ -443,45 +444,51 @@ void Dispatcher::assign(int64_t now) {
     }
 }
 
-void Dispatcher::drive(Robot& robot, Task& task, const std::string& place, int64_t now) {
-    if (robot.move_id != 0 && !robot.move_accepted) {
-        // Lost on the way, or its answer is: the same id again, which traffic answers as it did
-        // the first time. In lockstep the robot's time runs on while traffic's answer travels.
-        if (now - robot.move_sent >= settings_.retry_us) {
-            robot.move_sent = now;
-            outbox_.moves.push_back({robot.name, robot.move_id, place, false});
-        }
-        return;
+void Dispatcher::send_move(Robot& robot, PendingMove& move, int64_t id, const std::string& place, int64_t now) {
+    move = {id, now, false};
+    robot.idle_since = -1;
+    outbox_.moves.push_back({robot.name, move.id, place, false});
+}
+
+bool Dispatcher::resend_unaccepted(const Robot& robot, PendingMove& move, const std::string& place, int64_t now) {
+    if (move.id == 0 || move.accepted) return false;
+    // Lost on the way, or its answer is: the same id again, which traffic answers as it did the
+    // first time. In lockstep the robot's time runs on while traffic's answer travels.
+    if (now - move.sent >= settings_.retry_us) {
+        move.sent = now;
+        outbox_.moves.push_back({robot.name, move.id, place, false});
     }
-    if (robot.move_id != 0) {
+    return true;
+}
+
+void Dispatcher::drive(Robot& robot, Task& task, const std::string& place, int64_t now) {
+    if (resend_unaccepted(robot, robot.leg_move, place, now)) return;
+    if (robot.leg_move.id != 0) {
         // Traffic calls a robot idle within reach_m of its goal; its pathfinder claims the arrival
         // only once it has stopped nearer. Idle at the station, it gets much longer to do that.
         const int64_t patience = robot.node == place ? 10 * settings_.retry_us : settings_.retry_us;
         const bool given_up = robot.state == FleetRobot::State::idle && robot.idle_since >= 0 &&
-                              now - robot.idle_since >= patience && now - robot.move_sent >= settings_.retry_us;
+                              now - robot.idle_since >= patience && now - robot.leg_move.sent >= settings_.retry_us;
         if (!given_up) return;
         outbox_.log.push_back(fmt::format("{}: idle short of {} with move {} ({}): asked again", robot.name, place,
-                                          robot.move_id, task.detail));
-        robot.move_id = 0;
+                                          robot.leg_move.id, task.detail));
+        robot.leg_move = {};
     }
     if (now < robot.retry_at) return;
     // The leg's first move has the id of the event that began the leg: a dispatcher started again
     // asks for the same move, and a robot that arrived meanwhile has claimed that id already.
-    robot.move_id = robot.leg == task.last_event_id ? next_event_id_++ : task.last_event_id;
+    const int64_t id = robot.leg == task.last_event_id ? next_event_id_++ : task.last_event_id;
     robot.leg = task.last_event_id;
-    robot.move_sent = now;
-    robot.move_accepted = false;
-    robot.idle_since = -1;
-    outbox_.moves.push_back({robot.name, robot.move_id, place, false});
+    send_move(robot, robot.leg_move, id, place, now);
 }
 
 void Dispatcher::drive_or_stand(Robot& robot, Task& task, const std::string& station, TaskState dwell,
                                 int64_t dwell_us, int64_t now) {
-    if (robot.move_id == 0 || robot.arrived_move != robot.move_id) {
+    if (robot.leg_move.id == 0 || robot.arrived_move != robot.leg_move.id) {
         if (settled(task)) drive(robot, task, station, now);  // the leg is stored: the robot may go
         return;
     }
-    robot.move_id = 0;
+    robot.leg_move = {};
     robot.refusals = 0;
     task.dwell_until = now + dwell_us;
     const std::string unsure = robot.arrived_certain ? "" : " (its pathfinder is unsure: " + robot.arrival_problem + ")";
@@ -502,7 +509,7 @@ void Dispatcher::step(Robot& robot, int64_t now) {
         Task& task = *find_task(robot.queue.front());
         switch (task.state) {
             case TaskState::assigned:
-                robot.move_id = 0;
+                robot.leg_move = {};
                 emit(task, "to_pickup", TaskState::to_pickup, "driving to " + task.pickup, now);
                 continue;
             case TaskState::to_pickup:
@@ -523,7 +530,7 @@ void Dispatcher::step(Robot& robot, int64_t now) {
                 continue;  // on to its next task: that one's move waits for the receipt, and so for this one's
             }
             case TaskState::stranded:
-                robot.move_id = 0;
+                robot.leg_move = {};
                 emit(task, "to_dropoff", TaskState::to_dropoff,
                      robot.name + " answers again: driving on to " + task.dropoff, now);
                 continue;

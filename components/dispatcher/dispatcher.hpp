@@ -149,14 +149,19 @@ public:
     int unstored_events() const { return static_cast<int>(unstored_.size()); }
 
 private:
+    // A move asked of traffic and asked again, the same id, until traffic accepts it
+    // (resend_unaccepted()): a robot's leg, and its way to a charger.
+    struct PendingMove {
+        int64_t id = 0;         // as last asked of traffic (0: none)
+        int64_t sent = -1;      // when it was last sent
+        bool accepted = false;  // traffic said so: an idle robot is then done with it
+    };
     struct Robot {
         std::string name;
         FleetRobot::State state = FleetRobot::State::unknown;
         std::string node;
         std::deque<int64_t> queue;    // task ids, the current one first
-        int64_t move_id = 0;          // the move of the current leg, as last asked of traffic (0: none)
-        int64_t move_sent = -1;
-        bool move_accepted = false;   // traffic said so: an idle robot is then done with it
+        PendingMove leg_move;         // the move of the current leg
         int64_t leg = 0;              // the event that began the leg the moves are for
         int64_t retry_at = 0;         // no move is sent before then (traffic refused the last)
         int refusals = 0;             // moves traffic refused in a row, since the last arrival
@@ -169,9 +174,7 @@ private:
         std::optional<double> volts;  // the battery, as last heard
         bool charging = false;        // low: to a charger or at one, until charged_volts
         std::string charger;          // the charger it goes to or stands at ("" none yet)
-        int64_t charge_move = 0;      // the move to it, as last asked of traffic (0: none)
-        int64_t charge_sent = -1;
-        bool charge_accepted = false;
+        PendingMove charge_move;      // the move to it
         std::string charge_detail;    // why it does not charge yet, or how far it is
         double charge_check_volts = 0.0;  // at the charger: the battery when last checked for a rise
         int64_t charge_check_at = -1;
@@ -195,6 +198,10 @@ private:
     void assign(int64_t now);
     void step(Robot& robot, int64_t now);
     void drive(Robot& robot, Task& task, const std::string& place, int64_t now);
+    // A new move with this id to `place`, sent now.
+    void send_move(Robot& robot, PendingMove& move, int64_t id, const std::string& place, int64_t now);
+    // Sent and not accepted yet: true, and sent again once retry_us has passed since it last was.
+    bool resend_unaccepted(const Robot& robot, PendingMove& move, const std::string& place, int64_t now);
     // On a leg to `station`: the move until its arrival, then the dwell there.
     void drive_or_stand(Robot& robot, Task& task, const std::string& station, TaskState dwell, int64_t dwell_us,
                         int64_t now);

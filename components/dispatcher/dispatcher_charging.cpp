@@ -71,7 +71,7 @@ bool Dispatcher::charge(Robot& robot, int64_t now) {
         }
         robot.charging = false;
         robot.charger.clear();
-        robot.charge_move = 0;
+        robot.charge_move = {};
         robot.charge_detail.clear();
         robot.charge_check_at = -1;
         robot.not_charging = false;
@@ -121,29 +121,19 @@ bool Dispatcher::charge(Robot& robot, int64_t now) {
         }
         return true;
     }
-    if (robot.charge_move != 0 && !robot.charge_accepted) {
-        if (now - robot.charge_sent >= settings_.retry_us) {  // as a leg's move (Dispatcher::drive)
-            robot.charge_sent = now;
-            outbox_.moves.push_back({robot.name, robot.charge_move, robot.charger, false});
-        }
-        return true;
-    }
-    if (robot.charge_move != 0) {
+    if (resend_unaccepted(robot, robot.charge_move, robot.charger, now)) return true;
+    if (robot.charge_move.id != 0) {
         // Sent away from the charger, or left idle short of it: it is asked again.
         const bool given_up = idle && robot.idle_since >= 0 && now - robot.idle_since >= settings_.retry_us &&
-                              now - robot.charge_sent >= settings_.retry_us;
+                              now - robot.charge_move.sent >= settings_.retry_us;
         if (!given_up) return true;
-        robot.charge_move = 0;
+        robot.charge_move = {};
     }
     if (now < robot.retry_at) return true;
-    robot.charge_move = next_event_id_++;
-    robot.charge_sent = now;
-    robot.charge_accepted = false;
-    robot.idle_since = -1;
     robot.charge_detail = fmt::format("to {}: {:.2f} V", robot.charger, *robot.volts);
     robot.charge_check_at = -1;
     robot.not_charging = false;
-    outbox_.moves.push_back({robot.name, robot.charge_move, robot.charger, false});
+    send_move(robot, robot.charge_move, next_event_id_++, robot.charger, now);
     return true;
 }
 
