@@ -8,7 +8,7 @@
 #include <diddy/dispatcher_status_t.hpp>
 #include <diddy/random_id.hpp>
 #include <diddy/task_reply_t.hpp>
-#include <diddy/task_request_t.hpp>
+#include <diddy/task_request_message.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -20,15 +20,10 @@
 namespace diddy::ctl {
 namespace {
 
+// Unstamped (utime 0), as diddy-ctl's other requests: the dispatcher goes by its own clock.
 task_request_t message_of(const TaskRequest& request) {
-    task_request_t message{};
-    message.request_id = random_id();
-    message.action = request.cancel ? task_request_t::CANCEL : task_request_t::ADD;
-    message.pickup = request.pickup;
-    message.dropoff = request.dropoff;
-    message.deadline_s = request.deadline_s;
-    message.task_id = request.task_id;
-    return message;
+    return request.cancel ? task_request_to_cancel(request.task_id, random_id(), 0)
+                          : task_request_to_add(request.pickup, request.dropoff, request.deadline_s, random_id(), 0);
 }
 
 nlohmann::json to_json(const task_t& task) {

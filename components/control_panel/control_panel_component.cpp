@@ -19,12 +19,12 @@
 #include <diddy/channels.hpp>
 #include <diddy/random_id.hpp>
 #include <diddy/register_component.hpp>
+#include <diddy/task_request_message.hpp>
 
 #include <diddy/command_reply_t.hpp>
 #include <diddy/host_reply_t.hpp>
 #include <diddy/sim_obstacle_t.hpp>
 #include <diddy/task_reply_t.hpp>
-#include <diddy/task_request_t.hpp>
 
 #include <unistd.h>
 
@@ -321,14 +321,13 @@ private:
         }
         const Checked<TaskRequest> checked = check_task_request(body, stations);
         if (!checked.request) return action_answer(400, false, checked.refusal);
-        diddy::task_request_t message{};
-        message.utime = context().clock().now_utime();
-        message.request_id = diddy::random_id();
-        message.action = checked.request->action;
-        message.pickup = checked.request->pickup;
-        message.dropoff = checked.request->dropoff;
-        message.deadline_s = checked.request->deadline_s;
-        message.task_id = checked.request->task_id;
+        const TaskRequest& request = *checked.request;
+        const int64_t request_id = diddy::random_id();
+        const int64_t utime = context().clock().now_utime();
+        const diddy::task_request_t message =
+            request.action == diddy::task_request_t::CANCEL
+                ? diddy::task_request_to_cancel(request.task_id, request_id, utime)
+                : diddy::task_request_to_add(request.pickup, request.dropoff, request.deadline_s, request_id, utime);
         const auto publish = [&] { context().publish(diddy::channel::task_request, message); };
         const auto timeout = std::max(settings_.request_timeout, kTaskReplyTimeout);
         task_replies_->expect(message.request_id);

@@ -31,6 +31,7 @@ add_executable(unit_tests
   test_bus_kept_in_host.cpp
   test_bus_families.cpp
   test_robot_name.cpp
+  test_task_request_message.cpp
   test_queued_message.cpp
   isolation/test_child_protocol.cpp
   isolation/test_restart_policy.cpp
