@@ -97,13 +97,15 @@ diddy_add_logic_library(diddy_calibration
 add_library(diddy::calibration ALIAS diddy_calibration)
 
 # Maps in the ROS map_server convention (a YAML file and a PGM or PNG image), as occupancy
-# grids: the simulator's world, the costmap's base layer and the panel's picture. Linked into
-# components, hence built unloadable. yaml-cpp and libpng are Debian's (scripts/bootstrap.sh).
+# grids: the simulator's world, the costmap's base layer and the panel's picture; and the rays
+# of range sensors' cones cast on them. Linked into components, hence built unloadable. yaml-cpp and libpng are Debian's (scripts/bootstrap.sh).
 find_package(yaml-cpp REQUIRED)
 find_package(PNG REQUIRED)
 diddy_add_logic_library(diddy_map
   SOURCES
+    map/cone_rays.cpp
     map/footprint.cpp
+    map/grid_ray.cpp
     map/map_file.cpp
     map/map_image.cpp
     map/map_yaml.cpp

@@ -15,7 +15,6 @@ diddy_add_logic_library(simulator_logic
     fault_schedule.cpp
     faults_from_config.cpp
     fleet_from_config.cpp
-    grid_ray.cpp
     kinematics.cpp
     latency_recorder.cpp
     lockstep_gate.cpp

@@ -1,5 +1,7 @@
 #include "range_model.hpp"
 
+#include "cone_rays.hpp"  // diddy::map's
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -18,14 +20,6 @@ std::optional<double> ConeView::nearest_m() const {
         ->distance_m;
 }
 
-int rays_across_cone(const RangeModelParameters& model, double cell_size_m) {
-    // The arc between the cone's edges at the maximum range, in cells; one gap more than whole
-    // cells fit in it keeps every gap below a cell. Capped, for a map of millimetre cells.
-    const double arc_cells = radians(model.cone_deg) * model.max_range_m / cell_size_m;
-    const double gaps = std::floor(arc_cells) + 1.0;
-    return static_cast<int>(std::clamp(gaps + 1.0, 2.0, 4096.0));
-}
-
 ModuleInWorld module_in_world(const Pose& robot, const UltrasonicModule& module) {
     // The compass bearing is clockwise from north; the world's angles counter-clockwise from east.
     const double heading = radians(90.0 - robot.bearing_deg);
@@ -40,15 +34,12 @@ ModuleInWorld module_in_world(const Pose& robot, const UltrasonicModule& module)
 ConeView look(const map::OccupancyGrid& world, const Pose& robot, const UltrasonicModule& module,
               const RangeModelParameters& model, const RobotBodies* others) {
     const ModuleInWorld at = module_in_world(robot, module);
-    const int rays = rays_across_cone(model, world.resolution());
-    const double half_cone = radians(model.cone_deg) / 2.0;
-    const double between_rays = 2.0 * half_cone / (rays - 1);
+    const int rays = map::rays_across_cone(model.cone_deg, model.max_range_m, world.resolution());
     const double least_cos = std::cos(radians(model.grazing_limit_deg));
     ConeView view;
     view.echoes.reserve(static_cast<std::size_t>(rays));
-    for (int i = 0; i < rays; ++i) {
-        const double direction = at.direction_rad - half_cone + i * between_rays;
-        auto hit = cast_ray(world, at.position, direction, model.max_range_m);
+    for (const double direction : map::cone_ray_directions(at.direction_rad, model.cone_deg, rays)) {
+        auto hit = map::cast_ray(world, at.position, direction, model.max_range_m);
         if (others != nullptr && !others->poses.empty()) {
             const double reach = hit ? hit->distance_m : model.max_range_m;
             if (auto body = cast_ray_at_bodies(world, others->footprint, others->poses, at.position, direction, reach)) {

@@ -1,20 +1,21 @@
 #pragma once
 // One HC-SR04 on the world's map: what its cone sees, and the echo time it reports for it.
 //
-// The cone is a fan of rays (rays_across_cone) from the module's place on the robot, each cast
-// to the first reflecting cell (grid_ray.hpp), or the nearer face of another robot (robot_ray.hpp). A ray that meets its surface further from the
-// normal than the grazing limit brings nothing back (the pulse glances off, away from the
-// module); the others are the cone's echoes, and the nearest of them is what the module times.
+// The cone is a fan of rays (core/map/cone_rays.hpp) from the module's place on the robot, each
+// cast to the first reflecting cell (core/map/grid_ray.hpp), or the nearer face of another robot
+// (robot_ray.hpp). A ray that meets its surface further from the normal than the grazing limit
+// brings nothing back (the pulse glances off, away from the module); the others are the cone's
+// echoes, and the nearest of them is what the module times.
 // What it reports (measured_echo_us): that distance with Gaussian noise, on the module's 3 mm
 // step, as a round trip in microseconds (the UltraBorg's unit); NO_ECHO beyond the maximum
 // range, the minimum range for anything nearer.
 
-#include "grid_ray.hpp"
 #include "pose.hpp"
 #include "robot_ray.hpp"
 #include "ultrasonic_settings.hpp"
 
-#include "occupancy_grid.hpp"  // diddy::map's
+#include "grid_ray.hpp"        // diddy::map's
+#include "occupancy_grid.hpp"
 
 #include <diddy/raw_range_t.hpp>
 
@@ -41,11 +42,6 @@ struct ConeView {
     std::vector<ConeEcho> echoes;  // one per ray that came back, from one edge of the cone to the other
     std::optional<double> nearest_m() const;
 };
-
-// As many rays as make neighbouring rays at most one cell apart at the maximum range, the
-// cone's edges included: two rays closer than a cell's side cannot both pass a cell between
-// them, so every cell the cone covers within range meets a ray. At least 2.
-int rays_across_cone(const RangeModelParameters& model, double cell_size_m);
 
 // Where the module is in the world, and where it points (counter-clockwise from east, radians).
 struct ModuleInWorld {

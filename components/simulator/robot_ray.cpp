@@ -9,7 +9,7 @@ namespace {
 
 // The ray's entry into one rectangle, in the rectangle's own frame (x along its heading, y to
 // its left): the slab method. nullopt when it misses, or starts inside.
-std::optional<RayHit> enter(const map::Footprint& footprint, const map::Pose& body, map::WorldPoint origin,
+std::optional<map::RayHit> enter(const map::Footprint& footprint, const map::Pose& body, map::WorldPoint origin,
                             double dx, double dy, double max_distance_m) {
     const double bearing = body.bearing_deg * std::numbers::pi / 180.0;
     const double along_x = std::sin(bearing), along_y = std::cos(bearing);  // the heading in (east, north)
@@ -37,20 +37,24 @@ std::optional<RayHit> enter(const map::Footprint& footprint, const map::Pose& bo
         exit = std::min(exit, far);
     }
     if (entry > exit || entry < 0.0 || entry > max_distance_m) return std::nullopt;
-    RayHit hit;
+    map::RayHit hit;
     hit.distance_m = entry;
     hit.cos_incidence = std::abs(direction[entry_axis]);  // the face's normal is that axis
+    // Back towards the ray, in the body's frame; then turned into the world's.
+    const double sign = direction[entry_axis] > 0.0 ? -1.0 : 1.0;
+    const double normal[2] = {entry_axis == 0 ? sign : 0.0, entry_axis == 1 ? sign : 0.0};
+    hit.normal = {normal[0] * along_x - normal[1] * along_y, normal[0] * along_y + normal[1] * along_x};
     return hit;
 }
 
 }  // namespace
 
-std::optional<RayHit> cast_ray_at_bodies(const map::OccupancyGrid& grid, const map::Footprint& footprint,
+std::optional<map::RayHit> cast_ray_at_bodies(const map::OccupancyGrid& grid, const map::Footprint& footprint,
                                          const std::vector<map::Pose>& bodies, map::WorldPoint origin,
                                          double direction_rad, double max_distance_m) {
     const double dx = std::cos(direction_rad), dy = std::sin(direction_rad);
     const double reach = footprint.turning_reach_m();
-    std::optional<RayHit> nearest;
+    std::optional<map::RayHit> nearest;
     for (const map::Pose& body : bodies) {
         // Beyond the range plus the body's reach, it cannot be met.
         if (std::hypot(body.x - origin.x, body.y - origin.y) > max_distance_m + reach) continue;

@@ -23,7 +23,7 @@ struct RobotBodies {
 // The first of `bodies` the ray meets within max_distance_m (its cell: the grid's cell where it
 // meets it, so that two modules' echoes off one robot are known as one surface). A ray that
 // starts inside a body passes out of it unseen: a robot does not see itself.
-std::optional<RayHit> cast_ray_at_bodies(const map::OccupancyGrid& grid, const map::Footprint& footprint,
+std::optional<map::RayHit> cast_ray_at_bodies(const map::OccupancyGrid& grid, const map::Footprint& footprint,
                                          const std::vector<map::Pose>& bodies, map::WorldPoint origin,
                                          double direction_rad, double max_distance_m);
 

@@ -1,5 +1,6 @@
 # Unit tests of the map library (core/map): the grid, the pixel rule, the images, the YAML and
-# its errors, the footprint check, and the shipped maps in maps/ (MAPS_DIR).
+# its errors, the footprint check, rays and range sensors' cones, and the shipped maps in maps/
+# (MAPS_DIR).
 include(Catch)
 add_executable(map_tests
   test_occupancy_grid.cpp
@@ -9,6 +10,8 @@ add_executable(map_tests
   test_map_file.cpp
   test_footprint.cpp
   test_obstacles.cpp
+  test_grid_ray.cpp
+  test_cone_rays.cpp
   test_shipped_maps.cpp)
 target_link_libraries(map_tests PRIVATE diddy::map catch_main)
 target_include_directories(map_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # temporary_directory.hpp

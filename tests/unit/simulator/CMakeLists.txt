@@ -24,7 +24,6 @@ add_executable(simulator_tests
   test_world_map.cpp
   test_obstacle_world.cpp
   test_config_entry.cpp
-  test_grid_ray.cpp
   test_range_model.cpp
   test_simulated_ultraborg.cpp
   test_ultrasonic_config.cpp

@@ -42,14 +42,6 @@ TestWorld& post(TestWorld& world, double x, double y) {
 
 }  // namespace
 
-TEST_CASE("range model: 22 rays across the cone on 5 cm cells, so none passes a cell within 4 m") {
-    const RangeModelParameters model;
-    CHECK(rays_across_cone(model, 0.05) == 22);
-    const double gap_at_max_range = 15.0 * kDegree / (22 - 1) * 4.0;
-    CHECK(gap_at_max_range < 0.05);
-    CHECK(rays_across_cone(model, 0.01) == 106);
-}
-
 TEST_CASE("range model: a module's place and direction in the world follow the robot's pose") {
     Pose robot = facing_east(2.0, 3.0);
     const UltrasonicModule front_left{2, 0.1, 0.05, 30.0};

@@ -3,17 +3,17 @@
 #include <cmath>
 #include <limits>
 
-namespace diddy::simulator {
+namespace diddy::map {
 namespace {
 
-bool reflects(const map::OccupancyGrid& grid, map::Cell cell) {
-    const map::Occupancy occupancy = grid.occupancy(cell);
-    return occupancy == map::Occupancy::occupied || occupancy == map::Occupancy::outside;
+bool reflects(const OccupancyGrid& grid, Cell cell) {
+    const Occupancy occupancy = grid.occupancy(cell);
+    return occupancy == Occupancy::occupied || occupancy == Occupancy::outside;
 }
 
 }  // namespace
 
-std::optional<RayHit> cast_ray(const map::OccupancyGrid& grid, map::WorldPoint origin, double direction_rad,
+std::optional<RayHit> cast_ray(const OccupancyGrid& grid, WorldPoint origin, double direction_rad,
                                double max_distance_m) {
     constexpr double never = std::numeric_limits<double>::infinity();
     // In cells: x counts columns from the left, y cells from the bottom (rows count from the top).
@@ -22,8 +22,8 @@ std::optional<RayHit> cast_ray(const map::OccupancyGrid& grid, map::WorldPoint o
     const double y = (origin.y - grid.origin().y) / resolution;
     int column = static_cast<int>(std::floor(x));
     int from_bottom = static_cast<int>(std::floor(y));
-    const auto cell = [&] { return map::Cell{column, grid.height() - 1 - from_bottom}; };
-    if (reflects(grid, cell())) return RayHit{cell(), 0.0, 1.0};
+    const auto cell = [&] { return Cell{column, grid.height() - 1 - from_bottom}; };
+    if (reflects(grid, cell())) return RayHit{cell(), 0.0, 1.0, {}};
 
     const double dx = std::cos(direction_rad);
     const double dy = std::sin(direction_rad);
@@ -39,20 +39,23 @@ std::optional<RayHit> cast_ray(const map::OccupancyGrid& grid, map::WorldPoint o
     for (;;) {
         double travelled = 0.0;
         double cos_incidence = 0.0;
+        WorldPoint normal;
         if (to_x_edge < to_y_edge) {
             travelled = to_x_edge;
             to_x_edge += x_edge_spacing;
             column += step_x;
             cos_incidence = std::abs(dx);  // a vertical edge: its normal is along x
+            normal = {-static_cast<double>(step_x), 0.0};
         } else {
             travelled = to_y_edge;
             to_y_edge += y_edge_spacing;
             from_bottom += step_y;
             cos_incidence = std::abs(dy);
+            normal = {0.0, -static_cast<double>(step_y)};
         }
         if (travelled > longest) return std::nullopt;
-        if (reflects(grid, cell())) return RayHit{cell(), travelled * resolution, cos_incidence};
+        if (reflects(grid, cell())) return RayHit{cell(), travelled * resolution, cos_incidence, normal};
     }
 }
 
-}  // namespace diddy::simulator
+}  // namespace diddy::map

@@ -1,15 +1,15 @@
 // A ray through the map's cells (grid_ray.hpp): the first occupied cell or the map's edge, the
 // distance to the face it enters, and that face's angle to the ray.
 #include "grid_ray.hpp"
-#include "range_test_world.hpp"
+#include "test_world.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <numbers>
 
-using namespace diddy::simulator;
-using diddy::simulator::test::TestWorld;
+using namespace diddy::map;
+using diddy::test::TestWorld;
 
 namespace {
 
@@ -24,7 +24,9 @@ TEST_CASE("grid ray: a wall head on is hit at its face, at right angles") {
     CHECK(hit->distance_m == Approx(2.0));
     CHECK(hit->cos_incidence == Approx(1.0));
     CHECK(hit->cell.column == 60);
-    CHECK(grid.occupancy(hit->cell) == diddy::map::Occupancy::occupied);
+    CHECK(grid.occupancy(hit->cell) == Occupancy::occupied);
+    CHECK(hit->normal.x == -1.0);  // the face looks back west, at the ray
+    CHECK(hit->normal.y == 0.0);
 }
 
 TEST_CASE("grid ray: an oblique ray meets the face further on, at its angle to the face's normal") {
@@ -39,6 +41,8 @@ TEST_CASE("grid ray: an oblique ray meets the face further on, at its angle to t
     REQUIRE(along);
     CHECK(along->distance_m == Approx(2.0));
     CHECK(along->cos_incidence == Approx(std::cos(60.0 * kDegree)));
+    CHECK(along->normal.x == 0.0);
+    CHECK(along->normal.y == -1.0);  // the face looks south
 }
 
 TEST_CASE("grid ray: the map's edge reflects; free space beyond the range gives nothing") {
@@ -46,12 +50,14 @@ TEST_CASE("grid ray: the map's edge reflects; free space beyond the range gives 
     const auto edge = cast_ray(grid, {2.5, 2.52}, std::numbers::pi, 4.0);  // west
     REQUIRE(edge);
     CHECK(edge->distance_m == Approx(2.5));
-    CHECK(grid.occupancy(edge->cell) == diddy::map::Occupancy::outside);
+    CHECK(grid.occupancy(edge->cell) == Occupancy::outside);
     CHECK_FALSE(cast_ray(grid, {2.5, 2.52}, std::numbers::pi, 2.0));
     // Straight up and down, along the axes.
     REQUIRE(cast_ray(grid, {2.52, 1.0}, std::numbers::pi / 2, 4.0));
     CHECK(cast_ray(grid, {2.52, 1.0}, std::numbers::pi / 2, 4.0)->distance_m == Approx(4.0));
     CHECK(cast_ray(grid, {2.52, 1.0}, -std::numbers::pi / 2, 4.0)->distance_m == Approx(1.0));
+    CHECK(cast_ray(grid, {2.52, 1.0}, -std::numbers::pi / 2, 4.0)->normal.y == 1.0);
+    CHECK(edge->normal.x == 1.0);
 }
 
 TEST_CASE("grid ray: a ray from inside a wall is at it, distance 0") {
@@ -59,4 +65,6 @@ TEST_CASE("grid ray: a ray from inside a wall is at it, distance 0") {
     const auto hit = cast_ray(grid, {2.5, 2.5}, 0.0, 4.0);
     REQUIRE(hit);
     CHECK(hit->distance_m == 0.0);
+    CHECK(hit->normal.x == 0.0);  // no face crossed: no normal
+    CHECK(hit->normal.y == 0.0);
 }
