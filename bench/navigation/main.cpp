@@ -10,12 +10,16 @@
 // (batch_trial.hpp): the same figures, from the host's report, and no trajectories.
 // --obstacles runs the benchmark on the shipped maps instead (obstacle_benchmark.hpp):
 // random starts and goals, unknown boxes on the route, range sensors, as batch runs.
+// --localisation runs a long drive round the warehouse with localisation against the map off
+// and on (localisation_benchmark.hpp), in-process.
 //
 //   build/bin/diddy-nav-bench [--runs 100] [--sensors xloborg] [--output bench-results/navigation] [--batch]
 //   build/bin/diddy-nav-bench --obstacles [--runs 100] [--maps maps/room.yaml ...] [--output bench-results/navigation]
+//   build/bin/diddy-nav-bench --localisation [--runs 20] [--output bench-results/navigation]
 
 #include "batch_trial.hpp"
 #include "fixed_text.hpp"
+#include "localisation_benchmark.hpp"
 #include "navigation_trial.hpp"
 #include "obstacle_benchmark.hpp"
 #include "percentile.hpp"
@@ -89,6 +93,10 @@ int main(int argc, char** argv) {
     app.add_flag("--obstacles", obstacles,
                  "the benchmark on the shipped maps instead: --runs random starts and goals per map, and --runs more with "
                  "an unknown box across the route, as batch runs with range sensors (bench/README.md)");
+    bool localisation = false;
+    app.add_flag("--localisation", localisation,
+                 "a drive round the warehouse instead, --runs seeds (20 unless given) with localisation against the map off "
+                 "and on, in-process (bench/README.md)");
     std::vector<std::string> maps;
     for (const auto& entry : fs::directory_iterator(DIDDY_MAPS_DIR))
         if (entry.path().extension() == ".yaml") maps.push_back(entry.path().string());
@@ -100,6 +108,14 @@ int main(int argc, char** argv) {
         std::cerr << "diddy-nav-bench: --batch and --obstacles run " << host.string()
                   << ", which is not there: build it (scripts/build.sh)\n";
         return 2;
+    }
+    if (localisation) {
+        diddy::navigation::LocalisationBenchmarkOptions options;
+        options.output = output;
+        options.maps_dir = DIDDY_MAPS_DIR;
+        options.runs = app.count("--runs") > 0 ? runs : 20;
+        options.first_seed = first_seed;
+        return diddy::navigation::run_localisation_benchmark(options);
     }
     if (obstacles) {
         diddy::navigation::ObstacleBenchmarkOptions options;

@@ -1,7 +1,9 @@
 #include "navigation_trial.hpp"
 
 #include <diddy/movement_power.hpp>
+#include "echo_range.hpp"
 #include "simulated_robot.hpp"
+#include "simulated_ultraborg.hpp"
 
 #include "circle_fit.hpp"
 #include "field_bearing.hpp"
@@ -9,12 +11,30 @@
 
 #include <diddy/load_names.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace diddy::navigation {
 
 using pathfinder::Reading;
+
+namespace {
+
+// The range component's mount of each simulated module: where the simulator has it, with its model's cone.
+range::RangeMount mount_of(const simulator::UltrasonicModule& module, const simulator::RangeModelParameters& model) {
+    range::RangeMount mount;
+    mount.module = module.socket;
+    mount.x_m = module.x_m;
+    mount.y_m = module.y_m;
+    mount.yaw_deg = module.yaw_deg;
+    mount.cone_deg = model.cone_deg;
+    mount.min_range_m = model.min_range_m;
+    mount.max_range_m = model.max_range_m;
+    return mount;
+}
+
+}  // namespace
 
 calibration::MagnetometerCalibration calibrate_magnetometer(const simulator::SimulatorSettings& settings) {
     simulator::SimulatedRobot robot(settings);
@@ -47,6 +67,9 @@ TrialResult run_trial(const TrialSettings& settings) {
 
     simulator::SimulatedRobot robot(settings.simulator);
     pathfinder::Pathfinder pathfinder(settings.pathfinder);
+    const auto& ultrasonic = settings.simulator.ultrasonic;
+    const bool ranges = settings.simulator.world && !ultrasonic.modules.empty();
+    const simulator::SimulatedUltraBorg ultraborg(ultrasonic, settings.simulator.step_us(), settings.simulator.seed);
     for (std::size_t i = 0; i < settings.route.size(); ++i) {
         const int action = i == 0 ? pathfinder::route_action::go_to : pathfinder::route_action::append;
         pathfinder.on_command({action, settings.route[i].x, settings.route[i].y, static_cast<int64_t>(i + 1)});
@@ -57,6 +80,7 @@ TrialResult run_trial(const TrialSettings& settings) {
     bool route_done = false;
     bool uncertain = false;
     int64_t seq = 0;
+    double last_x = 0.0, last_y = 0.0;
     for (int64_t step = 0; step <= max_steps; ++step) {
         const simulator::StepOutput output = robot.observe(utime);
         std::vector<pathfinder::ProcessedGroup> processed;
@@ -64,6 +88,21 @@ TrialResult run_trial(const TrialSettings& settings) {
             auto outcome = pathfinder.on_measurement(reading, utime);
             for (auto& group : outcome.processed) processed.push_back(std::move(group));
         };
+        if (ranges) {
+            // Each echo as the range component makes it a measurement.
+            for (const simulator::RangeEcho& echo : ultraborg.fire(output.step_index, output.pose, *settings.simulator.world)) {
+                const auto module = std::find_if(ultrasonic.modules.begin(), ultrasonic.modules.end(),
+                                                 [&](const auto& m) { return m.socket == echo.socket; });
+                const range::RangeMount mount = mount_of(*module, ultrasonic.model);
+                const auto converted = range::range_from_echo(echo.echo_us, mount);
+                const auto* reading = std::get_if<range::RangeReading>(&converted);
+                if (reading == nullptr) continue;
+                ++result.range_readings;
+                feed({utime, "range-" + std::to_string(echo.socket), ++seq,
+                      {{load::range, reading->range_m}, {load::echo, reading->echo ? 1.0 : 0.0}, {load::mount_x, mount.x_m},
+                       {load::mount_y, mount.y_m}, {load::mount_yaw, mount.yaw_deg}, {load::cone, mount.cone_deg}}});
+            }
+        }
         if (!output.magnetic_fields_ut.empty() && output.magnetic_fields_ut[0]) {
             const Eigen::Vector3d& field = *output.magnetic_fields_ut[0];
             // The magnetometer component's conversion; a field it rejects gives no measurement.
@@ -84,6 +123,14 @@ TrialResult run_trial(const TrialSettings& settings) {
                 route_done = true;
                 result.arrive_s = static_cast<double>(utime - settings.simulator.start_utime) / 1e6;
             }
+        }
+        {
+            const pathfinder::Estimate& estimate = pathfinder.estimate();
+            result.max_estimate_error_m = std::max(result.max_estimate_error_m,
+                                                   std::hypot(output.pose.x_m - estimate.x, output.pose.y_m - estimate.y));
+            if (step > 0) result.driven_m += std::hypot(output.pose.x_m - last_x, output.pose.y_m - last_y);
+            last_x = output.pose.x_m;
+            last_y = output.pose.y_m;
         }
         if (settings.trajectory_every > 0 && step % settings.trajectory_every == 0) {
             const pathfinder::Estimate& estimate = pathfinder.estimate();
@@ -119,6 +166,8 @@ TrialResult run_trial(const TrialSettings& settings) {
     result.error_m = std::hypot(result.error_x, result.error_y);
     const double margin = settings.pathfinder.navigation.destination_margin_m;
     result.within_margin = result.finished && std::abs(result.error_x) <= margin && std::abs(result.error_y) <= margin;
+    result.contacts = robot.contacts();
+    result.range_fixes = pathfinder.range_fixes();
     return result;
 }
 

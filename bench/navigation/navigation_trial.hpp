@@ -1,7 +1,8 @@
 #pragma once
 // One seeded run of the navigation, in-process and in lockstep: the simulator's true robot
 // (simulator_logic), what the magnetometer and accelerometer components make of its raw
-// samples, the pathfinder (pathfinder_logic) and the robot component's engine powers, each
+// samples (and, on a map with ultrasonic modules, the range component of its echoes), the
+// pathfinder (pathfinder_logic) and the robot component's engine powers, each
 // step waiting for the answer to the last as a lockstep host does, without the bus. The same
 // code the components run, so a hundred seeds take seconds instead of an hour of hosts.
 //
@@ -46,6 +47,11 @@ struct TrialResult {
     bool within_margin = false;             // |error_x| and |error_y| within the destination margin
     std::vector<TrajectoryPoint> trajectory;
     double calibration_offset_x = 0.0, calibration_offset_y = 0.0;  // uT, what the calibration found
+    int64_t contacts = 0;                   // the true robot's with a wall
+    double max_estimate_error_m = 0.0;      // the estimate's furthest from the truth, at any step
+    double driven_m = 0.0;                  // the true robot's path
+    int64_t range_readings = 0;             // fed to the pathfinder
+    pathfinder::RangeFixCounts range_fixes; // what it made of them (localisation against the map)
 };
 
 TrialResult run_trial(const TrialSettings& settings);

@@ -8,6 +8,8 @@ diddy_add_logic_library(pathfinder_logic
     dead_reckoning.cpp
     estimate_history.cpp
     estimator.cpp
+    expected_range.cpp
+    map_localisation.cpp
     fused_estimator.cpp
     measurement.cpp
     measurement_grouper.cpp

@@ -12,6 +12,16 @@ void EstimateHistory::record(HistoryEntry entry) {
     while (!entries_.empty() && entries_.front().group.utime < horizon) entries_.pop_front();
 }
 
+std::optional<std::size_t> EstimateHistory::place(const TimedRange& late) {
+    // Before the front entry's group it may belong to one no longer kept (as a late sample).
+    if (entries_.empty() || late.utime < entries_.front().group.utime) return std::nullopt;
+    auto at = std::lower_bound(entries_.begin(), entries_.end(), late.utime,
+                               [](const HistoryEntry& entry, int64_t utime) { return entry.group.utime < utime; });
+    if (at == entries_.end()) return std::nullopt;  // after every group: not late
+    at->ranges.push_back(late);
+    return static_cast<std::size_t>(at - entries_.begin());
+}
+
 Placement EstimateHistory::place(const Sample& late) {
     Placement placement;
     const int64_t newest = entries_.empty() ? late.utime : entries_.back().group.utime;
@@ -38,7 +48,7 @@ Placement EstimateHistory::place(const Sample& late) {
     } else {
         // A group of its own between two processed ones: the estimator before it is the one
         // before the next (the state after the one before it).
-        HistoryEntry entry{late, at->decided_before, at->before, at->standstill_before};
+        HistoryEntry entry{late, at->decided_before, at->before, at->standstill_before, {}};
         at = entries_.insert(at, std::move(entry));
     }
     placement.replay_from = static_cast<std::size_t>(at - entries_.begin());

@@ -8,6 +8,7 @@
 // refused and counted.
 
 #include "estimator.hpp"
+#include "map_localisation.hpp"
 #include "movement_state.hpp"
 #include "sample.hpp"
 #include "standstill.hpp"
@@ -17,6 +18,7 @@
 #include <deque>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace diddy::pathfinder {
 
@@ -25,6 +27,9 @@ struct HistoryEntry {
     MovementState decided_before = MovementState::stopped;  // what the navigator had decided before it
     Estimator before;                                        // the estimator before the group
     Standstill standstill_before;
+    // Range readings applied after the group (localisation against the map): those from after
+    // the group before it up to its own utime.
+    std::vector<TimedRange> ranges;
 };
 
 struct Placement {
@@ -41,6 +46,9 @@ public:
     void record(HistoryEntry entry);
     // Puts a late sample into its group (or a new one); says where to filter again from.
     Placement place(const Sample& late);
+    // A range reading for a group already processed: into the first group at or after its
+    // utime; says where to filter again from. None when it is older than every group kept.
+    std::optional<std::size_t> place(const TimedRange& late);
     // The first entry whose interval (from the entry before it) was driven with a power from
     // `utime` on: where to filter again from when that power turns out other than expected.
     std::optional<std::size_t> first_driven_from(int64_t utime) const;

@@ -36,6 +36,15 @@ void Estimator::stand_still() {
     }
 }
 
+std::optional<RangeFix> Estimator::localise(const map::OccupancyGrid& map, const RangeMeasurement& reading,
+                                            const MapLocalisationSettings& settings) {
+    auto* fused = std::get_if<FusedEstimator>(&filter_);
+    if (fused == nullptr) return std::nullopt;
+    const RangeFix fix = pathfinder::localise(*fused, map, reading, settings);
+    if (fix == RangeFix::used) estimate_ = fused->estimate();
+    return fix;
+}
+
 std::optional<int64_t> Estimator::last_utime() const {
     return std::visit([](const auto& filter) { return filter.last_utime(); }, filter_);
 }

@@ -6,6 +6,7 @@
 #include "dead_reckoning.hpp"
 #include "estimate.hpp"
 #include "fused_estimator.hpp"
+#include "map_localisation.hpp"
 #include "motor_model.hpp"
 #include "sample.hpp"
 
@@ -35,6 +36,10 @@ public:
     // The robot is known to stand (Standstill, dead reckoning only: the fused estimator
     // decides that itself, from the commanded power and the acceleration).
     void stand_still();
+    // A range reading against the map (the fused estimator only: dead reckoning, as the thesis's,
+    // takes none, and gets nullopt).
+    std::optional<RangeFix> localise(const map::OccupancyGrid& map, const RangeMeasurement& reading,
+                                     const MapLocalisationSettings& settings);
 
     EstimatorKind kind() const { return settings_.kind; }
     const Estimate& estimate() const { return estimate_; }

@@ -112,8 +112,12 @@ void FusedEstimator::predict(double dt_s, const CommandedPower& power) {
     }
 }
 
+double FusedEstimator::innovation_variance(const Eigen::Matrix<double, 1, kStates>& h, double variance) const {
+    return (h * p_ * h.transpose())(0, 0) + variance;
+}
+
 void FusedEstimator::update(const Eigen::Matrix<double, 1, kStates>& h, double innovation, double variance) {
-    const double s = (h * p_ * h.transpose())(0, 0) + variance;
+    const double s = innovation_variance(h, variance);
     const Vector k = p_ * h.transpose() / s;
     x_ += k * innovation;
     x_[bearing] = wrap_bearing_rad(x_[bearing]);
@@ -165,6 +169,19 @@ void FusedEstimator::update_zero_velocity() {
     h.setZero();
     h(accel) = 1.0;
     update(h, -x_[accel], kStandingSd * kStandingSd);
+}
+
+bool FusedEstimator::update_range(double expected_m, const Eigen::Vector3d& per_pose, double measured_m, double sd_m,
+                                  double gate_sd) {
+    Eigen::Matrix<double, 1, kStates> h = Eigen::Matrix<double, 1, kStates>::Zero();
+    h(px) = per_pose.x();
+    h(py) = per_pose.y();
+    h(bearing) = per_pose.z();
+    const double variance = sd_m * sd_m;
+    const double innovation = measured_m - expected_m;
+    if (innovation * innovation > gate_sd * gate_sd * innovation_variance(h, variance)) return false;
+    update(h, innovation, variance);
+    return true;
 }
 
 bool FusedEstimator::stands(const Sample& group, const CommandedPower& power) {

@@ -90,6 +90,12 @@ public:
     const CommandedPower& power() const { return power_; }
     void update_acceleration(double measured_mps2);
     void update_zero_velocity();
+    // A range reading against what the map says it should be (map_localisation.hpp):
+    // `per_pose` is d expected / d (x, y, bearing rad). Refused (false, nothing changed) when the
+    // innovation is beyond `gate_sd` standard deviations.
+    bool update_range(double expected_m, const Eigen::Vector3d& per_pose, double measured_m, double sd_m,
+                      double gate_sd);
+    bool bearing_known() const { return bearing_known_; }
 
     // Continues from a saved filter (a reload) or from an estimate alone (an older saved
     // state, a clock that went back): the covariance then starts again from the settings.
@@ -106,6 +112,7 @@ public:
 
 private:
     void update(const Eigen::Matrix<double, 1, kStates>& h, double innovation, double variance);
+    double innovation_variance(const Eigen::Matrix<double, 1, kStates>& h, double variance) const;
     bool stands(const Sample& group, const CommandedPower& power);
     void reset_covariance();
 

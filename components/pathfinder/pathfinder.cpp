@@ -93,6 +93,7 @@ std::optional<std::string> Pathfinder::follow_clock(int64_t now_utime) {
     grouper_.restore(std::nullopt, {});
     estimator_.forget_timing();
     history_.clear();
+    pending_ranges_.clear();
     powers_.clear();
     sensor_watch_.restore({});
     standstill_.restore(std::nullopt);
@@ -106,11 +107,38 @@ std::optional<std::string> Pathfinder::follow_clock(int64_t now_utime) {
            " so far" + (clock_resets_ > 1 ? "; so often: two simulators or two clocks on one bus? diddy-ctl list" : "") + ")";
 }
 
-void Pathfinder::estimate_with(const Sample& group, MovementState decided_before) {
+void Pathfinder::estimate_with(const Sample& group, MovementState decided_before, std::vector<TimedRange>& ranges) {
     // The interval since the group before was driven with the power in effect at its start.
     estimator_.apply(group, powers_.in_effect_at(estimator_.last_utime()));
     if (estimator_.kind() == EstimatorKind::dead_reckoning && standstill_.observe(decided_before, group)) {
         estimator_.stand_still();
+    }
+    for (TimedRange& range : ranges) {
+        const auto fix = estimator_.localise(*settings_.planning.map, range.measurement, settings_.localisation);
+        if (fix && !range.counted) range_fixes_.count(*fix);
+        range.counted = true;
+    }
+}
+
+bool Pathfinder::localising() const {
+    return settings_.localisation.enabled && planner_ && estimator_.kind() == EstimatorKind::fused;
+}
+
+void Pathfinder::localise_with(const TimedRange& range) {
+    const auto last = estimator_.last_utime();
+    if (!last || range.utime > *last) {
+        // Applied after the first group at or after its utime (in utime order: the range
+        // component's readings come in order, but two sensors' may not).
+        const auto at = std::upper_bound(pending_ranges_.begin(), pending_ranges_.end(), range.utime,
+                                         [](int64_t utime, const TimedRange& r) { return utime < r.utime; });
+        pending_ranges_.insert(at, range);
+        return;
+    }
+    // Its group was processed already (it came after the next sensor sample): filter again from there.
+    if (const auto entry = history_.place(range)) {
+        replay_from(*entry);
+    } else {
+        ++range_fixes_.too_late;
     }
 }
 
@@ -121,15 +149,20 @@ void Pathfinder::replay_from(std::size_t entry) {
     for (std::size_t i = entry; i < entries.size(); ++i) {
         entries[i].before = estimator_;
         entries[i].standstill_before = standstill_;
-        estimate_with(entries[i].group, entries[i].decided_before);
+        estimate_with(entries[i].group, entries[i].decided_before, entries[i].ranges);
     }
 }
 
 ProcessedGroup Pathfinder::process(const Sample& group) {
-    history_.record({group, last_movement_state_, estimator_, standstill_});
+    std::vector<TimedRange> ranges;
+    while (!pending_ranges_.empty() && pending_ranges_.front().utime <= group.utime) {
+        ranges.push_back(pending_ranges_.front());
+        pending_ranges_.pop_front();
+    }
+    history_.record({group, last_movement_state_, estimator_, standstill_, std::move(ranges)});
     const std::optional<int64_t> group_before = estimator_.last_utime();
     const CommandedPower power_before = powers_.in_effect_at(group_before);
-    estimate_with(group, last_movement_state_);
+    estimate_with(group, last_movement_state_, history_.entries().back().ranges);
     ProcessedGroup result;
     // Only the pathfinder's own turns in place count: not a calibration's, which drives the
     // motors itself with the robot component stopped.
@@ -392,6 +425,7 @@ MeasurementOutcome Pathfinder::on_range(const Reading& reading) {
     }
     const RangeMeasurement& measurement = std::get<RangeMeasurement>(parsed);
     safety_.observe(reading.sensor, reading.utime, measurement);
+    if (localising()) localise_with({reading.utime, measurement});
     if (!planner_) return outcome;  // no map to mark: the safety layer alone uses it
     outcome.costmap_changed = planner_->observe(measurement, estimate());
     // Under traffic the route is the grant: the traffic component, not the costmap, routes.

@@ -9,8 +9,9 @@
 //   SensorWatch: is every input of the estimate still coming?
 //   Standstill: engines off and nothing measured for a while: the robot stands (velocity 0).
 //   TurnWatch: does the compass follow the turns the motor model predicts? If not, stop.
-//   With a map: RoutePlanner plans each goal's route on the costmap; range readings mark and
-//   clear it, and a route they block is planned again. SafetyStop: never forward into an echo.
+//   With a map: range readings correct the fused estimate against it (map_localisation.hpp).
+//   RoutePlanner plans each goal's route on the costmap; range readings mark and clear it, and a
+//   route they block is planned again. SafetyStop: never forward into an echo.
 //   BackOff: stopped short too near to turn, reverse a little, then plan again.
 
 #include "answered_commands.hpp"
@@ -33,6 +34,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,6 +61,7 @@ struct PathfinderSettings {
     int64_t max_lateness_us = 250'000;
     PlanningSettings planning;  // without a map: no planning, the goals are driven to in straight lines
     SafetySettings safety;
+    MapLocalisationSettings localisation;  // only with a map and the fused estimator
     BackOffSettings back_off;  // only with a map: a back-off ends with the route planned again
     // Driven by a traffic component (traffic = true): the route is its grant, nothing else; no
     // goal is taken from DIDDY_COMMAND, nothing is planned, and the safety layer stops the robot
@@ -160,6 +163,8 @@ public:
     // The planner, with a map: its costmap for DIDDY_COSTMAP.
     const RoutePlanner* planner() const { return planner_ ? &*planner_ : nullptr; }
     int64_t replans() const { return replans_; }
+    // What localisation against the map made of the range readings (all zero when not localising).
+    const RangeFixCounts& range_fixes() const { return range_fixes_; }
 
     SavedState save() const;
     // Continues from a saved state; returns a warning for every waypoint the arena now refuses.
@@ -188,7 +193,12 @@ private:
     // Why `utime` cannot be of this run by the clock (beyond any clock, too far ahead or behind).
     std::optional<std::string> stamped_far_from_clock(int64_t utime, int64_t now_utime) const;
     // The estimator's step for one group, in time or again from a late sample.
-    void estimate_with(const Sample& group, MovementState decided_before);
+    void estimate_with(const Sample& group, MovementState decided_before, std::vector<TimedRange>& ranges);
+    // With a map and the fused estimator (and [pathfinder] localise): range readings correct the estimate.
+    bool localising() const;
+    // A range reading for the estimate: kept for the first group at or after it, or placed into
+    // its group in the history and filtered again from there.
+    void localise_with(const TimedRange& range);
     void replay_from(std::size_t entry);
 
     PathfinderSettings settings_;
@@ -223,6 +233,8 @@ private:
     std::optional<std::string> replan_pending_;
     std::string route_problem_;
     int64_t replans_ = 0;
+    std::deque<TimedRange> pending_ranges_;  // by utime, for the next groups
+    RangeFixCounts range_fixes_;
 };
 
 }  // namespace diddy::pathfinder

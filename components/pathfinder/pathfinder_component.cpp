@@ -205,6 +205,7 @@ private:
             return;
         }
         if (outcome.route_change) on_route_change(*outcome.route_change);
+        log_range_fixes();
         if (outcome.late_used && diddy::worth_logging(static_cast<uint64_t>(pathfinder_.late_samples_used()))) {
             log().info("used a late measurement from '{}' seq {} utime {}: filtered again from its group ({} so far)",
                        reading.sensor, reading.seq, reading.utime, pathfinder_.late_samples_used());
@@ -260,6 +261,22 @@ private:
                 publish(processed.state);
             }
         }
+    }
+
+    // Localisation against the map: its first fix, and the readings it did not use, throttled.
+    void log_range_fixes() {
+        const logic::RangeFixCounts& fixes = pathfinder_.range_fixes();
+        if (fixes.used > 0 && logged_fixes_.used == 0) {
+            log().info("localising against {}: the first range reading corrected the estimate", settings_.logic.planning.map_file);
+        }
+        const auto unused = [](const logic::RangeFixCounts& c) { return c.refused + c.too_late; };
+        for (int64_t n = unused(logged_fixes_) + 1; n <= unused(fixes); ++n) {
+            if (!diddy::worth_logging(static_cast<uint64_t>(n))) continue;
+            log().info("range readings not used for the estimate: {} the map does not explain (beyond localise_gate_sd: "
+                       "something not on the map nearer, another robot say), {} too late; {} used",
+                       fixes.refused, fixes.too_late, fixes.used);
+        }
+        logged_fixes_ = fixes;
     }
 
     void publish(const logic::PhysicalState& state) {
@@ -405,6 +422,7 @@ private:
     uint64_t silences_ended_ = 0;
     std::string safety_stop_;  // why the safety layer holds the robot now, "" while it does not
     uint64_t safety_stops_ = 0;
+    logic::RangeFixCounts logged_fixes_;  // as last logged (log_range_fixes)
     int64_t route_request_id_ = 0;  // the command the route being driven was planned for
     // The costmap's revision last published; none yet, so the first report sends it.
     uint64_t costmap_revision_published_ = UINT64_MAX;

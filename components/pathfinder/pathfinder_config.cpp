@@ -144,6 +144,7 @@ ComponentSettings settings_from_config(const diddy::Config& config, const std::s
         if (!config.contains("arena_max_y")) logic.arena.max_y = grid->far_corner().y;
     }
     logic.safety = safety_from_config(config);
+    logic.localisation = localisation_from_config(config, logic.planning.max_range_m);
     logic.back_off = back_off_from_config(config, estimator.fused.motor.braking_mps2);
     return settings;
 }

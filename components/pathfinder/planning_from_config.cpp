@@ -42,6 +42,17 @@ SafetySettings safety_from_config(const Config& config) {
     return safety;
 }
 
+MapLocalisationSettings localisation_from_config(const Config& config, double max_range_m) {
+    MapLocalisationSettings localisation;
+    localisation.enabled = config.get<bool>("localise", localisation.enabled);
+    localisation.range_sd_m = config.get<double>("localise_range_sd_m", localisation.range_sd_m, between(0.001, 1.0));
+    localisation.gate_sd = config.get<double>("localise_gate_sd", localisation.gate_sd, between(0.5, 100.0));
+    localisation.expected.grazing_limit_deg = config.get<double>(
+        "localise_grazing_limit_deg", localisation.expected.grazing_limit_deg, between(0.0, 90.0));
+    localisation.expected.max_range_m = max_range_m;
+    return localisation;
+}
+
 BackOffSettings back_off_from_config(const Config& config, double braking_mps2) {
     BackOffSettings back_off;
     back_off.back_off_m = config.get<double>("back_off_m", back_off.back_off_m, between(0.0, 1.0));

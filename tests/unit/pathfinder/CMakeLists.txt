@@ -26,8 +26,10 @@ add_executable(pathfinder_tests
   test_problem_report.cpp
   test_physical_state_message.cpp
   test_planned_route.cpp
-  test_back_off.cpp)
+  test_back_off.cpp
+  test_map_localisation.cpp)
 target_compile_definitions(pathfinder_tests PRIVATE MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")  # the shipped maps
+target_include_directories(pathfinder_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # test_world.hpp
 # The whiteboard source is tested against files written by diddy-dbwriter's own writer.
 target_link_libraries(pathfinder_tests PRIVATE pathfinder_logic diddy_dbwriter_logic catch_main)
 catch_discover_tests(pathfinder_tests TEST_PREFIX "pathfinder: ")
@@ -35,6 +37,7 @@ catch_discover_tests(pathfinder_tests TEST_PREFIX "pathfinder: ")
 # The fused estimator against the truth: seeded closed-loop runs of the simulator's and the
 # pathfinder's logic in lockstep (bench/navigation's diddy_navigation_trial), in an executable of
 # their own so that the unit tests above stay quick and free of the simulator.
-add_executable(pathfinder_trial_tests test_filter_consistency.cpp)
+add_executable(pathfinder_trial_tests test_filter_consistency.cpp test_localisation_trial.cpp)
 target_link_libraries(pathfinder_trial_tests PRIVATE diddy_navigation_trial catch_main)
+target_compile_definitions(pathfinder_trial_tests PRIVATE MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
 catch_discover_tests(pathfinder_trial_tests TEST_PREFIX "pathfinder trial: ")

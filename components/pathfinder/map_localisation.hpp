@@ -1,0 +1,62 @@
+#pragma once
+// Localisation against the map: with a map and the fused estimator, every range reading with an
+// echo is a measurement of the pose. The map says what the sensor should read where the estimate
+// stands (expected_range.hpp); the difference corrects the position and the bearing, as the
+// compass corrects the bearing. Without it, the estimate drifts with the wheels' slip and the
+// compass's error (some 0.14 m sideways in 15 m); with it, the walls hold it.
+//
+// A reading the map does not explain is refused: something not on the map stands nearer (another
+// robot, a person, a box), or the estimate is already too far off for the wall it saw to be the
+// one the map has there. The test is the innovation's: beyond gate_sd standard deviations of
+// what the filter and the sensor's noise allow, it is not used. A reading without an echo says
+// only that nothing was near, which a glancing wall also gives: it is not used either.
+//
+// A reading joins the first sensor group at or after its utime, and is applied after that
+// group's step (the pathfinder keeps it with the group in its history, so that a late sample's
+// replay applies it again): where it is used does not depend on which message came first.
+
+#include "expected_range.hpp"
+#include "fused_estimator.hpp"
+#include "range_observation.hpp"
+
+#include "occupancy_grid.hpp"  // diddy::map's
+
+#include <cstdint>
+#include <string>
+
+namespace diddy::pathfinder {
+
+struct MapLocalisationSettings {
+    bool enabled = true;        // with a map and the fused estimator: [pathfinder] localise
+    double range_sd_m = 0.03;   // the sensor's noise, the map's 5 cm cells, the reading's age
+    double gate_sd = 3.0;       // innovations beyond this many standard deviations: refused
+    double min_range_m = 0.05;  // nearer: the module's minimum range, which says no distance
+    ExpectedRangeSettings expected;
+};
+
+struct TimedRange {
+    int64_t utime = 0;
+    RangeMeasurement measurement;
+    bool counted = false;  // its outcome is in the counts (a replay applies it again, uncounted)
+};
+
+enum class RangeFix {
+    used,
+    no_echo,          // nothing heard, or nearer than the minimum range: says no distance
+    bearing_unknown,  // before the compass's first bearing
+    refused,          // the map does not explain it: beyond the gate, or no wall near enough
+};
+
+// One reading against the filter and the map.
+RangeFix localise(FusedEstimator& filter, const map::OccupancyGrid& map, const RangeMeasurement& reading,
+                  const MapLocalisationSettings& settings);
+
+// How many readings of each outcome, for the pathfinder's status.
+struct RangeFixCounts {
+    int64_t used = 0;
+    int64_t refused = 0;
+    int64_t too_late = 0;     // older than every group the history keeps
+    void count(RangeFix fix);
+};
+
+}  // namespace diddy::pathfinder
