@@ -2,11 +2,12 @@
 # Transport tasks in the warehouse, in lockstep, through the real dispatcher, traffic, simulator and
 # diddy-dbwriter: two tasks delivered by two robots, the dispatcher killed and then reloaded
 # while they are under way, a third cancelled on its way, and the whiteboard holding every step of
-# each task once and in order. The SQL of docs/tasks.md runs on that whiteboard as written.
+# each task once and in order. The SQL of docs/tasks.md runs on that whiteboard as written. The
+# robots have their four range sensors, and their pathfinders hold their estimates to the map.
 source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/traffic_lib.sh"
 start_whiteboard_writer "$WORK/whiteboard.db"
-traffic_world "r1 4.25 0.35 270.0" "r2 7.00 0.35 270.0"  # at dock-1 and dock-2
+TRAFFIC_RANGES=1 traffic_world "r1 4.25 0.35 270.0" "r2 7.00 0.35 270.0"  # at dock-1 and dock-2
 dispatcher_host  # of its own, so that it can be killed as a crash would end it
 expect_output "the dispatcher read its (no) tasks back from the whiteboard" "ready" ctl task list
 expect_refusal "a task from no station is refused with the stations" 1 \
@@ -25,6 +26,9 @@ wait_for_output '"ready": true' ctl task list --json
 wait_for_task 1 delivered 600
 wait_for_task 2 delivered 600
 no_contacts "two tasks delivered"
+# Without the map, the estimates drift by up to 0.12 m over these tasks (they did in the run
+# before the range sensors came); with it, they stay within a centimetre or so.
+estimate_within 0.05
 
 # A task cancelled on its way stops its robot short of the dropoff, and says where the load is.
 expect_output "a third task" "^task 3 added" ctl task add shelf-1-low dock-1

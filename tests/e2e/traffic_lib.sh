@@ -6,7 +6,8 @@
 # robot, the simulator) and starts it, from the repository's top (the maps are relative to it). A
 # robot that misses one step's wait is then not waited for (lockstep_timeout_ms 1000). VOLTS is
 # its battery at the start. TRAFFIC_LOADS adds components to the host's (e.g. '"dispatcher.so", '),
-# TRAFFIC_SIMULATOR lines to [simulator].
+# TRAFFIC_SIMULATOR lines to [simulator]. TRAFFIC_RANGES=1 gives every robot the DiddyBorg's four
+# HC-SR04s (RANGE_MODULES) and a range component for each: its pathfinder localises against the map.
 traffic_world() {
   cd "$DIDDY_SOURCE_DIR"
   world_config "$@" >"$WORK/world.toml"
@@ -41,6 +42,11 @@ world_tables() {
   done
   printf '[traffic]\nlanes = "maps/warehouse.lanes.toml"\nrobots = [%s]\n' "$names"
   printf '[simulator]\nrate = 0.0\nlockstep_timeout_ms = 1000\nmap = "maps/warehouse.yaml"\n%s\n' "${TRAFFIC_SIMULATOR:-}"
+  if [ -n "${TRAFFIC_RANGES:-}" ]; then
+    while read -r socket _ x y yaw; do
+      printf '[[simulator.ultrasonic]]\nsocket = %s\nx_m = %s\ny_m = %s\nyaw_deg = %s\n' "$socket" "$x" "$y" "$yaw"
+    done <<<"$RANGE_MODULES"
+  fi
   for robot in "$@"; do
     read -r name x y bearing volts <<<"$robot"
     printf '[[simulator.robots]]\nname = "%s"\nstart_x = %s\nstart_y = %s\nstart_bearing_deg = %s\n' "$name" "$x" "$y" "$bearing"
@@ -51,16 +57,29 @@ world_tables() {
 # robot_stack_loads NAME / robot_stack_tables NAME X Y BEARING: one robot's components (its
 # magnetometer, accelerometer, pathfinder on traffic's grants, and robot) as a host's load entries,
 # and their config tables: the same whichever host loads them.
+# With TRAFFIC_RANGES, a range component per module of RANGE_MODULES too.
 robot_stack_loads() {
-  local kind
+  local kind socket name
   for kind in magnetometer accelerometer pathfinder robot; do printf '"%s-%s=%s.so", ' "$1" "$kind" "$kind"; done
+  [ -z "${TRAFFIC_RANGES:-}" ] && return
+  while read -r socket name _; do printf '"%s-%s=range.so", ' "$1" "$name"; done <<<"$RANGE_MODULES"
 }
 robot_stack_tables() {
-  local kind
+  local kind socket name x y yaw
   printf '[%s-pathfinder]\nrobot = "%s"\ntraffic = true\nsource = "direct"\nmap = "maps/warehouse.yaml"\n' "$1" "$1"
   printf 'start_x = %s\nstart_y = %s\nstart_bearing_deg = %s\n' "$2" "$3" "$4"
   for kind in magnetometer accelerometer robot; do printf '[%s-%s]\nrobot = "%s"\n' "$1" "$kind" "$1"; done
+  [ -z "${TRAFFIC_RANGES:-}" ] && return
+  while read -r socket name x y yaw; do
+    printf '[%s-%s]\nrobot = "%s"\nmodule = %s\nx_m = %s\ny_m = %s\nyaw_deg = %s\n' "$1" "$name" "$1" "$socket" "$x" "$y" "$yaw"
+  done <<<"$RANGE_MODULES"
 }
+
+# The DiddyBorg's four HC-SR04s (docs/simulator-sensors.md): socket, name, x, y, yaw.
+RANGE_MODULES="1 range_front 0.12 0.0 0.0
+2 range_left 0.11 0.06 30.0
+3 range_right 0.11 -0.06 -30.0
+4 range_rear -0.12 0.0 180.0"
 
 # move_and_wait NAME PLACE...: sends the robot and waits in the background for its arrival; its
 # pid is in MOVE_PID, its output in $WORK/move-NAME.txt.
@@ -102,6 +121,27 @@ assert last, "no ground truth recorded"
 touched = {name: row["contacts"] for name, row in last.items() if int(row["contacts"]) != 0}
 assert not touched, touched
 print(f"ok - {sys.argv[2]}: no robot touched another or a wall")
+PY
+}
+
+# estimate_within METRES: every robot's estimate was within METRES of its true position at every
+# step both were recorded.
+estimate_within() {
+  wait_until_read "$TRACE_PID"
+  python3 - "$WORK/world.csv" "$1" <<'PY' || fail "an estimate drifted more than $1 m from its robot"
+import csv, math, sys
+truth, worst = {}, {}
+for row in csv.DictReader(open(sys.argv[1])):
+    key = (row.get("robot"), row["utime"])
+    if row["channel"] == "DIDDY_GROUND_TRUTH":
+        truth[key] = (float(row["x"]), float(row["y"]))
+    elif row["channel"] == "DIDDY_PHYSICAL_STATE" and key in truth:
+        error = math.hypot(float(row["x"]) - truth[key][0], float(row["y"]) - truth[key][1])
+        worst[key[0]] = max(worst.get(key[0], 0.0), error)
+assert worst, "no estimate recorded beside its truth"
+assert max(worst.values()) <= float(sys.argv[2]), worst
+print("ok - every estimate within " + sys.argv[2] + " m of its robot: " +
+      ", ".join(f"{name} {error:.3f} m at worst" for name, error in sorted(worst.items())))
 PY
 }
 
