@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# Transport tasks per hour with N robots in the warehouse: the issue's throughput benchmark. For
+# each N, one host in lockstep holds traffic, the dispatcher, N robot stacks with their four range
+# sensors (tests/e2e/traffic_lib.sh's world, as the fleet tests run it) and the simulator, beside
+# diddy-dbwriter. From a seeded stream of tasks between random stations, the dispatcher is kept
+# 2 × N tasks ahead, for --seconds of robot time. It reports the tasks delivered per robot hour,
+# each N's share of N times the one-robot figure (the goal: at least 70 % at 10 robots), the
+# contacts, traffic's deadlocks and its longest hold, and the real-time factor.
+#
+#   bench/fleet/task-throughput.sh [--robots "1 5 10"] [--seconds 3600]
+# Runs in a private network namespace (only lo), under the build lock unless
+# DIDDY_BENCH_SHARE_CPU=1, from the build in $DIDDY_BUILD (default build/).
+set -euo pipefail
+source "$(dirname "$0")/fleet_bench_lib.sh" task-throughput "1 5 10" 3600 "$@"
+source "$root/tests/e2e/traffic_lib.sh"  # world_config: the fleet tests' world
+trap 'kill $(jobs -p) 2>/dev/null || true; if [ -n "${DIDDY_BENCH_KEEP:-}" ]; then echo "kept $work" >&2; else rm -rf "$work"; fi' EXIT
+cd "$root"  # the world names maps/ from here
+export PATH="$build/bin:$PATH"
+
+# Where the robots start, each on a place no route needs: the six bays, the two docks, and two
+# nodes of the bottom road (docs/traffic.md's warehouse).
+starts=("1.35 1.45 0.0" "1.35 2.85 0.0" "1.35 4.25 0.0" "1.35 5.65 0.0" "1.35 7.05 0.0" "1.35 8.45 0.0"
+        "4.25 0.35 270.0" "7.00 0.35 270.0" "5.60 0.35 270.0" "8.30 0.35 270.0")
+
+printf '| robots | tasks delivered | per robot hour | share of N x 1 robot | contacts | deadlocks | longest hold, s | holds over 10 s | real-time factor |\n'
+printf '|---|---|---|---|---|---|---|---|---|\n'
+one_robot=""
+for n in $robots; do
+  [ "$n" -le ${#starts[@]} ] || { echo "task-throughput: at most ${#starts[@]} robots have a start place" >&2; exit 2; }
+  run="$work/$n"
+  mkdir -p "$run"
+  world=()
+  for i in $(seq "$n"); do world+=("r$i ${starts[$((i - 1))]}"); done
+  TRAFFIC_RANGES=1 TRAFFIC_LOADS='"dispatcher.so", ' world_config "${world[@]}" >"$run/world.toml"
+  diddy-dbwriter --database "$run/whiteboard.db" >"$run/dbwriter.log" 2>&1 &
+  writer=$!
+  diddy-host --config "$run/world.toml" >"$run/world.log" 2>&1 &
+  host=$!
+  for _ in $(seq 600); do
+    diddy-ctl --timeout 1 task list --json 2>/dev/null | grep -q '"ready": true' && break
+    kill -0 "$host" 2>/dev/null || { tail -n 20 "$run/world.log" >&2; exit 1; }
+    sleep 0.2
+  done
+  # Keep the dispatcher 2 x N tasks ahead, from a seeded stream of station pairs, for --seconds
+  # of robot time from the first task; the window's robot and wall times go to window.txt.
+  python3 - "$n" "$seconds" "$run/window.txt" <<'PY'
+import json, random, subprocess, sys, time, tomllib
+n, seconds, window = int(sys.argv[1]), float(sys.argv[2]), sys.argv[3]
+places = tomllib.load(open("maps/warehouse.lanes.toml", "rb"))["places"]
+stations = [p["name"] for p in places if p["kind"] == "station"]
+stream = random.Random(2026)
+def ctl(*args):
+    return subprocess.run(["diddy-ctl", "--timeout", "3", *args], capture_output=True, text=True)
+def sim_now():
+    # A host busy stepping many robots may miss a list's 3 s: asked again, ten times at most.
+    for _ in range(10):
+        listed = ctl("--json", "list")
+        hosts = [e["utime"] for e in json.loads(listed.stdout or "[]") if e["kind"] == "host"]
+        if hosts:
+            return hosts[0] / 1e6
+    sys.exit(f"task-throughput: no host answered diddy-ctl list ten times: {listed.stdout}{listed.stderr}")
+start = None
+while True:
+    now = sim_now()
+    if start is None:
+        start, wall_start = now, time.time()
+    elif now - start >= seconds:
+        break
+    tasks = json.loads(ctl("task", "list", "--json").stdout)["tasks"]
+    open_tasks = [t for t in tasks if t["state"] not in ("delivered", "cancelled")]
+    for _ in range(2 * n - len(open_tasks)):
+        pickup, dropoff = stream.sample(stations, 2)
+        added = ctl("task", "add", pickup, dropoff)
+        if added.returncode != 0:
+            sys.exit(f"task-throughput: task add {pickup} {dropoff}: {added.stdout}{added.stderr}")
+    time.sleep(0.5)
+open(window, "w").write(f"{start} {now} {wall_start} {time.time()}\n")
+PY
+  read -r start_sim end_sim start_wall end_wall <"$run/window.txt"
+  diddy-ctl --json traffic >"$run/traffic.json"
+  kill -TERM "$host"; wait "$host" || true
+  sleep 1  # the writer's last commit
+  kill -TERM "$writer"; wait "$writer" || true
+  python3 - "$n" "$run" "$start_sim" "$end_sim" "$start_wall" "$end_wall" "$one_robot" >"$run/row.txt" <<'PY'
+import json, re, sqlite3, sys
+n, run, s0, s1, w0, w1, one = sys.argv[1:]
+n = int(n); s0, s1 = float(s0) * 1e6, float(s1) * 1e6
+db = sqlite3.connect(f"file:{run}/whiteboard.db?mode=ro", uri=True)
+delivered = db.execute("SELECT COUNT(*) FROM task_event WHERE event = 'delivered' AND utime BETWEEN ? AND ?",
+                       (s0, s1)).fetchone()[0]
+hours = (s1 - s0) / 3.6e9
+per_robot_hour = delivered / hours / n
+share = "-" if not one else f"{per_robot_hour / float(one) * 100:.0f} %"
+log = open(f"{run}/world.log").read()
+# The simulator's last line: "contacts with walls and obstacles N" (", obstacles and robots" with two or more).
+contacts = re.findall(r"contacts with walls(?:, obstacles and robots| and obstacles) (\d+)", log)
+traffic = json.load(open(f"{run}/traffic.json"))
+holds = [r["longest_hold_s"] for r in traffic["robots"]]
+over = sum(1 for h in holds if h > 10.0)
+rtf = (s1 - s0) / 1e6 / (float(w1) - float(w0))
+print(f"| {n} | {delivered} | {per_robot_hour:.2f} | {share} | {contacts[-1] if contacts else '?'} | "
+      f"{traffic.get('deadlocks', '?')} | {max(holds):.1f} | {over} of {n} robots | {rtf:.1f} |")
+open(f"{run}/per_robot_hour", "w").write(f"{per_robot_hour}\n")
+PY
+  cat "$run/row.txt"
+  [ "$n" -ne 1 ] || one_robot=$(cat "$run/per_robot_hour")
+done
