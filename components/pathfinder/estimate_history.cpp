@@ -18,7 +18,7 @@ std::optional<std::size_t> EstimateHistory::place(const TimedRange& late) {
     auto at = std::lower_bound(entries_.begin(), entries_.end(), late.utime,
                                [](const HistoryEntry& entry, int64_t utime) { return entry.group.utime < utime; });
     if (at == entries_.end()) return std::nullopt;  // after every group: not late
-    at->ranges.push_back(late);
+    insert_in_order(at->ranges, late);
     return static_cast<std::size_t>(at - entries_.begin());
 }
 
@@ -49,6 +49,11 @@ Placement EstimateHistory::place(const Sample& late) {
         // A group of its own between two processed ones: the estimator before it is the one
         // before the next (the state after the one before it).
         HistoryEntry entry{late, at->decided_before, at->before, at->standstill_before, {}};
+        // The range readings up to its utime now follow it, as they would have in time.
+        auto& later = at->ranges;
+        const auto split = std::find_if(later.begin(), later.end(), [&](const TimedRange& r) { return r.utime > late.utime; });
+        entry.ranges.assign(std::make_move_iterator(later.begin()), std::make_move_iterator(split));
+        later.erase(later.begin(), split);
         at = entries_.insert(at, std::move(entry));
     }
     placement.replay_from = static_cast<std::size_t>(at - entries_.begin());

@@ -28,7 +28,7 @@ struct HistoryEntry {
     Estimator before;                                        // the estimator before the group
     Standstill standstill_before;
     // Range readings applied after the group (localisation against the map): those from after
-    // the group before it up to its own utime.
+    // the group before it up to its own utime, in applied_before order.
     std::vector<TimedRange> ranges;
 };
 
@@ -47,7 +47,8 @@ public:
     // Puts a late sample into its group (or a new one); says where to filter again from.
     Placement place(const Sample& late);
     // A range reading for a group already processed: into the first group at or after its
-    // utime; says where to filter again from. None when it is older than every group kept.
+    // utime, in order among that group's; says where to filter again from. None when it is
+    // older than every group kept.
     std::optional<std::size_t> place(const TimedRange& late);
     // The first entry whose interval (from the entry before it) was driven with a power from
     // `utime` on: where to filter again from when that power turns out other than expected.

@@ -17,11 +17,12 @@ constexpr double radians(double degrees) { return degrees * std::numbers::pi / 1
 std::optional<ExpectedRange> expected_range(const map::OccupancyGrid& map, const Estimate& pose,
                                             const RangeMeasurement& sensor, double reach_m,
                                             const ExpectedRangeSettings& settings) {
+    // The sensor's place and its beam's axis, as the costmap has them (range_observation.hpp).
+    const planning::RangeReading beam = in_world(sensor, pose, settings.max_range_m);
+    const map::WorldPoint at = beam.origin;
     // The world's angles run counter-clockwise from east; the compass bearing clockwise from north.
     const double heading = radians(90.0 - pose.bearing_deg);
     const double fx = std::cos(heading), fy = std::sin(heading);
-    const map::WorldPoint at{pose.x + sensor.mount_x_m * fx - sensor.mount_y_m * fy,
-                             pose.y + sensor.mount_x_m * fy + sensor.mount_y_m * fx};
     // How the sensor's place moves as the heading turns.
     const Eigen::Vector2d at_per_heading(-sensor.mount_x_m * fy - sensor.mount_y_m * fx,
                                          sensor.mount_x_m * fx - sensor.mount_y_m * fy);
@@ -31,7 +32,7 @@ std::optional<ExpectedRange> expected_range(const map::OccupancyGrid& map, const
     std::optional<map::RayHit> nearest;
     double nearest_direction = 0.0;
     for (const double direction :
-         map::cone_ray_directions(heading + radians(sensor.mount_yaw_deg), sensor.cone_deg, rays)) {
+         map::cone_ray_directions(radians(90.0 - beam.bearing_deg), sensor.cone_deg, rays)) {
         const auto hit = map::cast_ray(map, at, direction, reach);
         if (!hit || hit->cos_incidence < least_cos) continue;
         if (!nearest || hit->distance_m < nearest->distance_m) {

@@ -1,5 +1,6 @@
 #include "map_localisation.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace diddy::pathfinder {
@@ -27,6 +28,17 @@ RangeFix localise(FusedEstimator& filter, const map::OccupancyGrid& map, const R
                                settings.gate_sd)
                ? RangeFix::used
                : RangeFix::refused;
+}
+
+bool applied_before(const TimedRange& a, const TimedRange& b) {
+    return a.utime != b.utime ? a.utime < b.utime : a.sensor < b.sensor;
+}
+
+bool insert_in_order(std::vector<TimedRange>& ranges, TimedRange range) {
+    const auto at = std::upper_bound(ranges.begin(), ranges.end(), range, applied_before);
+    const bool last = at == ranges.end();
+    ranges.insert(at, std::move(range));
+    return last;
 }
 
 void RangeFixCounts::count(RangeFix fix) {

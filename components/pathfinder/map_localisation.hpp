@@ -23,6 +23,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace diddy::pathfinder {
 
@@ -30,15 +31,21 @@ struct MapLocalisationSettings {
     bool enabled = true;        // with a map and the fused estimator: [pathfinder] localise
     double range_sd_m = 0.03;   // the sensor's noise, the map's 5 cm cells, the reading's age
     double gate_sd = 3.0;       // innovations beyond this many standard deviations: refused
-    double min_range_m = 0.05;  // nearer: the module's minimum range, which says no distance
+    double min_range_m = 0.05;  // nearer: about the HC-SR04's minimum range (2 cm), which says no distance
     ExpectedRangeSettings expected;
 };
 
 struct TimedRange {
     int64_t utime = 0;
+    std::string sensor;  // with the utime, the order readings are applied in: the same however they came
     RangeMeasurement measurement;
     bool counted = false;  // its outcome is in the counts (a replay applies it again, uncounted)
 };
+
+// By utime, then by sensor: the order in which a group's readings are applied.
+bool applied_before(const TimedRange& a, const TimedRange& b);
+// Into `ranges` (kept in that order) at its place; returns whether it went last.
+bool insert_in_order(std::vector<TimedRange>& ranges, TimedRange range);
 
 enum class RangeFix {
     used,
@@ -51,7 +58,7 @@ enum class RangeFix {
 RangeFix localise(FusedEstimator& filter, const map::OccupancyGrid& map, const RangeMeasurement& reading,
                   const MapLocalisationSettings& settings);
 
-// How many readings of each outcome, for the pathfinder's status.
+// How many readings of each outcome, for the pathfinder's log.
 struct RangeFixCounts {
     int64_t used = 0;
     int64_t refused = 0;

@@ -113,11 +113,7 @@ void Pathfinder::estimate_with(const Sample& group, MovementState decided_before
     if (estimator_.kind() == EstimatorKind::dead_reckoning && standstill_.observe(decided_before, group)) {
         estimator_.stand_still();
     }
-    for (TimedRange& range : ranges) {
-        const auto fix = estimator_.localise(*settings_.planning.map, range.measurement, settings_.localisation);
-        if (fix && !range.counted) range_fixes_.count(*fix);
-        range.counted = true;
-    }
+    for (TimedRange& range : ranges) apply_range(range);
 }
 
 bool Pathfinder::localising() const {
@@ -127,19 +123,36 @@ bool Pathfinder::localising() const {
 void Pathfinder::localise_with(const TimedRange& range) {
     const auto last = estimator_.last_utime();
     if (!last || range.utime > *last) {
-        // Applied after the first group at or after its utime (in utime order: the range
-        // component's readings come in order, but two sensors' may not).
-        const auto at = std::upper_bound(pending_ranges_.begin(), pending_ranges_.end(), range.utime,
-                                         [](int64_t utime, const TimedRange& r) { return utime < r.utime; });
-        pending_ranges_.insert(at, range);
+        // Applied after the first group at or after its utime. While no group comes (a silent
+        // compass), they are kept no longer than a sensor takes to count as silent.
+        insert_in_order(pending_ranges_, range);
+        const auto stale = std::find_if(pending_ranges_.begin(), pending_ranges_.end(), [&](const TimedRange& r) {
+            return r.utime >= pending_ranges_.back().utime - settings_.stale_after_us;
+        });
+        range_fixes_.too_late += stale - pending_ranges_.begin();
+        pending_ranges_.erase(pending_ranges_.begin(), stale);
         return;
     }
-    // Its group was processed already (it came after the next sensor sample): filter again from there.
-    if (const auto entry = history_.place(range)) {
-        replay_from(*entry);
-    } else {
+    // Its group was processed already (it came after the next sensor sample): filter again from
+    // there; or, when it goes last in the newest group, apply it now, which is the same.
+    const auto entry = history_.place(range);
+    if (!entry) {
         ++range_fixes_.too_late;
+        return;
     }
+    auto& ranges = history_.entries()[*entry].ranges;
+    const bool went_last = !ranges.back().counted && ranges.back().utime == range.utime && ranges.back().sensor == range.sensor;
+    if (*entry + 1 == history_.entries().size() && went_last) {
+        apply_range(ranges.back());
+    } else {
+        replay_from(*entry);
+    }
+}
+
+void Pathfinder::apply_range(TimedRange& range) {
+    const auto fix = estimator_.localise(*settings_.planning.map, range.measurement, settings_.localisation);
+    if (fix && !range.counted) range_fixes_.count(*fix);
+    range.counted = true;
 }
 
 void Pathfinder::replay_from(std::size_t entry) {
@@ -154,11 +167,10 @@ void Pathfinder::replay_from(std::size_t entry) {
 }
 
 ProcessedGroup Pathfinder::process(const Sample& group) {
-    std::vector<TimedRange> ranges;
-    while (!pending_ranges_.empty() && pending_ranges_.front().utime <= group.utime) {
-        ranges.push_back(pending_ranges_.front());
-        pending_ranges_.pop_front();
-    }
+    const auto after = std::find_if(pending_ranges_.begin(), pending_ranges_.end(),
+                                    [&](const TimedRange& r) { return r.utime > group.utime; });
+    std::vector<TimedRange> ranges(std::make_move_iterator(pending_ranges_.begin()), std::make_move_iterator(after));
+    pending_ranges_.erase(pending_ranges_.begin(), after);
     history_.record({group, last_movement_state_, estimator_, standstill_, std::move(ranges)});
     const std::optional<int64_t> group_before = estimator_.last_utime();
     const CommandedPower power_before = powers_.in_effect_at(group_before);
@@ -425,7 +437,7 @@ MeasurementOutcome Pathfinder::on_range(const Reading& reading) {
     }
     const RangeMeasurement& measurement = std::get<RangeMeasurement>(parsed);
     safety_.observe(reading.sensor, reading.utime, measurement);
-    if (localising()) localise_with({reading.utime, measurement});
+    if (localising()) localise_with({reading.utime, reading.sensor, measurement});
     if (!planner_) return outcome;  // no map to mark: the safety layer alone uses it
     outcome.costmap_changed = planner_->observe(measurement, estimate());
     // Under traffic the route is the grant: the traffic component, not the costmap, routes.

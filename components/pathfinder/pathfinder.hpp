@@ -199,6 +199,8 @@ private:
     // A range reading for the estimate: kept for the first group at or after it, or placed into
     // its group in the history and filtered again from there.
     void localise_with(const TimedRange& range);
+    // One reading against the map, counted the first time only.
+    void apply_range(TimedRange& range);
     void replay_from(std::size_t entry);
 
     PathfinderSettings settings_;
@@ -233,7 +235,7 @@ private:
     std::optional<std::string> replan_pending_;
     std::string route_problem_;
     int64_t replans_ = 0;
-    std::deque<TimedRange> pending_ranges_;  // by utime, for the next groups
+    std::vector<TimedRange> pending_ranges_;  // in applied_before order, for the next groups
     RangeFixCounts range_fixes_;
 };
 

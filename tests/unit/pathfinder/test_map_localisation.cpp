@@ -142,9 +142,9 @@ PathfinderSettings standing_believed_west(bool localise = true) {
     return settings;
 }
 
-diddy::pathfinder::Reading range_reading(int64_t utime, double range_m) {
-    return {utime, "range_front", 0, {{"range", range_m}, {"echo", 1.0}, {"mount_x", 0.12}, {"mount_y", 0.0},
-                                      {"mount_yaw", 0.0}, {"cone", 15.0}}};
+diddy::pathfinder::Reading range_reading(int64_t utime, double range_m, const std::string& sensor = "range_front") {
+    return {utime, sensor, 0, {{"range", range_m}, {"echo", 1.0}, {"mount_x", 0.12}, {"mount_y", 0.0},
+                               {"mount_yaw", 0.0}, {"cone", 15.0}}};
 }
 
 void group(Pathfinder& pathfinder, int64_t utime) {
@@ -188,6 +188,35 @@ TEST_CASE("pathfinder: a range reading counts after its group, whether it came b
     CHECK(test::same_bits(before.estimate().bearing_deg, after.estimate().bearing_deg));
     CHECK(before.range_fixes().used == 20);
     CHECK(after.range_fixes().used == 20);  // each counted once, however often replayed
+}
+
+TEST_CASE("pathfinder: two sensors' readings of one utime count in one order, whichever came first") {
+    // Two readings of the front wall that disagree by 1 cm: the second one applied moves the
+    // estimate less, so the order shows in the last bits.
+    Pathfinder one(standing_believed_west());
+    Pathfinder other(standing_believed_west());
+    for (int i = 0; i < 10; ++i) {
+        const int64_t utime = t0 + i * step;
+        one.on_measurement(range_reading(utime, kTrueRange, "range_a"), utime);
+        one.on_measurement(range_reading(utime, kTrueRange + 0.01, "range_b"), utime);
+        group(one, utime);
+        other.on_measurement(range_reading(utime, kTrueRange + 0.01, "range_b"), utime);
+        group(other, utime);
+        other.on_measurement(range_reading(utime, kTrueRange, "range_a"), utime);  // late, and first of the two
+    }
+    CHECK(test::same_bits(one.estimate().x, other.estimate().x));
+    CHECK(one.range_fixes().used == 20);
+    CHECK(other.range_fixes().used == 20);
+}
+
+TEST_CASE("pathfinder: readings kept for groups that do not come are dropped after stale_after_ms") {
+    Pathfinder pathfinder(standing_believed_west());
+    group(pathfinder, t0);
+    // The compass and the accelerometer fall silent; the range sensor goes on for a second.
+    for (int i = 1; i <= 100; ++i) pathfinder.on_measurement(range_reading(t0 + i * step, kTrueRange), t0 + i * step);
+    CHECK(pathfinder.range_fixes().too_late == 49);  // those more than 500 ms before the newest
+    group(pathfinder, t0 + 101 * step);
+    CHECK(pathfinder.range_fixes().used == 51);
 }
 
 TEST_CASE("pathfinder: a reading older than every group it keeps is counted as too late, not used") {
