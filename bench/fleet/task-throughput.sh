@@ -8,6 +8,7 @@
 # contacts, traffic's deadlocks and its longest hold, and the real-time factor.
 #
 #   bench/fleet/task-throughput.sh [--robots "1 5 10"] [--seconds 3600]
+# The share of N x one robot needs 1 first in --robots.
 # Runs in a private network namespace (only lo), under the build lock unless
 # DIDDY_BENCH_SHARE_CPU=1, from the build in $DIDDY_BUILD (default build/).
 set -euo pipefail
@@ -17,8 +18,8 @@ trap 'kill $(jobs -p) 2>/dev/null || true; if [ -n "${DIDDY_BENCH_KEEP:-}" ]; th
 cd "$root"  # the world names maps/ from here
 export PATH="$build/bin:$PATH"
 
-# Where the robots start, each on a place no route needs: the six bays, the two docks, and two
-# nodes of the bottom road (docs/traffic.md's warehouse).
+# Where the robots start: the six bays, the two docks and two nodes of the bottom road
+# (docs/traffic.md's warehouse). A robot idle in another's way is sent to park.
 starts=("1.35 1.45 0.0" "1.35 2.85 0.0" "1.35 4.25 0.0" "1.35 5.65 0.0" "1.35 7.05 0.0" "1.35 8.45 0.0"
         "4.25 0.35 270.0" "7.00 0.35 270.0" "5.60 0.35 270.0" "8.30 0.35 270.0")
 
@@ -36,11 +37,14 @@ for n in $robots; do
   writer=$!
   diddy-host --config "$run/world.toml" >"$run/world.log" 2>&1 &
   host=$!
+  ready=""
   for _ in $(seq 600); do
-    diddy-ctl --timeout 1 task list --json 2>/dev/null | grep -q '"ready": true' && break
+    listed=$(diddy-ctl --timeout 1 task list --json 2>/dev/null || true)
+    case "$listed" in *'"ready": true'*) ready=1; break ;; esac
     kill -0 "$host" 2>/dev/null || { tail -n 20 "$run/world.log" >&2; exit 1; }
     sleep 0.2
   done
+  [ -n "$ready" ] || { echo "task-throughput: the dispatcher was not ready after 2 minutes: see $run/world.log" >&2; exit 1; }
   # Keep the dispatcher 2 x N tasks ahead, from a seeded stream of station pairs, for --seconds
   # of robot time from the first task; the window's robot and wall times go to window.txt.
   python3 - "$n" "$seconds" "$run/window.txt" <<'PY'
@@ -51,14 +55,19 @@ stations = [p["name"] for p in places if p["kind"] == "station"]
 stream = random.Random(2026)
 def ctl(*args):
     return subprocess.run(["diddy-ctl", "--timeout", "3", *args], capture_output=True, text=True)
-def sim_now():
-    # A host busy stepping many robots may miss a list's 3 s: asked again, ten times at most.
+def answer(args, pick):
+    # A host busy stepping many robots may miss a request's 3 s: asked again, ten times at most.
     for _ in range(10):
-        listed = ctl("--json", "list")
-        hosts = [e["utime"] for e in json.loads(listed.stdout or "[]") if e["kind"] == "host"]
-        if hosts:
-            return hosts[0] / 1e6
-    sys.exit(f"task-throughput: no host answered diddy-ctl list ten times: {listed.stdout}{listed.stderr}")
+        reply = ctl(*args)
+        try:
+            picked = pick(json.loads(reply.stdout))
+        except (ValueError, KeyError, IndexError, StopIteration):
+            continue
+        if picked is not None:
+            return picked
+    sys.exit(f"task-throughput: diddy-ctl {' '.join(args)} got no answer ten times: {reply.stdout}{reply.stderr}")
+def sim_now():
+    return answer(["--json", "list"], lambda hosts: next(e["utime"] / 1e6 for e in hosts if e["kind"] == "host"))
 start = None
 while True:
     now = sim_now()
@@ -66,7 +75,7 @@ while True:
         start, wall_start = now, time.time()
     elif now - start >= seconds:
         break
-    tasks = json.loads(ctl("task", "list", "--json").stdout)["tasks"]
+    tasks = answer(["task", "list", "--json"], lambda listed: listed["tasks"])
     open_tasks = [t for t in tasks if t["state"] not in ("delivered", "cancelled")]
     for _ in range(2 * n - len(open_tasks)):
         pickup, dropoff = stream.sample(stations, 2)
@@ -77,7 +86,7 @@ while True:
 open(window, "w").write(f"{start} {now} {wall_start} {time.time()}\n")
 PY
   read -r start_sim end_sim start_wall end_wall <"$run/window.txt"
-  diddy-ctl --json traffic >"$run/traffic.json"
+  for _ in 1 2 3; do diddy-ctl --json traffic >"$run/traffic.json" 2>/dev/null && break; done
   kill -TERM "$host"; wait "$host" || true
   sleep 1  # the writer's last commit
   kill -TERM "$writer"; wait "$writer" || true

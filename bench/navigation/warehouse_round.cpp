@@ -2,6 +2,7 @@
 
 #include "pathfinder_config.hpp"
 #include "settings_from_config.hpp"  // the simulator's
+#include "ultrasonic_settings.hpp"
 
 #include <diddy/config.hpp>
 
@@ -9,30 +10,6 @@ namespace diddy::navigation {
 namespace {
 
 Config config_of(const std::string& section, const std::string& text) { return Config(section, toml::parse(text)); }
-
-// The DiddyBorg's usual four (simulator::diddyborg_ultrasonic_modules, docs/simulator-sensors.md).
-const char* const kModules = R"(
-[[ultrasonic]]
-socket = 1
-x_m = 0.12
-y_m = 0.0
-yaw_deg = 0.0
-[[ultrasonic]]
-socket = 2
-x_m = 0.11
-y_m = 0.06
-yaw_deg = 30.0
-[[ultrasonic]]
-socket = 3
-x_m = 0.11
-y_m = -0.06
-yaw_deg = -30.0
-[[ultrasonic]]
-socket = 4
-x_m = -0.12
-y_m = 0.0
-yaw_deg = 180.0
-)";
 
 }  // namespace
 
@@ -42,7 +19,8 @@ TrialSettings warehouse_round(const std::string& maps_dir, uint64_t seed, bool l
     const std::string start = "start_x = 2.10\nstart_y = 1.70\nstart_bearing_deg = 90.0\n";  // the road's west end
     TrialSettings trial;
     trial.simulator = simulator::settings_from_config(config_of(
-        "simulator", "sensors = \"xloborg\"\nseed = " + std::to_string(seed) + "\n" + map + start + kModules));
+        "simulator", "sensors = \"xloborg\"\nseed = " + std::to_string(seed) + "\n" + map + start));
+    trial.simulator.ultrasonic.modules = simulator::diddyborg_ultrasonic_modules();
     trial.pathfinder = pathfinder::settings_from_config(
                            config_of("pathfinder", "estimator = \"fused\"\n" + map + start + "localise = " +
                                                        (localise ? "true" : "false") + "\n" + pathfinder_lines))

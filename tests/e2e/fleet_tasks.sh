@@ -27,7 +27,7 @@ wait_for_task 1 delivered 600
 wait_for_task 2 delivered 600
 no_contacts "two tasks delivered"
 # Without the map, the estimates drift by up to 0.12 m over these tasks (they did in the run
-# before the range sensors came); with it, they stay within a centimetre or so.
+# before the range sensors came); with it, within 1 to 2 cm.
 estimate_within 0.05
 
 # A task cancelled on its way stops its robot short of the dropoff, and says where the load is.

@@ -35,14 +35,14 @@ world_config() {
 # world_tables "NAME X Y BEARING [VOLTS]"...: [traffic] and [simulator], with a
 # [[simulator.robots]] table per robot.
 world_tables() {
-  local robot name x y bearing volts names=""
+  local robot name x y bearing volts socket yaw names=""
   for robot in "$@"; do
     read -r name _ <<<"$robot"
     names+="${names:+, }\"$name\""
   done
   printf '[traffic]\nlanes = "maps/warehouse.lanes.toml"\nrobots = [%s]\n' "$names"
   printf '[simulator]\nrate = 0.0\nlockstep_timeout_ms = 1000\nmap = "maps/warehouse.yaml"\n%s\n' "${TRAFFIC_SIMULATOR:-}"
-  if [ -n "${TRAFFIC_RANGES:-}" ]; then
+  if [ "${TRAFFIC_RANGES:-}" = 1 ]; then
     while read -r socket _ x y yaw; do
       printf '[[simulator.ultrasonic]]\nsocket = %s\nx_m = %s\ny_m = %s\nyaw_deg = %s\n' "$socket" "$x" "$y" "$yaw"
     done <<<"$RANGE_MODULES"
@@ -57,11 +57,11 @@ world_tables() {
 # robot_stack_loads NAME / robot_stack_tables NAME X Y BEARING: one robot's components (its
 # magnetometer, accelerometer, pathfinder on traffic's grants, and robot) as a host's load entries,
 # and their config tables: the same whichever host loads them.
-# With TRAFFIC_RANGES, a range component per module of RANGE_MODULES too.
+# With TRAFFIC_RANGES=1, a range component per module of RANGE_MODULES too.
 robot_stack_loads() {
   local kind socket name
   for kind in magnetometer accelerometer pathfinder robot; do printf '"%s-%s=%s.so", ' "$1" "$kind" "$kind"; done
-  [ -z "${TRAFFIC_RANGES:-}" ] && return
+  [ "${TRAFFIC_RANGES:-}" = 1 ] || return 0
   while read -r socket name _; do printf '"%s-%s=range.so", ' "$1" "$name"; done <<<"$RANGE_MODULES"
 }
 robot_stack_tables() {
@@ -69,7 +69,7 @@ robot_stack_tables() {
   printf '[%s-pathfinder]\nrobot = "%s"\ntraffic = true\nsource = "direct"\nmap = "maps/warehouse.yaml"\n' "$1" "$1"
   printf 'start_x = %s\nstart_y = %s\nstart_bearing_deg = %s\n' "$2" "$3" "$4"
   for kind in magnetometer accelerometer robot; do printf '[%s-%s]\nrobot = "%s"\n' "$1" "$kind" "$1"; done
-  [ -z "${TRAFFIC_RANGES:-}" ] && return
+  [ "${TRAFFIC_RANGES:-}" = 1 ] || return 0
   while read -r socket name x y yaw; do
     printf '[%s-%s]\nrobot = "%s"\nmodule = %s\nx_m = %s\ny_m = %s\nyaw_deg = %s\n' "$1" "$name" "$1" "$socket" "$x" "$y" "$yaw"
   done <<<"$RANGE_MODULES"
@@ -132,7 +132,9 @@ estimate_within() {
 import csv, math, sys
 truth, worst = {}, {}
 for row in csv.DictReader(open(sys.argv[1])):
-    key = (row.get("robot"), row["utime"])
+    if not row.get("robot") or not row.get("y"):  # a line still being written
+        continue
+    key = (row["robot"], row["utime"])
     if row["channel"] == "DIDDY_GROUND_TRUTH":
         truth[key] = (float(row["x"]), float(row["y"]))
     elif row["channel"] == "DIDDY_PHYSICAL_STATE" and key in truth:
