@@ -7,6 +7,19 @@
 
 namespace diddy::map {
 
+namespace {
+
+// A box's edge in cells from the origin. An edge given on a cell line (0.7 m on a 0.05 m grid)
+// divides to 13.999999999999998: snapped back to the line, so the box does not take a cell it
+// only touches.
+double edge_in_cells(double metres_from_origin, double resolution) {
+    const double cells = metres_from_origin / resolution;
+    const double line = std::round(cells);
+    return std::abs(cells - line) < 1e-6 ? line : cells;
+}
+
+}  // namespace
+
 std::string describe(const Box& box) {
     return fmt::format("box ({:g}, {:g})-({:g}, {:g})", box.x_min, box.y_min, box.x_max, box.y_max);
 }
@@ -37,10 +50,14 @@ OccupancyGrid with_obstacles(const OccupancyGrid& grid, const std::vector<Box>& 
     const WorldPoint origin = grid.origin();
     for (const Box& box : boxes) {
         // Columns and rows from the bottom whose squares overlap the box with a positive area.
-        const int first_column = std::max(0, static_cast<int>(std::floor((box.x_min - origin.x) / resolution)));
-        const int last_column = std::min(grid.width(), static_cast<int>(std::ceil((box.x_max - origin.x) / resolution)));
-        const int first_up = std::max(0, static_cast<int>(std::floor((box.y_min - origin.y) / resolution)));
-        const int last_up = std::min(grid.height(), static_cast<int>(std::ceil((box.y_max - origin.y) / resolution)));
+        const auto first = [&](double edge, double from) {
+            return std::max(0, static_cast<int>(std::floor(edge_in_cells(edge - from, resolution))));
+        };
+        const auto last = [&](double edge, double from, int cells) {
+            return std::min(cells, static_cast<int>(std::ceil(edge_in_cells(edge - from, resolution))));
+        };
+        const int first_column = first(box.x_min, origin.x), last_column = last(box.x_max, origin.x, grid.width());
+        const int first_up = first(box.y_min, origin.y), last_up = last(box.y_max, origin.y, grid.height());
         for (int up = first_up; up < last_up; ++up) {
             const int row = grid.height() - 1 - up;
             for (int column = first_column; column < last_column; ++column) {

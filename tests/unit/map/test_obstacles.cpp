@@ -24,6 +24,19 @@ TEST_CASE("a box takes every cell it overlaps with an area, and no cell it only 
     CHECK(world.source() == free_grid().source());
 }
 
+TEST_CASE("a box whose edges lie on cell lines takes no cell beyond them, whatever the rounding") {
+    // 0.7 / 0.05 is 13.999999999999998 in doubles: the row below y = 0.7 is only touched.
+    const OccupancyGrid grid(40, 40, 0.05, {0.0, 0.0}, std::vector<std::int8_t>(1600, 0));
+    const OccupancyGrid world = with_obstacles(grid, {{"dropped", 1.65, 0.7, 1.85, 1.3}});
+    const auto row_up = [&](int up) { return grid.height() - 1 - up; };
+    CHECK(world.occupancy({33, row_up(14)}) == Occupancy::occupied);  // x 1.65-1.70, y 0.70-0.75
+    CHECK(world.occupancy({33, row_up(13)}) == Occupancy::free);      // y 0.65-0.70
+    CHECK(world.occupancy({36, row_up(25)}) == Occupancy::occupied);  // y 1.25-1.30
+    CHECK(world.occupancy({36, row_up(26)}) == Occupancy::free);      // y 1.30-1.35
+    CHECK(world.occupancy({32, row_up(20)}) == Occupancy::free);      // x 1.60-1.65
+    CHECK(world.occupancy({37, row_up(20)}) == Occupancy::free);      // x 1.85-1.90
+}
+
 TEST_CASE("painting obstacles leaves the map's own cells as they are") {
     std::vector<std::int8_t> values(12, 0);
     values[0] = 100;  // top-left wall
