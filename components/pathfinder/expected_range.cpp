@@ -3,17 +3,13 @@
 #include "cone_rays.hpp"  // diddy::map's
 #include "grid_ray.hpp"   // diddy::map's
 
+#include <diddy/bearing.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace diddy::pathfinder {
-namespace {
-
-constexpr double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
-
-}  // namespace
-
 std::optional<ExpectedRange> expected_range(const map::OccupancyGrid& map, const Estimate& pose,
                                             const RangeMeasurement& sensor, double reach_m,
                                             const ExpectedRangeSettings& settings) {

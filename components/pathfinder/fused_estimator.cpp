@@ -10,8 +10,6 @@ namespace diddy::pathfinder {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double radians(double degrees) { return degrees * kPi / 180.0; }
-constexpr double degrees(double radians) { return radians * 180.0 / kPi; }
 
 // The longest step the prediction integrates in one go: the simulator's and the sensors' 10 ms.
 constexpr double kMaxStepS = 0.01;

@@ -2,17 +2,13 @@
 
 #include "cone_rays.hpp"  // diddy::map's
 
+#include <diddy/bearing.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace diddy::simulator {
-namespace {
-
-double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
-
-}  // namespace
-
 std::optional<double> ConeView::nearest_m() const {
     if (echoes.empty()) return std::nullopt;
     return std::min_element(echoes.begin(), echoes.end(),

@@ -116,3 +116,11 @@ TEST_CASE("turn at a point: straight on 0, a right angle 90 either way, a revers
     CHECK(diddy::turn_at_deg(0, 0, 0, 1, -1, 1) == Approx(90.0));  // north, then west
     CHECK(diddy::turn_at_deg(0, 0, 0, 1, 0, 0) == Approx(180.0));
 }
+
+TEST_CASE("degrees and radians convert both ways", "[bearing]") {
+    CHECK(diddy::radians(180.0) == Approx(std::numbers::pi));
+    CHECK(diddy::radians(-90.0) == Approx(-std::numbers::pi / 2.0));
+    CHECK(diddy::degrees(std::numbers::pi / 4.0) == Approx(45.0));
+    CHECK(diddy::degrees(diddy::radians(123.4)) == Approx(123.4));
+    static_assert(diddy::radians(0.0) == 0.0);  // usable in constant expressions
+}

@@ -8,6 +8,10 @@
 
 namespace diddy {
 
+// Degrees to radians and back, for the trigonometry of bearings and turns.
+constexpr double radians(double angle_deg) { return angle_deg * std::numbers::pi / 180.0; }
+constexpr double degrees(double angle_rad) { return angle_rad * 180.0 / std::numbers::pi; }
+
 // The same angle in [0, full_turn): 360 for degrees, 2 pi for radians.
 inline double wrap_angle(double angle, double full_turn) {
     double wrapped = std::fmod(angle, full_turn);
