@@ -40,6 +40,16 @@ bool Navigator::at(const Estimate& estimate, const Waypoint& waypoint) const {
     return std::hypot(x - waypoint.x, y - waypoint.y) <= settings_.aim_radius_m;
 }
 
+bool Navigator::passes_close(const Estimate& estimate, const Waypoint& waypoint, MovementState previous) const {
+    if (!waypoint.via || waypoint.corner || settings_.aim_radius_m <= 0.0) return false;
+    if (previous != MovementState::forward || estimate.velocity_mps <= settings_.moving_threshold_mps) return false;
+    const double bearing = radians(estimate.bearing_deg);
+    const double dx = waypoint.x - estimate.x, dy = waypoint.y - estimate.y;
+    const double ahead_m = dx * std::sin(bearing) + dy * std::cos(bearing);
+    const double beside_m = std::abs(dx * std::cos(bearing) - dy * std::sin(bearing));
+    return ahead_m > 0.0 && beside_m <= settings_.aim_radius_m;
+}
+
 bool Navigator::certain(const Estimate& estimate) const {
     if (!estimate.uncertainty) return true;  // dead reckoning claims what it computes, as the thesis did
     const double limit = settings_.destination_margin_m / settings_.arrival_sigmas;
@@ -89,7 +99,7 @@ NavigationDecision Navigator::decide(const Estimate& estimate, Route& route, Mov
     decision.bearing_error_deg = error;
     const bool rotating = previous == MovementState::rotate_left || previous == MovementState::rotate_right;
     const double on_course_within = rotating ? settings_.aim_margin_deg : settings_.bearing_margin_deg;
-    if (std::abs(error) <= on_course_within) {
+    if (std::abs(error) <= on_course_within || passes_close(estimate, *destination, previous)) {
         decision.movement_state = MovementState::forward;
     } else if (moving(estimate)) {
         decision.movement_state = MovementState::breaking;

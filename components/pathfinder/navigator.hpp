@@ -14,6 +14,12 @@
 //   reached (the robot stops where it believes it is; driving on would not make it surer,
 //   nothing on this robot measures its position) but the decision says it is uncertain, and
 //   the pathfinder warns and says so in its status.
+// - on its way past a point that is not a corner (Waypoint::via), a robot driving straight on
+//   that will pass within aim_radius_m of the point keeps going, whatever its bearing error:
+//   the error to a point grows as the robot nears it (3 cm beside it, over 5 degrees from
+//   0.34 m away), and stopping to re-aim by a few degrees costs a DiddyBorg about 8 s (braking,
+//   turning, and 0.08 m/s again). Beside the lane by at most that much, it re-aims at the next
+//   corner or goal, where it stops anyway.
 
 #include "estimate.hpp"
 #include "movement_state.hpp"
@@ -66,6 +72,9 @@ public:
     bool moving(const Estimate& estimate) const;
 
 private:
+    // Driving forward towards a point that is not a corner, it will pass within aim_radius_m.
+    bool passes_close(const Estimate& estimate, const Waypoint& waypoint, MovementState previous) const;
+
     NavigationSettings settings_;
 };
 

@@ -164,3 +164,34 @@ TEST_CASE("arrival: the component's config turns the stop point on for the fused
     CHECK(reckoning.navigation.stop_braking_mps2 == 0.0);
     CHECK(reckoning.navigation.aim_radius_m == 0.0);
 }
+
+TEST_CASE("passing: a via point it will pass within aim_radius_m is not re-aimed for, a corner is",
+          "[navigator]") {
+    const Navigator navigator(predicting());
+    // Driving due east at 0.08 m/s, 0.03 m north of the line to a via point 0.30 m ahead: its
+    // bearing is 5.7 degrees off, beyond bearing_margin_deg, but the robot passes 0.03 m beside.
+    const Estimate driving = moving(2.0, 3.03, 90.0, 0.08);
+    const auto route_through = [](bool corner) {
+        Route route(arena, 100);
+        REQUIRE(route.apply({route_action::append, 2.30, 3.0, 0, true, corner}).accepted);
+        REQUIRE(route.apply({route_action::append, 4.0, 3.0}).accepted);
+        return route;
+    };
+    Route via = route_through(false);
+    const NavigationDecision passing = navigator.decide(driving, via, MovementState::forward);
+    CHECK(passing.movement_state == MovementState::forward);
+    CHECK(std::abs(*passing.bearing_error_deg) > 5.0);
+    // A corner (a lane's turn under traffic) is reached as a goal is: it brakes to re-aim.
+    Route corner = route_through(true);
+    CHECK(navigator.decide(driving, corner, MovementState::forward).movement_state == MovementState::breaking);
+    // 0.06 beside is beyond aim_radius_m; standing, or just out of a turn, it aims as before.
+    Route wide = route_through(false);
+    CHECK(navigator.decide(moving(2.0, 3.06, 90.0, 0.08), wide, MovementState::forward).movement_state ==
+          MovementState::breaking);
+    CHECK(navigator.decide(moving(2.0, 3.03, 90.0, 0.0), wide, MovementState::stopped).movement_state ==
+          MovementState::rotate_right);
+    // Without aim_radius_m (dead reckoning, the thesis's rule) every point is aimed at.
+    Route thesis = route_through(false);
+    CHECK(Navigator{NavigationSettings{}}.decide(driving, thesis, MovementState::forward).movement_state ==
+          MovementState::breaking);
+}
