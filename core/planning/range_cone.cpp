@@ -1,5 +1,8 @@
 #include "range_cone.hpp"
 
+#include "cone_rays.hpp"  // diddy::map's
+#include "grid_ray.hpp"   // diddy::map's
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -45,6 +48,42 @@ Bounds sector_bounds(const RangeReading& reading, double reach) {
     }
     return bounds;
 }
+
+// How far the map lets a pulse go across the cone: the fan of rays the simulator casts
+// (cone_rays.hpp), each to the first wall of the map or the reach. A cell behind a wall is not
+// seen, echo or none: a shelf between the sensor and a box it marked before must not clear the
+// box (with no echo the cone would otherwise be cleared to 4 m, through the shelf).
+class MapShadow {
+public:
+    MapShadow(const map::OccupancyGrid& grid, const RangeReading& reading, double reach) : origin_(reading.origin) {
+        const int rays = map::rays_across_cone(reading.cone_deg, reach, grid.resolution());
+        const std::vector<double> directions =
+            map::cone_ray_directions((90.0 - reading.bearing_deg) * kDegree, reading.cone_deg, rays);
+        first_rad_ = directions.front();
+        between_rad_ = (directions.back() - directions.front()) / (rays - 1);
+        for (double direction : directions) {
+            const auto hit = map::cast_ray(grid, origin_, direction, reach);
+            open_m_.push_back(hit ? hit->distance_m : reach);
+        }
+    }
+
+    // Whether the map leaves the point, this far from the sensor, in sight: nearer than the
+    // walls that the two rays beside it meet.
+    bool in_sight(WorldPoint point, double distance_m) const {
+        const double off = std::remainder(std::atan2(point.y - origin_.y, point.x - origin_.x) - first_rad_,
+                                          2.0 * std::numbers::pi);
+        const double at = std::clamp(off / between_rad_, 0.0, static_cast<double>(open_m_.size() - 1));
+        const auto below = static_cast<std::size_t>(std::floor(at));
+        const std::size_t above = std::min(below + 1, open_m_.size() - 1);
+        return distance_m <= std::min(open_m_[below], open_m_[above]);
+    }
+
+private:
+    WorldPoint origin_;
+    double first_rad_ = 0.0;
+    double between_rad_ = 0.0;
+    std::vector<double> open_m_;  // per ray, the distance to the map's first wall (or the reach)
+};
 
 }  // namespace
 
@@ -100,6 +139,7 @@ ConeCells cone_cells(const map::OccupancyGrid& grid, const RangeReading& reading
     const double cos_half_squared = cos_half * cos_half;
     const double arc_band = std::max(0.0, reach - resolution * std::numbers::sqrt2 / 2.0);
     const double arc_band_squared = arc_band * arc_band;
+    const MapShadow shadow(grid, reading, reach);
     for (int row = std::max(0, top_left.row); row <= std::min(grid.height() - 1, bottom_right.row); ++row) {
         for (int column = std::max(0, top_left.column); column <= std::min(grid.width() - 1, bottom_right.column);
              ++column) {
@@ -116,6 +156,7 @@ ConeCells cone_cells(const map::OccupancyGrid& grid, const RangeReading& reading
             // Only a cell within half its diagonal of the arc can hold a point of it.
             const bool near_arc = marks && squared >= arc_band_squared;
             if (near_arc && std::find(cells.mark.begin(), cells.mark.end(), cell) != cells.mark.end()) continue;
+            if (cell != own && !shadow.in_sight(c, std::sqrt(squared))) continue;
             cells.clear.push_back(cell);
         }
     }

@@ -43,8 +43,9 @@ struct ConeCells {
 // disjoint (a cell the arc passes through is marked, not cleared). A cell is cleared when its
 // centre lies inside the cone (within half the cone's width of the axis) nearer than the range
 // (max_range_m without an echo, or for an echo beyond it), or when the axis passes through it
-// before the range; the sensor's own cell is cleared. A cell is marked when the arc at the
-// range passes through it.
+// before the range; the sensor's own cell is cleared. A cell behind a wall of `grid` (the map)
+// is not cleared: farther than the walls the cone's rays beside it meet. A cell is marked when
+// the arc at the range passes through it.
 ConeCells cone_cells(const map::OccupancyGrid& grid, const RangeReading& reading);
 
 }  // namespace diddy::planning

@@ -137,22 +137,46 @@ TEST_CASE("range cone: the cone outside the reading's width keeps what it had") 
     CHECK(costmap.is_sensed(side));
 }
 
-TEST_CASE("range cone: the map's walls are never cleared") {
+TEST_CASE("range cone: the map's walls are never cleared, nor what they hide") {
     std::vector<std::string> rows(100, std::string(100, '.'));
     for (int column = 45; column < 55; ++column) rows[69][static_cast<std::size_t>(column)] = '#';  // y 1.50 to 1.55
     Costmap costmap(drawn_grid(rows), kDiddyBorg, nav2_inscribed());
     const Cell wall{50, 69};
+    const Cell arc{50, 30};  // x 2.50-2.55, y 3.45-3.50: on the arc at 3 m, behind the wall from the sensor
     const std::uint8_t before = costmap.cost({50, 72});
     CHECK_FALSE(costmap.apply_range(no_echo_north()));  // the wall is in the cone's way: nothing changes
     CHECK(costmap.apply_range(echo_north(3.0)));        // marks the arc at 3 m, beyond the wall
+    CHECK(costmap.is_sensed(arc));
     CHECK(costmap.is_obstacle(wall));
-    CHECK(costmap.apply_range(no_echo_north()));        // clears that arc, not the wall
+    // No echo from behind the wall: the wall hides the arc, so it stays (a shelf between the
+    // robot and a box it saw before does not clear the box).
+    CHECK_FALSE(costmap.apply_range(no_echo_north()));
+    CHECK(costmap.is_sensed(arc));
+    // From in front of the wall the arc is in sight: no echo clears it, and never the wall.
+    CHECK(costmap.apply_range(RangeReading{{2.5, 2.0}, 0.0, 15.0, 0.0, false, 4.0}));
+    CHECK_FALSE(costmap.is_sensed(arc));
+    CHECK_FALSE(costmap.apply_range(RangeReading{{2.5, 2.0}, 180.0, 15.0, 0.0, false, 4.0}));  // towards the wall
     CHECK(costmap.is_obstacle(wall));
     CHECK_FALSE(costmap.is_sensed(wall));
     CHECK(costmap.cost(wall) == kObstacleCost);
     CHECK(costmap.cost({50, 72}) == before);
-    CHECK_FALSE(costmap.clear_sensed());
+    CHECK(costmap.clear_sensed());  // the arc's ends, outside that cone, were still sensed
     CHECK(costmap.is_obstacle(wall));
+}
+
+TEST_CASE("range cone: the cells beside a wall's shadow are cleared, those in it are not") {
+    // A wall of 0.5 m across x 2.25-2.75 at y 1.5: from (2.5, 0.5) a 60-degree cone north sees
+    // past its ends on both sides, and the wall hides the middle.
+    std::vector<std::string> rows(100, std::string(100, '.'));
+    for (int column = 45; column < 55; ++column) rows[69][static_cast<std::size_t>(column)] = '#';
+    const diddy::map::OccupancyGrid grid = drawn_grid(rows);
+    const ConeCells cells = cone_cells(grid, RangeReading{kSensor, 0.0, 60.0, 0.0, false, 4.0});
+    const auto cleared = [&](Cell cell) { return std::find(cells.clear.begin(), cells.clear.end(), cell) != cells.clear.end(); };
+    CHECK(cleared({50, 75}));        // (2.525, 1.225): in front of the wall
+    CHECK_FALSE(cleared({50, 69}));  // the wall
+    CHECK_FALSE(cleared({50, 60}));  // (2.525, 1.975): behind it
+    CHECK(cleared({35, 60}));        // (1.775, 1.975): past its west end, in the cone
+    CHECK(cleared({65, 60}));        // (3.275, 1.975): past its east end
 }
 
 TEST_CASE("range cone: re-inflating the changed region gives the costs of inflating everything") {
