@@ -22,6 +22,13 @@ constexpr double kCornerReachM = 0.06;
 // Granted more but with no destination this long: its pathfinder dropped the move (a grant takes
 // a message's hop to arrive, a hop between hosts included).
 constexpr int64_t kDroppedAfterUs = 1'000'000;
+// What a corner on the way adds to a robot's time to a node, as metres of lane: a DiddyBorg
+// stops, turns on the spot (about 4 s for a right angle) and takes about 8 s to reach its
+// 0.08 m/s again, some 0.6 m of driving.
+constexpr double kCornerAsM = 0.6;
+// A robot stands at its stop line for one that would be sooner at most this long: one that
+// drives but does not come (a pathfinder stuck turning, say) never stops the other for good.
+constexpr int64_t kGiveWayAtMostUs = 10'000'000;
 
 std::string at_text(double x, double y) { return fmt::format("({:.2f}, {:.2f})", x, y); }
 
@@ -385,6 +392,51 @@ void FleetTraffic::replan_around_failures() {
     }
 }
 
+double FleetTraffic::time_to_as_m(const Robot& robot, int until) const {
+    // Ahead of the robot only: distance_along() goes back to the node it last passed first,
+    // which is right for a stop line kept ahead, and wrong for who comes sooner.
+    if (until <= 0) return 0.0;
+    const LaneNode& next = graph_.node(robot.route[1]);
+    double metres = std::hypot(next.x - robot.x, next.y - robot.y);
+    const int last = static_cast<int>(robot.route.size()) - 1;
+    for (int i = 1; i < until && i < last; ++i) {
+        metres += graph_.distance(robot.route[static_cast<std::size_t>(i)], robot.route[static_cast<std::size_t>(i + 1)]);
+        if (turns_at(robot, i)) metres += kCornerAsM;
+    }
+    return metres;
+}
+
+int FleetTraffic::sooner_through(const Robot& robot, int from, int until, int64_t now) const {
+    if (!settings_.sooner_first || (robot.held_since >= 0 && now - robot.held_since >= kGiveWayAtMostUs)) return -1;
+    const auto shares = [&](int mine, int theirs) {
+        const auto& conflicts = graph_.node(mine).conflicts;
+        return mine == theirs || std::find(conflicts.begin(), conflicts.end(), theirs) != conflicts.end();
+    };
+    int sooner = -1;
+    double soonest = std::numeric_limits<double>::infinity();
+    for (const Robot& other : robots_) {
+        if (&other == &robot || other.failed || !other.reported || other.arrived || other.held_since >= 0 ||
+            other.blocker >= 0)
+            continue;
+        const int last = static_cast<int>(other.route.size()) - 1;
+        for (int j = other.granted + 1; j <= last; ++j) {
+            const int theirs = other.route[static_cast<std::size_t>(j)];
+            int mine = -1;
+            for (int i = from; i <= until && mine < 0; ++i) {
+                if (shares(robot.route[static_cast<std::size_t>(i)], theirs)) mine = i;
+            }
+            if (mine < 0) continue;
+            const double mine_m = time_to_as_m(robot, mine), theirs_m = time_to_as_m(other, j);
+            if ((theirs_m < mine_m || (theirs_m == mine_m && other.name < robot.name)) && theirs_m < soonest) {
+                sooner = index_of(other);
+                soonest = theirs_m;
+            }
+            break;  // the first space they share decides
+        }
+    }
+    return sooner;
+}
+
 void FleetTraffic::extend(Robot& robot, int64_t now) {
     const int me = index_of(robot);
     const int last = static_cast<int>(robot.route.size()) - 1;
@@ -397,6 +449,7 @@ void FleetTraffic::extend(Robot& robot, int64_t now) {
             const int owner = blocked_by_[static_cast<std::size_t>(robot.route[static_cast<std::size_t>(i)])];
             if (owner >= 0 && owner != me) blocker = owner;
         }
+        if (blocker < 0) blocker = sooner_through(robot, robot.granted + 1, stop, now);
         if (blocker >= 0) {
             robot.blocker = blocker;
             break;

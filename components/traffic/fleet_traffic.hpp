@@ -7,6 +7,8 @@
 // - A stop line is never put on a box (a fork, a merge, a crossing): a robot crosses a box only
 //   with room beyond it, so a waiting robot never blocks another lane. Robots waiting for the
 //   same node are served in the order they began to wait.
+// - Space that a driving robot not yet granted it would reach sooner (corners counted) goes to
+//   that robot first; a robot that waits is never waited for, so this adds no ring of waits.
 // - A robot that stops reporting its state is failed: where it stood stays held, and the routes
 //   of the others are planned around it. An idle robot in another's way is sent to park.
 // - It decides nothing from the wall clock: every call takes the time, so a lockstep run is
@@ -130,6 +132,13 @@ private:
     void hold(Robot& robot);
     void mark_blocks();
     void replan_around_failures();
+    // How long the robot takes to its route's node `until`, as metres: the lane's length there,
+    // and kCornerAsM for each corner on the way.
+    double time_to_as_m(const Robot& robot, int until) const;
+    // Another robot, driving and not yet granted it, that would reach the space of this robot's
+    // route nodes from..until (or space in conflict with it) sooner: it goes first. -1 none,
+    // and none once the robot has stood at its stop line for it kGiveWayAtMostUs.
+    int sooner_through(const Robot& robot, int from, int until, int64_t now) const;
     void extend(Robot& robot, int64_t now);
     void send_idle_robots_to_park(int64_t now);
     void find_deadlocks();

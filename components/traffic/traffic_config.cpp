@@ -29,6 +29,7 @@ TrafficSettings traffic_settings_from_config(const Config& config) {
     settings.reach_m = config.get<double>("reach_m", settings.reach_m, between(0.01, 1.0));
     settings.release_m = config.get<double>("release_m", settings.release_m, between(0.05, 2.0));
     settings.join_m = config.get<double>("join_m", settings.join_m, between(0.01, 5.0));
+    settings.sooner_first = config.get<bool>("sooner_first", settings.sooner_first);
     settings.silent_after_us = config.get<int64_t>("silent_after_ms", settings.silent_after_us / 1000, duration_ms()) * 1000;
     settings.yield_after_us = config.get<int64_t>("yield_after_ms", settings.yield_after_us / 1000, duration_ms()) * 1000;
     settings.recover_us = config.get<int64_t>("recover_ms", settings.recover_us / 1000, duration_ms()) * 1000;

@@ -6,8 +6,9 @@
 # robot, the simulator) and starts it, from the repository's top (the maps are relative to it). A
 # robot that misses one step's wait is then not waited for (lockstep_timeout_ms 1000). VOLTS is
 # its battery at the start. TRAFFIC_LOADS adds components to the host's (e.g. '"dispatcher.so", '),
-# TRAFFIC_SIMULATOR lines to [simulator]. TRAFFIC_RANGES=1 gives every robot the DiddyBorg's four
-# HC-SR04s (RANGE_MODULES) and a range component for each: its pathfinder localises against the map.
+# TRAFFIC_SIMULATOR lines to [simulator], TRAFFIC_KEYS lines to [traffic]. TRAFFIC_RANGES=1 gives
+# every robot the DiddyBorg's four HC-SR04s (RANGE_MODULES) and a range component for each: its
+# pathfinder localises against the map.
 traffic_world() {
   cd "$DIDDY_SOURCE_DIR"
   world_config "$@" >"$WORK/world.toml"
@@ -40,7 +41,7 @@ world_tables() {
     read -r name _ <<<"$robot"
     names+="${names:+, }\"$name\""
   done
-  printf '[traffic]\nlanes = "maps/warehouse.lanes.toml"\nrobots = [%s]\n' "$names"
+  printf '[traffic]\nlanes = "maps/warehouse.lanes.toml"\nrobots = [%s]\n%s\n' "$names" "${TRAFFIC_KEYS:-}"
   printf '[simulator]\nrate = 0.0\nlockstep_timeout_ms = 1000\nmap = "maps/warehouse.yaml"\n%s\n' "${TRAFFIC_SIMULATOR:-}"
   if [ "${TRAFFIC_RANGES:-}" = 1 ]; then
     while read -r socket _ x y yaw; do

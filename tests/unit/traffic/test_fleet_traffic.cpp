@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <map>
 #include <random>
 
 using namespace diddy::traffic;
@@ -93,6 +95,39 @@ TEST_CASE("two robots meeting at a crossing of the cross aisle take turns", "[tr
     REQUIRE(fleet.nearest_m() < 1.0);  // they did meet there
     REQUIRE(fleet.overlaps() == 0);
     REQUIRE(fleet.longest_hold_s() <= 10.0);
+}
+
+TEST_CASE("at a crossing the robot that will reach it sooner goes first, though the other asks first",
+          "[traffic]") {
+    // The e2e crossing, where it was decided: r1 straight up aisle 3, 1.73 m from the crossing
+    // at (5.15, 5.80); r2 down aisle 4, 1.48 m from it but with the corner onto the cross aisle
+    // to turn first. r2's lookahead reaches the crossing first.
+    const auto grants_crossing = [](bool sooner_first) {
+        TrafficSettings settings;
+        settings.robots = {"r1", "r2"};
+        settings.sooner_first = sooner_first;
+        FleetTraffic traffic(warehouse(), settings, 0);
+        int64_t now = 2'000'000;
+        traffic.observe("r1", 5.15, 3.75, false, now);
+        traffic.observe("r2", 6.05, 6.70, false, now);
+        REQUIRE(traffic.move("r1", "shelf-3-high", 0.0, 0.0, 1, now).accepted);
+        REQUIRE(traffic.move("r2", "", 4.70, 5.80, 2, now).accepted);
+        traffic.tick(now);
+        now += 8'000'000;
+        traffic.observe("r1", 5.15, 4.07, true, now);
+        traffic.observe("r2", 6.05, 6.38, true, now);
+        traffic.tick(now);
+        std::map<std::string, bool> crossing;
+        for (const TrafficGrant& grant : traffic.grants()) {
+            for (const auto& [x, y] : grant.points) crossing[grant.robot] = crossing[grant.robot] || std::hypot(x - 5.15, y - 5.80) < 0.01;
+        }
+        return crossing;
+    };
+    const auto sooner = grants_crossing(true);
+    CHECK_FALSE(sooner.at("r2"));  // it stops short of the crossing: r1 is sooner there
+    const auto asked = grants_crossing(false);
+    CHECK(asked.at("r2"));         // first asked, first served
+    CHECK_FALSE(asked.at("r1"));
 }
 
 TEST_CASE("an idle robot in another's way is sent to park", "[traffic]") {
