@@ -98,8 +98,8 @@ while True:
         break
     if time.time() - told >= 600:
         told = time.time()
-        delivered = sum(1 for t in tasks if t["state"] == "delivered")
-        print(f"task-throughput: {n} robots, {delivered} tasks delivered of {submitted} submitted after "
+        # The list has every open task but only the newest finished ones.
+        print(f"task-throughput: {n} robots, {submitted - len(open_tasks)} tasks done of {submitted} submitted after "
               f"{(now - start) / 3600:.1f} h of robot time ({(told - wall_start) / 3600:.1f} h here)", file=sys.stderr)
     wanted = 2 * n - len(open_tasks)
     if limit:
