@@ -65,11 +65,13 @@ public:
             const auto hit = map::cast_ray(grid, origin_, direction, reach);
             open_m_.push_back(hit ? hit->distance_m : reach);
         }
+        nearest_wall_m_ = *std::min_element(open_m_.begin(), open_m_.end());
     }
 
     // Whether the map leaves the point, this far from the sensor, in sight: nearer than the
     // walls that the two rays beside it meet.
     bool in_sight(WorldPoint point, double distance_m) const {
+        if (distance_m <= nearest_wall_m_) return true;  // most cells: no angle to work out
         const double off = std::remainder(std::atan2(point.y - origin_.y, point.x - origin_.x) - first_rad_,
                                           2.0 * std::numbers::pi);
         const double at = std::clamp(off / between_rad_, 0.0, static_cast<double>(open_m_.size() - 1));
@@ -83,6 +85,7 @@ private:
     double first_rad_ = 0.0;
     double between_rad_ = 0.0;
     std::vector<double> open_m_;  // per ray, the distance to the map's first wall (or the reach)
+    double nearest_wall_m_ = 0.0;  // the least of them
 };
 
 }  // namespace
