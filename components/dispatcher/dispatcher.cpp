@@ -444,10 +444,11 @@ void Dispatcher::assign(int64_t now) {
     }
 }
 
-void Dispatcher::send_move(Robot& robot, PendingMove& move, int64_t id, const std::string& place, int64_t now) {
-    move = {id, now, false};
+void Dispatcher::send_move(Robot& robot, PendingMove& move, int64_t id, const std::string& place, int64_t now,
+                           int64_t stay_us) {
+    move = {id, now, false, stay_us};
     robot.idle_since = -1;
-    outbox_.moves.push_back({robot.name, move.id, place, false});
+    outbox_.moves.push_back({robot.name, move.id, place, false, stay_us / 1000});
 }
 
 bool Dispatcher::resend_unaccepted(const Robot& robot, PendingMove& move, const std::string& place, int64_t now) {
@@ -456,12 +457,12 @@ bool Dispatcher::resend_unaccepted(const Robot& robot, PendingMove& move, const 
     // first time. In lockstep the robot's time runs on while traffic's answer travels.
     if (now - move.sent >= settings_.retry_us) {
         move.sent = now;
-        outbox_.moves.push_back({robot.name, move.id, place, false});
+        outbox_.moves.push_back({robot.name, move.id, place, false, move.stay_us / 1000});
     }
     return true;
 }
 
-void Dispatcher::drive(Robot& robot, Task& task, const std::string& place, int64_t now) {
+void Dispatcher::drive(Robot& robot, Task& task, const std::string& place, int64_t stay_us, int64_t now) {
     if (resend_unaccepted(robot, robot.leg_move, place, now)) return;
     if (robot.leg_move.id != 0) {
         // Traffic calls a robot idle within reach_m of its goal; its pathfinder claims the arrival
@@ -479,13 +480,13 @@ void Dispatcher::drive(Robot& robot, Task& task, const std::string& place, int64
     // asks for the same move, and a robot that arrived meanwhile has claimed that id already.
     const int64_t id = robot.leg == task.last_event_id ? next_event_id_++ : task.last_event_id;
     robot.leg = task.last_event_id;
-    send_move(robot, robot.leg_move, id, place, now);
+    send_move(robot, robot.leg_move, id, place, now, stay_us);
 }
 
 void Dispatcher::drive_or_stand(Robot& robot, Task& task, const std::string& station, TaskState dwell,
                                 int64_t dwell_us, int64_t now) {
     if (robot.leg_move.id == 0 || robot.arrived_move != robot.leg_move.id) {
-        if (settled(task)) drive(robot, task, station, now);  // the leg is stored: the robot may go
+        if (settled(task)) drive(robot, task, station, dwell_us, now);  // the leg is stored: the robot may go
         return;
     }
     robot.leg_move = {};

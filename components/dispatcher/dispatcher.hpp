@@ -64,6 +64,7 @@ struct MoveOrder {  // traffic_request_t
     int64_t move_id = 0;  // the request's id: a MOVE's is the move's
     std::string place;
     bool cancel = false;
+    int64_t stay_ms = 0;  // at the goal: a task's loading or unloading
 };
 struct TaskAnswer {  // task_reply_t
     int64_t request_id = 0;
@@ -155,6 +156,7 @@ private:
         int64_t id = 0;         // as last asked of traffic (0: none)
         int64_t sent = -1;      // when it was last sent
         bool accepted = false;  // traffic said so: an idle robot is then done with it
+        int64_t stay_us = 0;    // how long the robot will stand at the goal (loading, unloading)
     };
     struct Robot {
         std::string name;
@@ -197,9 +199,10 @@ private:
               std::optional<TaskAnswer> answer_when_stored = std::nullopt);
     void assign(int64_t now);
     void step(Robot& robot, int64_t now);
-    void drive(Robot& robot, Task& task, const std::string& place, int64_t now);
+    void drive(Robot& robot, Task& task, const std::string& place, int64_t stay_us, int64_t now);
     // A new move with this id to `place`, sent now.
-    void send_move(Robot& robot, PendingMove& move, int64_t id, const std::string& place, int64_t now);
+    void send_move(Robot& robot, PendingMove& move, int64_t id, const std::string& place, int64_t now,
+                   int64_t stay_us = 0);
     // Sent and not accepted yet: true, and sent again once retry_us has passed since it last was.
     bool resend_unaccepted(const Robot& robot, PendingMove& move, const std::string& place, int64_t now);
     // On a leg to `station`: the move until its arrival, then the dwell there.

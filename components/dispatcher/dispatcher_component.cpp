@@ -262,6 +262,8 @@ private:
             message.robot = move.robot;
             message.action = move.cancel ? diddy::traffic_request_t::CANCEL : diddy::traffic_request_t::MOVE;
             message.place = move.place;
+            // Traffic does not send the robot out of another's way while it loads or unloads.
+            message.stay_ms = static_cast<int32_t>(move.stay_ms);
             if (!move.cancel) {
                 if (ours_.size() > 4096) ours_.erase(ours_.begin());
                 ours_.insert(move.move_id);

@@ -162,7 +162,7 @@ std::optional<int> FleetTraffic::goal_of(const std::string& place, double x, dou
 }
 
 MoveAnswer FleetTraffic::move(const std::string& name, const std::string& place, double x, double y,
-                              int64_t request_id, int64_t now_utime) {
+                              int64_t request_id, int64_t now_utime, int64_t stay_us) {
     if (const auto earlier = answered_.find(request_id); request_id != 0 && earlier != answered_.end()) {
         return earlier->second;
     }
@@ -210,6 +210,8 @@ MoveAnswer FleetTraffic::move(const std::string& name, const std::string& place,
     robot->route.insert(robot->route.end(), route->nodes.begin() + 1, route->nodes.end());
     robot->move_id = request_id;
     robot->finished_move = 0;
+    robot->stay_us = std::max<int64_t>(0, stay_us);
+    robot->stay_until = -1;
     robot->arrived = false;
     robot->message.clear();
     robot->in_the_way_since = -1;
@@ -288,7 +290,7 @@ bool FleetTraffic::turns_at(const Robot& robot, int i) const {
     return turn_at_deg(before.x, before.y, node.x, node.y, after.x, after.y) > 10.0;
 }
 
-void FleetTraffic::advance(Robot& robot) {
+void FleetTraffic::advance(Robot& robot, int64_t now) {
     // The farthest granted node the robot has reached or passed (it may have passed several
     // since the last tick: after traffic was away, say). Passed: beyond it towards the next
     // node, on that line, not beside a corner.
@@ -317,6 +319,7 @@ void FleetTraffic::advance(Robot& robot) {
         graph_.distance_to(robot.route.front(), robot.x, robot.y) <= settings_.reach_m) {
         robot.arrived = true;
         robot.finished_move = robot.move_id;
+        robot.stay_until = now + robot.stay_us;
         if (robot.move_id > 0) {
             ++arrivals_;
             events_.push_back(robot.name + " arrived at " + graph_.node(robot.route.front()).name + " (move " +
@@ -476,14 +479,18 @@ void FleetTraffic::extend(Robot& robot, int64_t now) {
 void FleetTraffic::send_idle_robots_to_park(int64_t now) {
     for (Robot& idle : robots_) {
         if (idle.failed || !idle.arrived || idle.route.empty()) continue;
+        // In the way as soon as another's stop line cannot move on for its space, while that one
+        // still drives up: sent off then, the idle robot has started and left before the other
+        // comes to its stop line (a DiddyBorg takes some 8 s to its speed).
         bool in_the_way = false;
-        for (const Robot& other : robots_) in_the_way = in_the_way || (other.blocker == index_of(idle) && other.held_since >= 0);
+        for (const Robot& other : robots_) in_the_way = in_the_way || other.blocker == index_of(idle);
         if (!in_the_way) {
             idle.in_the_way_since = -1;
             continue;
         }
         if (idle.in_the_way_since < 0) idle.in_the_way_since = now;
         if (now - idle.in_the_way_since < settings_.yield_after_us) continue;
+        if (now < idle.stay_until) continue;  // loading, say: the move said it stays
         // The nearest parking place no one holds or goes to; else the nearest free stop node
         // off every other robot's route.
         std::set<int> wanted;
@@ -507,6 +514,7 @@ void FleetTraffic::send_idle_robots_to_park(int64_t now) {
         idle.granted = 0;
         idle.move_id = -(++parking_moves_);
         idle.finished_move = 0;
+        idle.stay_us = 0;
         idle.arrived = false;
         idle.in_the_way_since = -1;
         idle.message = "sent to " + graph_.node(best->nodes.back()).name + ", out of the way";
@@ -568,7 +576,7 @@ std::vector<TrafficGrant> FleetTraffic::tick(int64_t now_utime) {
     detect_failures(now_utime);
     for (Robot& robot : robots_) {
         if (!robot.failed) {
-            advance(robot);
+            advance(robot, now_utime);
             notice_dropped_move(robot, now_utime);
         }
         hold(robot);

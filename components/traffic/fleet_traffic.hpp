@@ -67,9 +67,10 @@ public:
     // Every robot reported as heard now: after a stop, whose silence is traffic's own.
     void heard_all(int64_t now_utime);
     // A move to a place or node by name, else to the stop node nearest (x, y). A resend of a
-    // request_id gets the first answer again.
+    // request_id gets the first answer again. `stay_us`: the robot stands at the goal this long
+    // once there (a task's loading), and is not sent out of another's way before then.
     MoveAnswer move(const std::string& robot, const std::string& place, double x, double y, int64_t request_id,
-                    int64_t now_utime);
+                    int64_t now_utime, int64_t stay_us = 0);
     MoveAnswer cancel(const std::string& robot, int64_t request_id, int64_t now_utime);
 
     // Works out every robot's grant at this time: the grants that changed.
@@ -106,12 +107,14 @@ private:
         // The move whose goal it reached: its grant stays the goal, which the robot drives on to
         // until its own pathfinder says it is there (traffic's reach_m is wider than its aim).
         int64_t finished_move = 0;
+        int64_t stay_us = 0;        // the move's: how long it stands at the goal once there
+        int64_t stay_until = -1;    // arrived: not sent out of another's way before this
         int64_t grant_id = 0;
         std::vector<int> held;
         int64_t held_since = -1;  // stopped at its stop line, waiting, since
         int blocker = -1;         // the robot whose space it waits for
         double longest_hold_s = 0.0;
-        int64_t in_the_way_since = -1;  // idle, and holding what another waits for, since
+        int64_t in_the_way_since = -1;  // idle, and holding what another's stop line needs next, since
         int64_t undriven_since = -1;    // granted more, but its pathfinder has no destination, since
         bool has_destination = false;
         std::string message;
@@ -125,7 +128,7 @@ private:
     std::optional<int> goal_of(const std::string& place, double x, double y, std::string* why, std::string* note) const;
     bool closed_by_failed(int node) const;
     void detect_failures(int64_t now);
-    void advance(Robot& robot);
+    void advance(Robot& robot, int64_t now);
     void notice_dropped_move(Robot& robot, int64_t now);
     // Whether the robot's route turns at its i-th node (0 < i < its last).
     bool turns_at(const Robot& robot, int i) const;

@@ -21,6 +21,8 @@ std::string FleetTraffic::save() const {
                           {"granted", robot.granted},
                           {"move_id", robot.move_id},
                           {"arrived", robot.arrived},
+                          {"stay_us", robot.stay_us},
+                          {"stay_until", robot.stay_until},
                           {"grant_id", robot.sent.grant_id},
                           {"longest_hold_s", robot.longest_hold_s}});
     }
@@ -56,6 +58,8 @@ std::optional<std::string> FleetTraffic::restore(const std::string& text, int64_
             robot->granted = std::max(robot->granted, 0);
             robot->move_id = entry.at("move_id").get<int64_t>();
             robot->arrived = entry.at("arrived").get<bool>();
+            robot->stay_us = entry.value("stay_us", int64_t{0});       // not in a state saved before it existed
+            robot->stay_until = entry.value("stay_until", int64_t{-1});
             robot->sent.grant_id = entry.at("grant_id").get<int64_t>();
             robot->longest_hold_s = entry.at("longest_hold_s").get<double>();
             // Where it was is where it stands until it reports: its route's first node.

@@ -116,7 +116,8 @@ private:
     void answer(const diddy::traffic_request_t& request) {
         MoveAnswer answer;
         if (request.action == diddy::traffic_request_t::MOVE) {
-            answer = traffic_.move(request.robot, request.place, request.x, request.y, request.request_id, now());
+            answer = traffic_.move(request.robot, request.place, request.x, request.y, request.request_id, now(),
+                                   int64_t{request.stay_ms} * 1000);
         } else if (request.action == diddy::traffic_request_t::CANCEL) {
             answer = traffic_.cancel(request.robot, request.request_id, now());
         } else {

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # An idle robot in another's way, in the real simulator under traffic: r2 stands at shelf-1-low
-# with nothing to do, and r1 is sent up aisle 1 past it. r1 waits behind it; after yield_after_ms
-# traffic sends r2 on to park, and r1 arrives. No contact.
+# with nothing to do, and r1 is sent up aisle 1 past it. Once r1's stop line meets r2's space, and
+# yield_after_ms later (r1 still driving up), traffic sends r2 on to park, and r1 arrives. No contact.
 source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/traffic_lib.sh"
 traffic_world "r1 2.725 1.70 90.0" "r2 3.35 3.75 0.0"  # the road facing east; shelf-1-low facing north

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Two robots sent to the same goal, in the real simulator under traffic: r1 gets there first and
-# stands idle; r2 waits a node short of it, and after yield_after_ms traffic sends r1 out of the
-# way to park, and r2 arrives. No contact.
+# stands idle; once r2's stop line meets its space, and yield_after_ms later, traffic sends r1 out
+# of the way to park, and r2 arrives. No contact.
 source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/traffic_lib.sh"
 traffic_world "r1 3.35 3.75 0.0" "r2 2.725 1.70 90.0"  # shelf-1-low facing north; the road, facing east

@@ -18,6 +18,10 @@ TEST_CASE("a task goes through every step to delivery, each stored before the ne
     REQUIRE(fleet.moves.size() == 2);
     CHECK(fleet.moves[0].place == "a");
     CHECK(fleet.moves[1].place == "b");
+    // Each says how long the robot stands there, so that traffic does not send it away meanwhile.
+    CHECK(fleet.moves[0].stay_ms == quick().loading_us / 1000);
+    CHECK(fleet.moves[1].stay_ms == quick().unloading_us / 1000);
+    CHECK(fleet.moves[0].stay_ms > 0);
     CHECK(fleet.dispatcher.counts().delivered == 1);
     CHECK(fleet.task(1).state == TaskState::delivered);
 }

@@ -39,8 +39,8 @@ KinematicRobot& KinematicFleet::robot(const std::string& name) {
     throw std::out_of_range(name);
 }
 
-MoveAnswer KinematicFleet::move(const std::string& robot, const std::string& place) {
-    return traffic_->move(robot, place, 0.0, 0.0, ++request_, now_);
+MoveAnswer KinematicFleet::move(const std::string& robot, const std::string& place, int64_t stay_us) {
+    return traffic_->move(robot, place, 0.0, 0.0, ++request_, now_, stay_us);
 }
 
 void KinematicFleet::restart_traffic(const std::string& saved) {

@@ -29,7 +29,7 @@ public:
     KinematicFleet(const LaneGraph& graph, std::vector<std::pair<std::string, std::string>> robots_at,
                    TrafficSettings settings = {});
 
-    MoveAnswer move(const std::string& robot, const std::string& place);
+    MoveAnswer move(const std::string& robot, const std::string& place, int64_t stay_us = 0);
     // Runs until `done` or until `seconds` of run time have passed; false on the timeout.
     bool run_until(double seconds, const std::function<bool()>& done);
     bool arrived(const std::string& robot, const std::string& place) const;

@@ -139,6 +139,29 @@ TEST_CASE("an idle robot in another's way is sent to park", "[traffic]") {
     REQUIRE(fleet.longest_hold_s() <= 10.0);
 }
 
+TEST_CASE("an idle robot is sent out of the way while the other still drives up, so it need not stop", "[traffic]") {
+    KinematicFleet fleet(warehouse(), {{"r1", node_near(3.35, 1.70)}, {"r2", "shelf-1-low"}});
+    REQUIRE(fleet.move("r1", "shelf-1-high").accepted);
+    REQUIRE(until(fleet, 900, [&] { return any_event(fleet, "r2 stood idle in another robot's way"); }));
+    // r1's stop line met r2's space 1.2 m ahead of it: 2 s later r1 is still on its way.
+    CHECK(fleet.traffic().robots(fleet.now()).front().state == RobotState::moving);
+    REQUIRE(until(fleet, 900, [&] { return fleet.arrived("r1", "shelf-1-high"); }));
+    CHECK(fleet.overlaps() == 0);
+}
+
+TEST_CASE("a robot that stays at its goal (loading) is sent out of another's way only once its stay is up",
+          "[traffic]") {
+    KinematicFleet fleet(warehouse(), {{"r1", node_near(3.35, 1.70)}, {"r2", node_near(3.35, 3.0)}});
+    REQUIRE(fleet.move("r2", "shelf-1-low", 30'000'000).accepted);  // it loads there for 30 s
+    REQUIRE(until(fleet, 300, [&] { return any_event(fleet, "r2 arrived at shelf-1-low"); }));  // within reach_m
+    const int64_t arrived = fleet.now();
+    REQUIRE(fleet.move("r1", "shelf-1-high").accepted);  // up aisle 1, past r2
+    REQUIRE(until(fleet, 900, [&] { return any_event(fleet, "r2 stood idle in another robot's way"); }));
+    CHECK(fleet.now() - arrived >= 30'000'000);
+    REQUIRE(until(fleet, 900, [&] { return fleet.arrived("r1", "shelf-1-high"); }));
+    CHECK(fleet.overlaps() == 0);
+}
+
 TEST_CASE("a robot that stops answering is an obstacle the others route round within 2 s", "[traffic]") {
     KinematicFleet fleet(warehouse(), {{"r1", node_near(2.7, 1.70)}, {"r2", "shelf-3-low"}});
     fleet.robot("r2").reporting = false;  // failed where it stands, in aisle 3
