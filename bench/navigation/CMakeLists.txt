@@ -20,7 +20,7 @@ if(DIDDY_BUILD_BENCHMARKS)
   add_library(diddy_route_picture STATIC route_picture.cpp)
   target_include_directories(diddy_route_picture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(diddy_route_picture PUBLIC diddy::map PRIVATE PNG::PNG)
-  add_executable(diddy-nav-bench main.cpp batch_trial.cpp localisation_benchmark.cpp obstacle_benchmark.cpp obstacle_trial.cpp
+  add_executable(diddy-nav-bench main.cpp batch_trial.cpp localisation_benchmark.cpp shove_benchmark.cpp obstacle_benchmark.cpp obstacle_trial.cpp
     truth_log.cpp)
   target_include_directories(diddy-nav-bench PRIVATE ${PROJECT_SOURCE_DIR}/apps/diddy-ctl)  # exit_codes.hpp
   target_link_libraries(diddy-nav-bench PRIVATE diddy_bench_stats diddy_bench_process diddy_navigation_trial

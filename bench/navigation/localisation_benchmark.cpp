@@ -29,7 +29,7 @@ double cpu_seconds() {
 struct Mode {
     bool localise = false;
     std::vector<double> final_error, worst_error, goal_error, arrive, cpu;
-    double range_readings = 0.0, used = 0.0, refused = 0.0;
+    double range_readings = 0.0, used = 0.0, refused = 0.0, relocalised = 0.0;
     int finished = 0, contacts = 0;
 };
 
@@ -60,6 +60,7 @@ int run_localisation_benchmark(const LocalisationBenchmarkOptions& options) {
             mode.range_readings += static_cast<double>(result.range_readings);
             mode.used += static_cast<double>(result.range_fixes.used);
             mode.refused += static_cast<double>(result.range_fixes.refused);
+            mode.relocalised += static_cast<double>(result.range_fixes.relocalised);
         }
         if ((run + 1) % 5 == 0) std::cerr << "localisation: " << run + 1 << " of " << options.runs << " seeds\n";
     }
@@ -78,7 +79,8 @@ int run_localisation_benchmark(const LocalisationBenchmarkOptions& options) {
                                    {"cpu_median_s", percentile(mode.cpu, 50)},
                                    {"range_readings", mode.range_readings},
                                    {"used", mode.used},
-                                   {"refused", mode.refused}});
+                                   {"refused", mode.refused},
+                                   {"relocalised", mode.relocalised}});
     }
     std::ofstream(options.output / "localisation.json") << report.dump(2) << "\n";
 
@@ -100,7 +102,9 @@ int run_localisation_benchmark(const LocalisationBenchmarkOptions& options) {
     std::cout << "Range readings with localise on: " << fixed(on.used / std::max(1.0, on.range_readings) * 100.0, 1)
               << " % used, " << fixed(on.refused / std::max(1.0, on.range_readings) * 100.0, 1)
               << " % refused (the rest: no echo). CPU per run " << fixed(percentile(on.cpu, 50) / percentile(off.cpu, 50), 2)
-              << "x of localise off, about " << fixed(extra_us, 1) << " us more per range reading.\n"
+              << "x of localise off, about " << fixed(extra_us, 1) << " us more per range reading. The estimate was "
+              << "found off the map (relocalise) " << fixed(on.relocalised, 0) << " times in the " << options.runs
+              << " runs.\n"
               << "Wrote " << (options.output / "localisation.json").string() << "\n";
     return 0;
 }

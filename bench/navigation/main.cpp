@@ -11,15 +11,18 @@
 // --obstacles runs the benchmark on the shipped maps instead (obstacle_benchmark.hpp):
 // random starts and goals, unknown boxes on the route, range sensors, as batch runs.
 // --localisation runs a long drive round the warehouse with localisation against the map off
-// and on (localisation_benchmark.hpp), in-process.
+// and on (localisation_benchmark.hpp), in-process; --shoves the same drive with the robot pushed
+// off its estimate, relocalising and not (shove_benchmark.hpp).
 //
 //   build/bin/diddy-nav-bench [--runs 100] [--sensors xloborg] [--output bench-results/navigation] [--batch]
 //   build/bin/diddy-nav-bench --obstacles [--runs 100] [--maps maps/room.yaml ...] [--output bench-results/navigation]
 //   build/bin/diddy-nav-bench --localisation [--runs 20] [--output bench-results/navigation]
+//   build/bin/diddy-nav-bench --shoves [--first-seed 2]
 
 #include "batch_trial.hpp"
 #include "fixed_text.hpp"
 #include "localisation_benchmark.hpp"
+#include "shove_benchmark.hpp"
 #include "navigation_trial.hpp"
 #include "obstacle_benchmark.hpp"
 #include "percentile.hpp"
@@ -97,6 +100,10 @@ int main(int argc, char** argv) {
     app.add_flag("--localisation", localisation,
                  "a drive round the warehouse instead, --runs seeds (20 unless given) with localisation against the map off "
                  "and on, in-process (bench/README.md)");
+    bool shoves = false;
+    app.add_flag("--shoves", shoves,
+                 "the drive round the warehouse instead, with the robot pushed off its estimate 24 ways, relocalising and "
+                 "not, in-process (seed --first-seed, 2 unless given; bench/README.md)");
     std::vector<std::string> maps;
     for (const auto& entry : fs::directory_iterator(DIDDY_MAPS_DIR))
         if (entry.path().extension() == ".yaml") maps.push_back(entry.path().string());
@@ -108,6 +115,12 @@ int main(int argc, char** argv) {
         std::cerr << "diddy-nav-bench: --batch and --obstacles run " << host.string()
                   << ", which is not there: build it (scripts/build.sh)\n";
         return 2;
+    }
+    if (shoves) {
+        diddy::navigation::ShoveBenchmarkOptions options;
+        options.maps_dir = DIDDY_MAPS_DIR;
+        options.seed = app.count("--first-seed") > 0 ? first_seed : 2;
+        return diddy::navigation::run_shove_benchmark(options);
     }
     if (localisation) {
         diddy::navigation::LocalisationBenchmarkOptions options;

@@ -81,7 +81,16 @@ TrialResult run_trial(const TrialSettings& settings) {
     bool uncertain = false;
     int64_t seq = 0;
     double last_x = 0.0, last_y = 0.0;
+    const int64_t shove_utime = settings.shove ? settings.simulator.start_utime + static_cast<int64_t>(settings.shove->at_s * 1e6) : 0;
+    bool shoved = false;
     for (int64_t step = 0; step <= max_steps; ++step) {
+        if (settings.shove && !shoved && utime >= shove_utime) {
+            simulator::RobotState state = robot.state();
+            state.pose.x_m += settings.shove->dx_m;
+            state.pose.y_m += settings.shove->dy_m;
+            robot.restore(state);
+            shoved = true;
+        }
         const simulator::StepOutput output = robot.observe(utime);
         std::vector<pathfinder::ProcessedGroup> processed;
         const auto feed = [&](const Reading& reading) {
@@ -126,8 +135,11 @@ TrialResult run_trial(const TrialSettings& settings) {
         }
         {
             const pathfinder::Estimate& estimate = pathfinder.estimate();
-            result.max_estimate_error_m = std::max(result.max_estimate_error_m,
-                                                   std::hypot(output.pose.x_m - estimate.x, output.pose.y_m - estimate.y));
+            const double error_m = std::hypot(output.pose.x_m - estimate.x, output.pose.y_m - estimate.y);
+            result.max_estimate_error_m = std::max(result.max_estimate_error_m, error_m);
+            if (shoved && utime >= shove_utime + 10'000'000) {
+                result.max_error_after_shove_m = std::max(result.max_error_after_shove_m, error_m);
+            }
             if (step > 0) result.driven_m += std::hypot(output.pose.x_m - last_x, output.pose.y_m - last_y);
             last_x = output.pose.x_m;
             last_y = output.pose.y_m;

@@ -15,10 +15,18 @@
 #include "simulator_settings.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace diddy::navigation {
+
+// The true robot moved without its wheels turning, as another robot's push moves it: the
+// estimator is not told.
+struct Shove {
+    double at_s = 0.0;  // of sim time
+    double dx_m = 0.0, dy_m = 0.0;
+};
 
 struct TrialSettings {
     simulator::SimulatorSettings simulator;
@@ -27,6 +35,7 @@ struct TrialSettings {
     double max_seconds = 400.0;      // of sim time: a run that has not finished by then never arrived
     bool calibrate_magnetometer = true;
     int trajectory_every = 10;       // record every n-th step (0: none)
+    std::optional<Shove> shove;
 };
 
 struct TrajectoryPoint {
@@ -49,6 +58,7 @@ struct TrialResult {
     double calibration_offset_x = 0.0, calibration_offset_y = 0.0;  // uT, what the calibration found
     int64_t contacts = 0;                   // the true robot's with a wall
     double max_estimate_error_m = 0.0;      // the estimate's furthest from the truth, at any step
+    double max_error_after_shove_m = 0.0;   // the same, from 10 s after the shove on
     double driven_m = 0.0;                  // the true robot's path
     int64_t range_readings = 0;             // fed to the pathfinder
     pathfinder::RangeFixCounts range_fixes; // what it made of them (localisation against the map)

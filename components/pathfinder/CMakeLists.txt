@@ -10,6 +10,7 @@ diddy_add_logic_library(pathfinder_logic
     estimator.cpp
     expected_range.cpp
     map_localisation.cpp
+    relocalise.cpp
     fused_estimator.cpp
     measurement.cpp
     measurement_grouper.cpp

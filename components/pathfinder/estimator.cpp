@@ -1,5 +1,7 @@
 #include "estimator.hpp"
 
+#include <algorithm>
+
 namespace diddy::pathfinder {
 namespace {
 
@@ -36,12 +38,17 @@ void Estimator::stand_still() {
     }
 }
 
-std::optional<RangeFix> Estimator::localise(const map::OccupancyGrid& map, const RangeMeasurement& reading,
-                                            const MapLocalisationSettings& settings) {
+std::optional<RangeFix> Estimator::localise(const map::OccupancyGrid& map, const std::string& sensor,
+                                            const RangeMeasurement& reading, const MapLocalisationSettings& settings) {
     auto* fused = std::get_if<FusedEstimator>(&filter_);
     if (fused == nullptr) return std::nullopt;
     const RangeFix fix = pathfinder::localise(*fused, map, reading, settings);
-    if (fix == RangeFix::used) estimate_ = fused->estimate();
+    const auto& p = fused->covariance();
+    const double widen = relocalise_.observe(
+        fix, sensor, std::max(p(FusedEstimator::px, FusedEstimator::px), p(FusedEstimator::py, FusedEstimator::py)),
+        settings.relocalise);
+    if (widen > 0.0) fused->widen_position(widen);
+    if (fix == RangeFix::used || widen > 0.0) estimate_ = fused->estimate();
     return fix;
 }
 

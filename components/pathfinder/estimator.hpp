@@ -8,6 +8,7 @@
 #include "fused_estimator.hpp"
 #include "map_localisation.hpp"
 #include "motor_model.hpp"
+#include "relocalise.hpp"
 #include "sample.hpp"
 
 #include <cstdint>
@@ -36,10 +37,13 @@ public:
     // The robot is known to stand (Standstill, dead reckoning only: the fused estimator
     // decides that itself, from the commanded power and the acceleration).
     void stand_still();
-    // A range reading against the map (the fused estimator only: dead reckoning, as the thesis's,
-    // takes none, and gets nullopt).
-    std::optional<RangeFix> localise(const map::OccupancyGrid& map, const RangeMeasurement& reading,
-                                     const MapLocalisationSettings& settings);
+    // A range reading of `sensor` against the map (the fused estimator only: dead reckoning, as the
+    // thesis's, takes none, and gets nullopt). Readings refused as relocalise.hpp says widen the
+    // position's uncertainty until the map explains one again.
+    std::optional<RangeFix> localise(const map::OccupancyGrid& map, const std::string& sensor,
+                                     const RangeMeasurement& reading, const MapLocalisationSettings& settings);
+    // The estimate is taken to be off the map (relocalise.hpp).
+    bool lost() const { return relocalise_.lost(); }
 
     EstimatorKind kind() const { return settings_.kind; }
     const Estimate& estimate() const { return estimate_; }
@@ -58,6 +62,7 @@ private:
     EstimatorSettings settings_;
     std::variant<DeadReckoning, FusedEstimator> filter_;
     Estimate estimate_;  // the filter's, kept so that estimate() is a reference
+    RelocaliseWatch relocalise_;
 };
 
 }  // namespace diddy::pathfinder

@@ -182,6 +182,11 @@ bool FusedEstimator::update_range(double expected_m, const Eigen::Vector3d& per_
     return true;
 }
 
+void FusedEstimator::widen_position(double variance_m2) {
+    p_(px, px) += variance_m2;
+    p_(py, py) += variance_m2;
+}
+
 bool FusedEstimator::stands(const Sample& group, const CommandedPower& power) {
     // Told to drive, or still slowing down by the model: not standing, and the wait starts again.
     if (power.common_percent() != 0.0 || std::abs(x_[speed]) > settings_.still_speed_mps) {

@@ -96,6 +96,9 @@ public:
     bool update_range(double expected_m, const Eigen::Vector3d& per_pose, double measured_m, double sd_m,
                       double gate_sd);
     bool bearing_known() const { return bearing_known_; }
+    // The position is less certain than the filter believes (relocalise.hpp): adds `variance_m2`
+    // to x's and y's variance, so that the gate lets readings in that it refused.
+    void widen_position(double variance_m2);
 
     // Continues from a saved filter (a reload) or from an estimate alone (an older saved
     // state, a clock that went back): the covariance then starts again from the settings.

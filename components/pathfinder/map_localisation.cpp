@@ -24,10 +24,11 @@ RangeFix localise(FusedEstimator& filter, const map::OccupancyGrid& map, const R
     const auto expected = expected_range(map, filter.estimate(), reading, reach(reading, filter, settings),
                                          settings.expected);
     if (!expected) return RangeFix::refused;  // no wall of the map as near as it heard one
-    return filter.update_range(expected->range_m, expected->per_pose, reading.range_m, settings.range_sd_m,
-                               settings.gate_sd)
-               ? RangeFix::used
-               : RangeFix::refused;
+    if (filter.update_range(expected->range_m, expected->per_pose, reading.range_m, settings.range_sd_m,
+                            settings.gate_sd)) {
+        return RangeFix::used;
+    }
+    return reading.range_m > expected->range_m ? RangeFix::contradicts : RangeFix::refused;
 }
 
 bool applied_before(const TimedRange& a, const TimedRange& b) {
@@ -43,7 +44,7 @@ bool insert_in_order(std::vector<TimedRange>& ranges, TimedRange range) {
 
 void RangeFixCounts::count(RangeFix fix) {
     if (fix == RangeFix::used) ++used;
-    if (fix == RangeFix::refused) ++refused;
+    if (fix == RangeFix::refused || fix == RangeFix::contradicts) ++refused;
 }
 
 }  // namespace diddy::pathfinder

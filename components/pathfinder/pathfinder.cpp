@@ -150,8 +150,12 @@ void Pathfinder::localise_with(const TimedRange& range) {
 }
 
 void Pathfinder::apply_range(TimedRange& range) {
-    const auto fix = estimator_.localise(*settings_.planning.map, range.measurement, settings_.localisation);
-    if (fix && !range.counted) range_fixes_.count(*fix);
+    const bool was_lost = estimator_.lost();
+    const auto fix = estimator_.localise(*settings_.planning.map, range.sensor, range.measurement, settings_.localisation);
+    if (fix && !range.counted) {
+        range_fixes_.count(*fix);
+        if (!was_lost && estimator_.lost()) ++range_fixes_.relocalised;
+    }
     range.counted = true;
 }
 

@@ -276,6 +276,13 @@ private:
                        "something not on the map nearer, another robot say), {} too late; {} used",
                        fixes.refused, fixes.too_late, fixes.used);
         }
+        for (int64_t n = logged_fixes_.relocalised + 1; n <= fixes.relocalised; ++n) {
+            if (!diddy::worth_logging(static_cast<uint64_t>(n))) continue;
+            log().warn("the estimate is off the map ({} times so far): {} readings in a row refused, from two sensors or "
+                       "more, most of one's further than the map's wall; widening its uncertainty until the walls place it again "
+                       "(relocalise_after_refusals)",
+                       fixes.relocalised, settings_.logic.localisation.relocalise.after_refusals);
+        }
         logged_fixes_ = fixes;
     }
 

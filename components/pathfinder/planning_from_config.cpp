@@ -50,6 +50,10 @@ MapLocalisationSettings localisation_from_config(const Config& config, double ma
     localisation.expected.grazing_limit_deg = config.get<double>(
         "localise_grazing_limit_deg", localisation.expected.grazing_limit_deg, between(0.0, 90.0));
     localisation.expected.max_range_m = max_range_m;
+    auto& relocalise = localisation.relocalise;
+    relocalise.after_refusals = static_cast<int>(
+        config.get<int64_t>("relocalise_after_refusals", relocalise.after_refusals, between(0, 1000)));
+    relocalise.step_m = config.get<double>("relocalise_step_m", relocalise.step_m, between(0.001, 1.0));
     return localisation;
 }
 

@@ -27,7 +27,8 @@ add_executable(pathfinder_tests
   test_physical_state_message.cpp
   test_planned_route.cpp
   test_back_off.cpp
-  test_map_localisation.cpp)
+  test_map_localisation.cpp
+  test_relocalise.cpp)
 target_compile_definitions(pathfinder_tests PRIVATE MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")  # the shipped maps
 target_include_directories(pathfinder_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # test_world.hpp
 # The whiteboard source is tested against files written by diddy-dbwriter's own writer.

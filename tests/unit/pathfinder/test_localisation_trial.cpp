@@ -42,3 +42,28 @@ TEST_CASE("localisation trial: the walls hold the estimate on a drive round the 
         CHECK(drifting.range_fixes.used == 0);
     }
 }
+
+TEST_CASE("localisation trial: shoved along the cross aisle, the estimate finds the walls again; locked out without it",
+          "[localisation]") {
+    // 300 s into the drive, west along the cross aisle, a push from another robot it met moves it
+    // 13 cm back east, which its wheels never saw: its estimate is as sure of the old place as before.
+    diddy::navigation::Shove shove;
+    shove.at_s = 300.0;
+    shove.dx_m = 0.13;
+    auto relocalising = diddy::navigation::warehouse_round(MAPS_DIR, 2, true);
+    relocalising.shove = shove;
+    auto locked_out = diddy::navigation::warehouse_round(MAPS_DIR, 2, true, "relocalise_after_refusals = 0\n");
+    locked_out.shove = shove;
+    const TrialResult found = diddy::navigation::run_trial(relocalising);
+    const TrialResult lost = diddy::navigation::run_trial(locked_out);
+    INFO("the estimate's error from 10 s after the shove: " << found.max_error_after_shove_m << " m relocalising, "
+                                                            << lost.max_error_after_shove_m << " m never");
+    REQUIRE(found.finished);
+    CHECK(found.range_fixes.relocalised >= 1);
+    CHECK(found.max_error_after_shove_m < 0.04);
+    CHECK(final_estimate_error_m(found) < 0.01);
+    CHECK(found.contacts == 0);
+    CHECK(lost.range_fixes.relocalised == 0);
+    CHECK(lost.max_error_after_shove_m > 0.10);
+}
+

@@ -118,6 +118,8 @@ TEST_CASE("localise: no echo, the minimum range and a bearing not yet known say 
     CHECK(localise(filter, map, front_sensor(0.02), settings) == RangeFix::no_echo);
     CHECK(localise(filter, map, front_sensor(0.5), settings) == RangeFix::refused);  // a box the map lacks
     CHECK(localise(filter, map, front_sensor(1.7), settings) == RangeFix::refused);  // within reach, beyond the gate
+    // Further than the wall: nothing in the way does that; the estimate (or the map) is off.
+    CHECK(localise(filter, map, front_sensor(2.1), settings) == RangeFix::contradicts);
     CHECK(localise(filter, map, front_sensor(1.88), settings) == RangeFix::used);
     // Facing west 0.88 m from the map's edge, which reflects as a wall does.
     FusedEstimator west({1.0, 2.52, 270.0}, FusedSettings{});
