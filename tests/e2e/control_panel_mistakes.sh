@@ -124,6 +124,8 @@ echo "0123456789abcdef0123456789abcdef" >"$WORK/token"
 panel_host seven "bind = \"0.0.0.0\"
 port = 8096
 token_file = \"$WORK/token\""
+# The host answers once its bus is up; the panel logs its link when it has started, a moment later.
+wait_for_output "control panel on http://0.0.0.0:8096/\?token=0123456789abcdef0123456789abcdef" cat "$WORK/seven.log"
 grep -q "control panel on http://0.0.0.0:8096/?token=0123456789abcdef0123456789abcdef" "$WORK/seven.log" ||
   fail "the panel did not log its link with the token from the file: $(grep 'control panel' "$WORK/seven.log")"
 for offered in "" "X-Diddy-Token: 0123456789abcdef0123456789abcdee"; do
