@@ -115,6 +115,10 @@ void Dispatcher::arrival(const std::string& name, int64_t move_id, bool certain,
 void Dispatcher::move_accepted(const std::string& name, int64_t move_id) {
     Robot* robot = find_robot(name);
     if (robot == nullptr || move_id == 0) return;
+    if (robot->cancel_move.id == move_id) {
+        robot->cancel_move = {};
+        return;
+    }
     for (PendingMove* move : {&robot->leg_move, &robot->charge_move}) {
         if (move->id != move_id || move->accepted) continue;
         move->accepted = true;
@@ -125,6 +129,12 @@ void Dispatcher::move_accepted(const std::string& name, int64_t move_id) {
 
 void Dispatcher::move_refused(const std::string& name, int64_t move_id, const std::string& message, int64_t now) {
     Robot* robot = find_robot(name);
+    if (robot != nullptr && move_id != 0 && robot->cancel_move.id == move_id) {
+        // Traffic refuses a CANCEL only for a robot it does not know: nothing to stop there.
+        outbox_.log.push_back(fmt::format("{}: traffic refused cancel {}: {}", name, move_id, message));
+        robot->cancel_move = {};
+        return;
+    }
     if (robot == nullptr || move_id == 0 || (robot->leg_move.id != move_id && robot->charge_move.id != move_id)) return;
     if (robot->charge_move.id == move_id) {
         robot->charge_move = {};
@@ -369,8 +379,12 @@ void Dispatcher::cancel(int64_t request_id, int64_t task_id, int64_t now) {
                 detail = fmt::format("cancelled with its load on {} (near {}): take it off by hand", robot->name,
                                      robot->node);
             }
-            // A request of its own: traffic answers a resent id with its first answer, and does nothing.
-            if (robot->leg_move.id != 0) outbox_.moves.push_back({robot->name, next_event_id_++, "", true});
+            // A request of its own, sent until traffic answers it: traffic answers a resent id with
+            // its first answer, and does nothing.
+            if (robot->leg_move.id != 0) {
+                robot->cancel_move = {next_event_id_++, now, false, 0};
+                outbox_.moves.push_back({robot->name, robot->cancel_move.id, "", true});
+            }
             robot->leg_move = {};
         } else {
             robot->queue.erase(std::remove(robot->queue.begin(), robot->queue.end(), task->id), robot->queue.end());
@@ -447,6 +461,7 @@ void Dispatcher::assign(int64_t now) {
 void Dispatcher::send_move(Robot& robot, PendingMove& move, int64_t id, const std::string& place, int64_t now,
                            int64_t stay_us) {
     move = {id, now, false, stay_us};
+    robot.cancel_move = {};  // the new route replaces what was cancelled
     robot.idle_since = -1;
     outbox_.moves.push_back({robot.name, move.id, place, false, stay_us / 1000});
 }
@@ -460,6 +475,12 @@ bool Dispatcher::resend_unaccepted(const Robot& robot, PendingMove& move, const 
         outbox_.moves.push_back({robot.name, move.id, place, false, move.stay_us / 1000});
     }
     return true;
+}
+
+void Dispatcher::resend_unanswered_cancel(Robot& robot, int64_t now) {
+    if (robot.cancel_move.id == 0 || now - robot.cancel_move.sent < settings_.retry_us) return;
+    robot.cancel_move.sent = now;
+    outbox_.moves.push_back({robot.name, robot.cancel_move.id, "", true});
 }
 
 void Dispatcher::drive(Robot& robot, Task& task, const std::string& place, int64_t stay_us, int64_t now) {
@@ -543,7 +564,10 @@ void Dispatcher::step(Robot& robot, int64_t now) {
 void Dispatcher::tick(int64_t now) {
     if (!ready_ || !lanes_) return;
     assign(now);
-    for (auto& [name, robot] : robots_) step(robot, now);
+    for (auto& [name, robot] : robots_) {
+        resend_unanswered_cancel(robot, now);
+        step(robot, now);
+    }
     if (now - last_resend_ >= settings_.resend_us) {
         last_resend_ = now;
         for (const auto& [id, event] : unstored_) {

@@ -126,6 +126,7 @@ public:
                  int64_t now_utime);
     // Traffic accepted one of its moves: from now on, a robot idle short of the move's place
     // has finished or dropped it. Until then the move is sent again, with its id, every retry_us.
+    // The same for a CANCEL, whose answer is this or a refusal.
     void move_accepted(const std::string& robot, int64_t move_id);
     // Traffic refused one of its moves: it is tried again after retry_us.
     void move_refused(const std::string& robot, int64_t move_id, const std::string& message, int64_t now_utime);
@@ -164,6 +165,7 @@ private:
         std::string node;
         std::deque<int64_t> queue;    // task ids, the current one first
         PendingMove leg_move;         // the move of the current leg
+        PendingMove cancel_move;      // a CANCEL of a cancelled task's leg, until traffic answers it
         int64_t leg = 0;              // the event that began the leg the moves are for
         int64_t retry_at = 0;         // no move is sent before then (traffic refused the last)
         int refusals = 0;             // moves traffic refused in a row, since the last arrival
@@ -205,6 +207,9 @@ private:
                    int64_t stay_us = 0);
     // Sent and not accepted yet: true, and sent again once retry_us has passed since it last was.
     bool resend_unaccepted(const Robot& robot, PendingMove& move, const std::string& place, int64_t now);
+    // The same for a CANCEL. A new move replaces it: traffic drops the old route for the new one,
+    // and a late copy of the CANCEL must not stop the new move.
+    void resend_unanswered_cancel(Robot& robot, int64_t now);
     // On a leg to `station`: the move until its arrival, then the dwell there.
     void drive_or_stand(Robot& robot, Task& task, const std::string& station, TaskState dwell, int64_t dwell_us,
                         int64_t now);

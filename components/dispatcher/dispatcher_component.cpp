@@ -264,10 +264,8 @@ private:
             message.place = move.place;
             // Traffic does not send the robot out of another's way while it loads or unloads.
             message.stay_ms = static_cast<int32_t>(move.stay_ms);
-            if (!move.cancel) {
-                if (ours_.size() > 4096) ours_.erase(ours_.begin());
-                ours_.insert(move.move_id);
-            }
+            if (ours_.size() > 4096) ours_.erase(ours_.begin());
+            ours_.insert(move.move_id);
             context().publish(diddy::channel::traffic_request, message);
         }
         for (const TaskAnswer& answer : out.answers) reply(answer);
@@ -336,7 +334,7 @@ private:
     std::string lanes_problem_;
     std::string reader_problem_;
     std::set<std::string> heard_;
-    std::set<int64_t> ours_;  // the ids of the moves it asked traffic for
+    std::set<int64_t> ours_;  // the ids of the moves and cancels it asked traffic for
 };
 
 }  // namespace

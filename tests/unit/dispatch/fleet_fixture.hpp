@@ -88,7 +88,7 @@ struct Fleet {
     bool writer_running = true;
     std::function<bool(const TaskEvent&)> lose;  // the first event it is true of never reaches the writer
     bool robots_drive = true;
-    bool traffic_answers = true;  // accepts every move it is sent
+    bool traffic_answers = true;  // accepts every move and cancel it is sent
     int64_t now = 0;
 
     Fleet(std::initializer_list<std::pair<const char*, const char*>> at) {
@@ -116,7 +116,7 @@ struct Fleet {
         }
         for (const MoveOrder& move : out.moves) {
             moves.push_back(move);
-            if (traffic_answers && !move.cancel) dispatcher.move_accepted(move.robot, move.move_id);
+            if (traffic_answers) dispatcher.move_accepted(move.robot, move.move_id);
             if (robots_drive && !move.cancel) {  // there by the next tick
                 robots[move.robot].node = move.place;
                 dispatcher.arrival(move.robot, move.move_id, true, "", now);

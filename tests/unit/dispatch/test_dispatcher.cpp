@@ -232,6 +232,49 @@ TEST_CASE("a cancelled task stops its robot, and says where a load stays", "[dis
     CHECK(fleet.dispatcher.counts().cancelled == 3);
 }
 
+TEST_CASE("a cancel traffic has not answered is sent again until it is, and not after a new move", "[dispatch]") {
+    Fleet fleet({{"r1", "bay"}});
+    fleet.robots_drive = false;
+    fleet.add(1, "a", "b");
+    fleet.run(0.6);
+    fleet.traffic_answers = false;  // the CANCEL, or traffic's answer to it, is lost on the bus
+    fleet.dispatcher.cancel(10, 1, fleet.now);
+    fleet.collect();
+    const auto cancels = [&] {
+        std::vector<int64_t> ids;
+        for (const MoveOrder& move : fleet.moves) {
+            if (move.cancel) ids.push_back(move.move_id);
+        }
+        return ids;
+    };
+    REQUIRE(cancels().size() == 1);
+    fleet.run(3.5 * static_cast<double>(quick().retry_us) / 1e6);
+    const auto resent = cancels();
+    REQUIRE(resent.size() >= 3);
+    CHECK(std::all_of(resent.begin(), resent.end(), [&](int64_t id) { return id == resent.front(); }));
+    // Answered: no more copies.
+    fleet.dispatcher.move_accepted("r1", resent.front());
+    fleet.run(3.0 * static_cast<double>(quick().retry_us) / 1e6);
+    CHECK(cancels().size() == resent.size());
+
+    // Unanswered again, and the robot's next task sends it on a new move: a late copy of the
+    // CANCEL would stop that move, so none goes after it.
+    fleet.add(2, "b", "c");
+    fleet.run(0.6);
+    fleet.dispatcher.cancel(11, 2, fleet.now);
+    fleet.collect();
+    fleet.traffic_answers = true;
+    fleet.add(3, "c", "a");
+    fleet.run(0.6);
+    const auto move_3 = std::find_if(fleet.moves.rbegin(), fleet.moves.rend(), [](const MoveOrder& m) { return !m.cancel; });
+    REQUIRE(move_3 != fleet.moves.rend());
+    CHECK(move_3->place == "c");
+    fleet.traffic_answers = false;
+    const std::size_t sent = fleet.moves.size();
+    fleet.run(3.0 * static_cast<double>(quick().retry_us) / 1e6);
+    for (std::size_t i = sent; i < fleet.moves.size(); ++i) CHECK_FALSE(fleet.moves[i].cancel);
+}
+
 TEST_CASE("a deadline no robot can meet is refused; one missed is counted late", "[dispatch]") {
     Fleet fleet({{"r1", "c"}});
     fleet.add(1, "a", "b", 3.0);  // c to a alone is 8 m at 0.5 m/s
