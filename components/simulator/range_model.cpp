@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace diddy::simulator {
 std::optional<double> ConeView::nearest_m() const {
@@ -34,11 +35,30 @@ ConeView look(const map::OccupancyGrid& world, const Pose& robot, const Ultrason
     const double least_cos = std::cos(radians(model.grazing_limit_deg));
     ConeView view;
     view.echoes.reserve(static_cast<std::size_t>(rays));
+    // The other robots this module could hear at all, found once for all its rays: in a fleet
+    // most stand out of its cone. A ray's point at distance t lies at most t * sin(half the cone)
+    // beside the axis and never behind the module; a body's points lie within its turning reach
+    // of its centre.
+    std::vector<map::Pose> near;
+    if (others != nullptr) {
+        const double body_reach = others->footprint.turning_reach_m();
+        const double within = model.max_range_m + body_reach;
+        const double beside = model.max_range_m * std::sin(radians(std::min(model.cone_deg, 180.0) / 2.0)) + body_reach;
+        const double axis_x = std::cos(at.direction_rad), axis_y = std::sin(at.direction_rad);
+        for (const map::Pose& body : others->poses) {
+            const double away_x = body.x - at.position.x, away_y = body.y - at.position.y;
+            const double along = away_x * axis_x + away_y * axis_y;
+            const double across = away_x * axis_y - away_y * axis_x;
+            if (away_x * away_x + away_y * away_y <= within * within && along >= -body_reach &&
+                std::abs(across) <= beside)
+                near.push_back(body);
+        }
+    }
     for (const double direction : map::cone_ray_directions(at.direction_rad, model.cone_deg, rays)) {
         auto hit = map::cast_ray(world, at.position, direction, model.max_range_m);
-        if (others != nullptr && !others->poses.empty()) {
+        if (!near.empty()) {
             const double reach = hit ? hit->distance_m : model.max_range_m;
-            if (auto body = cast_ray_at_bodies(world, others->footprint, others->poses, at.position, direction, reach)) {
+            if (auto body = cast_ray_at_bodies(world, others->footprint, near, at.position, direction, reach)) {
                 hit = body;  // a robot before the wall
             }
         }

@@ -56,8 +56,10 @@ std::optional<map::RayHit> cast_ray_at_bodies(const map::OccupancyGrid& grid, co
     const double reach = footprint.turning_reach_m();
     std::optional<map::RayHit> nearest;
     for (const map::Pose& body : bodies) {
-        // Beyond the range plus the body's reach, it cannot be met.
-        if (std::hypot(body.x - origin.x, body.y - origin.y) > max_distance_m + reach) continue;
+        // Beyond the range plus the body's reach, it cannot be met (squared: no root for each of
+        // a fleet's robots, ray after ray).
+        const double away_x = body.x - origin.x, away_y = body.y - origin.y, within = max_distance_m + reach;
+        if (away_x * away_x + away_y * away_y > within * within) continue;
         auto hit = enter(footprint, body, origin, dx, dy, nearest ? nearest->distance_m : max_distance_m);
         if (hit) nearest = hit;
     }

@@ -19,10 +19,6 @@ OccupancyGrid::OccupancyGrid(int width, int height, double resolution, WorldPoin
                        " cells was given " + std::to_string(values_.size()) + " values");
 }
 
-bool OccupancyGrid::contains(Cell cell) const {
-    return cell.column >= 0 && cell.column < width_ && cell.row >= 0 && cell.row < height_;
-}
-
 Cell OccupancyGrid::unbounded_cell_at(WorldPoint point) const {
     const int column = static_cast<int>(std::floor((point.x - origin_.x) / resolution_));
     const int from_bottom = static_cast<int>(std::floor((point.y - origin_.y) / resolution_));
@@ -33,22 +29,6 @@ std::optional<Cell> OccupancyGrid::cell_at(WorldPoint point) const {
     const Cell cell = unbounded_cell_at(point);
     if (!contains(cell)) return std::nullopt;
     return cell;
-}
-
-WorldPoint OccupancyGrid::center_of(Cell cell) const {
-    return {origin_.x + (cell.column + 0.5) * resolution_, origin_.y + (height_ - cell.row - 0.5) * resolution_};
-}
-
-std::int8_t OccupancyGrid::value(Cell cell) const {
-    return values_[static_cast<std::size_t>(cell.row) * static_cast<std::size_t>(width_) +
-                   static_cast<std::size_t>(cell.column)];
-}
-
-Occupancy OccupancyGrid::occupancy(Cell cell) const {
-    if (!contains(cell)) return Occupancy::outside;
-    const std::int8_t v = value(cell);
-    if (v < 0) return Occupancy::unknown;
-    return v >= kOccupiedValue ? Occupancy::occupied : Occupancy::free;
 }
 
 Occupancy OccupancyGrid::occupancy_at(WorldPoint point) const { return occupancy(unbounded_cell_at(point)); }

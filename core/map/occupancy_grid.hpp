@@ -47,19 +47,31 @@ public:
     WorldPoint far_corner() const { return {origin_.x + width_ * resolution_, origin_.y + height_ * resolution_}; }
     const std::filesystem::path& source() const { return source_; }
 
-    bool contains(Cell cell) const;
+    // contains, center_of, value and occupancy are here, inline: every ray and every range
+    // cone asks them for each cell it crosses.
+    bool contains(Cell cell) const { return cell.column >= 0 && cell.column < width_ && cell.row >= 0 && cell.row < height_; }
     // The cell holding a world point, or nullopt beyond the edge. A point on the border
     // between two cells belongs to the one above it or to its right.
     std::optional<Cell> cell_at(WorldPoint point) const;
     // The cell a point would fall in if the grid went on forever (possibly outside it).
     Cell unbounded_cell_at(WorldPoint point) const;
-    WorldPoint center_of(Cell cell) const;
+    WorldPoint center_of(Cell cell) const {
+        return {origin_.x + (cell.column + 0.5) * resolution_, origin_.y + (height_ - cell.row - 0.5) * resolution_};
+    }
 
     // The value of a cell inside the grid (-1, 0..100).
-    std::int8_t value(Cell cell) const;
+    std::int8_t value(Cell cell) const {
+        return values_[static_cast<std::size_t>(cell.row) * static_cast<std::size_t>(width_) +
+                       static_cast<std::size_t>(cell.column)];
+    }
     // Occupied from kOccupiedValue (Nav2's static layer's default lethal threshold), unknown
     // at -1, free below; `outside` for a cell beyond the edge.
-    Occupancy occupancy(Cell cell) const;
+    Occupancy occupancy(Cell cell) const {
+        if (!contains(cell)) return Occupancy::outside;
+        const std::int8_t v = value(cell);
+        if (v < 0) return Occupancy::unknown;
+        return v >= kOccupiedValue ? Occupancy::occupied : Occupancy::free;
+    }
     Occupancy occupancy_at(WorldPoint point) const;
 
 private:

@@ -64,3 +64,28 @@ TEST_CASE("robot ray: a module sees the robot before the wall behind it, and onl
     CHECK(*alone == Approx(3.0 - 1.12).margin(0.01));  // the wall's face
     CHECK(*among == Approx(1.90 - 1.12).margin(0.01));  // the robot's side
 }
+
+TEST_CASE("robot ray: among many robots a module hears the same as with only those in its cone") {
+    const auto grid = TestWorld(12.0, 12.0).grid();
+    const UltrasonicModule front{1, 0.12, 0.0, 0.0};
+    const Pose robot = facing_east(1.0, 6.0);  // the module at (1.12, 6.0), its cone east
+    // At the cone's edge 2.5 m out (7.5 degrees: 0.33 m beside the axis), its near corner inside.
+    const diddy::map::Pose at_edge{3.62, 6.0 + 0.33 + 0.09, 0.0};
+    std::vector<diddy::map::Pose> fleet{at_edge};
+    for (double y = 1.0; y <= 11.0; y += 1.0) {
+        fleet.push_back({0.3, y, 0.0});   // behind the module
+        if (std::abs(y - 6.0) >= 1.0) fleet.push_back({3.0, y, 90.0});  // beside the cone
+        fleet.push_back({11.0, y, 0.0});  // beyond its range
+    }
+    const RobotBodies everyone{kFootprint, fleet};
+    const RobotBodies only_it{kFootprint, {at_edge}};
+    const ConeView among = look(grid, robot, front, noiseless(), &everyone);
+    const ConeView alone = look(grid, robot, front, noiseless(), &only_it);
+    REQUIRE(among.nearest_m());
+    CHECK(*among.nearest_m() < 2.6);  // the robot at the edge, not the far wall
+    REQUIRE(among.echoes.size() == alone.echoes.size());
+    for (std::size_t i = 0; i < among.echoes.size(); ++i) {
+        CHECK(among.echoes[i].distance_m == alone.echoes[i].distance_m);
+        CHECK(among.echoes[i].cell == alone.echoes[i].cell);
+    }
+}
