@@ -409,7 +409,7 @@ private:
             if (problem.empty()) problem = pathfinder_.route_problem();
             if (problem.empty()) problem = safety_stop_;
             if (problem.empty()) problem = uncertain_arrival_;
-            identity = problem;
+            identity = logic::problem_identity(problem);
         }
         if (const auto changed = problem_report_.update(identity, problem, now)) {
             context().report_problem(*changed);

@@ -13,6 +13,12 @@
 
 namespace diddy::pathfinder {
 
+// The identity of a problem whose text holds a reading ("stopped short: r1-range_front reads
+// 0.13 m ahead"): the text with each number in it as '#', so the same stop, read again at
+// another distance, is the same problem. A robot held against a wall re-read its range 15,000
+// times in half an hour, and the host logged each.
+std::string problem_identity(const std::string& text);
+
 class ProblemReport {
 public:
     explicit ProblemReport(int64_t first_refresh_us = 1'000'000) : first_refresh_us_(first_refresh_us) {}

@@ -58,3 +58,21 @@ TEST_CASE("problem report: another problem is reported at once, and its end too"
     CHECK(over->empty());
     CHECK_FALSE(report.update("", "", 1'030'000));  // nothing changed: nothing reported
 }
+
+TEST_CASE("problem report: a safety stop read again at another distance is the same problem", "[report]") {
+    CHECK(problem_identity("stopped short: r2-range_front reads 0.132055 m ahead (safety_stop_m 0.15)") ==
+          "stopped short: r#-range_front reads # m ahead (safety_stop_m #)");
+    CHECK(problem_identity("at 3. and .5 and 12") == "at #. and .# and #");
+    // The robot of the half-hour run: held against a wall, its range re-read at every step.
+    ProblemReport report;
+    int reports = 0;
+    const char* readings[] = {"0.132055", "0.128968", "0.134971", "0.126053"};
+    for (int64_t step = 0; step < 180'000; ++step) {
+        const std::string text = std::string("stopped short: r2-range_front reads ") + readings[step % 4] +
+                                 " m ahead (safety_stop_m 0.15)";
+        if (report.update(problem_identity(text), text, step * 10'000)) ++reports;
+    }
+    CHECK(reports <= 13);  // half an hour: at once, then after 1, 2, 4, ... s
+    // Another problem is still reported at once.
+    CHECK(report.update(problem_identity("no route"), "no route", 1'800'000'001));
+}
