@@ -29,6 +29,9 @@ constexpr double kCornerAsM = 0.6;
 // A robot stands at its stop line for one that would be sooner at most this long: one that
 // drives but does not come (a pathfinder stuck turning, say) never stops the other for good.
 constexpr int64_t kGiveWayAtMostUs = 10'000'000;
+// A robot driving that comes no farther than this from where it stood makes no progress: more
+// than a turn on the spot moves its centre, less than a few seconds of driving.
+constexpr double kProgressM = 0.05;
 
 std::string at_text(double x, double y) { return fmt::format("({:.2f}, {:.2f})", x, y); }
 
@@ -126,7 +129,7 @@ std::optional<std::string> FleetTraffic::refusal_for_a_move(const Robot& robot) 
 
 bool FleetTraffic::closed_by_failed(int node) const {
     const int owner = blocked_by_[static_cast<std::size_t>(node)];
-    return owner >= 0 && robots_[static_cast<std::size_t>(owner)].failed;
+    return owner >= 0 && out_of_traffic(robots_[static_cast<std::size_t>(owner)]);
 }
 
 std::optional<int> FleetTraffic::goal_of(const std::string& place, double x, double y, std::string* why,
@@ -273,8 +276,33 @@ double FleetTraffic::distance_along(const Robot& robot, int until) const {
     return length;
 }
 
+void FleetTraffic::detect_stuck(Robot& robot, int64_t now) {
+    // It moves on once its way is granted: neither arrived nor held at its stop line.
+    const bool driving = !robot.arrived && robot.held_since < 0 && robot.route.size() >= 2;
+    const bool progressed = std::hypot(robot.x - robot.still_x, robot.y - robot.still_y) > kProgressM;
+    if (robot.stuck && (progressed || !driving)) {  // it moved, or its move ended (a cancel, say)
+        robot.stuck = false;
+        robot.message.clear();
+        events_.push_back(robot.name + (progressed ? " moves again at " : " has no move to drive now at ") +
+                          where(robot) + ": it is in traffic with the others again");
+    }
+    if (!driving || progressed || robot.still_since < 0) {
+        robot.still_x = robot.x;
+        robot.still_y = robot.y;
+        robot.still_since = driving ? now : -1;
+        return;
+    }
+    if (robot.stuck || settings_.stuck_after_us <= 0 || now - robot.still_since < settings_.stuck_after_us) return;
+    robot.stuck = true;
+    robot.message = "no progress for " + seconds_text(now - robot.still_since) + " with its way granted: stuck at " +
+                    at_text(robot.x, robot.y) + " (its pathfinder says why: diddy-ctl list), where it stands is " +
+                    "closed to the others until it moves";
+    events_.push_back(robot.name + " " + robot.message);
+}
+
 void FleetTraffic::detect_failures(int64_t now) {
     for (Robot& robot : robots_) {
+        if (robot.reported && !robot.failed) detect_stuck(robot, now);
         if (!robot.reported || robot.failed || now - robot.heard_utime <= settings_.silent_after_us) continue;
         robot.failed = true;
         robot.message = "no state for " + seconds_text(now - robot.heard_utime) + ": stopped answering at " +
@@ -372,7 +400,7 @@ void FleetTraffic::mark_blocks() {
 
 void FleetTraffic::replan_around_failures() {
     for (Robot& robot : robots_) {
-        if (robot.failed || robot.arrived || robot.route.size() < 2) continue;
+        if (out_of_traffic(robot) || robot.arrived || robot.route.size() < 2) continue;
         bool crosses = false;
         for (std::size_t i = static_cast<std::size_t>(robot.granted) + 1; i < robot.route.size(); ++i) {
             crosses = crosses || closed_by_failed(robot.route[i]);
@@ -418,7 +446,7 @@ int FleetTraffic::sooner_through(const Robot& robot, int from, int until, int64_
     int sooner = -1;
     double soonest = std::numeric_limits<double>::infinity();
     for (const Robot& other : robots_) {
-        if (&other == &robot || other.failed || !other.reported || other.arrived || other.held_since >= 0 ||
+        if (&other == &robot || out_of_traffic(other) || !other.reported || other.arrived || other.held_since >= 0 ||
             other.blocker >= 0)
             continue;
         const int last = static_cast<int>(other.route.size()) - 1;
@@ -639,7 +667,7 @@ std::vector<RobotView> FleetTraffic::robots(int64_t now_utime) const {
         if (!robot.arrived && !robot.route.empty()) view.goal = graph_.node(robot.route.back()).name;
         if (!robot.reported) {
             view.state = RobotState::unknown;
-        } else if (robot.failed) {
+        } else if (out_of_traffic(robot)) {
             view.state = RobotState::failed;
         } else if (robot.arrived) {
             view.state = RobotState::idle;

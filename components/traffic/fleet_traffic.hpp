@@ -10,7 +10,10 @@
 // - Space that a driving robot not yet granted it would reach sooner (corners counted) goes to
 //   that robot first; a robot that waits is never waited for, so this adds no ring of waits.
 // - A robot that stops reporting its state is failed: where it stood stays held, and the routes
-//   of the others are planned around it. An idle robot in another's way is sent to park.
+//   of the others are planned around it. So is a robot stuck: driving, its way granted, and no
+//   progress for stuck_after_us (its pathfinder stopped short of a wall it did not expect, say);
+//   it keeps its grant, and drives with the others again once it moves. An idle robot in
+//   another's way is sent to park.
 // - It decides nothing from the wall clock: every call takes the time, so a lockstep run is
 //   the same each time.
 
@@ -100,6 +103,10 @@ private:
         double y = 0.0;
         int64_t heard_utime = 0;
         bool failed = false;
+        bool stuck = false;          // reports, but makes no progress on its granted way: closed as a failed one
+        double still_x = 0.0;        // where it stood when it last made progress
+        double still_y = 0.0;
+        int64_t still_since = -1;    // driving, its way granted, within kProgressM of still_x, still_y since
         std::vector<int> route;  // from the node it is at (or last passed) to its goal
         int granted = 0;         // the index in route of its stop line
         int64_t move_id = 0;     // > 0 a client's move, < 0 traffic's own (parking), 0 none
@@ -128,6 +135,10 @@ private:
     std::optional<int> goal_of(const std::string& place, double x, double y, std::string* why, std::string* note) const;
     bool closed_by_failed(int node) const;
     void detect_failures(int64_t now);
+    // A robot that reports but does not move on its granted way (FleetTraffic's fourth rule).
+    void detect_stuck(Robot& robot, int64_t now);
+    // Failed or stuck: what it holds is closed to the others.
+    static bool out_of_traffic(const Robot& robot) { return robot.failed || robot.stuck; }
     void advance(Robot& robot, int64_t now);
     void notice_dropped_move(Robot& robot, int64_t now);
     // Whether the robot's route turns at its i-th node (0 < i < its last).

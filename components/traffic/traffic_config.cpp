@@ -31,6 +31,8 @@ TrafficSettings traffic_settings_from_config(const Config& config) {
     settings.join_m = config.get<double>("join_m", settings.join_m, between(0.01, 5.0));
     settings.sooner_first = config.get<bool>("sooner_first", settings.sooner_first);
     settings.silent_after_us = config.get<int64_t>("silent_after_ms", settings.silent_after_us / 1000, duration_ms()) * 1000;
+    settings.stuck_after_us =
+        config.get<int64_t>("stuck_after_ms", settings.stuck_after_us / 1000, between(0, 86'400'000)) * 1000;
     settings.yield_after_us = config.get<int64_t>("yield_after_ms", settings.yield_after_us / 1000, duration_ms()) * 1000;
     settings.recover_us = config.get<int64_t>("recover_ms", settings.recover_us / 1000, duration_ms()) * 1000;
     settings.tick_us = config.get<int64_t>("tick_ms", settings.tick_us / 1000, between(10, 10'000)) * 1000;

@@ -73,7 +73,7 @@ double KinematicFleet::longest_hold_s() const {
 
 void KinematicFleet::step(double dt) {
     for (auto& robot : robots_) {
-        if (!robot.reporting || robot.points.empty()) continue;
+        if (!robot.reporting || robot.blocked || robot.points.empty()) continue;
         auto [tx, ty] = robot.points.front();
         const double dx = tx - robot.x, dy = ty - robot.y;
         const double distance = std::hypot(dx, dy);

@@ -20,6 +20,7 @@ struct KinematicRobot {
     double bearing_deg = 0.0;
     bool reporting = true;  // false: it has failed, silent (and stands)
     bool follows = true;    // false: its pathfinder dropped the move: it ignores grants, and stands
+    bool blocked = false;   // true: it takes its grants and reports, but does not move (a wall ahead)
     std::vector<std::pair<double, double>> points;  // the grant it drives
 };
 

@@ -191,6 +191,49 @@ TEST_CASE("a robot already in the aisle behind a failed one waits there, and say
     REQUIRE_THAT(views[0].message, Contains("no way to shelf-3-high but past a failed robot"));
 }
 
+TEST_CASE("a robot that reports but makes no progress is stuck: the others route round it until it moves",
+          "[traffic]") {
+    KinematicFleet fleet(warehouse(), {{"r1", node_near(2.7, 1.70)}, {"r2", "shelf-3-low"}});
+    fleet.robot("r2").blocked = true;  // its pathfinder stopped short of a wall it did not expect
+    const std::string short_of_the_cross_aisle = node_near(5.15, 4.6);  // its grant ends there
+    REQUIRE(fleet.move("r2", short_of_the_cross_aisle).accepted);
+    const int64_t sent = fleet.now();
+    REQUIRE(until(fleet, 40, [&] { return any_event(fleet, "r2 no progress"); }));
+    CHECK(fleet.now() - sent >= TrafficSettings{}.stuck_after_us);
+    const auto views = fleet.traffic().robots(fleet.now());
+    CHECK(views[1].state == RobotState::failed);
+    CHECK_THAT(views[1].message, Contains("stuck at (5.15, 3.75)"));
+    // The shortest way to shelf-3-high is up aisle 3, past r2: r1 goes round by the cross aisle.
+    const MoveAnswer round = fleet.move("r1", "shelf-3-high");
+    REQUIRE(round.accepted);
+    CHECK(round.route_m > 8.5);  // 8.47 m up aisle 3
+    REQUIRE(until(fleet, 900, [&] { return fleet.arrived("r1", "shelf-3-high"); }));
+    // Free again, it drives on.
+    fleet.robot("r2").blocked = false;
+    REQUIRE(until(fleet, 30, [&] { return any_event(fleet, "r2 moves again"); }));
+    REQUIRE(until(fleet, 900, [&] { return fleet.arrived("r2", short_of_the_cross_aisle); }));
+    CHECK(fleet.overlaps() == 0);
+}
+
+TEST_CASE("a robot held at its stop line, or turning, is never stuck; stuck_after_ms 0 turns it off", "[traffic]") {
+    {
+        KinematicFleet fleet(warehouse(), {{"r1", node_near(5.15, 2.60)}, {"r2", "shelf-3-low"}});
+        fleet.robot("r2").reporting = false;  // failed: r1 waits behind it, held, for a minute
+        REQUIRE(fleet.move("r1", "shelf-3-high").accepted);
+        fleet.run_until(60, [] { return false; });
+        CHECK_FALSE(any_event(fleet, "r1 no progress"));
+        CHECK(fleet.traffic().robots(fleet.now())[0].state == RobotState::held);
+    }
+    TrafficSettings never;
+    never.stuck_after_us = 0;
+    KinematicFleet fleet(warehouse(), {{"r1", "shelf-3-low"}}, never);
+    fleet.robot("r1").blocked = true;
+    REQUIRE(fleet.move("r1", "shelf-3-high").accepted);
+    fleet.run_until(120, [] { return false; });
+    CHECK_FALSE(any_event(fleet, "no progress"));
+    CHECK(fleet.traffic().robots(fleet.now())[0].state == RobotState::moving);
+}
+
 TEST_CASE("traffic stopped: each robot drives to its stop line and holds still; back, they go on", "[traffic]") {
     KinematicFleet fleet(warehouse(), {{"r1", "shelf-1-low"}, {"r2", "bay-1"}});
     REQUIRE(fleet.move("r1", "shelf-1-high").accepted);
