@@ -382,7 +382,7 @@ void Dispatcher::cancel(int64_t request_id, int64_t task_id, int64_t now) {
             // A request of its own, sent until traffic answers it: traffic answers a resent id with
             // its first answer, and does nothing.
             if (robot->leg_move.id != 0) {
-                robot->cancel_move = {next_event_id_++, now, false, 0};
+                robot->cancel_move = {next_event_id_++, now, false, 0, true};
                 outbox_.moves.push_back({robot->name, robot->cancel_move.id, "", true});
             }
             robot->leg_move = {};
@@ -472,15 +472,9 @@ bool Dispatcher::resend_unaccepted(const Robot& robot, PendingMove& move, const 
     // first time. In lockstep the robot's time runs on while traffic's answer travels.
     if (now - move.sent >= settings_.retry_us) {
         move.sent = now;
-        outbox_.moves.push_back({robot.name, move.id, place, false, move.stay_us / 1000});
+        outbox_.moves.push_back({robot.name, move.id, place, move.cancel, move.stay_us / 1000});
     }
     return true;
-}
-
-void Dispatcher::resend_unanswered_cancel(Robot& robot, int64_t now) {
-    if (robot.cancel_move.id == 0 || now - robot.cancel_move.sent < settings_.retry_us) return;
-    robot.cancel_move.sent = now;
-    outbox_.moves.push_back({robot.name, robot.cancel_move.id, "", true});
 }
 
 void Dispatcher::drive(Robot& robot, Task& task, const std::string& place, int64_t stay_us, int64_t now) {
@@ -565,7 +559,7 @@ void Dispatcher::tick(int64_t now) {
     if (!ready_ || !lanes_) return;
     assign(now);
     for (auto& [name, robot] : robots_) {
-        resend_unanswered_cancel(robot, now);
+        resend_unaccepted(robot, robot.cancel_move, "", now);
         step(robot, now);
     }
     if (now - last_resend_ >= settings_.resend_us) {

@@ -158,6 +158,7 @@ private:
         int64_t sent = -1;      // when it was last sent
         bool accepted = false;  // traffic said so: an idle robot is then done with it
         int64_t stay_us = 0;    // how long the robot will stand at the goal (loading, unloading)
+        bool cancel = false;    // a CANCEL of the robot's move, not a move
     };
     struct Robot {
         std::string name;
@@ -206,10 +207,9 @@ private:
     void send_move(Robot& robot, PendingMove& move, int64_t id, const std::string& place, int64_t now,
                    int64_t stay_us = 0);
     // Sent and not accepted yet: true, and sent again once retry_us has passed since it last was.
+    // A CANCEL too (robot.cancel_move, until traffic answers it); a new move replaces a CANCEL:
+    // traffic drops the old route for the new one, and a late copy must not stop the new move.
     bool resend_unaccepted(const Robot& robot, PendingMove& move, const std::string& place, int64_t now);
-    // The same for a CANCEL. A new move replaces it: traffic drops the old route for the new one,
-    // and a late copy of the CANCEL must not stop the new move.
-    void resend_unanswered_cancel(Robot& robot, int64_t now);
     // On a leg to `station`: the move until its arrival, then the dwell there.
     void drive_or_stand(Robot& robot, Task& task, const std::string& station, TaskState dwell, int64_t dwell_us,
                         int64_t now);
